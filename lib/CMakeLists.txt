@@ -1,0 +1,45 @@
+# tubempc::core   - model, lqr, sets, qp, mpc, sim (Eigen only: fast to compile)
+# tubempc::exact  - rational certificates, vertex enumeration, exact QP oracle (CGAL + GMP)
+# tubempc::io     - YAML scenarios, CSV/JSON writers (yaml-cpp)
+add_library(tubempc_core
+  src/common/checks.cpp
+  src/model/lti_system.cpp
+  src/lqr/dare.cpp
+  src/sets/linear_program.cpp
+  src/sets/sets.cpp
+  src/sets/reachable_sets.cpp
+)
+add_library(tubempc::core ALIAS tubempc_core)
+set_target_properties(tubempc_core PROPERTIES EXPORT_NAME core OUTPUT_NAME tubempc_core
+  POSITION_INDEPENDENT_CODE ON)
+target_include_directories(tubempc_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(tubempc_core PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:tubempc_warnings>)
+target_compile_features(tubempc_core PUBLIC cxx_std_20)
+
+add_library(tubempc_exact
+  src/exact/rational.cpp
+  src/exact/certificates.cpp
+  src/exact/vertex_enumeration.cpp
+)
+add_library(tubempc::exact ALIAS tubempc_exact)
+set_target_properties(tubempc_exact PROPERTIES EXPORT_NAME exact OUTPUT_NAME tubempc_exact
+  POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(tubempc_exact PUBLIC tubempc_core PRIVATE CGAL::CGAL $<BUILD_INTERFACE:tubempc_warnings>)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS tubempc_core tubempc_exact EXPORT tubempcTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/tubempc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT tubempcTargets NAMESPACE tubempc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tubempc)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/tubempcConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/tubempcConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tubempc)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/tubempcConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/tubempcConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/tubempcConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tubempc)

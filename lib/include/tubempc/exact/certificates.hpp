@@ -1,0 +1,52 @@
+// Exact (rational, CGAL::Gmpq) certificates for floating-point sets: every double is converted
+// exactly, so a verdict of `holds` is a proof for the sets as stored, not up to a tolerance.
+// This header is CGAL-free; CGAL lives only in lib/src/exact/*.cpp.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+
+#include "tubempc/sets/reachable_sets.hpp"
+#include "tubempc/sets/sets.hpp"
+
+namespace tubempc {
+
+struct Certificate {
+  enum class Status { kNotRun, kHolds, kFails };
+  Status status = Status::kNotRun;
+  // min over the checked inequalities of (rhs - lhs), rounded to double; >= 0 iff kHolds
+  // (exactly; the rounded value may print as 0 for a tiny exact margin). Per unit normal
+  // where a normal is defined.
+  double worst_margin = 0.0;
+  long checks = 0;  // number of exact inequalities checked
+  std::string what;
+  bool holds() const { return status == Status::kHolds; }
+  std::string BriefReport() const;
+};
+
+// Phi S (+) D W subset S for a full-dimensional zonotope S, through its exact facets
+// (cost grows like C(generators, n-1)).
+Certificate certify_d_invariance(const Zonotope& S, const Eigen::MatrixXd& Phi,
+                                 const Eigen::MatrixXd& D, const Box& W);
+// Phi S (+) D W subset S for an H-polytope S: one exact LP per facet.
+Certificate certify_d_invariance(const HPolytope& S, const Eigen::MatrixXd& Phi,
+                                 const Eigen::MatrixXd& D, const Box& W);
+
+// inner subset outer.
+Certificate certify_containment(const Zonotope& inner, const HPolytope& outer);
+Certificate certify_containment(const HPolytope& inner, const HPolytope& outer);
+
+// The RKKM05 condition Phi^s W_D' subset alpha W_D' with alpha < 1, checked exactly; by
+// RKKM05 Thm 1 it proves that the set F(alpha, s) with the stored generators is RPI:
+// Phi F (+) W_D' = (1-a)^{-1} (+)_{1<=k<s} Phi^k W_D' (+) (1-a)^{-1} Phi^s W_D' (+) W_D'
+//              subset (1-a)^{-1} (+)_{1<=k<s} Phi^k W_D' (+) (a/(1-a) + 1) W_D' = F.
+// It also checks exactly that the stored generators of F are the Phi^k W_D' / (1-alpha) up to
+// the rounding of the product and reports it in `what` (the certificate uses the exact ones).
+Certificate certify_rinf_condition(const RinfApproximation& rinf, const Eigen::MatrixXd& Phi);
+
+// Vertices (columns) of a bounded H-polytope in 1-3 dimensions: candidate points from every
+// choice of `dim` active facets, then CGAL's convex hull keeps the extreme ones (counter-
+// clockwise in 2-D). Throws DimensionError for other dimensions, DegenerateSetError if empty.
+Eigen::MatrixXd enumerate_vertices(const HPolytope& P, double tol = 1e-9);
+
+}  // namespace tubempc

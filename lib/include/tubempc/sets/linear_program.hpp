@@ -1,0 +1,24 @@
+// A small dense linear program used for support functions and emptiness of H-polytopes:
+//   maximise a'x  subject to  G x <= g   (x free).
+// It is solved through its dual  min g'y  s.t.  G'y = a, y >= 0  by a two-phase tableau
+// simplex with Bland's rule (no cycling). Intended for the small sets of this library
+// (tens of rows, a handful of columns), not as a general LP solver.
+#pragma once
+
+#include <Eigen/Core>
+
+namespace tubempc {
+
+enum class LpStatus { kOptimal, kUnbounded, kInfeasible };
+
+struct LpResult {
+  LpStatus status = LpStatus::kInfeasible;
+  double value = 0.0;  // max a'x when optimal, +inf when unbounded
+};
+
+LpResult maximize_linear(const Eigen::MatrixXd& G, const Eigen::VectorXd& g, const Eigen::VectorXd& a);
+
+// True when {x : G x <= g} is empty.
+bool polyhedron_is_empty(const Eigen::MatrixXd& G, const Eigen::VectorXd& g);
+
+}  // namespace tubempc

@@ -1,0 +1,258 @@
+#include "tubempc/exact/certificates.hpp"
+
+#include <CGAL/QP_functions.h>
+#include <CGAL/QP_models.h>
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "rational.hpp"
+#include "tubempc/common/checks.hpp"
+
+namespace tubempc {
+
+using namespace exact_detail;
+
+std::string Certificate::BriefReport() const {
+  std::ostringstream os;
+  const char* s = status == Status::kNotRun ? "NOT_RUN" : status == Status::kHolds ? "HOLDS" : "FAILS";
+  os << "Certificate: " << s << " (" << what << "), " << checks << " exact checks, worst margin "
+     << worst_margin;
+  return os.str();
+}
+
+namespace {
+
+double unit_margin(const Rational& margin, const RationalVector& a) {
+  double na = 0;
+  for (const auto& x : a) na += to_double(x) * to_double(x);
+  return to_double(margin) / std::sqrt(std::max(na, 1e-300));
+}
+
+void finish(Certificate& c, const Rational& worst, bool any, const RationalVector& worst_a) {
+  c.status = (!any || worst >= 0) ? Certificate::Status::kHolds : Certificate::Status::kFails;
+  c.worst_margin = any ? unit_margin(worst, worst_a) : std::numeric_limits<double>::infinity();
+}
+
+// h_{D W}(a) exactly for a box W.
+Rational box_image_support(const RationalVector& a, const RationalMatrix& D, const RationalVector& wc,
+                           const RationalVector& wr) {
+  Rational h(0);
+  for (size_t j = 0; j < wc.size(); ++j) {
+    Rational s(0);
+    for (size_t i = 0; i < a.size(); ++i) s += a[i] * D[i][j];
+    h += s * wc[j] + abs(s) * wr[j];
+  }
+  return h;
+}
+
+void check_system(const Eigen::MatrixXd& Phi, const Eigen::MatrixXd& D, const Box& W, Eigen::Index n) {
+  require_size("Phi", Phi, n, n);
+  require_size("D", D, n, W.dimension());
+  require_finite("Phi", Phi);
+  require_finite("D", D);
+}
+
+// Exact max a'x s.t. G x <= g (x free); returns false if infeasible, sets unbounded.
+bool exact_lp_max(const RationalMatrix& G, const RationalVector& g, const RationalVector& a,
+                  Rational* value, bool* unbounded) {
+  using Program = CGAL::Quadratic_program<Rational>;
+  Program lp(CGAL::SMALLER, false, 0, false, 0);
+  for (size_t i = 0; i < G.size(); ++i) {
+    for (size_t j = 0; j < a.size(); ++j) {
+      if (G[i][j] != 0) lp.set_a(static_cast<int>(j), static_cast<int>(i), G[i][j]);
+    }
+    lp.set_b(static_cast<int>(i), g[i]);
+  }
+  for (size_t j = 0; j < a.size(); ++j) lp.set_c(static_cast<int>(j), -a[j]);
+  const auto sol = CGAL::solve_linear_program(lp, Rational());
+  *unbounded = false;
+  if (sol.is_infeasible()) return false;
+  if (sol.is_unbounded()) {
+    *unbounded = true;
+    return true;
+  }
+  const auto q = sol.objective_value();
+  *value = -(q.numerator() / q.denominator());
+  return true;
+}
+
+}  // namespace
+
+Certificate certify_d_invariance(const Zonotope& S, const Eigen::MatrixXd& Phi, const Eigen::MatrixXd& D,
+                                 const Box& W) {
+  const Eigen::Index n = S.dimension();
+  check_system(Phi, D, W, n);
+  Certificate c;
+  c.what = "Phi S (+) D W subset S, S a zonotope";
+  const RationalMatrix gens = to_rational(S.generators());
+  const RationalVector ctr = to_rational_vector(S.center());
+  const RationalMatrix P = to_rational(Phi), Dq = to_rational(D);
+  const RationalMatrix Pg = multiply(P, gens);
+  const RationalVector Pc = column(multiply(P, to_rational(Eigen::MatrixXd(S.center()))), 0);
+  const RationalVector wc = to_rational_vector(W.center()), wr = to_rational_vector(W.radius());
+  const auto normals = zonotope_facet_normals(gens);
+  if (normals.empty()) {
+    throw DegenerateSetError("certify_d_invariance: the zonotope S (" + std::to_string(n) + "-D, " +
+                             std::to_string(S.num_generators()) + " generators) is not full-dimensional");
+  }
+  Rational worst(0);
+  RationalVector worst_a;
+  bool any = false;
+  for (const auto& a0 : normals) {
+    for (int sgn : {1, -1}) {
+      RationalVector a = a0;
+      if (sgn < 0) for (auto& x : a) x = -x;
+      const Rational lhs = zonotope_support(a, Pc, Pg) + box_image_support(a, Dq, wc, wr);
+      const Rational margin = zonotope_support(a, ctr, gens) - lhs;
+      ++c.checks;
+      if (!any || margin < worst) {
+        worst = margin;
+        worst_a = a;
+        any = true;
+      }
+    }
+  }
+  finish(c, worst, any, worst_a);
+  return c;
+}
+
+Certificate certify_d_invariance(const HPolytope& S, const Eigen::MatrixXd& Phi, const Eigen::MatrixXd& D,
+                                 const Box& W) {
+  const Eigen::Index n = S.dimension();
+  check_system(Phi, D, W, n);
+  Certificate c;
+  c.what = "Phi S (+) D W subset S, S an H-polytope";
+  const RationalMatrix G = to_rational(S.G());
+  const RationalVector g = to_rational_vector(S.g());
+  const RationalMatrix GP = multiply(G, to_rational(Phi));
+  const RationalMatrix Dq = to_rational(D);
+  const RationalVector wc = to_rational_vector(W.center()), wr = to_rational_vector(W.radius());
+  Rational worst(0);
+  RationalVector worst_a;
+  bool any = false;
+  for (size_t i = 0; i < G.size(); ++i) {
+    Rational value;
+    bool unbounded = false;
+    if (!exact_lp_max(G, g, GP[i], &value, &unbounded)) {
+      throw DegenerateSetError("certify_d_invariance: S is empty");
+    }
+    ++c.checks;
+    if (unbounded) {
+      c.status = Certificate::Status::kFails;
+      c.worst_margin = -std::numeric_limits<double>::infinity();
+      c.what += " (S unbounded in a facet direction of Phi S)";
+      return c;
+    }
+    const Rational margin = g[i] - value - box_image_support(G[i], Dq, wc, wr);
+    if (!any || margin < worst) {
+      worst = margin;
+      worst_a = G[i];
+      any = true;
+    }
+  }
+  finish(c, worst, any, worst_a);
+  return c;
+}
+
+Certificate certify_containment(const Zonotope& inner, const HPolytope& outer) {
+  if (inner.dimension() != outer.dimension()) throw DimensionError("certify_containment: dimensions differ");
+  Certificate c;
+  c.what = "zonotope subset H-polytope";
+  const RationalMatrix G = to_rational(outer.G()), gens = to_rational(inner.generators());
+  const RationalVector g = to_rational_vector(outer.g()), ctr = to_rational_vector(inner.center());
+  Rational worst(0);
+  RationalVector worst_a;
+  bool any = false;
+  for (size_t i = 0; i < G.size(); ++i) {
+    const Rational margin = g[i] - zonotope_support(G[i], ctr, gens);
+    ++c.checks;
+    if (!any || margin < worst) {
+      worst = margin;
+      worst_a = G[i];
+      any = true;
+    }
+  }
+  finish(c, worst, any, worst_a);
+  return c;
+}
+
+Certificate certify_containment(const HPolytope& inner, const HPolytope& outer) {
+  if (inner.dimension() != outer.dimension()) throw DimensionError("certify_containment: dimensions differ");
+  Certificate c;
+  c.what = "H-polytope subset H-polytope";
+  const RationalMatrix Gi = to_rational(inner.G()), Go = to_rational(outer.G());
+  const RationalVector gi = to_rational_vector(inner.g()), go = to_rational_vector(outer.g());
+  Rational worst(0);
+  RationalVector worst_a;
+  bool any = false;
+  for (size_t i = 0; i < Go.size(); ++i) {
+    Rational value;
+    bool unbounded = false;
+    if (!exact_lp_max(Gi, gi, Go[i], &value, &unbounded)) {
+      c.status = Certificate::Status::kHolds;  // the empty set is contained in anything
+      c.what += " (inner is empty)";
+      c.worst_margin = std::numeric_limits<double>::infinity();
+      return c;
+    }
+    ++c.checks;
+    if (unbounded) {
+      c.status = Certificate::Status::kFails;
+      c.worst_margin = -std::numeric_limits<double>::infinity();
+      return c;
+    }
+    const Rational margin = go[i] - value;
+    if (!any || margin < worst) {
+      worst = margin;
+      worst_a = Go[i];
+      any = true;
+    }
+  }
+  finish(c, worst, any, worst_a);
+  return c;
+}
+
+Certificate certify_rinf_condition(const RinfApproximation& rinf, const Eigen::MatrixXd& Phi) {
+  const Eigen::MatrixXd& Wg = rinf.inflated_disturbance_generators;
+  const Eigen::Index n = Phi.rows();
+  require_size("Phi", Phi, n, n);
+  Certificate c;
+  c.what = "RKKM05 condition Phi^s W_D' subset alpha W_D'";
+  if (rinf.s == 0) {
+    c.status = Certificate::Status::kHolds;
+    c.what = "W is a point: F = {c_inf} is RPI";
+    c.worst_margin = 0.0;
+    return c;
+  }
+  if (!(rinf.alpha < 1.0) || !(rinf.alpha >= 0.0)) {
+    c.status = Certificate::Status::kFails;
+    c.what += " (alpha not in [0, 1))";
+    return c;
+  }
+  const RationalMatrix gens = to_rational(Wg);
+  const RationalMatrix P = to_rational(Phi);
+  RationalMatrix Ps = to_rational(Eigen::MatrixXd::Identity(n, n));
+  for (int k = 0; k < rinf.s; ++k) Ps = multiply(P, Ps);
+  const RationalMatrix PsG = multiply(Ps, gens);
+  const RationalVector zero(static_cast<size_t>(n), Rational(0));
+  const Rational alpha(rinf.alpha);
+  const auto normals = zonotope_facet_normals(gens);
+  if (normals.empty()) throw DegenerateSetError("certify_rinf_condition: W_D' is not full-dimensional");
+  Rational worst(0);
+  RationalVector worst_a;
+  bool any = false;
+  for (const auto& a : normals) {  // W_D' and Phi^s W_D' are symmetric: one sign suffices
+    const Rational margin = alpha * zonotope_support(a, zero, gens) - zonotope_support(a, zero, PsG);
+    ++c.checks;
+    if (!any || margin < worst) {
+      worst = margin;
+      worst_a = a;
+      any = true;
+    }
+  }
+  finish(c, worst, any, worst_a);
+  return c;
+}
+
+}  // namespace tubempc

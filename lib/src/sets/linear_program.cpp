@@ -1,0 +1,162 @@
+#include "tubempc/sets/linear_program.hpp"
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "tubempc/common/checks.hpp"
+
+namespace tubempc {
+
+namespace {
+
+enum class SimplexOutcome { kOptimal, kUnbounded };
+
+// Tableau T: rows 0..r-1 constraints [A | b], row r the reduced costs [c' | -z].
+// Minimises with Bland's rule over the columns allowed by `allowed`.
+SimplexOutcome run_simplex(Eigen::MatrixXd& T, std::vector<int>& basis, Eigen::Index allowed,
+                           double tol) {
+  const Eigen::Index r = T.rows() - 1, rhs = T.cols() - 1;
+  for (int guard = 0; guard < 100000; ++guard) {
+    Eigen::Index enter = -1;
+    for (Eigen::Index j = 0; j < allowed; ++j) {
+      if (T(r, j) < -tol) {
+        enter = j;
+        break;
+      }
+    }
+    if (enter < 0) return SimplexOutcome::kOptimal;
+    Eigen::Index leave = -1;
+    double best = std::numeric_limits<double>::infinity();
+    for (Eigen::Index i = 0; i < r; ++i) {
+      if (T(i, enter) > tol) {
+        const double ratio = T(i, rhs) / T(i, enter);
+        // Minimum ratio; ties broken by the smallest basic index (Bland).
+        if (leave < 0 || ratio < best - tol ||
+            (std::abs(ratio - best) <= tol && basis[i] < basis[leave])) {
+          best = ratio;
+          leave = i;
+        }
+      }
+    }
+    if (leave < 0) return SimplexOutcome::kUnbounded;
+    T.row(leave) /= T(leave, enter);
+    for (Eigen::Index i = 0; i <= r; ++i) {
+      if (i != leave && T(i, enter) != 0.0) T.row(i) -= T(i, enter) * T.row(leave);
+    }
+    basis[leave] = static_cast<int>(enter);
+  }
+  throw ConvergenceError("linear program: simplex iteration limit reached");
+}
+
+}  // namespace
+
+LpResult maximize_linear(const Eigen::MatrixXd& G, const Eigen::VectorXd& g, const Eigen::VectorXd& a) {
+  const Eigen::Index m = G.rows(), n = G.cols();
+  require_size("g", g, m, 1);
+  require_size("a", a, n, 1);
+  // Dual: min g'y s.t. G'y = a, y >= 0. Rows n, columns m + n artificials + rhs.
+  const double scale = std::max({1.0, G.cwiseAbs().maxCoeff(), g.cwiseAbs().maxCoeff(),
+                                 a.cwiseAbs().maxCoeff()});
+  const double tol = 1e-11 * scale;
+  Eigen::MatrixXd T = Eigen::MatrixXd::Zero(n + 1, m + n + 1);
+  std::vector<int> basis(static_cast<size_t>(n));
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double sgn = a(i) < 0 ? -1.0 : 1.0;
+    T.block(i, 0, 1, m) = sgn * G.col(i).transpose();
+    T(i, m + i) = 1.0;
+    T(i, m + n) = sgn * a(i);
+    basis[static_cast<size_t>(i)] = static_cast<int>(m + i);
+  }
+  // Phase 1 cost: sum of artificials, expressed in non-basic terms.
+  for (Eigen::Index i = 0; i < n; ++i) T.row(n) -= T.row(i);
+  for (Eigen::Index i = 0; i < n; ++i) T(n, m + i) = 0.0;
+  run_simplex(T, basis, m + n, tol);
+  LpResult res;
+  if (-T(n, m + n) > 1e-9 * scale) {
+    // The dual is infeasible: the primal is unbounded or empty.
+    res.status = polyhedron_is_empty(G, g) ? LpStatus::kInfeasible : LpStatus::kUnbounded;
+    res.value = res.status == LpStatus::kUnbounded ? std::numeric_limits<double>::infinity() : 0.0;
+    return res;
+  }
+  // Drive remaining artificials out of the basis (degenerate rows), or leave redundant rows.
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (basis[static_cast<size_t>(i)] < m) continue;
+    for (Eigen::Index j = 0; j < m; ++j) {
+      if (std::abs(T(i, j)) > tol) {
+        T.row(i) /= T(i, j);
+        for (Eigen::Index k = 0; k <= n; ++k) {
+          if (k != i && T(k, j) != 0.0) T.row(k) -= T(k, j) * T.row(i);
+        }
+        basis[static_cast<size_t>(i)] = static_cast<int>(j);
+        break;
+      }
+    }
+  }
+  // Phase 2: cost g on the y columns.
+  T.row(n).setZero();
+  T.block(n, 0, 1, m) = g.transpose();
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const int b = basis[static_cast<size_t>(i)];
+    if (b < m) T.row(n) -= g(b) * T.row(i);
+  }
+  // Artificials still basic sit at zero on redundant rows; keep them out of entering.
+  const SimplexOutcome out = run_simplex(T, basis, m, tol);
+  if (out == SimplexOutcome::kUnbounded) {
+    res.status = LpStatus::kInfeasible;  // dual unbounded: primal empty
+    return res;
+  }
+  res.status = LpStatus::kOptimal;
+  res.value = -T(n, m + n);
+  return res;
+}
+
+bool polyhedron_is_empty(const Eigen::MatrixXd& G, const Eigen::VectorXd& g) {
+  // Farkas: empty iff exists y >= 0 with G'y = 0 and g'y < 0, i.e. the dual with a = 0 is
+  // unbounded. Solve min g'y over {G'y = 0, y >= 0, sum y <= 1} via the primal with one extra
+  // free variable: equivalent to checking max over the normalised dual.
+  const Eigen::Index m = G.rows(), n = G.cols();
+  // Normalised dual as a tableau: rows G'y = 0 (n rows), sum y + slack = 1; minimise g'y.
+  const double scale = std::max({1.0, G.size() ? G.cwiseAbs().maxCoeff() : 0.0,
+                                 g.size() ? g.cwiseAbs().maxCoeff() : 0.0});
+  const double tol = 1e-11 * scale;
+  Eigen::MatrixXd T = Eigen::MatrixXd::Zero(n + 2, m + 1 + n + 1);
+  std::vector<int> basis(static_cast<size_t>(n + 1));
+  for (Eigen::Index i = 0; i < n; ++i) {
+    T.block(i, 0, 1, m) = G.col(i).transpose();
+    T(i, m + 1 + i) = 1.0;  // artificial, rhs 0
+    basis[static_cast<size_t>(i)] = static_cast<int>(m + 1 + i);
+  }
+  T.block(n, 0, 1, m).setOnes();
+  T(n, m) = 1.0;  // slack of sum y <= 1
+  T(n, m + 1 + n) = 1.0;
+  basis[static_cast<size_t>(n)] = static_cast<int>(m);
+  // Phase 1 on artificials (all rhs 0: feasible at once, but they must leave the basis).
+  for (Eigen::Index i = 0; i < n; ++i) T.row(n + 1) -= T.row(i);
+  for (Eigen::Index i = 0; i < n; ++i) T(n + 1, m + 1 + i) = 0.0;
+  run_simplex(T, basis, m + 1 + n, tol);
+  for (Eigen::Index i = 0; i < n + 1; ++i) {
+    if (basis[static_cast<size_t>(i)] <= m) continue;
+    for (Eigen::Index j = 0; j <= m; ++j) {
+      if (std::abs(T(i, j)) > tol) {
+        T.row(i) /= T(i, j);
+        for (Eigen::Index k = 0; k <= n + 1; ++k) {
+          if (k != i && T(k, j) != 0.0) T.row(k) -= T(k, j) * T.row(i);
+        }
+        basis[static_cast<size_t>(i)] = static_cast<int>(j);
+        break;
+      }
+    }
+  }
+  T.row(n + 1).setZero();
+  T.block(n + 1, 0, 1, m) = g.transpose();
+  for (Eigen::Index i = 0; i < n + 1; ++i) {
+    const int b = basis[static_cast<size_t>(i)];
+    if (b < m) T.row(n + 1) -= g(b) * T.row(i);
+  }
+  run_simplex(T, basis, m + 1, tol);
+  const double min_value = -T(n + 1, m + 1 + n);
+  return min_value < -1e-9 * scale;
+}
+
+}  // namespace tubempc

@@ -1,0 +1,203 @@
+#include "tubempc/sets/reachable_sets.hpp"
+
+#include <Eigen/LU>
+#include <Eigen/SVD>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "tubempc/common/checks.hpp"
+
+namespace tubempc {
+
+ReachableSetSequence::ReachableSetSequence(Eigen::MatrixXd Phi, Eigen::MatrixXd D, Box W)
+    : Phi_(std::move(Phi)), D_(std::move(D)), W_(std::move(W)) {
+  require_square("Phi", Phi_);
+  require_size("D", D_, Phi_.rows(), W_.dimension());
+  require_finite("Phi", Phi_);
+  require_finite("D", D_);
+  w_center_ = W_.center();
+  w_radius_ = W_.radius();
+}
+
+const std::vector<double>& ReachableSetSequence::support_sequence(const Eigen::VectorXd& a, int N) const {
+  if (a.size() != state_dim()) {
+    std::ostringstream os;
+    os << "ReachableSetSequence: direction of size " << a.size() << " for state dimension " << state_dim();
+    throw DimensionError(os.str());
+  }
+  if (N < 0) throw InvalidValueError("ReachableSetSequence: N = " + std::to_string(N) + " < 0");
+  std::vector<double> key(a.data(), a.data() + a.size());
+  auto it = cache_.find(key);
+  if (it == cache_.end()) {
+    Entry e;
+    e.row = a.transpose();
+    e.prefix.push_back(0.0);
+    it = cache_.emplace(std::move(key), std::move(e)).first;
+  }
+  Entry& e = it->second;
+  while (static_cast<int>(e.prefix.size()) <= N) {
+    // h_{Phi^k D W}(a) = (a' Phi^k D) m + sum_i wbar_i |(a' Phi^k D)_i|
+    const Eigen::RowVectorXd rd = e.row * D_;
+    const double h = rd.dot(w_center_) + rd.cwiseAbs().dot(w_radius_.transpose());
+    e.prefix.push_back(e.prefix.back() + h);
+    e.row = e.row * Phi_;
+  }
+  return e.prefix;
+}
+
+double ReachableSetSequence::support(const Eigen::VectorXd& a, int j) const {
+  return support_sequence(a, j)[static_cast<size_t>(j)];
+}
+
+Zonotope ReachableSetSequence::set(int j) const {
+  if (j < 0) throw InvalidValueError("ReachableSetSequence::set: j = " + std::to_string(j) + " < 0");
+  const Eigen::Index n = state_dim(), p = D_.cols();
+  Eigen::MatrixXd G(n, p * j);
+  Eigen::VectorXd c = Eigen::VectorXd::Zero(n);
+  Eigen::MatrixXd PD = D_;
+  const Eigen::MatrixXd Dr = D_ * w_radius_.asDiagonal();
+  Eigen::MatrixXd PDr = Dr;
+  for (int k = 0; k < j; ++k) {
+    G.middleCols(k * p, p) = PDr;
+    c += PD * w_center_;
+    PD = Phi_ * PD;
+    PDr = Phi_ * PDr;
+  }
+  return Zonotope(c, G);
+}
+
+int RestrictedBounds::first_empty_step() const {
+  for (Eigen::Index n = 0; n < lower.rows(); ++n) {
+    if (((upper.row(n) - lower.row(n)).array() < 0).any()) return static_cast<int>(n);
+  }
+  return -1;
+}
+
+RestrictedBounds restricted_bounds(const ReachableSetSequence& reach, const Eigen::MatrixXd& M,
+                                   const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
+                                   int N) {
+  require_size("restricted_bounds M", M, -1, reach.state_dim());
+  require_size("restricted_bounds lower", lower, M.rows(), 1);
+  require_size("restricted_bounds upper", upper, M.rows(), 1);
+  if (N < 0) throw InvalidValueError("restricted_bounds: N = " + std::to_string(N) + " < 0");
+  RestrictedBounds out;
+  out.lower.resize(N + 1, M.rows());
+  out.upper.resize(N + 1, M.rows());
+  for (Eigen::Index i = 0; i < M.rows(); ++i) {
+    const Eigen::VectorXd a = M.row(i).transpose();
+    const std::vector<double>& hp = reach.support_sequence(a, N);  // map nodes are stable
+    const std::vector<double>& hm = reach.support_sequence(-a, N);
+    for (int n = 0; n <= N; ++n) {
+      out.upper(n, i) = upper(i) - hp[static_cast<size_t>(n)];
+      out.lower(n, i) = lower(i) + hm[static_cast<size_t>(n)];
+    }
+  }
+  return out;
+}
+
+bool RinfOptions::IsValid(std::string* why) const {
+  if (!(epsilon > 0) || !std::isfinite(epsilon)) {
+    if (why) *why = "epsilon = " + std::to_string(epsilon) + " must be finite and > 0";
+    return false;
+  }
+  if (max_s < 1) {
+    if (why) *why = "max_s = " + std::to_string(max_s) + " must be >= 1";
+    return false;
+  }
+  return true;
+}
+
+RinfApproximation approximate_minimal_rpi(const Eigen::MatrixXd& Phi, const Eigen::MatrixXd& D,
+                                          const Box& W, const RinfOptions& options) {
+  std::string why;
+  if (!options.IsValid(&why)) throw InvalidValueError("RinfOptions: " + why);
+  require_square("Phi", Phi);
+  require_size("D", D, Phi.rows(), W.dimension());
+  require_finite("Phi", Phi);
+  require_finite("D", D);
+  require_schur("Phi (for the R_inf approximation)", Phi);
+  const Eigen::Index n = Phi.rows();
+  const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(n, n);
+
+  RinfApproximation out;
+  out.center = (I - Phi).partialPivLu().solve(D * W.center());
+
+  // sum_{k>=0} |e_i' Phi^k|_1, the support of (+)_k Phi^k B_inf in direction e_i (for eta).
+  Eigen::VectorXd inflation_sum = Eigen::VectorXd::Zero(n);
+  {
+    Eigen::MatrixXd Pk = I;
+    for (int k = 0; k < 10000000; ++k) {
+      const Eigen::VectorXd rows = Pk.cwiseAbs().rowwise().sum();
+      inflation_sum += rows;
+      if (rows.maxCoeff() <= 1e-17 * std::max(1.0, inflation_sum.maxCoeff())) break;
+      Pk = Phi * Pk;
+      if (k == 9999999) throw ConvergenceError("approximate_minimal_rpi: sum of |Phi^k| did not converge");
+    }
+  }
+
+  // W_D' generators; inflate when D W0 has an empty interior.
+  const Eigen::MatrixXd Dr = D * W.radius().asDiagonal();
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(Dr);
+  const double smax = Dr.size() ? svd.singularValues()(0) : 0.0;
+  const bool full = Dr.cols() >= n && smax > 0 && svd.singularValues()(n - 1) > 1e-9 * smax;
+  if (smax == 0.0) {
+    // W is a single point: R_inf is the point c_inf and F = {c_inf} is exactly RPI.
+    out.s = 0;
+    out.alpha = 0.0;
+    out.epsilon = 0.0;
+    out.set = Zonotope::point(out.center);
+    out.inflated_disturbance_generators = Eigen::MatrixXd::Zero(n, 0);
+    return out;
+  }
+  const double eta = full ? 0.0 : 0.5 * options.epsilon / inflation_sum.maxCoeff();
+  Eigen::MatrixXd Wg(n, Dr.cols() + (full ? 0 : n));
+  Wg.leftCols(Dr.cols()) = Dr;
+  if (!full) Wg.rightCols(n) = eta * I;
+  const Zonotope WD(Eigen::VectorXd::Zero(n), Wg);
+  const HPolytope WDh = WD.to_hpolytope();
+  out.eta = eta;
+  out.inflated_disturbance_generators = Wg;
+  out.inflated_disturbance_hrep = WDh;
+
+  // Iterate s: alpha(s) = max_i h_{W_D'}((Phi^s)' f_i) / g_i  (RKKM05 eq. 11 for a polytope).
+  Eigen::MatrixXd Ps = I;                 // Phi^s
+  Eigen::VectorXd Fs_support = Eigen::VectorXd::Zero(n);   // h_{F_s}(e_i) (symmetric set)
+  Eigen::VectorXd eta_support = Eigen::VectorXd::Zero(n);  // sum_{k<s} |e_i' Phi^k|_1
+  for (int s = 1; s <= options.max_s; ++s) {
+    for (Eigen::Index i = 0; i < n; ++i) {
+      Fs_support(i) += (Ps.row(i) * Wg).cwiseAbs().sum();
+      eta_support(i) += Ps.row(i).cwiseAbs().sum();
+    }
+    Ps = Phi * Ps;
+    double alpha = 0.0;
+    for (Eigen::Index f = 0; f < WDh.num_constraints(); ++f) {
+      const Eigen::RowVectorXd a = WDh.G().row(f) * Ps;
+      alpha = std::max(alpha, (a * Wg).cwiseAbs().sum() / WDh.g()(f));
+    }
+    // Round alpha up so that Phi^s W_D' subset alpha W_D' also holds in exact arithmetic
+    // (certify_rinf_condition): the floating-point ratio may be below the exact one by ulps.
+    alpha = alpha * (1.0 + 1e-9);
+    if (!(alpha < 1.0)) continue;
+    const double eps = eta * eta_support.maxCoeff() + alpha / (1.0 - alpha) * Fs_support.maxCoeff();
+    if (eps <= options.epsilon) {
+      out.s = s;
+      out.alpha = alpha;
+      out.epsilon = eps;
+      Eigen::MatrixXd G(n, Wg.cols() * s);
+      Eigen::MatrixXd Pk = Wg;
+      for (int k = 0; k < s; ++k) {
+        G.middleCols(k * Wg.cols(), Wg.cols()) = Pk / (1.0 - alpha);
+        Pk = Phi * Pk;
+      }
+      out.set = Zonotope(out.center, G);
+      return out;
+    }
+  }
+  std::ostringstream os;
+  os << "approximate_minimal_rpi: epsilon = " << options.epsilon << " not reached within max_s = "
+     << options.max_s << " steps";
+  throw ConvergenceError(os.str());
+}
+
+}  // namespace tubempc

@@ -1,0 +1,35 @@
+find_package(GTest REQUIRED)
+find_package(rapidcheck REQUIRED)
+
+add_library(tubempc_test_support STATIC
+  support/random_systems.cpp
+  support/invariants.cpp)
+target_include_directories(tubempc_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(tubempc_test_support PUBLIC tubempc::core GTest::gtest tubempc_warnings)
+
+# Property tests run with a fixed seed and a modest sample count in CI, and with many more
+# samples under the `nightly` label (ctest -L nightly).
+set(TUBEMPC_RC_CI "seed=20261213 max_success=60 verbose_progress=0")
+set(TUBEMPC_RC_NIGHTLY "seed=20261213 max_success=1500 verbose_progress=0")
+
+function(tubempc_test name)
+  cmake_parse_arguments(T "" "" "LIBS" ${ARGN})
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE tubempc_test_support rapidcheck_gtest rapidcheck GTest::gtest_main ${T_LIBS})
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES LABELS "ci" ENVIRONMENT "RC_PARAMS=${TUBEMPC_RC_CI}")
+  add_test(NAME ${name}.nightly COMMAND ${name})
+  set_tests_properties(${name}.nightly PROPERTIES LABELS "nightly" ENVIRONMENT "RC_PARAMS=${TUBEMPC_RC_NIGHTLY}")
+endfunction()
+
+tubempc_test(test_model)
+tubempc_test(test_lqr)
+tubempc_test(test_sets LIBS tubempc::exact)
+tubempc_test(test_reachable_sets LIBS tubempc::exact)
+tubempc_test(test_exact LIBS tubempc::exact)
+
+# find_package(tubempc) from an install, in a separate downstream project.
+add_test(NAME package_consumer
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package_consumer/run.sh ${PROJECT_BINARY_DIR}
+          ${CMAKE_CURRENT_SOURCE_DIR}/package_consumer ${CMAKE_CURRENT_BINARY_DIR}/package_consumer_work)
+set_tests_properties(package_consumer PROPERTIES LABELS "ci" TIMEOUT 600)
