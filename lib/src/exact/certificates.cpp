@@ -232,8 +232,12 @@ Certificate certify_rinf_condition(const RinfApproximation& rinf, const Eigen::M
   }
   const RationalMatrix gens = to_rational(Wg);
   const RationalMatrix P = to_rational(Phi);
-  RationalMatrix Ps = to_rational(Eigen::MatrixXd::Identity(n, n));
-  for (int k = 0; k < rinf.s; ++k) Ps = multiply(P, Ps);
+  // Phi^s by repeated squaring (exact, so the order of products does not matter).
+  RationalMatrix Ps = to_rational(Eigen::MatrixXd::Identity(n, n)), base = P;
+  for (int e = rinf.s; e > 0; e >>= 1) {
+    if (e & 1) Ps = multiply(Ps, base);
+    if (e > 1) base = multiply(base, base);
+  }
   const RationalMatrix PsG = multiply(Ps, gens);
   const RationalVector zero(static_cast<size_t>(n), Rational(0));
   const Rational alpha(rinf.alpha);
