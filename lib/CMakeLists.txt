@@ -8,6 +8,9 @@ add_library(tubempc_core
   src/sets/linear_program.cpp
   src/sets/sets.cpp
   src/sets/reachable_sets.cpp
+  src/qp/qp_problem.cpp
+  src/qp/dense_qp_solver.cpp
+  src/qp/random_qp.cpp
 )
 add_library(tubempc::core ALIAS tubempc_core)
 set_target_properties(tubempc_core PROPERTIES EXPORT_NAME core OUTPUT_NAME tubempc_core
@@ -22,6 +25,7 @@ add_library(tubempc_exact
   src/exact/rational.cpp
   src/exact/certificates.cpp
   src/exact/vertex_enumeration.cpp
+  src/exact/qp_oracle.cpp
 )
 add_library(tubempc::exact ALIAS tubempc_exact)
 set_target_properties(tubempc_exact PROPERTIES EXPORT_NAME exact OUTPUT_NAME tubempc_exact

@@ -33,3 +33,17 @@ add_test(NAME package_consumer
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package_consumer/run.sh ${PROJECT_BINARY_DIR}
           ${CMAKE_CURRENT_SOURCE_DIR}/package_consumer ${CMAKE_CURRENT_BINARY_DIR}/package_consumer_work)
 set_tests_properties(package_consumer PROPERTIES LABELS "ci" TIMEOUT 600)
+
+tubempc_test(test_qp LIBS tubempc::exact)
+
+# The QP sources rebuilt with EIGEN_RUNTIME_NO_MALLOC (and assertions on) for the allocation test.
+add_executable(test_qp_no_malloc test_qp_no_malloc.cpp
+  ${PROJECT_SOURCE_DIR}/lib/src/qp/dense_qp_solver.cpp
+  ${PROJECT_SOURCE_DIR}/lib/src/qp/qp_problem.cpp
+  ${PROJECT_SOURCE_DIR}/lib/src/qp/random_qp.cpp)
+target_include_directories(test_qp_no_malloc PRIVATE ${PROJECT_SOURCE_DIR}/lib/include)
+target_compile_definitions(test_qp_no_malloc PRIVATE EIGEN_RUNTIME_NO_MALLOC)
+target_compile_options(test_qp_no_malloc PRIVATE -UNDEBUG)
+target_link_libraries(test_qp_no_malloc PRIVATE Eigen3::Eigen GTest::gtest_main tubempc_warnings)
+add_test(NAME test_qp_no_malloc COMMAND test_qp_no_malloc)
+set_tests_properties(test_qp_no_malloc PROPERTIES LABELS "ci")

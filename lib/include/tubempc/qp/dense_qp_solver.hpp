@@ -1,0 +1,75 @@
+// Goldfarb-Idnani dual active-set method (Goldfarb & Idnani 1983, Math. Prog. 27) for strictly
+// convex dense QPs. The Cholesky factor of H is computed once in setup(); each solve keeps
+// J = L^{-T} Q and the triangular R of the active normals (J' N = [R; 0]) and updates them by
+// Givens rotations when a constraint enters or leaves (no refactorisation per iteration).
+// After setup() no solve allocates (checked under EIGEN_RUNTIME_NO_MALLOC).
+//
+// Tolerance policy (QpSettings): a row counts as violated when its violation exceeds
+// `feasibility_tolerance * max(1, |bound|)`; a new normal is linearly dependent on the active
+// ones when |J2' n| <= `dependency_tolerance * |n|`; the problem is reported infeasible when a
+// violated constraint is dependent on the active set and no multiplier can decrease
+// (t1 = t2 = inf in the paper's notation): a certificate of primal infeasibility.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "tubempc/qp/qp_problem.hpp"
+
+namespace tubempc {
+
+struct QpSettings {
+  double feasibility_tolerance = 1e-10;
+  double dependency_tolerance = 1e-12;
+  int max_iterations = 0;  // 0: 10 (n + me + mi) + 50
+  bool IsValid(std::string* why) const;
+};
+
+class DenseQpSolver {
+ public:
+  explicit DenseQpSolver(QpSettings settings = {});
+
+  // Copies the problem, factorises H (status kNotConvex in the result of every later solve if
+  // H is not positive definite) and allocates the workspace. Throws on invalid problems.
+  void setup(const QpProblem& problem);
+  // Replaces the vectors of a problem with the same H, E and A (the receding-horizon case):
+  // no factorisation, no allocation. Throws DimensionError on size changes.
+  void update_vectors(const Eigen::VectorXd& f, const Eigen::VectorXd& e, const Eigen::VectorXd& l,
+                      const Eigen::VectorXd& u);
+
+  // Cold start from the unconstrained minimiser.
+  const QpResult& solve();
+  // Warm start: the given working set is made active first (equalities always are), then
+  // constraints with wrong-signed multipliers leave, then the dual active-set iteration goes on.
+  const QpResult& solve(const std::vector<ActiveConstraint>& warm_start);
+
+  const QpResult& result() const { return result_; }
+  const QpProblem& problem() const { return problem_; }
+
+ private:
+  void reset_iterate();
+  double row_value(int constraint, const Eigen::VectorXd& x) const;
+  void normal(int constraint, Eigen::Ref<Eigen::VectorXd> out) const;
+  double bound(int constraint) const;
+  bool add_to_factor(int constraint);  // false if dependent
+  void drop_from_factor(int position);
+  const QpResult& run(const std::vector<ActiveConstraint>* warm_start);
+  void finish(QpStatus status);
+
+  QpSettings settings_;
+  QpProblem problem_;
+  bool convex_ = false;
+  Eigen::MatrixXd L_inv_t_;  // L^{-T} of H = L L'
+  // Workspace. Constraint ids: 0..me-1 equalities, me + 2i lower side of row i (a'x >= l as
+  // -(-a)'x...), me + 2i + 1 upper side; every constraint is written as n'x >= b.
+  Eigen::MatrixXd J_, R_;
+  Eigen::VectorXd x_, d_, z_, r_, u_, np_, tmp_;
+  std::vector<double> eq_sign_;  // +-1: the side from which each equality is approached
+  std::vector<int> active_;   // constraint ids, size q
+  std::vector<char> is_active_;
+  int q_ = 0;
+  QpResult result_;
+};
+
+}  // namespace tubempc
