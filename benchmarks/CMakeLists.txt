@@ -12,3 +12,4 @@ target_include_directories(tubempc_bench_support PUBLIC ${PROJECT_SOURCE_DIR}/ve
 target_link_libraries(tubempc_bench_support PUBLIC tubempc::core)
 
 tubempc_benchmark(bench_sets LIBS tubempc::exact tubempc_bench_support)
+tubempc_benchmark(bench_qp LIBS tubempc::core)

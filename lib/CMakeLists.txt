@@ -11,6 +11,9 @@ add_library(tubempc_core
   src/qp/qp_problem.cpp
   src/qp/dense_qp_solver.cpp
   src/qp/random_qp.cpp
+  src/qp/tridiagonal_qp.cpp
+  src/gait/footstep_plan.cpp
+  src/mpc/is_mpc.cpp
 )
 add_library(tubempc::core ALIAS tubempc_core)
 set_target_properties(tubempc_core PROPERTIES EXPORT_NAME core OUTPUT_NAME tubempc_core

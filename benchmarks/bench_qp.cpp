@@ -1,0 +1,139 @@
+// Receding-horizon sequences of IS-MPC QPs (DESIGN §4) along a straight walk: 0.5 s standing,
+// 20 steps of 0.2 m (0.4 s single, 0.1 s double support), 1 s standing, 0.1 m ZMP box,
+// h = 0.8 m, Psi = 10, and the tracking variant beta = 100 (z_ref = support-foot centre).
+// Each benchmark iteration solves the whole sequence; every QP is timed alone and the
+// counters report the median and 90th percentile per QP in microseconds.
+//   build/release/benchmarks/bench_qp --benchmark_counters_tabular=true
+#include <benchmark/benchmark.h>
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <chrono>
+#include <map>
+#include <memory>
+
+#include "tubempc/gait/footstep_plan.hpp"
+#include "tubempc/model/lti_system.hpp"
+#include "tubempc/mpc/is_mpc.hpp"
+#include "tubempc/qp/dense_qp_solver.hpp"
+#include "tubempc/qp/tridiagonal_qp.hpp"
+
+using namespace tubempc;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+struct Sequence {
+  std::unique_ptr<IsMpcQp> qp;
+  std::vector<Eigen::Vector3d> states;
+};
+
+// Built once per configuration: the nominal closed loop gives the states at which the QPs are posed.
+const Sequence& sequence(int N, double delta, double beta) {
+  static std::map<std::tuple<int, double, double>, Sequence> cache;
+  auto key = std::make_tuple(N, delta, beta);
+  auto it = cache.find(key);
+  if (it != cache.end()) return it->second;
+  const FootstepPlan plan = straight_walk();
+  const Eigen::Index K = static_cast<Eigen::Index>(std::ceil(plan.duration() / delta)) + 1;
+  IsMpcOptions o;
+  o.omega = lip_omega(9.81, 0.8);
+  o.delta = delta;
+  o.horizon = N;
+  o.input_weight = 10.0;
+  o.zmp_tracking_weight = beta;
+  Sequence s;
+  s.qp = std::make_unique<IsMpcQp>(o, sample_zmp_bounds(plan, delta, K));
+  s.states = simulate_is_mpc_nominal(*s.qp, Eigen::Vector3d::Zero(), K - 1).states;
+  s.states.pop_back();
+  return cache.emplace(key, std::move(s)).first->second;
+}
+
+void report(benchmark::State& state, std::vector<double>& us, int fails) {
+  std::sort(us.begin(), us.end());
+  state.counters["median_us"] = us[us.size() / 2];
+  state.counters["p90_us"] = us[(us.size() * 9) / 10];
+  state.counters["qps"] = static_cast<double>(us.size());
+  state.counters["not_optimal"] = fails;
+}
+
+enum Solver { kDenseCold, kDenseWarm, kStructuredCold, kStructuredWarm };
+
+void BM_IsMpcSequence(benchmark::State& state) {
+  const int N = static_cast<int>(state.range(0));
+  const double delta = state.range(1) == 1 ? 0.01 : 0.05;
+  const double beta = state.range(2) == 1 ? 100.0 : 0.0;
+  const Solver solver = static_cast<Solver>(state.range(3));
+  const Sequence& seq = sequence(N, delta, beta);
+  std::vector<double> us;
+  us.reserve(seq.states.size() * 8);
+  int fails = 0;
+  DenseQpSolver dense;
+  QpProblem d = seq.qp->dense_template();
+  dense.setup(d);
+  TridiagonalQpSolver tri;
+  tri.reserve(N);
+  TridiagonalQp zq;
+  std::vector<ActiveConstraint> warm;
+  warm.reserve(size_t(N) + 1);
+  std::vector<signed char> warm_states;
+  for (auto _ : state) {
+    warm.clear();
+    warm_states.clear();
+    for (size_t k = 0; k < seq.states.size(); ++k) {
+      const Eigen::Vector3d& x = seq.states[k];
+      if (solver == kDenseCold || solver == kDenseWarm) {
+        seq.qp->fill_dense_vectors(x, Eigen::Index(k), &d);
+        const auto t0 = Clock::now();
+        dense.update_vectors(d.f, d.e, d.l, d.u);
+        const QpResult& r = solver == kDenseWarm ? dense.solve(warm) : dense.solve();
+        us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+        if (r.status != QpStatus::kOptimal) ++fails;
+        if (solver == kDenseWarm) {
+          // Shift: row i of the next QP is row i+1 of this one.
+          warm.clear();
+          for (const ActiveConstraint& a : r.active_set) {
+            if (a.kind != ActiveConstraint::Kind::kEquality && a.index > 0) warm.push_back({a.kind, a.index - 1});
+          }
+        }
+        benchmark::DoNotOptimize(r.objective);
+      } else {
+        seq.qp->fill_zmp_form(x, Eigen::Index(k), &zq);
+        const auto t0 = Clock::now();
+        if (solver == kStructuredWarm && warm_states.size() == size_t(N)) {
+          std::rotate(warm_states.begin(), warm_states.begin() + 1, warm_states.end());
+        }
+        const TridiagonalQpResult& r = tri.solve(zq, solver == kStructuredWarm ? warm_states : std::vector<signed char>{});
+        us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+        if (r.status != QpStatus::kOptimal) ++fails;
+        if (solver == kStructuredWarm) warm_states = r.bound_state;
+        benchmark::DoNotOptimize(r.objective);
+      }
+    }
+  }
+  report(state, us, fails);
+}
+
+void Configs(benchmark::internal::Benchmark* b) {
+  for (int beta : {0, 1})
+    for (int dt : {0, 1})
+      for (int N : {20, 50, 100, 200})
+        for (int s : {kDenseCold, kDenseWarm, kStructuredCold, kStructuredWarm}) b->Args({N, dt, beta, s});
+  b->ArgNames({"N", "dt001", "track", "solver"});
+}
+BENCHMARK(BM_IsMpcSequence)->Apply(Configs)->Unit(benchmark::kMillisecond)->MinTime(0.2);
+
+// Reference point: a bare Eigen Cholesky of the dense H (tracking variant).
+void BM_DenseCholeskyOnly(benchmark::State& state) {
+  const int N = static_cast<int>(state.range(0));
+  const Sequence& seq = sequence(N, 0.01, 100.0);
+  const Eigen::MatrixXd H = seq.qp->dense_template().H;
+  Eigen::LLT<Eigen::MatrixXd> llt(N);
+  for (auto _ : state) {
+    llt.compute(H);
+    benchmark::DoNotOptimize(llt.matrixLLT().data());
+  }
+}
+BENCHMARK(BM_DenseCholeskyOnly)->Arg(100)->Arg(200)->Unit(benchmark::kMicrosecond);
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,109 @@
+// The IS-MPC QP of DESIGN §4 (Scianca et al.) on one axis: no pre-stabiliser, the inputs are
+// the ZMP velocities u_0..u_{N-1}, the ZMP z_i = x_z + delta sum_{j<i} u_j (i = 1..N) stays in
+// the sampled support-polygon bounds, and the stability (boundedness) equality
+//   ((1-lambda)/omega) sum_{i<N} lambda^i u_i = x_u - x_z - ((1-lambda)/omega) sum_{i>=N} lambda^i u~_i
+// holds with lambda = exp(-omega delta), x_u = x_c + xdot_c / omega.
+// Cost: J = Psi sum u_i^2 + beta sum_{i=1..N} (z_i - z_ref(k+i))^2 (beta = 0: the paper's).
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+
+#include "tubempc/gait/footstep_plan.hpp"
+#include "tubempc/qp/dense_qp_solver.hpp"
+#include "tubempc/qp/qp_problem.hpp"
+#include "tubempc/qp/tridiagonal_qp.hpp"
+
+namespace tubempc {
+
+// How the inputs beyond the horizon enter the stability constraint.
+enum class IsMpcTail {
+  kTruncated,     // u~ = 0
+  kPeriodic,      // the horizon repeats: right side (1 - lambda^N)(x_u - x_z)
+  kAnticipative,  // u~ from the reference ZMP through the footsteps previewed past the horizon
+};
+
+struct IsMpcOptions {
+  double omega = 0.0;
+  double delta = 0.0;
+  int horizon = 0;
+  double input_weight = 10.0;        // Psi
+  double zmp_tracking_weight = 0.0;  // beta
+  IsMpcTail tail = IsMpcTail::kAnticipative;
+  bool IsValid(std::string* why) const;
+};
+
+// Immutable: the matrices of the dense QP are fixed; only the vectors depend on (x, k).
+class IsMpcQp {
+ public:
+  // `schedule` gives the ZMP bounds and reference at t_k; indices past its end hold its last
+  // sample. Throws InvalidValueError naming the option.
+  IsMpcQp(IsMpcOptions options, ZmpSchedule schedule);
+
+  const IsMpcOptions& options() const { return options_; }
+  const ZmpSchedule& schedule() const { return schedule_; }
+  double lambda() const { return lambda_; }
+
+  // Dense QP in u: H, E, A from the template, vectors for state x = (x_c, xdot_c, x_z) at k.
+  const QpProblem& dense_template() const { return template_; }
+  void fill_dense_vectors(const Eigen::Vector3d& x, Eigen::Index k, QpProblem* qp) const;
+  QpProblem dense(const Eigen::Vector3d& x, Eigen::Index k) const;
+
+  // The same QP in the ZMP positions z_1..z_N (tridiagonal H, simple bounds, one equality).
+  void fill_zmp_form(const Eigen::Vector3d& x, Eigen::Index k, TridiagonalQp* qp) const;
+  TridiagonalQp zmp_form(const Eigen::Vector3d& x, Eigen::Index k) const;
+  // u_i = (z_{i+1} - z_i) / delta with z_0 = x_z.
+  Eigen::VectorXd inputs_from_zmp(const Eigen::VectorXd& z, double x_z) const;
+
+  // The cost J(u) including the constant terms, identical for both forms.
+  double cost(const Eigen::VectorXd& u, const Eigen::Vector3d& x, Eigen::Index k) const;
+  // Right side of the stability equality (the coefficient row is ((1-lambda)/omega) lambda^i).
+  double stability_rhs(const Eigen::Vector3d& x, Eigen::Index k) const;
+
+ private:
+  double bound_at(const Eigen::VectorXd& v, Eigen::Index k) const;
+  IsMpcOptions options_;
+  ZmpSchedule schedule_;
+  double lambda_ = 0.0;
+  QpProblem template_;
+  Eigen::VectorXd tail_weights_;  // lambda^i, i = 0..N-1
+};
+
+// Receding-horizon IS-MPC: the structured (ZMP-position) solver warm-started from the previous
+// bound states shifted by one step, with the dense Goldfarb-Idnani solver as fallback when the
+// structured iteration does not settle. Infeasible steps follow the documented rule of
+// `step`: the previous plan's next input is applied (0 if there is none).
+class IsMpcController {
+ public:
+  explicit IsMpcController(const IsMpcQp& qp);
+  struct Step {
+    double input = 0.0;       // u_0 applied
+    QpStatus status = QpStatus::kNotRun;
+    bool used_fallback = false;
+    int iterations = 0;
+    double solve_time = 0.0;  // seconds
+    double cost = 0.0;        // J of the plan (NaN if infeasible)
+  };
+  Step step(const Eigen::Vector3d& x, Eigen::Index k);
+  const Eigen::VectorXd& plan() const { return plan_; }  // u_0..u_{N-1} of the last feasible solve
+
+ private:
+  const IsMpcQp& qp_;
+  TridiagonalQp structured_;
+  TridiagonalQpSolver structured_solver_;
+  QpProblem dense_;
+  DenseQpSolver dense_solver_;
+  std::vector<signed char> warm_;
+  Eigen::VectorXd plan_;
+  bool have_plan_ = false;
+};
+
+// Nominal closed loop of the exact LIP (lip_discrete_closed_form) under IsMpcController from x0
+// for `steps` samples; returns the states x_0..x_steps and the per-step records.
+struct IsMpcWalk {
+  std::vector<Eigen::Vector3d> states;
+  std::vector<IsMpcController::Step> steps;
+};
+IsMpcWalk simulate_is_mpc_nominal(const IsMpcQp& qp, const Eigen::Vector3d& x0, Eigen::Index steps);
+
+}  // namespace tubempc

@@ -1,0 +1,72 @@
+// A structured QP:  min 1/2 z'Hz + f'z  s.t.  a'z = b (optional),  lower <= z <= upper,
+// with H symmetric positive definite and tridiagonal. The IS-MPC QP of DESIGN §4 takes this
+// form in the ZMP positions z_i = x_z(k+i) (the ZMP rows are prefix sums of u = dz/delta, so
+// they become simple bounds and the u'u and tracking costs a tridiagonal H).
+//
+// Solved by a primal-dual active-set method (Hintermüller, Ito, Kunisch 2003, SIAM J. Optim.
+// 13): each iteration fixes the bounded variables, solves the free tridiagonal blocks with the
+// equality by two Thomas sweeps (O(n)), and updates the sets by z - g / diag(H) against the
+// bounds. It stops when the sets repeat (then the KKT conditions are checked and hold up to
+// rounding) or after max_iterations (status kMaxIterations: use the dense solver instead).
+#pragma once
+
+#include <Eigen/Core>
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include "tubempc/qp/qp_problem.hpp"
+
+namespace tubempc {
+
+struct TridiagonalQp {
+  Eigen::VectorXd diagonal;      // n
+  Eigen::VectorXd off_diagonal;  // n - 1: H(i, i+1) = H(i+1, i)
+  Eigen::VectorXd f, lower, upper;
+  bool has_equality = false;
+  Eigen::VectorXd equality_row;  // a (n)
+  double equality_rhs = 0.0;     // b
+  Eigen::Index size() const { return diagonal.size(); }
+  bool IsValid(std::string* why) const;
+  double objective(const Eigen::VectorXd& z) const;
+  // The same problem as a dense QpProblem (for the dense solver, the oracle and the tests).
+  QpProblem to_dense() const;
+};
+
+struct TridiagonalQpResult {
+  QpStatus status = QpStatus::kNotRun;
+  Eigen::VectorXd z;
+  double equality_multiplier = 0.0;  // KKT: Hz + f + mu a + nu = 0
+  Eigen::VectorXd bound_multipliers; // nu: > 0 at the upper bound, < 0 at the lower bound
+  std::vector<signed char> bound_state;  // -1 at lower, 0 free, +1 at upper
+  double objective = 0.0;
+  int iterations = 0;
+  double primal_residual = 0.0, dual_residual = 0.0;
+  double solve_time = 0.0;
+  std::string BriefReport() const;
+};
+
+class TridiagonalQpSolver {
+ public:
+  struct Settings {
+    int max_iterations = 0;          // 0: 2 n + 20
+    double feasibility_tolerance = 1e-10;
+  };
+  TridiagonalQpSolver() = default;
+  explicit TridiagonalQpSolver(Settings s) : settings_(s) {}
+  // Preallocates for problems of size n; solve() then does not allocate for sizes <= n.
+  void reserve(Eigen::Index n);
+  // warm: bound states of a previous solution (e.g. shifted by one step), or empty.
+  const TridiagonalQpResult& solve(const TridiagonalQp& qp, const std::vector<signed char>& warm = {});
+  const TridiagonalQpResult& result() const { return result_; }
+
+ private:
+  bool solve_free(const TridiagonalQp& qp, Eigen::Index n);  // fills z_, mu_
+  Settings settings_;
+  Eigen::VectorXd z_, g_, w1_, w2_, cp_, d1_, d2_;
+  std::vector<signed char> state_, next_;
+  double mu_ = 0.0;
+  TridiagonalQpResult result_;
+};
+
+}  // namespace tubempc

@@ -1,0 +1,226 @@
+#include "tubempc/mpc/is_mpc.hpp"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "tubempc/common/errors.hpp"
+#include "tubempc/model/lti_system.hpp"
+
+namespace tubempc {
+
+bool IsMpcOptions::IsValid(std::string* why) const {
+  auto bad = [&](const char* name, double v, const char* req) {
+    if (why) {
+      std::ostringstream os;
+      os << name << " = " << v << " " << req;
+      *why = os.str();
+    }
+    return false;
+  };
+  if (!(omega > 0) || !std::isfinite(omega)) return bad("omega", omega, "must be finite and > 0");
+  if (!(delta > 0) || !std::isfinite(delta)) return bad("delta", delta, "must be finite and > 0");
+  if (horizon < 1) return bad("horizon", horizon, "must be >= 1");
+  if (!(input_weight > 0) || !std::isfinite(input_weight)) return bad("input_weight", input_weight, "must be finite and > 0");
+  if (!(zmp_tracking_weight >= 0) || !std::isfinite(zmp_tracking_weight))
+    return bad("zmp_tracking_weight", zmp_tracking_weight, "must be finite and >= 0");
+  return true;
+}
+
+IsMpcQp::IsMpcQp(IsMpcOptions options, ZmpSchedule schedule) : options_(options), schedule_(std::move(schedule)) {
+  std::string why;
+  if (!options_.IsValid(&why)) throw InvalidValueError("IsMpcOptions: " + why);
+  if (schedule_.size() == 0) throw InvalidValueError("IsMpcQp: the ZMP schedule is empty");
+  if (std::abs(schedule_.delta - options_.delta) > 1e-12 * options_.delta) {
+    std::ostringstream os;
+    os << "IsMpcQp: schedule delta = " << schedule_.delta << " differs from options delta = " << options_.delta;
+    throw InvalidValueError(os.str());
+  }
+  const int N = options_.horizon;
+  const double d = options_.delta, psi = options_.input_weight, beta = options_.zmp_tracking_weight;
+  lambda_ = std::exp(-options_.omega * d);
+  tail_weights_.resize(N);
+  for (int i = 0; i < N; ++i) tail_weights_(i) = std::pow(lambda_, i);
+  // z = x_z 1 + delta L u, L lower-triangular ones.
+  const Eigen::MatrixXd L = Eigen::MatrixXd::Ones(N, N).triangularView<Eigen::Lower>();
+  template_.H = 2.0 * psi * Eigen::MatrixXd::Identity(N, N);
+  if (beta > 0) template_.H += 2.0 * beta * d * d * L.transpose() * L;
+  template_.f = Eigen::VectorXd::Zero(N);
+  template_.E = ((1.0 - lambda_) / options_.omega) * tail_weights_.transpose();
+  template_.e = Eigen::VectorXd::Zero(1);
+  template_.A = d * L;
+  template_.l = Eigen::VectorXd::Zero(N);
+  template_.u = Eigen::VectorXd::Zero(N);
+}
+
+double IsMpcQp::bound_at(const Eigen::VectorXd& v, Eigen::Index k) const {
+  return v(std::min<Eigen::Index>(k, v.size() - 1));
+}
+
+double IsMpcQp::stability_rhs(const Eigen::Vector3d& x, Eigen::Index k) const {
+  const double omega = options_.omega;
+  const double xu = x(0) + x(1) / omega, xz = x(2);
+  const int N = options_.horizon;
+  switch (options_.tail) {
+    case IsMpcTail::kTruncated:
+      return xu - xz;
+    case IsMpcTail::kPeriodic:
+      return (1.0 - std::pow(lambda_, N)) * (xu - xz);
+    case IsMpcTail::kAnticipative: {
+      // u~_i = (z_ref(k+i+1) - z_ref(k+i)) / delta for i >= N, until the reference is constant.
+      double tail = 0.0, w = std::pow(lambda_, N);
+      const Eigen::Index last = schedule_.size() - 1;
+      for (Eigen::Index i = N; k + i < last; ++i) {
+        tail += w * (schedule_.reference(k + i + 1) - schedule_.reference(k + i)) / options_.delta;
+        w *= lambda_;
+      }
+      return xu - xz - ((1.0 - lambda_) / omega) * tail;
+    }
+  }
+  return xu - xz;
+}
+
+void IsMpcQp::fill_dense_vectors(const Eigen::Vector3d& x, Eigen::Index k, QpProblem* qp) const {
+  const int N = options_.horizon;
+  const double d = options_.delta, beta = options_.zmp_tracking_weight, xz = x(2);
+  qp->e(0) = stability_rhs(x, k);
+  // f = 2 beta delta L' (x_z 1 - r): suffix sums of (x_z - r_i).
+  double suffix = 0.0;
+  for (int i = N - 1; i >= 0; --i) {
+    suffix += xz - bound_at(schedule_.reference, k + i + 1);
+    qp->f(i) = 2.0 * beta * d * suffix;
+  }
+  for (int i = 0; i < N; ++i) {
+    qp->l(i) = bound_at(schedule_.lower, k + i + 1) - xz;
+    qp->u(i) = bound_at(schedule_.upper, k + i + 1) - xz;
+  }
+}
+
+QpProblem IsMpcQp::dense(const Eigen::Vector3d& x, Eigen::Index k) const {
+  QpProblem qp = template_;
+  fill_dense_vectors(x, k, &qp);
+  return qp;
+}
+
+void IsMpcQp::fill_zmp_form(const Eigen::Vector3d& x, Eigen::Index k, TridiagonalQp* qp) const {
+  const int N = options_.horizon;
+  const double d = options_.delta, psi = options_.input_weight, beta = options_.zmp_tracking_weight;
+  const double z0 = x(2), c = psi / (d * d);
+  qp->diagonal.resize(N);
+  qp->off_diagonal.resize(N - 1);
+  qp->f.resize(N);
+  qp->lower.resize(N);
+  qp->upper.resize(N);
+  qp->equality_row.resize(N);
+  // Psi/delta^2 sum_{i<N} (z_{i+1} - z_i)^2 + beta sum (z_i - r_i)^2, z_0 = x_z fixed.
+  for (int i = 0; i < N; ++i) {
+    qp->diagonal(i) = 2.0 * c * (i + 1 < N ? 2.0 : 1.0) + 2.0 * beta;
+    if (i + 1 < N) qp->off_diagonal(i) = -2.0 * c;
+    qp->f(i) = -2.0 * beta * bound_at(schedule_.reference, k + i + 1);
+    qp->lower(i) = bound_at(schedule_.lower, k + i + 1);
+    qp->upper(i) = bound_at(schedule_.upper, k + i + 1);
+    // sum_i lambda^i (z_{i+1} - z_i): coefficient of z_j is lambda^{j-1} - lambda^j (j < N).
+    qp->equality_row(i) = tail_weights_(i) - (i + 1 < N ? tail_weights_(i + 1) : 0.0);
+  }
+  qp->f(0) -= 2.0 * c * z0;
+  qp->has_equality = true;
+  qp->equality_rhs = stability_rhs(x, k) * options_.omega * d / (1.0 - lambda_) + z0;
+}
+
+TridiagonalQp IsMpcQp::zmp_form(const Eigen::Vector3d& x, Eigen::Index k) const {
+  TridiagonalQp qp;
+  fill_zmp_form(x, k, &qp);
+  return qp;
+}
+
+Eigen::VectorXd IsMpcQp::inputs_from_zmp(const Eigen::VectorXd& z, double x_z) const {
+  const Eigen::Index N = z.size();
+  Eigen::VectorXd u(N);
+  double prev = x_z;
+  for (Eigen::Index i = 0; i < N; ++i) {
+    u(i) = (z(i) - prev) / options_.delta;
+    prev = z(i);
+  }
+  return u;
+}
+
+double IsMpcQp::cost(const Eigen::VectorXd& u, const Eigen::Vector3d& x, Eigen::Index k) const {
+  double J = options_.input_weight * u.squaredNorm();
+  double z = x(2);
+  for (Eigen::Index i = 0; i < u.size(); ++i) {
+    z += options_.delta * u(i);
+    const double e = z - bound_at(schedule_.reference, k + i + 1);
+    J += options_.zmp_tracking_weight * e * e;
+  }
+  return J;
+}
+
+
+IsMpcController::IsMpcController(const IsMpcQp& qp) : qp_(qp) {
+  const int N = qp_.options().horizon;
+  structured_solver_.reserve(N);
+  dense_ = qp_.dense_template();
+  dense_solver_.setup(dense_);
+  warm_.reserve(size_t(N));
+  plan_ = Eigen::VectorXd::Zero(N);
+}
+
+IsMpcController::Step IsMpcController::step(const Eigen::Vector3d& x, Eigen::Index k) {
+  Step out;
+  const int N = qp_.options().horizon;
+  qp_.fill_zmp_form(x, k, &structured_);
+  // Shift the previous bound states by one sample (the horizon recedes), repeat the last.
+  if (static_cast<int>(warm_.size()) == N) {
+    for (int i = 0; i + 1 < N; ++i) warm_[size_t(i)] = warm_[size_t(i + 1)];
+  }
+  const TridiagonalQpResult& r = structured_solver_.solve(structured_, warm_);
+  out.iterations = r.iterations;
+  out.solve_time = r.solve_time;
+  if (r.status == QpStatus::kOptimal) {
+    out.status = QpStatus::kOptimal;
+    warm_ = r.bound_state;
+    double prev = x(2);
+    for (int i = 0; i < N; ++i) {
+      plan_(i) = (r.z(i) - prev) / qp_.options().delta;
+      prev = r.z(i);
+    }
+  } else {
+    out.used_fallback = true;
+    qp_.fill_dense_vectors(x, k, &dense_);
+    dense_solver_.update_vectors(dense_.f, dense_.e, dense_.l, dense_.u);
+    const QpResult& d = dense_solver_.solve();
+    out.status = d.status;
+    out.iterations += d.iterations;
+    out.solve_time += d.solve_time;
+    warm_.clear();
+    if (d.status == QpStatus::kOptimal) plan_ = d.x;
+  }
+  if (out.status == QpStatus::kOptimal) {
+    have_plan_ = true;
+    out.input = plan_(0);
+    out.cost = qp_.cost(plan_, x, k);
+  } else {
+    // Documented rule: apply the previous plan's next input, then shift it (0 if none).
+    out.input = have_plan_ && N > 1 ? plan_(1) : 0.0;
+    for (int i = 0; i + 1 < N; ++i) plan_(i) = plan_(i + 1);
+    out.cost = std::numeric_limits<double>::quiet_NaN();
+  }
+  return out;
+}
+
+IsMpcWalk simulate_is_mpc_nominal(const IsMpcQp& qp, const Eigen::Vector3d& x0, Eigen::Index steps) {
+  const LtiSystem lip = lip_discrete_closed_form(qp.options().omega, qp.options().delta, Eigen::Vector3d::Zero());
+  IsMpcController controller(qp);
+  IsMpcWalk walk;
+  walk.states.push_back(x0);
+  Eigen::Vector3d x = x0;
+  for (Eigen::Index k = 0; k < steps; ++k) {
+    const IsMpcController::Step s = controller.step(x, k);
+    walk.steps.push_back(s);
+    x = lip.A() * x + lip.B() * s.input;
+    walk.states.push_back(x);
+  }
+  return walk;
+}
+
+}  // namespace tubempc

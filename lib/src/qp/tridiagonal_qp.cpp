@@ -1,0 +1,224 @@
+#include "tubempc/qp/tridiagonal_qp.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "tubempc/common/errors.hpp"
+
+namespace tubempc {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+}
+
+bool TridiagonalQp::IsValid(std::string* why) const {
+  const Eigen::Index n = size();
+  auto fail = [&](const std::string& s) {
+    if (why) *why = s;
+    return false;
+  };
+  if (n == 0) return fail("diagonal is empty");
+  if (off_diagonal.size() != n - 1) return fail("off_diagonal has size " + std::to_string(off_diagonal.size()) + ", expected " + std::to_string(n - 1));
+  if (f.size() != n || lower.size() != n || upper.size() != n)
+    return fail("f, lower, upper must have size " + std::to_string(n));
+  if (has_equality && equality_row.size() != n) return fail("equality_row must have size " + std::to_string(n));
+  if (!diagonal.allFinite() || !off_diagonal.allFinite() || !f.allFinite()) return fail("H or f has a non-finite entry");
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (std::isnan(lower(i)) || std::isnan(upper(i)) || lower(i) > upper(i)) {
+      std::ostringstream os;
+      os << "bounds of z(" << i << "): lower = " << lower(i) << ", upper = " << upper(i);
+      return fail(os.str());
+    }
+  }
+  return true;
+}
+
+double TridiagonalQp::objective(const Eigen::VectorXd& z) const {
+  double v = 0.0;
+  const Eigen::Index n = size();
+  for (Eigen::Index i = 0; i < n; ++i) {
+    v += 0.5 * diagonal(i) * z(i) * z(i) + f(i) * z(i);
+    if (i + 1 < n) v += off_diagonal(i) * z(i) * z(i + 1);
+  }
+  return v;
+}
+
+QpProblem TridiagonalQp::to_dense() const {
+  const Eigen::Index n = size();
+  QpProblem qp;
+  qp.H = Eigen::MatrixXd::Zero(n, n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    qp.H(i, i) = diagonal(i);
+    if (i + 1 < n) qp.H(i, i + 1) = qp.H(i + 1, i) = off_diagonal(i);
+  }
+  qp.f = f;
+  if (has_equality) {
+    qp.E = equality_row.transpose();
+    qp.e = Eigen::VectorXd::Constant(1, equality_rhs);
+  } else {
+    qp.E.resize(0, n);
+    qp.e.resize(0);
+  }
+  qp.A = Eigen::MatrixXd::Identity(n, n);
+  qp.l = lower;
+  qp.u = upper;
+  return qp;
+}
+
+std::string TridiagonalQpResult::BriefReport() const {
+  std::ostringstream os;
+  os << "tridiagonal QP " << to_string(status) << ": objective " << objective << ", " << iterations
+     << " iterations, primal residual " << primal_residual << ", dual residual " << dual_residual
+     << ", solve " << solve_time * 1e6 << " us";
+  return os.str();
+}
+
+void TridiagonalQpSolver::reserve(Eigen::Index n) {
+  for (Eigen::VectorXd* v : {&z_, &g_, &w1_, &w2_, &cp_, &d1_, &d2_}) {
+    if (v->size() < n) v->resize(n);
+  }
+  state_.reserve(size_t(n));
+  next_.reserve(size_t(n));
+  result_.z.resize(n);
+  result_.bound_multipliers.resize(n);
+  result_.bound_state.reserve(size_t(n));
+}
+
+// With the bounded variables fixed, solves H_FF z_F = -f_F - H_FA z_A - mu a_F and a'z = b.
+// H_FF is block diagonal with one tridiagonal block per run of free indices: Thomas sweeps
+// for the two right-hand sides w1 (data) and w2 (equality row), then mu from the equality.
+bool TridiagonalQpSolver::solve_free(const TridiagonalQp& qp, Eigen::Index n) {
+  const auto& D = qp.diagonal;
+  const auto& O = qp.off_diagonal;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (state_[size_t(i)] != 0) z_(i) = state_[size_t(i)] > 0 ? qp.upper(i) : qp.lower(i);
+  }
+  Eigen::Index i = 0;
+  while (i < n) {
+    if (state_[size_t(i)] != 0) {
+      ++i;
+      continue;
+    }
+    const Eigen::Index s = i;
+    while (i < n && state_[size_t(i)] == 0) ++i;
+    const Eigen::Index e = i;  // free run [s, e)
+    for (Eigen::Index k = s; k < e; ++k) {
+      double r1 = -qp.f(k);
+      if (k == s && k > 0) r1 -= O(k - 1) * z_(k - 1);
+      if (k + 1 == e && k + 1 < n) r1 -= O(k) * z_(k + 1);
+      const double r2 = qp.has_equality ? qp.equality_row(k) : 0.0;
+      if (k == s) {
+        const double denom = D(k);
+        cp_(k) = (k + 1 < e) ? O(k) / denom : 0.0;
+        d1_(k) = r1 / denom;
+        d2_(k) = r2 / denom;
+      } else {
+        const double denom = D(k) - O(k - 1) * cp_(k - 1);
+        if (!(denom > 0.0)) return false;  // H not positive definite on this block
+        cp_(k) = (k + 1 < e) ? O(k) / denom : 0.0;
+        d1_(k) = (r1 - O(k - 1) * d1_(k - 1)) / denom;
+        d2_(k) = (r2 - O(k - 1) * d2_(k - 1)) / denom;
+      }
+    }
+    w1_(e - 1) = d1_(e - 1);
+    w2_(e - 1) = d2_(e - 1);
+    for (Eigen::Index k = e - 2; k >= s; --k) {
+      w1_(k) = d1_(k) - cp_(k) * w1_(k + 1);
+      w2_(k) = d2_(k) - cp_(k) * w2_(k + 1);
+    }
+  }
+  mu_ = 0.0;
+  if (qp.has_equality) {
+    double aw1 = 0.0, aw2 = 0.0, az = 0.0;
+    for (Eigen::Index k = 0; k < n; ++k) {
+      if (state_[size_t(k)] == 0) {
+        aw1 += qp.equality_row(k) * w1_(k);
+        aw2 += qp.equality_row(k) * w2_(k);
+      } else {
+        az += qp.equality_row(k) * z_(k);
+      }
+    }
+    if (!(std::abs(aw2) > 1e-300)) return false;  // the equality has no free variable left
+    mu_ = (aw1 + az - qp.equality_rhs) / aw2;
+  }
+  for (Eigen::Index k = 0; k < n; ++k) {
+    if (state_[size_t(k)] == 0) z_(k) = w1_(k) - mu_ * w2_(k);
+  }
+  return true;
+}
+
+const TridiagonalQpResult& TridiagonalQpSolver::solve(const TridiagonalQp& qp, const std::vector<signed char>& warm) {
+  const auto t0 = Clock::now();
+  const Eigen::Index n = qp.size();
+  if (z_.size() < n) {
+    std::string why;
+    if (!qp.IsValid(&why)) throw InvalidValueError("TridiagonalQp: " + why);
+    reserve(n);
+  }
+  const int max_iter = settings_.max_iterations > 0 ? settings_.max_iterations : static_cast<int>(2 * n + 20);
+  state_.assign(size_t(n), 0);
+  if (static_cast<Eigen::Index>(warm.size()) == n) state_ = warm;
+  const auto& D = qp.diagonal;
+  const auto& O = qp.off_diagonal;
+  QpStatus status = QpStatus::kMaxIterations;
+  int it = 0;
+  for (; it < max_iter; ++it) {
+    if (!solve_free(qp, n)) {
+      status = QpStatus::kNotConvex;  // or a degenerate working set: the caller falls back
+      break;
+    }
+    // g = H z + f + mu a; the multiplier of a bounded variable is -g.
+    bool changed = false;
+    next_.assign(state_.begin(), state_.end());
+    for (Eigen::Index k = 0; k < n; ++k) {
+      double g = D(k) * z_(k) + qp.f(k);
+      if (k > 0) g += O(k - 1) * z_(k - 1);
+      if (k + 1 < n) g += O(k) * z_(k + 1);
+      if (qp.has_equality) g += mu_ * qp.equality_row(k);
+      g_(k) = g;
+      const double scale = std::max(1.0, std::abs(qp.f(k)) + D(k) * std::abs(z_(k)));
+      const double tol = settings_.feasibility_tolerance;
+      signed char s = state_[size_t(k)];
+      if (s == +1) {
+        if (g > tol * scale) s = 0;  // wrong-signed multiplier: release
+      } else if (s == -1) {
+        if (g < -tol * scale) s = 0;
+      } else {
+        const double bscale_u = std::max(1.0, std::abs(qp.upper(k)));
+        const double bscale_l = std::max(1.0, std::abs(qp.lower(k)));
+        if (z_(k) > qp.upper(k) + tol * bscale_u) s = +1;
+        else if (z_(k) < qp.lower(k) - tol * bscale_l) s = -1;
+      }
+      if (s != state_[size_t(k)]) {
+        changed = true;
+        next_[size_t(k)] = s;
+      }
+    }
+    if (!changed) {
+      status = QpStatus::kOptimal;
+      ++it;
+      break;
+    }
+    state_.swap(next_);
+  }
+  TridiagonalQpResult& r = result_;
+  r.status = status;
+  r.iterations = it;
+  r.z = z_.head(n);
+  r.equality_multiplier = mu_;
+  r.bound_state.assign(state_.begin(), state_.end());
+  double primal = 0.0, dual = 0.0;
+  for (Eigen::Index k = 0; k < n; ++k) {
+    r.bound_multipliers(k) = state_[size_t(k)] != 0 ? -g_(k) : 0.0;
+    if (state_[size_t(k)] == 0) dual = std::max(dual, std::abs(g_(k)));
+    primal = std::max({primal, qp.lower(k) - z_(k), z_(k) - qp.upper(k)});
+  }
+  if (qp.has_equality) primal = std::max(primal, std::abs(qp.equality_row.head(n).dot(z_.head(n)) - qp.equality_rhs));
+  r.primal_residual = primal;
+  r.dual_residual = dual;
+  r.objective = qp.objective(r.z);
+  r.solve_time = std::chrono::duration<double>(Clock::now() - t0).count();
+  return r;
+}
+
+}  // namespace tubempc
