@@ -1,6 +1,8 @@
-# tubempc::core   - model, lqr, sets, qp, mpc, sim (Eigen only: fast to compile)
+# tubempc::core   - model, lqr, sets, qp, gait, mpc, sim, atomic CSV/JSON output (Eigen only)
 # tubempc::exact  - rational certificates, vertex enumeration, exact QP oracle (CGAL + GMP)
-# tubempc::io     - YAML scenarios, CSV/JSON writers (yaml-cpp)
+# tubempc::io     - YAML scenarios and the QP exchange format (yaml-cpp)
+include(GNUInstallDirs)
+
 add_library(tubempc_core
   src/common/checks.cpp
   src/model/lti_system.cpp
@@ -14,6 +16,9 @@ add_library(tubempc_core
   src/qp/tridiagonal_qp.cpp
   src/gait/footstep_plan.cpp
   src/mpc/is_mpc.cpp
+  src/mpc/restricted_mpc.cpp
+  src/io/files.cpp
+  src/sim/closed_loop.cpp
 )
 add_library(tubempc::core ALIAS tubempc_core)
 set_target_properties(tubempc_core PROPERTIES EXPORT_NAME core OUTPUT_NAME tubempc_core
@@ -35,9 +40,35 @@ set_target_properties(tubempc_exact PROPERTIES EXPORT_NAME exact OUTPUT_NAME tub
   POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(tubempc_exact PUBLIC tubempc_core PRIVATE CGAL::CGAL $<BUILD_INTERFACE:tubempc_warnings>)
 
-include(GNUInstallDirs)
+add_library(tubempc_io
+  src/io/qp_json.cpp
+  src/io/scenario.cpp
+)
+add_library(tubempc::io ALIAS tubempc_io)
+set_target_properties(tubempc_io PROPERTIES EXPORT_NAME io OUTPUT_NAME tubempc_io POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(tubempc_io PUBLIC tubempc_core PRIVATE yaml-cpp $<BUILD_INTERFACE:tubempc_warnings>)
+
+# The embedded default scenarios (the README's main job needs no file).
+file(READ ${PROJECT_SOURCE_DIR}/datasets/scenarios/section2_3.yaml SECTION23_YAML)
+configure_file(${PROJECT_SOURCE_DIR}/cmake/embed.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/tubempc/embedded_scenarios.hpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/datasets/scenarios/section2_3.yaml)
+
+add_library(tubempc_report src/report/reproduce.cpp)
+add_library(tubempc::report ALIAS tubempc_report)
+set_target_properties(tubempc_report PROPERTIES EXPORT_NAME report OUTPUT_NAME tubempc_report POSITION_INDEPENDENT_CODE ON)
+target_include_directories(tubempc_report PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(tubempc_report PUBLIC tubempc_io PRIVATE $<BUILD_INTERFACE:tubempc_warnings>)
+
+if(TUBEMPC_BUILD_CLI)
+  find_package(CLI11 REQUIRED)
+  add_executable(tubempc src/cli/main.cpp)
+  target_link_libraries(tubempc PRIVATE tubempc_report tubempc_io tubempc_exact CLI11::CLI11 tubempc_warnings)
+  set_target_properties(tubempc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+  install(TARGETS tubempc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+
 include(CMakePackageConfigHelpers)
-install(TARGETS tubempc_core tubempc_exact EXPORT tubempcTargets
+install(TARGETS tubempc_core tubempc_exact tubempc_io tubempc_report EXPORT tubempcTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/tubempc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -1,0 +1,106 @@
+// The LQR pre-stabilised restricted-constraint MPC of DESIGN §2 (Chisci, Rossiter, Zappa 2001):
+// u = F (x - x_s) + u_s + c; the QP decides c_0..c_{N-1} with cost sum c' Psi c; predictions
+// through Phi; y_n in Y (-) C R_n, u_n in U (-) F R_n, x_n in X (-) R_n (R_0 = {0}); optionally
+// the c = 0 tail beyond N through the output admissible set of x+ = Phi x with the constraints
+// tightened by R_{N+j}, truncated at its computed determination index (Gilbert & Tan 1991).
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+
+#include "tubempc/lqr/dare.hpp"
+#include "tubempc/model/lti_system.hpp"
+#include "tubempc/qp/dense_qp_solver.hpp"
+#include "tubempc/sets/reachable_sets.hpp"
+
+namespace tubempc {
+
+// Componentwise bounds lower <= v <= upper; +-inf allowed (an unbounded side).
+struct Bounds {
+  Eigen::VectorXd lower, upper;
+  Eigen::Index size() const { return lower.size(); }
+  bool empty() const { return lower.size() == 0; }
+  // Throws InvalidValueError/DimensionError naming `name`.
+  void validate(const std::string& name, Eigen::Index expected_size) const;
+};
+
+struct RestrictedMpcOptions {
+  int horizon = 20;
+  bool restriction = true;            // false: the nominal MPC (no tightening)
+  bool terminal_constraint = false;   // the c = 0 tail beyond the horizon
+  int max_terminal_index = 500;       // bound on the Gilbert-Tan search
+  bool IsValid(std::string* why) const;
+};
+
+// An equilibrium (x_s, u_s): (A - I) x_s + B u_s = 0. Computed from a desired output y_s for a
+// square system (inputs = outputs): [A - I, B; C, 0] [x_s; u_s] = [0; y_s].
+struct Equilibrium {
+  Eigen::VectorXd state, input;
+};
+Equilibrium equilibrium_for_output(const LtiSystem& sys, const Eigen::VectorXd& output);
+
+enum class MpcStatus { kNotRun, kOptimal, kInfeasible, kInfeasibleInitialState, kMaxIterations };
+const char* to_string(MpcStatus s);
+
+struct MpcSolution {
+  MpcStatus status = MpcStatus::kNotRun;
+  Eigen::VectorXd c;      // c_0..c_{N-1} stacked (N m)
+  Eigen::VectorXd input;  // u_0 = F (x - x_s) + u_s + c_0
+  QpResult qp;            // the solver's record (iterations, residuals, times)
+  std::string message;    // for kInfeasibleInitialState: the violated constraint
+};
+
+class RestrictedConstraintMpc {
+ public:
+  // sys discrete; lqr from solve_lqr or closed_loop_from_gain; W a box in R^p (p = D's columns).
+  // Throws NotSchurError if Phi is not Schur, DegenerateSetError naming the step index if a
+  // restricted constraint is empty inside the horizon (or the terminal set needs an
+  // equilibrium strictly inside), DimensionError / InvalidValueError on bad sizes or values.
+  RestrictedConstraintMpc(const LtiSystem& sys, const LqrSolution& lqr, const Bounds& output,
+                          const Bounds& input, const Bounds& state, const Box& W,
+                          const RestrictedMpcOptions& options,
+                          std::optional<Equilibrium> target = std::nullopt);
+
+  // Solves the QP at x (warm-started from the previous active set when `warm`).
+  MpcSolution solve(const Eigen::VectorXd& x, bool warm = true);
+  // The QP at x (for dumps and other solvers).
+  QpProblem qp_at(const Eigen::VectorXd& x) const;
+
+  // Prediction matrices through Phi (DESIGN §2): x = T x0 + S c (n = 1..N), u = Tu x0 + Su c.
+  const Eigen::MatrixXd& T() const { return T_; }
+  const Eigen::MatrixXd& S() const { return S_; }
+  const Eigen::MatrixXd& Tu() const { return Tu_; }
+  const Eigen::MatrixXd& Su() const { return Su_; }
+  // Restricted bounds per prediction step n = 0..N (rows), in the original coordinates.
+  const RestrictedBounds& output_bounds() const { return output_bounds_; }
+  const RestrictedBounds& input_bounds() const { return input_bounds_; }
+  // Gilbert-Tan determination index t* of the terminal tail (-1 when off).
+  int terminal_index() const { return terminal_index_; }
+  const LqrSolution& lqr() const { return lqr_; }
+  const LtiSystem& system() const { return sys_; }
+  const RestrictedMpcOptions& options() const { return options_; }
+  const Equilibrium& target() const { return target_; }
+  const ReachableSetSequence& reachable_sets() const { return reach_; }
+
+ private:
+  void build_rows();
+  void fill_bounds(const Eigen::VectorXd& x, Eigen::VectorXd* l, Eigen::VectorXd* u) const;
+  LtiSystem sys_;
+  LqrSolution lqr_;
+  Bounds output_, input_, state_;
+  RestrictedMpcOptions options_;
+  Equilibrium target_;
+  ReachableSetSequence reach_;
+  Eigen::MatrixXd T_, S_, Tu_, Su_;
+  RestrictedBounds output_bounds_, input_bounds_, state_bounds_;
+  int terminal_index_ = -1;
+  // Rows of the QP: A_rows c + B_rows (x0 - x_s) in [lo, hi] (shifted coordinates).
+  Eigen::MatrixXd A_rows_, X_rows_;
+  Eigen::VectorXd lo_, hi_;
+  QpProblem qp_;
+  DenseQpSolver solver_;
+  std::vector<ActiveConstraint> warm_;
+};
+
+}  // namespace tubempc

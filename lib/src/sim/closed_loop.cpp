@@ -1,0 +1,174 @@
+#include "tubempc/sim/closed_loop.hpp"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "tubempc/common/errors.hpp"
+
+namespace tubempc {
+
+const char* to_string(DisturbanceKind k) {
+  switch (k) {
+    case DisturbanceKind::kZero: return "zero";
+    case DisturbanceKind::kConstantVertex: return "constant";
+    case DisturbanceKind::kAlternatingVertices: return "alternating";
+    case DisturbanceKind::kRandom: return "random";
+    case DisturbanceKind::kAdversarial: return "adversarial";
+  }
+  return "?";
+}
+
+DisturbanceKind parse_disturbance_kind(const std::string& s) {
+  for (DisturbanceKind k : {DisturbanceKind::kZero, DisturbanceKind::kConstantVertex, DisturbanceKind::kAlternatingVertices,
+                            DisturbanceKind::kRandom, DisturbanceKind::kAdversarial}) {
+    if (s == to_string(k)) return k;
+  }
+  throw InvalidValueError("disturbance '" + s + "' is not one of zero, constant, alternating, random, adversarial");
+}
+
+DisturbanceGenerator::DisturbanceGenerator(const Box& W, DisturbanceOptions options)
+    : W_(W), options_(options), rng_(options.seed) {}
+
+Eigen::VectorXd DisturbanceGenerator::vertex(int index) const {
+  Eigen::VectorXd v(W_.dimension());
+  for (Eigen::Index i = 0; i < v.size(); ++i) v(i) = ((index >> i) & 1) ? W_.upper()(i) : W_.lower()(i);
+  return v;
+}
+
+double bounds_margin(const Bounds& b, const Eigen::VectorXd& v) {
+  double m = std::numeric_limits<double>::infinity();
+  for (Eigen::Index i = 0; i < b.size(); ++i) m = std::min({m, v(i) - b.lower(i), b.upper(i) - v(i)});
+  return m;
+}
+
+Eigen::VectorXd DisturbanceGenerator::next(int k, const LtiSystem& sys, const Eigen::VectorXd& x,
+                                           const Eigen::VectorXd& u, const Bounds& output, const Bounds& state) {
+  const Eigen::Index p = W_.dimension();
+  switch (options_.kind) {
+    case DisturbanceKind::kZero:
+      return Eigen::VectorXd::Zero(p);
+    case DisturbanceKind::kConstantVertex:
+      return vertex(options_.vertex);
+    case DisturbanceKind::kAlternatingVertices:
+      return vertex(k % 2 == 0 ? options_.vertex : ~options_.vertex);
+    case DisturbanceKind::kRandom: {
+      Eigen::VectorXd w(p);
+      for (Eigen::Index i = 0; i < p; ++i) {
+        w(i) = std::uniform_real_distribution<double>(W_.lower()(i), W_.upper()(i))(rng_);
+      }
+      return w;
+    }
+    case DisturbanceKind::kAdversarial: {
+      const Eigen::VectorXd nominal = sys.A() * x + sys.B() * u;
+      double best = std::numeric_limits<double>::infinity();
+      int arg = 0;
+      for (int v = 0; v < (1 << p); ++v) {
+        const Eigen::VectorXd xn = nominal + sys.D() * vertex(v);
+        const double m = std::min(bounds_margin(output, sys.C() * xn), bounds_margin(state, xn));
+        if (m < best) {
+          best = m;
+          arg = v;
+        }
+      }
+      return vertex(arg);
+    }
+  }
+  return Eigen::VectorXd::Zero(p);
+}
+
+std::string ClosedLoopSummary::to_json() const {
+  std::ostringstream os;
+  auto num = [](double v) { return std::isfinite(v) ? format_double(v) : std::string("null"); };
+  std::string msg;
+  for (char ch : first_infeasibility) msg += (ch == '"' || ch == '\\') ? std::string("\\") + ch : std::string(1, ch);
+  os << "{\n  \"steps\": " << steps << ",\n  \"output_violations\": " << output_violations
+     << ",\n  \"input_violations\": " << input_violations << ",\n  \"state_violations\": " << state_violations
+     << ",\n  \"infeasible_steps\": " << infeasible_steps
+     << ",\n  \"infeasible_initial_state\": " << (infeasible_initial_state ? "true" : "false")
+     << ",\n  \"first_infeasibility\": \"" << msg << "\""
+     << ",\n  \"worst_output_margin\": " << num(worst_output_margin)
+     << ",\n  \"worst_input_margin\": " << num(worst_input_margin)
+     << ",\n  \"worst_state_margin\": " << num(worst_state_margin)
+     << ",\n  \"final_output\": " << num(final_output) << "\n}\n";
+  return os.str();
+}
+
+CsvTable ClosedLoopResult::to_csv() const {
+  CsvTable t;
+  if (log.empty()) return t;
+  const auto& s0 = log.front();
+  t.header.push_back("k");
+  for (Eigen::Index i = 0; i < s0.x.size(); ++i) t.header.push_back("x" + std::to_string(i));
+  for (Eigen::Index i = 0; i < s0.y.size(); ++i) t.header.push_back("y" + std::to_string(i));
+  for (Eigen::Index i = 0; i < s0.u.size(); ++i) t.header.push_back("u" + std::to_string(i));
+  for (Eigen::Index i = 0; i < s0.c0.size(); ++i) t.header.push_back("c" + std::to_string(i));
+  for (Eigen::Index i = 0; i < s0.w.size(); ++i) t.header.push_back("w" + std::to_string(i));
+  for (const char* h : {"qp_status", "iterations", "solve_time_us", "output_margin", "input_margin"}) t.header.push_back(h);
+  for (const auto& s : log) {
+    std::vector<double> r{double(s.k)};
+    for (const Eigen::VectorXd* v : {&s.x, &s.y, &s.u, &s.c0, &s.w}) r.insert(r.end(), v->data(), v->data() + v->size());
+    r.push_back(static_cast<double>(static_cast<int>(s.status)));
+    r.push_back(s.iterations);
+    r.push_back(s.solve_time * 1e6);
+    r.push_back(s.output_margin);
+    r.push_back(s.input_margin);
+    t.rows.push_back(std::move(r));
+  }
+  return t;
+}
+
+ClosedLoopResult simulate_closed_loop(RestrictedConstraintMpc& mpc, const Eigen::VectorXd& x0, int steps,
+                                      DisturbanceGenerator& disturbance) {
+  const LtiSystem& sys = mpc.system();
+  const Eigen::Index m = sys.input_dim();
+  const int N = mpc.options().horizon;
+  // The original (unrestricted) constraints, for the margins of the true system.
+  const Bounds Y{mpc.output_bounds().lower.row(0).transpose(), mpc.output_bounds().upper.row(0).transpose()};
+  const Bounds U{mpc.input_bounds().lower.row(0).transpose(), mpc.input_bounds().upper.row(0).transpose()};
+  ClosedLoopResult res;
+  ClosedLoopSummary& sum = res.summary;
+  sum.worst_output_margin = sum.worst_input_margin = sum.worst_state_margin = std::numeric_limits<double>::infinity();
+  Eigen::VectorXd x = x0, plan = Eigen::VectorXd::Zero(N * m);
+  for (int k = 0; k < steps; ++k) {
+    ClosedLoopStep s;
+    s.k = k;
+    s.x = x;
+    s.y = sys.C() * x;
+    MpcSolution sol = mpc.solve(x);
+    s.status = sol.status;
+    s.iterations = sol.qp.iterations;
+    s.solve_time = sol.qp.solve_time;
+    if (sol.status == MpcStatus::kOptimal) {
+      plan = sol.c;
+    } else {
+      // Documented rule: the previous plan shifted by one step (zeros enter at the end).
+      Eigen::VectorXd shifted = Eigen::VectorXd::Zero(N * m);
+      shifted.head((N - 1) * m) = plan.tail((N - 1) * m);
+      plan = shifted;
+      ++sum.infeasible_steps;
+      if (sum.first_infeasibility.empty()) sum.first_infeasibility = "step " + std::to_string(k) + ": " + sol.message;
+      if (k == 0) {
+        sum.infeasible_initial_state = true;
+        s.status = MpcStatus::kInfeasibleInitialState;
+      }
+    }
+    s.c0 = plan.head(m);
+    s.u = mpc.lqr().F * (x - mpc.target().state) + mpc.target().input + s.c0;
+    s.output_margin = bounds_margin(Y, s.y);
+    s.input_margin = bounds_margin(U, s.u);
+    const Bounds X{};
+    s.w = disturbance.next(k, sys, x, s.u, Y, X);
+    sum.worst_output_margin = std::min(sum.worst_output_margin, s.output_margin);
+    sum.worst_input_margin = std::min(sum.worst_input_margin, s.input_margin);
+    if (s.output_margin < -1e-9) ++sum.output_violations;
+    if (s.input_margin < -1e-9) ++sum.input_violations;
+    x = sys.A() * x + sys.B() * s.u + sys.D() * s.w;
+    res.log.push_back(std::move(s));
+  }
+  sum.steps = steps;
+  sum.final_output = res.log.empty() ? 0.0 : res.log.back().y(0);
+  return res;
+}
+
+}  // namespace tubempc
