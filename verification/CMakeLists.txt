@@ -48,3 +48,13 @@ target_link_libraries(test_qp_no_malloc PRIVATE Eigen3::Eigen GTest::gtest_main 
 add_test(NAME test_qp_no_malloc COMMAND test_qp_no_malloc)
 set_tests_properties(test_qp_no_malloc PROPERTIES LABELS "ci")
 tubempc_test(test_qp_is_mpc LIBS tubempc::exact)
+tubempc_test(test_mpc LIBS tubempc::io)
+target_compile_definitions(test_mpc PRIVATE TUBEMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+tubempc_test(test_recursive_feasibility)
+tubempc_test(test_io LIBS tubempc::io)
+
+if(TUBEMPC_BUILD_CLI)
+  add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:tubempc> ${PROJECT_SOURCE_DIR}
+           ${CMAKE_CURRENT_BINARY_DIR}/cli_work)
+  set_tests_properties(cli PROPERTIES LABELS "ci")
+endif()

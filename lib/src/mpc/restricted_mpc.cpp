@@ -353,6 +353,12 @@ MpcSolution RestrictedConstraintMpc::solve(const Eigen::VectorXd& x, bool warm) 
   const QpResult& r = warm ? solver_.solve(warm_) : solver_.solve();
   MpcSolution s;
   s.qp = r;
+  s.current_margin = std::numeric_limits<double>::infinity();
+  const Eigen::VectorXd y = sys_.C() * x;
+  for (Eigen::Index i = 0; i < output_.size(); ++i)
+    s.current_margin = std::min({s.current_margin, y(i) - output_.lower(i), output_.upper(i) - y(i)});
+  for (Eigen::Index i = 0; i < state_.size(); ++i)
+    s.current_margin = std::min({s.current_margin, x(i) - state_.lower(i), state_.upper(i) - x(i)});
   if (r.status == QpStatus::kOptimal) {
     s.status = MpcStatus::kOptimal;
     s.c = r.x;

@@ -48,7 +48,10 @@ struct MpcSolution {
   Eigen::VectorXd c;      // c_0..c_{N-1} stacked (N m)
   Eigen::VectorXd input;  // u_0 = F (x - x_s) + u_s + c_0
   QpResult qp;            // the solver's record (iterations, residuals, times)
-  std::string message;    // for kInfeasibleInitialState: the violated constraint
+  std::string message;    // on infeasibility: the violated constraint row
+  // min distance of the current y_0 = C x to Y and of x to X (no c can change them; < 0: the
+  // current state already violates, so x is outside the feasible region even if the QP is not).
+  double current_margin = 0.0;
 };
 
 class RestrictedConstraintMpc {

@@ -1,0 +1,148 @@
+// mpc: the restricted-constraint MPC of DESIGN §2 and the reproduction of the paper's
+// Section 2.3 (Figures 1-3) from the scenario file.
+#include <gtest/gtest.h>
+
+#include "tubempc/common/errors.hpp"
+#include "tubempc/io/scenario.hpp"
+#include "tubempc/mpc/restricted_mpc.hpp"
+#include "tubempc/sim/closed_loop.hpp"
+
+using namespace tubempc;
+
+namespace {
+Scenario section23() { return load_scenario(TUBEMPC_SOURCE_DIR "/datasets/scenarios/section2_3.yaml"); }
+
+Eigen::MatrixXd power(const Eigen::MatrixXd& A, int k) {
+  Eigen::MatrixXd P = Eigen::MatrixXd::Identity(A.rows(), A.cols());
+  for (int i = 0; i < k; ++i) P = A * P;
+  return P;
+}
+}  // namespace
+
+TEST(RestrictedMpc, PaperEq41RouteThroughOpenLoopGivesTheSameRows) {
+  const Scenario s = section23();
+  RestrictedConstraintMpc mpc = scenario_mpc(s);
+  const Eigen::MatrixXd &A = s.system.A(), &B = s.system.B(), &C = s.system.C();
+  const int N = s.mpc.horizon;
+  // Eq. 35/41 corrected: y_n = C A^n x0 + sum_{i<n} C A^{n-1-i} B u_i with u = Tu x0 + Su c.
+  Eigen::MatrixXd SC = Eigen::MatrixXd::Zero(N, N), TC(N, 2);
+  for (int r = 0; r < N; ++r) {
+    TC.row(r) = C * power(A, r + 1);
+    for (int i = 0; i <= r; ++i) SC(r, i) = (C * power(A, r - i) * B)(0, 0);
+  }
+  const Eigen::MatrixXd rows_c = SC * mpc.Su(), rows_x = TC + SC * mpc.Tu();
+  Eigen::MatrixXd CS(N, N), CT(N, 2);
+  for (int r = 0; r < N; ++r) {
+    CS.row(r) = C * mpc.S().middleRows(r * 2, 2);
+    CT.row(r) = C * mpc.T().middleRows(r * 2, 2);
+  }
+  EXPECT_LE((rows_c - CS).cwiseAbs().maxCoeff(), 1e-9 * std::max(1.0, CS.cwiseAbs().maxCoeff()));
+  EXPECT_LE((rows_x - CT).cwiseAbs().maxCoeff(), 1e-9 * std::max(1.0, CT.cwiseAbs().maxCoeff()));
+}
+
+TEST(RestrictedMpc, RestrictedBoundsMatchTheExplicitReachableSets) {
+  const Scenario s = section23();
+  RestrictedConstraintMpc mpc = scenario_mpc(s);
+  const Eigen::VectorXd c = s.system.C().row(0).transpose(), f = mpc.lqr().F.row(0).transpose();
+  for (int n = 0; n <= s.mpc.horizon; ++n) {
+    const Zonotope Rn = mpc.reachable_sets().set(n);  // generators Phi^k D_i wbar_i
+    EXPECT_NEAR(mpc.output_bounds().upper(n, 0), 2.0 - Rn.support(c), 1e-12);
+    EXPECT_NEAR(mpc.output_bounds().lower(n, 0), 0.05 + Rn.support(-c), 1e-12);
+    EXPECT_NEAR(mpc.input_bounds().upper(n, 0), 1.0 - Rn.support(f), 1e-12);
+  }
+}
+
+TEST(Reproduction, Figure1NominalMpcViolatesTheOutputConstraint) {
+  const Scenario s = section23();
+  for (DisturbanceKind kind : {DisturbanceKind::kRandom, DisturbanceKind::kAdversarial, DisturbanceKind::kConstantVertex}) {
+    RestrictedConstraintMpc mpc = scenario_mpc(s, false);
+    DisturbanceGenerator gen(s.disturbance, {kind, 1, 0});
+    const ClosedLoopResult r = simulate_closed_loop(mpc, s.x0, 200, gen);
+    EXPECT_GT(r.summary.output_violations, 10) << to_string(kind);
+    EXPECT_LT(r.summary.worst_output_margin, -0.1) << to_string(kind);
+  }
+}
+
+TEST(Reproduction, Figure2RestrictedMpcNeverViolatesUnderEveryGenerator) {
+  const Scenario s = section23();
+  int cases = 0;
+  for (DisturbanceKind kind : {DisturbanceKind::kZero, DisturbanceKind::kConstantVertex, DisturbanceKind::kAlternatingVertices,
+                               DisturbanceKind::kRandom, DisturbanceKind::kAdversarial}) {
+    for (int v = 0; v < 4; ++v) {
+      for (std::uint32_t seed : {1u, 2u, 3u}) {
+        RestrictedConstraintMpc mpc = scenario_mpc(s, true);
+        DisturbanceGenerator gen(s.disturbance, {kind, seed, v});
+        const ClosedLoopResult r = simulate_closed_loop(mpc, s.x0, 200, gen);
+        EXPECT_EQ(r.summary.output_violations, 0) << to_string(kind) << " vertex " << v << " seed " << seed;
+        EXPECT_EQ(r.summary.input_violations, 0) << to_string(kind) << " vertex " << v;
+        EXPECT_EQ(r.summary.infeasible_steps, 0) << to_string(kind) << " vertex " << v << ": " << r.summary.first_infeasibility;
+        // Settles inside [0.05, 2]: the last 100 outputs all inside.
+        for (size_t k = 100; k < r.log.size(); ++k) {
+          EXPECT_GE(r.log[k].y(0), 0.05 - 1e-9);
+          EXPECT_LE(r.log[k].y(0), 2.0 + 1e-9);
+        }
+        ++cases;
+        if (kind == DisturbanceKind::kZero || kind == DisturbanceKind::kAdversarial) break;
+      }
+    }
+  }
+  EXPECT_GT(cases, 20);
+}
+
+TEST(Reproduction, Figure3RestrictionIsLimitedByRinf) {
+  const Scenario s = section23();
+  for (double r : {0.01, 0.1, 1.0}) {
+    const LqrSolution l = solve_lqr(s.system.A(), s.system.B(), Eigen::MatrixXd::Identity(2, 2), Eigen::MatrixXd::Constant(1, 1, r));
+    const ReachableSetSequence R(l.Phi, s.system.D(), s.disturbance);
+    const RestrictedBounds b = restricted_bounds(R, s.system.C(), s.output.lower, s.output.upper, 60);
+    const RinfApproximation F = approximate_minimal_rpi(l.Phi, s.system.D(), s.disturbance, {1e-8});
+    const double limit = 2.0 - F.set.support(s.system.C().row(0).transpose());
+    for (int n = 0; n < 60; ++n) EXPECT_GE(b.upper(n, 0), b.upper(n + 1, 0));  // shrinking
+    EXPECT_GE(b.upper(60, 0), limit - 1e-12);          // never below the R_inf limit
+    EXPECT_LE(b.upper(60, 0) - limit, 1e-7);           // and converging to it
+  }
+}
+
+TEST(RestrictedMpc, TerminalTailNeedsAnInteriorTargetAndIsComputedWithOne) {
+  Scenario s = section23();
+  // Y = [0.05, 2] excludes the origin: the c = 0 tail about the origin is rejected, naming the row.
+  try {
+    scenario_mpc(s, true, true);
+    FAIL();
+  } catch (const DegenerateSetError& e) {
+    EXPECT_NE(std::string(e.what()).find("output 0 lower"), std::string::npos) << e.what();
+  }
+  // With a target output inside Y (-) C R_inf the determination index is found.
+  s.target_output = Eigen::VectorXd::Constant(1, 1.0);
+  RestrictedConstraintMpc mpc = scenario_mpc(s, true, true);
+  EXPECT_GE(mpc.terminal_index(), 0);
+  DisturbanceGenerator gen(s.disturbance, {DisturbanceKind::kAdversarial, 1, 0});
+  const ClosedLoopResult r = simulate_closed_loop(mpc, s.x0, 200, gen);
+  EXPECT_EQ(r.summary.infeasible_steps, 0) << r.summary.first_infeasibility;
+  EXPECT_EQ(r.summary.output_violations, 0);
+}
+
+TEST(RestrictedMpc, BadInputIsReportedNotCrashed) {
+  Scenario s = section23();
+  // An initial state from which the QP is infeasible: a status naming the constraint.
+  {
+    RestrictedConstraintMpc mpc = scenario_mpc(s);
+    DisturbanceGenerator gen(s.disturbance, {DisturbanceKind::kZero, 1, 0});
+    const ClosedLoopResult r = simulate_closed_loop(mpc, Eigen::Vector2d(5.0, 5.0), 3, gen);
+    EXPECT_TRUE(r.summary.infeasible_initial_state);
+    EXPECT_EQ(r.log[0].status, MpcStatus::kInfeasibleInitialState);
+    EXPECT_NE(r.summary.first_infeasibility.find("constraint row"), std::string::npos) << r.summary.first_infeasibility;
+  }
+  // A given gain whose Phi is not Schur.
+  s.feedback = Eigen::RowVector2d(0.0, 0.0);
+  EXPECT_THROW(scenario_mpc(s), NotSchurError);
+  // A restriction that empties the output set inside the horizon: the step index is named.
+  s = section23();
+  s.disturbance = Box::symmetric(2, 0.9);
+  try {
+    scenario_mpc(s);
+    FAIL();
+  } catch (const DegenerateSetError& e) {
+    EXPECT_NE(std::string(e.what()).find("prediction step"), std::string::npos) << e.what();
+  }
+}

@@ -1,0 +1,155 @@
+// Recursive feasibility of the restricted MPC with the terminal tail (Chisci 2001) under
+// worst-case vertex disturbances, on random systems: from random feasible initial states near
+// the boundary of the feasible region, every vertex sequence up to length L (exhaustive), long
+// adversarial and random runs keep the QP feasible and y in Y, u in U on the true system.
+// With the restriction switched off the same search must find a counterexample.
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include <functional>
+#include <optional>
+#include <random>
+
+#include "tubempc/common/errors.hpp"
+#include "tubempc/lqr/dare.hpp"
+#include "tubempc/mpc/restricted_mpc.hpp"
+#include "tubempc/sim/closed_loop.hpp"
+
+using namespace tubempc;
+
+namespace {
+struct Case {
+  LtiSystem sys{Eigen::MatrixXd::Zero(1, 1), Eigen::MatrixXd::Zero(1, 1), Eigen::MatrixXd::Zero(1, 1),
+                Eigen::MatrixXd::Zero(1, 1), TimeDomain::kDiscrete};
+  LqrSolution lqr;
+  Bounds Y, U;
+  Box W{Eigen::VectorXd::Zero(2), Eigen::VectorXd::Zero(2)};
+  Eigen::VectorXd direction;
+};
+
+// 2 states, 1 input, 1 output, 2 disturbances; A with one unstable mode a.s.
+Case random_case(std::uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  Case c;
+  Eigen::MatrixXd A(2, 2), B(2, 1), C(1, 2);
+  A << 1.0 + 0.3 * u(rng), 0.5 * u(rng), 0.5 * u(rng), 0.6 + 0.4 * u(rng);
+  B << u(rng), 1.0;
+  C << 1.0, 0.5 * u(rng);
+  c.sys = LtiSystem(A, B, C, Eigen::MatrixXd::Identity(2, 2), TimeDomain::kDiscrete, 1.0);
+  c.lqr = solve_lqr(A, B, Eigen::MatrixXd::Identity(2, 2), Eigen::MatrixXd::Constant(1, 1, 1.0));
+  c.Y = {Eigen::VectorXd::Constant(1, -1.0), Eigen::VectorXd::Constant(1, 1.0)};
+  c.U = {Eigen::VectorXd::Constant(1, -1.0), Eigen::VectorXd::Constant(1, 1.0)};
+  c.W = Box::symmetric(2, 0.02 + 0.03 * (u(rng) + 1));
+  c.direction = Eigen::Vector2d(u(rng), u(rng)).normalized();
+  return c;
+}
+
+RestrictedConstraintMpc make(const Case& c, bool restriction) {
+  RestrictedMpcOptions o;
+  o.horizon = 6;
+  o.restriction = restriction;
+  o.terminal_constraint = true;
+  return RestrictedConstraintMpc(c.sys, c.lqr, c.Y, c.U, Bounds{}, c.W, o);
+}
+
+// Largest s in [0, 20] with s * direction in the feasible region (QP feasible and the current
+// output inside Y), by bisection, times `shrink`.
+Eigen::VectorXd near_boundary_state(RestrictedConstraintMpc& mpc, const Eigen::VectorXd& d, double shrink) {
+  auto feasible = [&](double s) {
+    const MpcSolution sol = mpc.solve(d * s, false);
+    return sol.status == MpcStatus::kOptimal && sol.current_margin >= 0.0;
+  };
+  double lo = 0.0, hi = 20.0;
+  if (!feasible(lo)) return Eigen::VectorXd();
+  for (int i = 0; i < 40; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (feasible(mid) ? lo : hi) = mid;
+  }
+  return d * (lo * shrink);
+}
+
+struct Outcome {
+  bool ok = true;
+  std::string what;
+};
+
+// One closed-loop step on the true system; checks the QP and the original constraints.
+Outcome check_step(RestrictedConstraintMpc& mpc, const Case& c, const Eigen::VectorXd& x, Eigen::VectorXd* u) {
+  const MpcSolution s = mpc.solve(x, false);
+  if (s.status != MpcStatus::kOptimal) return {false, std::string("QP ") + to_string(s.status) + ": " + s.message};
+  *u = s.input;
+  const double y = (c.sys.C() * x)(0);
+  if (y < c.Y.lower(0) - 1e-9 || y > c.Y.upper(0) + 1e-9) return {false, "y = " + std::to_string(y) + " outside Y"};
+  if ((*u)(0) < c.U.lower(0) - 1e-9 || (*u)(0) > c.U.upper(0) + 1e-9) return {false, "u = " + std::to_string((*u)(0)) + " outside U"};
+  return {};
+}
+
+// Every vertex sequence of length L from x (depth-first, 4 vertices per step).
+Outcome exhaustive(RestrictedConstraintMpc& mpc, const Case& c, const Eigen::VectorXd& x, int L, std::string path = "") {
+  Eigen::VectorXd u;
+  Outcome o = check_step(mpc, c, x, &u);
+  if (!o.ok) return {false, "after vertices [" + path + "]: " + o.what};
+  if (L == 0) return {};
+  const DisturbanceGenerator vertices(c.W, {DisturbanceKind::kZero, 0, 0});
+  for (int v = 0; v < 4; ++v) {
+    const Eigen::VectorXd xn = c.sys.A() * x + c.sys.B() * u + c.sys.D() * vertices.vertex(v);
+    Outcome r = exhaustive(mpc, c, xn, L - 1, path + std::to_string(v));
+    if (!r.ok) return r;
+  }
+  return {};
+}
+
+Outcome long_run(RestrictedConstraintMpc& mpc, const Case& c, const Eigen::VectorXd& x0, DisturbanceKind kind, int steps) {
+  DisturbanceGenerator gen(c.W, {kind, 7, 0});
+  Eigen::VectorXd x = x0, u;
+  for (int k = 0; k < steps; ++k) {
+    Outcome o = check_step(mpc, c, x, &u);
+    if (!o.ok) return {false, std::string(to_string(kind)) + " step " + std::to_string(k) + ": " + o.what};
+    x = c.sys.A() * x + c.sys.B() * u + c.sys.D() * gen.next(k, c.sys, x, u, c.Y, Bounds{});
+  }
+  return {};
+}
+}  // namespace
+
+RC_GTEST_PROP(RecursiveFeasibility, RestrictedMpcStaysFeasibleUnderEveryVertexSequence, (std::uint32_t seed)) {
+  const Case c = random_case(seed);
+  RC_LOG() << "seed " << seed << " A=\n" << c.sys.A() << "\nW radius " << c.W.radius().transpose();
+  std::optional<RestrictedConstraintMpc> built;
+  try {
+    built.emplace(make(c, true));
+  } catch (const DegenerateSetError& e) {
+    RC_DISCARD("R_inf does not fit in the constraints for this draw");
+  }
+  RestrictedConstraintMpc& mpc = *built;
+  const Eigen::VectorXd x0 = near_boundary_state(mpc, c.direction, 0.999);
+  RC_PRE(x0.size() == 2);  // the origin is always feasible here; guards a degenerate draw
+  RC_LOG() << "x0 = " << x0.transpose() << " terminal index " << mpc.terminal_index();
+  const Outcome ex = exhaustive(mpc, c, x0, 4);
+  RC_LOG() << ex.what;
+  RC_ASSERT(ex.ok);
+  for (DisturbanceKind kind : {DisturbanceKind::kAdversarial, DisturbanceKind::kRandom, DisturbanceKind::kAlternatingVertices}) {
+    const Outcome r = long_run(mpc, c, x0, kind, 100);
+    RC_LOG() << r.what;
+    RC_ASSERT(r.ok);
+  }
+}
+
+TEST(RecursiveFeasibility, WithoutRestrictionACounterexampleIsFound) {
+  int found = 0;
+  std::string example;
+  for (std::uint32_t seed = 1; seed <= 20; ++seed) {
+    const Case c = random_case(seed);
+    RestrictedConstraintMpc nominal = make(c, false);
+    const Eigen::VectorXd x0 = near_boundary_state(nominal, c.direction, 0.999);
+    if (x0.size() != 2) continue;
+    Outcome o = exhaustive(nominal, c, x0, 4);
+    if (o.ok) o = long_run(nominal, c, x0, DisturbanceKind::kAdversarial, 100);
+    if (!o.ok) {
+      ++found;
+      if (example.empty()) example = "seed " + std::to_string(seed) + ": " + o.what;
+    }
+  }
+  EXPECT_GT(found, 0) << "the nominal MPC survived every search: the property test could not fail";
+  std::cout << "counterexamples without restriction: " << found << "/20, e.g. " << example << "\n";
+}
