@@ -58,3 +58,14 @@ if(TUBEMPC_BUILD_CLI)
            ${CMAKE_CURRENT_BINARY_DIR}/cli_work)
   set_tests_properties(cli PROPERTIES LABELS "ci")
 endif()
+
+# libFuzzer on the scenario parser (clang): a few seconds in CI, ten minutes nightly.
+find_program(TUBEMPC_CLANGXX clang++)
+if(TUBEMPC_CLANGXX)
+  add_test(NAME fuzz_scenario_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzer.sh ${PROJECT_SOURCE_DIR}
+           ${CMAKE_CURRENT_BINARY_DIR}/fuzz_work 5)
+  set_tests_properties(fuzz_scenario_smoke PROPERTIES LABELS "ci" TIMEOUT 900)
+  add_test(NAME fuzz_scenario COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzer.sh ${PROJECT_SOURCE_DIR}
+           ${CMAKE_CURRENT_BINARY_DIR}/fuzz_work_nightly 600)
+  set_tests_properties(fuzz_scenario PROPERTIES LABELS "nightly" TIMEOUT 1800)
+endif()

@@ -1,0 +1,20 @@
+// libFuzzer target: the scenario parser must accept or reject any bytes with a typed error
+// (tubempc::Error); anything else (another exception, a crash, a hang) is a finding.
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <string>
+
+#include "tubempc/common/errors.hpp"
+#include "tubempc/io/scenario.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  try {
+    const tubempc::Scenario s = tubempc::parse_scenario(text);
+    (void)s;
+  } catch (const tubempc::Error&) {
+    // a typed rejection: fine
+  }
+  return 0;
+}
