@@ -113,7 +113,15 @@ Outcome long_run(RestrictedConstraintMpc& mpc, const Case& c, const Eigen::Vecto
 }  // namespace
 
 RC_GTEST_PROP(RecursiveFeasibility, RestrictedMpcStaysFeasibleUnderEveryVertexSequence, (std::uint32_t seed)) {
-  const Case c = random_case(seed);
+  std::optional<Case> drawn;
+  try {
+    drawn.emplace(random_case(seed));
+  } catch (const ConvergenceError&) {
+    // A near-uncontrollable draw whose DARE residual cannot reach 1e-9 (typed error, tested
+    // in test_lqr); this property is about the MPC, so the draw is discarded.
+    RC_DISCARD("LQR of this draw does not meet the residual tolerance");
+  }
+  const Case& c = *drawn;
   RC_LOG() << "seed " << seed << " A=\n" << c.sys.A() << "\nW radius " << c.W.radius().transpose();
   std::optional<RestrictedConstraintMpc> built;
   try {
