@@ -32,6 +32,13 @@ check "missing file exits non-zero" "[ $rc -ne 0 ]"
 "$bin" --bogus > /dev/null 2>&1; rc=$?
 check "unknown option exits non-zero" "[ $rc -ne 0 ]"
 
+"$bin" walk-qps -o "$work/walk" --horizon 20 --delta 0.05 > /dev/null; rc=$?
+check "walk-qps exits 0 and writes the walk's QPs" "[ $rc -eq 0 ] && [ -s $work/walk/qp_0.json ] && [ -s $work/walk/walk.csv ]"
+"$bin" qp-solve "$work/walk/qp_100.json" --solver exact > "$work/walk_exact.txt"
+check "an IS-MPC QP re-solves exactly" "grep -q 'status: OPTIMAL' $work/walk_exact.txt"
+"$bin" walk-qps -o "$work/walk2" --delta -1 > /dev/null 2>&1; rc=$?
+check "walk-qps rejects a negative delta" "[ $rc -ne 0 ] && [ ! -e $work/walk2 ]"
+
 "$bin" reproduce -o "$work/paper" > /dev/null; rc=$?
 check "reproduce exits 0" "[ $rc -eq 0 ]"
 for f in report.md fig1_nominal.svg fig1_nominal.pdf fig2_restricted.svg fig3_restricted_output_bounds.pdf fig3_restricted_output_bounds.csv; do

@@ -32,6 +32,16 @@ Eigen::MatrixXd riccati_value_iteration(const Eigen::MatrixXd& A, const Eigen::M
   if (converged) *converged = false;
   return P;
 }
+struct Weights {
+  Eigen::MatrixXd A, B, Q, R;
+};
+// The paper's Section 2.3 pair with Q = I, R = 0.01.
+Weights section23() {
+  Weights w{Eigen::MatrixXd(2, 2), Eigen::MatrixXd(2, 1), Eigen::MatrixXd::Identity(2, 2), Eigen::MatrixXd::Constant(1, 1, 0.01)};
+  w.A << 1.1, 1, 0, 1.3;
+  w.B << 1, 1;
+  return w;
+}
 }  // namespace
 
 RC_GTEST_PROP(Lqr, DareResidualIsTinyAndAgreesWithValueIteration, (std::uint32_t seed)) {
@@ -51,10 +61,7 @@ RC_GTEST_PROP(Lqr, DareResidualIsTinyAndAgreesWithValueIteration, (std::uint32_t
 }
 
 TEST(Lqr, PaperSection23Example) {
-  Eigen::MatrixXd A(2, 2), B(2, 1);
-  A << 1.1, 1, 0, 1.3;
-  B << 1, 1;
-  const Eigen::MatrixXd Q = Eigen::MatrixXd::Identity(2, 2), R = Eigen::MatrixXd::Constant(1, 1, 0.01);
+  const auto [A, B, Q, R] = section23();
   const LqrSolution sol = solve_lqr(A, B, Q, R);
   const Eigen::MatrixXd Pv = riccati_value_iteration(A, B, Q, R);
   EXPECT_LE((sol.P - Pv).norm(), 1e-9 * sol.P.norm());
@@ -95,10 +102,7 @@ TEST(Lqr, ErrorsAreTypedAndNamed) {
 }
 
 TEST(Lqr, ClosedLoopFromGainReproducesLqrForTheLqrGain) {
-  Eigen::MatrixXd A(2, 2), B(2, 1);
-  A << 1.1, 1, 0, 1.3;
-  B << 1, 1;
-  const Eigen::MatrixXd Q = Eigen::MatrixXd::Identity(2, 2), R = Eigen::MatrixXd::Constant(1, 1, 0.01);
+  const auto [A, B, Q, R] = section23();
   const LqrSolution lqr = solve_lqr(A, B, Q, R);
   const LqrSolution given = closed_loop_from_gain(A, B, lqr.F, Q, R);
   // For the optimal gain the closed-loop cost matrix is the DARE solution.

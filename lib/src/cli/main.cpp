@@ -2,12 +2,17 @@
 // Bad input: one line "tubempc: error: ..." on stderr and exit code 2; other failures exit 1.
 #include <CLI/CLI.hpp>
 
+#include <cmath>
+
 #include <filesystem>
 #include <iostream>
 #include <sstream>
 
 #include "tubempc/common/errors.hpp"
 #include "tubempc/exact/qp_oracle.hpp"
+#include "tubempc/gait/footstep_plan.hpp"
+#include "tubempc/model/lti_system.hpp"
+#include "tubempc/mpc/is_mpc.hpp"
 #include "tubempc/io/files.hpp"
 #include "tubempc/io/scenario.hpp"
 #include "tubempc/qp/dense_qp_solver.hpp"
@@ -111,6 +116,32 @@ int cmd_qp_solve(const std::string& file, const std::string& solver) {
   return 0;
 }
 
+int cmd_walk_qps(const fs::path& out, int horizon, double delta, double beta, double com_height, const std::string& tail) {
+  const FootstepPlan plan = straight_walk();
+  const Eigen::Index K = static_cast<Eigen::Index>(std::ceil(plan.duration() / delta)) + 1;
+  IsMpcOptions o;
+  o.omega = lip_omega(9.81, com_height);
+  o.delta = delta;
+  o.horizon = horizon;
+  o.input_weight = 10.0;
+  o.zmp_tracking_weight = beta;
+  o.tail = tail == "truncated" ? IsMpcTail::kTruncated : tail == "periodic" ? IsMpcTail::kPeriodic : IsMpcTail::kAnticipative;
+  const IsMpcQp qp(o, sample_zmp_bounds(plan, delta, K));
+  const IsMpcWalk walk = simulate_is_mpc_nominal(qp, Eigen::Vector3d::Zero(), K - 1);
+  CsvTable t;
+  t.header = {"k", "x_c", "xdot_c", "x_z", "status", "iterations", "solve_time_us", "cost"};
+  for (Eigen::Index k = 0; k + 1 < static_cast<Eigen::Index>(walk.states.size()); ++k) {
+    const Eigen::Vector3d& x = walk.states[size_t(k)];
+    write_file_atomic(out / ("qp_" + std::to_string(k) + ".json"), qp_to_json(qp.dense(x, k)));
+    const auto& st = walk.steps[size_t(k)];
+    t.rows.push_back({double(k), x(0), x(1), x(2), double(static_cast<int>(st.status)), double(st.iterations),
+                      st.solve_time * 1e6, st.cost});
+  }
+  write_file_atomic(out / "walk.csv", t.to_string());
+  std::cout << "wrote " << walk.steps.size() << " IS-MPC QPs and walk.csv to " << out.string() << "\n";
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -142,6 +173,17 @@ int main(int argc, char** argv) {
   qps->add_option("file", qp_file, "QP JSON file")->required();
   qps->add_option("--solver", solver, "dense (Goldfarb-Idnani) or exact (CGAL rationals)")->check(CLI::IsMember({"dense", "exact"}));
 
+  auto* walkq = app.add_subcommand("walk-qps", "dump the receding-horizon IS-MPC QPs along the straight walk (the QP benchmark's problems)");
+  int horizon = 100;
+  double delta = 0.01, beta = 100.0, com_height = 0.8;
+  std::string tail = "anticipative";
+  walkq->add_option("-o,--output", out_dir, "output folder")->required();
+  walkq->add_option("--horizon", horizon, "N (default 100)")->check(CLI::Range(1, 100000));
+  walkq->add_option("--delta", delta, "sampling time in s (default 0.01)")->check(CLI::PositiveNumber);
+  walkq->add_option("--tracking", beta, "ZMP tracking weight beta (default 100; 0: the paper's cost)")->check(CLI::NonNegativeNumber);
+  walkq->add_option("--com-height", com_height, "h_CoM in m (default 0.8)")->check(CLI::PositiveNumber);
+  walkq->add_option("--tail", tail, "anticipative | periodic | truncated")->check(CLI::IsMember({"anticipative", "periodic", "truncated"}));
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -156,6 +198,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*qps) return cmd_qp_solve(qp_file, solver);
+    if (*walkq) return cmd_walk_qps(out_dir, horizon, delta, beta, com_height, tail);
   } catch (const ScenarioError& e) {
     std::cerr << "tubempc: error: " << e.what() << "\n";
     return 2;

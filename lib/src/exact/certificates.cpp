@@ -30,10 +30,24 @@ double unit_margin(const Rational& margin, const RationalVector& a) {
   return to_double(margin) / std::sqrt(std::max(na, 1e-300));
 }
 
-void finish(Certificate& c, const Rational& worst, bool any, const RationalVector& worst_a) {
-  c.status = (!any || worst >= 0) ? Certificate::Status::kHolds : Certificate::Status::kFails;
-  c.worst_margin = any ? unit_margin(worst, worst_a) : std::numeric_limits<double>::infinity();
-}
+// The smallest exact margin (rhs - lhs) seen over the checked inequalities, with its normal.
+struct WorstMargin {
+  Rational worst{0};
+  RationalVector normal;
+  bool any = false;
+  void add(Certificate& c, const Rational& margin, const RationalVector& a) {
+    ++c.checks;
+    if (!any || margin < worst) {
+      worst = margin;
+      normal = a;
+      any = true;
+    }
+  }
+  void finish(Certificate& c) const {
+    c.status = (!any || worst >= 0) ? Certificate::Status::kHolds : Certificate::Status::kFails;
+    c.worst_margin = any ? unit_margin(worst, normal) : std::numeric_limits<double>::infinity();
+  }
+};
 
 // h_{D W}(a) exactly for a box W.
 Rational box_image_support(const RationalVector& a, const RationalMatrix& D, const RationalVector& wc,
@@ -97,24 +111,17 @@ Certificate certify_d_invariance(const Zonotope& S, const Eigen::MatrixXd& Phi, 
     throw DegenerateSetError("certify_d_invariance: the zonotope S (" + std::to_string(n) + "-D, " +
                              std::to_string(S.num_generators()) + " generators) is not full-dimensional");
   }
-  Rational worst(0);
-  RationalVector worst_a;
-  bool any = false;
+  WorstMargin wm;
   for (const auto& a0 : normals) {
     for (int sgn : {1, -1}) {
       RationalVector a = a0;
       if (sgn < 0) for (auto& x : a) x = -x;
       const Rational lhs = zonotope_support(a, Pc, Pg) + box_image_support(a, Dq, wc, wr);
       const Rational margin = zonotope_support(a, ctr, gens) - lhs;
-      ++c.checks;
-      if (!any || margin < worst) {
-        worst = margin;
-        worst_a = a;
-        any = true;
-      }
+      wm.add(c, margin, a);
     }
   }
-  finish(c, worst, any, worst_a);
+  wm.finish(c);
   return c;
 }
 
@@ -129,30 +136,24 @@ Certificate certify_d_invariance(const HPolytope& S, const Eigen::MatrixXd& Phi,
   const RationalMatrix GP = multiply(G, to_rational(Phi));
   const RationalMatrix Dq = to_rational(D);
   const RationalVector wc = to_rational_vector(W.center()), wr = to_rational_vector(W.radius());
-  Rational worst(0);
-  RationalVector worst_a;
-  bool any = false;
+  WorstMargin wm;
   for (size_t i = 0; i < G.size(); ++i) {
     Rational value;
     bool unbounded = false;
     if (!exact_lp_max(G, g, GP[i], &value, &unbounded)) {
       throw DegenerateSetError("certify_d_invariance: S is empty");
     }
-    ++c.checks;
     if (unbounded) {
+      ++c.checks;
       c.status = Certificate::Status::kFails;
       c.worst_margin = -std::numeric_limits<double>::infinity();
       c.what += " (S unbounded in a facet direction of Phi S)";
       return c;
     }
     const Rational margin = g[i] - value - box_image_support(G[i], Dq, wc, wr);
-    if (!any || margin < worst) {
-      worst = margin;
-      worst_a = G[i];
-      any = true;
-    }
+    wm.add(c, margin, G[i]);
   }
-  finish(c, worst, any, worst_a);
+  wm.finish(c);
   return c;
 }
 
@@ -162,19 +163,12 @@ Certificate certify_containment(const Zonotope& inner, const HPolytope& outer) {
   c.what = "zonotope subset H-polytope";
   const RationalMatrix G = to_rational(outer.G()), gens = to_rational(inner.generators());
   const RationalVector g = to_rational_vector(outer.g()), ctr = to_rational_vector(inner.center());
-  Rational worst(0);
-  RationalVector worst_a;
-  bool any = false;
+  WorstMargin wm;
   for (size_t i = 0; i < G.size(); ++i) {
     const Rational margin = g[i] - zonotope_support(G[i], ctr, gens);
-    ++c.checks;
-    if (!any || margin < worst) {
-      worst = margin;
-      worst_a = G[i];
-      any = true;
-    }
+    wm.add(c, margin, G[i]);
   }
-  finish(c, worst, any, worst_a);
+  wm.finish(c);
   return c;
 }
 
@@ -184,9 +178,7 @@ Certificate certify_containment(const HPolytope& inner, const HPolytope& outer) 
   c.what = "H-polytope subset H-polytope";
   const RationalMatrix Gi = to_rational(inner.G()), Go = to_rational(outer.G());
   const RationalVector gi = to_rational_vector(inner.g()), go = to_rational_vector(outer.g());
-  Rational worst(0);
-  RationalVector worst_a;
-  bool any = false;
+  WorstMargin wm;
   for (size_t i = 0; i < Go.size(); ++i) {
     Rational value;
     bool unbounded = false;
@@ -196,20 +188,16 @@ Certificate certify_containment(const HPolytope& inner, const HPolytope& outer) 
       c.worst_margin = std::numeric_limits<double>::infinity();
       return c;
     }
-    ++c.checks;
     if (unbounded) {
+      ++c.checks;
       c.status = Certificate::Status::kFails;
       c.worst_margin = -std::numeric_limits<double>::infinity();
       return c;
     }
     const Rational margin = go[i] - value;
-    if (!any || margin < worst) {
-      worst = margin;
-      worst_a = Go[i];
-      any = true;
-    }
+    wm.add(c, margin, Go[i]);
   }
-  finish(c, worst, any, worst_a);
+  wm.finish(c);
   return c;
 }
 
@@ -243,19 +231,12 @@ Certificate certify_rinf_condition(const RinfApproximation& rinf, const Eigen::M
   const Rational alpha(rinf.alpha);
   const auto normals = zonotope_facet_normals(gens);
   if (normals.empty()) throw DegenerateSetError("certify_rinf_condition: W_D' is not full-dimensional");
-  Rational worst(0);
-  RationalVector worst_a;
-  bool any = false;
+  WorstMargin wm;
   for (const auto& a : normals) {  // W_D' and Phi^s W_D' are symmetric: one sign suffices
     const Rational margin = alpha * zonotope_support(a, zero, gens) - zonotope_support(a, zero, PsG);
-    ++c.checks;
-    if (!any || margin < worst) {
-      worst = margin;
-      worst_a = a;
-      any = true;
-    }
+    wm.add(c, margin, a);
   }
-  finish(c, worst, any, worst_a);
+  wm.finish(c);
   return c;
 }
 
