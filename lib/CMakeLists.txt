@@ -3,23 +3,24 @@
 # tubempc::io     - YAML scenarios and the QP exchange format (yaml-cpp)
 include(GNUInstallDirs)
 
-add_library(tubempc_core
-  src/common/checks.cpp
-  src/model/lti_system.cpp
-  src/lqr/dare.cpp
-  src/sets/linear_program.cpp
-  src/sets/sets.cpp
-  src/sets/reachable_sets.cpp
-  src/qp/qp_problem.cpp
-  src/qp/dense_qp_solver.cpp
-  src/qp/random_qp.cpp
-  src/qp/tridiagonal_qp.cpp
-  src/gait/footstep_plan.cpp
-  src/mpc/is_mpc.cpp
-  src/mpc/restricted_mpc.cpp
-  src/io/files.cpp
-  src/sim/closed_loop.cpp
-)
+set(TUBEMPC_CORE_SOURCES
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/common/checks.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/model/lti_system.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/lqr/dare.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/sets/linear_program.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/sets/sets.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/sets/reachable_sets.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/qp/qp_problem.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/qp/dense_qp_solver.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/qp/random_qp.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/qp/tridiagonal_qp.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/gait/footstep_plan.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/mpc/is_mpc.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/mpc/restricted_mpc.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/io/files.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/sim/closed_loop.cpp
+  CACHE INTERNAL "core sources (also rebuilt with EIGEN_RUNTIME_NO_MALLOC by the allocation test)")
+add_library(tubempc_core ${TUBEMPC_CORE_SOURCES})
 add_library(tubempc::core ALIAS tubempc_core)
 set_target_properties(tubempc_core PROPERTIES EXPORT_NAME core OUTPUT_NAME tubempc_core
   POSITION_INDEPENDENT_CODE ON)

@@ -36,15 +36,15 @@ set_tests_properties(package_consumer PROPERTIES LABELS "ci" TIMEOUT 600)
 
 tubempc_test(test_qp LIBS tubempc::exact)
 
-# The QP sources rebuilt with EIGEN_RUNTIME_NO_MALLOC (and assertions on) for the allocation test.
-add_executable(test_qp_no_malloc test_qp_no_malloc.cpp
-  ${PROJECT_SOURCE_DIR}/lib/src/qp/dense_qp_solver.cpp
-  ${PROJECT_SOURCE_DIR}/lib/src/qp/qp_problem.cpp
-  ${PROJECT_SOURCE_DIR}/lib/src/qp/random_qp.cpp)
-target_include_directories(test_qp_no_malloc PRIVATE ${PROJECT_SOURCE_DIR}/lib/include)
-target_compile_definitions(test_qp_no_malloc PRIVATE EIGEN_RUNTIME_NO_MALLOC)
-target_compile_options(test_qp_no_malloc PRIVATE -UNDEBUG)
-target_link_libraries(test_qp_no_malloc PRIVATE Eigen3::Eigen GTest::gtest_main tubempc_warnings)
+# The core sources rebuilt with EIGEN_RUNTIME_NO_MALLOC (and assertions on) for the allocation
+# tests of the QP solvers and the closed-loop MPC steps.
+add_library(tubempc_core_nomalloc STATIC ${TUBEMPC_CORE_SOURCES})
+target_include_directories(tubempc_core_nomalloc PUBLIC ${PROJECT_SOURCE_DIR}/lib/include)
+target_compile_definitions(tubempc_core_nomalloc PUBLIC EIGEN_RUNTIME_NO_MALLOC)
+target_compile_options(tubempc_core_nomalloc PUBLIC -UNDEBUG)
+target_link_libraries(tubempc_core_nomalloc PUBLIC Eigen3::Eigen)
+add_executable(test_qp_no_malloc test_qp_no_malloc.cpp)
+target_link_libraries(test_qp_no_malloc PRIVATE tubempc_core_nomalloc GTest::gtest_main tubempc_warnings)
 add_test(NAME test_qp_no_malloc COMMAND test_qp_no_malloc)
 set_tests_properties(test_qp_no_malloc PROPERTIES LABELS "ci")
 tubempc_test(test_qp_is_mpc LIBS tubempc::exact)

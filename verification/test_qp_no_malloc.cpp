@@ -41,3 +41,63 @@ TEST(QpNoMalloc, TheGuardIsArmed) {
       },
       "");
 }
+
+#include "tubempc/gait/footstep_plan.hpp"
+#include "tubempc/lqr/dare.hpp"
+#include "tubempc/model/lti_system.hpp"
+#include "tubempc/mpc/is_mpc.hpp"
+#include "tubempc/mpc/restricted_mpc.hpp"
+
+TEST(MpcNoMalloc, RestrictedMpcStepDoesNotAllocate) {
+  Eigen::MatrixXd A(2, 2), B(2, 1), C(1, 2);
+  A << 1.1, 1, 0, 1.3;
+  B << 1, 1;
+  C << 1, 0;
+  const LtiSystem sys(A, B, C, Eigen::MatrixXd::Identity(2, 2), TimeDomain::kDiscrete, 1.0);
+  const LqrSolution lqr = solve_lqr(A, B, Eigen::MatrixXd::Identity(2, 2), Eigen::MatrixXd::Constant(1, 1, 0.01));
+  const Bounds Y{Eigen::VectorXd::Constant(1, 0.05), Eigen::VectorXd::Constant(1, 2.0)};
+  const Bounds U{Eigen::VectorXd::Constant(1, -1.0), Eigen::VectorXd::Constant(1, 1.0)};
+  RestrictedMpcOptions o;
+  o.horizon = 20;
+  RestrictedConstraintMpc mpc(sys, lqr, Y, U, Bounds{}, Box::symmetric(2, 0.2), o);
+  Eigen::VectorXd x = Eigen::Vector2d(1.0, -0.5), next(2);
+  const Eigen::VectorXd w = Eigen::Vector2d(-0.2, 0.2);
+  int optimal = 0;
+  for (int k = 0; k < 100; ++k) {
+    Eigen::internal::set_is_malloc_allowed(false);
+    const MpcSolution& s = mpc.solve(x);
+    next.noalias() = A * x;
+    next.noalias() += B * s.input;
+    next += w;
+    Eigen::internal::set_is_malloc_allowed(true);
+    optimal += s.status == MpcStatus::kOptimal;
+    x = next;
+  }
+  EXPECT_EQ(optimal, 100);
+}
+
+TEST(MpcNoMalloc, IsMpcControllerStepDoesNotAllocate) {
+  const FootstepPlan plan = straight_walk();
+  const double delta = 0.01;
+  const Eigen::Index K = static_cast<Eigen::Index>(std::ceil(plan.duration() / delta)) + 1;
+  IsMpcOptions o;
+  o.omega = lip_omega(9.81, 0.8);
+  o.delta = delta;
+  o.horizon = 100;
+  o.zmp_tracking_weight = 100.0;
+  const IsMpcQp qp(o, sample_zmp_bounds(plan, delta, K));
+  const LtiSystem lip = lip_discrete_closed_form(o.omega, delta, Eigen::Vector3d::Zero());
+  IsMpcController controller(qp);
+  Eigen::Vector3d x = Eigen::Vector3d::Zero(), next;
+  int optimal = 0;
+  for (Eigen::Index k = 0; k + 1 < K; ++k) {
+    Eigen::internal::set_is_malloc_allowed(false);
+    const IsMpcController::Step s = controller.step(x, k);
+    next.noalias() = lip.A() * x;
+    next += lip.B() * s.input;
+    Eigen::internal::set_is_malloc_allowed(true);
+    optimal += s.status == QpStatus::kOptimal;
+    x = next;
+  }
+  EXPECT_EQ(optimal, K - 1);
+}

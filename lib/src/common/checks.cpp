@@ -6,13 +6,13 @@
 
 namespace tubempc {
 
-std::string describe_size(std::string_view name, const Eigen::MatrixXd& m) {
+std::string describe_size(std::string_view name, const Eigen::Ref<const Eigen::MatrixXd>& m) {
   std::ostringstream os;
   os << name << " (" << m.rows() << "x" << m.cols() << ")";
   return os.str();
 }
 
-void require_finite(std::string_view name, const Eigen::MatrixXd& m) {
+void require_finite(std::string_view name, const Eigen::Ref<const Eigen::MatrixXd>& m) {
   for (Eigen::Index j = 0; j < m.cols(); ++j) {
     for (Eigen::Index i = 0; i < m.rows(); ++i) {
       if (!std::isfinite(m(i, j))) {
@@ -24,7 +24,7 @@ void require_finite(std::string_view name, const Eigen::MatrixXd& m) {
   }
 }
 
-void require_size(std::string_view name, const Eigen::MatrixXd& m, Eigen::Index rows,
+void require_size(std::string_view name, const Eigen::Ref<const Eigen::MatrixXd>& m, Eigen::Index rows,
                   Eigen::Index cols) {
   if ((rows >= 0 && m.rows() != rows) || (cols >= 0 && m.cols() != cols)) {
     std::ostringstream os;

@@ -159,6 +159,7 @@ double IsMpcQp::cost(const Eigen::VectorXd& u, const Eigen::Vector3d& x, Eigen::
 IsMpcController::IsMpcController(const IsMpcQp& qp) : qp_(qp) {
   const int N = qp_.options().horizon;
   structured_solver_.reserve(N);
+  qp_.fill_zmp_form(Eigen::Vector3d::Zero(), 0, &structured_);  // sizes the workspace once
   dense_ = qp_.dense_template();
   dense_solver_.setup(dense_);
   warm_.reserve(size_t(N));

@@ -166,7 +166,18 @@ RestrictedConstraintMpc::RestrictedConstraintMpc(const LtiSystem& sys, const Lqr
   qp_.l = lo_;
   qp_.u = hi_;
   solver_.setup(qp_);
-  warm_.reserve(size_t(A_rows_.rows()));
+  warm_.reserve(size_t(A_rows_.rows()) + size_t(N * m));
+  xi_.resize(n);
+  shift_.resize(A_rows_.rows());
+  y_.resize(q);
+  solution_.c = Eigen::VectorXd::Zero(N * m);
+  solution_.input = Eigen::VectorXd::Zero(m);
+  solution_.qp = solver_.result();
+  solution_.qp.x.resize(N * m);
+  solution_.qp.y_equality.resize(0);
+  solution_.qp.z_inequality.resize(A_rows_.rows());
+  solution_.qp.active_set.reserve(size_t(N * m));
+  solution_.message.reserve(128);
 }
 
 void RestrictedConstraintMpc::build_rows() {
@@ -345,34 +356,37 @@ QpProblem RestrictedConstraintMpc::qp_at(const Eigen::VectorXd& x) const {
   return qp;
 }
 
-MpcSolution RestrictedConstraintMpc::solve(const Eigen::VectorXd& x, bool warm) {
+const MpcSolution& RestrictedConstraintMpc::solve(const Eigen::VectorXd& x, bool warm) {
   require_size("x", x, sys_.state_dim(), 1);
   require_finite("x", x);
-  fill_bounds(x, &qp_.l, &qp_.u);
+  xi_.noalias() = x - target_.state;
+  shift_.noalias() = X_rows_ * xi_;
+  qp_.l.noalias() = lo_ - shift_;
+  qp_.u.noalias() = hi_ - shift_;
   solver_.update_vectors(qp_.f, qp_.e, qp_.l, qp_.u);
   const QpResult& r = warm ? solver_.solve(warm_) : solver_.solve();
-  MpcSolution s;
+  MpcSolution& s = solution_;
   s.qp = r;
+  s.message.clear();
   s.current_margin = std::numeric_limits<double>::infinity();
-  const Eigen::VectorXd y = sys_.C() * x;
+  y_.noalias() = sys_.C() * x;
   for (Eigen::Index i = 0; i < output_.size(); ++i)
-    s.current_margin = std::min({s.current_margin, y(i) - output_.lower(i), output_.upper(i) - y(i)});
+    s.current_margin = std::min({s.current_margin, y_(i) - output_.lower(i), output_.upper(i) - y_(i)});
   for (Eigen::Index i = 0; i < state_.size(); ++i)
     s.current_margin = std::min({s.current_margin, x(i) - state_.lower(i), state_.upper(i) - x(i)});
   if (r.status == QpStatus::kOptimal) {
     s.status = MpcStatus::kOptimal;
     s.c = r.x;
-    // Shift the working set one prediction step for the next call (rows are step-major).
-    warm_ = r.active_set;
+    warm_ = r.active_set;  // the next QP starts from this working set
   } else {
     s.status = r.status == QpStatus::kMaxIterations ? MpcStatus::kMaxIterations : MpcStatus::kInfeasible;
-    s.c = Eigen::VectorXd::Zero(qp_.f.size());
+    s.c.setZero();
     // Name the row the solver could not satisfy: the most violated at its last iterate.
     Eigen::Index worst = -1;
     double v = 0.0;
-    const Eigen::VectorXd ax = A_rows_ * r.x;
-    for (Eigen::Index i = 0; i < ax.size(); ++i) {
-      const double viol = std::max(qp_.l(i) - ax(i), ax(i) - qp_.u(i));
+    for (Eigen::Index i = 0; i < A_rows_.rows(); ++i) {
+      const double ax = A_rows_.row(i).dot(r.x);
+      const double viol = std::max(qp_.l(i) - ax, ax - qp_.u(i));
       if (viol > v) {
         v = viol;
         worst = i;
@@ -385,7 +399,8 @@ MpcSolution RestrictedConstraintMpc::solve(const Eigen::VectorXd& x, bool warm) 
     warm_.clear();
   }
   const Eigen::Index m = sys_.input_dim();
-  s.input = lqr_.F * (x - target_.state) + target_.input + s.c.head(m);
+  s.input.noalias() = lqr_.F * xi_;
+  s.input += target_.input + s.c.head(m);
   return s;
 }
 

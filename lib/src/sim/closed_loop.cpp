@@ -135,7 +135,7 @@ ClosedLoopResult simulate_closed_loop(RestrictedConstraintMpc& mpc, const Eigen:
     s.k = k;
     s.x = x;
     s.y = sys.C() * x;
-    MpcSolution sol = mpc.solve(x);
+    const MpcSolution& sol = mpc.solve(x);
     s.status = sol.status;
     s.iterations = sol.qp.iterations;
     s.solve_time = sol.qp.solve_time;

@@ -14,13 +14,14 @@ using Matrix = Eigen::MatrixXd;
 using Vector = Eigen::VectorXd;
 
 // "A (3x2)" for messages.
-std::string describe_size(std::string_view name, const Eigen::MatrixXd& m);
+std::string describe_size(std::string_view name, const Eigen::Ref<const Eigen::MatrixXd>& m);
 
 // Throws InvalidValueError naming `name` and the first non-finite entry.
-void require_finite(std::string_view name, const Eigen::MatrixXd& m);
+void require_finite(std::string_view name, const Eigen::Ref<const Eigen::MatrixXd>& m);
 
 // Throws DimensionError unless m is rows x cols (a negative count is not checked).
-void require_size(std::string_view name, const Eigen::MatrixXd& m, Eigen::Index rows,
+// (Eigen::Ref: vectors and matrices bind without a copy, so the checks do not allocate.)
+void require_size(std::string_view name, const Eigen::Ref<const Eigen::MatrixXd>& m, Eigen::Index rows,
                   Eigen::Index cols);
 
 // Throws DimensionError unless m is square.

@@ -65,8 +65,10 @@ class RestrictedConstraintMpc {
                           const RestrictedMpcOptions& options,
                           std::optional<Equilibrium> target = std::nullopt);
 
-  // Solves the QP at x (warm-started from the previous active set when `warm`).
-  MpcSolution solve(const Eigen::VectorXd& x, bool warm = true);
+  // Solves the QP at x (warm-started from the previous active set when `warm`). The result
+  // lives in a preallocated workspace (valid until the next call): on the feasible path the
+  // step does not allocate (checked under EIGEN_RUNTIME_NO_MALLOC).
+  const MpcSolution& solve(const Eigen::VectorXd& x, bool warm = true);
   // The QP at x (for dumps and other solvers).
   QpProblem qp_at(const Eigen::VectorXd& x) const;
 
@@ -104,6 +106,9 @@ class RestrictedConstraintMpc {
   QpProblem qp_;
   DenseQpSolver solver_;
   std::vector<ActiveConstraint> warm_;
+  // Workspace of solve().
+  Eigen::VectorXd xi_, shift_, y_;
+  MpcSolution solution_;
 };
 
 }  // namespace tubempc
