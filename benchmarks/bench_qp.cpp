@@ -17,6 +17,9 @@
 #include "tubempc/mpc/is_mpc.hpp"
 #include "tubempc/qp/dense_qp_solver.hpp"
 #include "tubempc/qp/tridiagonal_qp.hpp"
+#include "tubempc/lqr/dare.hpp"
+#include "tubempc/mpc/restricted_mpc.hpp"
+#include "tubempc/sim/closed_loop.hpp"
 
 using namespace tubempc;
 using Clock = std::chrono::steady_clock;
@@ -134,6 +137,39 @@ void BM_DenseCholeskyOnly(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_DenseCholeskyOnly)->Arg(100)->Arg(200)->Unit(benchmark::kMicrosecond);
+// The LQR-pre-stabilised restricted MPC of Section 2.3 (dense Goldfarb-Idnani path): one
+// closed loop of 200 steps under the adversarial disturbance, each MPC step timed alone.
+void BM_RestrictedMpcStep(benchmark::State& state) {
+  const int N = static_cast<int>(state.range(0));
+  const bool warm = state.range(1) == 1;
+  Eigen::MatrixXd A(2, 2), B(2, 1), C(1, 2);
+  A << 1.1, 1, 0, 1.3;
+  B << 1, 1;
+  C << 1, 0;
+  const LtiSystem sys(A, B, C, Eigen::MatrixXd::Identity(2, 2), TimeDomain::kDiscrete, 1.0);
+  const LqrSolution lqr = solve_lqr(A, B, Eigen::MatrixXd::Identity(2, 2), Eigen::MatrixXd::Constant(1, 1, 0.01));
+  const Bounds Y{Eigen::VectorXd::Constant(1, 0.05), Eigen::VectorXd::Constant(1, 2.0)};
+  const Bounds U{Eigen::VectorXd::Constant(1, -1.0), Eigen::VectorXd::Constant(1, 1.0)};
+  RestrictedMpcOptions o;
+  o.horizon = N;
+  RestrictedConstraintMpc mpc(sys, lqr, Y, U, Bounds{}, Box::symmetric(2, 0.2), o);
+  std::vector<double> us;
+  int fails = 0;
+  for (auto _ : state) {
+    DisturbanceGenerator gen(Box::symmetric(2, 0.2), {DisturbanceKind::kAdversarial, 1, 0});
+    Eigen::VectorXd x = Eigen::Vector2d(1.0, -0.5);
+    for (int k = 0; k < 200; ++k) {
+      const auto t0 = Clock::now();
+      const MpcSolution& s = mpc.solve(x, warm);
+      us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+      if (s.status != MpcStatus::kOptimal) ++fails;
+      const Eigen::VectorXd u = s.input;
+      x = A * x + B * u + gen.next(k, sys, x, u, Y, Bounds{});
+    }
+  }
+  report(state, us, fails);
+}
+BENCHMARK(BM_RestrictedMpcStep)->ArgsProduct({{20, 50, 100}, {0, 1}})->ArgNames({"N", "warm"})->Unit(benchmark::kMillisecond);
 }  // namespace
 
 BENCHMARK_MAIN();
