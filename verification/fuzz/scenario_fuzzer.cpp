@@ -2,6 +2,7 @@
 // (tubempc::Error); anything else (another exception, a crash, a hang) is a finding.
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 
@@ -15,6 +16,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     (void)s;
   } catch (const tubempc::Error&) {
     // a typed rejection: fine
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "FAIL(untyped exception): %s\n", e.what());  // a finding
+    std::abort();
   }
   return 0;
 }
