@@ -286,8 +286,10 @@ const QpResult& DenseQpSolver::run(const std::vector<ActiveConstraint>* warm) {
   if (warm != nullptr && iter <= max_iter) {
     for (const ActiveConstraint& w : *warm) {
       if (w.kind == ActiveConstraint::Kind::kEquality || w.index < 0 || w.index >= mi) continue;
-      const int c = me + 2 * w.index + (w.kind == ActiveConstraint::Kind::kUpper ? 1 : 0);
-      if (is_active_[size_t(c)] || is_active_[size_t(c ^ 1)] || !std::isfinite(bound(c))) continue;
+      const int lower_side = me + 2 * w.index;
+      const int c = lower_side + (w.kind == ActiveConstraint::Kind::kUpper ? 1 : 0);
+      // Skip a row already in the working set on either side.
+      if (is_active_[size_t(lower_side)] || is_active_[size_t(lower_side + 1)] || !std::isfinite(bound(c))) continue;
       if (q_ >= n) break;
       make_active(c, true, false);
       if (iter > max_iter) break;
