@@ -20,6 +20,22 @@ ReachableSetSequence::ReachableSetSequence(Eigen::MatrixXd Phi, Eigen::MatrixXd 
   w_radius_ = W_.radius();
 }
 
+void ReachableSetSequence::extend_generators(int count) const {
+  const Eigen::Index p = D_.cols();
+  if (count <= computed_powers_) return;
+  if (powers_D_.cols() < count * p) {
+    const int capacity = std::max(count, 2 * computed_powers_ + 8);
+    Eigen::MatrixXd grown(state_dim(), capacity * p);
+    if (computed_powers_ > 0) grown.leftCols(computed_powers_ * p) = powers_D_.leftCols(computed_powers_ * p);
+    powers_D_.swap(grown);
+  }
+  for (int k = computed_powers_; k < count; ++k) {
+    if (k == 0) powers_D_.leftCols(p) = D_;
+    else powers_D_.middleCols(k * p, p).noalias() = Phi_ * powers_D_.middleCols((k - 1) * p, p);
+  }
+  computed_powers_ = count;
+}
+
 const std::vector<double>& ReachableSetSequence::support_sequence(const Eigen::VectorXd& a, int N) const {
   if (a.size() != state_dim()) {
     std::ostringstream os;
@@ -29,19 +45,21 @@ const std::vector<double>& ReachableSetSequence::support_sequence(const Eigen::V
   if (N < 0) throw InvalidValueError("ReachableSetSequence: N = " + std::to_string(N) + " < 0");
   std::vector<double> key(a.data(), a.data() + a.size());
   auto it = cache_.find(key);
-  if (it == cache_.end()) {
-    Entry e;
-    e.row = a.transpose();
-    e.prefix.push_back(0.0);
-    it = cache_.emplace(std::move(key), std::move(e)).first;
-  }
+  if (it == cache_.end()) it = cache_.emplace(std::move(key), Entry{{0.0}}).first;
   Entry& e = it->second;
-  while (static_cast<int>(e.prefix.size()) <= N) {
+  const int have = static_cast<int>(e.prefix.size()) - 1;  // prefix sums up to R_have
+  if (have >= N) return e.prefix;
+  extend_generators(N);
+  const Eigen::Index p = D_.cols();
+  e.prefix.reserve(size_t(N) + 1);
+  for (int k = have; k < N; ++k) {
     // h_{Phi^k D W}(a) = (a' Phi^k D) m + sum_i wbar_i |(a' Phi^k D)_i|
-    const Eigen::RowVectorXd rd = e.row * D_;
-    const double h = rd.dot(w_center_) + rd.cwiseAbs().dot(w_radius_.transpose());
+    double h = 0.0;
+    for (Eigen::Index i = 0; i < p; ++i) {
+      const double r = a.dot(powers_D_.col(k * p + i));
+      h += r * w_center_(i) + std::abs(r) * w_radius_(i);
+    }
     e.prefix.push_back(e.prefix.back() + h);
-    e.row = e.row * Phi_;
   }
   return e.prefix;
 }

@@ -26,7 +26,10 @@ class ReachableSetSequence {
 
   // h_{R_j}(a) = sum_{n<j} h_{DW}((Phi^n)' a); O(1) after the first query of (a, >= j).
   double support(const Eigen::VectorXd& a, int j) const;
-  // [h_{R_0}(a), ..., h_{R_N}(a)]; extends the cached prefix sums as needed, O(N (n^2 + n p)).
+  // [h_{R_0}(a), ..., h_{R_N}(a)]. The generators Phi^k D are computed once for all directions
+  // (O(n^2 p) per new k) and each direction's prefix sums cost O(n p) per step, so the
+  // restricted bounds of `rows` constraint rows over N steps cost O(N n p rows) plus the shared
+  // O(N n^2 p); repeated queries are O(1).
   const std::vector<double>& support_sequence(const Eigen::VectorXd& a, int N) const;
   // R_j as a zonotope with generators Phi^n D_i wbar_i (n < j) and centre sum Phi^n D m.
   Zonotope set(int j) const;
@@ -34,13 +37,15 @@ class ReachableSetSequence {
 
  private:
   struct Entry {
-    Eigen::RowVectorXd row;       // a' Phi^k for the next k to add
     std::vector<double> prefix;   // prefix[j] = h_{R_j}(a)
   };
+  void extend_generators(int count) const;  // Phi^k D for k < count
   Eigen::MatrixXd Phi_, D_;
   Box W_;
   Eigen::VectorXd w_center_, w_radius_;
   mutable std::map<std::vector<double>, Entry> cache_;
+  mutable Eigen::MatrixXd powers_D_;  // [D, Phi D, Phi^2 D, ...] (n x p*K), grown by doubling
+  mutable int computed_powers_ = 0;
 };
 
 // Per-row bounds lower_n <= M x <= upper_n restricted by M R_n, for n = 0..N:
