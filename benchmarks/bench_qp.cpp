@@ -13,6 +13,7 @@
 #include <memory>
 
 #include "tubempc/gait/footstep_plan.hpp"
+#include "tubempc/model/examples.hpp"
 #include "tubempc/model/lti_system.hpp"
 #include "tubempc/mpc/is_mpc.hpp"
 #include "tubempc/qp/dense_qp_solver.hpp"
@@ -142,11 +143,8 @@ BENCHMARK(BM_DenseCholeskyOnly)->Arg(100)->Arg(200)->Unit(benchmark::kMicrosecon
 void BM_RestrictedMpcStep(benchmark::State& state) {
   const int N = static_cast<int>(state.range(0));
   const bool warm = state.range(1) == 1;
-  Eigen::MatrixXd A(2, 2), B(2, 1), C(1, 2);
-  A << 1.1, 1, 0, 1.3;
-  B << 1, 1;
-  C << 1, 0;
-  const LtiSystem sys(A, B, C, Eigen::MatrixXd::Identity(2, 2), TimeDomain::kDiscrete, 1.0);
+  const LtiSystem sys = examples::section23_system();
+  const Eigen::MatrixXd &A = sys.A(), &B = sys.B();
   const LqrSolution lqr = solve_lqr(A, B, Eigen::MatrixXd::Identity(2, 2), Eigen::MatrixXd::Constant(1, 1, 0.01));
   const Bounds Y{Eigen::VectorXd::Constant(1, 0.05), Eigen::VectorXd::Constant(1, 2.0)};
   const Bounds U{Eigen::VectorXd::Constant(1, -1.0), Eigen::VectorXd::Constant(1, 1.0)};

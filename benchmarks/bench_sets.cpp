@@ -6,6 +6,7 @@
 #include "random_systems.hpp"
 #include "tubempc/exact/certificates.hpp"
 #include "tubempc/lqr/dare.hpp"
+#include "tubempc/model/examples.hpp"
 #include "tubempc/model/lti_system.hpp"
 #include "tubempc/sets/reachable_sets.hpp"
 
@@ -13,14 +14,9 @@ using namespace tubempc;
 
 namespace {
 struct Section23 {
-  Eigen::MatrixXd A{2, 2}, B{2, 1}, C{1, 2};
-  LqrSolution lqr;
-  Section23() {
-    A << 1.1, 1, 0, 1.3;
-    B << 1, 1;
-    C << 1, 0;
-    lqr = solve_lqr(A, B, Eigen::MatrixXd::Identity(2, 2), Eigen::MatrixXd::Constant(1, 1, 0.01));
-  }
+  LtiSystem sys = examples::section23_system();
+  const Eigen::MatrixXd& C = sys.C();
+  LqrSolution lqr = solve_lqr(sys.A(), sys.B(), Eigen::MatrixXd::Identity(2, 2), Eigen::MatrixXd::Constant(1, 1, 0.01));
 };
 }  // namespace
 

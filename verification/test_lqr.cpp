@@ -9,6 +9,7 @@
 #include "random_systems.hpp"
 #include "tubempc/common/checks.hpp"
 #include "tubempc/lqr/dare.hpp"
+#include "tubempc/model/examples.hpp"
 
 using namespace tubempc;
 
@@ -37,10 +38,8 @@ struct Weights {
 };
 // The paper's Section 2.3 pair with Q = I, R = 0.01.
 Weights section23() {
-  Weights w{Eigen::MatrixXd(2, 2), Eigen::MatrixXd(2, 1), Eigen::MatrixXd::Identity(2, 2), Eigen::MatrixXd::Constant(1, 1, 0.01)};
-  w.A << 1.1, 1, 0, 1.3;
-  w.B << 1, 1;
-  return w;
+  const LtiSystem sys = examples::section23_system();
+  return {sys.A(), sys.B(), Eigen::MatrixXd::Identity(2, 2), Eigen::MatrixXd::Constant(1, 1, 0.01)};
 }
 }  // namespace
 

@@ -44,16 +44,14 @@ TEST(QpNoMalloc, TheGuardIsArmed) {
 
 #include "tubempc/gait/footstep_plan.hpp"
 #include "tubempc/lqr/dare.hpp"
+#include "tubempc/model/examples.hpp"
 #include "tubempc/model/lti_system.hpp"
 #include "tubempc/mpc/is_mpc.hpp"
 #include "tubempc/mpc/restricted_mpc.hpp"
 
 TEST(MpcNoMalloc, RestrictedMpcStepDoesNotAllocate) {
-  Eigen::MatrixXd A(2, 2), B(2, 1), C(1, 2);
-  A << 1.1, 1, 0, 1.3;
-  B << 1, 1;
-  C << 1, 0;
-  const LtiSystem sys(A, B, C, Eigen::MatrixXd::Identity(2, 2), TimeDomain::kDiscrete, 1.0);
+  const LtiSystem sys = examples::section23_system();
+  const Eigen::MatrixXd &A = sys.A(), &B = sys.B();
   const LqrSolution lqr = solve_lqr(A, B, Eigen::MatrixXd::Identity(2, 2), Eigen::MatrixXd::Constant(1, 1, 0.01));
   const Bounds Y{Eigen::VectorXd::Constant(1, 0.05), Eigen::VectorXd::Constant(1, 2.0)};
   const Bounds U{Eigen::VectorXd::Constant(1, -1.0), Eigen::VectorXd::Constant(1, 1.0)};
