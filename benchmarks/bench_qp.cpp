@@ -19,6 +19,7 @@
 #include "tubempc/qp/dense_qp_solver.hpp"
 #include "tubempc/qp/tridiagonal_qp.hpp"
 #include "tubempc/lqr/dare.hpp"
+#include "tubempc/mpc/examples.hpp"
 #include "tubempc/mpc/restricted_mpc.hpp"
 #include "tubempc/sim/closed_loop.hpp"
 
@@ -143,14 +144,10 @@ BENCHMARK(BM_DenseCholeskyOnly)->Arg(100)->Arg(200)->Unit(benchmark::kMicrosecon
 void BM_RestrictedMpcStep(benchmark::State& state) {
   const int N = static_cast<int>(state.range(0));
   const bool warm = state.range(1) == 1;
-  const LtiSystem sys = examples::section23_system();
+  RestrictedConstraintMpc mpc = examples::section23_mpc(N);
+  const LtiSystem& sys = mpc.system();
   const Eigen::MatrixXd &A = sys.A(), &B = sys.B();
-  const LqrSolution lqr = solve_lqr(A, B, Eigen::MatrixXd::Identity(2, 2), Eigen::MatrixXd::Constant(1, 1, 0.01));
   const Bounds Y{Eigen::VectorXd::Constant(1, 0.05), Eigen::VectorXd::Constant(1, 2.0)};
-  const Bounds U{Eigen::VectorXd::Constant(1, -1.0), Eigen::VectorXd::Constant(1, 1.0)};
-  RestrictedMpcOptions o;
-  o.horizon = N;
-  RestrictedConstraintMpc mpc(sys, lqr, Y, U, Bounds{}, Box::symmetric(2, 0.2), o);
   std::vector<double> us;
   int fails = 0;
   for (auto _ : state) {

@@ -47,17 +47,12 @@ TEST(QpNoMalloc, TheGuardIsArmed) {
 #include "tubempc/model/examples.hpp"
 #include "tubempc/model/lti_system.hpp"
 #include "tubempc/mpc/is_mpc.hpp"
+#include "tubempc/mpc/examples.hpp"
 #include "tubempc/mpc/restricted_mpc.hpp"
 
 TEST(MpcNoMalloc, RestrictedMpcStepDoesNotAllocate) {
-  const LtiSystem sys = examples::section23_system();
-  const Eigen::MatrixXd &A = sys.A(), &B = sys.B();
-  const LqrSolution lqr = solve_lqr(A, B, Eigen::MatrixXd::Identity(2, 2), Eigen::MatrixXd::Constant(1, 1, 0.01));
-  const Bounds Y{Eigen::VectorXd::Constant(1, 0.05), Eigen::VectorXd::Constant(1, 2.0)};
-  const Bounds U{Eigen::VectorXd::Constant(1, -1.0), Eigen::VectorXd::Constant(1, 1.0)};
-  RestrictedMpcOptions o;
-  o.horizon = 20;
-  RestrictedConstraintMpc mpc(sys, lqr, Y, U, Bounds{}, Box::symmetric(2, 0.2), o);
+  RestrictedConstraintMpc mpc = examples::section23_mpc(20);
+  const Eigen::MatrixXd &A = mpc.system().A(), &B = mpc.system().B();
   Eigen::VectorXd x = Eigen::Vector2d(1.0, -0.5), next(2);
   const Eigen::VectorXd w = Eigen::Vector2d(-0.2, 0.2);
   int optimal = 0;

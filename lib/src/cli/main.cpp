@@ -199,10 +199,7 @@ int main(int argc, char** argv) {
     }
     if (*qps) return cmd_qp_solve(qp_file, solver);
     if (*walkq) return cmd_walk_qps(out_dir, horizon, delta, beta, com_height, tail);
-  } catch (const ScenarioError& e) {
-    std::cerr << "tubempc: error: " << e.what() << "\n";
-    return 2;
-  } catch (const tubempc::Error& e) {
+  } catch (const tubempc::Error& e) {  // bad input, including ScenarioError
     std::cerr << "tubempc: error: " << e.what() << "\n";
     return 2;
   } catch (const IoError& e) {

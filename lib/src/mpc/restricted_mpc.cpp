@@ -262,25 +262,24 @@ void RestrictedConstraintMpc::build_rows() {
         throw DegenerateSetError(os.str());
       }
     }
+    // G Phi^j for j = 0..jmax+1, shared by the searches below and the final rows.
+    std::vector<Eigen::MatrixXd> GPhi{Gm};
+    for (int j = 1; j <= jmax + 1; ++j) GPhi.push_back(GPhi.back() * lqr_.Phi);
     // Gilbert-Tan for the constant right side ginf: smallest t' with O'_{t'} = O'_{t'+1}.
     auto stacked = [&](int t, const Eigen::VectorXd* rhs_const, Eigen::MatrixXd* A, Eigen::VectorXd* b) {
       A->resize((t + 1) * rows, n);
       b->resize((t + 1) * rows);
-      Eigen::MatrixXd P = Eigen::MatrixXd::Identity(n, n);
       for (int j = 0; j <= t; ++j) {
-        A->middleRows(j * rows, rows) = Gm * P;
+        A->middleRows(j * rows, rows) = GPhi[size_t(j)];
         for (Eigen::Index r = 0; r < rows; ++r) {
           const auto [kind, idx] = which[size_t(r)];
           (*b)(j * rows + r) = rhs_const ? (*rhs_const)(r) : limit(kind, idx, sign[size_t(r)], j);
         }
-        P = lqr_.Phi * P;
       }
     };
     auto implied = [&](const Eigen::MatrixXd& A, const Eigen::VectorXd& b, int j) {
-      Eigen::MatrixXd P = Eigen::MatrixXd::Identity(n, n);
-      for (int k = 0; k < j; ++k) P = lqr_.Phi * P;
       for (Eigen::Index r = 0; r < rows; ++r) {
-        const LpResult lp = maximize_linear(A, b, (Gm.row(r) * P).transpose());
+        const LpResult lp = maximize_linear(A, b, GPhi[size_t(j)].row(r).transpose());
         if (lp.status != LpStatus::kOptimal || lp.value > ginf(r) + 1e-12 * std::max(1.0, ginf(r))) return false;
       }
       return true;
@@ -319,14 +318,12 @@ void RestrictedConstraintMpc::build_rows() {
     }
     // x_N = T_N x0 + S_N c.
     const Eigen::MatrixXd SN = S_.bottomRows(n), TN = T_.bottomRows(n);
-    Eigen::MatrixXd P = Eigen::MatrixXd::Identity(n, n);
     for (int j = 0; j <= terminal_index_; ++j) {
-      const Eigen::MatrixXd GP = Gm * P;
+      const Eigen::MatrixXd& GP = GPhi[size_t(j)];
       for (Eigen::Index r = 0; r < rows; ++r) {
         const auto [kind, idx] = which[size_t(r)];
         add(GP.row(r) * SN, GP.row(r) * TN, -kInf, limit(kind, idx, sign[size_t(r)], j));
       }
-      P = lqr_.Phi * P;
     }
   }
   const Eigen::Index rcount = static_cast<Eigen::Index>(arows.size());
