@@ -146,3 +146,20 @@ TEST(RestrictedMpc, BadInputIsReportedNotCrashed) {
     EXPECT_NE(std::string(e.what()).find("prediction step"), std::string::npos) << e.what();
   }
 }
+
+TEST(ClosedLoop, StateConstraintsAreCountedOnTheTrueSystem) {
+  Scenario s = section23();
+  // x2 <= -0.4 is violated at x0 = [1, -0.5] + one step of any input: the summary must see it.
+  s.state = Bounds{Eigen::Vector2d(-10, -10), Eigen::Vector2d(10, -0.4)};
+  RestrictedConstraintMpc mpc = scenario_mpc(s, false);
+  DisturbanceGenerator gen(s.disturbance, {DisturbanceKind::kZero, 1, 0});
+  const ClosedLoopResult r = simulate_closed_loop(mpc, s.x0, 20, gen);
+  EXPECT_GT(r.summary.state_violations, 0);
+  EXPECT_LT(r.summary.worst_state_margin, 0.0);
+  // Without state constraints the margin stays unbounded and nothing is counted.
+  RestrictedConstraintMpc free = scenario_mpc(section23(), false);
+  DisturbanceGenerator gen2(s.disturbance, {DisturbanceKind::kZero, 1, 0});
+  const ClosedLoopResult r2 = simulate_closed_loop(free, s.x0, 20, gen2);
+  EXPECT_EQ(r2.summary.state_violations, 0);
+  EXPECT_TRUE(std::isinf(r2.summary.worst_state_margin));
+}

@@ -126,6 +126,7 @@ ClosedLoopResult simulate_closed_loop(RestrictedConstraintMpc& mpc, const Eigen:
   // The original (unrestricted) constraints, for the margins of the true system.
   const Bounds Y{mpc.output_bounds().lower.row(0).transpose(), mpc.output_bounds().upper.row(0).transpose()};
   const Bounds U{mpc.input_bounds().lower.row(0).transpose(), mpc.input_bounds().upper.row(0).transpose()};
+  const Bounds X{mpc.state_bounds().lower.row(0).transpose(), mpc.state_bounds().upper.row(0).transpose()};
   ClosedLoopResult res;
   ClosedLoopSummary& sum = res.summary;
   sum.worst_output_margin = sum.worst_input_margin = sum.worst_state_margin = std::numeric_limits<double>::infinity();
@@ -157,8 +158,10 @@ ClosedLoopResult simulate_closed_loop(RestrictedConstraintMpc& mpc, const Eigen:
     s.u = mpc.lqr().F * (x - mpc.target().state) + mpc.target().input + s.c0;
     s.output_margin = bounds_margin(Y, s.y);
     s.input_margin = bounds_margin(U, s.u);
-    const Bounds X{};
+    const double state_margin = bounds_margin(X, x);
     s.w = disturbance.next(k, sys, x, s.u, Y, X);
+    sum.worst_state_margin = std::min(sum.worst_state_margin, state_margin);
+    if (state_margin < -1e-9) ++sum.state_violations;
     sum.worst_output_margin = std::min(sum.worst_output_margin, s.output_margin);
     sum.worst_input_margin = std::min(sum.worst_input_margin, s.input_margin);
     if (s.output_margin < -1e-9) ++sum.output_violations;

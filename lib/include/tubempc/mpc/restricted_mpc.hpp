@@ -80,6 +80,7 @@ class RestrictedConstraintMpc {
   // Restricted bounds per prediction step n = 0..N (rows), in the original coordinates.
   const RestrictedBounds& output_bounds() const { return output_bounds_; }
   const RestrictedBounds& input_bounds() const { return input_bounds_; }
+  const RestrictedBounds& state_bounds() const { return state_bounds_; }  // +-inf rows if none
   // Gilbert-Tan determination index t* of the terminal tail (-1 when off).
   int terminal_index() const { return terminal_index_; }
   const LqrSolution& lqr() const { return lqr_; }
