@@ -5,6 +5,8 @@ include(GNUInstallDirs)
 
 set(TUBEMPC_CORE_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/common/checks.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/common/resources.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/io/process.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/model/lti_system.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/lqr/dare.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/sets/linear_program.cpp
@@ -27,7 +29,7 @@ set_target_properties(tubempc_core PROPERTIES EXPORT_NAME core OUTPUT_NAME tubem
 target_include_directories(tubempc_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(tubempc_core PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:tubempc_warnings>)
+target_link_libraries(tubempc_core PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:tubempc_warnings>)
 target_compile_features(tubempc_core PUBLIC cxx_std_20)
 
 add_library(tubempc_exact
@@ -47,7 +49,7 @@ add_library(tubempc_io
 )
 add_library(tubempc::io ALIAS tubempc_io)
 set_target_properties(tubempc_io PROPERTIES EXPORT_NAME io OUTPUT_NAME tubempc_io POSITION_INDEPENDENT_CODE ON)
-target_link_libraries(tubempc_io PUBLIC tubempc_core PRIVATE yaml-cpp $<BUILD_INTERFACE:tubempc_warnings>)
+target_link_libraries(tubempc_io PUBLIC tubempc_core PRIVATE yaml-cpp $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:tubempc_warnings>)
 
 # The embedded default scenarios (the README's main job needs no file).
 file(READ ${PROJECT_SOURCE_DIR}/datasets/scenarios/section2_3.yaml SECTION23_YAML)
@@ -62,8 +64,12 @@ target_link_libraries(tubempc_report PUBLIC tubempc_io PRIVATE $<BUILD_INTERFACE
 
 if(TUBEMPC_BUILD_CLI)
   find_package(CLI11 REQUIRED)
+  # The argument parser alone (also driven by the command-line fuzz target).
+  add_library(tubempc_cli_parse STATIC src/cli/command_line.cpp)
+  target_include_directories(tubempc_cli_parse PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/cli)
+  target_link_libraries(tubempc_cli_parse PUBLIC CLI11::CLI11 PRIVATE tubempc_warnings)
   add_executable(tubempc src/cli/main.cpp)
-  target_link_libraries(tubempc PRIVATE tubempc_report tubempc_io tubempc_exact CLI11::CLI11 tubempc_warnings)
+  target_link_libraries(tubempc PRIVATE tubempc_cli_parse tubempc_report tubempc_io tubempc_exact tubempc_warnings)
   set_target_properties(tubempc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
   install(TARGETS tubempc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()

@@ -42,7 +42,7 @@ add_library(tubempc_core_nomalloc STATIC ${TUBEMPC_CORE_SOURCES})
 target_include_directories(tubempc_core_nomalloc PUBLIC ${PROJECT_SOURCE_DIR}/lib/include)
 target_compile_definitions(tubempc_core_nomalloc PUBLIC EIGEN_RUNTIME_NO_MALLOC)
 target_compile_options(tubempc_core_nomalloc PUBLIC -UNDEBUG)
-target_link_libraries(tubempc_core_nomalloc PUBLIC Eigen3::Eigen)
+target_link_libraries(tubempc_core_nomalloc PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
 add_executable(test_qp_no_malloc test_qp_no_malloc.cpp)
 target_link_libraries(test_qp_no_malloc PRIVATE tubempc_core_nomalloc GTest::gtest_main tubempc_warnings)
 add_test(NAME test_qp_no_malloc COMMAND test_qp_no_malloc)
@@ -59,13 +59,28 @@ if(TUBEMPC_BUILD_CLI)
   set_tests_properties(cli PROPERTIES LABELS "ci")
 endif()
 
-# libFuzzer on the scenario parser (clang): a few seconds in CI, ten minutes nightly.
+# libFuzzer targets (clang): built with the project as an external clang build, run for a few
+# seconds each in CI and ten minutes each nightly.
 find_program(TUBEMPC_CLANGXX clang++)
 if(TUBEMPC_CLANGXX)
-  add_test(NAME fuzz_scenario_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzer.sh ${PROJECT_SOURCE_DIR}
-           ${CMAKE_CURRENT_BINARY_DIR}/fuzz_work 5)
-  set_tests_properties(fuzz_scenario_smoke PROPERTIES LABELS "ci" TIMEOUT 900)
-  add_test(NAME fuzz_scenario COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzer.sh ${PROJECT_SOURCE_DIR}
-           ${CMAKE_CURRENT_BINARY_DIR}/fuzz_work_nightly 600)
-  set_tests_properties(fuzz_scenario PROPERTIES LABELS "nightly" TIMEOUT 1800)
+  include(ExternalProject)
+  set(fuzz_bin ${CMAKE_CURRENT_BINARY_DIR}/fuzz_build)
+  ExternalProject_Add(tubempc_fuzzers
+    SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/fuzz
+    BINARY_DIR ${fuzz_bin}
+    CMAKE_ARGS -DCMAKE_CXX_COMPILER=${TUBEMPC_CLANGXX} -DCMAKE_BUILD_TYPE=None
+               -DTUBEMPC_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+    INSTALL_COMMAND ""
+    BUILD_ALWAYS ON)
+  set(fuzz_seeds_scenario ${PROJECT_SOURCE_DIR}/datasets/scenarios/section2_3.yaml)
+  set(fuzz_seeds_qp_json ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds/qp_small.json)
+  set(fuzz_seeds_cli ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds/cli_run ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds/cli_qp)
+  foreach(target scenario qp_json cli)
+    add_test(NAME fuzz_${target}_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzer.sh ${fuzz_bin}/${target}_fuzzer
+             ${CMAKE_CURRENT_BINARY_DIR}/fuzz_work_${target} 5 ${fuzz_seeds_${target}})
+    set_tests_properties(fuzz_${target}_smoke PROPERTIES LABELS "ci" TIMEOUT 120)
+    add_test(NAME fuzz_${target} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzer.sh ${fuzz_bin}/${target}_fuzzer
+             ${CMAKE_CURRENT_BINARY_DIR}/fuzz_work_${target}_nightly 600 ${fuzz_seeds_${target}})
+    set_tests_properties(fuzz_${target} PROPERTIES LABELS "nightly" TIMEOUT 1800)
+  endforeach()
 endif()

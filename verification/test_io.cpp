@@ -95,7 +95,7 @@ TEST(QpFile, RoundTripIsExact) {
     EXPECT_EQ(back.u, qp.u);
   }
   try {
-    qp_from_json(R"({"format": "tubempc-qp", "n": 2, "H": [[1, 0], [0, 1]], "f": [1, x]})");
+    qp_from_json(R"({"format": "tubempc-qp", "version": 1, "n": 2, "H": [[1, 0], [0, 1]], "f": [1, "x"]})");
     FAIL();
   } catch (const ScenarioError& e) {
     EXPECT_NE(std::string(e.what()).find("qp.f[1]"), std::string::npos) << e.what();
@@ -110,6 +110,6 @@ TEST(Files, AtomicWriteReplacesWholeAndLeavesNoTemporary) {
   int entries = 0;
   for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++entries;
   EXPECT_EQ(entries, 1);
-  EXPECT_THROW(read_file(dir / "missing.txt"), IoError);
+  EXPECT_THROW(read_file(dir / "missing.txt"), InputFileError);
   std::filesystem::remove_all(dir);
 }

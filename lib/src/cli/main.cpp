@@ -1,20 +1,23 @@
 // The tubempc program: subcommands only parse their arguments and dispatch to the library.
-// Bad input: one line "tubempc: error: ..." on stderr and exit code 2; other failures exit 1.
-#include <CLI/CLI.hpp>
+// Bad input (arguments, files, values, limits): one line "tubempc: error: ..." on stderr and
+// exit code 2; an output that cannot be written: exit 1. Outputs appear all together or not at
+// all (OutputDirectory).
+#include <signal.h>
 
 #include <cmath>
-
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
+#include "command_line.hpp"
 #include "tubempc/common/errors.hpp"
 #include "tubempc/exact/qp_oracle.hpp"
 #include "tubempc/gait/footstep_plan.hpp"
-#include "tubempc/model/lti_system.hpp"
-#include "tubempc/mpc/is_mpc.hpp"
 #include "tubempc/io/files.hpp"
 #include "tubempc/io/scenario.hpp"
+#include "tubempc/model/lti_system.hpp"
+#include "tubempc/mpc/is_mpc.hpp"
 #include "tubempc/qp/dense_qp_solver.hpp"
 #include "tubempc/report/reproduce.hpp"
 #include "tubempc/sets/reachable_sets.hpp"
@@ -25,8 +28,16 @@ namespace fs = std::filesystem;
 
 namespace {
 
-int cmd_sets(const std::string& file) {
-  const Scenario s = load_scenario(file);
+constexpr std::uint64_t kMiB = std::uint64_t(1) << 20;
+
+Scenario load(const cli::Command& c) {
+  Scenario s = load_scenario(c.scenario, c.max_input_mb * kMiB);
+  s.mpc.max_memory_bytes = c.max_memory_mb * kMiB;
+  return s;
+}
+
+int cmd_sets(const cli::Command& c) {
+  const Scenario s = load(c);
   RestrictedConstraintMpc mpc = scenario_mpc(s, true, false);
   const RestrictedBounds& y = mpc.output_bounds();
   const RestrictedBounds& u = mpc.input_bounds();
@@ -52,162 +63,173 @@ int cmd_sets(const std::string& file) {
     }
     t.rows.push_back(r);
   }
-  std::cout << t.to_string();
   const LqrSolution& l = mpc.lqr();
   const RinfApproximation F = approximate_minimal_rpi(l.Phi, s.system.D(), s.disturbance, {s.rinf_epsilon});
-  std::cout << "# rinf: s = " << F.s << ", alpha = " << format_double(F.alpha) << ", epsilon = " << format_double(F.epsilon)
-            << ", eta = " << format_double(F.eta) << ", rho(Phi) = " << format_double(l.spectral_radius) << "\n";
+  std::ostringstream os;
+  os << t.to_string();
+  os << "# rinf: s = " << F.s << ", alpha = " << format_double(F.alpha) << ", epsilon = " << format_double(F.epsilon)
+     << ", eta = " << format_double(F.eta) << ", rho(Phi) = " << format_double(l.spectral_radius) << "\n";
+  auto limit = [&](const char* name, Eigen::Index i, double lo, double hi) {
+    os << "# limit " << name << i << ": ";
+    if (lo > hi) os << "empty (lower " << format_double(lo) << " > upper " << format_double(hi) << ")\n";
+    else os << "[" << format_double(lo) << ", " << format_double(hi) << "]\n";
+  };
   for (Eigen::Index i = 0; i < s.system.output_dim() && !s.output.empty(); ++i) {
-    const Eigen::VectorXd c = s.system.C().row(i).transpose();
-    std::cout << "# limit y" << i << ": [" << format_double(s.output.lower(i) + F.set.support(-c)) << ", "
-              << format_double(s.output.upper(i) - F.set.support(c)) << "]\n";
+    const Eigen::VectorXd a = s.system.C().row(i).transpose();
+    limit("y", i, s.output.lower(i) + F.set.support(-a), s.output.upper(i) - F.set.support(a));
   }
   for (Eigen::Index i = 0; i < s.system.input_dim() && !s.input.empty(); ++i) {
-    const Eigen::VectorXd f = l.F.row(i).transpose();
-    std::cout << "# limit u" << i << ": [" << format_double(s.input.lower(i) + F.set.support(-f)) << ", "
-              << format_double(s.input.upper(i) - F.set.support(f)) << "]\n";
+    const Eigen::VectorXd a = l.F.row(i).transpose();
+    limit("u", i, s.input.lower(i) + F.set.support(-a), s.input.upper(i) - F.set.support(a));
   }
+  std::cout << os.str();
   return 0;
 }
 
-int cmd_run(const std::string& file, const fs::path& out, bool nominal, bool terminal, const std::string& disturbance,
-            int steps, const std::string& dump_dir) {
-  Scenario s = load_scenario(file);
-  if (!disturbance.empty()) s.simulation_disturbance.kind = parse_disturbance_kind(disturbance);
-  if (steps >= 0) s.steps = steps;
-  RestrictedConstraintMpc mpc = scenario_mpc(s, nominal ? std::optional<bool>(false) : std::nullopt,
-                                             terminal ? std::optional<bool>(true) : std::nullopt);
+int cmd_run(const cli::Command& c) {
+  Scenario s = load(c);
+  if (!c.disturbance.empty()) s.simulation_disturbance.kind = parse_disturbance_kind(c.disturbance);
+  if (c.steps >= 0) s.steps = int(std::min<long>(c.steps, 1000000000L));
+  if (s.steps < 1) throw InvalidValueError("simulation.steps: " + std::to_string(s.steps) + " steps; a run needs at least 1");
+  if (s.steps > c.max_steps) {
+    throw ResourceLimitError((c.steps >= 0 ? "--steps" : "simulation.steps") + std::string(": ") + std::to_string(s.steps) +
+                             " steps, above the limit of " + std::to_string(c.max_steps) + " (--max-steps)");
+  }
+  // Every output folder is checked before any work, and all appear together at the end.
+  OutputDirectory out(c.out_dir, "-o");
+  std::optional<OutputDirectory> dump;
+  if (!c.dump_dir.empty()) dump.emplace(c.dump_dir, "--dump-qp");
+  RestrictedConstraintMpc mpc = scenario_mpc(s, c.nominal ? std::optional<bool>(false) : std::nullopt,
+                                             c.terminal ? std::optional<bool>(true) : std::nullopt);
+  // The log keeps x, y, u, c_0, w and five numbers per step; the CSV about 25 bytes a number.
+  const double per_step = double(s.system.state_dim() + s.system.output_dim() + 2 * s.system.input_dim() +
+                                 s.system.disturbance_dim() + 6);
+  check_memory_estimate("simulation.steps = " + std::to_string(s.steps) + " (the trajectory log and its CSV)",
+                        per_step * (8.0 + 25.0) * s.steps + 200.0 * s.steps, s.mpc.max_memory_bytes);
   DisturbanceGenerator gen(s.disturbance, s.simulation_disturbance);
   const ClosedLoopResult r = simulate_closed_loop(mpc, s.x0, s.steps, gen);
-  if (!dump_dir.empty()) {
-    for (const auto& step : r.log) {
-      write_file_atomic(fs::path(dump_dir) / ("qp_" + std::to_string(step.k) + ".json"), qp_to_json(mpc.qp_at(step.x)));
-    }
+  if (dump) {
+    for (const auto& step : r.log) dump->write("qp_" + std::to_string(step.k) + ".json", qp_to_json(mpc.qp_at(step.x)));
   }
-  write_file_atomic(out / "trajectory.csv", r.to_csv().to_string());
-  write_file_atomic(out / "summary.json", r.summary.to_json());
-  std::cout << "wrote " << (out / "trajectory.csv").string() << " and " << (out / "summary.json").string() << ": "
-            << r.summary.output_violations << " output and " << r.summary.input_violations << " input violations, "
+  out.write("trajectory.csv", r.to_csv().to_string());
+  out.write("summary.json", r.summary.to_json());
+  if (dump) dump->commit();
+  out.commit();
+  std::cout << "wrote " << (out.target() / "trajectory.csv").string() << " and " << (out.target() / "summary.json").string()
+            << ": " << r.summary.output_violations << " output and " << r.summary.input_violations << " input violations, "
             << r.summary.infeasible_steps << " infeasible QPs in " << r.summary.steps << " steps\n";
-  if (r.summary.infeasible_initial_state) {
-    std::cout << "infeasible initial state: " << r.summary.first_infeasibility << "\n";
-  }
+  if (r.summary.infeasible_initial_state) std::cout << "infeasible initial state: " << r.summary.first_infeasibility << "\n";
   return 0;
 }
 
-int cmd_qp_solve(const std::string& file, const std::string& solver) {
-  const QpProblem qp = qp_from_json(read_file(file));
+int cmd_qp_solve(const cli::Command& c) {
+  std::string text;
+  try {
+    text = read_file(c.qp_file, c.max_input_mb * kMiB);
+  } catch (const InputFileError& e) {
+    throw ScenarioError(std::string("QP file ") + e.what());
+  }
+  const QpProblem qp = qp_from_json(text);
   Eigen::IOFormat fmt(Eigen::FullPrecision, Eigen::DontAlignCols, ", ", ", ", "", "", "[", "]");
-  if (solver == "exact") {
+  if (c.solver == "exact") {
     const ExactQpSolution ex = solve_qp_exact(qp);
     std::cout << "status: " << to_string(ex.status) << "\nobjective: " << format_double(ex.objective)
               << "\nobjective_exact: " << ex.objective_exact << "\n";
+    if (!ex.message.empty()) std::cout << "message: " << ex.message << "\n";
     if (ex.status == QpStatus::kOptimal) std::cout << "x: " << ex.x.transpose().format(fmt) << "\n";
     return 0;
   }
-  DenseQpSolver s;
+  QpSettings settings;
+  settings.max_memory_bytes = c.max_memory_mb * kMiB;
+  DenseQpSolver s(settings);
   s.setup(qp);
   const QpResult& r = s.solve();
   std::cout << "status: " << to_string(r.status) << "\nobjective: " << format_double(r.objective)
             << "\niterations: " << r.iterations << "\nprimal_residual: " << format_double(r.primal_residual)
             << "\ndual_residual: " << format_double(r.dual_residual) << "\nactive: " << r.active_set.size()
             << "\nsolve_time_us: " << r.solve_time * 1e6 << "\n";
+  if (!r.message.empty()) std::cout << "message: " << r.message << "\n";
   if (r.status == QpStatus::kOptimal) std::cout << "x: " << r.x.transpose().format(fmt) << "\n";
   return 0;
 }
 
-int cmd_walk_qps(const fs::path& out, int horizon, double delta, double beta, double com_height, const std::string& tail) {
+int cmd_walk_qps(const cli::Command& c) {
+  OutputDirectory out(c.out_dir, "-o");
   const FootstepPlan plan = straight_walk();
-  const Eigen::Index K = static_cast<Eigen::Index>(std::ceil(plan.duration() / delta)) + 1;
+  const Eigen::Index K = static_cast<Eigen::Index>(std::ceil(plan.duration() / c.delta)) + 1;
   IsMpcOptions o;
-  o.omega = lip_omega(9.81, com_height);
-  o.delta = delta;
-  o.horizon = horizon;
+  o.omega = lip_omega(9.81, c.com_height);
+  o.delta = c.delta;
+  o.horizon = c.horizon;
   o.input_weight = 10.0;
-  o.zmp_tracking_weight = beta;
-  o.tail = tail == "truncated" ? IsMpcTail::kTruncated : tail == "periodic" ? IsMpcTail::kPeriodic : IsMpcTail::kAnticipative;
-  const IsMpcQp qp(o, sample_zmp_bounds(plan, delta, K));
+  o.zmp_tracking_weight = c.beta;
+  o.tail = c.tail == "truncated" ? IsMpcTail::kTruncated : c.tail == "periodic" ? IsMpcTail::kPeriodic : IsMpcTail::kAnticipative;
+  // Each dense QP file holds about (N^2 + 3 N) numbers of ~25 bytes.
+  const double N = c.horizon;
+  check_memory_estimate("--horizon " + std::to_string(c.horizon) + " --delta " + format_double(c.delta) + " (" +
+                            std::to_string(K) + " QP files on disk)",
+                        double(K) * (N * N + 3 * N) * 25.0, std::uint64_t(c.max_memory_mb) * kMiB);
+  const IsMpcQp qp(o, sample_zmp_bounds(plan, c.delta, K));
   const IsMpcWalk walk = simulate_is_mpc_nominal(qp, Eigen::Vector3d::Zero(), K - 1);
   CsvTable t;
   t.header = {"k", "x_c", "xdot_c", "x_z", "status", "iterations", "solve_time_us", "cost"};
   for (Eigen::Index k = 0; k + 1 < static_cast<Eigen::Index>(walk.states.size()); ++k) {
     const Eigen::Vector3d& x = walk.states[size_t(k)];
-    write_file_atomic(out / ("qp_" + std::to_string(k) + ".json"), qp_to_json(qp.dense(x, k)));
+    out.write("qp_" + std::to_string(k) + ".json", qp_to_json(qp.dense(x, k)));
     const auto& st = walk.steps[size_t(k)];
     t.rows.push_back({double(k), x(0), x(1), x(2), double(static_cast<int>(st.status)), double(st.iterations),
                       st.solve_time * 1e6, st.cost});
   }
-  write_file_atomic(out / "walk.csv", t.to_string());
-  std::cout << "wrote " << walk.steps.size() << " IS-MPC QPs and walk.csv to " << out.string() << "\n";
+  out.write("walk.csv", t.to_string());
+  out.commit();
+  std::cout << "wrote " << walk.steps.size() << " IS-MPC QPs and walk.csv to " << out.target().string() << "\n";
   return 0;
+}
+
+int fail(const std::string& message, int code) {
+  std::string line = message;
+  for (char& ch : line) {
+    if (ch == '\n' || ch == '\r') ch = ' ';
+  }
+  std::cerr << "tubempc: error: " << line << "\n";
+  return code;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"tubempc: robust MPC by constraint restriction (tube MPC)"};
-  app.require_subcommand(1);
-  std::string scenario, out_dir, disturbance, dump_dir, qp_file, solver = "dense", only;
-  bool nominal = false, terminal = false, no_figures = false;
-  int steps = -1;
-
-  auto* sets = app.add_subcommand("sets", "restricted output/input bounds per prediction step (CSV) and the R_inf summary");
-  sets->add_option("scenario", scenario, "scenario YAML")->required();
-
-  auto* run = app.add_subcommand("run", "simulate the closed loop; writes DIR/trajectory.csv and DIR/summary.json");
-  run->add_option("scenario", scenario, "scenario YAML")->required();
-  run->add_option("-o,--output", out_dir, "output folder")->required();
-  run->add_flag("--nominal", nominal, "no restriction (the nominal MPC)");
-  run->add_flag("--terminal", terminal, "impose the terminal tail (Gilbert-Tan)");
-  run->add_option("--disturbance", disturbance, "zero | constant | alternating | random | adversarial");
-  run->add_option("--steps", steps, "number of steps (default: the scenario's)");
-  run->add_option("--dump-qp", dump_dir, "write every step's QP as JSON into this folder");
-
-  auto* rep = app.add_subcommand("reproduce", "the paper's experiments on the embedded scenarios, figures and report.md");
-  out_dir = "reports/paper";
-  rep->add_option("-o,--output", out_dir, "output folder (default reports/paper)");
-  rep->add_option("--section", only, "only this section (e.g. section2)");
-  rep->add_flag("--no-figures", no_figures, "write CSV and gnuplot scripts but do not run gnuplot");
-
-  auto* qps = app.add_subcommand("qp-solve", "re-solve a QP file (format: datasets/README.md)");
-  qps->add_option("file", qp_file, "QP JSON file")->required();
-  qps->add_option("--solver", solver, "dense (Goldfarb-Idnani) or exact (CGAL rationals)")->check(CLI::IsMember({"dense", "exact"}));
-
-  auto* walkq = app.add_subcommand("walk-qps", "dump the receding-horizon IS-MPC QPs along the straight walk (the QP benchmark's problems)");
-  int horizon = 100;
-  double delta = 0.01, beta = 100.0, com_height = 0.8;
-  std::string tail = "anticipative";
-  walkq->add_option("-o,--output", out_dir, "output folder")->required();
-  walkq->add_option("--horizon", horizon, "N (default 100)")->check(CLI::Range(1, 100000));
-  walkq->add_option("--delta", delta, "sampling time in s (default 0.01)")->check(CLI::PositiveNumber);
-  walkq->add_option("--tracking", beta, "ZMP tracking weight beta (default 100; 0: the paper's cost)")->check(CLI::NonNegativeNumber);
-  walkq->add_option("--com-height", com_height, "h_CoM in m (default 0.8)")->check(CLI::PositiveNumber);
-  walkq->add_option("--tail", tail, "anticipative | periodic | truncated")->check(CLI::IsMember({"anticipative", "periodic", "truncated"}));
-
+  // A write beyond a file-size limit fails with EFBIG (an IoError) instead of killing the
+  // process, so that the staging folder is removed.
+  ::signal(SIGXFSZ, SIG_IGN);
+  cli::Command c;
   try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
-  try {
-    if (*sets) return cmd_sets(scenario);
-    if (*run) return cmd_run(scenario, out_dir, nominal, terminal, disturbance, steps, dump_dir);
-    if (*rep) {
-      reproduce(out_dir, only, !no_figures);
-      std::cout << "wrote " << (fs::path(out_dir) / "report.md").string() << "\n";
+    std::string help;
+    c = cli::parse_command_line(std::vector<std::string>(argv + 1, argv + argc), &help);
+    if (c.name.empty()) {
+      std::cout << help;
       return 0;
     }
-    if (*qps) return cmd_qp_solve(qp_file, solver);
-    if (*walkq) return cmd_walk_qps(out_dir, horizon, delta, beta, com_height, tail);
-  } catch (const tubempc::Error& e) {  // bad input, including ScenarioError
-    std::cerr << "tubempc: error: " << e.what() << "\n";
-    return 2;
-  } catch (const IoError& e) {
-    std::cerr << "tubempc: error: " << e.what() << "\n";
-    return 1;
-  } catch (const std::exception& e) {
-    std::cerr << "tubempc: error: " << e.what() << "\n";
-    return 1;
+  } catch (const cli::ArgumentError& e) {
+    return fail(e.message + " (tubempc --help)", 2);
   }
-  return 0;
+  try {
+    if (c.name == "sets") return cmd_sets(c);
+    if (c.name == "run") return cmd_run(c);
+    if (c.name == "reproduce") {
+      reproduce(c.out_dir, c.section, !c.no_figures);
+      std::cout << "wrote " << (fs::path(c.out_dir) / "report.md").string() << "\n";
+      return 0;
+    }
+    if (c.name == "qp-solve") return cmd_qp_solve(c);
+    if (c.name == "walk-qps") return cmd_walk_qps(c);
+  } catch (const tubempc::Error& e) {  // bad input, refused limits, unreadable input files
+    return fail(e.what(), 2);
+  } catch (const IoError& e) {  // an output that could not be written
+    return fail(e.what(), 1);
+  } catch (const std::bad_alloc&) {
+    return fail("out of memory (the estimates let this through: please report the input)", 1);
+  } catch (const std::exception& e) {
+    return fail(e.what(), 1);
+  }
+  return fail("no subcommand", 2);
 }

@@ -1,41 +1,187 @@
 #include "tubempc/io/files.hpp"
 
+#include <fcntl.h>
+#include <signal.h>
+#include <stdio.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 #include "tubempc/common/errors.hpp"
 
 namespace tubempc {
 
-void write_file_atomic(const std::filesystem::path& path, const std::string& content) {
-  const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw IoError("cannot create directory " + dir.string() + ": " + ec.message());
-  const std::filesystem::path tmp = dir / ("." + path.filename().string() + ".tmp" + std::to_string(::getpid()));
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw IoError("cannot write " + tmp.string());
-    out << content;
-    out.flush();
-    if (!out) throw IoError("write failed for " + tmp.string());
+namespace fs = std::filesystem;
+
+namespace {
+
+// Writes all of `content` to a new file and syncs it, so that a full disk shows as an error here
+// rather than at a later close. Removes the file on failure.
+void write_new_file(const fs::path& path, const std::string& content) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw IoError("cannot write " + path.string() + ": " + std::strerror(errno));
+  const char* p = content.data();
+  size_t left = content.size();
+  int err = 0;
+  while (left > 0) {
+    const ssize_t w = ::write(fd, p, left);
+    if (w < 0) {
+      if (errno == EINTR) continue;
+      err = errno;
+      break;
+    }
+    p += w;
+    left -= size_t(w);
   }
-  std::filesystem::rename(tmp, path, ec);
+  if (err == 0 && ::fsync(fd) != 0 && errno != EINVAL) err = errno;
+  if (::close(fd) != 0 && err == 0) err = errno;
+  if (err != 0) {
+    std::error_code ec;
+    fs::remove(path, ec);
+    throw IoError("write failed for " + path.string() + ": " + std::strerror(err));
+  }
+}
+
+const std::string kStagingTag = ".staging-";
+
+bool process_alive(long pid) { return pid > 0 && (::kill(pid_t(pid), 0) == 0 || errno == EPERM); }
+
+// Hard-links (or copies) every entry of `from` that `to` does not have.
+void carry_over(const fs::path& from, const fs::path& to) {
+  for (const fs::directory_entry& e : fs::directory_iterator(from)) {
+    const fs::path dst = to / e.path().filename();
+    std::error_code ec;
+    if (e.is_directory() && !e.is_symlink()) {
+      if (!fs::exists(dst)) fs::create_directory(dst);
+      if (fs::is_directory(dst)) carry_over(e.path(), dst);
+      continue;
+    }
+    if (fs::exists(fs::symlink_status(dst))) continue;  // this command writes it anew
+    if (e.is_symlink()) {
+      fs::copy_symlink(e.path(), dst);
+      continue;
+    }
+    fs::create_hard_link(e.path(), dst, ec);
+    if (ec) fs::copy_file(e.path(), dst);
+  }
+}
+
+}  // namespace
+
+void write_file_atomic(const fs::path& path, const std::string& content) {
+  const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw IoError("cannot create directory " + dir.string() + ": " + ec.message());
+  const fs::path tmp = dir / ("." + path.filename().string() + ".tmp" + std::to_string(::getpid()));
+  write_new_file(tmp, content);
+  fs::rename(tmp, path, ec);
   if (ec) {
-    std::filesystem::remove(tmp);
+    std::error_code ignored;
+    fs::remove(tmp, ignored);
     throw IoError("cannot rename " + tmp.string() + " to " + path.string() + ": " + ec.message());
   }
 }
 
-std::string read_file(const std::filesystem::path& path) {
+std::string read_file(const fs::path& path, std::uintmax_t max_bytes) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (ec || !fs::exists(st)) throw InputFileError(path.string() + ": cannot read (no such file)");
+  if (!fs::is_regular_file(st)) throw InputFileError(path.string() + ": not a regular file");
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec) throw InputFileError(path.string() + ": cannot read (" + ec.message() + ")");
+  if (size > max_bytes) {
+    throw InputFileError(path.string() + ": " + std::to_string(size) + " bytes, above the input limit of " +
+                         std::to_string(max_bytes) + " bytes");
+  }
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError("cannot read " + path.string());
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
+  if (!in) throw InputFileError(path.string() + ": cannot read (permission denied?)");
+  std::string text(size_t(size), '\0');
+  in.read(text.data(), std::streamsize(size));
+  if (std::uintmax_t(in.gcount()) != size) throw InputFileError(path.string() + ": cannot read (changed while reading)");
+  return text;
+}
+
+OutputDirectory::OutputDirectory(fs::path target, std::string what) : target_(std::move(target)) {
+  if (target_.empty()) throw InvalidValueError(what + ": empty output folder");
+  std::error_code ec;
+  const fs::file_status st = fs::status(target_, ec);
+  if (fs::exists(st) && !fs::is_directory(st)) {
+    throw InvalidValueError(what + ": '" + target_.string() + "' exists and is not a folder");
+  }
+  // Normalise "out/" and "out/." to "out" so the staging folder is a sibling.
+  target_ = target_.lexically_normal();
+  if (!target_.has_filename()) target_ = target_.parent_path();
+  if (target_.empty() || target_.filename() == "." || target_.filename() == "..") {
+    target_ = fs::absolute(target_).lexically_normal();
+    if (!target_.has_filename()) target_ = target_.parent_path();
+  }
+  const fs::path parent = target_.has_parent_path() ? target_.parent_path() : fs::path(".");
+  fs::create_directories(parent, ec);
+  if (ec) throw IoError(what + ": cannot create " + parent.string() + ": " + ec.message());
+  const std::string prefix = "." + target_.filename().string() + kStagingTag;
+  for (const fs::directory_entry& e : fs::directory_iterator(parent, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind(prefix, 0) != 0) continue;
+    char* end = nullptr;
+    const long pid = std::strtol(name.c_str() + prefix.size(), &end, 10);
+    if (end && *end == '\0' && !process_alive(pid)) fs::remove_all(e.path(), ec);
+  }
+  staging_ = parent / (prefix + std::to_string(::getpid()));
+  fs::remove_all(staging_, ec);
+  if (!fs::create_directory(staging_, ec) || ec) {
+    throw IoError(what + ": cannot create " + staging_.string() + ": " + (ec ? ec.message() : "exists"));
+  }
+}
+
+OutputDirectory::~OutputDirectory() {
+  if (committed_) return;
+  std::error_code ec;
+  fs::remove_all(staging_, ec);
+}
+
+void OutputDirectory::write(const std::string& name, const std::string& content) {
+  if (name.empty() || name.find('/') != std::string::npos) throw InvalidValueError("OutputDirectory::write: bad file name '" + name + "'");
+  write_new_file(staging_ / name, content);
+}
+
+void OutputDirectory::commit() {
+  if (committed_) return;
+  std::error_code ec;
+  if (!fs::exists(fs::symlink_status(target_))) {
+    fs::rename(staging_, target_, ec);
+    if (ec) throw IoError("cannot move " + staging_.string() + " to " + target_.string() + ": " + ec.message());
+    committed_ = true;
+    return;
+  }
+  try {
+    carry_over(target_, staging_);
+  } catch (const fs::filesystem_error& e) {
+    throw IoError("cannot keep the other files of " + target_.string() + ": " + e.what());
+  }
+  if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE) != 0) {
+    // A file system without RENAME_EXCHANGE: two renames (the target is briefly absent).
+    const fs::path old = staging_.string() + ".old";
+    fs::rename(target_, old, ec);
+    if (ec) throw IoError("cannot replace " + target_.string() + ": " + ec.message());
+    fs::rename(staging_, target_, ec);
+    if (ec) {
+      std::error_code back;
+      fs::rename(old, target_, back);
+      throw IoError("cannot replace " + target_.string() + ": " + ec.message());
+    }
+    committed_ = true;
+    fs::remove_all(old, ec);
+    return;
+  }
+  committed_ = true;
+  fs::remove_all(staging_, ec);  // now the previous content
 }
 
 std::string format_double(double v) {

@@ -1,8 +1,12 @@
 #include "tubempc/io/scenario.hpp"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
+#include <regex>
 #include <set>
 #include <sstream>
 
@@ -15,50 +19,68 @@ namespace {
 
 [[noreturn]] void fail(const std::string& path, const std::string& what) { throw ScenarioError(path + ": " + what); }
 
+// Every mapping is checked for unknown and duplicate keys (yaml-cpp keeps duplicates and
+// returns the first, so a repeated key would silently lose its second value).
 void only_keys(const YAML::Node& n, const std::string& path, const std::set<std::string>& allowed) {
-  if (!n.IsMap()) fail(path, "expected a mapping");
+  if (!n.IsMap()) fail(path.empty() ? "scenario" : path, "expected a mapping");
+  std::set<std::string> seen;
   for (const auto& kv : n) {
-    if (!kv.first.IsScalar()) fail(path, "keys must be plain names");
+    if (!kv.first.IsScalar()) fail(path.empty() ? "scenario" : path, "keys must be plain names");
     const std::string k = kv.first.Scalar();
+    const std::string where = path.empty() ? k : path + "." + k;
     if (!allowed.count(k)) {
       std::string list;
       for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      fail(path.empty() ? k : path + "." + k, "unknown key (allowed here: " + list + ")");
+      fail(where, "unknown key (allowed here: " + list + ")");
     }
+    if (!seen.insert(k).second) fail(where, "duplicate key");
   }
+}
+
+// A plain (unquoted, untagged) scalar: yaml-cpp gives plain scalars the tag "?" and quoted
+// ones "!"; "20" in quotes or !!binary 20 is not a number.
+const std::string& plain_scalar(const YAML::Node& n, const std::string& path, const char* expected) {
+  if (!n || !n.IsScalar()) fail(path, std::string("expected ") + expected);
+  if (n.Tag() != "?") {
+    fail(path, std::string("expected ") + expected + ", got a " + (n.Tag() == "!" ? "quoted string" : "value tagged " + n.Tag()) +
+                   " '" + n.Scalar() + "'");
+  }
+  return n.Scalar();
+}
+
+bool is_decimal_number(const std::string& s) {
+  static const std::regex re(R"([+-]?([0-9]+(\.[0-9]*)?|\.[0-9]+)([eE][+-]?[0-9]+)?)");
+  return std::regex_match(s, re);
 }
 
 std::string join(const std::string& a, const std::string& b) { return a.empty() ? b : a + "." + b; }
 
 double number(const YAML::Node& n, const std::string& path) {
-  if (!n || !n.IsScalar()) fail(path, "expected a number");
-  const std::string s = n.Scalar();
-  if (s == "inf" || s == ".inf" || s == "+inf") return INFINITY;
+  const std::string& s = plain_scalar(n, path, "a number");
+  if (s == "inf" || s == ".inf" || s == "+inf" || s == "+.inf") return INFINITY;
   if (s == "-inf" || s == "-.inf") return -INFINITY;
-  size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(s, &used);
-  } catch (const std::exception&) {
-    fail(path, "expected a number, got '" + s + "'");
-  }
-  if (used != s.size() || std::isnan(v)) fail(path, "expected a number, got '" + s + "'");
+  if (!is_decimal_number(s)) fail(path, "expected a decimal number, got '" + s + "'");
+  errno = 0;
+  const double v = std::strtod(s.c_str(), nullptr);
+  if (!std::isfinite(v)) fail(path, "'" + s + "' is out of the range of a double");
   return v;
 }
 
 long integer(const YAML::Node& n, const std::string& path, long lo, long hi) {
-  const double v = number(n, path);
-  if (v != std::floor(v) || v < double(lo) || v > double(hi)) {
-    std::ostringstream os;
-    os << "expected an integer in [" << lo << ", " << hi << "], got " << n.Scalar();
-    fail(path, os.str());
-  }
-  return static_cast<long>(v);
+  const std::string& s = plain_scalar(n, path, "an integer");
+  static const std::regex re(R"([+-]?[0-9]{1,18})");
+  std::ostringstream os;
+  os << "expected an integer in [" << lo << ", " << hi << "], got '" << s << "'";
+  if (!std::regex_match(s, re)) fail(path, os.str());
+  const long v = std::stol(s);
+  if (v < lo || v > hi) fail(path, os.str());
+  return v;
 }
 
+std::string word(const YAML::Node& n, const std::string& path) { return plain_scalar(n, path, "a name"); }
+
 bool boolean(const YAML::Node& n, const std::string& path) {
-  if (!n || !n.IsScalar()) fail(path, "expected true or false");
-  const std::string s = n.Scalar();
+  const std::string& s = plain_scalar(n, path, "true or false");
   if (s == "true") return true;
   if (s == "false") return false;
   fail(path, "expected true or false, got '" + s + "'");
@@ -103,12 +125,35 @@ Bounds bounds(const YAML::Node& n, const std::string& path, long size) {
   return b;
 }
 
+// Counts documents up to 2 with an event parser. (yaml-cpp 0.7's LoadAll loops forever on
+// some malformed input, e.g. a stray "]]}" -- found by the fuzzer.)
+struct IgnoreEvents : YAML::EventHandler {
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+int yaml_document_count(const std::string& text) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  IgnoreEvents events;
+  int docs = 0;
+  while (docs < 2 && parser.HandleNextDocument(events)) ++docs;
+  return docs;
+}
+
 }  // namespace
 
 Scenario parse_scenario(const std::string& text) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
+    if (yaml_document_count(text) > 1) throw ScenarioError("scenario: more than one YAML document, or stray closing brackets; expected one document");
   } catch (const YAML::Exception& e) {
     throw ScenarioError(std::string("scenario: not valid YAML: ") + e.msg + " at line " + std::to_string(e.mark.line + 1));
   }
@@ -116,7 +161,7 @@ Scenario parse_scenario(const std::string& text) {
   only_keys(root, "", {"name", "system", "constraints", "disturbance", "lqr", "feedback", "mpc", "simulation"});
   Scenario s;
   if (root["name"]) {
-    if (!root["name"].IsScalar()) fail("name", "expected a string");
+    if (!root["name"].IsScalar()) fail("name", "expected a string");  // quoted or not
     s.name = root["name"].Scalar();
   }
   // system
@@ -131,7 +176,7 @@ Scenario parse_scenario(const std::string& text) {
   const Eigen::MatrixXd D = sys["D"] ? mat(sys["D"], "system.D", n) : Eigen::MatrixXd::Identity(n, n);
   std::string time = "discrete";
   if (sys["time"]) {
-    time = sys["time"].Scalar();
+    time = word(sys["time"], "system.time");
     if (time != "discrete" && time != "continuous") fail("system.time", "expected discrete or continuous, got '" + time + "'");
   }
   if (time == "discrete") {
@@ -144,9 +189,20 @@ Scenario parse_scenario(const std::string& text) {
     const double dt = number(sys["sample_time"], "system.sample_time");
     if (!(dt > 0) || !std::isfinite(dt)) fail("system.sample_time", "must be finite and > 0");
     if (!sys["disturbance_time"]) fail("system.disturbance_time", "required for a continuous system: continuous or discrete");
-    const std::string dtime = sys["disturbance_time"].Scalar();
+    const std::string dtime = word(sys["disturbance_time"], "system.disturbance_time");
     if (dtime != "continuous" && dtime != "discrete") fail("system.disturbance_time", "expected continuous or discrete, got '" + dtime + "'");
-    const LtiSystem d = discretize_zoh(LtiSystem(A, B, C, D, TimeDomain::kContinuous), dt);
+    LtiSystem d = LtiSystem(A, B, C, D, TimeDomain::kContinuous);
+    try {
+      d = discretize_zoh(d, dt);
+    } catch (const Error& e) {
+      fail("system.sample_time", "the system cannot be discretised with sample_time = " + format_double(dt) + ": " + e.what());
+    }
+    for (const auto* M : {&d.A(), &d.B(), &d.D()}) {
+      if (!M->allFinite()) {
+        fail("system.sample_time", "sample_time = " + format_double(dt) +
+                                       " overflows the discretised system (exp(A dt) is not finite); use a smaller sample time");
+      }
+    }
     // A disturbance "in discrete domain" (paper eq. 19) is used as is.
     s.system = LtiSystem(d.A(), d.B(), d.C(), dtime == "continuous" ? d.D() : D, TimeDomain::kDiscrete, dt);
   }
@@ -206,7 +262,7 @@ Scenario parse_scenario(const std::string& text) {
     if (sim["steps"]) s.steps = int(integer(sim["steps"], "simulation.steps", 0, 10000000));
     if (sim["disturbance"]) {
       try {
-        s.simulation_disturbance.kind = parse_disturbance_kind(sim["disturbance"].Scalar());
+        s.simulation_disturbance.kind = parse_disturbance_kind(word(sim["disturbance"], "simulation.disturbance"));
       } catch (const InvalidValueError& e) {
         fail("simulation.disturbance", e.what());
       }
@@ -214,15 +270,27 @@ Scenario parse_scenario(const std::string& text) {
     if (sim["seed"]) s.simulation_disturbance.seed = std::uint32_t(integer(sim["seed"], "simulation.seed", 0, 4294967295L));
     if (sim["vertex"]) s.simulation_disturbance.vertex = int(integer(sim["vertex"], "simulation.vertex", 0, (1L << std::min<long>(p, 30)) - 1));
   }
+  // The R_inf outer approximation is only useful when epsilon is small against the constraints.
+  double narrowest = INFINITY;
+  for (const Bounds* b : {&s.output, &s.input, &s.state}) {
+    for (Eigen::Index i = 0; i < b->size(); ++i) {
+      const double w = b->upper(i) - b->lower(i);
+      if (std::isfinite(w)) narrowest = std::min(narrowest, w);
+    }
+  }
+  if (std::isfinite(narrowest) && s.rinf_epsilon > 0.01 * narrowest) {
+    fail("mpc.rinf_epsilon", format_double(s.rinf_epsilon) + " is not small against the narrowest constraint interval (" +
+                                 format_double(narrowest) + "): at most 1 % of it, or the R_inf limits mean nothing");
+  }
   return s;
 }
 
-Scenario load_scenario(const std::filesystem::path& path) {
+Scenario load_scenario(const std::filesystem::path& path, std::uintmax_t max_input_bytes) {
   std::string text;
   try {
-    text = read_file(path);
-  } catch (const IoError& e) {
-    throw ScenarioError(std::string("scenario file: ") + e.what());
+    text = read_file(path, max_input_bytes);
+  } catch (const InputFileError& e) {
+    throw ScenarioError(std::string("scenario file ") + e.what());
   }
   return parse_scenario(text);
 }
@@ -234,15 +302,42 @@ LqrSolution scenario_feedback(const Scenario& s) {
 
 std::optional<Equilibrium> scenario_target(const Scenario& s) {
   if (!s.target_output) return std::nullopt;
-  return equilibrium_for_output(s.system, *s.target_output);
+  Equilibrium eq;
+  try {
+    eq = equilibrium_for_output(s.system, *s.target_output);
+  } catch (const Error& e) {
+    fail("mpc.target_output", e.what());
+  }
+  // The guarantee needs the target strictly inside Y (-) C R_inf and U (-) F R_inf (DESIGN §2):
+  // checked with the RKKM outer approximation F of R_inf (a sufficient test).
+  const LqrSolution l = scenario_feedback(s);
+  const RinfApproximation F = approximate_minimal_rpi(l.Phi, s.system.D(), s.disturbance, {s.rinf_epsilon});
+  auto inside = [&](const Bounds& b, const Eigen::MatrixXd& M, const Eigen::VectorXd& v, const char* what) {
+    for (Eigen::Index i = 0; i < b.size(); ++i) {
+      const Eigen::VectorXd a = M.row(i).transpose();
+      const double lo = b.lower(i) + F.set.support(-a), hi = b.upper(i) - F.set.support(a);
+      if (!(v(i) > lo && v(i) < hi)) {
+        fail("mpc.target_output", std::string("the target's ") + what + "[" + std::to_string(i) + "] = " + format_double(v(i)) +
+                                      " is not inside the interval restricted by R_inf, (" + format_double(lo) + ", " +
+                                      format_double(hi) + ")");
+      }
+    }
+  };
+  inside(s.output, s.system.C(), s.system.C() * eq.state, "output");
+  inside(s.input, l.F, eq.input, "input");
+  return eq;
 }
 
 RestrictedConstraintMpc scenario_mpc(const Scenario& s, std::optional<bool> restriction, std::optional<bool> terminal) {
   RestrictedMpcOptions o = s.mpc;
   if (restriction) o.restriction = *restriction;
   if (terminal) o.terminal_constraint = *terminal;
-  return RestrictedConstraintMpc(s.system, scenario_feedback(s), s.output, s.input, s.state, s.disturbance, o,
-                                 scenario_target(s));
+  const std::optional<Equilibrium> target = scenario_target(s);
+  try {
+    return RestrictedConstraintMpc(s.system, scenario_feedback(s), s.output, s.input, s.state, s.disturbance, o, target);
+  } catch (const ResourceLimitError& e) {
+    throw ResourceLimitError(std::string("mpc.horizon: ") + e.what());
+  }
 }
 
 }  // namespace tubempc

@@ -67,6 +67,16 @@ Equilibrium equilibrium_for_output(const LtiSystem& sys, const Eigen::VectorXd& 
   return {s.head(n), s.tail(m)};
 }
 
+double RestrictedConstraintMpc::estimated_bytes(Eigen::Index n, Eigen::Index m, Eigen::Index q, int horizon,
+                                                int terminal_steps) {
+  // T, S, Tu, Su; the QP rows (output, input, state per step, plus the tail) in A_rows_, the
+  // QP copy and the solver's copy; H, L^{-T}, J and R of the dense solver.
+  const double N = horizon, nv = N * double(m);
+  const double rows = (N + terminal_steps) * double(q + m + n);
+  const double doubles = N * n * (n + nv) + nv * (n + nv) + 3.0 * rows * (nv + n) + 5.0 * nv * nv;
+  return 8.0 * doubles;
+}
+
 const char* to_string(MpcStatus s) {
   switch (s) {
     case MpcStatus::kNotRun: return "NOT_RUN";
@@ -103,6 +113,9 @@ RestrictedConstraintMpc::RestrictedConstraintMpc(const LtiSystem& sys, const Lqr
                             std::to_string(eq.cwiseAbs().maxCoeff()));
   }
   const int N = options_.horizon;
+  check_memory_estimate("horizon = " + std::to_string(N) + " (" + std::to_string(N * m) + " QP variables)",
+                        estimated_bytes(n, m, q, N, options_.terminal_constraint ? options_.max_terminal_index + 1 : 0),
+                        options_.max_memory_bytes);
   // Predictions through Phi (DESIGN §2).
   T_.resize(N * n, n);
   S_ = Eigen::MatrixXd::Zero(N * n, N * m);

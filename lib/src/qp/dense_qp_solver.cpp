@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <sstream>
 
@@ -26,6 +27,10 @@ bool QpSettings::IsValid(std::string* why) const {
     if (why) *why = "max_iterations = " + std::to_string(max_iterations) + " must be >= 0";
     return false;
   }
+  if (!(optimality_tolerance > 0) || !(min_rcond >= 0) || max_variables < 1) {
+    if (why) *why = "optimality_tolerance must be > 0, min_rcond >= 0 and max_variables >= 1";
+    return false;
+  }
   return true;
 }
 
@@ -37,6 +42,17 @@ DenseQpSolver::DenseQpSolver(QpSettings settings) : settings_(settings) {
 void DenseQpSolver::setup(const QpProblem& problem) {
   const auto t0 = Clock::now();
   problem.Validate();
+  {
+    const double n = double(problem.num_variables()), rows = double(problem.num_equalities() + problem.num_inequalities());
+    if (problem.num_variables() > settings_.max_variables) {
+      throw ResourceLimitError("DenseQpSolver: " + std::to_string(problem.num_variables()) +
+                               " variables, above max_variables = " + std::to_string(settings_.max_variables) +
+                               " (the dense method costs O(n^3) per solve; use a structured solver or raise the limit)");
+    }
+    // H, L^{-T}, J, R and the copy of the rows.
+    check_memory_estimate("DenseQpSolver with " + std::to_string(problem.num_variables()) + " variables",
+                          8.0 * (4.0 * n * n + rows * n) + 64.0 * rows, settings_.max_memory_bytes);
+  }
   problem_ = problem;
   if (problem_.E.rows() == 0) problem_.E.resize(0, problem_.H.rows());
   if (problem_.A.rows() == 0) problem_.A.resize(0, problem_.H.rows());
@@ -44,12 +60,33 @@ void DenseQpSolver::setup(const QpProblem& problem) {
   const Eigen::Index me = problem_.num_equalities(), mi = problem_.num_inequalities();
   Eigen::LLT<Eigen::MatrixXd> llt(problem_.H);
   convex_ = llt.info() == Eigen::Success;
+  factor_status_ = QpStatus::kNotRun;
+  factor_message_.clear();
+  if (!convex_) {
+    factor_status_ = QpStatus::kNotConvex;
+    factor_message_ = "H is not positive definite (Cholesky failed)";
+  } else {
+    // Numerically singular H: the Cholesky factor exists but x = -H^{-1} f means nothing.
+    const double rcond = llt.rcond();
+    if (!(rcond >= settings_.min_rcond)) {
+      convex_ = false;
+      factor_status_ = QpStatus::kIllConditioned;
+      std::ostringstream os;
+      os << "H is numerically singular: reciprocal condition estimate " << rcond << " < min_rcond = " << settings_.min_rcond;
+      factor_message_ = os.str();
+    }
+  }
   if (convex_) {
     // J0 = L^{-T}: J0 J0' = H^{-1}.
     L_inv_t_ = Eigen::MatrixXd::Identity(n, n);
     llt.matrixL().transpose().solveInPlace(L_inv_t_);
     convex_ = L_inv_t_.allFinite();
+    if (!convex_) {
+      factor_status_ = QpStatus::kIllConditioned;
+      factor_message_ = "H is numerically singular: L^{-1} overflows";
+    }
   }
+  recovery_set_.reserve(static_cast<size_t>(n));
   J_.resize(n, n);
   R_.setZero(n, n);
   x_.resize(n);
@@ -63,6 +100,7 @@ void DenseQpSolver::setup(const QpProblem& problem) {
   active_.reserve(static_cast<size_t>(n));
   is_active_.assign(static_cast<size_t>(me + 2 * mi), 0);
   result_ = QpResult{};
+  result_.message.reserve(256);
   result_.x.resize(n);
   result_.y_equality.resize(me);
   result_.z_inequality.resize(mi);
@@ -192,12 +230,70 @@ const QpResult& DenseQpSolver::solve(const std::vector<ActiveConstraint>& warm) 
 
 const QpResult& DenseQpSolver::run(const std::vector<ActiveConstraint>* warm) {
   const auto t0 = Clock::now();
-  result_.iterations = 0;
+  result_.message.clear();
   if (!convex_) {
-    finish(QpStatus::kNotConvex);
+    result_.iterations = 0;
+    finish(factor_status_);
+    result_.message = factor_message_;
     result_.solve_time = seconds_since(t0);
     return result_;
   }
+  iterate(warm);
+  if (result_.status == QpStatus::kOptimal && !optimality_holds()) {
+    // Recovery: J and R rebuilt from L^{-T}, the final working set made active again.
+    const int first = result_.iterations;
+    recovery_set_.assign(result_.active_set.begin(), result_.active_set.end());
+    iterate(&recovery_set_);
+    result_.iterations += first;
+    if (result_.status == QpStatus::kOptimal) {
+      if (optimality_holds()) result_.message.clear();
+      else result_.status = QpStatus::kInaccurate;
+    }
+  }
+  result_.solve_time = seconds_since(t0);
+  return result_;
+}
+
+bool DenseQpSolver::optimality_holds() {
+  const Eigen::Index n = problem_.num_variables();
+  const int me = static_cast<int>(problem_.num_equalities());
+  const double tol = settings_.optimality_tolerance;
+  tmp_.head(n).noalias() = problem_.H * x_;
+  const double gscale = std::max({1.0, problem_.f.cwiseAbs().maxCoeff(), tmp_.head(n).cwiseAbs().maxCoeff()});
+  const double stationarity = result_.dual_residual / gscale;
+  double primal = 0.0;
+  for (int c = 0; c < me; ++c) {
+    primal = std::max(primal, std::abs(problem_.E.row(c).dot(x_) - problem_.e(c)) / std::max(1.0, std::abs(problem_.e(c))));
+  }
+  for (Eigen::Index i = 0; i < problem_.num_inequalities(); ++i) {
+    const double ax = problem_.A.row(i).dot(x_);
+    if (std::isfinite(problem_.l(i))) primal = std::max(primal, (problem_.l(i) - ax) / std::max(1.0, std::abs(problem_.l(i))));
+    if (std::isfinite(problem_.u(i))) primal = std::max(primal, (ax - problem_.u(i)) / std::max(1.0, std::abs(problem_.u(i))));
+  }
+  double umax = 1.0;
+  for (int j = 0; j < q_; ++j) umax = std::max(umax, std::abs(u_(j)));
+  double sign = 0.0, slack = 0.0;
+  for (int j = 0; j < q_; ++j) {
+    const int c = active_[size_t(j)];
+    slack = std::max(slack, std::abs(row_value(c, x_) - bound(c)) / std::max(1.0, std::abs(bound(c))));
+    if (c >= me) sign = std::max(sign, -u_(j) / umax);
+  }
+  const char* worst = nullptr;
+  double value = 0.0;
+  if (!(primal <= tol)) worst = "relative primal violation", value = primal;
+  else if (!(stationarity <= tol)) worst = "relative stationarity residual", value = stationarity;
+  else if (!(sign <= tol)) worst = "wrong-signed multiplier (relative)", value = sign;
+  else if (!(slack <= tol)) worst = "active row off its bound (relative)", value = slack;
+  if (worst == nullptr) return true;
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "KKT check failed: %s %.3g > optimality_tolerance %.3g", worst, value, tol);
+  result_.message = buf;
+  return false;
+}
+
+const QpResult& DenseQpSolver::iterate(const std::vector<ActiveConstraint>* warm) {
+  const auto t0 = Clock::now();
+  result_.iterations = 0;
   const Eigen::Index n = problem_.num_variables();
   const int me = static_cast<int>(problem_.num_equalities());
   const int mi = static_cast<int>(problem_.num_inequalities());

@@ -67,6 +67,9 @@ const char* to_string(QpStatus s) {
     case QpStatus::kInfeasible: return "INFEASIBLE";
     case QpStatus::kMaxIterations: return "MAX_ITERATIONS";
     case QpStatus::kNotConvex: return "NOT_CONVEX";
+    case QpStatus::kInaccurate: return "INACCURATE";
+    case QpStatus::kIllConditioned: return "ILL_CONDITIONED";
+    case QpStatus::kUnbounded: return "UNBOUNDED";
   }
   return "?";
 }
@@ -77,6 +80,7 @@ std::string QpResult::BriefReport() const {
      << " iterations, primal residual " << primal_residual << ", dual residual " << dual_residual
      << ", " << active_set.size() << " active, setup " << setup_time * 1e6 << " us, solve "
      << solve_time * 1e6 << " us";
+  if (!message.empty()) os << " (" << message << ")";
   return os.str();
 }
 

@@ -1,5 +1,7 @@
 #include "tubempc/sim/closed_loop.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -78,20 +80,21 @@ Eigen::VectorXd DisturbanceGenerator::next(int k, const LtiSystem& sys, const Ei
 }
 
 std::string ClosedLoopSummary::to_json() const {
-  std::ostringstream os;
-  auto num = [](double v) { return std::isfinite(v) ? format_double(v) : std::string("null"); };
-  std::string msg;
-  for (char ch : first_infeasibility) msg += (ch == '"' || ch == '\\') ? std::string("\\") + ch : std::string(1, ch);
-  os << "{\n  \"steps\": " << steps << ",\n  \"output_violations\": " << output_violations
-     << ",\n  \"input_violations\": " << input_violations << ",\n  \"state_violations\": " << state_violations
-     << ",\n  \"infeasible_steps\": " << infeasible_steps
-     << ",\n  \"infeasible_initial_state\": " << (infeasible_initial_state ? "true" : "false")
-     << ",\n  \"first_infeasibility\": \"" << msg << "\""
-     << ",\n  \"worst_output_margin\": " << num(worst_output_margin)
-     << ",\n  \"worst_input_margin\": " << num(worst_input_margin)
-     << ",\n  \"worst_state_margin\": " << num(worst_state_margin)
-     << ",\n  \"final_output\": " << num(final_output) << "\n}\n";
-  return os.str();
+  // Infinite margins (no constraint of that kind) are written as null.
+  auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+  nlohmann::ordered_json j;
+  j["steps"] = steps;
+  j["output_violations"] = output_violations;
+  j["input_violations"] = input_violations;
+  j["state_violations"] = state_violations;
+  j["infeasible_steps"] = infeasible_steps;
+  j["infeasible_initial_state"] = infeasible_initial_state;
+  j["first_infeasibility"] = first_infeasibility;
+  j["worst_output_margin"] = num(worst_output_margin);
+  j["worst_input_margin"] = num(worst_input_margin);
+  j["worst_state_margin"] = num(worst_state_margin);
+  j["final_output"] = num(final_output);
+  return j.dump(2) + "\n";
 }
 
 CsvTable ClosedLoopResult::to_csv() const {

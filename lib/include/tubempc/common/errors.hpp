@@ -55,4 +55,11 @@ class ScenarioError : public Error {
   using Error::Error;
 };
 
+// A computation whose estimated memory or work is above a documented limit; the message gives
+// the estimate, the limit and the option that raises it.
+class ResourceLimitError : public Error {
+ public:
+  using Error::Error;
+};
+
 }  // namespace tubempc

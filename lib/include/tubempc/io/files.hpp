@@ -3,10 +3,12 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include "tubempc/common/errors.hpp"
 #include "tubempc/qp/qp_problem.hpp"
 
 namespace tubempc {
@@ -16,9 +18,53 @@ class IoError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Writes `content` to path atomically (temporary file + rename). Throws IoError.
+// An input file that cannot be read, is not a regular file or is larger than the limit: bad
+// input (the CLI exits 2), unlike IoError (an output that could not be written, exit 1).
+class InputFileError : public Error {
+ public:
+  using Error::Error;
+};
+
+// Writes `content` to path atomically (temporary file + rename); the temporary is removed on
+// every failure path. Throws IoError.
 void write_file_atomic(const std::filesystem::path& path, const std::string& content);
-std::string read_file(const std::filesystem::path& path);
+
+// Default cap on the size of an input file (scenario, plan, QP, log): 64 MiB.
+inline constexpr std::uintmax_t kDefaultMaxInputBytes = 64u << 20;
+// Reads a regular file of at most max_bytes. Throws InputFileError naming the path (missing,
+// not a regular file such as /dev/zero or a folder, or larger than max_bytes).
+std::string read_file(const std::filesystem::path& path, std::uintmax_t max_bytes = kDefaultMaxInputBytes);
+
+// The outputs of one command as a unit (all or nothing). Files are written into a hidden
+// staging folder beside `target` (".NAME.staging-PID"); commit() carries over the files of an
+// existing target that this command does not write (hard links), then swaps the staging folder
+// into place with one rename (renameat2 RENAME_EXCHANGE) and removes the old folder. A reader
+// sees the old set of files or the new one, never a mixture. The destructor removes the
+// staging folder when commit() was not reached (exceptions, bad input); staging folders of
+// processes that no longer exist (a killed run) are removed by the next OutputDirectory on
+// the same target.
+class OutputDirectory {
+ public:
+  // Checks the target before any work: `what` (e.g. "-o") names the option in errors.
+  // Throws InvalidValueError for an empty path or an existing non-folder, IoError when the
+  // staging folder cannot be created.
+  OutputDirectory(std::filesystem::path target, std::string what = "-o");
+  ~OutputDirectory();
+  OutputDirectory(const OutputDirectory&) = delete;
+  OutputDirectory& operator=(const OutputDirectory&) = delete;
+
+  const std::filesystem::path& target() const { return target_; }
+  // Where the files go until commit() (external programs may write here too).
+  const std::filesystem::path& staging() const { return staging_; }
+  // Writes staging()/name (name: a plain file name). Throws IoError on a failed write
+  // (e.g. a full disk), flushed and synced so that the error shows here.
+  void write(const std::string& name, const std::string& content);
+  void commit();
+
+ private:
+  std::filesystem::path target_, staging_;
+  bool committed_ = false;
+};
 
 // Doubles printed so that they read back exactly (%.17g); inf/nan as "inf", "-inf", "nan".
 std::string format_double(double v);

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "tubempc/io/files.hpp"
 #include "tubempc/lqr/dare.hpp"
 #include "tubempc/model/lti_system.hpp"
 #include "tubempc/mpc/restricted_mpc.hpp"
@@ -32,11 +33,14 @@ struct Scenario {
 };
 
 Scenario parse_scenario(const std::string& yaml_text);
-Scenario load_scenario(const std::filesystem::path& path);  // ScenarioError also for unreadable files
+// ScenarioError also for unreadable, non-regular or oversized files.
+Scenario load_scenario(const std::filesystem::path& path, std::uintmax_t max_input_bytes = kDefaultMaxInputBytes);
 
 // The pre-stabiliser of a scenario: solve_lqr(A, B, Q, R), or closed_loop_from_gain with F.
 LqrSolution scenario_feedback(const Scenario& s);
-// The target equilibrium (if target_output is set).
+// The target equilibrium (if target_output is set); ScenarioError naming mpc.target_output when
+// it is not strictly inside Y (-) C R_inf and U (-) F R_inf (checked with the RKKM outer
+// approximation, so the check is sufficient for the guarantee).
 std::optional<Equilibrium> scenario_target(const Scenario& s);
 // A RestrictedConstraintMpc built from the scenario, restriction and terminal as given
 // unless overridden.

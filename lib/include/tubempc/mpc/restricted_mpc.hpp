@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 
+#include "tubempc/common/resources.hpp"
 #include "tubempc/lqr/dare.hpp"
 #include "tubempc/model/lti_system.hpp"
 #include "tubempc/qp/dense_qp_solver.hpp"
@@ -30,6 +31,9 @@ struct RestrictedMpcOptions {
   bool restriction = true;            // false: the nominal MPC (no tightening)
   bool terminal_constraint = false;   // the c = 0 tail beyond the horizon
   int max_terminal_index = 500;       // bound on the Gilbert-Tan search
+  // Estimated peak memory of the condensed QP (prediction matrices, rows, solver workspace),
+  // checked before anything is allocated; 0: no limit.
+  std::uint64_t max_memory_bytes = kDefaultMaxMemoryBytes;
   bool IsValid(std::string* why) const;
 };
 
@@ -64,6 +68,9 @@ class RestrictedConstraintMpc {
                           const Bounds& input, const Bounds& state, const Box& W,
                           const RestrictedMpcOptions& options,
                           std::optional<Equilibrium> target = std::nullopt);
+
+  // Estimated bytes of the condensed formulation for these sizes (what the constructor checks).
+  static double estimated_bytes(Eigen::Index n, Eigen::Index m, Eigen::Index q, int horizon, int terminal_rows_steps);
 
   // Solves the QP at x (warm-started from the previous active set when `warm`). The result
   // lives in a preallocated workspace (valid until the next call): on the feasible path the

@@ -9,12 +9,24 @@
 // ones when |J2' n| <= `dependency_tolerance * |n|`; the problem is reported infeasible when a
 // violated constraint is dependent on the active set and no multiplier can decrease
 // (t1 = t2 = inf in the paper's notation): a certificate of primal infeasibility.
+//
+// Nothing is reported OPTIMAL unchecked: at the end the KKT conditions are evaluated
+// (primal violation relative to max(1, |bound|), stationarity |Hx + f + E'y + A'z|_inf relative
+// to max(1, |f|_inf, |Hx|_inf), multiplier signs, active rows at their bounds), each against
+// `optimality_tolerance`. On a failure the solver refactorises (J = L^{-T}, R anew) and
+// resumes from the final working set once; if the check still fails the status is INACCURATE
+// with the failing residual in `message`. H is refused as numerically singular (status
+// ILL_CONDITIONED) when the reciprocal 1-norm condition estimate of its Cholesky factorisation
+// is below `min_rcond`. The dense method costs O(n^3) per solve and O(n^2) memory: setup()
+// refuses (ResourceLimitError) more than `max_variables` variables or an estimated memory
+// above `max_memory_bytes`.
 #pragma once
 
 #include <Eigen/Core>
 #include <string>
 #include <vector>
 
+#include "tubempc/common/resources.hpp"
 #include "tubempc/qp/qp_problem.hpp"
 
 namespace tubempc {
@@ -23,6 +35,10 @@ struct QpSettings {
   double feasibility_tolerance = 1e-10;
   double dependency_tolerance = 1e-12;
   int max_iterations = 0;  // 0: 10 (n + me + mi) + 50
+  double optimality_tolerance = 1e-8;
+  double min_rcond = 1e-12;
+  int max_variables = 1500;
+  std::uint64_t max_memory_bytes = kDefaultMaxMemoryBytes;
   bool IsValid(std::string* why) const;
 };
 
@@ -55,11 +71,17 @@ class DenseQpSolver {
   bool add_to_factor(int constraint);  // false if dependent
   void drop_from_factor(int position);
   const QpResult& run(const std::vector<ActiveConstraint>* warm_start);
+  const QpResult& iterate(const std::vector<ActiveConstraint>* warm_start);
   void finish(QpStatus status);
+  // The KKT check of the current result; false with result_.message set on failure.
+  bool optimality_holds();
 
   QpSettings settings_;
   QpProblem problem_;
   bool convex_ = false;
+  QpStatus factor_status_ = QpStatus::kNotRun;  // kNotConvex / kIllConditioned when refused
+  std::string factor_message_;
+  std::vector<ActiveConstraint> recovery_set_;  // preallocated for the recovery solve
   Eigen::MatrixXd L_inv_t_;  // L^{-T} of H = L L'
   // Workspace. Constraint ids: 0..me-1 equalities, me + 2i lower side of row i (a'x >= l as
   // -(-a)'x...), me + 2i + 1 upper side; every constraint is written as n'x >= b.

@@ -29,7 +29,12 @@ struct QpProblem {
   double objective(const Eigen::VectorXd& x) const;
 };
 
-enum class QpStatus { kNotRun, kOptimal, kInfeasible, kMaxIterations, kNotConvex };
+// kOptimal is reported only after the KKT conditions were checked against the tolerance policy;
+// kInaccurate: the solver stopped at a point that fails that check even after one recovery
+// (refactorisation from the working set); kIllConditioned: H is numerically singular (the
+// reciprocal condition estimate of its Cholesky factor is below QpSettings::min_rcond);
+// kUnbounded: the objective has no lower bound (only for H positive semidefinite, exact oracle).
+enum class QpStatus { kNotRun, kOptimal, kInfeasible, kMaxIterations, kNotConvex, kInaccurate, kIllConditioned, kUnbounded };
 const char* to_string(QpStatus s);
 
 // A constraint in the working set: an equality row, or the lower/upper side of row `index`.
@@ -52,6 +57,7 @@ struct QpResult {
   std::vector<ActiveConstraint> active_set;
   double setup_time = 0.0;       // seconds (factorisation, workspace)
   double solve_time = 0.0;       // seconds
+  std::string message;           // why the status is not kOptimal (empty otherwise)
   std::string BriefReport() const;
 };
 

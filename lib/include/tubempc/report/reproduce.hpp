@@ -10,15 +10,17 @@
 
 namespace tubempc {
 
+class OutputDirectory;
+
 struct ReportBuilder {
-  std::filesystem::path dir;
+  OutputDirectory* output = nullptr;  // the staging folder of the command's outputs
   std::string markdown;             // report.md body, appended by each section
   std::vector<std::string> files;   // written files, relative to dir
   bool figures = true;              // false: CSV and gnuplot scripts only (no gnuplot run)
-  // Writes `content` atomically under dir and records it.
+  // Writes `content` into the output folder and records it.
   void write(const std::string& name, const std::string& content);
-  // Writes script `name`.gp and runs gnuplot on it to make `name`.svg and `name`.pdf (written
-  // to temporary names and renamed). Throws IoError if gnuplot fails.
+  // Writes script `name`.gp and runs gnuplot on it (no shell) to make `name`.svg and
+  // `name`.pdf. Throws IoError with gnuplot's first message line if it fails.
   void plot(const std::string& name, const std::string& gnuplot_body);
 };
 
@@ -31,7 +33,8 @@ struct ReproductionSection {
 // The registered sections, in paper order.
 const std::vector<ReproductionSection>& reproduction_sections();
 
-// Runs every section (or only `only` if non-empty) into dir, then writes report.md.
+// Runs every section (or only `only` if non-empty) into dir, then writes report.md; the files
+// appear together (OutputDirectory) or not at all.
 void reproduce(const std::filesystem::path& dir, const std::string& only = "", bool figures = true);
 
 }  // namespace tubempc

@@ -1,0 +1,86 @@
+#include "command_line.hpp"
+
+#include <CLI/CLI.hpp>
+
+namespace tubempc::cli {
+
+namespace {
+// CLI11's messages may span lines; the program prints exactly one.
+std::string one_line(std::string s) {
+  for (char& c : s) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  while (!s.empty() && s.back() == ' ') s.pop_back();
+  return s;
+}
+}  // namespace
+
+Command parse_command_line(const std::vector<std::string>& args, std::string* help_out) {
+  Command c;
+  CLI::App app{"tubempc: robust MPC by constraint restriction (tube MPC)", "tubempc"};
+  app.require_subcommand(1);
+  auto nonempty = CLI::Validator(
+      [](std::string& s) { return s.empty() ? std::string("must not be empty") : std::string(); }, "PATH");
+  auto limits = [&](CLI::App* sub) {
+    sub->add_option("--max-memory-mb", c.max_memory_mb, "refuse computations estimated above this memory (default 2048)")
+        ->check(CLI::Range(std::uint64_t(1), std::uint64_t(1) << 40));
+    sub->add_option("--max-input-mb", c.max_input_mb, "refuse input files larger than this (default 64)")
+        ->check(CLI::Range(std::uint64_t(1), std::uint64_t(1) << 20));
+  };
+
+  auto* sets = app.add_subcommand("sets", "restricted output/input bounds per prediction step (CSV) and the R_inf summary");
+  sets->add_option("scenario", c.scenario, "scenario YAML")->required()->check(nonempty);
+  limits(sets);
+
+  auto* run = app.add_subcommand("run", "simulate the closed loop; writes DIR/trajectory.csv and DIR/summary.json");
+  run->add_option("scenario", c.scenario, "scenario YAML")->required()->check(nonempty);
+  run->add_option("-o,--output", c.out_dir, "output folder")->required()->check(nonempty);
+  run->add_flag("--nominal", c.nominal, "no restriction (the nominal MPC)");
+  run->add_flag("--terminal", c.terminal, "impose the terminal tail (Gilbert-Tan)");
+  run->add_option("--disturbance", c.disturbance, "zero | constant | alternating | random | adversarial")
+      ->check(CLI::IsMember({"zero", "constant", "alternating", "random", "adversarial"}));
+  run->add_option("--steps", c.steps, "number of steps, >= 1 (default: the scenario's)")->check(CLI::Range(1L, 1000000000L));
+  run->add_option("--max-steps", c.max_steps, "refuse runs longer than this (default 1000000)")->check(CLI::Range(1L, 1000000000L));
+  run->add_option("--dump-qp", c.dump_dir, "write every step's QP as JSON into this folder")->check(nonempty);
+  limits(run);
+
+  auto* rep = app.add_subcommand("reproduce", "the paper's experiments on the embedded scenarios, figures and report.md");
+  c.out_dir = "reports/paper";
+  rep->add_option("-o,--output", c.out_dir, "output folder (default reports/paper)")->check(nonempty);
+  rep->add_option("--section", c.section, "only this section (e.g. section2)");
+  rep->add_flag("--no-figures", c.no_figures, "write CSV and gnuplot scripts but do not run gnuplot");
+
+  auto* qps = app.add_subcommand("qp-solve", "re-solve a QP file (format: datasets/README.md)");
+  qps->add_option("file", c.qp_file, "QP JSON file")->required()->check(nonempty);
+  qps->add_option("--solver", c.solver, "dense (Goldfarb-Idnani) or exact (CGAL rationals)")->check(CLI::IsMember({"dense", "exact"}));
+  limits(qps);
+
+  auto* walkq = app.add_subcommand("walk-qps", "dump the receding-horizon IS-MPC QPs along the straight walk (the QP benchmark's problems)");
+  walkq->add_option("-o,--output", c.out_dir, "output folder")->required()->check(nonempty);
+  walkq->add_option("--horizon", c.horizon, "N (default 100)")->check(CLI::Range(1, 5000));
+  walkq->add_option("--delta", c.delta, "sampling time in s (default 0.01)")->check(CLI::Range(1e-4, 1.0));
+  walkq->add_option("--tracking", c.beta, "ZMP tracking weight beta (default 100; 0: the paper's cost)")->check(CLI::Range(0.0, 1e12));
+  walkq->add_option("--com-height", c.com_height, "h_CoM in m (default 0.8)")->check(CLI::Range(0.05, 10.0));
+  walkq->add_option("--tail", c.tail, "anticipative | periodic | truncated")->check(CLI::IsMember({"anticipative", "periodic", "truncated"}));
+
+  std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes them reversed
+  try {
+    app.parse(reversed);
+  } catch (const CLI::CallForHelp&) {
+    std::string text = app.help();
+    for (CLI::App* sub : {sets, run, rep, qps, walkq}) {
+      if (sub->parsed()) text = sub->help();
+    }
+    if (help_out) *help_out = text;
+    c.name.clear();
+    return c;
+  } catch (const CLI::ParseError& e) {
+    throw ArgumentError{one_line(e.what())};
+  }
+  for (CLI::App* sub : {sets, run, rep, qps, walkq}) {
+    if (sub->parsed()) c.name = sub->get_name();
+  }
+  return c;
+}
+
+}  // namespace tubempc::cli

@@ -1,0 +1,30 @@
+// The tubempc command line, parsed into a plain struct (and nothing run), so that main() only
+// dispatches and the fuzz target can drive the parser alone.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace tubempc::cli {
+
+struct Command {
+  std::string name;  // sets | run | reproduce | qp-solve | walk-qps; empty: help was printed
+  std::string scenario, out_dir, disturbance, dump_dir, qp_file, solver = "dense", section, tail = "anticipative";
+  bool nominal = false, terminal = false, no_figures = false;
+  long steps = -1;  // -1: the scenario's
+  int horizon = 100;
+  double delta = 0.01, beta = 100.0, com_height = 0.8;
+  std::uint64_t max_memory_mb = 2048, max_input_mb = 64;
+  long max_steps = 1000000;
+};
+
+// Bad arguments: ArgumentError with a one-line message naming the argument.
+struct ArgumentError {
+  std::string message;
+};
+
+// Parses argv; help (-h) prints to `help_out` and returns a Command with an empty name.
+Command parse_command_line(const std::vector<std::string>& args, std::string* help_out);
+
+}  // namespace tubempc::cli

@@ -1,0 +1,30 @@
+# The libFuzzer targets, built with clang (libFuzzer + AddressSanitizer) as an external project
+# of the main build, so that the tests only run them. Each target compiles the library sources
+# it exercises.
+cmake_minimum_required(VERSION 3.22)
+project(tubempc_fuzzers LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+set(SRC ${TUBEMPC_SOURCE_DIR}/lib/src)
+add_compile_options(-O1 -g -fsanitize=fuzzer-no-link,address)
+add_compile_definitions(NDEBUG)
+add_library(fuzz_core STATIC
+  ${SRC}/common/checks.cpp ${SRC}/common/resources.cpp ${SRC}/model/lti_system.cpp ${SRC}/lqr/dare.cpp
+  ${SRC}/sets/linear_program.cpp ${SRC}/sets/sets.cpp ${SRC}/sets/reachable_sets.cpp ${SRC}/qp/qp_problem.cpp
+  ${SRC}/qp/dense_qp_solver.cpp ${SRC}/mpc/restricted_mpc.cpp ${SRC}/io/files.cpp ${SRC}/io/process.cpp
+  ${SRC}/sim/closed_loop.cpp ${SRC}/io/scenario.cpp ${SRC}/io/qp_json.cpp)
+target_include_directories(fuzz_core PUBLIC ${TUBEMPC_SOURCE_DIR}/lib/include)
+target_link_libraries(fuzz_core PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json)
+foreach(name scenario_fuzzer qp_json_fuzzer)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE fuzz_core)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer,address)
+endforeach()
+add_executable(cli_fuzzer cli_fuzzer.cpp ${SRC}/cli/command_line.cpp)
+target_include_directories(cli_fuzzer PRIVATE ${SRC}/cli)
+target_link_libraries(cli_fuzzer PRIVATE CLI11::CLI11)
+target_link_options(cli_fuzzer PRIVATE -fsanitize=fuzzer,address)
