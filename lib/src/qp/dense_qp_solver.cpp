@@ -310,6 +310,7 @@ const QpResult& DenseQpSolver::iterate(const std::vector<ActiveConstraint>* warm
   };
 
   auto violation_scale = [&](int c) { return std::max(1.0, std::abs(bound(c))); };
+  bool infeasibility_certified = false;
 
   // One GI step sequence making constraint p active (or proving infeasibility). `force` adds
   // p with a full step of any sign (warm start); otherwise p is violated and t >= 0.
@@ -348,7 +349,28 @@ const QpResult& DenseQpSolver::iterate(const std::vector<ActiveConstraint>* warm
       if (dependent && (force || is_equality) && std::abs(s) <= ftol * violation_scale(p)) {
         return true;  // redundant: consistent with the active set, nothing to add
       }
-      if (t1 == kInf && t2 == kInf) return false;  // dependent and no multiplier can decrease
+      if (t1 == kInf && t2 == kInf) {
+        // Dependent and no multiplier can decrease: n_p = sum_j r_j n_j with r_j <= 0 on the
+        // inequalities (Farkas). Checked before it is believed: the combination must reproduce
+        // n_p and give b_p - sum_j r_j b_j > 0 (then n_p'x <= sum r_j b_j < b_p for every x).
+        tmp_.head(n) = np_;
+        double gap = bound(p), scale = np_.cwiseAbs().maxCoeff();
+        for (int j = 0; j < q_; ++j) {
+          normal(active_[size_t(j)], z_);
+          tmp_.head(n) -= r_(j) * z_;
+          gap -= r_(j) * bound(active_[size_t(j)]);
+          scale = std::max(scale, std::abs(r_(j)) * z_.cwiseAbs().maxCoeff());
+        }
+        const double residual = tmp_.head(n).cwiseAbs().maxCoeff();
+        infeasibility_certified = residual <= 1e-9 * std::max(1.0, scale) && gap > ftol * violation_scale(p);
+        if (!infeasibility_certified) {
+          char buf[160];
+          std::snprintf(buf, sizeof buf, "infeasibility certificate fails: combination residual %.3g, bound gap %.3g",
+                        residual, gap);
+          result_.message = buf;
+        }
+        return false;
+      }
       if (t2 == kInf) {
         // Dual step only: shift multipliers, then drop the blocking constraint.
         for (int j = 0; j < q_; ++j) u_(j) -= t1 * r_(j);
@@ -374,7 +396,7 @@ const QpResult& DenseQpSolver::iterate(const std::vector<ActiveConstraint>* warm
     eq_sign_[size_t(c)] = 1.0;
     if (row_value(c, x_) - bound(c) > 0) eq_sign_[size_t(c)] = -1.0;
     if (!make_active(c, false, true)) {
-      return done(QpStatus::kInfeasible);
+      return done(infeasibility_certified ? QpStatus::kInfeasible : QpStatus::kInaccurate);
     }
     if (iter > max_iter) break;
   }
@@ -446,7 +468,7 @@ const QpResult& DenseQpSolver::iterate(const std::vector<ActiveConstraint>* warm
       return done(QpStatus::kOptimal);
     }
     if (!make_active(p, false, false)) {
-      return done(QpStatus::kInfeasible);
+      return done(infeasibility_certified ? QpStatus::kInfeasible : QpStatus::kInaccurate);
     }
   }
   return done(QpStatus::kMaxIterations);

@@ -1,5 +1,6 @@
 #include "tubempc/sets/reachable_sets.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <Eigen/SVD>
 #include <cmath>
@@ -7,6 +8,7 @@
 #include <sstream>
 
 #include "tubempc/common/checks.hpp"
+#include "tubempc/sets/linear_program.hpp"
 
 namespace tubempc {
 
@@ -138,6 +140,26 @@ RinfApproximation approximate_minimal_rpi(const Eigen::MatrixXd& Phi, const Eige
   const Eigen::Index n = Phi.rows();
   const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(n, n);
 
+  // Refuse up front what would run for minutes: s grows like ln(epsilon / h_W) / ln(rho), and so
+  // does the series of |Phi^k| below (checked against the work budget with n^3 per term).
+  double rho = 0.0;
+  {
+    const Eigen::VectorXcd ev = Phi.eigenvalues();
+    for (Eigen::Index i = 0; i < ev.size(); ++i) rho = std::max(rho, std::abs(ev(i)));
+  }
+  {
+    const double hw = std::max(1e-300, (D * W.radius().asDiagonal()).cwiseAbs().rowwise().sum().maxCoeff());
+    const double terms = rho > 0 ? std::log(std::min(0.5, std::min(options.epsilon / hw, 1e-17))) / std::log(rho) : 1.0;
+    const double per_term = 2.0 * double(n) * n * n;
+    if (terms > options.max_s || terms * per_term > options.max_flops) {
+      std::ostringstream os;
+      os << "approximate_minimal_rpi: rho(Phi) = " << rho << " needs about " << terms << " terms of " << per_term
+         << " flops for epsilon = " << options.epsilon << ", above the budget (RinfOptions::max_flops = "
+         << options.max_flops << ", max_s = " << options.max_s << ")";
+      throw ResourceLimitError(os.str());
+    }
+  }
+
   RinfApproximation out;
   out.center = (I - Phi).partialPivLu().solve(D * W.center());
 
@@ -174,15 +196,36 @@ RinfApproximation approximate_minimal_rpi(const Eigen::MatrixXd& Phi, const Eige
   if (!full) Wg.rightCols(n) = eta * I;
   const Zonotope WD(Eigen::VectorXd::Zero(n), Wg);
   const HPolytope WDh = WD.to_hpolytope();
+  // Self-check of the H-representation the whole computation rests on: it must be bounded and
+  // exact, i.e. its LP support in every +-e_i equals the zonotope's (a missing facet, e.g. from
+  // underflow, makes it larger or unbounded).
+  for (Eigen::Index i = 0; i < n; ++i) {
+    for (double sg : {1.0, -1.0}) {
+      const Eigen::VectorXd e = sg * I.col(i);
+      const double hz = WD.support(e);
+      const LpResult lp = maximize_linear(WDh.G(), WDh.g(), e);
+      if (lp.status != LpStatus::kOptimal || !(std::abs(lp.value - hz) <= 1e-7 * std::max(hz, 1e-300) + 1e-300)) {
+        std::ostringstream os;
+        os << "approximate_minimal_rpi: the H-representation of D W (" << WDh.num_constraints() << " facets) does not "
+           << "reproduce its support in direction " << (sg > 0 ? "+" : "-") << "e_" << i << " (zonotope " << hz
+           << ", H-representation " << (lp.status == LpStatus::kOptimal ? std::to_string(lp.value) : "unbounded")
+           << "): refusing a wrong outer approximation";
+        throw ConvergenceError(os.str());
+      }
+    }
+  }
   out.eta = eta;
   out.inflated_disturbance_generators = Wg;
   out.inflated_disturbance_hrep = WDh;
 
+  // Work per s: Phi^s (n^3) plus the facet ratios (facets x (n^2 + n k)).
+  const double per_s = double(n) * n * n + double(WDh.num_constraints()) * (double(n) * n + double(n) * Wg.cols());
+  const double s_budget = std::min<double>(options.max_s, std::max(1.0, options.max_flops / per_s));
   // Iterate s: alpha(s) = max_i h_{W_D'}((Phi^s)' f_i) / g_i  (RKKM05 eq. 11 for a polytope).
   Eigen::MatrixXd Ps = I;                 // Phi^s
   Eigen::VectorXd Fs_support = Eigen::VectorXd::Zero(n);   // h_{F_s}(e_i) (symmetric set)
   Eigen::VectorXd eta_support = Eigen::VectorXd::Zero(n);  // sum_{k<s} |e_i' Phi^k|_1
-  for (int s = 1; s <= options.max_s; ++s) {
+  for (int s = 1; s <= static_cast<int>(s_budget); ++s) {
     for (Eigen::Index i = 0; i < n; ++i) {
       Fs_support(i) += (Ps.row(i) * Wg).cwiseAbs().sum();
       eta_support(i) += Ps.row(i).cwiseAbs().sum();
@@ -209,6 +252,10 @@ RinfApproximation approximate_minimal_rpi(const Eigen::MatrixXd& Phi, const Eige
         Pk = Phi * Pk;
       }
       out.set = Zonotope(out.center, G);
+      if (!(alpha >= 0.0 && alpha < 1.0) || !(eps >= 0.0 && eps <= options.epsilon) || !out.set.generators().allFinite()) {
+        throw ConvergenceError("approximate_minimal_rpi: the result fails its self-check (alpha = " + std::to_string(alpha) +
+                               ", epsilon = " + std::to_string(eps) + ")");
+      }
       return out;
     }
   }

@@ -261,8 +261,12 @@ HPolytope Zonotope::to_hpolytope(long max_facet_candidates) const {
   }
   std::vector<Eigen::VectorXd> normals;
   Eigen::MatrixXd M(n, n - 1);
+  // Facet normals depend only on the generators' directions: unit columns keep the minors'
+  // determinants of order 1 (with |w| <= 1e-8 in 22-D or 55-D the raw products underflow to 0).
+  Eigen::MatrixXd Gu = Gz;
+  for (Eigen::Index c = 0; c < Gu.cols(); ++c) Gu.col(c) /= Gu.col(c).norm();
   for_each_subset(k, static_cast<int>(n - 1), [&](const std::vector<int>& idx) {
-    for (Eigen::Index c = 0; c < n - 1; ++c) M.col(c) = Gz.col(idx[static_cast<size_t>(c)]);
+    for (Eigen::Index c = 0; c < n - 1; ++c) M.col(c) = Gu.col(idx[static_cast<size_t>(c)]);
     // Generalised cross product: normal_r = (-1)^r det(M without row r).
     Eigen::VectorXd a(n);
     Eigen::MatrixXd minor(n - 1, n - 1);

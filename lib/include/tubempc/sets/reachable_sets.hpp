@@ -65,6 +65,9 @@ RestrictedBounds restricted_bounds(const ReachableSetSequence& reach, const Eige
 struct RinfOptions {
   double epsilon = 1e-6;  // requested: F(alpha, s) within R_inf (+) epsilon B_inf
   int max_s = 100000;
+  // Work budget of the s search (floating-point operations, about 10 s here); the search is
+  // refused up front when the estimate s ~ ln(epsilon / h_W) / ln(rho(Phi)) exceeds it.
+  double max_flops = 2e10;
   bool IsValid(std::string* why) const;
 };
 
@@ -83,7 +86,9 @@ struct RinfApproximation {
 };
 
 // Throws NotSchurError (with rho) if Phi is not Schur, DimensionError on sizes,
-// ConvergenceError if no s <= max_s reaches epsilon.
+// ConvergenceError if no s <= max_s reaches epsilon or the result fails its self-checks (the
+// H-representation of D W must reproduce its supports; 0 <= alpha < 1, epsilon <= requested),
+// ResourceLimitError if the estimated work exceeds max_flops.
 RinfApproximation approximate_minimal_rpi(const Eigen::MatrixXd& Phi, const Eigen::MatrixXd& D,
                                           const Box& W, const RinfOptions& options = {});
 
