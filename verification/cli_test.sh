@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The tubempc program: exit codes, one-line errors, the documented outputs.
 set -u
-bin=$1; src=$2; work=$3
+bin=$(realpath "$1"); src=$(realpath "$2"); work=$3
 rm -rf "$work"; mkdir -p "$work"
 fail=0
 check() { if ! eval "$2"; then echo "FAILED: $1"; fail=1; else echo "ok: $1"; fi; }
@@ -45,5 +45,71 @@ for f in report.md fig1_nominal.svg fig1_nominal.pdf fig2_restricted.svg fig3_re
   check "reproduce writes $f" "[ -s $work/paper/$f ]"
 done
 check "no temporary files left" "[ -z \"\$(ls -A $work/paper | grep '^\.')\" ]"
+# --- Security: output paths are never handed to a shell.
+for name in "q'x;touch owned;'" "with space" $'new\nline' "-dash" "ünï-çødé"; do
+  ( cd "$work" && "$bin" reproduce --no-figures --section section2 -o "./$name" > /dev/null 2>&1 ); rc=$?
+  ok=false; [ $rc -eq 0 ] && [ -s "$work/$name/report.md" ] && ok=true
+  check "reproduce into a folder named [${name//$'\n'/\\n}] exits 0 and writes report.md" $ok
+done
+( cd "$work" && "$bin" reproduce --section section2 -o "./q'y;touch owned2;'" > /dev/null 2>&1 ); rc=$?
+ok=false; [ $rc -eq 0 ] && [ -s "$work/q'y;touch owned2;'/fig1_nominal.pdf" ] && ok=true
+check "reproduce with figures into a quoted path runs gnuplot without a shell" $ok
+check "no command was injected" "[ ! -e $work/owned ] && [ ! -e $work/owned2 ] && [ ! -e owned ] && [ ! -e owned2 ]"
+
+# --- Bad arguments: one line with the prefix, exit 2, nothing written.
+one_line_error() {  # args: description, expected key, command...
+  local what=$1 key=$2; shift 2
+  "$@" > "$work/out.txt" 2> "$work/err.txt"; local rc=$?
+  check "$what: exit 2" "[ $rc -eq 2 ]"
+  check "$what: one line 'tubempc: error:' naming $key" "[ \$(wc -l < $work/err.txt) -eq 1 ] && grep -q '^tubempc: error: ' $work/err.txt && grep -qF -- '$key' $work/err.txt"
+}
+sc="$src/datasets/scenarios/section2_3.yaml"
+one_line_error "--steps -1" "--steps" "$bin" run "$sc" -o "$work/s1" --steps -1
+one_line_error "--steps 0" "--steps" "$bin" run "$sc" -o "$work/s0" --steps 0
+one_line_error "--steps abc" "--steps" "$bin" run "$sc" -o "$work/sabc" --steps abc
+one_line_error "missing -o argument" "--output" "$bin" run "$sc" -o
+one_line_error "--solver bogus" "--solver" "$bin" qp-solve "$work/qps/qp_0.json" --solver bogus
+one_line_error "-o empty" "-o" "$bin" run "$sc" -o ""
+touch "$work/a_file"
+one_line_error "-o naming an existing file" "a_file" "$bin" run "$sc" -o "$work/a_file"
+one_line_error "missing QP file" "nope.json" "$bin" qp-solve "$work/nope.json"
+one_line_error "sets /dev/zero" "not a regular file" "$bin" sets /dev/zero
+check "nothing written by bad arguments" "[ ! -e $work/s1 ] && [ ! -e $work/s0 ] && [ ! -e $work/sabc ] && [ ! -e \"\" ]"
+printf '{"format": "tubempc-qp", "version": 99, "n": 1, "H": [[1]], "f": [0]}' > "$work/v99.json"
+one_line_error "QP version 99" "qp.version" "$bin" qp-solve "$work/v99.json"
+printf '{"format": "tubempc-qp", "version": 1, "n": 1, "H": [[1]], "f": [0], "f": [1]}' > "$work/dupf.json"
+one_line_error "duplicate QP key" "qp.f" "$bin" qp-solve "$work/dupf.json"
+printf '{"format": "tubempc-qp", "version": 1, "n": 1, "H": [[1]], "f": [0], "[1]": 2}' > "$work/key1.json"
+one_line_error "QP key [1]" "qp.[1]" "$bin" qp-solve "$work/key1.json"
+sed 's/horizon: 20/horizon: 10000/' "$sc" > "$work/h10000.yaml"
+start=$(date +%s)
+one_line_error "horizon 10000 refused by its memory estimate" "mpc.horizon" "$bin" run "$work/h10000.yaml" -o "$work/h"
+check "horizon 10000 refused within 5 s" "[ \$(( \$(date +%s) - start )) -le 5 ]"
+one_line_error "--steps 10000000 refused" "--max-steps" "$bin" run "$sc" -o "$work/big" --steps 10000000
+printf 'system: {A: [[1]], B: [[1]], C: [[1]], time: continuous, sample_time: 1e10, disturbance_time: continuous}\nconstraints: {output: {lower: [-1], upper: [1]}}\ndisturbance: {lower: [0], upper: [0.1]}\nlqr: {}\n' > "$work/dt.yaml"
+one_line_error "non-finite discretisation names sample_time" "system.sample_time" "$bin" sets "$work/dt.yaml"
+sed 's/rinf_epsilon: 1.0e-6/rinf_epsilon: 1e300/' "$sc" > "$work/eps.yaml"
+one_line_error "rinf_epsilon 1e300" "mpc.rinf_epsilon" "$bin" sets "$work/eps.yaml"
+sed 's/restriction: true, /restriction: true, target_output: [1e10], /' "$sc" > "$work/target.yaml"
+one_line_error "target_output 1e10" "mpc.target_output" "$bin" run "$work/target.yaml" -o "$work/t"
+
+# --- Outputs all or nothing: a killed run and a failing write leave the old outputs intact.
+"$bin" run "$sc" -o "$work/keep" > /dev/null
+cp "$work/keep/summary.json" "$work/summary.before"
+sed 's/horizon: 20/horizon: 120/' "$sc" > "$work/slow.yaml"
+"$bin" run "$work/slow.yaml" -o "$work/keep" --steps 100000 > /dev/null 2>&1 &
+pid=$!; sleep 1; kill -9 $pid; wait $pid 2> /dev/null
+check "killed run: old outputs intact" "cmp -s $work/keep/summary.json $work/summary.before"
+"$bin" run "$sc" -o "$work/keep" --steps 50 > /dev/null
+check "the next run removes the killed run's staging folder" "[ -z \"\$(ls -A $work | grep '^\.keep\.staging')\" ]"
+check "the next run replaced both files" "grep -q '\"steps\": 50' $work/keep/summary.json && [ \$(wc -l < $work/keep/trajectory.csv) -eq 51 ]"
+cp "$work/keep/summary.json" "$work/summary.before"
+( ulimit -f 4; "$bin" run "$sc" -o "$work/keep" --steps 2000 > /dev/null 2> "$work/err.txt" ); rc=$?
+check "a failing write (file size limit) exits 1 with one line" "[ $rc -eq 1 ] && [ \$(wc -l < $work/err.txt) -eq 1 ] && grep -q 'write failed' $work/err.txt"
+check "a failing write leaves the old outputs and no staging folder" "cmp -s $work/keep/summary.json $work/summary.before && [ -z \"\$(ls -A $work | grep '^\.keep\.staging')\" ]"
+echo "mine" > "$work/keep/notes.txt"
+"$bin" run "$sc" -o "$work/keep" --steps 20 > /dev/null
+check "files of others in the output folder are kept" "grep -q mine $work/keep/notes.txt && grep -q '\"steps\": 20' $work/keep/summary.json"
+
 [ $fail -eq 0 ] && echo "cli: all checks passed"
 exit $fail

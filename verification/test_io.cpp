@@ -2,6 +2,10 @@
 // (exact), atomic writes.
 #include <gtest/gtest.h>
 
+#include <rapidcheck/gtest.h>
+
+#include <cmath>
+#include <cstring>
 #include <filesystem>
 
 #include "tubempc/common/errors.hpp"
@@ -112,4 +116,157 @@ TEST(Files, AtomicWriteReplacesWholeAndLeavesNoTemporary) {
   EXPECT_EQ(entries, 1);
   EXPECT_THROW(read_file(dir / "missing.txt"), InputFileError);
   std::filesystem::remove_all(dir);
+}
+
+TEST(Scenario, StrictYamlRejectsWhatWouldBeSilentlyMisread) {
+  struct Bad {
+    std::string from, to, expect;
+  };
+  const std::vector<Bad> cases{
+      {"horizon: 20", "horizon: 20, horizon: 3", "mpc.horizon: duplicate key"},
+      {"simulation: {", "mpc: {horizon: 3}\nsimulation: {", "mpc: duplicate key"},
+      {"horizon: 20", "horizon: \"20\"", "mpc.horizon: expected an integer, got a quoted string"},
+      {"horizon: 20", "horizon: 0x14", "mpc.horizon"},
+      {"horizon: 20", "horizon: !!binary 20", "mpc.horizon: expected an integer, got a value tagged"},
+      {"restriction: true", "restriction: \"true\"", "mpc.restriction: expected true or false, got a quoted string"},
+      {"rinf_epsilon: 1.0e-6", "rinf_epsilon: 0x1p-20", "mpc.rinf_epsilon: expected a decimal number"},
+      {"rinf_epsilon: 1.0e-6", "rinf_epsilon: 1e300", "mpc.rinf_epsilon"},
+      {"steps: 100", "steps: 1e2", "simulation.steps"},
+      {"x0: [1, -0.5]", "x0: [1, 1e999]", "simulation.x0[1]: '1e999' is out of the range of a double"},
+  };
+  for (const Bad& b : cases) {
+    const std::string err = error_of(replace(kBase, b.from, b.to));
+    EXPECT_NE(err.find(b.expect), std::string::npos) << b.to << " gave: '" << err << "'";
+  }
+  EXPECT_NE(error_of(std::string(kBase) + "---\nname: second\n").find("more than one YAML document"), std::string::npos);
+  // The stray closing brackets of a truncated file made yaml-cpp's LoadAll loop forever (fuzzer).
+  EXPECT_FALSE(error_of("# comment\n, 1]], R: [[0.01]]}\nmpc: {horizon: 20}\n").empty());
+}
+
+TEST(Scenario, ContinuousSystemsWhoseDiscretisationOverflowsNameTheSampleTime) {
+  const std::string text = R"(
+system: {A: [[1]], B: [[1]], C: [[1]], time: continuous, sample_time: 1e10, disturbance_time: continuous}
+constraints: {output: {lower: [-1], upper: [1]}}
+disturbance: {lower: [0], upper: [0.1]}
+lqr: {}
+)";
+  EXPECT_NE(error_of(text).find("system.sample_time"), std::string::npos) << error_of(text);
+}
+
+TEST(Scenario, TargetOutsideTheRestrictedConstraintsIsRefused) {
+  const Scenario far = parse_scenario(replace(kBase, "restriction: true,", "restriction: true, target_output: [1e10],"));
+  try {
+    scenario_mpc(far);
+    FAIL() << "a target at 1e10 was accepted";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("mpc.target_output"), std::string::npos) << e.what();
+  }
+  // A target inside Y (-) C R_inf is accepted: the limit interval is [0.45097, 1.599] (Figure 3).
+  const Scenario inside = parse_scenario(replace(kBase, "restriction: true,", "restriction: true, target_output: [1.0],"));
+  EXPECT_NO_THROW(scenario_mpc(inside));
+}
+
+TEST(QpFile, StrictJson) {
+  const std::string head = R"({"format": "tubempc-qp", "version": 1, "n": 1, "H": [[1]], )";
+  auto error = [](const std::string& text) {
+    try {
+      qp_from_json(text);
+    } catch (const ScenarioError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error(head + R"("f": [0], "f": [1]})").find("qp.f: duplicate key"), std::string::npos);
+  EXPECT_NE(error(R"({"format": "tubempc-qp", "version": 99, "n": 1, "H": [[1]], "f": [0]})").find("qp.version"), std::string::npos);
+  EXPECT_NE(error(head + R"("f": [0], "[1]": 2})").find("qp.[1]: unknown key"), std::string::npos);
+  EXPECT_NE(error(head + R"("f": [1e99999]})").find("qp: not valid JSON"), std::string::npos);  // fuzzer finding
+  EXPECT_NE(error(head + R"("f": ["inf"]})").find("qp.f[0]"), std::string::npos);  // inf only in bounds
+  EXPECT_NE(error(head + R"("f": [0]} {)").find("qp: not valid JSON"), std::string::npos);
+}
+
+// Arbitrary finite doubles (every exponent, subnormals, signed zero) and infinite bounds survive
+// the exchange format bit for bit.
+RC_GTEST_PROP(QpFile, RoundTripOfArbitraryDoublesIsBitExact, ()) {
+  const int n = *rc::gen::inRange(1, 5);
+  auto any_double = [] {
+    for (;;) {
+      const std::uint64_t bits = *rc::gen::arbitrary<std::uint64_t>();
+      double v;
+      std::memcpy(&v, &bits, sizeof v);
+      if (std::isfinite(v)) return v;
+    }
+  };
+  QpProblem qp;
+  qp.H = Eigen::MatrixXd::Identity(n, n);
+  qp.f.resize(n);
+  for (int i = 0; i < n; ++i) qp.f(i) = any_double();
+  qp.A.resize(2, n);
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < n; ++j) qp.A(i, j) = any_double();
+  qp.l = Eigen::Vector2d(-INFINITY, std::min(0.0, any_double()));
+  qp.u = Eigen::Vector2d(any_double(), INFINITY);
+  if (qp.l(1) > qp.u(1)) std::swap(qp.l(1), qp.u(1));
+  qp.E.resize(0, n);
+  qp.e.resize(0);
+  const QpProblem back = qp_from_json(qp_to_json(qp));
+  for (int i = 0; i < n; ++i) RC_ASSERT(std::signbit(back.f(i)) == std::signbit(qp.f(i)) && back.f(i) == qp.f(i));
+  RC_ASSERT(back.A == qp.A);
+  RC_ASSERT(back.l == qp.l);
+  RC_ASSERT(back.u == qp.u);
+}
+
+TEST(Files, InputFilesAreBoundedAndRegular) {
+  EXPECT_THROW(read_file("/dev/zero"), InputFileError);
+  EXPECT_THROW(read_file("/"), InputFileError);
+  const auto dir = std::filesystem::temp_directory_path() / ("tubempc_io_limit_" + std::to_string(::getpid()));
+  write_file_atomic(dir / "big.txt", std::string(2000, 'x'));
+  EXPECT_EQ(read_file(dir / "big.txt", 2000).size(), 2000u);
+  try {
+    read_file(dir / "big.txt", 1999);
+    FAIL();
+  } catch (const InputFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("2000 bytes, above the input limit of 1999"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Files, OutputDirectoryIsAllOrNothing) {
+  namespace fs = std::filesystem;
+  const fs::path root = fs::temp_directory_path() / ("tubempc_outdir_" + std::to_string(::getpid()));
+  fs::remove_all(root);
+  const fs::path target = root / "out";
+  {
+    OutputDirectory out(target);
+    out.write("a.csv", "1");
+    out.write("b.json", "{}");
+    EXPECT_FALSE(fs::exists(target));  // nothing visible before commit
+    out.commit();
+  }
+  EXPECT_EQ(read_file(target / "a.csv"), "1");
+  write_file_atomic(target / "notes.txt", "mine");
+  {
+    OutputDirectory out(target);
+    out.write("a.csv", "2");
+    // No commit (an exception on the way): the old set stays, and the staging folder goes.
+  }
+  EXPECT_EQ(read_file(target / "a.csv"), "1");
+  {
+    OutputDirectory out(target);
+    out.write("a.csv", "3");
+    out.commit();
+  }
+  EXPECT_EQ(read_file(target / "a.csv"), "3");
+  EXPECT_EQ(read_file(target / "notes.txt"), "mine");  // the files of others are kept
+  EXPECT_EQ(read_file(target / "b.json"), "{}");        // and so are earlier outputs not rewritten
+  // A staging folder of a process that no longer exists is removed by the next command.
+  const fs::path stale = root / ".out.staging-999999999";
+  fs::create_directories(stale);
+  { OutputDirectory out(target); }
+  EXPECT_FALSE(fs::exists(stale));
+  int entries = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(root)) ++entries;
+  EXPECT_EQ(entries, 1);  // only out/
+  EXPECT_THROW(OutputDirectory(target / "a.csv"), InvalidValueError);
+  EXPECT_THROW(OutputDirectory(""), InvalidValueError);
+  fs::remove_all(root);
 }

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
+#include <Eigen/SVD>
+#include <algorithm>
 #include <random>
 
 #include "tubempc/common/errors.hpp"
@@ -144,4 +146,187 @@ RC_GTEST_PROP(Qp, MatchesExactOracleOnLargerProblems, (std::uint32_t seed)) {
   if (ex.status != QpStatus::kOptimal) return;
   RC_ASSERT(rel_gap(r.objective, ex.objective) <= 1e-9);
   RC_ASSERT(kkt_residuals(inst.problem, r.x, r.y_equality, r.z_inequality).max() <= 1e-9);
+}
+
+namespace {
+// The box-constrained QP of the trust issue: tridiagonal H (diagonal 2 + (i mod 7)/10, off-diagonal
+// `off`), f uniform in [-1, 1], -0.1 <= x <= 0.1.
+QpProblem banded_box_qp(int n, double off, std::uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> U(-1, 1);
+  QpProblem qp;
+  qp.H = Eigen::MatrixXd::Zero(n, n);
+  for (int i = 0; i < n; ++i) {
+    qp.H(i, i) = 2 + (i % 7) / 10.0;
+    if (i + 1 < n) qp.H(i, i + 1) = qp.H(i + 1, i) = off;
+  }
+  qp.f.resize(n);
+  for (int i = 0; i < n; ++i) qp.f(i) = U(rng);
+  qp.A = Eigen::MatrixXd::Identity(n, n);
+  qp.l = Eigen::VectorXd::Constant(n, -0.1);
+  qp.u = Eigen::VectorXd::Constant(n, 0.1);
+  qp.E.resize(0, n);
+  qp.e.resize(0);
+  return qp;
+}
+
+// Independent reference: projected cyclic coordinate descent (exact coordinate minimisation,
+// H strictly diagonally dominant, so it converges linearly), run to a fixed point.
+Eigen::VectorXd box_qp_by_coordinate_descent(const QpProblem& qp) {
+  const Eigen::Index n = qp.H.rows();
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
+  for (int sweep = 0; sweep < 100000; ++sweep) {
+    double change = 0.0;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double g = qp.H.row(i).dot(x) - qp.H(i, i) * x(i) + qp.f(i);
+      const double xi = std::clamp(-g / qp.H(i, i), qp.l(i), qp.u(i));
+      change = std::max(change, std::abs(xi - x(i)));
+      x(i) = xi;
+    }
+    if (change < 1e-15) break;
+  }
+  return x;
+}
+}  // namespace
+
+// Found by the trust review: OPTIMAL with a wrong objective from n ~ 260 on. The entries of J'n
+// decay into the subnormal range along a banded H and the Givens rotations built from them were
+// not orthogonal. Every size must now match an independent computation.
+TEST(Qp, BandedBoxQpsOfEverySizeMatchCoordinateDescent) {
+  for (int n : {50, 259, 300, 600}) {
+    for (double off : {0.2, 0.5}) {
+      const QpProblem qp = banded_box_qp(n, off, std::uint32_t(n));
+      DenseQpSolver solver;
+      solver.setup(qp);
+      const QpResult& r = solver.solve();
+      const Eigen::VectorXd ref = box_qp_by_coordinate_descent(qp);
+      ASSERT_EQ(r.status, QpStatus::kOptimal) << "n " << n << " off " << off << ": " << r.BriefReport();
+      EXPECT_LE(rel_gap(r.objective, qp.objective(ref)), 1e-12) << "n " << n << " off " << off;
+      EXPECT_LE((r.x - ref).cwiseAbs().maxCoeff(), 1e-9) << "n " << n << " off " << off;
+      const KktResiduals k = kkt_residuals(qp, r.x, r.y_equality, r.z_inequality);
+      EXPECT_LE(k.max(), 1e-12) << "n " << n;
+    }
+  }
+}
+
+TEST(Qp, NumericallySingularHIsRefusedNotAnsweredWrong) {
+  QpProblem qp;
+  qp.H = Eigen::Vector2d(1.0, 1e-16).asDiagonal();
+  qp.f = Eigen::Vector2d(0.0, -1.0);
+  qp.A = Eigen::RowVector2d(1.0, 1.0);
+  qp.l = Eigen::VectorXd::Constant(1, -INFINITY);
+  qp.u = Eigen::VectorXd::Constant(1, 1.0);
+  qp.E.resize(0, 2);
+  qp.e.resize(0);
+  DenseQpSolver solver;
+  solver.setup(qp);
+  const QpResult& r = solver.solve();
+  EXPECT_EQ(r.status, QpStatus::kIllConditioned) << r.BriefReport();
+  EXPECT_NE(r.message.find("min_rcond"), std::string::npos) << r.message;
+  // The oracle gets the true optimum (-1, 2), objective -1.5.
+  const ExactQpSolution ex = solve_qp_exact(qp);
+  ASSERT_EQ(ex.status, QpStatus::kOptimal);
+  EXPECT_NEAR(ex.x(0), -1.0, 1e-12);
+  EXPECT_NEAR(ex.x(1), 2.0, 1e-12);
+}
+
+TEST(Qp, OptimalIsReportedOnlyAfterTheKktCheck) {
+  // A tolerance no floating-point answer can meet turns the check on: the solver must refuse
+  // to call its answer optimal rather than print it.
+  QpSettings strict;
+  strict.optimality_tolerance = 1e-300;
+  const QpProblem qp = banded_box_qp(40, 0.5, 3);
+  DenseQpSolver solver(strict);
+  solver.setup(qp);
+  const QpResult& r = solver.solve();
+  EXPECT_EQ(r.status, QpStatus::kInaccurate) << r.BriefReport();
+  EXPECT_NE(r.message.find("KKT check failed"), std::string::npos) << r.message;
+  QpSettings small;
+  small.max_variables = 39;
+  DenseQpSolver refuses(small);
+  EXPECT_THROW(refuses.setup(qp), ResourceLimitError);
+}
+
+// A warm-start constraint whose multiplier is slightly negative (-delta) must leave the working
+// set: min 1/2 |x|^2 - (c - delta) x_1 s.t. x_1 <= c, warm-started with x_1 <= c active.
+TEST(Qp, WarmStartDropsEveryWrongSignedMultiplierDownToTinyOnes) {
+  const double c = 0.75;
+  for (double delta : {1e-6, 1e-8, 1e-10, 1e-12}) {
+    QpProblem qp;
+    qp.H = Eigen::Matrix2d::Identity();
+    qp.f = Eigen::Vector2d(-(c - delta), 0.3);
+    qp.A = Eigen::RowVector2d(1.0, 0.0);
+    qp.l = Eigen::VectorXd::Constant(1, -INFINITY);
+    qp.u = Eigen::VectorXd::Constant(1, c);
+    qp.E.resize(0, 2);
+    qp.e.resize(0);
+    DenseQpSolver solver;
+    solver.setup(qp);
+    const QpResult& r = solver.solve({{ActiveConstraint::Kind::kUpper, 0}});
+    ASSERT_EQ(r.status, QpStatus::kOptimal) << r.BriefReport();
+    EXPECT_EQ(r.x(0), c - delta) << "delta " << delta;  // exact: x_1 = -f_1
+    EXPECT_TRUE(r.active_set.empty()) << "delta " << delta << ": the constraint stayed active";
+    EXPECT_GE(r.z_inequality(0), 0.0);
+  }
+}
+
+TEST(QpOracle, NonConvexUnboundedAndZeroRowsAreDiagnosed) {
+  QpProblem qp;
+  qp.H = Eigen::Vector2d(1.0, -1.0).asDiagonal();
+  qp.f = Eigen::Vector2d::Zero();
+  qp.E.resize(0, 2);
+  qp.e.resize(0);
+  qp.A.resize(0, 2);
+  qp.l.resize(0);
+  qp.u.resize(0);
+  ExactQpSolution ex = solve_qp_exact(qp);
+  EXPECT_EQ(ex.status, QpStatus::kNotConvex);
+  EXPECT_NE(ex.message.find("not positive semidefinite"), std::string::npos) << ex.message;
+  qp.H = Eigen::Vector2d(1.0, 0.0).asDiagonal();  // semidefinite, f pulls along the flat direction
+  qp.f = Eigen::Vector2d(0.0, -1.0);
+  ex = solve_qp_exact(qp);
+  EXPECT_EQ(ex.status, QpStatus::kUnbounded) << ex.message;
+  // A real walking QP row: all zero with an upper bound of -7e-18.
+  qp.H = Eigen::Matrix2d::Identity();
+  qp.A = Eigen::Matrix2d::Zero();
+  qp.A(1, 0) = 1.0;
+  qp.l = Eigen::Vector2d(-INFINITY, -1.0);
+  qp.u = Eigen::Vector2d(-7e-18, 1.0);
+  ex = solve_qp_exact(qp);
+  EXPECT_EQ(ex.status, QpStatus::kInfeasible);
+  EXPECT_NE(ex.message.find("row 0 of A is all zero"), std::string::npos) << ex.message;
+  EXPECT_NE(ex.message.find("-6.9999999999999997e-18"), std::string::npos) << ex.message;
+  ExactQpOptions tolerant;
+  tolerant.zero_row_tolerance = 1e-10;  // the solvers' rule
+  ex = solve_qp_exact(qp, tolerant);
+  EXPECT_EQ(ex.status, QpStatus::kOptimal) << ex.message;
+  EXPECT_EQ(ex.dropped_zero_rows, 1);
+}
+
+// Exact PSD test against matrices whose definiteness is known by construction: B B' with an
+// integer B (PSD, singular when B has fewer columns) and B B' - e_k e_k' / (big) made indefinite
+// by a rank-one term larger than the smallest eigenvalue.
+RC_GTEST_PROP(QpOracle, ExactSemidefinitenessMatchesConstruction, ()) {
+  const int n = *rc::gen::inRange(1, 7);
+  const int k = *rc::gen::inRange(1, n + 1);
+  Eigen::MatrixXd B(n, k);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < k; ++j) B(i, j) = *rc::gen::inRange(-4, 5);
+  const Eigen::MatrixXd P = B * B.transpose();
+  std::string why;
+  RC_ASSERT(is_positive_semidefinite_exact(P, &why));
+  // v orthogonal to range(B) exists when k < n or B is rank deficient; then P - v v' is indefinite.
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(B, Eigen::ComputeFullU);
+  const Eigen::Index rank = svd.rank();
+  if (rank < n) {
+    const Eigen::VectorXd v = svd.matrixU().col(n - 1);
+    Eigen::MatrixXd M = P - 1e-3 * v * v.transpose();
+    M = 0.5 * (M + M.transpose()).eval();
+    RC_ASSERT(!is_positive_semidefinite_exact(M, &why));
+    RC_ASSERT(why.find("not positive semidefinite") != std::string::npos);
+  } else {
+    Eigen::MatrixXd M = P;
+    M(0, 0) -= svd.singularValues()(0) * svd.singularValues()(0) + 1.0;  // below -|P| on the diagonal
+    RC_ASSERT(!is_positive_semidefinite_exact(M, &why));
+  }
 }

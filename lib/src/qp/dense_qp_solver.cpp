@@ -12,6 +12,11 @@ namespace tubempc {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// Below this a Givens rotation loses its accuracy: a / hypot(a, b) of subnormal numbers is not
+// a unit rotation (cs^2 + sn^2 = 1.0059 was seen), and J = L^{-T} Q stops being an orthogonal
+// transform. The entries of J'n decay geometrically along a banded H (tridiagonal H, n >= 260)
+// into that range; they are set to 0 instead (an error below 1e-292 in a normal's component).
+constexpr double kNegligible = std::numeric_limits<double>::min() / std::numeric_limits<double>::epsilon();
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -165,7 +170,10 @@ bool DenseQpSolver::add_to_factor(int c) {
   const Eigen::Index n = J_.rows();
   for (Eigen::Index k = n - 1; k > q_; --k) {
     const double a = d_(k - 1), b = d_(k);
-    if (b == 0.0) continue;
+    if (std::abs(b) < kNegligible) {
+      d_(k) = 0.0;
+      continue;
+    }
     const double h = std::hypot(a, b), cs = a / h, sn = b / h;
     d_(k - 1) = h;
     d_(k) = 0.0;
@@ -197,7 +205,10 @@ void DenseQpSolver::drop_from_factor(int pos) {
   R_.col(q_).setZero();
   for (int j = pos; j < q_; ++j) {
     const double a = R_(j, j), b = R_(j + 1, j);
-    if (b == 0.0) continue;
+    if (std::abs(b) < kNegligible) {
+      R_(j + 1, j) = 0.0;
+      continue;
+    }
     const double h = std::hypot(a, b), cs = a / h, sn = b / h;
     for (int k = j; k < q_; ++k) {
       const double r1 = R_(j, k), r2 = R_(j + 1, k);
@@ -420,8 +431,12 @@ const QpResult& DenseQpSolver::iterate(const std::vector<ActiveConstraint>* warm
         u_.head(q_).noalias() = J_.leftCols(q_).transpose() * tmp_.head(n);
         R_.topLeftCorner(q_, q_).triangularView<Eigen::Upper>().solveInPlace(u_.head(q_));
       }
+      // Any multiplier below rounding level is wrong-signed (a tolerance like -ftol kept
+      // constraints with multipliers of -1e-12 and left x off the optimum by as much).
       int worst = -1;
-      double most = -ftol;
+      double umax = 1.0;
+      for (int j = 0; j < q_; ++j) umax = std::max(umax, std::abs(u_(j)));
+      double most = -64.0 * std::numeric_limits<double>::epsilon() * umax;
       for (int j = 0; j < q_; ++j) {
         if (active_[size_t(j)] >= me && u_(j) < most) {
           most = u_(j);
