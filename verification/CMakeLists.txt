@@ -51,6 +51,7 @@ tubempc_test(test_qp_is_mpc LIBS tubempc::exact)
 tubempc_test(test_mpc LIBS tubempc::io)
 target_compile_definitions(test_mpc PRIVATE TUBEMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 tubempc_test(test_recursive_feasibility)
+tubempc_test(test_mpc_properties)
 tubempc_test(test_io LIBS tubempc::io)
 
 if(TUBEMPC_BUILD_CLI)

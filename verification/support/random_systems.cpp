@@ -85,3 +85,61 @@ std::ostream& operator<<(std::ostream& os, const RandomStableSystem& s) {
 }
 
 }  // namespace tubempc::verify
+
+namespace tubempc::verify {
+
+RandomMpcCase random_mpc_case(std::uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> dn(1, 6), d3(1, 3), d6(0, 5);
+  std::uniform_real_distribution<double> u01(0, 1);
+  RandomMpcCase c;
+  c.seed = seed;
+  const int n = dn(rng), m = d3(rng), q = d3(rng), p = d3(rng);
+  const RandomOpenLoop o = random_open_loop(seed ^ 0x9e3779b9u, n, m);
+  c.A = o.A;
+  c.B = o.B;
+  c.Q = o.Q;
+  c.R = o.R;
+  c.C = uniform(rng, q, n, -1, 1);
+  c.D = uniform(rng, n, p, -1, 1);
+  if (d6(rng) < 2) {  // rank-deficient: a zero column, or a repeated one
+    if (p >= 2) c.D.col(p - 1) = c.D.col(0) * 0.5;
+    else c.D.col(0).setZero(), c.D(0, 0) = 1.0;
+  }
+  Eigen::VectorXd wc(p), wr(p);
+  for (int i = 0; i < p; ++i) {
+    wr(i) = 0.002 + 0.02 * u01(rng);
+    wc(i) = (2 * u01(rng) - 1) * 0.8 * wr(i);  // off-centre
+  }
+  c.W = Box(wc - wr, wc + wr);
+  auto interval = [&](int size, double half, Eigen::VectorXd* lo, Eigen::VectorXd* hi) {
+    lo->resize(size);
+    hi->resize(size);
+    for (int i = 0; i < size; ++i) {
+      const double mid = (2 * u01(rng) - 1) * 0.2 * half;
+      (*lo)(i) = mid - half * (0.8 + 0.4 * u01(rng));
+      (*hi)(i) = mid + half * (0.8 + 0.4 * u01(rng));
+    }
+  };
+  interval(q, 20.0, &c.y_lower, &c.y_upper);
+  interval(m, 40.0, &c.u_lower, &c.u_upper);
+  interval(n, 60.0, &c.x_lower, &c.x_upper);
+  c.with_target = m == q && u01(rng) < 0.5;
+  if (c.with_target) {
+    c.target_output.resize(q);
+    for (int i = 0; i < q; ++i) c.target_output(i) = 0.1 * (2 * u01(rng) - 1);
+  }
+  c.horizon = 2 + int(u01(rng) * 6);
+  return c;
+}
+
+std::ostream& operator<<(std::ostream& os, const RandomMpcCase& c) {
+  const Eigen::IOFormat f(4, 0, ", ", "; ", "", "", "[", "]");
+  os << "seed " << c.seed << ": n " << c.A.rows() << ", m " << c.B.cols() << ", q " << c.C.rows() << ", p " << c.D.cols()
+     << ", N " << c.horizon << "\n A = " << c.A.format(f) << "\n B = " << c.B.format(f) << "\n C = " << c.C.format(f)
+     << "\n D = " << c.D.format(f) << "\n W = [" << c.W.lower().transpose().format(f) << ", "
+     << c.W.upper().transpose().format(f) << "]" << (c.with_target ? " with target" : "");
+  return os;
+}
+
+}  // namespace tubempc::verify

@@ -42,3 +42,24 @@ Zonotope random_zonotope(std::uint32_t seed, int n, int k, double scale = 0.3, d
 std::ostream& operator<<(std::ostream& os, const RandomStableSystem& s);
 
 }  // namespace tubempc::verify
+
+namespace tubempc::verify {
+
+// A hard restricted-MPC case for the properties: n in 1..6 states, m in 1..3 inputs, q in 1..3
+// outputs, p in 1..3 disturbances with D rank-deficient in about a third of the draws (a
+// repeated or zero column), W an off-centre box, output, input and state constraints all at
+// once (wide enough that the restriction stays non-empty over the horizon), and, when m == q,
+// a target equilibrium in about half of the draws.
+struct RandomMpcCase {
+  std::uint32_t seed = 0;
+  Eigen::MatrixXd A, B, C, D, Q, R;
+  Box W{Eigen::VectorXd::Zero(1), Eigen::VectorXd::Zero(1)};
+  Eigen::VectorXd y_lower, y_upper, u_lower, u_upper, x_lower, x_upper;
+  bool with_target = false;
+  Eigen::VectorXd target_output;
+  int horizon = 5;
+};
+RandomMpcCase random_mpc_case(std::uint32_t seed);
+std::ostream& operator<<(std::ostream& os, const RandomMpcCase& c);
+
+}  // namespace tubempc::verify
