@@ -138,3 +138,21 @@ TEST(ReachableSets, BadInputIsATypedError) {
   nanPhi(0, 1) = std::numeric_limits<double>::infinity();
   EXPECT_THROW(ReachableSetSequence(nanPhi, Eigen::MatrixXd::Identity(2, 2), Box::symmetric(2, 1)), InvalidValueError);
 }
+
+// The set approximate_minimal_rpi returns is certified RPI exactly, for n up to 6, with
+// rank-deficient D (p < n: the eta inflation) and off-centre W; and a set half as large (then smaller than the minimal RPI set R_inf in some direction) is not.
+RC_GTEST_PROP(ReachableSets, TheReturnedOuterApproximationIsCertifiedRpiUpToSixStates, ()) {
+  const int n = *rc::gen::inRange(1, 7);
+  const int p = *rc::gen::inRange(1, n + 1);
+  const auto seed = *rc::gen::arbitrary<std::uint32_t>();
+  const auto s = verify::random_stable_system(seed, n, p, 0.2, 0.9, false, true);
+  RC_LOG() << s;
+  const RinfApproximation F = approximate_minimal_rpi(s.Phi, s.D, s.W, {1e-4});
+  RC_LOG() << "s=" << F.s << " alpha=" << F.alpha << " eta=" << F.eta;
+  const Certificate cert = certify_returned_rinf(F, s.Phi, s.D, s.W);
+  RC_LOG() << cert.BriefReport();
+  RC_ASSERT(cert.holds());
+  RinfApproximation shrunk = F;
+  shrunk.set = Zonotope(F.set.center(), 0.5 * F.set.generators());
+  RC_ASSERT(!certify_returned_rinf(shrunk, s.Phi, s.D, s.W).holds());
+}

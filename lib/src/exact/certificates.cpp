@@ -240,4 +240,74 @@ Certificate certify_rinf_condition(const RinfApproximation& rinf, const Eigen::M
   return c;
 }
 
+Certificate certify_returned_rinf(const RinfApproximation& rinf, const Eigen::MatrixXd& Phi, const Eigen::MatrixXd& D,
+                                  const Box& W) {
+  const Eigen::Index n = Phi.rows();
+  check_system(Phi, D, W, n);
+  Certificate c;
+  c.what = "the returned F is RPI: offset (+) D W0 (+) rounding blocks (+) Phi G_{s-1} subset Z(G_0)";
+  const Eigen::MatrixXd& G = rinf.set.generators();
+  const Eigen::Index k = rinf.inflated_disturbance_generators.cols();
+  if (rinf.s < 1 || k < 1 || G.cols() != k * rinf.s || rinf.set.dimension() != n) {
+    c.status = Certificate::Status::kFails;
+    c.what += " (the set does not have s blocks of W_D' generators)";
+    return c;
+  }
+  const RationalMatrix P = to_rational(Phi), Gq = to_rational(G);
+  auto block = [&](int b) {  // columns b k .. (b+1) k - 1 of the stored generators, exactly
+    RationalMatrix out(static_cast<size_t>(n), RationalVector(static_cast<size_t>(k)));
+    for (Eigen::Index i = 0; i < n; ++i)
+      for (Eigen::Index j = 0; j < k; ++j) out[size_t(i)][size_t(j)] = Gq[size_t(i)][size_t(b * k + j)];
+    return out;
+  };
+  // Left-hand generators: every Phi G_b - G_{b+1} (b < s-1), Phi G_{s-1} and D diag(wbar).
+  const int s = rinf.s;
+  RationalMatrix lhs(static_cast<size_t>(n));
+  auto append = [&](const RationalMatrix& M) {
+    for (Eigen::Index i = 0; i < n; ++i) lhs[size_t(i)].insert(lhs[size_t(i)].end(), M[size_t(i)].begin(), M[size_t(i)].end());
+  };
+  RationalMatrix current = block(0);
+  for (int b = 0; b < s; ++b) {
+    RationalMatrix image = multiply(P, current);
+    if (b + 1 < s) {
+      RationalMatrix next = block(b + 1);
+      for (Eigen::Index i = 0; i < n; ++i)
+        for (Eigen::Index j = 0; j < k; ++j) image[size_t(i)][size_t(j)] -= next[size_t(i)][size_t(j)];
+      current = std::move(next);
+    }
+    append(image);
+  }
+  const RationalMatrix Dq = to_rational(D);
+  const RationalVector wc = to_rational_vector(W.center()), wr = to_rational_vector(W.radius());
+  RationalMatrix Dr(static_cast<size_t>(n), RationalVector(static_cast<size_t>(D.cols())));
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index j = 0; j < D.cols(); ++j) Dr[size_t(i)][size_t(j)] = Dq[size_t(i)][size_t(j)] * wr[size_t(j)];
+  append(Dr);
+  // Offset Phi c + D m - c.
+  const RationalVector cq = to_rational_vector(rinf.set.center());
+  RationalVector offset(static_cast<size_t>(n), Rational(0));
+  for (Eigen::Index i = 0; i < n; ++i) {
+    Rational v = -cq[size_t(i)];
+    for (Eigen::Index j = 0; j < n; ++j) v += P[size_t(i)][size_t(j)] * cq[size_t(j)];
+    for (Eigen::Index j = 0; j < D.cols(); ++j) v += Dq[size_t(i)][size_t(j)] * wc[size_t(j)];
+    offset[size_t(i)] = v;
+  }
+  const RationalMatrix G0 = block(0);
+  const auto normals = zonotope_facet_normals(G0);
+  if (normals.empty()) throw DegenerateSetError("certify_returned_rinf: G_0 does not span R^n");
+  const RationalVector zero(static_cast<size_t>(n), Rational(0));
+  WorstMargin wm;
+  for (const auto& a : normals) {
+    for (int sign : {1, -1}) {
+      RationalVector d = a;
+      if (sign < 0)
+        for (auto& x : d) x = -x;
+      const Rational margin = zonotope_support(d, zero, G0) - zonotope_support(d, offset, lhs);
+      wm.add(c, margin, d);
+    }
+  }
+  wm.finish(c);
+  return c;
+}
+
 }  // namespace tubempc

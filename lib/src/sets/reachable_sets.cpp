@@ -221,6 +221,7 @@ RinfApproximation approximate_minimal_rpi(const Eigen::MatrixXd& Phi, const Eige
   // Work per s: Phi^s (n^3) plus the facet ratios (facets x (n^2 + n k)).
   const double per_s = double(n) * n * n + double(WDh.num_constraints()) * (double(n) * n + double(n) * Wg.cols());
   const double s_budget = std::min<double>(options.max_s, std::max(1.0, options.max_flops / per_s));
+  constexpr double kSlack = 1e-12;  // see below: the returned set is scaled by 1 + kSlack
   // Iterate s: alpha(s) = max_i h_{W_D'}((Phi^s)' f_i) / g_i  (RKKM05 eq. 11 for a polytope).
   Eigen::MatrixXd Ps = I;                 // Phi^s
   Eigen::VectorXd Fs_support = Eigen::VectorXd::Zero(n);   // h_{F_s}(e_i) (symmetric set)
@@ -240,15 +241,18 @@ RinfApproximation approximate_minimal_rpi(const Eigen::MatrixXd& Phi, const Eige
     // (certify_rinf_condition): the floating-point ratio may be below the exact one by ulps.
     alpha = alpha * (1.0 + 1e-9);
     if (!(alpha < 1.0)) continue;
-    const double eps = eta * eta_support.maxCoeff() + alpha / (1.0 - alpha) * Fs_support.maxCoeff();
+    const double eps = eta * eta_support.maxCoeff() + (alpha + kSlack) / (1.0 - alpha) * Fs_support.maxCoeff();
     if (eps <= options.epsilon) {
       out.s = s;
       out.alpha = alpha;
       out.epsilon = eps;
+      // F is scaled by 1 + 1e-12 about its centre: still RPI (lambda F0 is RPI for lambda >= 1,
+      // W0 being symmetric), and the slack absorbs the rounding of the stored generators, so
+      // that the returned set itself is RPI exactly (certify_returned_rinf); epsilon counts it.
       Eigen::MatrixXd G(n, Wg.cols() * s);
       Eigen::MatrixXd Pk = Wg;
       for (int k = 0; k < s; ++k) {
-        G.middleCols(k * Wg.cols(), Wg.cols()) = Pk / (1.0 - alpha);
+        G.middleCols(k * Wg.cols(), Wg.cols()) = Pk * ((1.0 + kSlack) / (1.0 - alpha));
         Pk = Phi * Pk;
       }
       out.set = Zonotope(out.center, G);

@@ -44,6 +44,16 @@ Certificate certify_containment(const HPolytope& inner, const HPolytope& outer);
 // the rounding of the product and reports it in `what` (the certificate uses the exact ones).
 Certificate certify_rinf_condition(const RinfApproximation& rinf, const Eigen::MatrixXd& Phi);
 
+// The set that approximate_minimal_rpi returns, F = c + Z(G_0, ..., G_{s-1}) (its stored centre
+// and generators in blocks of k = W_D' columns), is RPI for x+ = Phi x + D w, w in W: proved
+// exactly, in any dimension, by the sufficient condition
+//   (Phi c + D m - c) + D W0 (+) (+)_{k<s-1} Z(Phi G_k - G_{k+1}) (+) Z(Phi G_{s-1})  subset  Z(G_0)
+// (then Phi F (+) D W subset c + Z(G_1..G_{s-1}) (+) Z(G_0) = F, because Phi Z(G_k) is inside
+// Z(G_{k+1}) (+) Z(Phi G_k - G_{k+1})), checked on the exact facets of Z(G_0) -- few, since G_0
+// has only the p (+ n) columns of W_D'. Independent of the stored alpha: a wrong set fails.
+Certificate certify_returned_rinf(const RinfApproximation& rinf, const Eigen::MatrixXd& Phi, const Eigen::MatrixXd& D,
+                                  const Box& W);
+
 // Vertices (columns) of a bounded H-polytope in 1-3 dimensions: candidate points from every
 // choice of `dim` active facets, then CGAL's convex hull keeps the extreme ones (counter-
 // clockwise in 2-D). Throws DimensionError for other dimensions, DegenerateSetError if empty.
