@@ -8,9 +8,8 @@ target_include_directories(tubempc_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DI
 target_link_libraries(tubempc_test_support PUBLIC tubempc::core GTest::gtest tubempc_warnings)
 
 # Property tests run with a fixed seed and a modest sample count in CI, and with many more
-# samples under the `nightly` label (ctest -L nightly).
+# samples and the night's seed under the `nightly` label (ctest -L nightly, see nightly.sh).
 set(TUBEMPC_RC_CI "seed=20261213 max_success=60 verbose_progress=0")
-set(TUBEMPC_RC_NIGHTLY "seed=20261213 max_success=1500 verbose_progress=0")
 
 function(tubempc_test name)
   cmake_parse_arguments(T "" "" "LIBS" ${ARGN})
@@ -18,8 +17,9 @@ function(tubempc_test name)
   target_link_libraries(${name} PRIVATE tubempc_test_support rapidcheck_gtest rapidcheck GTest::gtest_main ${T_LIBS})
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES LABELS "ci" ENVIRONMENT "RC_PARAMS=${TUBEMPC_RC_CI}")
-  add_test(NAME ${name}.nightly COMMAND ${name})
-  set_tests_properties(${name}.nightly PROPERTIES LABELS "nightly" ENVIRONMENT "RC_PARAMS=${TUBEMPC_RC_NIGHTLY}")
+  # Nightly: many more samples and a seed that changes every night (printed by nightly.sh).
+  add_test(NAME ${name}.nightly COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/nightly.sh $<TARGET_FILE:${name}>)
+  set_tests_properties(${name}.nightly PROPERTIES LABELS "nightly")
 endfunction()
 
 tubempc_test(test_model)
@@ -51,7 +51,7 @@ tubempc_test(test_qp_is_mpc LIBS tubempc::exact)
 tubempc_test(test_mpc LIBS tubempc::io)
 target_compile_definitions(test_mpc PRIVATE TUBEMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 tubempc_test(test_recursive_feasibility)
-tubempc_test(test_mpc_properties)
+tubempc_test(test_mpc_properties LIBS tubempc::exact)
 tubempc_test(test_io LIBS tubempc::io)
 
 if(TUBEMPC_BUILD_CLI)

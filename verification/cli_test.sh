@@ -21,6 +21,9 @@ check "nominal run violates" "! grep -q '\"output_violations\": 0' $work/nominal
 "$bin" qp-solve "$work/qps/qp_0.json" > "$work/dense.txt"; rc=$?
 "$bin" qp-solve "$work/qps/qp_0.json" --solver exact > "$work/exact.txt"
 check "qp-solve exits 0" "[ $rc -eq 0 ] && grep -q 'status: OPTIMAL' $work/dense.txt && grep -q 'status: OPTIMAL' $work/exact.txt"
+dense_obj=$(sed -n 's/^objective: //p' "$work/dense.txt"); exact_obj=$(sed -n 's/^objective: //p' "$work/exact.txt")
+check "qp-solve: the dense objective equals the exact one to 1e-9 ($dense_obj vs $exact_obj)" \
+  "awk -v a=$dense_obj -v b=$exact_obj 'BEGIN { d = a - b; if (d < 0) d = -d; s = (b < 0 ? -b : b); exit !(d <= 1e-9 * (s > 1 ? s : 1)) }'"
 
 printf 'system: {A: [[1]], B: [[1]], C: [[1]]}\nconstraints: {}\ndisturbance: {lower: [0], upper: [1]}\nlqr: {}\nmpc: {horizon: -1}\n' > "$work/bad.yaml"
 "$bin" run "$work/bad.yaml" -o "$work/bad" 2> "$work/err.txt"; rc=$?

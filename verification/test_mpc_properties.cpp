@@ -12,6 +12,7 @@
 #include "tubempc/common/errors.hpp"
 #include "tubempc/lqr/dare.hpp"
 #include "tubempc/mpc/restricted_mpc.hpp"
+#include "tubempc/exact/qp_oracle.hpp"
 #include "tubempc/sim/closed_loop.hpp"
 
 using namespace tubempc;
@@ -142,4 +143,74 @@ RC_GTEST_PROP(DisturbanceGenerators, TheAdversaryPicksTheWorstVertex, (std::uint
     RC_ASSERT(margin(w) <= margin(V.col(v)) + 1e-15);
   }
   RC_ASSERT(is_vertex);
+}
+
+// The terminal tail (Gilbert-Tan, computed t*): over the whole feasible set of the QP at a
+// random x0, the c = 0 continuation x_{N+j} = Phi^j x_N meets the constraints restricted by
+// R_{N+j} for j = 0..t* and beyond (checked by LP, maximising each tail row over the feasible
+// c), so no block of the tail may be missing and t* implies every later step.
+TEST(RestrictedMpcTerminalTail, FeasibleSetImpliesEveryTailStep) {
+  int checked = 0;
+  for (std::uint32_t seed = 1; checked < 8 && seed < 400; ++seed) {
+    verify::RandomMpcCase c = verify::random_mpc_case(seed);
+    if (c.A.rows() > 4 || c.with_target) continue;
+    const std::optional<Built> b = build(c);
+    if (!b) continue;
+    RestrictedMpcOptions o;
+    o.horizon = std::min(c.horizon, 4);
+    o.terminal_constraint = true;
+    o.max_terminal_index = 60;
+    std::optional<RestrictedConstraintMpc> mpc;
+    try {
+      mpc.emplace(b->sys, b->lqr, b->Y, b->U, b->X, c.W, o);
+    } catch (const Error&) {  // no interior target, or the tail search's LP gave up
+      continue;
+    }
+    const Eigen::Index n = c.A.rows();
+    const int N = o.horizon, t = mpc->terminal_index();
+    const Eigen::VectorXd x0 = Eigen::VectorXd::Constant(n, 0.1);
+    const QpProblem qp = mpc->qp_at(x0);
+    // The exact CGAL solver (H = 0: a linear program) maximises each tail row: a second LP method.
+    QpProblem lp;
+    lp.H = Eigen::MatrixXd::Zero(qp.A.cols(), qp.A.cols());
+    lp.E.resize(0, qp.A.cols());
+    lp.e.resize(0);
+    lp.A = qp.A;
+    lp.l = qp.l;
+    lp.u = qp.u;
+    lp.f = Eigen::VectorXd::Zero(qp.A.cols());
+    if (solve_qp_exact(lp).status != QpStatus::kOptimal) continue;  // infeasible at x0
+    const Eigen::MatrixXd SN = mpc->S().bottomRows(n), TN = mpc->T().bottomRows(n);
+    ++checked;
+    std::vector<int> steps;
+    for (int j = 0; j <= t; ++j) steps.push_back(j);
+    for (int j : {t + 1, t + 10, t + 40}) steps.push_back(j);
+    const Eigen::MatrixXd& Phi = b->lqr.Phi;
+    Eigen::MatrixXd Pj = Eigen::MatrixXd::Identity(n, n);
+    int at = 0;
+    for (int j : steps) {
+      for (; at < j; ++at) Pj = Phi * Pj;
+      auto check = [&](const Eigen::RowVectorXd& M, double lo, double hi, const char* what, Eigen::Index i) {
+        const int k = N + j;
+        const double up = hi - support_by_vertices(Phi, c.D, c.W, M.transpose(), k);
+        const double dn = lo + support_by_vertices(Phi, c.D, c.W, -M.transpose(), k);
+        const Eigen::RowVectorXd row = M * Pj * SN;
+        const double off = (M * Pj * TN * x0)(0);
+        lp.f = -row.transpose();
+        const ExactQpSolution mx = solve_qp_exact(lp);
+        lp.f = row.transpose();
+        const ExactQpSolution mn = solve_qp_exact(lp);
+        ASSERT_EQ(mx.status, QpStatus::kOptimal) << mx.message;
+        ASSERT_EQ(mn.status, QpStatus::kOptimal) << mn.message;
+        EXPECT_LE(-mx.objective + off, up + 1e-9 * std::max(1.0, std::abs(up)))
+            << "seed " << seed << ": " << what << i << " upper at tail step j = " << j << " (t* = " << t << ")";
+        EXPECT_GE(mn.objective + off, dn - 1e-9 * std::max(1.0, std::abs(dn)))
+            << "seed " << seed << ": " << what << i << " lower at tail step j = " << j << " (t* = " << t << ")";
+      };
+      for (Eigen::Index i = 0; i < c.C.rows(); ++i) check(c.C.row(i), c.y_lower(i), c.y_upper(i), "y", i);
+      for (Eigen::Index i = 0; i < c.B.cols(); ++i) check(b->lqr.F.row(i), c.u_lower(i), c.u_upper(i), "u", i);
+      for (Eigen::Index i = 0; i < n; ++i) check(Eigen::RowVectorXd::Unit(n, i), c.x_lower(i), c.x_upper(i), "x", i);
+    }
+  }
+  EXPECT_GE(checked, 8);
 }

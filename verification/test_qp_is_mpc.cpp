@@ -2,6 +2,9 @@
 // the structured ZMP-position solver against the dense one, and the closed loop's ZMP bounds.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
+
 #include "tubempc/common/errors.hpp"
 #include "tubempc/exact/qp_oracle.hpp"
 #include "tubempc/gait/footstep_plan.hpp"
@@ -113,4 +116,42 @@ TEST(Gait, StraightWalkScheduleHasTheRightShape) {
   EXPECT_NEAR(s.reference(70), 0.0, 1e-15);
   EXPECT_NEAR(s.reference(95), 0.1, 1e-9);
   EXPECT_NEAR(s.reference(110), 0.2, 1e-12);
+}
+
+// The right side of the stability equality for each tail against an explicit long sum: any u
+// meeting the equality, extended past the horizon as the tail says (zeros; the horizon
+// repeated; the reference ZMP's velocities), satisfies the bounded-solution condition
+// ((1 - lambda)/omega) sum_{i=0}^{M} lambda^i u~_i = x_u - x_z with M so large that lambda^M < 1e-16.
+TEST(IsMpcTails, RightSidesEqualTheExplicitInfiniteSum) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> U(-1, 1);
+  for (IsMpcTail tail : {IsMpcTail::kTruncated, IsMpcTail::kPeriodic, IsMpcTail::kAnticipative}) {
+    for (const Case c : {Case{0.05, 20, 0.0, tail}, Case{0.01, 37, 0.0, tail}}) {
+      const IsMpcQp qp = make_qp(c);
+      const double lambda = qp.lambda(), omega = qp.options().omega, coef = (1.0 - lambda) / omega;
+      const int N = c.horizon;
+      const int M = N + static_cast<int>(std::ceil(std::log(1e-17) / std::log(lambda)));
+      const Eigen::Index last = qp.schedule().size() - 1;
+      for (Eigen::Index k : {Eigen::Index(0), Eigen::Index(7), last / 2, last - 3}) {
+        const Eigen::Vector3d x(U(rng), U(rng), U(rng));
+        // u with coef * sum lambda^i u_i = rhs: a random u corrected along u_0.
+        Eigen::VectorXd u(N);
+        for (int i = 0; i < N; ++i) u(i) = U(rng);
+        double s = 0.0;
+        for (int i = 0; i < N; ++i) s += std::pow(lambda, i) * u(i);
+        u(0) += qp.stability_rhs(x, k) / coef - s;
+        long double sum = 0.0L;
+        for (int i = 0; i < M; ++i) {
+          double ui = 0.0;
+          if (i < N) ui = u(i);
+          else if (tail == IsMpcTail::kPeriodic) ui = u(i % N);
+          else if (tail == IsMpcTail::kAnticipative && k + i < last)
+            ui = (qp.schedule().reference(k + i + 1) - qp.schedule().reference(k + i)) / c.delta;
+          sum += static_cast<long double>(std::pow(lambda, i)) * ui;
+        }
+        const double xu = x(0) + x(1) / omega;
+        EXPECT_NEAR(double(coef * sum), xu - x(2), 1e-11) << "tail " << int(tail) << ", delta " << c.delta << ", k " << k;
+      }
+    }
+  }
 }

@@ -33,6 +33,26 @@ RC_GTEST_PROP(Sets, SupportOfMinkowskiSumIsSumOfSupports, (std::uint32_t seed)) 
   }
 }
 
+// The zonotope support formula a'c + sum |a'g_j| against a brute-force maximum over all 2^k sign
+// vectors (the two sides of SupportOfMinkowskiSum use the same formula, so that test alone
+// cannot catch a wrong formula).
+RC_GTEST_PROP(Sets, ZonotopeSupportMatchesBruteForceOverSigns, (std::uint32_t seed)) {
+  const int n = dim_from(seed);
+  const int k = 1 + static_cast<int>(seed % 9);
+  const Zonotope z = verify::random_zonotope(seed, n, k, 0.5, 1.0);
+  const Eigen::MatrixXd d = test_directions(n, 10, seed);
+  for (Eigen::Index j = 0; j < d.cols(); ++j) {
+    const Eigen::VectorXd a = d.col(j);
+    double best = -INFINITY;
+    for (int signs = 0; signs < (1 << k); ++signs) {
+      Eigen::VectorXd v = z.center();
+      for (int g = 0; g < k; ++g) v += ((signs >> g) & 1 ? 1.0 : -1.0) * z.generators().col(g);
+      best = std::max(best, a.dot(v));
+    }
+    RC_ASSERT(std::abs(z.support(a) - best) <= 1e-12 * std::max(1.0, std::abs(best)));
+  }
+}
+
 RC_GTEST_PROP(Sets, LpSupportOfHPolytopeMatchesVertexEnumeration, (std::uint32_t seed)) {
   const int n = 1 + static_cast<int>(seed % 3);
   const HPolytope P = verify::random_polytope(seed, n, 3 + seed % 8);

@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# Runs a property-test program with the nightly sample count and a seed that changes every night
+# (the UTC date, YYYYMMDD), printed first so that a failure can be replayed:
+#   TUBEMPC_NIGHTLY_SEED=<seed> ctest --preset nightly
+# usage: nightly.sh PROGRAM [ARGS...]
+set -euo pipefail
+seed=${TUBEMPC_NIGHTLY_SEED:-$(date -u +%Y%m%d)}
+echo "nightly rapidcheck seed: $seed (replay: TUBEMPC_NIGHTLY_SEED=$seed ctest --preset nightly)"
+export RC_PARAMS="seed=$seed max_success=${TUBEMPC_NIGHTLY_SAMPLES:-1500} verbose_progress=0"
+exec "$@"
