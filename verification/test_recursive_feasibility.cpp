@@ -14,6 +14,7 @@
 #include "tubempc/lqr/dare.hpp"
 #include "tubempc/mpc/restricted_mpc.hpp"
 #include "tubempc/sim/closed_loop.hpp"
+#include "random_systems.hpp"
 
 using namespace tubempc;
 
@@ -160,4 +161,83 @@ TEST(RecursiveFeasibility, WithoutRestrictionACounterexampleIsFound) {
   }
   EXPECT_GT(found, 0) << "the nominal MPC survived every search: the property test could not fail";
   std::cout << "counterexamples without restriction: " << found << "/20, e.g. " << example << "\n";
+}
+
+// The same guarantee on the hard generator: n up to 6, several inputs and outputs, rank-deficient
+// D, off-centre W, output + input + state constraints at once, the terminal tail on (and a
+// target when drawn). Every vertex sequence of length 2 and 60 adversarial / alternating steps
+// from a state at 0.999 of the feasible region's boundary keep the QP feasible and y, u, x in
+// their original sets on the true system.
+RC_GTEST_PROP(RecursiveFeasibility, HoldsOnTheHardGenerator, (std::uint32_t seed)) {
+  const verify::RandomMpcCase c = verify::random_mpc_case(seed);
+  RC_LOG() << c;
+  const LtiSystem sys(c.A, c.B, c.C, c.D, TimeDomain::kDiscrete, 1.0);
+  std::optional<RestrictedConstraintMpc> built;
+  try {
+    const LqrSolution lqr = solve_lqr(c.A, c.B, c.Q, c.R);
+    std::optional<Equilibrium> target;
+    if (c.with_target) target = equilibrium_for_output(sys, c.target_output);
+    RestrictedMpcOptions o;
+    o.horizon = std::min(c.horizon, 5);
+    o.terminal_constraint = true;
+    o.max_terminal_index = 80;
+    built.emplace(sys, lqr, Bounds{c.y_lower, c.y_upper}, Bounds{c.u_lower, c.u_upper}, Bounds{c.x_lower, c.x_upper}, c.W, o,
+                  target);
+  } catch (const Error& e) {
+    RC_DISCARD(std::string("outside the method's preconditions: ") + e.what());
+  }
+  RestrictedConstraintMpc& mpc = *built;
+  const Bounds Y{c.y_lower, c.y_upper}, U{c.u_lower, c.u_upper}, X{c.x_lower, c.x_upper};
+  const Eigen::Index n = c.A.rows();
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> nd;
+  Eigen::VectorXd dir(n);
+  for (Eigen::Index i = 0; i < n; ++i) dir(i) = nd(rng);
+  dir.normalize();
+  const Eigen::VectorXd origin = mpc.target().state;
+  auto feasible = [&](double s) {
+    const MpcSolution& sol = mpc.solve(origin + dir * s, false);
+    return sol.status == MpcStatus::kOptimal && sol.current_margin >= 0.0;
+  };
+  RC_PRE(feasible(0.0));
+  double lo = 0.0, hi = 200.0;
+  for (int i = 0; i < 40; ++i) (feasible(0.5 * (lo + hi)) ? lo : hi) = 0.5 * (lo + hi);
+  const Eigen::VectorXd x0 = origin + dir * (0.999 * lo);
+  auto step = [&](const Eigen::VectorXd& x, Eigen::VectorXd* u) -> std::string {
+    const MpcSolution& s = mpc.solve(x, false);
+    if (s.status != MpcStatus::kOptimal) return std::string("QP ") + to_string(s.status) + ": " + s.message;
+    *u = s.input;
+    if (bounds_margin(Y, c.C * x) < -1e-9) return "y outside Y";
+    if (bounds_margin(U, *u) < -1e-9) return "u outside U";
+    if (bounds_margin(X, x) < -1e-9) return "x outside X";
+    return "";
+  };
+  const DisturbanceGenerator vertices(c.W, {DisturbanceKind::kZero, 0, 0});
+  const int nv = 1 << c.W.dimension();
+  std::function<std::string(const Eigen::VectorXd&, int, const std::string&)> search = [&](const Eigen::VectorXd& x, int L,
+                                                                                           const std::string& path) {
+    Eigen::VectorXd u;
+    const std::string err = step(x, &u);
+    if (!err.empty()) return "after vertices [" + path + "]: " + err;
+    if (L == 0) return std::string();
+    for (int v = 0; v < nv; ++v) {
+      const std::string r = search(c.A * x + c.B * u + c.D * vertices.vertex(v), L - 1, path + std::to_string(v) + " ");
+      if (!r.empty()) return r;
+    }
+    return std::string();
+  };
+  RC_CLASSIFY(true, "n " + std::to_string(n) + ", terminal index " + std::to_string(mpc.terminal_index()));
+  const std::string ex = search(x0, 2, "");
+  RC_LOG() << ex;
+  RC_ASSERT(ex.empty());
+  for (DisturbanceKind kind : {DisturbanceKind::kAdversarial, DisturbanceKind::kAlternatingVertices}) {
+    DisturbanceGenerator gen(c.W, {kind, 7, 0});
+    Eigen::VectorXd x = x0, u;
+    for (int k = 0; k < 60; ++k) {
+      const std::string err = step(x, &u);
+      RC_LOG() << to_string(kind) << " step " << k << ": " << err;
+      RC_ASSERT(err.empty());
+      x = c.A * x + c.B * u + c.D * gen.next(k, sys, x, u, Y, X);
+    }
+  }
 }
