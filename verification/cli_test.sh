@@ -77,6 +77,8 @@ touch "$work/a_file"
 one_line_error "-o naming an existing file" "a_file" "$bin" run "$sc" -o "$work/a_file"
 one_line_error "missing QP file" "nope.json" "$bin" qp-solve "$work/nope.json"
 one_line_error "sets /dev/zero" "not a regular file" "$bin" sets /dev/zero
+head -c 17000000 /dev/zero | tr '\0' ' ' > "$work/huge.yaml"
+one_line_error "a 17 MB scenario is refused by the input limit" "above the input limit" "$bin" sets "$work/huge.yaml"
 check "nothing written by bad arguments" "[ ! -e $work/s1 ] && [ ! -e $work/s0 ] && [ ! -e $work/sabc ] && [ ! -e \"\" ]"
 printf '{"format": "tubempc-qp", "version": 99, "n": 1, "H": [[1]], "f": [0]}' > "$work/v99.json"
 one_line_error "QP version 99" "qp.version" "$bin" qp-solve "$work/v99.json"

@@ -155,3 +155,115 @@ TEST(IsMpcTails, RightSidesEqualTheExplicitInfiniteSum) {
     }
   }
 }
+
+namespace {
+// The closed loop of IsMpcController on the exact LIP with a disturbance on the CoM velocity,
+// w_k uniform in [-wbar, wbar] (seeded) or +wbar constant, plus state noise of the size a state
+// estimator leaves (1 mm on x_c and x_z, 1 cm/s on the velocity); returns the per-step records.
+std::vector<IsMpcController::Step> disturbed_walk(const IsMpcQp& qp, double wbar, bool constant, std::uint32_t seed,
+                                                  Eigen::Vector3d x, std::vector<Eigen::Vector3d>* states = nullptr) {
+  const LtiSystem lip = lip_discrete_closed_form(qp.options().omega, qp.options().delta, Eigen::Vector3d::Zero());
+  IsMpcController controller(qp);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> U(-wbar, wbar);
+  std::vector<IsMpcController::Step> steps;
+  const Eigen::Index K = qp.schedule().size() - 1;
+  for (Eigen::Index k = 0; k < K; ++k) {
+    if (states) states->push_back(x);
+    steps.push_back(controller.step(x, k));
+    x = lip.A() * x + lip.B() * steps.back().input;
+    x(1) += qp.options().delta * (constant ? wbar : U(rng));
+    std::uniform_real_distribution<double> noise(-1.0, 1.0);
+    x += Eigen::Vector3d(1e-3 * noise(rng), 1e-2 * noise(rng), 1e-3 * noise(rng));
+  }
+  return steps;
+}
+}  // namespace
+
+// Issue 8: on disturbed states the shifted warm set used to fix every variable (0 iterations,
+// NOT_CONVEX) and the controller fell back to the dense solver. Now no step falls back, and the
+// structured answer equals the dense solver's.
+TEST(StructuredWarmStart, NeverFallsBackOnDisturbedWalks) {
+  for (const Case c : {Case{0.05, 20, 100.0, IsMpcTail::kAnticipative}, Case{0.01, 100, 100.0, IsMpcTail::kAnticipative},
+                       Case{0.01, 100, 0.0, IsMpcTail::kPeriodic}}) {
+    const IsMpcQp qp = make_qp(c);
+    for (const auto& [wbar, constant] : {std::pair{0.05, false}, std::pair{0.2, false}, std::pair{0.03, true}}) {
+      std::vector<Eigen::Vector3d> states;
+      const auto steps = disturbed_walk(qp, wbar, constant, 3, Eigen::Vector3d::Zero(), &states);
+      int fallbacks = 0, optimal = 0, infeasible = 0;
+      DenseQpSolver dense;
+      dense.setup(qp.dense_template());
+      for (size_t k = 0; k < steps.size(); ++k) {
+        fallbacks += steps[k].used_fallback;
+        optimal += steps[k].status == QpStatus::kOptimal;
+        infeasible += steps[k].status == QpStatus::kInfeasible;
+        if (k % 9 != 0) continue;
+        const QpProblem d = qp.dense(states[k], Eigen::Index(k));
+        dense.update_vectors(d.f, d.e, d.l, d.u);
+        const QpResult& r = dense.solve();
+        EXPECT_EQ(r.status == QpStatus::kOptimal, steps[k].status == QpStatus::kOptimal)
+            << "k " << k << ": dense " << to_string(r.status) << ", structured " << to_string(steps[k].status);
+        if (r.status == QpStatus::kOptimal && steps[k].status == QpStatus::kOptimal) {
+          EXPECT_LE(rel(steps[k].cost, qp.cost(r.x, states[k], Eigen::Index(k))), 1e-9) << "k " << k;
+        }
+      }
+      EXPECT_EQ(fallbacks, 0) << "delta " << c.delta << " N " << c.horizon << " wbar " << wbar << ": " << optimal
+                              << " optimal, " << infeasible << " infeasible";
+      EXPECT_GT(optimal, 0);
+    }
+  }
+}
+
+TEST(StructuredWarmStart, AWarmSetFixingEveryVariableIsRepaired) {
+  const IsMpcQp qp = make_qp({0.05, 20, 100.0, IsMpcTail::kAnticipative});
+  const TridiagonalQp t = qp.zmp_form(Eigen::Vector3d(0.01, 0.05, 0.0), 3);
+  TridiagonalQpSolver cold, warm;
+  const TridiagonalQpResult rc = cold.solve(t);
+  ASSERT_EQ(rc.status, QpStatus::kOptimal) << rc.BriefReport();
+  for (signed char side : {-1, +1}) {
+    const TridiagonalQpResult& rw = warm.solve(t, std::vector<signed char>(size_t(t.size()), side));
+    ASSERT_EQ(rw.status, QpStatus::kOptimal) << rw.BriefReport();
+    EXPECT_LE(rel(rw.objective, rc.objective), 1e-12);
+    EXPECT_LE((rw.z - rc.z).cwiseAbs().maxCoeff(), 1e-9);
+  }
+}
+
+TEST(StructuredWarmStart, InfeasibilityIsItsOwnStatus) {
+  const IsMpcQp qp = make_qp({0.05, 20, 100.0, IsMpcTail::kTruncated});
+  // A CoM running away at 3 m/s: the stability equality cannot be met inside the bounds.
+  const Eigen::Vector3d x(0.0, 3.0, 0.0);
+  TridiagonalQp t = qp.zmp_form(x, 0);
+  TridiagonalQpSolver solver;
+  EXPECT_EQ(solver.solve(t).status, QpStatus::kInfeasible);
+  EXPECT_EQ(solver.solve(t, std::vector<signed char>(size_t(t.size()), 1)).status, QpStatus::kInfeasible);
+  DenseQpSolver dense;
+  dense.setup(qp.dense(x, 0));
+  EXPECT_EQ(dense.solve().status, QpStatus::kInfeasible);
+  EXPECT_EQ(solve_qp_exact(qp.dense(x, 0)).status, QpStatus::kInfeasible);
+}
+
+// The walk shifted by 100 m along x gives the same iterations and plans: the tolerances do not
+// grow with the distance from the origin.
+TEST(StructuredWarmStart, AWalkShiftedBy100mGivesTheSameIterationsAndPlans) {
+  for (const Case c : {Case{0.01, 100, 100.0, IsMpcTail::kAnticipative}, Case{0.05, 20, 0.0, IsMpcTail::kPeriodic}}) {
+    const IsMpcQp qp = make_qp(c);
+    ZmpSchedule far = qp.schedule();
+    const double s = 100.0;
+    far.lower.array() += s;
+    far.upper.array() += s;
+    far.reference.array() += s;
+    const IsMpcQp shifted(qp.options(), far);
+    std::vector<Eigen::Vector3d> a, b;
+    const auto sa = disturbed_walk(qp, 0.1, false, 5, Eigen::Vector3d::Zero(), &a);
+    const auto sb = disturbed_walk(shifted, 0.1, false, 5, Eigen::Vector3d(s, 0.0, s), &b);
+    int differing_iterations = 0;
+    for (size_t k = 0; k < sa.size(); ++k) {
+      differing_iterations += sa[k].iterations != sb[k].iterations;
+      ASSERT_EQ(sa[k].status, sb[k].status) << "k " << k;
+      EXPECT_NEAR(sa[k].input, sb[k].input, 1e-7) << "k " << k;
+      EXPECT_NEAR(a[k](1), b[k](1), 1e-7) << "k " << k;
+      EXPECT_NEAR(a[k](2) + s, b[k](2), 1e-7) << "k " << k;
+    }
+    EXPECT_EQ(differing_iterations, 0);
+  }
+}

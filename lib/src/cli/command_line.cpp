@@ -24,7 +24,7 @@ Command parse_command_line(const std::vector<std::string>& args, std::string* he
   auto limits = [&](CLI::App* sub) {
     sub->add_option("--max-memory-mb", c.max_memory_mb, "refuse computations estimated above this memory (default 2048)")
         ->check(CLI::Range(std::uint64_t(1), std::uint64_t(1) << 40));
-    sub->add_option("--max-input-mb", c.max_input_mb, "refuse input files larger than this (default 64)")
+    sub->add_option("--max-input-mb", c.max_input_mb, "refuse input files larger than this (default 16)")
         ->check(CLI::Range(std::uint64_t(1), std::uint64_t(1) << 20));
   };
 

@@ -15,7 +15,7 @@ struct Command {
   long steps = -1;  // -1: the scenario's
   int horizon = 100;
   double delta = 0.01, beta = 100.0, com_height = 0.8;
-  std::uint64_t max_memory_mb = 2048, max_input_mb = 64;
+  std::uint64_t max_memory_mb = 2048, max_input_mb = 16;
   long max_steps = 1000000;
 };
 

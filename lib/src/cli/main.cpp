@@ -182,7 +182,8 @@ int cmd_walk_qps(const cli::Command& c) {
   }
   out.write("walk.csv", t.to_string());
   out.commit();
-  std::cout << "wrote " << walk.steps.size() << " IS-MPC QPs and walk.csv to " << out.target().string() << "\n";
+  std::cout << "wrote " << walk.steps.size() << " IS-MPC QPs and walk.csv to " << out.target().string() << " ("
+            << walk.infeasible << " infeasible, " << walk.fallbacks << " answered by the dense fallback)\n";
   return 0;
 }
 

@@ -185,6 +185,11 @@ IsMpcController::Step IsMpcController::step(const Eigen::Vector3d& x, Eigen::Ind
       plan_(i) = (r.z(i) - prev) / qp_.options().delta;
       prev = r.z(i);
     }
+  } else if (r.status == QpStatus::kInfeasible) {
+    // Decided exactly by the structured solver (the stability equality cannot be met inside the
+    // bounds): a status, not a reason to ask the dense solver.
+    out.status = QpStatus::kInfeasible;
+    warm_.clear();
   } else {
     out.used_fallback = true;
     qp_.fill_dense_vectors(x, k, &dense_);
@@ -218,6 +223,8 @@ IsMpcWalk simulate_is_mpc_nominal(const IsMpcQp& qp, const Eigen::Vector3d& x0, 
   for (Eigen::Index k = 0; k < steps; ++k) {
     const IsMpcController::Step s = controller.step(x, k);
     walk.steps.push_back(s);
+    walk.fallbacks += s.used_fallback;
+    walk.infeasible += s.status == QpStatus::kInfeasible;
     x = lip.A() * x + lip.B() * s.input;
     walk.states.push_back(x);
   }

@@ -74,7 +74,7 @@ std::string TridiagonalQpResult::BriefReport() const {
 }
 
 void TridiagonalQpSolver::reserve(Eigen::Index n) {
-  for (Eigen::VectorXd* v : {&z_, &g_, &w1_, &w2_, &cp_, &d1_, &d2_}) {
+  for (Eigen::VectorXd* v : {&z_, &g_, &w1_, &w2_, &cp_, &d1_, &d2_, &f_, &lo_, &hi_}) {
     if (v->size() < n) v->resize(n);
   }
   state_.reserve(size_t(n));
@@ -87,11 +87,12 @@ void TridiagonalQpSolver::reserve(Eigen::Index n) {
 // With the bounded variables fixed, solves H_FF z_F = -f_F - H_FA z_A - mu a_F and a'z = b.
 // H_FF is block diagonal with one tridiagonal block per run of free indices: Thomas sweeps
 // for the two right-hand sides w1 (data) and w2 (equality row), then mu from the equality.
-bool TridiagonalQpSolver::solve_free(const TridiagonalQp& qp, Eigen::Index n) {
+bool TridiagonalQpSolver::solve_free(Eigen::Index n) {
+  const TridiagonalQp& qp = *qp_;
   const auto& D = qp.diagonal;
   const auto& O = qp.off_diagonal;
   for (Eigen::Index i = 0; i < n; ++i) {
-    if (state_[size_t(i)] != 0) z_(i) = state_[size_t(i)] > 0 ? qp.upper(i) : qp.lower(i);
+    if (state_[size_t(i)] != 0) z_(i) = state_[size_t(i)] > 0 ? hi_(i) : lo_(i);
   }
   Eigen::Index i = 0;
   while (i < n) {
@@ -103,7 +104,7 @@ bool TridiagonalQpSolver::solve_free(const TridiagonalQp& qp, Eigen::Index n) {
     while (i < n && state_[size_t(i)] == 0) ++i;
     const Eigen::Index e = i;  // free run [s, e)
     for (Eigen::Index k = s; k < e; ++k) {
-      double r1 = -qp.f(k);
+      double r1 = -f_(k);
       if (k == s && k > 0) r1 -= O(k - 1) * z_(k - 1);
       if (k + 1 == e && k + 1 < n) r1 -= O(k) * z_(k + 1);
       const double r2 = qp.has_equality ? qp.equality_row(k) : 0.0;
@@ -139,12 +140,74 @@ bool TridiagonalQpSolver::solve_free(const TridiagonalQp& qp, Eigen::Index n) {
       }
     }
     if (!(std::abs(aw2) > 1e-300)) return false;  // the equality has no free variable left
-    mu_ = (aw1 + az - qp.equality_rhs) / aw2;
+    mu_ = (aw1 + az - rhs_) / aw2;
   }
   for (Eigen::Index k = 0; k < n; ++k) {
     if (state_[size_t(k)] == 0) z_(k) = w1_(k) - mu_ * w2_(k);
   }
   return true;
+}
+
+// One primal-dual active-set run from state_ (shifted problem). Returns the iterations.
+int TridiagonalQpSolver::iterate(Eigen::Index n, int max_iter, QpStatus* status) {
+  const TridiagonalQp& qp = *qp_;
+  const auto& D = qp.diagonal;
+  const auto& O = qp.off_diagonal;
+  const double tol = settings_.feasibility_tolerance;
+  *status = QpStatus::kMaxIterations;
+  int it = 0;
+  for (; it < max_iter; ++it) {
+    if (!solve_free(n)) {
+      // The equality lost its last free variable: release the bound with the largest |a_i|.
+      Eigen::Index best = -1;
+      if (qp.has_equality) {
+        for (Eigen::Index k = 0; k < n; ++k) {
+          if (state_[size_t(k)] != 0 && (best < 0 || std::abs(qp.equality_row(k)) > std::abs(qp.equality_row(best)))) best = k;
+        }
+      }
+      if (best < 0 || qp.equality_row(best) == 0.0) {
+        *status = QpStatus::kNotConvex;
+        return it;
+      }
+      state_[size_t(best)] = 0;
+      ++result_.repairs;
+      if (!solve_free(n)) {
+        *status = QpStatus::kNotConvex;
+        return it;
+      }
+    }
+    // g = H z + f + mu a; the multiplier of a bounded variable is -g.
+    bool changed = false;
+    next_.assign(state_.begin(), state_.end());
+    for (Eigen::Index k = 0; k < n; ++k) {
+      double g = D(k) * z_(k) + f_(k);
+      if (k > 0) g += O(k - 1) * z_(k - 1);
+      if (k + 1 < n) g += O(k) * z_(k + 1);
+      if (qp.has_equality) g += mu_ * qp.equality_row(k);
+      g_(k) = g;
+      // Relative coordinates: these scales do not grow with the distance from the origin.
+      const double scale = std::max(1.0, std::abs(f_(k)) + D(k) * std::abs(z_(k)));
+      signed char st = state_[size_t(k)];
+      if (st == +1) {
+        if (g > tol * scale) st = 0;  // wrong-signed multiplier: release
+      } else if (st == -1) {
+        if (g < -tol * scale) st = 0;
+      } else {
+        if (z_(k) > hi_(k) + tol * std::max(1.0, std::abs(hi_(k)))) st = +1;
+        else if (z_(k) < lo_(k) - tol * std::max(1.0, std::abs(lo_(k)))) st = -1;
+      }
+      if (st != state_[size_t(k)]) {
+        changed = true;
+        next_[size_t(k)] = st;
+      }
+    }
+    if (!changed) {
+      *status = QpStatus::kOptimal;
+      return it + 1;
+    }
+    state_.swap(next_);
+  }
+  return it;
 }
 
 const TridiagonalQpResult& TridiagonalQpSolver::solve(const TridiagonalQp& qp, const std::vector<signed char>& warm) {
@@ -155,69 +218,81 @@ const TridiagonalQpResult& TridiagonalQpSolver::solve(const TridiagonalQp& qp, c
     if (!qp.IsValid(&why)) throw InvalidValueError("TridiagonalQp: " + why);
     reserve(n);
   }
-  const int max_iter = settings_.max_iterations > 0 ? settings_.max_iterations : static_cast<int>(2 * n + 20);
-  state_.assign(size_t(n), 0);
-  if (static_cast<Eigen::Index>(warm.size()) == n) state_ = warm;
+  qp_ = &qp;
   const auto& D = qp.diagonal;
   const auto& O = qp.off_diagonal;
+  // Relative coordinates z' = z - shift (shift: the midpoint of the first variable's bounds).
+  shift_ = 0.0;
+  if (std::isfinite(qp.lower(0)) && std::isfinite(qp.upper(0))) shift_ = 0.5 * (qp.lower(0) + qp.upper(0));
+  else if (std::isfinite(qp.lower(0))) shift_ = qp.lower(0);
+  else if (std::isfinite(qp.upper(0))) shift_ = qp.upper(0);
+  double a_sum = 0.0;
+  for (Eigen::Index k = 0; k < n; ++k) {
+    double h1 = D(k);  // (H 1)_k
+    if (k > 0) h1 += O(k - 1);
+    if (k + 1 < n) h1 += O(k);
+    f_(k) = qp.f(k) + h1 * shift_;
+    lo_(k) = qp.lower(k) - shift_;
+    hi_(k) = qp.upper(k) - shift_;
+    if (qp.has_equality) a_sum += qp.equality_row(k);
+  }
+  rhs_ = qp.has_equality ? qp.equality_rhs - a_sum * shift_ : 0.0;
+  TridiagonalQpResult& r = result_;
+  r.cold_restarts = 0;
+  r.repairs = 0;
+  const int max_iter = settings_.max_iterations > 0 ? settings_.max_iterations : static_cast<int>(2 * n + 20);
   QpStatus status = QpStatus::kMaxIterations;
   int it = 0;
-  for (; it < max_iter; ++it) {
-    if (!solve_free(qp, n)) {
-      status = QpStatus::kNotConvex;  // or a degenerate working set: the caller falls back
-      break;
-    }
-    // g = H z + f + mu a; the multiplier of a bounded variable is -g.
-    bool changed = false;
-    next_.assign(state_.begin(), state_.end());
+  // Exact feasibility of a'z = b over the box, before any iteration.
+  bool infeasible = false;
+  if (qp.has_equality) {
+    double lo = 0.0, hi = 0.0, mag = std::abs(rhs_);
     for (Eigen::Index k = 0; k < n; ++k) {
-      double g = D(k) * z_(k) + qp.f(k);
-      if (k > 0) g += O(k - 1) * z_(k - 1);
-      if (k + 1 < n) g += O(k) * z_(k + 1);
-      if (qp.has_equality) g += mu_ * qp.equality_row(k);
-      g_(k) = g;
-      const double scale = std::max(1.0, std::abs(qp.f(k)) + D(k) * std::abs(z_(k)));
-      const double tol = settings_.feasibility_tolerance;
-      signed char s = state_[size_t(k)];
-      if (s == +1) {
-        if (g > tol * scale) s = 0;  // wrong-signed multiplier: release
-      } else if (s == -1) {
-        if (g < -tol * scale) s = 0;
-      } else {
-        const double bscale_u = std::max(1.0, std::abs(qp.upper(k)));
-        const double bscale_l = std::max(1.0, std::abs(qp.lower(k)));
-        if (z_(k) > qp.upper(k) + tol * bscale_u) s = +1;
-        else if (z_(k) < qp.lower(k) - tol * bscale_l) s = -1;
-      }
-      if (s != state_[size_t(k)]) {
-        changed = true;
-        next_[size_t(k)] = s;
-      }
+      const double a = qp.equality_row(k), p = a * lo_(k), q = a * hi_(k);
+      lo += std::min(p, q);
+      hi += std::max(p, q);
+      if (std::isfinite(p)) mag += std::abs(p);
+      if (std::isfinite(q)) mag += std::abs(q);
     }
-    if (!changed) {
-      status = QpStatus::kOptimal;
-      ++it;
-      break;
-    }
-    state_.swap(next_);
+    const double tol = settings_.feasibility_tolerance * std::max(1.0, mag);
+    infeasible = rhs_ < lo - tol || rhs_ > hi + tol;
   }
-  TridiagonalQpResult& r = result_;
+  if (infeasible) {
+    status = QpStatus::kInfeasible;
+    state_.assign(size_t(n), 0);
+    z_.head(n).setZero();
+    g_.head(n).setZero();
+    mu_ = 0.0;
+  } else {
+    const bool warm_given = static_cast<Eigen::Index>(warm.size()) == n;
+    state_.assign(size_t(n), 0);
+    if (warm_given) state_ = warm;
+    it = iterate(n, max_iter, &status);
+    if (status != QpStatus::kOptimal && warm_given) {
+      ++r.cold_restarts;  // never fail from a warm start where a cold one may succeed
+      state_.assign(size_t(n), 0);
+      it += iterate(n, max_iter, &status);
+    }
+  }
   r.status = status;
   r.iterations = it;
-  r.z = z_.head(n);
+  if (r.z.size() != n) r.z.resize(n);  // no allocation at the reserved size
+  if (r.bound_multipliers.size() != n) r.bound_multipliers.resize(n);
+  for (Eigen::Index k = 0; k < n; ++k) r.z(k) = z_(k) + shift_;
   r.equality_multiplier = mu_;
   r.bound_state.assign(state_.begin(), state_.end());
   double primal = 0.0, dual = 0.0;
   for (Eigen::Index k = 0; k < n; ++k) {
     r.bound_multipliers(k) = state_[size_t(k)] != 0 ? -g_(k) : 0.0;
     if (state_[size_t(k)] == 0) dual = std::max(dual, std::abs(g_(k)));
-    primal = std::max({primal, qp.lower(k) - z_(k), z_(k) - qp.upper(k)});
+    primal = std::max({primal, lo_(k) - z_(k), z_(k) - hi_(k)});
   }
-  if (qp.has_equality) primal = std::max(primal, std::abs(qp.equality_row.head(n).dot(z_.head(n)) - qp.equality_rhs));
+  if (qp.has_equality) primal = std::max(primal, std::abs(qp.equality_row.head(n).dot(z_.head(n)) - rhs_));
   r.primal_residual = primal;
   r.dual_residual = dual;
   r.objective = qp.objective(r.z);
   r.solve_time = std::chrono::duration<double>(Clock::now() - t0).count();
+  qp_ = nullptr;
   return r;
 }
 

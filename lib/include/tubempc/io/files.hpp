@@ -29,8 +29,9 @@ class InputFileError : public Error {
 // every failure path. Throws IoError.
 void write_file_atomic(const std::filesystem::path& path, const std::string& content);
 
-// Default cap on the size of an input file (scenario, plan, QP, log): 64 MiB.
-inline constexpr std::uintmax_t kDefaultMaxInputBytes = 64u << 20;
+// Default cap on the size of an input file (scenario, plan, QP, log): 16 MiB (yaml-cpp needs
+// about 40 bytes of memory per byte of YAML; a dense N = 400 QP file is about 10 MB).
+inline constexpr std::uintmax_t kDefaultMaxInputBytes = 16u << 20;
 // Reads a regular file of at most max_bytes. Throws InputFileError naming the path (missing,
 // not a regular file such as /dev/zero or a folder, or larger than max_bytes).
 std::string read_file(const std::filesystem::path& path, std::uintmax_t max_bytes = kDefaultMaxInputBytes);

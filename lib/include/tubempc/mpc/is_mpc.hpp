@@ -70,8 +70,9 @@ class IsMpcQp {
 };
 
 // Receding-horizon IS-MPC: the structured (ZMP-position) solver warm-started from the previous
-// bound states shifted by one step, with the dense Goldfarb-Idnani solver as fallback when the
-// structured iteration does not settle. Infeasible steps follow the documented rule of
+// bound states shifted by one step (it repairs or restarts a bad warm set itself and decides
+// infeasibility exactly), with the dense Goldfarb-Idnani solver as fallback only when the
+// structured iteration does not settle (MAX_ITERATIONS) or H is not positive definite. Infeasible steps follow the documented rule of
 // `step`: the previous plan's next input is applied (0 if there is none).
 class IsMpcController {
  public:
@@ -103,6 +104,8 @@ class IsMpcController {
 struct IsMpcWalk {
   std::vector<Eigen::Vector3d> states;
   std::vector<IsMpcController::Step> steps;
+  int fallbacks = 0;    // steps the dense solver had to answer
+  int infeasible = 0;   // steps whose QP is infeasible (the documented rule applied)
 };
 IsMpcWalk simulate_is_mpc_nominal(const IsMpcQp& qp, const Eigen::Vector3d& x0, Eigen::Index steps);
 

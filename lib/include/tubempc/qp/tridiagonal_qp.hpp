@@ -8,6 +8,17 @@
 // equality by two Thomas sweeps (O(n)), and updates the sets by z - g / diag(H) against the
 // bounds. It stops when the sets repeat (then the KKT conditions are checked and hold up to
 // rounding) or after max_iterations (status kMaxIterations: use the dense solver instead).
+//
+// Robustness (so that a warm start never fails where a cold start succeeds):
+//  - infeasibility is decided first and exactly for this structure: a'z = b with box bounds
+//    is feasible iff sum_i min(a_i l_i, a_i u_i) <= b <= sum_i max(a_i l_i, a_i u_i)
+//    (tolerance feasibility_tolerance relative to the terms): status kInfeasible;
+//  - a working set that leaves the equality no free variable is repaired by releasing the
+//    bounded variable with the largest |a_i|;
+//  - a warm start that does not settle within max_iterations is restarted cold once
+//    (result.cold_restarts counts it);
+//  - the problem is solved in coordinates relative to the midpoint of the first variable's
+//    bounds, so the iterations and tolerances do not depend on where the robot is on the floor.
 #pragma once
 
 #include <Eigen/Core>
@@ -43,6 +54,8 @@ struct TridiagonalQpResult {
   int iterations = 0;
   double primal_residual = 0.0, dual_residual = 0.0;
   double solve_time = 0.0;
+  int cold_restarts = 0;             // warm starts abandoned for a cold start
+  int repairs = 0;                   // bounds released so the equality keeps a free variable
   std::string BriefReport() const;
 };
 
@@ -61,8 +74,12 @@ class TridiagonalQpSolver {
   const TridiagonalQpResult& result() const { return result_; }
 
  private:
-  bool solve_free(const TridiagonalQp& qp, Eigen::Index n);  // fills z_, mu_
+  bool solve_free(Eigen::Index n);  // fills z_, mu_ for the shifted problem
+  int iterate(Eigen::Index n, int max_iter, QpStatus* status);
   Settings settings_;
+  const TridiagonalQp* qp_ = nullptr;
+  double shift_ = 0.0, rhs_ = 0.0;    // z = z' + shift; a'z' = rhs_
+  Eigen::VectorXd f_, lo_, hi_;       // f + H 1 shift, lower - shift, upper - shift
   Eigen::VectorXd z_, g_, w1_, w2_, cp_, d1_, d2_;
   std::vector<signed char> state_, next_;
   double mu_ = 0.0;
