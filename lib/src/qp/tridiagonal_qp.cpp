@@ -226,37 +226,36 @@ const TridiagonalQpResult& TridiagonalQpSolver::solve(const TridiagonalQp& qp, c
   if (std::isfinite(qp.lower(0)) && std::isfinite(qp.upper(0))) shift_ = 0.5 * (qp.lower(0) + qp.upper(0));
   else if (std::isfinite(qp.lower(0))) shift_ = qp.lower(0);
   else if (std::isfinite(qp.upper(0))) shift_ = qp.upper(0);
-  double a_sum = 0.0;
+  // One pass: the shifted data and the range of a'z over the box (exact feasibility test of
+  // a'z = b before any iteration).
+  double a_sum = 0.0, range_lo = 0.0, range_hi = 0.0, mag = 0.0;
+  const bool eq = qp.has_equality;
   for (Eigen::Index k = 0; k < n; ++k) {
     double h1 = D(k);  // (H 1)_k
     if (k > 0) h1 += O(k - 1);
     if (k + 1 < n) h1 += O(k);
     f_(k) = qp.f(k) + h1 * shift_;
-    lo_(k) = qp.lower(k) - shift_;
-    hi_(k) = qp.upper(k) - shift_;
-    if (qp.has_equality) a_sum += qp.equality_row(k);
+    const double l = qp.lower(k) - shift_, u = qp.upper(k) - shift_;
+    lo_(k) = l;
+    hi_(k) = u;
+    if (eq) {
+      const double a = qp.equality_row(k), p = a * l, q = a * u;
+      a_sum += a;
+      range_lo += std::min(p, q);
+      range_hi += std::max(p, q);
+      if (std::isfinite(p)) mag += std::abs(p);
+      if (std::isfinite(q)) mag += std::abs(q);
+    }
   }
-  rhs_ = qp.has_equality ? qp.equality_rhs - a_sum * shift_ : 0.0;
+  rhs_ = eq ? qp.equality_rhs - a_sum * shift_ : 0.0;
   TridiagonalQpResult& r = result_;
   r.cold_restarts = 0;
   r.repairs = 0;
   const int max_iter = settings_.max_iterations > 0 ? settings_.max_iterations : static_cast<int>(2 * n + 20);
   QpStatus status = QpStatus::kMaxIterations;
   int it = 0;
-  // Exact feasibility of a'z = b over the box, before any iteration.
-  bool infeasible = false;
-  if (qp.has_equality) {
-    double lo = 0.0, hi = 0.0, mag = std::abs(rhs_);
-    for (Eigen::Index k = 0; k < n; ++k) {
-      const double a = qp.equality_row(k), p = a * lo_(k), q = a * hi_(k);
-      lo += std::min(p, q);
-      hi += std::max(p, q);
-      if (std::isfinite(p)) mag += std::abs(p);
-      if (std::isfinite(q)) mag += std::abs(q);
-    }
-    const double tol = settings_.feasibility_tolerance * std::max(1.0, mag);
-    infeasible = rhs_ < lo - tol || rhs_ > hi + tol;
-  }
+  const double feas_tol = settings_.feasibility_tolerance * std::max(1.0, mag + std::abs(rhs_));
+  const bool infeasible = eq && (rhs_ < range_lo - feas_tol || rhs_ > range_hi + feas_tol);
   if (infeasible) {
     status = QpStatus::kInfeasible;
     state_.assign(size_t(n), 0);
@@ -265,8 +264,8 @@ const TridiagonalQpResult& TridiagonalQpSolver::solve(const TridiagonalQp& qp, c
     mu_ = 0.0;
   } else {
     const bool warm_given = static_cast<Eigen::Index>(warm.size()) == n;
-    state_.assign(size_t(n), 0);
-    if (warm_given) state_ = warm;
+    if (warm_given) state_.assign(warm.begin(), warm.end());
+    else state_.assign(size_t(n), 0);
     it = iterate(n, max_iter, &status);
     if (status != QpStatus::kOptimal && warm_given) {
       ++r.cold_restarts;  // never fail from a warm start where a cold one may succeed
