@@ -78,7 +78,6 @@ void TridiagonalQpSolver::reserve(Eigen::Index n) {
     if (v->size() < n) v->resize(n);
   }
   state_.reserve(size_t(n));
-  next_.reserve(size_t(n));
   result_.z.resize(n);
   result_.bound_multipliers.resize(n);
   result_.bound_state.reserve(size_t(n));
@@ -91,8 +90,13 @@ bool TridiagonalQpSolver::solve_free(Eigen::Index n) {
   const TridiagonalQp& qp = *qp_;
   const auto& D = qp.diagonal;
   const auto& O = qp.off_diagonal;
+  const bool eq = qp.has_equality;
+  double aw1 = 0.0, aw2 = 0.0, az = 0.0;  // a'w1, a'w2 over the free, a'z over the fixed variables
   for (Eigen::Index i = 0; i < n; ++i) {
-    if (state_[size_t(i)] != 0) z_(i) = state_[size_t(i)] > 0 ? hi_(i) : lo_(i);
+    if (state_[size_t(i)] != 0) {
+      z_(i) = state_[size_t(i)] > 0 ? hi_(i) : lo_(i);
+      if (eq) az += qp.equality_row(i) * z_(i);
+    }
   }
   Eigen::Index i = 0;
   while (i < n) {
@@ -127,18 +131,15 @@ bool TridiagonalQpSolver::solve_free(Eigen::Index n) {
       w1_(k) = d1_(k) - cp_(k) * w1_(k + 1);
       w2_(k) = d2_(k) - cp_(k) * w2_(k + 1);
     }
-  }
-  mu_ = 0.0;
-  if (qp.has_equality) {
-    double aw1 = 0.0, aw2 = 0.0, az = 0.0;
-    for (Eigen::Index k = 0; k < n; ++k) {
-      if (state_[size_t(k)] == 0) {
+    if (eq) {
+      for (Eigen::Index k = s; k < e; ++k) {
         aw1 += qp.equality_row(k) * w1_(k);
         aw2 += qp.equality_row(k) * w2_(k);
-      } else {
-        az += qp.equality_row(k) * z_(k);
       }
     }
+  }
+  mu_ = 0.0;
+  if (eq) {
     if (!(std::abs(aw2) > 1e-300)) return false;  // the equality has no free variable left
     mu_ = (aw1 + az - rhs_) / aw2;
   }
@@ -177,8 +178,8 @@ int TridiagonalQpSolver::iterate(Eigen::Index n, int max_iter, QpStatus* status)
       }
     }
     // g = H z + f + mu a; the multiplier of a bounded variable is -g.
+    // The decision for k reads only state_[k], so the states are updated in place.
     bool changed = false;
-    next_.assign(state_.begin(), state_.end());
     for (Eigen::Index k = 0; k < n; ++k) {
       double g = D(k) * z_(k) + f_(k);
       if (k > 0) g += O(k - 1) * z_(k - 1);
@@ -198,14 +199,13 @@ int TridiagonalQpSolver::iterate(Eigen::Index n, int max_iter, QpStatus* status)
       }
       if (st != state_[size_t(k)]) {
         changed = true;
-        next_[size_t(k)] = st;
+        state_[size_t(k)] = st;
       }
     }
     if (!changed) {
       *status = QpStatus::kOptimal;
       return it + 1;
     }
-    state_.swap(next_);
   }
   return it;
 }

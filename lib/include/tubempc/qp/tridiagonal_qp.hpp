@@ -81,7 +81,7 @@ class TridiagonalQpSolver {
   double shift_ = 0.0, rhs_ = 0.0;    // z = z' + shift; a'z' = rhs_
   Eigen::VectorXd f_, lo_, hi_;       // f + H 1 shift, lower - shift, upper - shift
   Eigen::VectorXd z_, g_, w1_, w2_, cp_, d1_, d2_;
-  std::vector<signed char> state_, next_;
+  std::vector<signed char> state_;
   double mu_ = 0.0;
   TridiagonalQpResult result_;
 };
