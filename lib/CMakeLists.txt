@@ -17,6 +17,7 @@ set(TUBEMPC_CORE_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/qp/random_qp.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/qp/tridiagonal_qp.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/gait/footstep_plan.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/gait/plane_plan.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/mpc/is_mpc.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/mpc/restricted_mpc.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/io/files.cpp
@@ -46,6 +47,8 @@ target_link_libraries(tubempc_exact PUBLIC tubempc_core PRIVATE CGAL::CGAL $<BUI
 add_library(tubempc_io
   src/io/qp_json.cpp
   src/io/scenario.cpp
+  src/io/plan.cpp
+  src/io/yaml_strict.cpp
 )
 add_library(tubempc::io ALIAS tubempc_io)
 set_target_properties(tubempc_io PROPERTIES EXPORT_NAME io OUTPUT_NAME tubempc_io POSITION_INDEPENDENT_CODE ON)

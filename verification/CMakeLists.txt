@@ -53,6 +53,8 @@ target_compile_definitions(test_mpc PRIVATE TUBEMPC_SOURCE_DIR="${PROJECT_SOURCE
 tubempc_test(test_recursive_feasibility)
 tubempc_test(test_mpc_properties LIBS tubempc::exact)
 tubempc_test(test_io LIBS tubempc::io)
+tubempc_test(test_gait_plans LIBS tubempc::io)
+target_compile_definitions(test_gait_plans PRIVATE TUBEMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 if(TUBEMPC_BUILD_CLI)
   add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:tubempc> ${PROJECT_SOURCE_DIR}
@@ -73,7 +75,8 @@ if(TUBEMPC_CLANGXX)
                -DTUBEMPC_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
     INSTALL_COMMAND ""
     BUILD_ALWAYS ON)
-  set(fuzz_seeds_scenario ${PROJECT_SOURCE_DIR}/datasets/scenarios/section2_3.yaml)
+  set(fuzz_seeds_scenario ${PROJECT_SOURCE_DIR}/datasets/scenarios/section2_3.yaml
+      ${PROJECT_SOURCE_DIR}/datasets/plans/straight_10.yaml)
   set(fuzz_seeds_qp_json ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds/qp_small.json)
   set(fuzz_seeds_cli ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds/cli_run ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds/cli_qp)
   foreach(target scenario qp_json cli)

@@ -1,5 +1,5 @@
-// libFuzzer target: the scenario parser must accept or reject any bytes with a typed error
-// (tubempc::Error); anything else (another exception, a crash, a hang) is a finding.
+// libFuzzer target: the scenario and footstep-plan parsers must accept or reject any bytes with
+// a typed error (tubempc::Error); anything else (another exception, a crash, a hang) is a finding.
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -7,6 +7,7 @@
 #include <string>
 
 #include "tubempc/common/errors.hpp"
+#include "tubempc/io/plan.hpp"
 #include "tubempc/io/scenario.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -16,6 +17,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     (void)s;
   } catch (const tubempc::Error&) {
     // a typed rejection: fine
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "FAIL(untyped exception, scenario): %s\n", e.what());
+    std::abort();
+  }
+  try {
+    const tubempc::PlanePlan p = tubempc::parse_plan(text);
+    (void)p;
+  } catch (const tubempc::Error&) {
   } catch (const std::exception& e) {
     std::fprintf(stderr, "FAIL(untyped exception): %s\n", e.what());  // a finding
     std::abort();

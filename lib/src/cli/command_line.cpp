@@ -63,12 +63,15 @@ Command parse_command_line(const std::vector<std::string>& args, std::string* he
   walkq->add_option("--com-height", c.com_height, "h_CoM in m (default 0.8)")->check(CLI::Range(0.05, 10.0));
   walkq->add_option("--tail", c.tail, "anticipative | periodic | truncated")->check(CLI::IsMember({"anticipative", "periodic", "truncated"}));
 
+  auto* plans = app.add_subcommand("standard-plans", "write the four standard footstep plans (datasets/plans/) into a folder");
+  plans->add_option("-o,--output", c.out_dir, "output folder")->required()->check(nonempty);
+
   std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes them reversed
   try {
     app.parse(reversed);
   } catch (const CLI::CallForHelp&) {
     std::string text = app.help();
-    for (CLI::App* sub : {sets, run, rep, qps, walkq}) {
+    for (CLI::App* sub : {sets, run, rep, qps, walkq, plans}) {
       if (sub->parsed()) text = sub->help();
     }
     if (help_out) *help_out = text;
@@ -77,7 +80,7 @@ Command parse_command_line(const std::vector<std::string>& args, std::string* he
   } catch (const CLI::ParseError& e) {
     throw ArgumentError{one_line(e.what())};
   }
-  for (CLI::App* sub : {sets, run, rep, qps, walkq}) {
+  for (CLI::App* sub : {sets, run, rep, qps, walkq, plans}) {
     if (sub->parsed()) c.name = sub->get_name();
   }
   return c;

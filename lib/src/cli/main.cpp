@@ -15,6 +15,7 @@
 #include "tubempc/exact/qp_oracle.hpp"
 #include "tubempc/gait/footstep_plan.hpp"
 #include "tubempc/io/files.hpp"
+#include "tubempc/io/plan.hpp"
 #include "tubempc/io/scenario.hpp"
 #include "tubempc/model/lti_system.hpp"
 #include "tubempc/mpc/is_mpc.hpp"
@@ -187,6 +188,14 @@ int cmd_walk_qps(const cli::Command& c) {
   return 0;
 }
 
+int cmd_standard_plans(const cli::Command& c) {
+  OutputDirectory out(c.out_dir, "-o");
+  for (const PlanePlan& p : standard_plans()) out.write(p.name + ".yaml", plan_to_yaml(p));
+  out.commit();
+  std::cout << "wrote " << standard_plans().size() << " plans to " << out.target().string() << "\n";
+  return 0;
+}
+
 int fail(const std::string& message, int code) {
   std::string line = message;
   for (char& ch : line) {
@@ -223,6 +232,7 @@ int main(int argc, char** argv) {
     }
     if (c.name == "qp-solve") return cmd_qp_solve(c);
     if (c.name == "walk-qps") return cmd_walk_qps(c);
+    if (c.name == "standard-plans") return cmd_standard_plans(c);
   } catch (const tubempc::Error& e) {  // bad input, refused limits, unreadable input files
     return fail(e.what(), 2);
   } catch (const IoError& e) {  // an output that could not be written

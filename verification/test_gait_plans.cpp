@@ -1,0 +1,133 @@
+// gait: footstep plans in the plane. The 29 HRP-4 files of the LIPM walking controller
+// (datasets/plans/lwc-hrp4, copied from shared/external/lwc-plans) are read as they are -- the
+// four template-only ones refused -- and their derived phases, durations and counts agree with
+// this library's state machine; bad plans are refused with the contact index and the field; the
+// standard plans validate, round-trip, and the committed files are the generators' output.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+#include "tubempc/common/errors.hpp"
+#include "tubempc/io/plan.hpp"
+
+using namespace tubempc;
+namespace fs = std::filesystem;
+
+namespace {
+const fs::path kPlans = fs::path(TUBEMPC_SOURCE_DIR) / "datasets" / "plans";
+
+std::string error_of(const std::string& text) {
+  try {
+    parse_plan(text);
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(Hrp4Plans, AllAreReadAndTheirDerivedFieldsMatchTheStateMachine) {
+  const std::set<std::string> templates{"custom_backward", "custom_forward", "custom_lateral", "external"};
+  const std::set<std::string> stairs{"airbus_staircase_climb", "comanoid_airbus_staircase"};
+  int read = 0, refused = 0;
+  for (const auto& e : fs::directory_iterator(kPlans / "lwc-hrp4")) {
+    const std::string name = e.path().stem().string();
+    if (templates.count(name)) {
+      try {
+        load_plan(e.path());
+        ADD_FAILURE() << name << " (template only) was accepted";
+      } catch (const ScenarioError& err) {
+        EXPECT_NE(std::string(err.what()).find("template_only"), std::string::npos) << err.what();
+        ++refused;
+      }
+      continue;
+    }
+    PlanePlan p;
+    ASSERT_NO_THROW(p = load_plan(e.path())) << name;  // num_steps, total_duration, phases, omega checked
+    ++read;
+    EXPECT_EQ(p.name, name);
+    EXPECT_EQ(p.has_height_changes(), stairs.count(name) == 1) << name;
+    EXPECT_DOUBLE_EQ(p.sole.half_length, 0.112);
+    EXPECT_DOUBLE_EQ(p.sole.half_width, 0.065);
+    // shared/external/README: the left foot lies 0.136-0.18 m left of the right one in its frame.
+    // Measured here between consecutive contacts in the earlier foot's frame, only the lower
+    // bound holds: the lateral plans reach 0.28 m, and the initial stance of curved_15cm_steps
+    // is 0.199 m (in the right foot's frame). The lower bound is what rules out crossed feet.
+    for (size_t i = 1; i < p.contacts.size(); ++i) {
+      const Contact &a = p.contacts[i - 1], &b = p.contacts[i];
+      const double lateral = -std::sin(a.yaw) * (b.x - a.x) + std::cos(a.yaw) * (b.y - a.y);
+      const double left_of_right = a.foot == Foot::kRight ? lateral : -lateral;
+      EXPECT_GE(left_of_right, 0.136 - 1e-9) << name << " contact " << i;
+    }
+  }
+  EXPECT_EQ(read, 25);
+  EXPECT_EQ(refused, 4);
+}
+
+TEST(Hrp4Plans, TheLocalCopiesEqualTheSharedOnes) {
+  const fs::path shared = fs::path(TUBEMPC_SOURCE_DIR) / ".." / "shared" / "external" / "lwc-plans";
+  if (!fs::exists(shared)) GTEST_SKIP() << "no shared/ beside the clone";
+  for (const auto& e : fs::directory_iterator(shared)) {
+    EXPECT_EQ(read_file(e.path()), read_file(kPlans / "lwc-hrp4" / e.path().filename())) << e.path().filename();
+  }
+}
+
+TEST(PlanePlans, BadPlansNameTheContactAndTheField) {
+  const std::string base = read_file(kPlans / "straight_10.yaml");
+  auto replaced = [&](const std::string& from, const std::string& to) {
+    std::string s = base;
+    const size_t p = s.find(from);
+    EXPECT_NE(p, std::string::npos) << from;
+    if (p != std::string::npos) s.replace(p, from.size(), to);
+    return s;
+  };
+  struct Bad {
+    std::string from, to, expect;
+  };
+  const std::vector<Bad> cases{
+      {"single_support_duration: 0.7", "single_support_duration: 0", "timing.single_support_duration: must be finite and > 0"},
+      {"double_support_duration: 0.1", "double_support_duration: -0.1", "timing.double_support_duration"},
+      {"half_width: 0.065", "half_width: 0", "sole.half_width"},
+      {"{index: 3, foot: left, x: 0.4, y: 0.09", "{index: 3, foot: left, x: .nan, y: 0.09", "footsteps[3].x"},
+      {"{index: 3, foot: left, x: 0.4, y: 0.09", "{index: 3, foot: left, x: 1.5, y: 0.09", "footsteps[3].x: the left foot swings"},
+      {"{index: 3, foot: left, x: 0.4, y: 0.09", "{index: 3, foot: left, x: 0.4, y: -0.2", "footsteps[3].y: the feet cross"},
+      {"{index: 3, foot: left", "{index: 3, foot: right", "footsteps[3].foot: the feet must alternate"},
+      {"{index: 3, foot: left", "{index: 4, foot: left", "footsteps[3].index"},
+      {"total_duration: ", "total_duration: 1.0\nx_total_duration: ", "x_total_duration: unknown key"},
+      {"num_steps: 10", "num_steps: 9", "num_steps: says 9"},
+      {"name: straight_10", "name: straight_10\nname: again", "name: duplicate key"},
+  };
+  for (const Bad& b : cases) {
+    const std::string err = error_of(replaced(b.from, b.to));
+    EXPECT_NE(err.find(b.expect), std::string::npos) << b.to << " gave: '" << err << "'";
+  }
+  // Phases whose times do not follow the state machine (not increasing, wrong duration).
+  std::string hrp4 = read_file(kPlans / "lwc-hrp4" / "forward_15cm_steps.yaml");
+  const size_t p = hrp4.find("start: 1.3");
+  ASSERT_NE(p, std::string::npos);
+  hrp4.replace(p, 10, "start: 0.2");
+  EXPECT_NE(error_of(hrp4).find("phases["), std::string::npos) << error_of(hrp4);
+}
+
+TEST(PlanePlans, StandardPlansRoundTripAndTheCommittedFilesAreTheirOutput) {
+  for (const PlanePlan& p : standard_plans()) {
+    const std::string text = plan_to_yaml(p);
+    const PlanePlan back = parse_plan(text);
+    ASSERT_EQ(back.contacts.size(), p.contacts.size());
+    for (size_t i = 0; i < p.contacts.size(); ++i) {
+      EXPECT_EQ(back.contacts[i].x, p.contacts[i].x);
+      EXPECT_EQ(back.contacts[i].y, p.contacts[i].y);
+      EXPECT_EQ(back.contacts[i].yaw, p.contacts[i].yaw);
+      EXPECT_EQ(back.contacts[i].foot, p.contacts[i].foot);
+    }
+    EXPECT_EQ(back.duration(), p.duration());
+    EXPECT_EQ(read_file(kPlans / (p.name + ".yaml")), text)
+        << p.name << ": regenerate with `tubempc standard-plans -o datasets/plans`";
+  }
+  // Durations by hand: straight_10 = 0.6 + 10 * 0.7 + 9 * 0.1 + 0.6; the stop adds 2 - 0.1.
+  EXPECT_NEAR(standard_plans()[0].duration(), 0.6 + 7.0 + 0.9 + 0.6, 1e-12);
+  EXPECT_NEAR(standard_plans()[3].duration(), 0.6 + 7.0 + 0.9 + 0.6 + 1.9, 1e-12);
+  EXPECT_THROW(stop_and_go_plan(4, 0.2, 4, 1.0), InvalidValueError);
+}
