@@ -7,9 +7,11 @@
 
 #include <cmath>
 #include <filesystem>
+#include <random>
 #include <set>
 
 #include "tubempc/common/errors.hpp"
+#include "tubempc/gait/support_polygon.hpp"
 #include "tubempc/io/plan.hpp"
 
 using namespace tubempc;
@@ -130,4 +132,88 @@ TEST(PlanePlans, StandardPlansRoundTripAndTheCommittedFilesAreTheirOutput) {
   EXPECT_NEAR(standard_plans()[0].duration(), 0.6 + 7.0 + 0.9 + 0.6, 1e-12);
   EXPECT_NEAR(standard_plans()[3].duration(), 0.6 + 7.0 + 0.9 + 0.6 + 1.9, 1e-12);
   EXPECT_THROW(stop_and_go_plan(4, 0.2, 4, 1.0), InvalidValueError);
+}
+
+namespace {
+// Signed distance to a contact's sole by its local coordinates: an independent formula.
+double sole_distance_by_local_coordinates(const Contact& c, const Sole& s, const Eigen::Vector2d& p) {
+  const double cs = std::cos(c.yaw), sn = std::sin(c.yaw);
+  const double lx = cs * (p.x() - c.x) + sn * (p.y() - c.y), ly = -sn * (p.x() - c.x) + cs * (p.y() - c.y);
+  const double dx = std::abs(lx) - s.half_length, dy = std::abs(ly) - s.half_width;
+  if (dx <= 0 && dy <= 0) return std::min(-dx, -dy);
+  return -std::hypot(std::max(dx, 0.0), std::max(dy, 0.0));
+}
+}  // namespace
+
+TEST(SupportPolygons, SignedDistanceMatchesLocalCoordinatesAndTheHullContainsBothSoles) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> U(-1, 1);
+  const Sole sole{0.112, 0.065};
+  for (int trial = 0; trial < 200; ++trial) {
+    const Contact c{Foot::kLeft, U(rng), U(rng), 0.0, 3.2 * U(rng), -1.0};
+    const ConvexPolygon poly = sole_polygon(c, sole);
+    for (int k = 0; k < 20; ++k) {
+      const Eigen::Vector2d p(c.x + 0.2 * U(rng), c.y + 0.2 * U(rng));
+      EXPECT_NEAR(poly.signed_distance(p), sole_distance_by_local_coordinates(c, sole, p), 1e-12);
+    }
+    const Contact d{Foot::kRight, c.x + 0.3 * U(rng), c.y + 0.3 * U(rng), 0.0, 3.2 * U(rng), -1.0};
+    std::vector<Eigen::Vector2d> pts = poly.vertices;
+    for (const auto& v : sole_polygon(d, sole).vertices) pts.push_back(v);
+    const ConvexPolygon hull = convex_hull(pts);
+    for (const auto& v : pts) EXPECT_GE(hull.signed_distance(v), -1e-12);
+  }
+}
+
+// The inscribed box against a brute-force search over hx (hy the largest feasible for it).
+TEST(SupportPolygons, InscribedAxisBoxIsTheLargestByBruteForce) {
+  const Sole sole{0.112, 0.065};
+  for (double yaw = -3.2; yaw <= 3.2; yaw += 0.05) {
+    const Contact c{Foot::kLeft, 0.3, -0.2, 0.0, yaw, -1.0};
+    const AxisBox box = inscribed_axis_box(c, sole);
+    const double C = std::abs(std::cos(yaw)), S = std::abs(std::sin(yaw));
+    double best = 0;
+    for (int i = 1; i <= 20000; ++i) {
+      const double hx = 0.2 * i / 20000;
+      double hy = INFINITY;
+      if (S > 0) hy = std::min(hy, (sole.half_length - hx * C) / S);
+      if (C > 0) hy = std::min(hy, (sole.half_width - hx * S) / C);
+      if (S == 0 && hx > sole.half_length) hy = -1;
+      if (C == 0 && hx > sole.half_width) hy = -1;
+      if (hy > 0) best = std::max(best, hx * hy);
+    }
+    EXPECT_GE(box.half.prod(), best * (1 - 1e-3)) << "yaw " << yaw;
+    for (double sx : {-1.0, 1.0})
+      for (double sy : {-1.0, 1.0})
+        EXPECT_GE(sole_polygon(c, sole).signed_distance(box.center + Eigen::Vector2d(sx * box.half.x(), sy * box.half.y())), -1e-12)
+            << "yaw " << yaw;
+  }
+}
+
+// On every HRP-4 plan and standard plan, sampled at 10 ms: the per-axis box is inside the true
+// support polygon (its four corners), non-degenerate, and moves continuously.
+TEST(SupportPolygons, PerAxisBoxesLieInsideTheTruePolygonOnEveryPlan) {
+  std::vector<PlanePlan> plans = standard_plans();
+  for (const auto& e : fs::directory_iterator(kPlans / "lwc-hrp4")) {
+    try {
+      plans.push_back(load_plan(e.path()));
+    } catch (const ScenarioError&) {  // the four templates
+    }
+  }
+  ASSERT_EQ(plans.size(), 29u);
+  for (const PlanePlan& p : plans) {
+    Eigen::Vector2d prev = zmp_box_at(p, 0.0).center;
+    double worst = INFINITY;
+    for (double t = 0.0; t <= p.duration() + 0.5; t += 0.01) {
+      const AxisBox b = zmp_box_at(p, t);
+      const ConvexPolygon poly = support_polygon_at(p, t);
+      ASSERT_GT(b.half.minCoeff(), 0.01) << p.name << " t " << t;
+      for (double sx : {-1.0, 1.0})
+        for (double sy : {-1.0, 1.0})
+          worst = std::min(worst, poly.signed_distance(b.center + Eigen::Vector2d(sx * b.half.x(), sy * b.half.y())));
+      // Per 10 ms the box moves at most (step length) x 10 ms / (shortest DSP of 0.1 s).
+      EXPECT_LE((b.center - prev).norm(), 0.8 * 0.01 / 0.1 + 1e-9) << p.name << " t " << t;
+      prev = b.center;
+    }
+    EXPECT_GE(worst, -1e-12) << p.name;
+  }
 }

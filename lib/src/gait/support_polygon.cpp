@@ -1,0 +1,133 @@
+#include "tubempc/gait/support_polygon.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace tubempc {
+
+namespace {
+double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
+}
+double segment_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d d = b - a;
+  const double len2 = d.squaredNorm();
+  const double s = len2 > 0 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
+  return (p - (a + s * d)).norm();
+}
+}  // namespace
+
+double ConvexPolygon::signed_distance(const Eigen::Vector2d& p) const {
+  const size_t n = vertices.size();
+  bool inside = n >= 3;
+  double boundary = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d& a = vertices[i];
+    const Eigen::Vector2d& b = vertices[(i + 1) % n];
+    if (cross(a, b, p) < 0) inside = false;  // right of a counter-clockwise edge: outside
+    boundary = std::min(boundary, segment_distance(p, a, b));
+  }
+  return inside ? boundary : -boundary;
+}
+
+ConvexPolygon sole_polygon(const Contact& c, const Sole& s) {
+  const double cs = std::cos(c.yaw), sn = std::sin(c.yaw);
+  ConvexPolygon poly;
+  for (const auto& [u, v] : {std::pair{1.0, -1.0}, std::pair{1.0, 1.0}, std::pair{-1.0, 1.0}, std::pair{-1.0, -1.0}}) {
+    const double lx = u * s.half_length, ly = v * s.half_width;
+    poly.vertices.emplace_back(c.x + cs * lx - sn * ly, c.y + sn * lx + cs * ly);
+  }
+  return poly;
+}
+
+ConvexPolygon convex_hull(std::vector<Eigen::Vector2d> pts) {
+  std::sort(pts.begin(), pts.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  std::vector<Eigen::Vector2d> h(2 * pts.size());
+  size_t k = 0;
+  for (size_t i = 0; i < pts.size(); ++i) {
+    while (k >= 2 && cross(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
+    h[k++] = pts[i];
+  }
+  for (size_t i = pts.size() - 1, t = k + 1; i-- > 0;) {
+    while (k >= t && cross(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
+    h[k++] = pts[i];
+  }
+  h.resize(k > 1 ? k - 1 : k);
+  return ConvexPolygon{h};
+}
+
+// Corners (+-hx, +-hy) inside the rectangle of half-sizes (a, b) turned by yaw iff
+// hx |c| + hy |s| <= a and hx |s| + hy |c| <= b. The largest hx hy lies where a line's
+// product maximum (hx = a / 2|c|, hy = a / 2|s|, and the same for b) is feasible, or at the
+// lines' intersection.
+AxisBox inscribed_axis_box(const Contact& c, const Sole& s) {
+  const double C = std::abs(std::cos(c.yaw)), S = std::abs(std::sin(c.yaw)), a = s.half_length, b = s.half_width;
+  auto feasible = [&](double hx, double hy) { return hx >= 0 && hy >= 0 && hx * C + hy * S <= a * (1 + 1e-12) && hx * S + hy * C <= b * (1 + 1e-12); };
+  std::vector<std::pair<double, double>> candidates;
+  const double det = C * C - S * S;
+  if (std::abs(det) > 1e-12) candidates.push_back({(a * C - b * S) / det, (b * C - a * S) / det});
+  if (C > 0 && S > 0) {
+    candidates.push_back({a / (2 * C), a / (2 * S)});
+    candidates.push_back({b / (2 * S), b / (2 * C)});
+  }
+  // Degenerate directions: an axis-aligned sole, or a sole at 45 degrees.
+  if (S == 0) candidates.push_back({a / C, b / C});
+  if (C == 0) candidates.push_back({b / S, a / S});
+  const double m = std::min(a, b) / (C + S);
+  candidates.push_back({m, m});
+  AxisBox box;
+  box.center = Eigen::Vector2d(c.x, c.y);
+  double best = -1;
+  for (const auto& [hx, hy] : candidates) {
+    if (feasible(hx, hy) && hx * hy > best) {
+      best = hx * hy;
+      box.half = Eigen::Vector2d(hx, hy);
+    }
+  }
+  return box;
+}
+
+namespace {
+const PlanePhase& phase_at(const std::vector<PlanePhase>& phases, double t, double* fraction) {
+  for (const PlanePhase& p : phases) {
+    if (t < p.t_start + p.duration) {
+      *fraction = std::clamp((t - p.t_start) / p.duration, 0.0, 1.0);
+      return p;
+    }
+  }
+  *fraction = 1.0;
+  return phases.back();
+}
+}  // namespace
+
+ConvexPolygon support_polygon_at(const PlanePlan& plan, double t) {
+  const std::vector<PlanePhase> phases = plan.phases();
+  double s = 0;
+  const PlanePhase& p = phase_at(phases, t, &s);
+  const ConvexPolygon a = sole_polygon(plan.contacts[size_t(p.support_first)], plan.sole);
+  if (p.kind == PlanePhase::Kind::kSingleSupport) return a;
+  std::vector<Eigen::Vector2d> pts = a.vertices;
+  const ConvexPolygon b = sole_polygon(plan.contacts[size_t(p.support_second)], plan.sole);
+  pts.insert(pts.end(), b.vertices.begin(), b.vertices.end());
+  return convex_hull(pts);
+}
+
+AxisBox zmp_box_at(const PlanePlan& plan, double t) {
+  const std::vector<PlanePhase> phases = plan.phases();
+  double s = 0;
+  const PlanePhase& p = phase_at(phases, t, &s);
+  const AxisBox first = inscribed_axis_box(plan.contacts[size_t(p.support_first)], plan.sole);
+  if (p.kind == PlanePhase::Kind::kSingleSupport) return first;
+  // Every double support, the initial and the final one too, moves the box from its first
+  // contact to its second (the final one thus ends on the last contact's box).
+  const AxisBox second = inscribed_axis_box(plan.contacts[size_t(p.support_second)], plan.sole);
+  AxisBox box;
+  box.center = (1 - s) * first.center + s * second.center;
+  box.half = (1 - s) * first.half + s * second.half;
+  return box;
+}
+
+}  // namespace tubempc
