@@ -11,7 +11,9 @@
 #include <set>
 
 #include "tubempc/common/errors.hpp"
+#include "tubempc/gait/lip_reference.hpp"
 #include "tubempc/gait/support_polygon.hpp"
+#include "tubempc/model/lti_system.hpp"
 #include "tubempc/io/plan.hpp"
 
 using namespace tubempc;
@@ -215,5 +217,49 @@ TEST(SupportPolygons, PerAxisBoxesLieInsideTheTruePolygonOnEveryPlan) {
       prev = b.center;
     }
     EXPECT_GE(worst, -1e-12) << p.name;
+  }
+}
+
+// The walking reference: an exact trajectory of the discrete LIP (closed form of DESIGN §3)
+// whose ZMP is the per-axis box centre, bounded over the whole plan, and whose x_u(0) equals the
+// bounded-solution integral omega int_0^inf e^{-omega t} x_z(t) dt computed by quadrature.
+TEST(LipReference, IsAnExactBoundedLipTrajectoryOnEveryAxisOfEveryPlan) {
+  std::vector<PlanePlan> plans = standard_plans();
+  plans.push_back(load_plan(kPlans / "lwc-hrp4" / "curved_20cm_steps.yaml"));
+  plans.push_back(load_plan(kPlans / "lwc-hrp4" / "koopa_50cm_steps.yaml"));
+  const double delta = 0.01;
+  for (const PlanePlan& p : plans) {
+    const double omega = std::sqrt(9.81 / p.com_height);
+    const LtiSystem lip = lip_discrete_closed_form(omega, delta, Eigen::MatrixXd::Zero(3, 1));
+    const Eigen::Index K = static_cast<Eigen::Index>(std::ceil(p.duration() / delta)) + 100;
+    for (int axis = 0; axis < 2; ++axis) {
+      Eigen::VectorXd z(K + 1);
+      for (Eigen::Index k = 0; k <= K; ++k) z(k) = zmp_box_at(p, double(k) * delta).center(axis);
+      const LipReference r = lip_reference(omega, delta, z);
+      double worst = 0, excursion = 0;
+      for (Eigen::Index k = 0; k < K; ++k) {
+        const Eigen::Vector3d next = lip.A() * r.states.row(k).transpose() + lip.B() * r.inputs(k);
+        worst = std::max(worst, (next - r.states.row(k + 1).transpose()).cwiseAbs().maxCoeff());
+        excursion = std::max(excursion, std::abs(r.states(k, 0) - r.states(k, 2)));
+      }
+      EXPECT_LE(worst, 1e-12) << p.name << " axis " << axis;
+      EXPECT_LE(excursion, 0.5) << p.name << " axis " << axis << ": the CoM runs away from the ZMP";
+      // Coming to rest at the end (the stable mode still decays like e^{-omega t}).
+      EXPECT_LE(std::abs(r.states(K, 1)), 0.02) << p.name << " axis " << axis;
+      // x_u(0) by the trapezoidal rule on the piecewise-linear ZMP (z held after K), step delta/50.
+      long double integral = 0.0L;
+      const int sub = 50;
+      const double h = delta / sub;
+      for (Eigen::Index k = 0; k < K; ++k) {
+        for (int j = 0; j < sub; ++j) {
+          const double t0 = k * delta + j * h, t1 = t0 + h;
+          const double z0 = z(k) + (z(k + 1) - z(k)) * j / sub, z1 = z(k) + (z(k + 1) - z(k)) * (j + 1) / sub;
+          integral += 0.5L * h * (std::exp(-omega * t0) * z0 + std::exp(-omega * t1) * z1);
+        }
+      }
+      integral += std::exp(-omega * K * delta) / omega * z(K);
+      const double xu0 = r.states(0, 0) + r.states(0, 1) / omega;
+      EXPECT_NEAR(xu0, double(omega * integral), 1e-6) << p.name << " axis " << axis;
+    }
   }
 }
