@@ -91,22 +91,18 @@ AxisBox inscribed_axis_box(const Contact& c, const Sole& s) {
 }
 
 namespace {
-const PlanePhase& phase_at(const std::vector<PlanePhase>& phases, double t, double* fraction) {
+// The phase at time t and how far into it (0..1); past the end, the end of the last phase.
+std::pair<PlanePhase, double> phase_at(const PlanePlan& plan, double t) {
+  const std::vector<PlanePhase> phases = plan.phases();
   for (const PlanePhase& p : phases) {
-    if (t < p.t_start + p.duration) {
-      *fraction = std::clamp((t - p.t_start) / p.duration, 0.0, 1.0);
-      return p;
-    }
+    if (t < p.t_start + p.duration) return {p, std::clamp((t - p.t_start) / p.duration, 0.0, 1.0)};
   }
-  *fraction = 1.0;
-  return phases.back();
+  return {phases.back(), 1.0};
 }
 }  // namespace
 
 ConvexPolygon support_polygon_at(const PlanePlan& plan, double t) {
-  const std::vector<PlanePhase> phases = plan.phases();
-  double s = 0;
-  const PlanePhase& p = phase_at(phases, t, &s);
+  const auto [p, s] = phase_at(plan, t);
   const ConvexPolygon a = sole_polygon(plan.contacts[size_t(p.support_first)], plan.sole);
   if (p.kind == PlanePhase::Kind::kSingleSupport) return a;
   std::vector<Eigen::Vector2d> pts = a.vertices;
@@ -116,9 +112,7 @@ ConvexPolygon support_polygon_at(const PlanePlan& plan, double t) {
 }
 
 AxisBox zmp_box_at(const PlanePlan& plan, double t) {
-  const std::vector<PlanePhase> phases = plan.phases();
-  double s = 0;
-  const PlanePhase& p = phase_at(phases, t, &s);
+  const auto [p, s] = phase_at(plan, t);
   const AxisBox first = inscribed_axis_box(plan.contacts[size_t(p.support_first)], plan.sole);
   if (p.kind == PlanePhase::Kind::kSingleSupport) return first;
   // Every double support, the initial and the final one too, moves the box from its first
