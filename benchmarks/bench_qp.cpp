@@ -74,7 +74,7 @@ void BM_IsMpcSequence(benchmark::State& state) {
   int fails = 0;
   DenseQpSolver dense;
   QpProblem d = seq.qp->dense_template();
-  dense.setup(d);
+  if (solver == kDenseCold || solver == kDenseWarm) dense.setup(d);
   TridiagonalQpSolver tri;
   tri.reserve(N);
   TridiagonalQp zq;
@@ -126,6 +126,13 @@ void Configs(benchmark::internal::Benchmark* b) {
   b->ArgNames({"N", "dt001", "track", "solver"});
 }
 BENCHMARK(BM_IsMpcSequence)->Apply(Configs)->Unit(benchmark::kMillisecond)->MinTime(0.2);
+// Growth in N of the structured solver alone (the dense one is O(N^3)): delta = 0.01, tracking.
+void LargeN(benchmark::internal::Benchmark* b) {
+  for (int N : {100, 200, 400, 800, 1600})
+    for (int s : {kStructuredCold, kStructuredWarm}) b->Args({N, 1, 1, s});
+  b->ArgNames({"N", "dt001", "track", "solver"});
+}
+BENCHMARK(BM_IsMpcSequence)->Name("BM_IsMpcSequenceLargeN")->Apply(LargeN)->Unit(benchmark::kMillisecond)->MinTime(0.2);
 
 // Reference point: a bare Eigen Cholesky of the dense H (tracking variant).
 void BM_DenseCholeskyOnly(benchmark::State& state) {

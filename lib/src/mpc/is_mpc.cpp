@@ -161,7 +161,14 @@ IsMpcController::IsMpcController(const IsMpcQp& qp) : qp_(qp) {
   structured_solver_.reserve(N);
   qp_.fill_zmp_form(Eigen::Vector3d::Zero(), 0, &structured_);  // sizes the workspace once
   dense_ = qp_.dense_template();
-  dense_solver_.setup(dense_);
+  // The dense fallback exists only where the dense method is allowed (QpSettings::max_variables):
+  // above it the structured solver's own status stands.
+  try {
+    dense_solver_.setup(dense_);
+    dense_available_ = true;
+  } catch (const ResourceLimitError&) {
+    dense_available_ = false;
+  }
   warm_.reserve(size_t(N));
   plan_ = Eigen::VectorXd::Zero(N);
 }
@@ -189,6 +196,9 @@ IsMpcController::Step IsMpcController::step(const Eigen::Vector3d& x, Eigen::Ind
     // Decided exactly by the structured solver (the stability equality cannot be met inside the
     // bounds): a status, not a reason to ask the dense solver.
     out.status = QpStatus::kInfeasible;
+    warm_.clear();
+  } else if (!dense_available_) {
+    out.status = r.status;
     warm_.clear();
   } else {
     out.used_fallback = true;

@@ -94,6 +94,7 @@ class IsMpcController {
   TridiagonalQpSolver structured_solver_;
   QpProblem dense_;
   DenseQpSolver dense_solver_;
+  bool dense_available_ = false;  // false above the dense solver's size limit
   std::vector<signed char> warm_;
   Eigen::VectorXd plan_;
   bool have_plan_ = false;
