@@ -202,7 +202,6 @@ void DenseQpSolver::drop_from_factor(int pos) {
   }
   active_.pop_back();
   --q_;
-  R_.col(q_).setZero();
   for (int j = pos; j < q_; ++j) {
     const double a = R_(j, j), b = R_(j + 1, j);
     if (std::abs(b) < kNegligible) {
@@ -222,12 +221,13 @@ void DenseQpSolver::drop_from_factor(int pos) {
       J_(i, j + 1) = -sn * j1 + cs * j2;
     }
   }
-  R_.row(q_).setZero();
 }
 
 void DenseQpSolver::reset_iterate() {
   J_ = L_inv_t_;
-  R_.setZero();
+  // R is not cleared: only its upper triangle of the first q columns (and, while a column is
+  // dropped, the subdiagonal entry the shift writes) is ever read, and every column is written
+  // whole when its constraint enters.
   q_ = 0;
   for (int c : active_) is_active_[size_t(c)] = 0;
   active_.clear();
