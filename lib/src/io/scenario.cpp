@@ -181,7 +181,9 @@ LqrSolution scenario_feedback(const Scenario& s) {
   return solve_lqr(s.system.A(), s.system.B(), s.Q, s.R);
 }
 
-std::optional<Equilibrium> scenario_target(const Scenario& s) {
+namespace {
+// The target checked against the restriction of the pre-stabiliser `l` (solved once by the caller).
+std::optional<Equilibrium> checked_target(const Scenario& s, const LqrSolution& l) {
   if (!s.target_output) return std::nullopt;
   Equilibrium eq;
   try {
@@ -191,7 +193,6 @@ std::optional<Equilibrium> scenario_target(const Scenario& s) {
   }
   // The guarantee needs the target strictly inside Y (-) C R_inf and U (-) F R_inf (DESIGN §2):
   // checked with the RKKM outer approximation F of R_inf (a sufficient test).
-  const LqrSolution l = scenario_feedback(s);
   const RinfApproximation F = approximate_minimal_rpi(l.Phi, s.system.D(), s.disturbance, {s.rinf_epsilon});
   auto inside = [&](const Bounds& b, const Eigen::MatrixXd& M, const Eigen::VectorXd& v, const char* what) {
     for (Eigen::Index i = 0; i < b.size(); ++i) {
@@ -208,14 +209,21 @@ std::optional<Equilibrium> scenario_target(const Scenario& s) {
   inside(s.input, l.F, eq.input, "input");
   return eq;
 }
+}  // namespace
+
+std::optional<Equilibrium> scenario_target(const Scenario& s) {
+  if (!s.target_output) return std::nullopt;
+  return checked_target(s, scenario_feedback(s));
+}
 
 RestrictedConstraintMpc scenario_mpc(const Scenario& s, std::optional<bool> restriction, std::optional<bool> terminal) {
   RestrictedMpcOptions o = s.mpc;
   if (restriction) o.restriction = *restriction;
   if (terminal) o.terminal_constraint = *terminal;
-  const std::optional<Equilibrium> target = scenario_target(s);
+  const LqrSolution lqr = scenario_feedback(s);
+  const std::optional<Equilibrium> target = checked_target(s, lqr);
   try {
-    return RestrictedConstraintMpc(s.system, scenario_feedback(s), s.output, s.input, s.state, s.disturbance, o, target);
+    return RestrictedConstraintMpc(s.system, lqr, s.output, s.input, s.state, s.disturbance, o, target);
   } catch (const ResourceLimitError& e) {
     throw ResourceLimitError(std::string("mpc.horizon: ") + e.what());
   }

@@ -49,8 +49,6 @@ bool is_decimal_number(const std::string& s) {
   return std::regex_match(s, re);
 }
 
-std::string join(const std::string& a, const std::string& b) { return a.empty() ? b : a + "." + b; }
-
 double number(const YAML::Node& n, const std::string& path) {
   const std::string& s = plain_scalar(n, path, "a number");
   if (s == "inf" || s == ".inf" || s == "+inf" || s == "+.inf") return INFINITY;

@@ -272,15 +272,7 @@ bool DenseQpSolver::optimality_holds() {
   tmp_.head(n).noalias() = problem_.H * x_;
   const double gscale = std::max({1.0, problem_.f.cwiseAbs().maxCoeff(), tmp_.head(n).cwiseAbs().maxCoeff()});
   const double stationarity = result_.dual_residual / gscale;
-  double primal = 0.0;
-  for (int c = 0; c < me; ++c) {
-    primal = std::max(primal, std::abs(problem_.E.row(c).dot(x_) - problem_.e(c)) / std::max(1.0, std::abs(problem_.e(c))));
-  }
-  for (Eigen::Index i = 0; i < problem_.num_inequalities(); ++i) {
-    const double ax = problem_.A.row(i).dot(x_);
-    if (std::isfinite(problem_.l(i))) primal = std::max(primal, (problem_.l(i) - ax) / std::max(1.0, std::abs(problem_.l(i))));
-    if (std::isfinite(problem_.u(i))) primal = std::max(primal, (ax - problem_.u(i)) / std::max(1.0, std::abs(problem_.u(i))));
-  }
+  const double primal = relative_primal_;  // computed by finish() with the absolute one
   double umax = 1.0;
   for (int j = 0; j < q_; ++j) umax = std::max(umax, std::abs(u_(j)));
   double sign = 0.0, slack = 0.0;
@@ -522,13 +514,21 @@ void DenseQpSolver::finish(QpStatus status) {
   if (me > 0) d_.noalias() += problem_.E.transpose() * result_.y_equality;
   if (problem_.num_inequalities() > 0) d_.noalias() += problem_.A.transpose() * result_.z_inequality;
   result_.dual_residual = d_.head(n).cwiseAbs().maxCoeff();
-  double primal = 0.0;
-  for (int c = 0; c < me; ++c) primal = std::max(primal, std::abs(problem_.E.row(c).dot(x_) - problem_.e(c)));
+  // Primal violation, absolute (reported) and relative to max(1, |bound|) (the KKT gate).
+  double primal = 0.0, relative = 0.0;
+  for (int c = 0; c < me; ++c) {
+    const double v = std::abs(problem_.E.row(c).dot(x_) - problem_.e(c));
+    primal = std::max(primal, v);
+    relative = std::max(relative, v / std::max(1.0, std::abs(problem_.e(c))));
+  }
   for (Eigen::Index i = 0; i < problem_.num_inequalities(); ++i) {
-    const double ax = problem_.A.row(i).dot(x_);
-    primal = std::max({primal, problem_.l(i) - ax, ax - problem_.u(i)});
+    const double ax = problem_.A.row(i).dot(x_), lo = problem_.l(i), hi = problem_.u(i);
+    primal = std::max({primal, lo - ax, ax - hi});
+    if (std::isfinite(lo)) relative = std::max(relative, (lo - ax) / std::max(1.0, std::abs(lo)));
+    if (std::isfinite(hi)) relative = std::max(relative, (ax - hi) / std::max(1.0, std::abs(hi)));
   }
   result_.primal_residual = primal;
+  relative_primal_ = relative;
 }
 
 }  // namespace tubempc

@@ -82,6 +82,7 @@ class DenseQpSolver {
   QpStatus factor_status_ = QpStatus::kNotRun;  // kNotConvex / kIllConditioned when refused
   std::string factor_message_;
   std::vector<ActiveConstraint> recovery_set_;  // preallocated for the recovery solve
+  double relative_primal_ = 0.0;                // set by finish(), read by optimality_holds()
   Eigen::MatrixXd L_inv_t_;  // L^{-T} of H = L L'
   // Workspace. Constraint ids: 0..me-1 equalities, me + 2i lower side of row i (a'x >= l as
   // -(-a)'x...), me + 2i + 1 upper side; every constraint is written as n'x >= b.
