@@ -15,6 +15,7 @@ set(TUBEMPC_CORE_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/qp/qp_problem.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/qp/dense_qp_solver.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/qp/random_qp.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/qp/stage_qp.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/qp/tridiagonal_qp.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/gait/footstep_plan.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/gait/plane_plan.cpp

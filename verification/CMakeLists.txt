@@ -48,6 +48,7 @@ target_link_libraries(test_qp_no_malloc PRIVATE tubempc_core_nomalloc GTest::gte
 add_test(NAME test_qp_no_malloc COMMAND test_qp_no_malloc)
 set_tests_properties(test_qp_no_malloc PROPERTIES LABELS "ci")
 tubempc_test(test_qp_is_mpc LIBS tubempc::exact)
+tubempc_test(test_qp_stage LIBS tubempc::exact)
 tubempc_test(test_mpc LIBS tubempc::io)
 target_compile_definitions(test_mpc PRIVATE TUBEMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 tubempc_test(test_recursive_feasibility)

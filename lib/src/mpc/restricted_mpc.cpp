@@ -77,6 +77,16 @@ double RestrictedConstraintMpc::estimated_bytes(Eigen::Index n, Eigen::Index m, 
   return 8.0 * doubles;
 }
 
+const char* to_string(MpcBackend b) {
+  return b == MpcBackend::kStage ? "stage" : "dense";
+}
+
+MpcBackend parse_mpc_backend(const std::string& s) {
+  if (s == "stage") return MpcBackend::kStage;
+  if (s == "dense") return MpcBackend::kCondensedDense;
+  throw InvalidValueError("backend = '" + s + "' (expected stage or dense)");
+}
+
 const char* to_string(MpcStatus s) {
   switch (s) {
     case MpcStatus::kNotRun: return "NOT_RUN";
@@ -179,6 +189,7 @@ RestrictedConstraintMpc::RestrictedConstraintMpc(const LtiSystem& sys, const Lqr
   qp_.l = lo_;
   qp_.u = hi_;
   solver_.setup(qp_);
+  stage_.emplace(StageQpProblem{lqr_.Phi, sys_.B(), lqr_.Psi, N, stage_of_row_, stage_state_rows_, stage_input_rows_});
   warm_.reserve(size_t(A_rows_.rows()) + size_t(N * m));
   xi_.resize(n);
   shift_.resize(A_rows_.rows());
@@ -197,28 +208,37 @@ void RestrictedConstraintMpc::build_rows() {
   const Eigen::Index n = sys_.state_dim(), m = sys_.input_dim(), q = sys_.output_dim();
   const int N = options_.horizon;
   const Eigen::VectorXd ys = sys_.C() * target_.state;
-  std::vector<Eigen::RowVectorXd> arows, xrows;
+  std::vector<Eigen::RowVectorXd> arows, xrows, srows, irows;
   std::vector<double> los, his;
-  auto add = [&](const Eigen::RowVectorXd& a, const Eigen::RowVectorXd& xr, double lo, double hi) {
+  std::vector<int> stages;
+  // Condensed row (a c + xr xi) and its stage form (stage, a_state' e_stage + a_input' c_stage).
+  auto add_staged = [&](const Eigen::RowVectorXd& a, const Eigen::RowVectorXd& xr, double lo, double hi, int stage,
+                        const Eigen::RowVectorXd& sr, const Eigen::RowVectorXd& ir) {
     if (lo == -kInf && hi == kInf) return;
     arows.push_back(a);
     xrows.push_back(xr);
     los.push_back(lo);
     his.push_back(hi);
+    stages.push_back(stage);
+    srows.push_back(sr);
+    irows.push_back(ir);
   };
+  const Eigen::RowVectorXd no_input = Eigen::RowVectorXd::Zero(m);
   // Prediction steps: inputs n = 0..N-1, outputs and states n = 1..N (shifted coordinates).
   for (int k = 0; k < N; ++k) {
     for (Eigen::Index i = 0; i < m; ++i) {
-      add(Su_.row(k * m + i), Tu_.row(k * m + i), input_bounds_.lower(k, i) - target_.input(i),
-          input_bounds_.upper(k, i) - target_.input(i));
+      add_staged(Su_.row(k * m + i), Tu_.row(k * m + i), input_bounds_.lower(k, i) - target_.input(i),
+                 input_bounds_.upper(k, i) - target_.input(i), k, lqr_.F.row(i),
+                 Eigen::RowVectorXd::Unit(m, i));
     }
     const Eigen::MatrixXd CS = sys_.C() * S_.middleRows((k) * n, n), CT = sys_.C() * T_.middleRows(k * n, n);
     for (Eigen::Index i = 0; i < q; ++i) {
-      add(CS.row(i), CT.row(i), output_bounds_.lower(k + 1, i) - ys(i), output_bounds_.upper(k + 1, i) - ys(i));
+      add_staged(CS.row(i), CT.row(i), output_bounds_.lower(k + 1, i) - ys(i), output_bounds_.upper(k + 1, i) - ys(i),
+                 k + 1, sys_.C().row(i), no_input);
     }
     for (Eigen::Index i = 0; i < n; ++i) {
-      add(S_.row(k * n + i), T_.row(k * n + i), state_bounds_.lower(k + 1, i) - target_.state(i),
-          state_bounds_.upper(k + 1, i) - target_.state(i));
+      add_staged(S_.row(k * n + i), T_.row(k * n + i), state_bounds_.lower(k + 1, i) - target_.state(i),
+                 state_bounds_.upper(k + 1, i) - target_.state(i), k + 1, Eigen::RowVectorXd::Unit(n, i), no_input);
     }
   }
   if (options_.terminal_constraint) {
@@ -335,7 +355,7 @@ void RestrictedConstraintMpc::build_rows() {
       const Eigen::MatrixXd& GP = GPhi[size_t(j)];
       for (Eigen::Index r = 0; r < rows; ++r) {
         const auto [kind, idx] = which[size_t(r)];
-        add(GP.row(r) * SN, GP.row(r) * TN, -kInf, limit(kind, idx, sign[size_t(r)], j));
+        add_staged(GP.row(r) * SN, GP.row(r) * TN, -kInf, limit(kind, idx, sign[size_t(r)], j), N, GP.row(r), no_input);
       }
     }
   }
@@ -344,12 +364,17 @@ void RestrictedConstraintMpc::build_rows() {
   X_rows_.resize(rcount, n);
   lo_.resize(rcount);
   hi_.resize(rcount);
+  stage_state_rows_.resize(rcount, n);
+  stage_input_rows_.resize(rcount, m);
   for (Eigen::Index r = 0; r < rcount; ++r) {
     A_rows_.row(r) = arows[size_t(r)];
     X_rows_.row(r) = xrows[size_t(r)];
     lo_(r) = los[size_t(r)];
     hi_(r) = his[size_t(r)];
+    stage_state_rows_.row(r) = srows[size_t(r)];
+    stage_input_rows_.row(r) = irows[size_t(r)];
   }
+  stage_of_row_ = stages;
 }
 
 void RestrictedConstraintMpc::fill_bounds(const Eigen::VectorXd& x, Eigen::VectorXd* l, Eigen::VectorXd* u) const {
@@ -370,12 +395,25 @@ const MpcSolution& RestrictedConstraintMpc::solve(const Eigen::VectorXd& x, bool
   require_size("x", x, sys_.state_dim(), 1);
   require_finite("x", x);
   xi_.noalias() = x - target_.state;
-  shift_.noalias() = X_rows_ * xi_;
-  qp_.l.noalias() = lo_ - shift_;
-  qp_.u.noalias() = hi_ - shift_;
-  solver_.update_vectors(qp_.f, qp_.e, qp_.l, qp_.u);
-  const QpResult& r = warm ? solver_.solve(warm_) : solver_.solve();
   MpcSolution& s = solution_;
+  s.dense_fallback = false;
+  const QpResult* rp = nullptr;
+  if (options_.backend == MpcBackend::kStage) {
+    rp = &stage_->solve(xi_, lo_, hi_);
+    if (rp->status != QpStatus::kOptimal && rp->status != QpStatus::kInfeasible) {
+      s.dense_fallback = true;
+      rp = nullptr;
+      warm = false;
+    }
+  }
+  if (!rp) {
+    shift_.noalias() = X_rows_ * xi_;
+    qp_.l.noalias() = lo_ - shift_;
+    qp_.u.noalias() = hi_ - shift_;
+    solver_.update_vectors(qp_.f, qp_.e, qp_.l, qp_.u);
+    rp = warm ? &solver_.solve(warm_) : &solver_.solve();
+  }
+  const QpResult& r = *rp;
   s.qp = r;
   s.message.clear();
   s.current_margin = std::numeric_limits<double>::infinity();
@@ -392,6 +430,9 @@ const MpcSolution& RestrictedConstraintMpc::solve(const Eigen::VectorXd& x, bool
     s.status = r.status == QpStatus::kMaxIterations ? MpcStatus::kMaxIterations : MpcStatus::kInfeasible;
     s.c.setZero();
     // Name the row the solver could not satisfy: the most violated at its last iterate.
+    shift_.noalias() = X_rows_ * xi_;
+    qp_.l.noalias() = lo_ - shift_;
+    qp_.u.noalias() = hi_ - shift_;
     Eigen::Index worst = -1;
     double v = 0.0;
     for (Eigen::Index i = 0; i < A_rows_.rows(); ++i) {

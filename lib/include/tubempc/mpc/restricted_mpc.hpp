@@ -13,6 +13,7 @@
 #include "tubempc/lqr/dare.hpp"
 #include "tubempc/model/lti_system.hpp"
 #include "tubempc/qp/dense_qp_solver.hpp"
+#include "tubempc/qp/stage_qp.hpp"
 #include "tubempc/sets/reachable_sets.hpp"
 
 namespace tubempc {
@@ -26,8 +27,17 @@ struct Bounds {
   void validate(const std::string& name, Eigen::Index expected_size) const;
 };
 
+// How the QP is solved: kStage, the stage-form dual active-set solver (StageQpSolver: no
+// condensed matrices, O(N) per iteration); kCondensedDense, the condensed QP through
+// DenseQpSolver (warm-started from the previous working set). Both are checked against the
+// CGAL oracle in the tests; kStage falls back to the dense path on INACCURATE or MAX_ITERATIONS.
+enum class MpcBackend { kStage, kCondensedDense };
+const char* to_string(MpcBackend b);
+MpcBackend parse_mpc_backend(const std::string& s);  // "stage", "dense"; InvalidValueError otherwise
+
 struct RestrictedMpcOptions {
   int horizon = 20;
+  MpcBackend backend = MpcBackend::kStage;
   bool restriction = true;            // false: the nominal MPC (no tightening)
   bool terminal_constraint = false;   // the c = 0 tail beyond the horizon
   int max_terminal_index = 500;       // bound on the Gilbert-Tan search
@@ -56,6 +66,7 @@ struct MpcSolution {
   // min distance of the current y_0 = C x to Y and of x to X (no c can change them; < 0: the
   // current state already violates, so x is outside the feasible region even if the QP is not).
   double current_margin = 0.0;
+  bool dense_fallback = false;  // kStage's answer was not OPTIMAL/INFEASIBLE and the dense path answered
 };
 
 class RestrictedConstraintMpc {
@@ -72,7 +83,7 @@ class RestrictedConstraintMpc {
   // Estimated bytes of the condensed formulation for these sizes (what the constructor checks).
   static double estimated_bytes(Eigen::Index n, Eigen::Index m, Eigen::Index q, int horizon, int terminal_rows_steps);
 
-  // Solves the QP at x (warm-started from the previous active set when `warm`). The result
+  // Solves the QP at x (the dense backend warm-starts from the previous active set when `warm`). The result
   // lives in a preallocated workspace (valid until the next call): on the feasible path the
   // step does not allocate (checked under EIGEN_RUNTIME_NO_MALLOC).
   const MpcSolution& solve(const Eigen::VectorXd& x, bool warm = true);
@@ -95,6 +106,11 @@ class RestrictedConstraintMpc {
   const RestrictedMpcOptions& options() const { return options_; }
   const Equilibrium& target() const { return target_; }
   const ReachableSetSequence& reachable_sets() const { return reach_; }
+  // The stage form of the QP (rows in the order of qp_at's rows; bounds lo/hi in the shifted
+  // coordinates x - x_s, independent of x).
+  const StageQpSolver& stage_solver() const { return *stage_; }
+  const Eigen::VectorXd& stage_lower() const { return lo_; }
+  const Eigen::VectorXd& stage_upper() const { return hi_; }
 
  private:
   void build_rows();
@@ -113,6 +129,9 @@ class RestrictedConstraintMpc {
   Eigen::VectorXd lo_, hi_;
   QpProblem qp_;
   DenseQpSolver solver_;
+  std::optional<StageQpSolver> stage_;
+  std::vector<int> stage_of_row_;
+  Eigen::MatrixXd stage_state_rows_, stage_input_rows_;
   std::vector<ActiveConstraint> warm_;
   // Workspace of solve().
   Eigen::VectorXd xi_, shift_, y_;
