@@ -149,9 +149,21 @@ BENCHMARK(BM_DenseCholeskyOnly)->Arg(100)->Arg(200)->Unit(benchmark::kMicrosecon
 // The LQR-pre-stabilised restricted MPC of Section 2.3 (dense Goldfarb-Idnani path): one
 // closed loop of 200 steps under the adversarial disturbance, each MPC step timed alone.
 void BM_RestrictedMpcStep(benchmark::State& state) {
+  // solver: 0 condensed dense cold, 1 condensed dense warm, 2 stage (dual active set).
   const int N = static_cast<int>(state.range(0));
-  const bool warm = state.range(1) == 1;
-  RestrictedConstraintMpc mpc = examples::section23_mpc(N);
+  const int solver = static_cast<int>(state.range(1));
+  const bool warm = solver == 1;
+  if (solver < 2 && N > 200) {
+    state.SkipWithError("the dense path is not run above N = 200 (seconds per step)");
+    return;
+  }
+  RestrictedConstraintMpc stage_mpc = examples::section23_mpc(N);
+  RestrictedMpcOptions o = stage_mpc.options();
+  o.backend = solver == 2 ? MpcBackend::kStage : MpcBackend::kCondensedDense;
+  RestrictedConstraintMpc mpc(stage_mpc.system(), stage_mpc.lqr(),
+                              {Eigen::VectorXd::Constant(1, 0.05), Eigen::VectorXd::Constant(1, 2.0)},
+                              {Eigen::VectorXd::Constant(1, -1.0), Eigen::VectorXd::Constant(1, 1.0)}, Bounds{},
+                              Box::symmetric(2, 0.2), o);
   const LtiSystem& sys = mpc.system();
   const Eigen::MatrixXd &A = sys.A(), &B = sys.B();
   const Bounds Y{Eigen::VectorXd::Constant(1, 0.05), Eigen::VectorXd::Constant(1, 2.0)};
@@ -171,7 +183,10 @@ void BM_RestrictedMpcStep(benchmark::State& state) {
   }
   report(state, us, fails);
 }
-BENCHMARK(BM_RestrictedMpcStep)->ArgsProduct({{20, 50, 100}, {0, 1}})->ArgNames({"N", "warm"})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RestrictedMpcStep)
+    ->ArgsProduct({{20, 50, 100, 200, 400, 800}, {0, 1, 2}})
+    ->ArgNames({"N", "solver"})
+    ->Unit(benchmark::kMillisecond);
 }  // namespace
 
 BENCHMARK_MAIN();

@@ -21,6 +21,7 @@ set(TUBEMPC_CORE_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/gait/plane_plan.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/gait/support_polygon.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/gait/lip_reference.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/gait/lqr_tube_gait.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/mpc/is_mpc.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/mpc/restricted_mpc.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/io/files.cpp

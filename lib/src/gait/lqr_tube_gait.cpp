@@ -1,0 +1,363 @@
+#include "tubempc/gait/lqr_tube_gait.hpp"
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "tubempc/common/checks.hpp"
+#include "tubempc/common/errors.hpp"
+#include "tubempc/gait/lip_reference.hpp"
+
+namespace tubempc {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+using Clock = std::chrono::steady_clock;
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  const size_t i = std::min(v.size() - 1, size_t(q * double(v.size() - 1) + 0.5));
+  std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(i), v.end());
+  return v[i];
+}
+}  // namespace
+
+SampledPlan sample_plan(const PlanePlan& plan, double dt, int horizon) {
+  if (!(dt > 0) || !std::isfinite(dt)) throw InvalidValueError("sample_plan: dt = " + std::to_string(dt) + " must be positive");
+  if (horizon < 1) throw InvalidValueError("sample_plan: horizon = " + std::to_string(horizon) + " must be >= 1");
+  validate_plan(plan);
+  SampledPlan s;
+  s.dt = dt;
+  s.horizon = horizon;
+  const double T = plan.duration();
+  s.samples = int(std::floor(T / dt + 1e-9)) + 1;
+  const int padded = s.samples + horizon + 1;
+  s.box_lower.resize(padded, 2);
+  s.box_upper.resize(padded, 2);
+  s.zmp_reference.resize(padded, 2);
+  s.sample_phase.resize(size_t(padded));
+  const std::vector<PlanePhase> phases = plan.phases();
+  for (const PlanePhase& p : phases) s.phase_polygons.push_back(support_polygon_at(plan, p.t_start + 0.5 * p.duration));
+  size_t phase = 0;
+  for (int k = 0; k < padded; ++k) {
+    const double t = std::min(k * dt, T);  // beyond the plan: the final stance held
+    while (phase + 1 < phases.size() && t >= phases[phase].t_start + phases[phase].duration) ++phase;
+    s.sample_phase[size_t(k)] = int(phase);
+    const AxisBox b = zmp_box_at(plan, t);
+    for (int a = 0; a < 2; ++a) {
+      s.box_lower(k, a) = b.center(a) - b.half(a);
+      s.box_upper(k, a) = b.center(a) + b.half(a);
+      s.zmp_reference(k, a) = b.center(a);
+    }
+  }
+  return s;
+}
+
+bool LqrTubeOptions::IsValid(std::string* why) const {
+  auto fail = [&](const std::string& m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (horizon < 1) return fail("horizon = " + std::to_string(horizon) + " must be >= 1");
+  if (!(psi > 0) || !std::isfinite(psi)) return fail("psi = " + std::to_string(psi) + " must be positive");
+  if (!(state_weight > 0) || !std::isfinite(state_weight))
+    return fail("state_weight = " + std::to_string(state_weight) + " must be positive");
+  if (!(input_weight > 0) || !std::isfinite(input_weight))
+    return fail("input_weight = " + std::to_string(input_weight) + " must be positive");
+  return true;
+}
+
+std::string EmptyRestriction::describe(double dt) const {
+  std::ostringstream os;
+  os << "the restricted ZMP bounds are empty at t = " << sample * dt << " s (sample " << sample << "), prediction step "
+     << step << ": box width " << width << " m < tightening " << tightening << " m";
+  return os.str();
+}
+
+std::optional<EmptyRestriction> LqrTubeAxis::find_empty_restriction(const SampledPlan& plan, int axis,
+                                                                    const Eigen::VectorXd& up, const Eigen::VectorXd& lo) {
+  const int N = int(up.size()) - 1;
+  // The widths only matter per padded sample s and step j: the first sample k = s - j.
+  for (int k = 0; k < plan.samples; ++k) {
+    for (int j = 1; j <= N; ++j) {
+      const int s = std::min(k + j, plan.padded() - 1);
+      const double width = plan.box_upper(s, axis) - plan.box_lower(s, axis);
+      if (width < up(j) + lo(j)) return EmptyRestriction{k, j, width, up(j) + lo(j)};
+    }
+  }
+  return std::nullopt;
+}
+
+LqrTubeAxis::LqrTubeAxis(const SampledPlan& plan, int axis, double omega, const AxisDisturbance& d,
+                         const LqrTubeOptions& options)
+    : axis_(axis), omega_(omega), options_(options),
+      model_(lip_discrete_closed_form(omega, plan.dt, Eigen::MatrixXd(d.D))),
+      solver_([&] {
+        std::string why;
+        if (!options.IsValid(&why)) throw InvalidValueError("LqrTubeOptions: " + why);
+        if (axis != 0 && axis != 1) throw InvalidValueError("LqrTubeAxis: axis = " + std::to_string(axis) + " (0: x, 1: y)");
+        if (options.horizon != plan.horizon) {
+          throw InvalidValueError("LqrTubeAxis: horizon = " + std::to_string(options.horizon) +
+                                  " but the plan was sampled for " + std::to_string(plan.horizon));
+        }
+        const LtiSystem sys = lip_discrete_closed_form(omega, plan.dt, Eigen::MatrixXd(d.D));
+        LqrSolution lqr = solve_lqr(sys.A(), sys.B(), options.state_weight * Eigen::MatrixXd::Identity(3, 3),
+                                    Eigen::MatrixXd::Constant(1, 1, options.input_weight));
+        StageQpProblem p;
+        p.Phi = lqr.Phi;
+        p.B = sys.B();
+        p.Psi = Eigen::MatrixXd::Constant(1, 1, options.psi);
+        p.horizon = options.horizon;
+        p.row_state.setZero(options.horizon, 3);
+        p.row_input.setZero(options.horizon, 1);
+        for (int j = 0; j < options.horizon; ++j) {
+          p.row_stage.push_back(j + 1);  // the ZMP of e_{j+1}
+          p.row_state(j, 2) = 1.0;
+        }
+        return StageQpSolver(std::move(p));
+      }()) {
+  if (!(d.lower <= d.upper) || !std::isfinite(d.lower) || !std::isfinite(d.upper)) {
+    std::ostringstream os;
+    os << "AxisDisturbance: [" << d.lower << ", " << d.upper << "] is not an interval";
+    throw InvalidValueError(os.str());
+  }
+  N_ = options_.horizon;
+  padded_ = plan.padded();
+  lqr_ = solve_lqr(model_.A(), model_.B(), options_.state_weight * Eigen::MatrixXd::Identity(3, 3),
+                   Eigen::MatrixXd::Constant(1, 1, options_.input_weight));
+  lqr_.Psi = Eigen::MatrixXd::Constant(1, 1, options_.psi);
+  box_lower_ = plan.box_lower.col(axis);
+  box_upper_ = plan.box_upper.col(axis);
+  zref_ = plan.zmp_reference.col(axis);
+  // The tightening h_{R_j}(+-C') of the error dynamics (DESIGN §2; unchanged by the reference).
+  tight_up_ = Eigen::VectorXd::Zero(N_ + 1);
+  tight_lo_ = Eigen::VectorXd::Zero(N_ + 1);
+  if (options_.restriction) {
+    const ReachableSetSequence reach(lqr_.Phi, Eigen::MatrixXd(d.D),
+                                     Box(Eigen::VectorXd::Constant(1, d.lower), Eigen::VectorXd::Constant(1, d.upper)));
+    const Eigen::Vector3d C(0, 0, 1);
+    const std::vector<double>& up = reach.support_sequence(C, N_);
+    const std::vector<double>& lo = reach.support_sequence(-C, N_);
+    for (int j = 0; j <= N_; ++j) {
+      tight_up_(j) = up[size_t(j)];
+      tight_lo_(j) = lo[size_t(j)];
+    }
+    if (const auto e = find_empty_restriction(plan, axis, tight_up_, tight_lo_)) {
+      throw DegenerateSetError(std::string("LqrTubeAxis (") + (axis == 0 ? "x" : "y") + "): " + e->describe(plan.dt));
+    }
+  }
+  const LipReference ref = lip_reference(omega_, plan.dt, zref_);
+  ref_states_ = ref.states;
+  ref_inputs_ = ref.inputs;
+  lo_.resize(N_);
+  hi_.resize(N_);
+  e0_.resize(3);
+  previous_c_ = Eigen::VectorXd::Zero(N_);
+}
+
+void LqrTubeAxis::fill_bounds(int k) {
+  for (int j = 1; j <= N_; ++j) {
+    const int s = std::min(k + j, padded_ - 1);
+    lo_(j - 1) = box_lower_(s) - zref_(s) + tight_lo_(j);
+    hi_(j - 1) = box_upper_(s) - zref_(s) - tight_up_(j);
+  }
+}
+
+const AxisStepResult& LqrTubeAxis::step(int k, const Eigen::Vector3d& x) {
+  if (k < 0 || k >= padded_ - 1) {
+    throw InvalidValueError("LqrTubeAxis::step: sample " + std::to_string(k) + " outside 0.." + std::to_string(padded_ - 2));
+  }
+  fill_bounds(k);
+  for (int i = 0; i < 3; ++i) e0_(i) = x(i) - ref_states_(k, i);
+  const QpResult& r = solver_.solve(e0_, lo_, hi_);
+  AxisStepResult& s = result_;
+  s.status = r.status;
+  s.iterations = r.iterations;
+  s.active = int(r.active_set.size());
+  s.solve_time = r.solve_time;
+  s.used_previous_plan = r.status != QpStatus::kOptimal;
+  if (!s.used_previous_plan) {
+    previous_c_ = r.x;
+    has_previous_ = true;
+  } else {
+    // The previous plan shifted by one sample, then c = 0.
+    for (int j = 0; j + 1 < N_; ++j) previous_c_(j) = has_previous_ ? previous_c_(j + 1) : 0.0;
+    previous_c_(N_ - 1) = 0.0;
+  }
+  s.c0 = previous_c_(0);
+  double fe = 0.0;
+  for (int i = 0; i < 3; ++i) fe += lqr_.F(0, i) * e0_(i);
+  s.input = fe + ref_inputs_(k) + s.c0;
+  return s;
+}
+
+void LqrTubeAxis::horizon_bounds(int k, Eigen::VectorXd* lower, Eigen::VectorXd* upper, Eigen::VectorXd* rlower,
+                                 Eigen::VectorXd* rupper) const {
+  lower->resize(N_);
+  upper->resize(N_);
+  rlower->resize(N_);
+  rupper->resize(N_);
+  for (int j = 1; j <= N_; ++j) {
+    const int s = std::min(k + j, padded_ - 1);
+    (*lower)(j - 1) = box_lower_(s);
+    (*upper)(j - 1) = box_upper_(s);
+    (*rlower)(j - 1) = box_lower_(s) + tight_lo_(j);
+    (*rupper)(j - 1) = box_upper_(s) - tight_up_(j);
+  }
+}
+
+QpProblem LqrTubeAxis::condensed_qp(int k, const Eigen::Vector3d& x) const {
+  Eigen::VectorXd lo(N_), hi(N_);
+  for (int j = 1; j <= N_; ++j) {
+    const int s = std::min(k + j, padded_ - 1);
+    lo(j - 1) = box_lower_(s) - zref_(s) + tight_lo_(j);
+    hi(j - 1) = box_upper_(s) - zref_(s) - tight_up_(j);
+  }
+  const Eigen::VectorXd e0 = x - ref_states_.row(k).transpose();
+  return solver_.condensed(e0, lo, hi);
+}
+
+std::string GaitSummary::to_json() const {
+  nlohmann::ordered_json j;
+  j["steps"] = steps;
+  j["infeasible_steps"] = {infeasible_steps[0], infeasible_steps[1]};
+  j["polygon_violations"] = polygon_violations;
+  j["min_polygon_margin"] = min_polygon_margin;
+  j["max_dcm_error"] = max_dcm_error;
+  j["balanced"] = balanced;
+  j["first_dcm_violation"] = first_dcm_violation;
+  j["solve_median_us"] = solve_median_us;
+  j["solve_p90_us"] = solve_p90_us;
+  j["loop_ms"] = loop_ms;
+  return j.dump(2) + "\n";
+}
+
+CsvTable GaitRunResult::to_csv() const {
+  CsvTable t;
+  t.header = {"t",        "com_x",   "com_vx",  "zmp_x",   "com_y",   "com_vy",   "zmp_y",    "ref_com_x", "ref_zmp_x",
+              "ref_com_y", "ref_zmp_y", "box_x_lo", "box_x_hi", "box_y_lo", "box_y_hi", "w_x",      "w_y",       "u_x",
+              "u_y",      "polygon_margin", "dcm_error_x", "dcm_error_y", "status_x", "status_y", "iterations_x",
+              "iterations_y", "solve_us_x", "solve_us_y"};
+  for (const GaitStepLog& s : log) {
+    t.rows.push_back({s.t, s.x[0](0), s.x[0](1), s.x[0](2), s.x[1](0), s.x[1](1), s.x[1](2), s.x_ref[0](0), s.x_ref[0](2),
+                      s.x_ref[1](0), s.x_ref[1](2), s.box_lower[0], s.box_upper[0], s.box_lower[1], s.box_upper[1], s.w[0],
+                      s.w[1], s.u[0], s.u[1], s.polygon_margin, s.dcm_error[0], s.dcm_error[1], double(int(s.status[0])),
+                      double(int(s.status[1])), double(s.iterations[0]), double(s.iterations[1]), s.solve_us[0],
+                      s.solve_us[1]});
+  }
+  return t;
+}
+
+GaitRunResult simulate_lqr_tube_gait(const SampledPlan& plan, LqrTubeAxis& ax, LqrTubeAxis& ay, const GaitPlant& plant) {
+  if (!(plant.omega > 0)) throw InvalidValueError("GaitPlant: omega = " + std::to_string(plant.omega) + " must be positive");
+  const auto t0 = Clock::now();
+  LqrTubeAxis* axes[2] = {&ax, &ay};
+  const LtiSystem P = lip_discrete_closed_form(plant.omega, plan.dt, Eigen::MatrixXd(plant.D));
+  const Eigen::Matrix3d A = P.A();
+  const Eigen::Vector3d B = P.B();
+  std::mt19937 rng[2] = {std::mt19937(plant.disturbance[0].seed), std::mt19937(plant.disturbance[1].seed)};
+  GaitRunResult out;
+  out.log.resize(size_t(plan.samples));
+  std::vector<double> times;
+  times.reserve(size_t(2 * plan.samples));
+  Eigen::Vector3d x[2];
+  for (int a = 0; a < 2; ++a) x[a] = axes[a]->reference_states().row(0).transpose();
+  GaitSummary& sum = out.summary;
+  sum.min_polygon_margin = kInf;
+  const double dcm_limit = plant.dcm_limit > 0 ? plant.dcm_limit : kInf;
+  for (int k = 0; k < plan.samples; ++k) {
+    GaitStepLog& L = out.log[size_t(k)];
+    L.t = k * plan.dt;
+    for (int a = 0; a < 2; ++a) {
+      LqrTubeAxis& ctl = *axes[a];
+      L.x[a] = x[a];
+      L.x_ref[a] = ctl.reference_states().row(k).transpose();
+      L.box_lower[a] = plan.box_lower(k, a);
+      L.box_upper[a] = plan.box_upper(k, a);
+      const double om = ctl.omega();
+      L.dcm_error[a] = std::abs((x[a](0) + x[a](1) / om) - (L.x_ref[a](0) + L.x_ref[a](1) / om));
+      const AxisStepResult& r = ctl.step(k, x[a]);
+      L.u[a] = r.input;
+      L.status[a] = r.status;
+      L.iterations[a] = r.iterations;
+      L.solve_us[a] = r.solve_time * 1e6;
+      times.push_back(L.solve_us[a]);
+      if (r.status != QpStatus::kOptimal) ++sum.infeasible_steps[a];
+      // The disturbance: the generators of the simulator on W = [lower, upper].
+      const double lo = plant.w_lower[a], hi = plant.w_upper[a];
+      const DisturbanceOptions& d = plant.disturbance[a];
+      double w = 0.0;
+      switch (d.kind) {
+        case DisturbanceKind::kZero: w = 0.0; break;
+        case DisturbanceKind::kConstantVertex: w = (d.vertex & 1) ? hi : lo; break;
+        case DisturbanceKind::kAlternatingVertices: w = ((d.vertex & 1) ^ (k & 1)) ? hi : lo; break;
+        case DisturbanceKind::kRandom: w = std::uniform_real_distribution<double>(lo, hi)(rng[a]); break;
+        case DisturbanceKind::kAdversarial: {
+          // One step ahead: the vertex that drives the divergent component furthest from the
+          // reference's (the ZMP itself is not moved by w when D_z = 0), ties to the margin.
+          double best = -kInf;
+          for (double cand : {lo, hi}) {
+            const Eigen::Vector3d xn = A * x[a] + B * r.input + plant.D * cand;
+            const Eigen::Vector3d rn = ctl.reference_states().row(k + 1).transpose();
+            const double bad = std::abs((xn(0) + xn(1) / om) - (rn(0) + rn(1) / om)) +
+                               std::max(plan.box_lower(k + 1, a) - xn(2), xn(2) - plan.box_upper(k + 1, a));
+            if (bad > best) {
+              best = bad;
+              w = cand;
+            }
+          }
+          break;
+        }
+      }
+      L.w[a] = w;
+    }
+    L.polygon_margin = plan.polygon(k).signed_distance(Eigen::Vector2d(x[0](2), x[1](2)));
+    sum.min_polygon_margin = std::min(sum.min_polygon_margin, L.polygon_margin);
+    if (L.polygon_margin < -1e-9) ++sum.polygon_violations;
+    const double dcm = std::max(L.dcm_error[0], L.dcm_error[1]);
+    sum.max_dcm_error = std::max(sum.max_dcm_error, dcm);
+    if (dcm > dcm_limit && sum.first_dcm_violation < 0) sum.first_dcm_violation = k;
+    for (int a = 0; a < 2; ++a) x[a] = A * x[a] + B * L.u[a] + plant.D * L.w[a];
+  }
+  sum.steps = plan.samples;
+  sum.balanced = sum.polygon_violations == 0 && sum.first_dcm_violation < 0;
+  sum.solve_median_us = percentile(times, 0.5);
+  sum.solve_p90_us = percentile(times, 0.9);
+  sum.loop_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  return out;
+}
+
+OmegaUncertaintyBound omega_uncertainty_bound(const SampledPlan& plan, double omega, double e) {
+  if (!(omega > 0) || !(e >= 0) || !(e < 1)) {
+    std::ostringstream os;
+    os << "omega_uncertainty_bound: omega = " << omega << ", relative_error = " << e << " (need omega > 0, 0 <= e < 1)";
+    throw InvalidValueError(os.str());
+  }
+  OmegaUncertaintyBound b;
+  b.omega = omega;
+  b.relative_error = e;
+  for (int a = 0; a < 2; ++a) {
+    const LipReference ref = lip_reference(omega, plan.dt, plan.zmp_reference.col(a));
+    b.max_com_zmp_distance = std::max(b.max_com_zmp_distance, (ref.states.col(0) - ref.states.col(2)).cwiseAbs().maxCoeff());
+  }
+  const double w2 = omega * omega;
+  const double lo = omega * (1 - e), hi = omega * (1 + e);
+  b.wbar_exact = std::max(std::abs(lo * lo - w2), std::abs(hi * hi - w2)) * b.max_com_zmp_distance;
+  b.wbar_first_order = 2.0 * w2 * e * b.max_com_zmp_distance;
+  // h = g / omega^2: h*/h = (omega / omega*)^2.
+  b.height_relative_exact[0] = 1.0 / ((1 - e) * (1 - e)) - 1.0;
+  b.height_relative_exact[1] = 1.0 / ((1 + e) * (1 + e)) - 1.0;
+  b.height_relative_first_order = 2.0 * e;
+  return b;
+}
+
+Eigen::Vector3d discretize_lip_disturbance(double omega, double dt, const Eigen::Vector3d& D) {
+  // The exact ZOH of the continuous LIP with w held over the sample (DESIGN §3).
+  return discretize_zoh(lip_continuous(omega, Eigen::MatrixXd(D)), dt).D().col(0);
+}
+
+}  // namespace tubempc
