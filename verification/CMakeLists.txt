@@ -55,6 +55,8 @@ tubempc_test(test_recursive_feasibility)
 tubempc_test(test_mpc_properties LIBS tubempc::exact)
 tubempc_test(test_io LIBS tubempc::io)
 tubempc_test(test_gait_plans LIBS tubempc::io)
+tubempc_test(test_gait_tube LIBS tubempc::io tubempc::exact)
+target_compile_definitions(test_gait_tube PRIVATE TUBEMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_definitions(test_gait_plans PRIVATE TUBEMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 if(TUBEMPC_BUILD_CLI)

@@ -94,3 +94,49 @@ TEST(MpcNoMalloc, IsMpcControllerStepDoesNotAllocate) {
   }
   EXPECT_EQ(optimal, K - 1);
 }
+
+#include "tubempc/gait/lqr_tube_gait.hpp"
+
+TEST(MpcNoMalloc, LqrTubeGaitStepDoesNotAllocate) {
+  // The two-axis gait controller's step on straight_10 (N = 100, delta = 0.01), with velocity
+  // kicks so that ZMP rows enter and leave the working set; both backends of Section 2.3 too.
+  const PlanePlan plan = standard_plans()[0];
+  const SampledPlan sp = sample_plan(plan, 0.01, 100);
+  const double omega = lip_omega(9.81, plan.com_height);
+  const Eigen::Vector3d D(0, 0.01, 0);
+  LqrTubeOptions o;
+  o.horizon = 100;
+  LqrTubeAxis ax(sp, 0, omega, {D, -0.12, 0.12}, o), ay(sp, 1, omega, {D, -0.12, 0.12}, o);
+  const Eigen::Matrix3d A = ax.model().A();
+  const Eigen::Vector3d B = ax.model().B();
+  Eigen::Vector3d x[2] = {ax.reference_states().row(0).transpose(), ay.reference_states().row(0).transpose()};
+  LqrTubeAxis* axes[2] = {&ax, &ay};
+  int active = 0;
+  for (int k = 0; k < sp.samples; ++k) {
+    for (int a = 0; a < 2; ++a) {
+      Eigen::internal::set_is_malloc_allowed(false);
+      const AxisStepResult& r = axes[a]->step(k, x[a]);
+      const double u = r.input;
+      Eigen::internal::set_is_malloc_allowed(true);
+      ASSERT_EQ(r.status, QpStatus::kOptimal) << k << " axis " << a << ": " << axes[a]->last_qp().message;
+      active += r.active > 0;
+      x[a] = A * x[a] + B * u + D * (k % 2 ? 0.12 : -0.12);
+      if (k % 50 == 25) x[a](1) += (k % 100 == 25 ? 0.13 : -0.13);
+    }
+  }
+  EXPECT_GT(active, 20);
+  RestrictedMpcOptions d = examples::section23_mpc(20).options();
+  d.backend = MpcBackend::kCondensedDense;
+  RestrictedConstraintMpc dense(examples::section23_system(), examples::section23_mpc(20).lqr(),
+                                {Eigen::VectorXd::Constant(1, 0.05), Eigen::VectorXd::Constant(1, 2.0)},
+                                {Eigen::VectorXd::Constant(1, -1.0), Eigen::VectorXd::Constant(1, 1.0)}, Bounds{},
+                                Box::symmetric(2, 0.2), d);
+  Eigen::VectorXd xs = Eigen::Vector2d(1.0, -0.5);
+  for (int k = 0; k < 50; ++k) {
+    Eigen::internal::set_is_malloc_allowed(false);
+    const MpcSolution& s = dense.solve(xs);
+    Eigen::internal::set_is_malloc_allowed(true);
+    ASSERT_EQ(s.status, MpcStatus::kOptimal);
+    xs = dense.system().A() * xs + dense.system().B() * s.input + Eigen::Vector2d(-0.2, 0.2);
+  }
+}

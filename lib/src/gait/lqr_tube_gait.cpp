@@ -230,6 +230,7 @@ std::string GaitSummary::to_json() const {
   j["max_dcm_error"] = max_dcm_error;
   j["balanced"] = balanced;
   j["first_dcm_violation"] = first_dcm_violation;
+  j["fallen_at"] = fallen_at;
   j["solve_median_us"] = solve_median_us;
   j["solve_p90_us"] = solve_p90_us;
   j["loop_ms"] = loop_ms;
@@ -321,10 +322,15 @@ GaitRunResult simulate_lqr_tube_gait(const SampledPlan& plan, LqrTubeAxis& ax, L
     const double dcm = std::max(L.dcm_error[0], L.dcm_error[1]);
     sum.max_dcm_error = std::max(sum.max_dcm_error, dcm);
     if (dcm > dcm_limit && sum.first_dcm_violation < 0) sum.first_dcm_violation = k;
+    if (plant.fall_distance > 0 && dcm > plant.fall_distance) {
+      sum.fallen_at = k;
+      out.log.resize(size_t(k) + 1);
+      break;
+    }
     for (int a = 0; a < 2; ++a) x[a] = A * x[a] + B * L.u[a] + plant.D * L.w[a];
   }
-  sum.steps = plan.samples;
-  sum.balanced = sum.polygon_violations == 0 && sum.first_dcm_violation < 0;
+  sum.steps = int(out.log.size());
+  sum.balanced = sum.polygon_violations == 0 && sum.first_dcm_violation < 0 && sum.fallen_at < 0;
   sum.solve_median_us = percentile(times, 0.5);
   sum.solve_p90_us = percentile(times, 0.9);
   sum.loop_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();

@@ -108,6 +108,7 @@ StageQpSolver::StageQpSolver(StageQpProblem problem, StageQpOptions options) : p
   z_.setZero(nv_);
   ap_.setZero(nv_);
   hc_.setZero(nv_);
+  free_.setZero(rows_);
   values_.setZero(rows_);
   dvalues_.setZero(rows_);
   traj_.setZero(2 * n_);
@@ -293,8 +294,9 @@ const QpResult& StageQpSolver::solve(const Eigen::VectorXd& e0, const Eigen::Vec
   v_.setZero();
   mu_.setZero();
   simulate_rows(e0.data(), nullptr, values_.data());
+  free_ = values_;
   const double tol = options_.primal_tolerance;
-  for (int attempt = 0; attempt < 2; ++attempt) {
+  for (int attempt = 0; attempt < 4; ++attempt) {
     while (true) {
       // The most violated constraint, scaled by its gradient's norm.
       int p = -1;
@@ -362,7 +364,8 @@ const QpResult& StageQpSolver::solve(const Eigen::VectorXd& e0, const Eigen::Vec
           }
         }
         const double viol = psign > 0 ? values_(p) - upper(p) : lower(p) - values_(p);
-        const bool dependent = zz <= options_.dependency_tolerance * std::max(ap2, 1e-300);
+        // With N m rows in the working set every gradient lies in its span (z is rounding).
+        const bool dependent = na >= nv_ || zz <= options_.dependency_tolerance * std::max(ap2, 1e-300);
         if (dependent && block < 0) {
           // Farkas: y = (1 at p, -r_i >= 0 on the working set), y' A = z ~ 0, y' b = -viol +
           // sum r_i slack_i + z' v < 0: no c satisfies these rows.
@@ -428,25 +431,86 @@ const QpResult& StageQpSolver::solve(const Eigen::VectorXd& e0, const Eigen::Vec
       res.message.clear();
       break;
     }
-    res.status = QpStatus::kInaccurate;  // the fresh row values feed one more pass
+    // Recovery: a multiplier the polish made negative (a degenerate row, mu ~ 0) leaves the
+    // working set, which is polished again; the fresh row values feed one more pass.
+    res.status = QpStatus::kInaccurate;
+    while (nact_ > 0) {
+      int worst = -1;
+      double most = 0.0;
+      for (int i = 0; i < nact_; ++i)
+        if (mu_(i) < most) {
+          most = mu_(i);
+          worst = i;
+        }
+      if (worst < 0) break;
+      drop_active(worst);
+      ++res.iterations;
+      polish(lower, upper, free_.data());
+    }
+    v_to_c(v_.data(), res.x.data());
+    simulate_rows(e0.data(), res.x.data(), values_.data());
   }
 done:
   if (res.status != QpStatus::kOptimal) {
     v_to_c(v_.data(), res.x.data());
     res.objective = 0.5 * v_.squaredNorm();
-    if (res.status == QpStatus::kInaccurate && res.message.empty())
-      res.message = "StageQpSolver: KKT check failed after recovery (primal " + std::to_string(res.primal_residual) +
-                    ", dual " + std::to_string(res.dual_residual) + ")";
+    if (res.status == QpStatus::kInaccurate && res.message.empty()) res.message = "StageQpSolver: KKT check failed after recovery";
   }
   res.solve_time = seconds_since(t0);
   return res;
 }
 
+void StageQpSolver::cholesky_solve(Eigen::VectorXd* x) const {
+  const int na = nact_;
+  for (int i = 0; i < na; ++i) {
+    double acc = (*x)(i);
+    for (int j = 0; j < i; ++j) acc -= chol_(i, j) * (*x)(j);
+    (*x)(i) = acc / chol_(i, i);
+  }
+  for (int i = na - 1; i >= 0; --i) {
+    double acc = (*x)(i);
+    for (int j = i + 1; j < na; ++j) acc -= chol_(j, i) * (*x)(j);
+    (*x)(i) = acc / chol_(i, i);
+  }
+}
+
+void StageQpSolver::polish(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper, const double* ref) {
+  // On the final working set the optimum solves A_A v = beta_A with v = -A_A' mu, i.e.
+  // S mu = -beta_A. With ref = the free response: mu from scratch (the incremental updates of
+  // v and mu drift apart over many adds and drops); with ref = the values at v: one step of
+  // iterative refinement, mu -= S^{-1} (slack of the working set). Then v = -A_A' mu exactly.
+  const int na = nact_;
+  if (na == 0) {
+    v_.setZero();
+    return;
+  }
+  for (int i = 0; i < na; ++i) {
+    const int r = act_row_[size_t(i)];
+    const bool up = act_sign_[size_t(i)] > 0;
+    rvec_(i) = up ? upper(r) - ref[r] : ref[r] - lower(r);  // beta_i (free) or the slack (refinement)
+  }
+  cholesky_solve(&rvec_);
+  if (ref == free_.data()) {
+    for (int i = 0; i < na; ++i) mu_(i) = -rvec_(i);
+  } else {
+    for (int i = 0; i < na; ++i) mu_(i) -= rvec_(i);
+  }
+  v_.setZero();
+  for (int i = 0; i < na; ++i) {
+    const double* col = act_.data() + Eigen::Index(i) * nv_;
+    for (int j = 0; j < act_len_[size_t(i)]; ++j) v_(j) -= mu_(i) * col[j];
+  }
+}
+
 bool StageQpSolver::check_and_finish(const Eigen::VectorXd& e0, const Eigen::VectorXd& lower,
                                      const Eigen::VectorXd& upper) {
   QpResult& res = result_;
+  polish(lower, upper, free_.data());
   v_to_c(v_.data(), res.x.data());
   simulate_rows(e0.data(), res.x.data(), values_.data());  // fresh, not the accumulated values
+  polish(lower, upper, values_.data());
+  v_to_c(v_.data(), res.x.data());
+  simulate_rows(e0.data(), res.x.data(), values_.data());
   const double tol = options_.primal_tolerance;
   double primal = 0.0;
   for (Eigen::Index r = 0; r < rows_; ++r) primal = std::max({primal, lower(r) - values_(r), values_(r) - upper(r)});
@@ -455,9 +519,15 @@ bool StageQpSolver::check_and_finish(const Eigen::VectorXd& e0, const Eigen::Vec
   double comp = 0.0, sign_err = 0.0, mu_max = 0.0;
   res.z_inequality.setZero();
   res.active_set.clear();
+  double atz = 0.0;  // the scale of A' z: sum_i mu_i |a_i|_inf
   for (int i = 0; i < nact_; ++i) {
     const double* col = act_.data() + Eigen::Index(i) * nv_;
-    for (int j = 0; j < act_len_[size_t(i)]; ++j) z_(j) += mu_(i) * col[j];
+    double cmax = 0.0;
+    for (int j = 0; j < act_len_[size_t(i)]; ++j) {
+      z_(j) += mu_(i) * col[j];
+      cmax = std::max(cmax, std::abs(col[j]));
+    }
+    atz += std::abs(mu_(i)) * cmax;
     const int r = act_row_[size_t(i)];
     const bool up = act_sign_[size_t(i)] > 0;
     comp = std::max(comp, std::abs(up ? upper(r) - values_(r) : values_(r) - lower(r)));
@@ -481,7 +551,17 @@ bool StageQpSolver::check_and_finish(const Eigen::VectorXd& e0, const Eigen::Vec
   res.primal_residual = primal;
   res.dual_residual = stat;
   res.objective = 0.5 * v_.squaredNorm();
-  return primal <= tol && comp <= tol && sign_err <= options_.dual_tolerance * std::max(1.0, mu_max) && stat <= options_.dual_tolerance * std::max(1.0, hc);
+  res.message.clear();
+  const bool ok = primal <= tol && comp <= tol && sign_err <= options_.dual_tolerance * std::max(1.0, mu_max) &&
+                  stat <= options_.dual_tolerance * std::max({1.0, hc, atz * std::abs(L_(0, 0))});
+  if (!ok) {
+    std::ostringstream os;
+    os << "StageQpSolver: KKT check failed (primal " << primal << ", complementarity " << comp << ", multiplier sign "
+       << sign_err << ", stationarity " << stat << " at scale " << std::max({1.0, hc, atz * std::abs(L_(0, 0))})
+       << ", working set " << nact_ << ")";
+    res.message = os.str();
+  }
+  return ok;
 }
 
 }  // namespace tubempc

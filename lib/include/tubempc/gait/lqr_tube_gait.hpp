@@ -131,6 +131,8 @@ struct GaitPlant {
   // The divergent-component check of DESIGN §7: |x_u - x_u,ref| <= this (default: the sole's
   // half-length), x_u = x_c + xdot_c / omega with the model's omega.
   double dcm_limit = 0.0;
+  // The run stops once the DCM error exceeds this (the robot has fallen; 0: never stop).
+  double fall_distance = 1.0;
 };
 
 struct GaitStepLog {
@@ -154,6 +156,7 @@ struct GaitSummary {
   double max_dcm_error = 0.0;
   bool balanced = true;          // no polygon violation and the DCM within dcm_limit throughout
   int first_dcm_violation = -1;  // sample index, -1: none
+  int fallen_at = -1;            // the sample where the DCM error passed fall_distance (run stopped)
   double solve_median_us = 0.0, solve_p90_us = 0.0;  // per QP (both axes)
   double loop_ms = 0.0;          // wall time of the whole loop
   std::string to_json() const;

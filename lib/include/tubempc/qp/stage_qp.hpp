@@ -34,7 +34,7 @@ struct StageQpProblem {
 
 struct StageQpOptions {
   double primal_tolerance = 1e-9;     // absolute, in the rows' units (deviation coordinates)
-  double dual_tolerance = 1e-9;       // stationarity, relative to max(1, |H c|)
+  double dual_tolerance = 1e-9;       // stationarity, relative to max(1, |H c|, |L| sum |z_i| |a_i|)
   double dependency_tolerance = 1e-12;  // |z|^2 <= this |a_p|^2: a_p lies in the working set's span
   int max_iterations = 0;             // 0: 10 (rows + N m) + 50
   bool IsValid(std::string* why) const;
@@ -70,6 +70,8 @@ class StageQpSolver {
   void v_to_c(const double* v, double* c) const;
   double dot_active(int i, const double* a, int len) const;
   void drop_active(int k);
+  void cholesky_solve(Eigen::VectorXd* x) const;  // S x = x on the working set
+  void polish(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper, const double* reference_values);
   bool check_and_finish(const Eigen::VectorXd& e0, const Eigen::VectorXd& lower, const Eigen::VectorXd& upper);
 
   StageQpProblem p_;
@@ -90,7 +92,7 @@ class StageQpSolver {
   std::vector<signed char> act_sign_;
   std::vector<signed char> is_active_;  // per one-sided constraint 2 r + (upper ? 0 : 1)
   int nact_ = 0;
-  Eigen::VectorXd v_, z_, ap_, values_, dvalues_, hc_;
+  Eigen::VectorXd v_, z_, ap_, values_, dvalues_, hc_, free_;
   mutable Eigen::VectorXd dc_, traj_, lam_, lam2_;  // scratch of the const recursions
   QpResult result_;
 };
