@@ -13,6 +13,7 @@
 #include <memory>
 
 #include "tubempc/gait/footstep_plan.hpp"
+#include "tubempc/gait/lqr_tube_gait.hpp"
 #include "tubempc/model/examples.hpp"
 #include "tubempc/model/lti_system.hpp"
 #include "tubempc/mpc/is_mpc.hpp"
@@ -187,6 +188,85 @@ BENCHMARK(BM_RestrictedMpcStep)
     ->ArgsProduct({{20, 50, 100, 200, 400, 800}, {0, 1, 2}})
     ->ArgNames({"N", "solver"})
     ->Unit(benchmark::kMillisecond);
+// The LQR tube gait (issue 9): the 20-step straight walk (0.2 m steps), delta = 0.01, eq. 19
+// disturbance (D = [0; 0.01; 0], |w| <= 0.12, random on both axes). The lateral axis's QPs of
+// one closed loop are recorded and re-solved: solver 0 the condensed dense solver (set up once,
+// the rows do not change along the gait, warm-started), 1 the stage solver.
+struct GaitWalk {
+  PlanePlan plan;
+  SampledPlan sampled;
+  std::unique_ptr<LqrTubeAxis> x, y;
+  GaitPlant plant;
+};
+GaitWalk make_gait_walk(int N) {
+  GaitWalk g{straight_plan(20, 0.2), {}, nullptr, nullptr, {}};
+  g.sampled = sample_plan(g.plan, 0.01, N);
+  const double omega = lip_omega(9.81, g.plan.com_height);
+  const Eigen::Vector3d D(0, 0.01, 0);
+  LqrTubeOptions o;
+  o.horizon = N;
+  g.x = std::make_unique<LqrTubeAxis>(g.sampled, 0, omega, AxisDisturbance{D, -0.12, 0.12}, o);
+  g.y = std::make_unique<LqrTubeAxis>(g.sampled, 1, omega, AxisDisturbance{D, -0.12, 0.12}, o);
+  g.plant.omega = omega;
+  g.plant.D = D;
+  for (int a = 0; a < 2; ++a) {
+    g.plant.w_lower[a] = -0.12;
+    g.plant.w_upper[a] = 0.12;
+    g.plant.disturbance[a].kind = DisturbanceKind::kRandom;
+    g.plant.disturbance[a].seed = 5u + unsigned(a);
+  }
+  g.plant.dcm_limit = g.plan.sole.half_length;
+  return g;
+}
+
+void BM_GaitTubeQp(benchmark::State& state) {
+  const int N = static_cast<int>(state.range(0));
+  const bool dense_solver = state.range(1) == 0;
+  GaitWalk g = make_gait_walk(N);
+  const GaitRunResult run = simulate_lqr_tube_gait(g.sampled, *g.x, *g.y, g.plant);
+  DenseQpSolver dense;
+  if (dense_solver) dense.setup(g.y->condensed_qp(0, run.log[0].x[1]));
+  std::vector<ActiveConstraint> warm;
+  std::vector<double> us;
+  int fails = 0;
+  for (auto _ : state) {
+    for (size_t k = 0; k < run.log.size(); ++k) {
+      const Eigen::Vector3d& x = run.log[k].x[1];
+      if (dense_solver) {
+        const QpProblem qp = g.y->condensed_qp(int(k), x);  // bounds only; not timed
+        dense.update_vectors(qp.f, qp.e, qp.l, qp.u);
+        const auto t0 = Clock::now();
+        const QpResult& r = dense.solve(warm);
+        us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+        if (r.status != QpStatus::kOptimal) ++fails;
+        warm = r.active_set;
+      } else {
+        const auto t0 = Clock::now();
+        const AxisStepResult& r = g.y->step(int(k), x);
+        us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+        if (r.status != QpStatus::kOptimal) ++fails;
+      }
+    }
+  }
+  report(state, us, fails);
+}
+BENCHMARK(BM_GaitTubeQp)
+    ->ArgsProduct({{50, 100, 200, 400}, {0, 1}})
+    ->ArgNames({"N", "solver"})
+    ->Unit(benchmark::kMillisecond);
+
+// The whole two-axis closed loop of that walk (plant, both controllers, margins, log).
+void BM_GaitTubeClosedLoop(benchmark::State& state) {
+  GaitWalk g = make_gait_walk(static_cast<int>(state.range(0)));
+  int steps = 0;
+  for (auto _ : state) {
+    const GaitRunResult run = simulate_lqr_tube_gait(g.sampled, *g.x, *g.y, g.plant);
+    steps = run.summary.steps;
+    benchmark::DoNotOptimize(run.summary.min_polygon_margin);
+  }
+  state.counters["steps"] = steps;
+}
+BENCHMARK(BM_GaitTubeClosedLoop)->Arg(100)->Arg(200)->ArgNames({"N"})->Unit(benchmark::kMillisecond);
 }  // namespace
 
 BENCHMARK_MAIN();

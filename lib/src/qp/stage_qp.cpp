@@ -505,13 +505,26 @@ void StageQpSolver::polish(const Eigen::VectorXd& lower, const Eigen::VectorXd& 
 bool StageQpSolver::check_and_finish(const Eigen::VectorXd& e0, const Eigen::VectorXd& lower,
                                      const Eigen::VectorXd& upper) {
   QpResult& res = result_;
-  polish(lower, upper, free_.data());
-  v_to_c(v_.data(), res.x.data());
-  simulate_rows(e0.data(), res.x.data(), values_.data());  // fresh, not the accumulated values
-  polish(lower, upper, values_.data());
-  v_to_c(v_.data(), res.x.data());
-  simulate_rows(e0.data(), res.x.data(), values_.data());
   const double tol = options_.primal_tolerance;
+  if (nact_ == 0) {
+    v_.setZero();  // c = 0: the free response (values_ was just simulated) is the answer
+    res.x.setZero();
+    values_ = free_;
+  } else {
+    polish(lower, upper, free_.data());
+    v_to_c(v_.data(), res.x.data());
+    simulate_rows(e0.data(), res.x.data(), values_.data());  // fresh, not the accumulated values
+    double comp0 = 0.0;
+    for (int i = 0; i < nact_; ++i) {
+      const int r = act_row_[size_t(i)];
+      comp0 = std::max(comp0, std::abs(act_sign_[size_t(i)] > 0 ? upper(r) - values_(r) : values_(r) - lower(r)));
+    }
+    if (comp0 > 0.1 * tol) {  // one step of iterative refinement
+      polish(lower, upper, values_.data());
+      v_to_c(v_.data(), res.x.data());
+      simulate_rows(e0.data(), res.x.data(), values_.data());
+    }
+  }
   double primal = 0.0;
   for (Eigen::Index r = 0; r < rows_; ++r) primal = std::max({primal, lower(r) - values_(r), values_(r) - upper(r)});
   // Stationarity: H c + A' z = L (v + sum mu_i a_i) per stage.
