@@ -52,6 +52,7 @@ add_library(tubempc_io
   src/io/qp_json.cpp
   src/io/scenario.cpp
   src/io/plan.cpp
+  src/io/gait_scenario.cpp
   src/io/yaml_strict.cpp
 )
 add_library(tubempc::io ALIAS tubempc_io)
@@ -60,8 +61,11 @@ target_link_libraries(tubempc_io PUBLIC tubempc_core PRIVATE yaml-cpp $<BUILD_IN
 
 # The embedded default scenarios (the README's main job needs no file).
 file(READ ${PROJECT_SOURCE_DIR}/datasets/scenarios/section2_3.yaml SECTION23_YAML)
+file(READ ${PROJECT_SOURCE_DIR}/datasets/scenarios/section3_lqr_tube.yaml SECTION3_YAML)
+file(READ ${PROJECT_SOURCE_DIR}/datasets/scenarios/section3_omega.yaml SECTION3_OMEGA_YAML)
 configure_file(${PROJECT_SOURCE_DIR}/cmake/embed.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/tubempc/embedded_scenarios.hpp @ONLY)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/datasets/scenarios/section2_3.yaml)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/datasets/scenarios/section2_3.yaml
+             ${PROJECT_SOURCE_DIR}/datasets/scenarios/section3_lqr_tube.yaml ${PROJECT_SOURCE_DIR}/datasets/scenarios/section3_omega.yaml)
 
 add_library(tubempc_report src/report/reproduce.cpp)
 add_library(tubempc::report ALIAS tubempc_report)

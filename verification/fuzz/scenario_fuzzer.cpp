@@ -7,6 +7,7 @@
 #include <string>
 
 #include "tubempc/common/errors.hpp"
+#include "tubempc/io/gait_scenario.hpp"
 #include "tubempc/io/plan.hpp"
 #include "tubempc/io/scenario.hpp"
 
@@ -19,6 +20,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // a typed rejection: fine
   } catch (const std::exception& e) {
     std::fprintf(stderr, "FAIL(untyped exception, scenario): %s\n", e.what());
+    std::abort();
+  }
+  try {
+    // The gait scenario parser (plan files are not read: a relative plan.file resolves in a
+    // folder that does not exist).
+    const tubempc::GaitScenario g = tubempc::parse_gait_scenario(text, "/nonexistent-fuzz-dir");
+    (void)g;
+  } catch (const tubempc::Error&) {
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "FAIL(untyped exception, gait scenario): %s\n", e.what());
     std::abort();
   }
   try {

@@ -30,6 +30,8 @@ Command parse_command_line(const std::vector<std::string>& args, std::string* he
 
   auto* sets = app.add_subcommand("sets", "restricted output/input bounds per prediction step (CSV) and the R_inf summary");
   sets->add_option("scenario", c.scenario, "scenario YAML")->required()->check(nonempty);
+  sets->add_option("--sample", c.sample, "gait scenarios: the sample k whose horizon is printed (default 0)")
+      ->check(CLI::Range(0L, 100000000L));
   limits(sets);
 
   auto* run = app.add_subcommand("run", "simulate the closed loop; writes DIR/trajectory.csv and DIR/summary.json");

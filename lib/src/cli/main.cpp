@@ -15,6 +15,7 @@
 #include "tubempc/exact/qp_oracle.hpp"
 #include "tubempc/gait/footstep_plan.hpp"
 #include "tubempc/io/files.hpp"
+#include "tubempc/io/gait_scenario.hpp"
 #include "tubempc/io/plan.hpp"
 #include "tubempc/io/scenario.hpp"
 #include "tubempc/model/lti_system.hpp"
@@ -37,7 +38,88 @@ Scenario load(const cli::Command& c) {
   return s;
 }
 
+bool is_gait(const cli::Command& c) {
+  std::string text;
+  try {
+    text = read_file(c.scenario, c.max_input_mb * kMiB);
+  } catch (const InputFileError& e) {
+    throw ScenarioError(std::string("scenario file ") + e.what());
+  }
+  return is_gait_scenario_text(text);
+}
+
+int cmd_gait_sets(const cli::Command& c) {
+  const GaitScenario s = load_gait_scenario(c.scenario, c.max_input_mb * kMiB);
+  const SampledPlan sp = sample_plan(s.plan, s.delta, s.horizon);
+  if (c.sample >= sp.samples) {
+    throw InvalidValueError("--sample " + std::to_string(c.sample) + ": the plan has samples 0.." + std::to_string(sp.samples - 1));
+  }
+  std::optional<GaitExperiment> g;
+  std::string empty;
+  try {
+    g.emplace(build_gait_experiment(s));
+  } catch (const DegenerateSetError& e) {
+    empty = e.what();
+    g.emplace(build_gait_experiment(s, false));  // the bounds before the restriction
+  }
+  std::ostringstream os;
+  os << horizon_bounds_table(*g->x, *g->y, int(c.sample), s.delta).to_string();
+  os << "# plan " << s.plan_source << ": " << s.plan.num_steps() << " steps, " << sp.samples << " samples of "
+     << format_double(s.delta) << " s, horizon " << s.horizon << "; omega = " << format_double(s.omega()) << "\n";
+  for (int a = 0; a < 2; ++a) {
+    const LqrTubeAxis& ax = a == 0 ? *g->x : *g->y;
+    os << "# " << (a == 0 ? "x" : "y") << ": W = [" << format_double(g->tube_disturbance[a].lower) << ", "
+       << format_double(g->tube_disturbance[a].upper) << "], tightening at N: upper " << format_double(ax.tightening_upper()(s.horizon))
+       << ", lower " << format_double(ax.tightening_lower()(s.horizon)) << ", rho(Phi) = " << format_double(ax.lqr().spectral_radius)
+       << "\n";
+  }
+  if (g->omega_bound) {
+    const OmegaUncertaintyBound& b = *g->omega_bound;
+    os << "# omega error " << format_double(b.relative_error) << ": max |x_c - x_z| = " << format_double(b.max_com_zmp_distance)
+       << " m, wbar = " << format_double(b.wbar_exact) << " (first order " << format_double(b.wbar_first_order)
+       << "), h*/h - 1 = " << format_double(b.height_relative_exact[0]) << " / " << format_double(b.height_relative_exact[1])
+       << " (first order +-" << format_double(b.height_relative_first_order) << ")\n";
+  }
+  if (!empty.empty()) os << "# restriction empty: " << empty << " (the columns restricted_* are the unrestricted ones)\n";
+  std::cout << os.str();
+  return 0;
+}
+
+int cmd_gait_run(const cli::Command& c) {
+  GaitScenario s = load_gait_scenario(c.scenario, c.max_input_mb * kMiB);
+  if (!c.disturbance.empty())
+    for (auto& a : s.axis) a.generator.kind = parse_disturbance_kind(c.disturbance);
+  if (c.terminal) throw InvalidValueError("--terminal: the gait's LQR tube has no terminal tail");
+  OutputDirectory out(c.out_dir, "-o");
+  std::optional<OutputDirectory> dump;
+  if (!c.dump_dir.empty()) dump.emplace(c.dump_dir, "--dump-qp");
+  GaitExperiment g = build_gait_experiment(s, c.nominal ? std::optional<bool>(false) : std::nullopt);
+  if (g.plan.samples > c.max_steps) {
+    throw ResourceLimitError("the plan has " + std::to_string(g.plan.samples) + " samples, above the limit of " +
+                             std::to_string(c.max_steps) + " (--max-steps)");
+  }
+  const GaitRunResult r = simulate_lqr_tube_gait(g.plan, *g.x, *g.y, g.plant);
+  if (dump) {
+    for (size_t k = 0; k < r.log.size(); ++k) {
+      dump->write("qp_x_" + std::to_string(k) + ".json", qp_to_json(g.x->condensed_qp(int(k), r.log[k].x[0])));
+      dump->write("qp_y_" + std::to_string(k) + ".json", qp_to_json(g.y->condensed_qp(int(k), r.log[k].x[1])));
+    }
+  }
+  out.write("trajectory.csv", r.to_csv().to_string());
+  out.write("summary.json", r.summary.to_json());
+  if (dump) dump->commit();
+  out.commit();
+  const GaitSummary& m = r.summary;
+  std::cout << "wrote " << (out.target() / "trajectory.csv").string() << " and " << (out.target() / "summary.json").string()
+            << ": " << m.steps << " samples, " << m.polygon_violations << " outside the true polygon (min margin "
+            << format_double(m.min_polygon_margin) << " m), max DCM error " << format_double(m.max_dcm_error) << " m, "
+            << m.infeasible_steps[0] + m.infeasible_steps[1] << " infeasible QPs, " << (m.balanced ? "balanced" : "NOT balanced")
+            << (m.fallen_at >= 0 ? " (fell at sample " + std::to_string(m.fallen_at) + ")" : std::string()) << "\n";
+  return 0;
+}
+
 int cmd_sets(const cli::Command& c) {
+  if (is_gait(c)) return cmd_gait_sets(c);
   const Scenario s = load(c);
   RestrictedConstraintMpc mpc = scenario_mpc(s, true, false);
   const RestrictedBounds& y = mpc.output_bounds();
@@ -88,6 +170,7 @@ int cmd_sets(const cli::Command& c) {
 }
 
 int cmd_run(const cli::Command& c) {
+  if (is_gait(c)) return cmd_gait_run(c);
   Scenario s = load(c);
   if (!c.disturbance.empty()) s.simulation_disturbance.kind = parse_disturbance_kind(c.disturbance);
   if (c.steps >= 0) s.steps = int(std::min<long>(c.steps, 1000000000L));

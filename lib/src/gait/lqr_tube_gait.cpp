@@ -337,6 +337,19 @@ GaitRunResult simulate_lqr_tube_gait(const SampledPlan& plan, LqrTubeAxis& ax, L
   return out;
 }
 
+CsvTable horizon_bounds_table(const LqrTubeAxis& ax, const LqrTubeAxis& ay, int k, double dt) {
+  CsvTable t;
+  t.header = {"j", "t", "x_lower", "x_upper", "x_restricted_lower", "x_restricted_upper",
+              "y_lower", "y_upper", "y_restricted_lower", "y_restricted_upper"};
+  Eigen::VectorXd l[2], u[2], rl[2], ru[2];
+  ax.horizon_bounds(k, &l[0], &u[0], &rl[0], &ru[0]);
+  ay.horizon_bounds(k, &l[1], &u[1], &rl[1], &ru[1]);
+  for (Eigen::Index j = 0; j < l[0].size(); ++j) {
+    t.rows.push_back({double(j + 1), (k + j + 1) * dt, l[0](j), u[0](j), rl[0](j), ru[0](j), l[1](j), u[1](j), rl[1](j), ru[1](j)});
+  }
+  return t;
+}
+
 OmegaUncertaintyBound omega_uncertainty_bound(const SampledPlan& plan, double omega, double e) {
   if (!(omega > 0) || !(e >= 0) || !(e < 1)) {
     std::ostringstream os;

@@ -1,10 +1,13 @@
 #include "tubempc/report/reproduce.hpp"
 
+#include <cmath>
+#include <functional>
 #include <sstream>
 
 #include "tubempc/common/errors.hpp"
 #include "tubempc/embedded_scenarios.hpp"
 #include "tubempc/io/files.hpp"
+#include "tubempc/io/gait_scenario.hpp"
 #include "tubempc/io/process.hpp"
 #include "tubempc/io/scenario.hpp"
 #include "tubempc/sets/reachable_sets.hpp"
@@ -190,11 +193,214 @@ void section2(ReportBuilder& rb) {
   md += "\n![Figure 3](fig3_restricted_output_bounds.svg)\n\n";
 }
 
+
+// Section 3: the LQR tube gait. A balance check of one run (DESIGN §7).
+GaitSummary gait_run(const GaitScenario& s, bool restriction, double wbar, double omega_scale = 1.0) {
+  GaitScenario t = s;
+  for (auto& a : t.axis) {
+    a.lower = -wbar;
+    a.upper = wbar;
+  }
+  t.plant_omega_scale = omega_scale;
+  GaitExperiment g = build_gait_experiment(t, restriction);
+  return simulate_lqr_tube_gait(g.plan, *g.x, *g.y, g.plant).summary;
+}
+
+// The largest wbar in [0, hi] for which `ok` holds, by bisection (14 halvings), then checked on
+// a grid of 10 points below it (DESIGN §7: monotonicity is not guaranteed). Returns the
+// bisection value and the first grid point that fails (or -1).
+std::pair<double, double> largest_passing(const std::function<bool(double)>& ok, double hi) {
+  double lo = 0.0;
+  if (ok(hi)) return {hi, -1.0};
+  for (int i = 0; i < 14; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (ok(mid) ? lo : hi) = mid;
+  }
+  for (int i = 1; i <= 10; ++i) {
+    const double w = lo * i / 10.0;
+    if (!ok(w)) return {lo, w};
+  }
+  return {lo, -1.0};
+}
+
+std::string gait_plots(const std::string& title, const std::string& a, const std::string& b, const std::string& la,
+                       const std::string& lb) {
+  // Two panels, x and y: the ZMP box as a band, CoM and ZMP of both runs.
+  std::ostringstream gp;
+  gp << "set multiplot layout 2,1 title '" << title << "'\nset xlabel 't [s]'\nset key outside right top\n";
+  for (int axis = 0; axis < 2; ++axis) {
+    const int com = axis ? 5 : 2, zmp = axis ? 7 : 4, lo = axis ? 14 : 12, hi = axis ? 15 : 13;
+    const char* n = axis ? "y" : "x";
+    gp << "set ylabel '" << n << " [m]'\n"
+       << "plot '" << a << "' skip 1 using 1:" << lo << ":" << hi << " with filledcurves lc rgb '#d8e8d8' title 'ZMP box (" << n
+       << ")', \\\n     '' skip 1 using 1:" << com << " with lines lw 2 lc rgb '#1f77b4' title 'CoM " << la
+       << "', \\\n     '' skip 1 using 1:" << zmp << " with lines lw 1.5 lc rgb '#2ca02c' title 'ZMP " << la
+       << "', \\\n     '" << b << "' skip 1 using 1:" << com << " with lines lw 2 dt 2 lc rgb '#d62728' title 'CoM " << lb
+       << "', \\\n     '' skip 1 using 1:" << zmp << " with lines lw 1.5 dt 2 lc rgb '#ff7f0e' title 'ZMP " << lb << "'\n";
+  }
+  gp << "unset multiplot\n";
+  return gp.str();
+}
+
+std::string summary_row(const std::string& label, const GaitSummary& m) {
+  return "| " + label + " | " + std::to_string(m.steps) + " | " + std::to_string(m.polygon_violations) + " | " +
+         fmt(m.min_polygon_margin, 4) + " | " + fmt(m.max_dcm_error, 4) + " | " +
+         std::to_string(m.infeasible_steps[0] + m.infeasible_steps[1]) + " | " + (m.balanced ? "yes" : "**no**") + " | " +
+         fmt(m.solve_median_us, 3) + " |\n";
+}
+
+void section3(ReportBuilder& rb) {
+  const GaitScenario s = parse_gait_scenario(embedded::kSection3Scenario);
+  std::string& md = rb.markdown;
+  const double omega = s.omega();
+  md += "## Section 3: the LQR-pre-stabilised tube gait\n\n"
+        "Scenario `datasets/scenarios/section3_lqr_tube.yaml` (embedded): plan `" + s.plan_source + "` (" +
+        std::to_string(s.plan.num_steps()) + " steps of 0.2 m, HRP-4 sole " + fmt(2 * s.plan.sole.half_length) + " x " +
+        fmt(2 * s.plan.sole.half_width) + " m), h = " + fmt(s.com_height) + " m, omega = " + fmt(omega, 5) +
+        " 1/s, delta = " + fmt(s.delta) + " s, N = " + std::to_string(s.horizon) + ", Psi = " + fmt(s.lqr.psi) +
+        ", LQR Q = " + fmt(s.lqr.state_weight) + " I, R = " + fmt(s.lqr.input_weight) +
+        " (ours: the paper gives h and Psi only). Disturbance eq. 19: D = [0; 0.01; 0] (discrete), |w| <= 0.12, a constant "
+        "push on both axes. u = F (x - x_ref) + u_ref + c with (x_ref, u_ref) the exact discrete LIP trajectory that follows "
+        "the ZMP boxes' centres; the error dynamics, hence R_n, do not depend on the reference. The plant starts on the "
+        "reference. ZMP boxes: in single support the largest axis-aligned box centred on the foot inside its sole, in "
+        "double support a box moving from one foot's box to the next; the simulated ZMP is checked against the true "
+        "polygon (sole rectangle, convex hull of both soles).\n\n";
+
+  // Figure 4: the horizon at t = 1 s (single support), before and after the restriction.
+  GaitExperiment tube = build_gait_experiment(s, true);
+  const int k4 = int(std::lround(1.0 / s.delta));
+  rb.write("fig4_horizon_bounds.csv", horizon_bounds_table(*tube.x, *tube.y, k4, s.delta).to_string());
+  {
+    std::ostringstream gp;
+    gp << "set multiplot layout 2,1 title 'Figure 4: ZMP bounds along the horizon at t = 1 s, before (band) and after the "
+          "restriction by C R_{n}'\nset xlabel 'predicted time t + n delta [s]'\n";
+    for (int axis = 0; axis < 2; ++axis) {
+      const int c = axis ? 7 : 3;
+      const char* n = axis ? "y" : "x";
+      gp << "set ylabel 'ZMP " << n << " [m]'\nplot 'fig4_horizon_bounds.csv' skip 1 using 2:" << c << ":" << c + 1
+         << " with filledcurves lc rgb '#d8e8d8' title 'box (" << n << ")', \\\n     '' skip 1 using 2:" << c + 2
+         << " with lines lw 2 lc rgb '#d62728' title 'restricted lower', \\\n     '' skip 1 using 2:" << c + 3
+         << " with lines lw 2 lc rgb '#1f77b4' title 'restricted upper'\n";
+    }
+    gp << "unset multiplot\n";
+    rb.plot("fig4_horizon_bounds", gp.str());
+  }
+  md += "Figure 4: the ZMP bounds along the horizon at t = 1 s. The tightening h_{R_N}(C') after N = " +
+        std::to_string(s.horizon) + " steps is " + fmt(tube.x->tightening_upper()(s.horizon), 5) +
+        " m on each side (rho(Phi) = " + fmt(tube.x->lqr().spectral_radius, 5) + ").\n\n![Figure 4](fig4_horizon_bounds.svg)\n\n";
+
+  // Figure 5: nominal vs tube under the constant eq.-19 push.
+  GaitExperiment nominal = build_gait_experiment(s, false);
+  const GaitRunResult rn = simulate_lqr_tube_gait(nominal.plan, *nominal.x, *nominal.y, nominal.plant);
+  const GaitRunResult rt = simulate_lqr_tube_gait(tube.plan, *tube.x, *tube.y, tube.plant);
+  rb.write("fig5_nominal.csv", rn.to_csv().to_string());
+  rb.write("fig5_tube.csv", rt.to_csv().to_string());
+  rb.plot("fig5_gait_disturbance",
+          gait_plots("Figure 5: nominal and tube MPC under the eq. 19 push (|w| = 0.12, constant)", "fig5_nominal.csv",
+                     "fig5_tube.csv", "nominal", "tube"));
+  // The plane view: soles and the ZMP/CoM paths of the tube run.
+  {
+    std::ostringstream soles;
+    soles << "x,y\n";
+    for (const Contact& c : s.plan.contacts) {
+      const ConvexPolygon p = sole_polygon(c, s.plan.sole);
+      for (size_t i = 0; i <= p.vertices.size(); ++i) {
+        const Eigen::Vector2d& v = p.vertices[i % p.vertices.size()];
+        soles << format_double(v(0)) << "," << format_double(v(1)) << "\n";
+      }
+      soles << "\n";
+    }
+    rb.write("fig5_soles.csv", soles.str());
+    rb.plot("fig5_plane",
+            "set title 'Figure 5 (plane): soles, ZMP and CoM of the tube MPC under the eq. 19 push'\n"
+            "set xlabel 'x [m]'\nset ylabel 'y [m]'\nset size ratio -1\n"
+            "plot 'fig5_soles.csv' skip 1 using 1:2 with lines lw 1.5 lc rgb 'black' title 'soles', \\\n"
+            "     'fig5_tube.csv' skip 1 using 4:7 with lines lw 1.5 lc rgb '#2ca02c' title 'ZMP (tube)', \\\n"
+            "     '' skip 1 using 2:5 with lines lw 2 lc rgb '#1f77b4' title 'CoM (tube)'\n");
+  }
+  md += "| run | samples | ZMP outside the true polygon | min polygon margin [m] | max DCM error [m] | infeasible QPs | "
+        "balanced | QP median [us] |\n|---|---|---|---|---|---|---|---|\n";
+  md += summary_row("nominal, eq. 19 push 0.12", rn.summary);
+  md += summary_row("tube, eq. 19 push 0.12", rt.summary);
+  md += "\n![Figure 5](fig5_gait_disturbance.svg)\n\n![Figure 5, plane](fig5_plane.svg)\n\n";
+
+  // Where the nominal MPC loses balance and where the tube stops existing (constant push).
+  const auto nominal_limit = largest_passing([&](double w) { return gait_run(s, false, w).balanced; }, 2.0);
+  const auto tube_exists = largest_passing(
+      [&](double w) {
+        try {
+          GaitScenario t = s;
+          for (auto& a : t.axis) {
+            a.lower = -w;
+            a.upper = w;
+          }
+          build_gait_experiment(t, true);
+          return true;
+        } catch (const DegenerateSetError&) {
+          return false;
+        }
+      },
+      2.0);
+  const auto tube_limit = largest_passing(
+      [&](double w) {
+        if (w > tube_exists.first) return false;
+        return gait_run(s, true, w).balanced;
+      },
+      2.0);
+  auto grid = [](const std::pair<double, double>& r) {
+    return r.second < 0 ? std::string("confirmed on a grid of 10 below") : "grid point " + fmt(r.second, 4) + " fails";
+  };
+  md += "The paper's Figure 5 shows the nominal MPC destabilised at |w| = 0.12. Here it is not: with the parameters above "
+        "both stay balanced. Measured by bisection on the amplitude of the constant eq. 19 push (both axes): the nominal "
+        "MPC keeps balance up to |w| = " + fmt(nominal_limit.first, 4) + " (" + grid(nominal_limit) +
+        "); the tube's restriction stays non-empty up to |w| = " + fmt(tube_exists.first, 4) + " (" + grid(tube_exists) +
+        "), and the tube keeps balance up to |w| = " + fmt(tube_limit.first, 4) + " (" + grid(tube_limit) +
+        "). The paper's figure therefore depends on parameters it does not state (delta, N, Q, R, the box); we did not "
+        "tune them until it looked alike.\n\n";
+  CsvTable margins;
+  margins.header = {"quantity", "wbar"};
+  margins.rows = {{0.0, nominal_limit.first}, {1.0, tube_exists.first}, {2.0, tube_limit.first}};
+  rb.write("section3_margins.csv", "# quantity: 0 nominal balance limit, 1 tube restriction non-empty, 2 tube balance limit\n" +
+                                       margins.to_string());
+
+  // Figure 6: omega* = omega (1 -+ 10 %), the tube from the omega bound (DESIGN §5).
+  const GaitScenario so = parse_gait_scenario(embedded::kSection3OmegaScenario);
+  GaitExperiment tube_o = build_gait_experiment(so, true);
+  const OmegaUncertaintyBound& b = *tube_o.omega_bound;
+  md += "### Figure 6: omega uncertainty\n\nScenario `datasets/scenarios/section3_omega.yaml` (embedded). A 10 % error in "
+        "omega is h*/h - 1 = " + fmt(b.height_relative_exact[0], 4) + " (omega* = 0.9 omega) or " +
+        fmt(b.height_relative_exact[1], 4) + " (1.1 omega) exactly, +-" + fmt(b.height_relative_first_order, 3) +
+        " to first order (the paper's 4.6 % does not follow from its eq. 20). Over the nominal gait max |x_c - x_z| = " +
+        fmt(b.max_com_zmp_distance, 4) + " m, so the equivalent disturbance on xdot_c (D = [0; 1; 0], continuous) is "
+        "bounded by wbar = " + fmt(b.wbar_exact, 4) + " m/s^2 (first order " + fmt(b.wbar_first_order, 4) +
+        "); the tube built from it tightens the ZMP box by " + fmt(tube_o.x->tightening_upper()(so.horizon), 4) +
+        " m per side at n = N.\n\n| run | samples | ZMP outside | min margin [m] | max DCM error [m] | infeasible | balanced | "
+        "QP median [us] |\n|---|---|---|---|---|---|---|---|\n";
+  const char* names[2] = {"fig6_minus", "fig6_plus"};
+  for (int sign = 0; sign < 2; ++sign) {
+    const double scale = sign == 0 ? 0.9 : 1.1;
+    for (int restricted = 0; restricted < 2; ++restricted) {
+      GaitScenario t = so;
+      t.plant_omega_scale = scale;
+      GaitExperiment g = build_gait_experiment(t, restricted == 1);
+      const GaitRunResult r = simulate_lqr_tube_gait(g.plan, *g.x, *g.y, g.plant);
+      rb.write(std::string(names[sign]) + (restricted ? "_tube.csv" : "_nominal.csv"), r.to_csv().to_string());
+      md += summary_row(std::string(restricted ? "tube" : "nominal") + ", omega* = " + fmt(scale) + " omega", r.summary);
+    }
+    rb.plot(names[sign], gait_plots(std::string("Figure 6: omega* = ") + (sign == 0 ? "0.9" : "1.1") +
+                                        " omega, nominal and tube (W from the omega bound)",
+                                    std::string(names[sign]) + "_nominal.csv", std::string(names[sign]) + "_tube.csv",
+                                    "nominal", "tube"));
+  }
+  md += "\n![Figure 6, 0.9 omega](fig6_minus.svg)\n\n![Figure 6, 1.1 omega](fig6_plus.svg)\n\n";
+}
+
 }  // namespace
 
 const std::vector<ReproductionSection>& reproduction_sections() {
   static const std::vector<ReproductionSection> sections{
       {"section2", "Systems with persistent disturbances: restricted constraints", section2},
+      {"section3", "Humanoid gait: the LQR-pre-stabilised tube", section3},
   };
   return sections;
 }

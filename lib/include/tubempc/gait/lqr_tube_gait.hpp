@@ -174,6 +174,10 @@ struct GaitRunResult {
 // every sample of the plan. Both axes at once; the plant is simulated exactly (its own omega*).
 GaitRunResult simulate_lqr_tube_gait(const SampledPlan& plan, LqrTubeAxis& ax, LqrTubeAxis& ay, const GaitPlant& plant);
 
+// The ZMP bounds along the horizon at sample k on both axes, before and after the restriction:
+// columns j, t, x_lower, x_upper, x_restricted_lower, x_restricted_upper, then the same for y.
+CsvTable horizon_bounds_table(const LqrTubeAxis& ax, const LqrTubeAxis& ay, int k, double dt);
+
 // The equivalent disturbance of an omega error (DESIGN §5): w = (omega*^2 - omega^2)(x_c - x_z)
 // on xdot_c (D = [0;1;0] in continuous time), bounded over the nominal gait.
 struct OmegaUncertaintyBound {

@@ -1,0 +1,219 @@
+#include "tubempc/io/gait_scenario.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "tubempc/common/errors.hpp"
+#include "tubempc/io/plan.hpp"
+#include "yaml_strict.hpp"
+
+namespace tubempc {
+
+namespace {
+
+using namespace yaml_strict;
+
+double positive(const YAML::Node& n, const std::string& path) {
+  const double v = number(n, path);
+  if (!(v > 0) || !std::isfinite(v)) fail(path, "expected a positive finite number, got " + format_double(v));
+  return v;
+}
+
+PlanePlan plan_from(const YAML::Node& n, const std::filesystem::path& base, std::string* source) {
+  if (!n || !n.IsMap()) fail("plan", "expected a mapping with file, standard or generator");
+  if (n["file"]) {
+    only_keys(n, "plan", {"file"});
+    if (!n["file"].IsScalar()) fail("plan.file", "expected a path");
+    std::filesystem::path p = n["file"].Scalar();
+    if (p.is_relative()) p = base / p;
+    *source = "file " + n["file"].Scalar();
+    try {
+      return load_plan(p);
+    } catch (const ScenarioError& e) {
+      fail("plan.file", e.what());
+    }
+  }
+  if (n["standard"]) {
+    only_keys(n, "plan", {"standard"});
+    const std::string name = word(n["standard"], "plan.standard");
+    for (const PlanePlan& p : standard_plans()) {
+      if (p.name == name) {
+        *source = "standard " + name;
+        return p;
+      }
+    }
+    fail("plan.standard", "'" + name + "' is not one of straight_10, turning_12, side_step_8, stop_and_go_10");
+  }
+  if (!n["generator"]) fail("plan", "expected one of file, standard, generator");
+  only_keys(n, "plan", {"generator", "steps", "step_length", "step_width", "radius", "yaw_per_step", "lateral_step",
+                        "stop_after", "pause"});
+  const std::string g = word(n["generator"], "plan.generator");
+  const int steps = n["steps"] ? int(integer(n["steps"], "plan.steps", 1, 200)) : 10;
+  const double width = n["step_width"] ? positive(n["step_width"], "plan.step_width") : 0.18;
+  auto need = [&](const char* key) {
+    if (!n[key]) fail(std::string("plan.") + key, "missing (generator " + g + ")");
+    return number(n[key], std::string("plan.") + key);
+  };
+  *source = "generator " + g;
+  try {
+    if (g == "straight") return straight_plan(steps, need("step_length"), width);
+    if (g == "turning") return turning_plan(steps, need("radius"), need("yaw_per_step"), width);
+    if (g == "side_step") return side_step_plan(steps, need("lateral_step"), width);
+    if (g == "stop_and_go")
+      return stop_and_go_plan(steps, need("step_length"), int(integer(n["stop_after"], "plan.stop_after", 0, 200)),
+                              need("pause"), width);
+  } catch (const ScenarioError& e) {
+    fail("plan", e.what());
+  } catch (const InvalidValueError& e) {
+    fail("plan", e.what());
+  }
+  fail("plan.generator", "'" + g + "' is not one of straight, turning, side_step, stop_and_go");
+}
+
+GaitAxisDisturbance axis_disturbance(const YAML::Node& n, const std::string& path) {
+  GaitAxisDisturbance d;
+  if (!n) return d;
+  only_keys(n, path, {"lower", "upper", "generator", "vertex", "seed"});
+  d.lower = n["lower"] ? number(n["lower"], path + ".lower") : 0.0;
+  d.upper = n["upper"] ? number(n["upper"], path + ".upper") : 0.0;
+  if (!std::isfinite(d.lower) || !std::isfinite(d.upper) || d.lower > d.upper) {
+    fail(path, "[" + format_double(d.lower) + ", " + format_double(d.upper) + "] is not a finite interval");
+  }
+  d.generator.kind = DisturbanceKind::kZero;
+  if (n["generator"]) {
+    try {
+      d.generator.kind = parse_disturbance_kind(word(n["generator"], path + ".generator"));
+    } catch (const InvalidValueError& e) {
+      fail(path + ".generator", e.what());
+    }
+  }
+  if (n["vertex"]) d.generator.vertex = int(integer(n["vertex"], path + ".vertex", 0, 1));
+  if (n["seed"]) d.generator.seed = std::uint32_t(integer(n["seed"], path + ".seed", 0, 4294967295L));
+  return d;
+}
+
+}  // namespace
+
+double GaitScenario::omega() const { return lip_omega(gravity, com_height); }
+
+bool is_gait_scenario_text(const std::string& text) {
+  try {
+    const YAML::Node root = YAML::Load(text);
+    return root.IsMap() && root["kind"] && root["kind"].IsScalar() && root["kind"].Scalar() == "gait";
+  } catch (const YAML::Exception&) {
+    return false;
+  }
+}
+
+GaitScenario parse_gait_scenario(const std::string& text, const std::filesystem::path& base) {
+  const YAML::Node root = load_one_document(text, "gait scenario");
+  if (!root || !root.IsMap()) throw ScenarioError("gait scenario: expected a mapping at the top level");
+  only_keys(root, "", {"name", "kind", "model", "sampling", "plan", "formulation", "lqr", "restriction", "disturbance",
+                       "plant", "tube", "simulation"});
+  if (!root["kind"] || word(root["kind"], "kind") != "gait") fail("kind", "expected 'gait'");
+  GaitScenario s;
+  if (root["name"]) {
+    if (!root["name"].IsScalar()) fail("name", "expected a string");
+    s.name = root["name"].Scalar();
+  }
+  s.plan = plan_from(root["plan"], base, &s.plan_source);
+  s.com_height = s.plan.com_height;
+  if (const YAML::Node m = root["model"]) {
+    only_keys(m, "model", {"com_height", "gravity"});
+    if (m["com_height"]) s.com_height = positive(m["com_height"], "model.com_height");
+    if (m["gravity"]) s.gravity = positive(m["gravity"], "model.gravity");
+  }
+  if (const YAML::Node m = root["sampling"]) {
+    only_keys(m, "sampling", {"delta", "horizon"});
+    if (m["delta"]) s.delta = positive(m["delta"], "sampling.delta");
+    if (s.delta > 0.5) fail("sampling.delta", "expected at most 0.5 s, got " + format_double(s.delta));
+    if (m["horizon"]) s.horizon = int(integer(m["horizon"], "sampling.horizon", 1, 5000));
+  }
+  if (root["formulation"]) {
+    s.formulation = word(root["formulation"], "formulation");
+    if (s.formulation != "lqr-tube") fail("formulation", "'" + s.formulation + "' is not supported (lqr-tube)");
+  }
+  if (const YAML::Node m = root["lqr"]) {
+    only_keys(m, "lqr", {"state_weight", "input_weight", "psi"});
+    if (m["state_weight"]) s.lqr.state_weight = positive(m["state_weight"], "lqr.state_weight");
+    if (m["input_weight"]) s.lqr.input_weight = positive(m["input_weight"], "lqr.input_weight");
+    if (m["psi"]) s.lqr.psi = positive(m["psi"], "lqr.psi");
+  }
+  if (root["restriction"]) s.lqr.restriction = boolean(root["restriction"], "restriction");
+  s.lqr.horizon = s.horizon;
+  if (const YAML::Node d = root["disturbance"]) {
+    only_keys(d, "disturbance", {"D", "time", "x", "y"});
+    if (d["D"]) s.D = vec(d["D"], "disturbance.D", 3);
+    if (d["time"]) {
+      const std::string t = word(d["time"], "disturbance.time");
+      if (t != "discrete" && t != "continuous") fail("disturbance.time", "expected discrete or continuous, got " + t);
+      s.continuous_disturbance = t == "continuous";
+    }
+    s.axis[0] = axis_disturbance(d["x"], "disturbance.x");
+    s.axis[1] = axis_disturbance(d["y"], "disturbance.y");
+  }
+  if (const YAML::Node p = root["plant"]) {
+    only_keys(p, "plant", {"omega_scale", "com_height"});
+    if (p["omega_scale"] && p["com_height"]) fail("plant", "give omega_scale or com_height, not both");
+    if (p["omega_scale"]) s.plant_omega_scale = positive(p["omega_scale"], "plant.omega_scale");
+    if (p["com_height"]) s.plant_omega_scale = std::sqrt(s.com_height / positive(p["com_height"], "plant.com_height"));
+  }
+  if (const YAML::Node t = root["tube"]) {
+    only_keys(t, "tube", {"omega_error"});
+    if (t["omega_error"]) {
+      const double e = number(t["omega_error"], "tube.omega_error");
+      if (!(e >= 0 && e < 1)) fail("tube.omega_error", "expected a relative error in [0, 1), got " + format_double(e));
+      s.tube_omega_error = e;
+    }
+  }
+  if (const YAML::Node m = root["simulation"]) {
+    only_keys(m, "simulation", {"dcm_limit", "fall_distance"});
+    if (m["dcm_limit"]) s.dcm_limit = positive(m["dcm_limit"], "simulation.dcm_limit");
+    if (m["fall_distance"]) s.fall_distance = positive(m["fall_distance"], "simulation.fall_distance");
+  }
+  return s;
+}
+
+GaitScenario load_gait_scenario(const std::filesystem::path& path, std::uintmax_t max_input_bytes) {
+  std::string text;
+  try {
+    text = read_file(path, max_input_bytes);
+  } catch (const InputFileError& e) {
+    throw ScenarioError(std::string("scenario file ") + e.what());
+  }
+  return parse_gait_scenario(text, path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path());
+}
+
+GaitExperiment build_gait_experiment(const GaitScenario& s, std::optional<bool> restriction) {
+  GaitExperiment g;
+  g.plan = sample_plan(s.plan, s.delta, s.horizon);
+  const double omega = s.omega();
+  const Eigen::Vector3d D = s.continuous_disturbance ? discretize_lip_disturbance(omega, s.delta, s.D) : s.D;
+  LqrTubeOptions o = s.lqr;
+  o.horizon = s.horizon;
+  if (restriction) o.restriction = *restriction;
+  for (int a = 0; a < 2; ++a) g.tube_disturbance[a] = AxisDisturbance{D, s.axis[a].lower, s.axis[a].upper};
+  if (s.tube_omega_error) {
+    // DESIGN §5: w = (omega*^2 - omega^2)(x_c - x_z) on xdot_c, bounded over the nominal gait.
+    g.omega_bound = omega_uncertainty_bound(g.plan, omega, *s.tube_omega_error);
+    const Eigen::Vector3d Dw = discretize_lip_disturbance(omega, s.delta, Eigen::Vector3d(0, 1, 0));
+    for (int a = 0; a < 2; ++a) g.tube_disturbance[a] = AxisDisturbance{Dw, -g.omega_bound->wbar_exact, g.omega_bound->wbar_exact};
+  }
+  g.x = std::make_unique<LqrTubeAxis>(g.plan, 0, omega, g.tube_disturbance[0], o);
+  g.y = std::make_unique<LqrTubeAxis>(g.plan, 1, omega, g.tube_disturbance[1], o);
+  g.plant.omega = omega * s.plant_omega_scale;
+  // The plant's disturbance input, discretised with the plant's own omega when continuous.
+  g.plant.D = s.continuous_disturbance ? discretize_lip_disturbance(g.plant.omega, s.delta, s.D) : s.D;
+  for (int a = 0; a < 2; ++a) {
+    g.plant.w_lower[a] = s.axis[a].lower;
+    g.plant.w_upper[a] = s.axis[a].upper;
+    g.plant.disturbance[a] = s.axis[a].generator;
+  }
+  g.plant.dcm_limit = s.dcm_limit > 0 ? s.dcm_limit : s.plan.sole.half_length;
+  g.plant.fall_distance = s.fall_distance;
+  return g;
+}
+
+}  // namespace tubempc
