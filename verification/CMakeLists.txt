@@ -54,6 +54,7 @@ target_compile_definitions(test_mpc PRIVATE TUBEMPC_SOURCE_DIR="${PROJECT_SOURCE
 tubempc_test(test_recursive_feasibility)
 tubempc_test(test_mpc_properties LIBS tubempc::exact)
 tubempc_test(test_io LIBS tubempc::io)
+target_compile_definitions(test_io PRIVATE TUBEMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 tubempc_test(test_gait_plans LIBS tubempc::io)
 tubempc_test(test_gait_tube LIBS tubempc::io tubempc::exact)
 target_compile_definitions(test_gait_tube PRIVATE TUBEMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

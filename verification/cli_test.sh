@@ -44,7 +44,8 @@ check "walk-qps rejects a negative delta" "[ $rc -ne 0 ] && [ ! -e $work/walk2 ]
 
 "$bin" reproduce -o "$work/paper" > /dev/null; rc=$?
 check "reproduce exits 0" "[ $rc -eq 0 ]"
-for f in report.md fig1_nominal.svg fig1_nominal.pdf fig2_restricted.svg fig3_restricted_output_bounds.pdf fig3_restricted_output_bounds.csv; do
+for f in report.md fig1_nominal.svg fig1_nominal.pdf fig2_restricted.svg fig3_restricted_output_bounds.pdf fig3_restricted_output_bounds.csv \
+         fig4_horizon_bounds.pdf fig5_gait_disturbance.svg fig5_plane.pdf fig5_tube.csv fig6_minus.pdf fig6_plus_tube.csv; do
   check "reproduce writes $f" "[ -s $work/paper/$f ]"
 done
 check "no temporary files left" "[ -z \"\$(ls -A $work/paper | grep '^\.')\" ]"
@@ -67,6 +68,21 @@ one_line_error() {  # args: description, expected key, command...
   check "$what: one line 'tubempc: error:' naming $key" "[ \$(wc -l < $work/err.txt) -eq 1 ] && grep -q '^tubempc: error: ' $work/err.txt && grep -qF -- '$key' $work/err.txt"
 }
 sc="$src/datasets/scenarios/section2_3.yaml"
+# --- Gait scenarios: run and sets on a real HRP-4 plan; errors name the key.
+gs="$src/datasets/scenarios/hrp4_forward_30cm.yaml"
+"$bin" run "$gs" -o "$work/gait" --dump-qp "$work/gait_qps" > "$work/gait.txt"; rc=$?
+check "gait run exits 0" "[ $rc -eq 0 ]"
+check "gait run writes trajectory.csv and summary.json" "[ -s $work/gait/trajectory.csv ] && grep -q '\"balanced\": true' $work/gait/summary.json"
+check "gait run dumps both axes' QPs" "[ -s $work/gait_qps/qp_x_0.json ] && [ -s $work/gait_qps/qp_y_100.json ]"
+"$bin" qp-solve "$work/gait_qps/qp_y_100.json" --solver exact > "$work/gait_exact.txt"
+check "a gait QP re-solves exactly" "grep -q 'status: OPTIMAL' $work/gait_exact.txt"
+"$bin" sets "$gs" --sample 200 > "$work/gait_sets.txt"; rc=$?
+check "gait sets prints the horizon" "[ $rc -eq 0 ] && [ \$(grep -c '^[0-9]' $work/gait_sets.txt) -eq 100 ] && grep -q '^# x: W' $work/gait_sets.txt"
+mkdir -p "$work/sc" && cp -r "$src/datasets/plans" "$work/plans"  # ../plans/... resolves from the scenario's folder
+sed 's/horizon: 100/horizon: 0/' "$gs" > "$work/sc/bad_gait.yaml"
+one_line_error "gait horizon 0" "sampling.horizon" "$bin" run "$work/sc/bad_gait.yaml" -o "$work/bg"
+check "no output for a bad gait scenario" "[ ! -e $work/bg ]"
+one_line_error "gait --sample beyond the plan" "--sample" "$bin" sets "$gs" --sample 99999
 one_line_error "--steps -1" "--steps" "$bin" run "$sc" -o "$work/s1" --steps -1
 one_line_error "--steps 0" "--steps" "$bin" run "$sc" -o "$work/s0" --steps 0
 one_line_error "--steps abc" "--steps" "$bin" run "$sc" -o "$work/sabc" --steps abc

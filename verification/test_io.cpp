@@ -270,3 +270,92 @@ TEST(Files, OutputDirectoryIsAllOrNothing) {
   EXPECT_THROW(OutputDirectory(""), InvalidValueError);
   fs::remove_all(root);
 }
+
+#include "tubempc/io/gait_scenario.hpp"
+
+namespace {
+const char* kGait = R"(
+kind: gait
+model: {com_height: 0.8, gravity: 9.81}
+sampling: {delta: 0.01, horizon: 100}
+plan: {standard: straight_10}
+lqr: {state_weight: 1, input_weight: 0.01, psi: 10}
+restriction: true
+disturbance:
+  D: [0, 0.01, 0]
+  time: discrete
+  x: {lower: -0.12, upper: 0.12, generator: constant, vertex: 1}
+  y: {lower: -0.12, upper: 0.12, generator: random, seed: 4}
+plant: {omega_scale: 1.0}
+)";
+
+std::string gait_error_of(const std::string& text) {
+  try {
+    parse_gait_scenario(text, TUBEMPC_SOURCE_DIR "/datasets/scenarios");
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(GaitScenario, ParsesAndBuilds) {
+  const GaitScenario s = parse_gait_scenario(kGait);
+  EXPECT_TRUE(is_gait_scenario_text(kGait));
+  EXPECT_FALSE(is_gait_scenario_text(kBase));
+  EXPECT_EQ(s.horizon, 100);
+  EXPECT_EQ(s.plan.name, "straight_10");
+  EXPECT_EQ(s.axis[1].generator.kind, DisturbanceKind::kRandom);
+  EXPECT_EQ(s.axis[1].generator.seed, 4u);
+  const GaitExperiment g = build_gait_experiment(s);
+  EXPECT_EQ(g.plan.samples, int(std::floor(s.plan.duration() / 0.01 + 1e-9)) + 1);
+  EXPECT_NEAR(g.plant.omega, std::sqrt(9.81 / 0.8), 1e-15);
+  // plant.com_height: omega* = sqrt(g / h*), i.e. omega_scale = sqrt(h / h*).
+  const GaitScenario h = parse_gait_scenario(replace(kGait, "plant: {omega_scale: 1.0}", "plant: {com_height: 0.9}"));
+  EXPECT_NEAR(h.omega() * h.plant_omega_scale, std::sqrt(9.81 / 0.9), 1e-14);
+  // Every committed gait scenario parses and builds (the plan file resolves from the scenario's folder).
+  for (const char* f : {"section3_lqr_tube.yaml", "section3_omega.yaml", "hrp4_forward_30cm.yaml"}) {
+    const GaitScenario c = load_gait_scenario(std::filesystem::path(TUBEMPC_SOURCE_DIR) / "datasets/scenarios" / f);
+    EXPECT_NO_THROW(build_gait_experiment(c)) << f;
+  }
+}
+
+TEST(GaitScenario, BadKeysAndValuesNameThePath) {
+  struct Bad {
+    std::string from, to, expect;
+  };
+  const std::vector<Bad> cases{
+      {"horizon: 100", "horizon: 0", "sampling.horizon"},
+      {"delta: 0.01", "delta: -0.01", "sampling.delta"},
+      {"delta: 0.01", "delta: nan", "sampling.delta"},
+      {"com_height: 0.8", "com_height: 0", "model.com_height"},
+      {"standard: straight_10", "standard: zigzag", "plan.standard"},
+      {"plan: {standard: straight_10}", "plan: {file: nothere.yaml}", "plan.file"},
+      {"plan: {standard: straight_10}", "plan: {generator: straight, steps: 4}", "plan.step_length"},
+      {"plan: {standard: straight_10}", "plan: {generator: hop, steps: 4}", "plan.generator"},
+      {"psi: 10", "psi: -1", "lqr.psi"},
+      {"D: [0, 0.01, 0]", "D: [0, 0.01]", "disturbance.D"},
+      {"time: discrete", "time: sometimes", "disturbance.time"},
+      {"lower: -0.12, upper: 0.12, generator: constant", "lower: 0.2, upper: 0.12, generator: constant", "disturbance.x"},
+      {"generator: constant", "generator: gusty", "disturbance.x.generator"},
+      {"vertex: 1", "vertex: 3", "disturbance.x.vertex"},
+      {"omega_scale: 1.0", "omega_scale: 0", "plant.omega_scale"},
+      {"kind: gait", "kind: gait\nsurprise: 1", "surprise"},
+      {"restriction: true", "restriction: maybe", "restriction"},
+  };
+  for (const Bad& b : cases) {
+    const std::string e = gait_error_of(replace(kGait, b.from, b.to));
+    EXPECT_NE(e.find(b.expect), std::string::npos) << b.to << " -> '" << e << "'";
+  }
+  // A plan file that is refused names the file's own error too.
+  const std::string e = gait_error_of(replace(kGait, "plan: {standard: straight_10}", "plan: {file: ../plans/lwc-hrp4/custom_forward.yaml}"));
+  EXPECT_NE(e.find("plan.file"), std::string::npos) << e;
+  // The restriction that empties is reported with the time and the prediction step.
+  try {
+    build_gait_experiment(parse_gait_scenario(
+        replace(kGait, "lower: -0.12, upper: 0.12, generator: constant", "lower: -1.5, upper: 1.5, generator: constant")));
+    FAIL() << "an empty restriction was accepted";
+  } catch (const DegenerateSetError& x) {
+    EXPECT_NE(std::string(x.what()).find("prediction step"), std::string::npos) << x.what();
+  }
+}
