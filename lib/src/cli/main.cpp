@@ -98,6 +98,8 @@ int cmd_gait_run(const cli::Command& c) {
     throw ResourceLimitError("the plan has " + std::to_string(g.plan.samples) + " samples, above the limit of " +
                              std::to_string(c.max_steps) + " (--max-steps)");
   }
+  if (s.plan.has_height_changes())
+    std::cout << "note: the plan's contacts change height (z); the constant-height LIP runs it in the plane\n";
   const GaitRunResult r = simulate_lqr_tube_gait(g.plan, *g.x, *g.y, g.plant);
   if (dump) {
     for (size_t k = 0; k < r.log.size(); ++k) {
