@@ -22,6 +22,7 @@ set(TUBEMPC_CORE_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/gait/support_polygon.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/gait/lip_reference.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/gait/lqr_tube_gait.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/gait/is_mpc_gait.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/mpc/is_mpc.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/mpc/restricted_mpc.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/io/files.cpp
@@ -63,15 +64,17 @@ target_link_libraries(tubempc_io PUBLIC tubempc_core PRIVATE yaml-cpp $<BUILD_IN
 file(READ ${PROJECT_SOURCE_DIR}/datasets/scenarios/section2_3.yaml SECTION23_YAML)
 file(READ ${PROJECT_SOURCE_DIR}/datasets/scenarios/section3_lqr_tube.yaml SECTION3_YAML)
 file(READ ${PROJECT_SOURCE_DIR}/datasets/scenarios/section3_omega.yaml SECTION3_OMEGA_YAML)
+file(READ ${PROJECT_SOURCE_DIR}/datasets/scenarios/section4_is_mpc.yaml SECTION4_YAML)
 configure_file(${PROJECT_SOURCE_DIR}/cmake/embed.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/tubempc/embedded_scenarios.hpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/datasets/scenarios/section2_3.yaml
-             ${PROJECT_SOURCE_DIR}/datasets/scenarios/section3_lqr_tube.yaml ${PROJECT_SOURCE_DIR}/datasets/scenarios/section3_omega.yaml)
+             ${PROJECT_SOURCE_DIR}/datasets/scenarios/section3_lqr_tube.yaml ${PROJECT_SOURCE_DIR}/datasets/scenarios/section3_omega.yaml
+             ${PROJECT_SOURCE_DIR}/datasets/scenarios/section4_is_mpc.yaml)
 
 add_library(tubempc_report src/report/reproduce.cpp)
 add_library(tubempc::report ALIAS tubempc_report)
 set_target_properties(tubempc_report PROPERTIES EXPORT_NAME report OUTPUT_NAME tubempc_report POSITION_INDEPENDENT_CODE ON)
 target_include_directories(tubempc_report PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(tubempc_report PUBLIC tubempc_io PRIVATE $<BUILD_INTERFACE:tubempc_warnings>)
+target_link_libraries(tubempc_report PUBLIC tubempc_io tubempc_exact PRIVATE $<BUILD_INTERFACE:tubempc_warnings>)
 
 if(TUBEMPC_BUILD_CLI)
   find_package(CLI11 REQUIRED)

@@ -12,6 +12,7 @@
 
 #include "command_line.hpp"
 #include "tubempc/common/errors.hpp"
+#include "tubempc/exact/certificates.hpp"
 #include "tubempc/exact/qp_oracle.hpp"
 #include "tubempc/gait/footstep_plan.hpp"
 #include "tubempc/io/files.hpp"
@@ -63,15 +64,30 @@ int cmd_gait_sets(const cli::Command& c) {
     g.emplace(build_gait_experiment(s, false));  // the bounds before the restriction
   }
   std::ostringstream os;
-  os << horizon_bounds_table(*g->x, *g->y, int(c.sample), s.delta).to_string();
+  if (g->lqr(0)) os << horizon_bounds_table(*g->lqr(0), *g->lqr(1), int(c.sample), s.delta).to_string();
+  else os << is_mpc_horizon_table(*g->is_mpc(0), *g->is_mpc(1), int(c.sample), s.delta).to_string();
   os << "# plan " << s.plan_source << ": " << s.plan.num_steps() << " steps, " << sp.samples << " samples of "
-     << format_double(s.delta) << " s, horizon " << s.horizon << "; omega = " << format_double(s.omega()) << "\n";
+     << format_double(s.delta) << " s, horizon " << s.horizon << "; omega = " << format_double(s.omega()) << "; formulation "
+     << s.formulation << "\n";
   for (int a = 0; a < 2; ++a) {
-    const LqrTubeAxis& ax = a == 0 ? *g->x : *g->y;
     os << "# " << (a == 0 ? "x" : "y") << ": W = [" << format_double(g->tube_disturbance[a].lower) << ", "
-       << format_double(g->tube_disturbance[a].upper) << "], tightening at N: upper " << format_double(ax.tightening_upper()(s.horizon))
-       << ", lower " << format_double(ax.tightening_lower()(s.horizon)) << ", rho(Phi) = " << format_double(ax.lqr().spectral_radius)
-       << "\n";
+       << format_double(g->tube_disturbance[a].upper) << "]";
+    if (const LqrTubeAxis* ax = g->lqr(a)) {
+      os << ", tightening at N: upper " << format_double(ax->tightening_upper()(s.horizon)) << ", lower "
+         << format_double(ax->tightening_lower()(s.horizon)) << ", rho(Phi) = " << format_double(ax->lqr().spectral_radius);
+    } else if (const auto& r = g->is_mpc(a)->qp().restriction()) {
+      os << ", open-loop tightening at n = 1: " << format_double(r->tight_upper(1) + r->tight_lower(1))
+         << " per side pair; h (the last step whose restricted box is non-empty, held beyond) at sample " << c.sample
+         << ": " << r->hold[size_t(c.sample)] << ", smallest over the plan: " << r->min_hold()
+         << ", first step empty in the narrowest box: " << r->first_empty_step;
+      const RestrictionHorizonReport cert =
+          certify_is_mpc_horizon(g->is_mpc(a)->qp(), g->tube_disturbance[a].D, g->tube_disturbance[a].lower,
+                                 g->tube_disturbance[a].upper);
+      os << "\n#   exact (CGAL): tightest box at sample " << cert.sample << " (width " << format_double(cert.width)
+         << "): Y_" << cert.h << " non-empty and Y_" << cert.h + 1 << " empty "
+         << (cert.certificate.holds() ? "PROVED" : "NOT proved") << ": " << cert.certificate.what;
+    }
+    os << "\n";
   }
   if (g->omega_bound) {
     const OmegaUncertaintyBound& b = *g->omega_bound;
@@ -100,11 +116,14 @@ int cmd_gait_run(const cli::Command& c) {
   }
   if (s.plan.has_height_changes())
     std::cout << "note: the plan's contacts change height (z); the constant-height LIP runs it in the plane\n";
-  const GaitRunResult r = simulate_lqr_tube_gait(g.plan, *g.x, *g.y, g.plant);
+  const GaitRunResult r = simulate_gait(g.plan, *g.x, *g.y, g.plant);
   if (dump) {
     for (size_t k = 0; k < r.log.size(); ++k) {
-      dump->write("qp_x_" + std::to_string(k) + ".json", qp_to_json(g.x->condensed_qp(int(k), r.log[k].x[0])));
-      dump->write("qp_y_" + std::to_string(k) + ".json", qp_to_json(g.y->condensed_qp(int(k), r.log[k].x[1])));
+      for (int a = 0; a < 2; ++a) {
+        const Eigen::Vector3d& x = r.log[k].x[a];
+        const QpProblem qp = g.lqr(a) ? g.lqr(a)->condensed_qp(int(k), x) : g.is_mpc(a)->qp().dense(x, Eigen::Index(k));
+        dump->write(std::string("qp_") + (a == 0 ? "x_" : "y_") + std::to_string(k) + ".json", qp_to_json(qp));
+      }
     }
   }
   out.write("trajectory.csv", r.to_csv().to_string());

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "rational.hpp"
+#include "tubempc/model/lti_system.hpp"
 #include "tubempc/common/checks.hpp"
 
 namespace tubempc {
@@ -308,6 +309,63 @@ Certificate certify_returned_rinf(const RinfApproximation& rinf, const Eigen::Ma
   }
   wm.finish(c);
   return c;
+}
+
+Certificate certify_restriction_horizon(const Eigen::MatrixXd& A, const Eigen::VectorXd& D, const Eigen::RowVectorXd& c,
+                                        double w_lower, double w_upper, double lower, double upper, int h) {
+  using namespace exact_detail;
+  if (A.rows() != A.cols() || D.size() != A.rows() || c.size() != A.rows()) {
+    throw DimensionError("certify_restriction_horizon: A " + std::to_string(A.rows()) + "x" + std::to_string(A.cols()) +
+                         ", D " + std::to_string(D.size()) + ", c " + std::to_string(c.size()));
+  }
+  if (h < 0) throw InvalidValueError("certify_restriction_horizon: h = " + std::to_string(h) + " must be >= 0");
+  const RationalMatrix Aq = to_rational(A);
+  RationalVector g = to_rational_vector(D);
+  const RationalVector cq = to_rational_vector(c.transpose());
+  const Rational wl(w_lower), wu(w_upper), lo(lower), up(upper);
+  // t(n) = h_{R_n}(c) + h_{R_n}(-c) = sum_{i<n} (max(c'g_i wl, c'g_i wu) + max(-c'g_i wl, -c'g_i wu)).
+  Rational t(0), t_h(0);
+  for (int n = 1; n <= h + 1; ++n) {
+    const Rational cg = dot(cq, g);
+    const Rational a = cg * wl, b = cg * wu;
+    t += (a > b ? a : b) + (-a > -b ? -a : -b);
+    if (n == h) t_h = t;
+    RationalVector next(g.size(), Rational(0));
+    for (size_t r = 0; r < g.size(); ++r)
+      for (size_t q = 0; q < g.size(); ++q) next[r] += Aq[r][q] * g[q];
+    g = next;
+  }
+  const Rational width = up - lo;
+  const Rational margin_h = width - t_h, margin_next = width - t;  // >= 0: non-empty
+  Certificate cert;
+  cert.checks = 2;
+  const bool nonempty_h = margin_h >= Rational(0), empty_next = margin_next < Rational(0);
+  cert.status = nonempty_h && empty_next ? Certificate::Status::kHolds : Certificate::Status::kFails;
+  cert.worst_margin = std::min(to_double(margin_h), -to_double(margin_next));
+  std::ostringstream os;
+  os << "restricted width at n = " << h << ": " << to_double(margin_h) << (nonempty_h ? " (>= 0, non-empty)" : " (< 0: EMPTY)")
+     << "; at n = " << h + 1 << ": " << to_double(margin_next) << (empty_next ? " (< 0, empty)" : " (>= 0: NOT empty)");
+  cert.what = os.str();
+  return cert;
+}
+
+RestrictionHorizonReport certify_is_mpc_horizon(const IsMpcQp& qp, const Eigen::Vector3d& D, double wlo, double whi) {
+  const ZmpSchedule& sch = qp.schedule();
+  const IsMpcOptions& o = qp.options();
+  RestrictionHorizonReport r;
+  Eigen::Index k = 0;
+  r.width = (sch.upper - sch.lower).minCoeff(&k);
+  r.sample = k;
+  const IsMpcRestriction rest =
+      qp.restriction() ? *qp.restriction() : is_mpc_restriction(o.omega, o.delta, o.horizon, D, wlo, whi, sch);
+  r.h = 0;
+  for (int n = 1; n <= o.horizon; ++n) {
+    if (rest.tight_upper(n) + rest.tight_lower(n) > r.width) break;
+    r.h = n;
+  }
+  const LtiSystem lip = lip_discrete_closed_form(o.omega, o.delta, Eigen::MatrixXd(D));
+  r.certificate = certify_restriction_horizon(lip.A(), D, Eigen::RowVector3d(0, 0, 1), wlo, whi, sch.lower(k), sch.upper(k), r.h);
+  return r;
 }
 
 }  // namespace tubempc

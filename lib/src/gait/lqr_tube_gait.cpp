@@ -253,10 +253,10 @@ CsvTable GaitRunResult::to_csv() const {
   return t;
 }
 
-GaitRunResult simulate_lqr_tube_gait(const SampledPlan& plan, LqrTubeAxis& ax, LqrTubeAxis& ay, const GaitPlant& plant) {
+GaitRunResult simulate_gait(const SampledPlan& plan, GaitAxisController& ax, GaitAxisController& ay, const GaitPlant& plant) {
   if (!(plant.omega > 0)) throw InvalidValueError("GaitPlant: omega = " + std::to_string(plant.omega) + " must be positive");
   const auto t0 = Clock::now();
-  LqrTubeAxis* axes[2] = {&ax, &ay};
+  GaitAxisController* axes[2] = {&ax, &ay};
   const LtiSystem P = lip_discrete_closed_form(plant.omega, plan.dt, Eigen::MatrixXd(plant.D));
   const Eigen::Matrix3d A = P.A();
   const Eigen::Vector3d B = P.B();
@@ -274,7 +274,7 @@ GaitRunResult simulate_lqr_tube_gait(const SampledPlan& plan, LqrTubeAxis& ax, L
     GaitStepLog& L = out.log[size_t(k)];
     L.t = k * plan.dt;
     for (int a = 0; a < 2; ++a) {
-      LqrTubeAxis& ctl = *axes[a];
+      GaitAxisController& ctl = *axes[a];
       L.x[a] = x[a];
       L.x_ref[a] = ctl.reference_states().row(k).transpose();
       L.box_lower[a] = plan.box_lower(k, a);

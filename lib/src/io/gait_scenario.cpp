@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "tubempc/common/errors.hpp"
@@ -21,8 +22,34 @@ double positive(const YAML::Node& n, const std::string& path) {
   return v;
 }
 
-PlanePlan plan_from(const YAML::Node& n, const std::filesystem::path& base, std::string* source) {
-  if (!n || !n.IsMap()) fail("plan", "expected a mapping with file, standard or generator");
+PlanePlan plan_source(const YAML::Node& n, const std::filesystem::path& base, std::string* source);
+
+// The plan, with an optional `sole` override (a different foot on the same footsteps).
+PlanePlan plan_from(const YAML::Node& n0, const std::filesystem::path& base, std::string* source) {
+  if (!n0 || !n0.IsMap()) fail("plan", "expected a mapping with file, standard or generator");
+  YAML::Node n = YAML::Clone(n0);
+  std::optional<Sole> sole;
+  if (n["sole"]) {
+    const YAML::Node so = n["sole"];
+    only_keys(so, "plan.sole", {"half_length", "half_width"});
+    if (!so["half_length"] || !so["half_width"]) fail("plan.sole", "needs half_length and half_width");
+    sole = Sole{positive(so["half_length"], "plan.sole.half_length"), positive(so["half_width"], "plan.sole.half_width")};
+    n.remove("sole");
+  }
+  PlanePlan p = plan_source(n, base, source);
+  if (sole) {
+    p.sole = *sole;
+    *source += " with sole " + format_double(2 * sole->half_length) + " x " + format_double(2 * sole->half_width) + " m";
+    try {
+      validate_plan(p);
+    } catch (const ScenarioError& e) {
+      fail("plan.sole", e.what());
+    }
+  }
+  return p;
+}
+
+PlanePlan plan_source(const YAML::Node& n, const std::filesystem::path& base, std::string* source) {
   if (n["file"]) {
     only_keys(n, "plan", {"file"});
     if (!n["file"].IsScalar()) fail("plan.file", "expected a path");
@@ -110,8 +137,8 @@ bool is_gait_scenario_text(const std::string& text) {
 GaitScenario parse_gait_scenario(const std::string& text, const std::filesystem::path& base) {
   const YAML::Node root = load_one_document(text, "gait scenario");
   if (!root || !root.IsMap()) throw ScenarioError("gait scenario: expected a mapping at the top level");
-  only_keys(root, "", {"name", "kind", "model", "sampling", "plan", "formulation", "lqr", "restriction", "disturbance",
-                       "plant", "tube", "simulation"});
+  only_keys(root, "", {"name", "kind", "model", "sampling", "plan", "formulation", "lqr", "is_mpc", "restriction",
+                       "disturbance", "plant", "tube", "simulation"});
   if (!root["kind"] || word(root["kind"], "kind") != "gait") fail("kind", "expected 'gait'");
   GaitScenario s;
   if (root["name"]) {
@@ -133,7 +160,24 @@ GaitScenario parse_gait_scenario(const std::string& text, const std::filesystem:
   }
   if (root["formulation"]) {
     s.formulation = word(root["formulation"], "formulation");
-    if (s.formulation != "lqr-tube") fail("formulation", "'" + s.formulation + "' is not supported (lqr-tube)");
+    if (s.formulation != "lqr-tube" && s.formulation != "is-mpc")
+      fail("formulation", "'" + s.formulation + "' is not one of lqr-tube, is-mpc");
+  }
+  if (const YAML::Node m = root["is_mpc"]) {
+    only_keys(m, "is_mpc", {"input_weight", "zmp_tracking_weight", "tail"});
+    if (m["input_weight"]) s.is_mpc.input_weight = positive(m["input_weight"], "is_mpc.input_weight");
+    if (m["zmp_tracking_weight"]) {
+      s.is_mpc.zmp_tracking_weight = number(m["zmp_tracking_weight"], "is_mpc.zmp_tracking_weight");
+      if (!(s.is_mpc.zmp_tracking_weight >= 0) || !std::isfinite(s.is_mpc.zmp_tracking_weight))
+        fail("is_mpc.zmp_tracking_weight", "expected a finite number >= 0");
+    }
+    if (m["tail"]) {
+      const std::string t = word(m["tail"], "is_mpc.tail");
+      if (t == "anticipative") s.is_mpc.tail = IsMpcTail::kAnticipative;
+      else if (t == "periodic") s.is_mpc.tail = IsMpcTail::kPeriodic;
+      else if (t == "truncated") s.is_mpc.tail = IsMpcTail::kTruncated;
+      else fail("is_mpc.tail", "expected anticipative, periodic or truncated, got " + t);
+    }
   }
   if (const YAML::Node m = root["lqr"]) {
     only_keys(m, "lqr", {"state_weight", "input_weight", "psi"});
@@ -143,6 +187,10 @@ GaitScenario parse_gait_scenario(const std::string& text, const std::filesystem:
   }
   if (root["restriction"]) s.lqr.restriction = boolean(root["restriction"], "restriction");
   s.lqr.horizon = s.horizon;
+  s.is_mpc.restriction = s.lqr.restriction;
+  s.is_mpc.horizon = s.horizon;
+  if (s.formulation == "is-mpc" && root["lqr"]) fail("lqr", "the is-mpc formulation has no LQR pre-stabiliser (use is_mpc:)");
+  if (s.formulation == "is-mpc" && root["tube"]) fail("tube", "omega_error is built for the lqr-tube formulation only");
   if (const YAML::Node d = root["disturbance"]) {
     only_keys(d, "disturbance", {"D", "time", "x", "y"});
     if (d["D"]) s.D = vec(d["D"], "disturbance.D", 3);
@@ -201,8 +249,16 @@ GaitExperiment build_gait_experiment(const GaitScenario& s, std::optional<bool> 
     const Eigen::Vector3d Dw = discretize_lip_disturbance(omega, s.delta, Eigen::Vector3d(0, 1, 0));
     for (int a = 0; a < 2; ++a) g.tube_disturbance[a] = AxisDisturbance{Dw, -g.omega_bound->wbar_exact, g.omega_bound->wbar_exact};
   }
-  g.x = std::make_unique<LqrTubeAxis>(g.plan, 0, omega, g.tube_disturbance[0], o);
-  g.y = std::make_unique<LqrTubeAxis>(g.plan, 1, omega, g.tube_disturbance[1], o);
+  if (s.formulation == "is-mpc") {
+    IsMpcGaitOptions io = s.is_mpc;
+    io.horizon = s.horizon;
+    if (restriction) io.restriction = *restriction;
+    g.x = std::make_unique<IsMpcAxis>(g.plan, 0, omega, g.tube_disturbance[0], io);
+    g.y = std::make_unique<IsMpcAxis>(g.plan, 1, omega, g.tube_disturbance[1], io);
+  } else {
+    g.x = std::make_unique<LqrTubeAxis>(g.plan, 0, omega, g.tube_disturbance[0], o);
+    g.y = std::make_unique<LqrTubeAxis>(g.plan, 1, omega, g.tube_disturbance[1], o);
+  }
   g.plant.omega = omega * s.plant_omega_scale;
   // The plant's disturbance input, discretised with the plant's own omega when continuous.
   g.plant.D = s.continuous_disturbance ? discretize_lip_disturbance(g.plant.omega, s.delta, s.D) : s.D;

@@ -27,7 +27,82 @@ bool IsMpcOptions::IsValid(std::string* why) const {
   return true;
 }
 
-IsMpcQp::IsMpcQp(IsMpcOptions options, ZmpSchedule schedule) : options_(options), schedule_(std::move(schedule)) {
+int IsMpcRestriction::min_hold() const {
+  int h = int(tight_upper.size()) - 1;
+  for (int v : hold) h = std::min(h, v);
+  return h;
+}
+
+IsMpcRestriction is_mpc_restriction(double omega, double delta, int N, const Eigen::Vector3d& D, double wlo, double whi,
+                                    const ZmpSchedule& schedule) {
+  if (!(wlo <= whi) || !std::isfinite(wlo) || !std::isfinite(whi)) {
+    std::ostringstream os;
+    os << "is_mpc_restriction: W = [" << wlo << ", " << whi << "] is not an interval";
+    throw InvalidValueError(os.str());
+  }
+  if (N < 1 || schedule.size() == 0) throw InvalidValueError("is_mpc_restriction: horizon >= 1 and a schedule are needed");
+  const LtiSystem lip = lip_discrete_closed_form(omega, delta, Eigen::MatrixXd(D));
+  IsMpcRestriction r;
+  r.tight_upper = Eigen::VectorXd::Zero(N + 1);
+  r.tight_lower = Eigen::VectorXd::Zero(N + 1);
+  // h_{R_n}(+-C') = sum_{i<n} max_{w in W} +-C A^i D w, by the recursion g_i = A^i D.
+  Eigen::Vector3d g = D;
+  for (int n = 1; n <= N; ++n) {
+    const double cz = g(2);
+    r.tight_upper(n) = r.tight_upper(n - 1) + std::max(cz * wlo, cz * whi);
+    r.tight_lower(n) = r.tight_lower(n - 1) + std::max(-cz * wlo, -cz * whi);
+    g = lip.A() * g;
+  }
+  const Eigen::VectorXd width = schedule.upper - schedule.lower;
+  const double narrowest = width.minCoeff();
+  for (int n = 1; n <= N && r.first_empty_step < 0; ++n)
+    if (r.tight_upper(n) + r.tight_lower(n) > narrowest) r.first_empty_step = n;
+  const Eigen::Index K = schedule.size();
+  r.hold.assign(size_t(K), 0);
+  auto w_at = [&](Eigen::Index s) { return width(std::min(s, K - 1)); };
+  // The largest h with width(k + n) >= t(min(n, h)) for n = 1..N: the steps n <= h check their
+  // own t(n) (a prefix condition), the later ones t(h) against their narrowest box (a suffix
+  // minimum), O(N) per sample.
+  std::vector<double> suffix(size_t(N) + 2);
+  for (Eigen::Index k = 0; k < K; ++k) {
+    suffix[size_t(N) + 1] = std::numeric_limits<double>::infinity();
+    for (int n = N; n >= 1; --n) suffix[size_t(n)] = std::min(suffix[size_t(n) + 1], w_at(k + n));
+    int best = 0;
+    for (int h = 1; h <= N; ++h) {
+      const double t = r.tight_upper(h) + r.tight_lower(h);
+      if (w_at(k + h) < t) break;                      // the prefix fails from here on
+      if (t <= suffix[size_t(h) + 1]) best = h;        // the held restriction fits every later box
+    }
+    r.hold[size_t(k)] = best;
+  }
+  return r;
+}
+
+double IsMpcQp::lower_bound(Eigen::Index k, int n) const {
+  double b = bound_at(schedule_.lower, k + n);
+  if (restriction_) {
+    const int h = restriction_->hold[size_t(std::min<Eigen::Index>(k, Eigen::Index(restriction_->hold.size()) - 1))];
+    b += restriction_->tight_lower(std::min(n, h));
+  }
+  return b;
+}
+
+double IsMpcQp::upper_bound(Eigen::Index k, int n) const {
+  double b = bound_at(schedule_.upper, k + n);
+  if (restriction_) {
+    const int h = restriction_->hold[size_t(std::min<Eigen::Index>(k, Eigen::Index(restriction_->hold.size()) - 1))];
+    b -= restriction_->tight_upper(std::min(n, h));
+  }
+  return b;
+}
+
+IsMpcQp::IsMpcQp(IsMpcOptions options, ZmpSchedule schedule, std::optional<IsMpcRestriction> restriction)
+    : options_(options), schedule_(std::move(schedule)), restriction_(std::move(restriction)) {
+  if (restriction_ && (restriction_->tight_upper.size() != options.horizon + 1 || restriction_->hold.empty())) {
+    throw InvalidValueError("IsMpcQp: the restriction was computed for horizon " +
+                            std::to_string(restriction_->tight_upper.size() - 1) + ", the QP has " +
+                            std::to_string(options.horizon));
+  }
   std::string why;
   if (!options_.IsValid(&why)) throw InvalidValueError("IsMpcOptions: " + why);
   if (schedule_.size() == 0) throw InvalidValueError("IsMpcQp: the ZMP schedule is empty");
@@ -91,8 +166,8 @@ void IsMpcQp::fill_dense_vectors(const Eigen::Vector3d& x, Eigen::Index k, QpPro
     qp->f(i) = 2.0 * beta * d * suffix;
   }
   for (int i = 0; i < N; ++i) {
-    qp->l(i) = bound_at(schedule_.lower, k + i + 1) - xz;
-    qp->u(i) = bound_at(schedule_.upper, k + i + 1) - xz;
+    qp->l(i) = lower_bound(k, i + 1) - xz;
+    qp->u(i) = upper_bound(k, i + 1) - xz;
   }
 }
 
@@ -117,8 +192,8 @@ void IsMpcQp::fill_zmp_form(const Eigen::Vector3d& x, Eigen::Index k, Tridiagona
     qp->diagonal(i) = 2.0 * c * (i + 1 < N ? 2.0 : 1.0) + 2.0 * beta;
     if (i + 1 < N) qp->off_diagonal(i) = -2.0 * c;
     qp->f(i) = -2.0 * beta * bound_at(schedule_.reference, k + i + 1);
-    qp->lower(i) = bound_at(schedule_.lower, k + i + 1);
-    qp->upper(i) = bound_at(schedule_.upper, k + i + 1);
+    qp->lower(i) = lower_bound(k, i + 1);
+    qp->upper(i) = upper_bound(k, i + 1);
     // sum_i lambda^i (z_{i+1} - z_i): coefficient of z_j is lambda^{j-1} - lambda^j (j < N).
     qp->equality_row(i) = tail_weights_(i) - (i + 1 < N ? tail_weights_(i + 1) : 0.0);
   }

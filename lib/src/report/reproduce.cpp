@@ -6,6 +6,7 @@
 
 #include "tubempc/common/errors.hpp"
 #include "tubempc/embedded_scenarios.hpp"
+#include "tubempc/exact/certificates.hpp"
 #include "tubempc/io/files.hpp"
 #include "tubempc/io/gait_scenario.hpp"
 #include "tubempc/io/process.hpp"
@@ -203,7 +204,7 @@ GaitSummary gait_run(const GaitScenario& s, bool restriction, double wbar, doubl
   }
   t.plant_omega_scale = omega_scale;
   GaitExperiment g = build_gait_experiment(t, restriction);
-  return simulate_lqr_tube_gait(g.plan, *g.x, *g.y, g.plant).summary;
+  return simulate_gait(g.plan, *g.x, *g.y, g.plant).summary;
 }
 
 // The largest wbar in [0, hi] for which `ok` holds, by bisection (14 halvings), then checked on
@@ -269,7 +270,7 @@ void section3(ReportBuilder& rb) {
   // Figure 4: the horizon at t = 1 s (single support), before and after the restriction.
   GaitExperiment tube = build_gait_experiment(s, true);
   const int k4 = int(std::lround(1.0 / s.delta));
-  rb.write("fig4_horizon_bounds.csv", horizon_bounds_table(*tube.x, *tube.y, k4, s.delta).to_string());
+  rb.write("fig4_horizon_bounds.csv", horizon_bounds_table(*tube.lqr(0), *tube.lqr(1), k4, s.delta).to_string());
   {
     std::ostringstream gp;
     gp << "set multiplot layout 2,1 title 'Figure 4: ZMP bounds along the horizon at t = 1 s, before (band) and after the "
@@ -286,13 +287,13 @@ void section3(ReportBuilder& rb) {
     rb.plot("fig4_horizon_bounds", gp.str());
   }
   md += "Figure 4: the ZMP bounds along the horizon at t = 1 s. The tightening h_{R_N}(C') after N = " +
-        std::to_string(s.horizon) + " steps is " + fmt(tube.x->tightening_upper()(s.horizon), 5) +
-        " m on each side (rho(Phi) = " + fmt(tube.x->lqr().spectral_radius, 5) + ").\n\n![Figure 4](fig4_horizon_bounds.svg)\n\n";
+        std::to_string(s.horizon) + " steps is " + fmt(tube.lqr(0)->tightening_upper()(s.horizon), 5) +
+        " m on each side (rho(Phi) = " + fmt(tube.lqr(0)->lqr().spectral_radius, 5) + ").\n\n![Figure 4](fig4_horizon_bounds.svg)\n\n";
 
   // Figure 5: nominal vs tube under the constant eq.-19 push.
   GaitExperiment nominal = build_gait_experiment(s, false);
-  const GaitRunResult rn = simulate_lqr_tube_gait(nominal.plan, *nominal.x, *nominal.y, nominal.plant);
-  const GaitRunResult rt = simulate_lqr_tube_gait(tube.plan, *tube.x, *tube.y, tube.plant);
+  const GaitRunResult rn = simulate_gait(nominal.plan, *nominal.x, *nominal.y, nominal.plant);
+  const GaitRunResult rt = simulate_gait(tube.plan, *tube.x, *tube.y, tube.plant);
   rb.write("fig5_nominal.csv", rn.to_csv().to_string());
   rb.write("fig5_tube.csv", rt.to_csv().to_string());
   rb.plot("fig5_gait_disturbance",
@@ -373,7 +374,7 @@ void section3(ReportBuilder& rb) {
         " to first order (the paper's 4.6 % does not follow from its eq. 20). Over the nominal gait max |x_c - x_z| = " +
         fmt(b.max_com_zmp_distance, 4) + " m, so the equivalent disturbance on xdot_c (D = [0; 1; 0], continuous) is "
         "bounded by wbar = " + fmt(b.wbar_exact, 4) + " m/s^2 (first order " + fmt(b.wbar_first_order, 4) +
-        "); the tube built from it tightens the ZMP box by " + fmt(tube_o.x->tightening_upper()(so.horizon), 4) +
+        "); the tube built from it tightens the ZMP box by " + fmt(tube_o.lqr(0)->tightening_upper()(so.horizon), 4) +
         " m per side at n = N.\n\n| run | samples | ZMP outside | min margin [m] | max DCM error [m] | infeasible | balanced | "
         "QP median [us] |\n|---|---|---|---|---|---|---|---|\n";
   const char* names[2] = {"fig6_minus", "fig6_plus"};
@@ -383,7 +384,7 @@ void section3(ReportBuilder& rb) {
       GaitScenario t = so;
       t.plant_omega_scale = scale;
       GaitExperiment g = build_gait_experiment(t, restricted == 1);
-      const GaitRunResult r = simulate_lqr_tube_gait(g.plan, *g.x, *g.y, g.plant);
+      const GaitRunResult r = simulate_gait(g.plan, *g.x, *g.y, g.plant);
       rb.write(std::string(names[sign]) + (restricted ? "_tube.csv" : "_nominal.csv"), r.to_csv().to_string());
       md += summary_row(std::string(restricted ? "tube" : "nominal") + ", omega* = " + fmt(scale) + " omega", r.summary);
     }
@@ -395,12 +396,117 @@ void section3(ReportBuilder& rb) {
   md += "\n![Figure 6, 0.9 omega](fig6_minus.svg)\n\n![Figure 6, 1.1 omega](fig6_plus.svg)\n\n";
 }
 
+void section4(ReportBuilder& rb) {
+  const GaitScenario s = parse_gait_scenario(embedded::kSection4Scenario);
+  std::string& md = rb.markdown;
+  const double wbar = s.axis[1].upper;
+  GaitExperiment restricted = build_gait_experiment(s, true);
+  GaitExperiment nominal = build_gait_experiment(s, false);
+  const IsMpcAxis& ry = *restricted.is_mpc(1);
+  const IsMpcRestriction& rest = *ry.qp().restriction();
+  md += "## Section 4: IS-MPC restricted by the open-loop reachable sets, with the hold rule\n\n"
+        "Scenario `datasets/scenarios/section4_is_mpc.yaml` (embedded): plan `" + s.plan_source + "`, h = " +
+        fmt(s.com_height) + " m, delta = " + fmt(s.delta) + " s, N = " + std::to_string(s.horizon) + ", Psi = " +
+        fmt(s.is_mpc.input_weight) + ", beta = " + fmt(s.is_mpc.zmp_tracking_weight) +
+        ", anticipative tail; D = [0; 1; 1] in continuous time (eq. 18), |w| <= " + fmt(wbar) +
+        ". R_n = (+)_{i<n} A^i D W with the open-loop A. Hold rule: per sample k, h(k) is the largest h such that every "
+        "step n of the horizon keeps a non-empty box Y(k+n) (-) C R_{min(n,h)}; the steps beyond h keep the restriction of "
+        "step h (applied to their own box, which moves with the footsteps). The plant starts on the nominal reference.\n\n";
+  // h in closed form and checked exactly.
+  const double a_y = 0.5 * (s.plan.sole.half_width * 2);
+  md += "The ZMP row of the open-loop A is [0 0 1] and the z-entry of D_d = int e^{A tau} dtau [0;1;1] is delta, so "
+        "h_{R_n}(C') = n delta wbar: a box of half-width a keeps non-empty restricted sets exactly for n <= floor(a / "
+        "(delta wbar)). Here: lateral a = " + fmt(a_y) + " m gives h = " + std::to_string(rest.min_hold()) +
+        " (closed form " + std::to_string(int(std::floor(a_y / (s.delta * wbar) + 1e-9))) + "), sagittal a = " +
+        fmt(s.plan.sole.half_length) + " m gives h = " + std::to_string(restricted.is_mpc(0)->qp().restriction()->min_hold()) +
+        ". The paper's 30 therefore needs a = 0.04 m at delta = 0.01 (any h_CoM), or, with HRP-4's a = 0.065 m, delta in (" +
+        fmt(0.065 / (31 * wbar), 4) + ", " + fmt(0.065 / (30 * wbar), 4) + "] s.\n\n";
+  for (int axis = 0; axis < 2; ++axis) {
+    const RestrictionHorizonReport c = certify_is_mpc_horizon(restricted.is_mpc(axis)->qp(), restricted.tube_disturbance[axis].D,
+                                                              -wbar, wbar);
+    md += std::string("- exact (CGAL) on the ") + (axis ? "lateral" : "sagittal") + " axis, tightest box (sample " +
+          std::to_string(c.sample) + ", width " + fmt(c.width, 4) + " m): Y_" + std::to_string(c.h) + " non-empty, Y_" +
+          std::to_string(c.h + 1) + " empty: **" + (c.certificate.holds() ? "proved" : "NOT proved") + "** (" +
+          c.certificate.what + ")\n";
+  }
+  md += "\n";
+  // Figure 7: the restricted sets along the horizon at t = 1 s, with the hold.
+  const int k7 = int(std::lround(1.0 / s.delta));
+  rb.write("fig7_restricted_sets.csv", is_mpc_horizon_table(*restricted.is_mpc(0), ry, k7, s.delta).to_string());
+  {
+    std::ostringstream gp;
+    gp << "set multiplot layout 2,1 title 'Figure 7: IS-MPC ZMP bounds along the horizon at t = 1 s, restricted by C R_{n} "
+          "and held beyond h'\nset xlabel 'predicted time t + n delta [s]'\n";
+    for (int axis = 0; axis < 2; ++axis) {
+      const int c = axis ? 7 : 3;
+      const int h = (axis ? ry : *restricted.is_mpc(0)).qp().restriction()->hold[size_t(k7)];
+      gp << "set ylabel 'ZMP " << (axis ? "y" : "x") << " [m]'\nset arrow 1 from " << (k7 + h) * s.delta
+         << ", graph 0 to " << (k7 + h) * s.delta << ", graph 1 nohead dt 3 lc rgb 'gray'\nset label 1 'h = " << h
+         << "' at " << (k7 + h) * s.delta << ", graph 0.92 offset 0.5,0\n"
+         << "plot 'fig7_restricted_sets.csv' skip 1 using 2:" << c << ":" << c + 1
+         << " with filledcurves lc rgb '#d8e8d8' title 'box', \\\n     '' skip 1 using 2:" << c + 2
+         << " with lines lw 2 lc rgb '#d62728' title 'restricted lower', \\\n     '' skip 1 using 2:" << c + 3
+         << " with lines lw 2 lc rgb '#1f77b4' title 'restricted upper'\nunset arrow 1\nunset label 1\n";
+    }
+    gp << "unset multiplot\n";
+    rb.plot("fig7_restricted_sets", gp.str());
+  }
+  md += "![Figure 7](fig7_restricted_sets.svg)\n\n";
+  // Figure 8: nominal vs restricted IS-MPC under the constant push.
+  const GaitRunResult rn = simulate_gait(nominal.plan, *nominal.x, *nominal.y, nominal.plant);
+  const GaitRunResult rr = simulate_gait(restricted.plan, *restricted.x, *restricted.y, restricted.plant);
+  rb.write("fig8_nominal.csv", rn.to_csv().to_string());
+  rb.write("fig8_restricted.csv", rr.to_csv().to_string());
+  rb.plot("fig8_is_mpc_disturbance",
+          gait_plots("Figure 8: nominal and restricted IS-MPC under the eq. 18 push (|w| = 0.133, constant)",
+                     "fig8_nominal.csv", "fig8_restricted.csv", "nominal", "restricted"));
+  md += "| run | samples | ZMP outside the true polygon | min polygon margin [m] | max DCM error [m] | infeasible QPs | "
+        "balanced | QP median [us] |\n|---|---|---|---|---|---|---|---|\n";
+  md += summary_row("nominal IS-MPC, eq. 18 push 0.133", rn.summary);
+  md += summary_row("restricted IS-MPC (hold), eq. 18 push 0.133", rr.summary);
+  md += "\n![Figure 8](fig8_is_mpc_disturbance.svg)\n\n";
+  // Every generator, and the hold rule down to h = 1 (lateral half-width (h + 1/2) delta wbar).
+  md += "Every generator (both axes), and the lateral box shrunk until h = 1 (a = (h + 1/2) delta wbar; sagittal "
+        "unchanged). Cells: yes = the whole plan with the ZMP inside the true polygon at every sample, no infeasible QP "
+        "and the DCM within the sole's half-length (DESIGN §7); the infeasible QPs in brackets:\n\n| lateral h | a [m] |";
+  const std::vector<std::pair<DisturbanceKind, int>> gens = {{DisturbanceKind::kConstantVertex, 1},
+                                                             {DisturbanceKind::kConstantVertex, 0},
+                                                             {DisturbanceKind::kAlternatingVertices, 0},
+                                                             {DisturbanceKind::kRandom, 0},
+                                                             {DisturbanceKind::kAdversarial, 0}};
+  for (const auto& [kind, v] : gens) md += std::string(" ") + to_string(kind) + (kind == DisturbanceKind::kConstantVertex ? (v ? " +" : " -") : "") + " |";
+  md += "\n|---|---|---|---|---|---|---|\n";
+  CsvTable hold_table;
+  hold_table.header = {"h", "half_width", "generator", "vertex", "balanced", "infeasible", "min_polygon_margin", "max_dcm_error"};
+  for (int h : {30, 10, 4, 2, 1}) {
+    GaitScenario t = s;
+    t.plan.sole.half_width = (h + 0.5) * s.delta * wbar;
+    md += "| " + std::to_string(h) + " | " + fmt(t.plan.sole.half_width, 4) + " |";
+    for (const auto& [kind, v] : gens) {
+      for (auto& a : t.axis) {
+        a.generator.kind = kind;
+        a.generator.vertex = v;
+      }
+      GaitExperiment g = build_gait_experiment(t, true);
+      const GaitSummary m = simulate_gait(g.plan, *g.x, *g.y, g.plant).summary;
+      const int inf = m.infeasible_steps[0] + m.infeasible_steps[1];
+      md += std::string(" ") + (m.balanced && inf == 0 ? "yes" : "**no**") + " (" + std::to_string(inf) + ") |";
+      hold_table.rows.push_back({double(h), t.plan.sole.half_width, double(int(kind)), double(v), double(m.balanced), double(inf),
+                                 m.min_polygon_margin, m.max_dcm_error});
+    }
+    md += "\n";
+  }
+  rb.write("section4_hold_rule.csv", hold_table.to_string());
+  md += "\n(`section4_hold_rule.csv`: generator 1 constant, 2 alternating, 3 random, 4 adversarial.)\n\n";
+}
+
 }  // namespace
 
 const std::vector<ReproductionSection>& reproduction_sections() {
   static const std::vector<ReproductionSection> sections{
       {"section2", "Systems with persistent disturbances: restricted constraints", section2},
       {"section3", "Humanoid gait: the LQR-pre-stabilised tube", section3},
+      {"section4", "IS-MPC with the boundedness constraint, restricted, with the hold rule", section4},
   };
   return sections;
 }

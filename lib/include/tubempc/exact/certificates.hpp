@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <string>
 
+#include "tubempc/mpc/is_mpc.hpp"
 #include "tubempc/sets/reachable_sets.hpp"
 #include "tubempc/sets/sets.hpp"
 
@@ -53,6 +54,26 @@ Certificate certify_rinf_condition(const RinfApproximation& rinf, const Eigen::M
 // has only the p (+ n) columns of W_D'. Independent of the stored alpha: a wrong set fails.
 Certificate certify_returned_rinf(const RinfApproximation& rinf, const Eigen::MatrixXd& Phi, const Eigen::MatrixXd& D,
                                   const Box& W);
+
+// The restriction horizon of IS-MPC (paper Sec. 4): with R_n = (+)_{i<n} A^i D W (open loop,
+// W = [w_lower, w_upper]) and an output row c, the restricted interval
+// [lower + h_{R_n}(-c), upper - h_{R_n}(c)] is non-empty for n = h and empty for n = h + 1,
+// proved exactly for the matrices and numbers as stored (every double converted exactly,
+// A^i D in exact rationals). Holds iff both statements hold; `what` gives both exact widths.
+Certificate certify_restriction_horizon(const Eigen::MatrixXd& A, const Eigen::VectorXd& D, const Eigen::RowVectorXd& c,
+                                        double w_lower, double w_upper, double lower, double upper, int h);
+
+// For a restricted IS-MPC QP: the plan's tightest support phase (the sample with the narrowest
+// ZMP box), h there (the last n <= N whose restricted box is non-empty, in floating point) and
+// the exact certificate that Y_h is non-empty and Y_{h+1} empty for that box.
+struct RestrictionHorizonReport {
+  Eigen::Index sample = -1;
+  double width = 0.0;
+  int h = -1;
+  Certificate certificate;
+};
+RestrictionHorizonReport certify_is_mpc_horizon(const IsMpcQp& qp, const Eigen::Vector3d& D_discrete, double w_lower,
+                                                double w_upper);
 
 // Vertices (columns) of a bounded H-polytope in 1-3 dimensions: candidate points from every
 // choice of `dim` active facets, then CGAL's convex hull keeps the extreme ones (counter-

@@ -69,8 +69,18 @@ struct AxisStepResult {
   bool used_previous_plan = false;  // the QP was not OPTIMAL: the rule of step() applied
 };
 
+// What the two-axis gait loop needs of a per-axis controller (the LQR tube, the IS-MPC).
+class GaitAxisController {
+ public:
+  virtual ~GaitAxisController() = default;
+  virtual const AxisStepResult& step(int k, const Eigen::Vector3d& x) = 0;
+  // The nominal trajectory (padded samples x 3) that the DCM check compares with.
+  virtual const Eigen::MatrixXd& reference_states() const = 0;
+  virtual double omega() const = 0;
+};
+
 // One axis of the gait controller. Immutable model data plus the workspace of its QP.
-class LqrTubeAxis {
+class LqrTubeAxis : public GaitAxisController {
  public:
   // axis 0 (x) or 1 (y) of `plan`. Throws DegenerateSetError (the message of
   // EmptyRestriction::describe) when the restricted bounds are empty somewhere along the plan.
@@ -80,7 +90,7 @@ class LqrTubeAxis {
   // The input at sample k for the measured state x (the QP in stage form). Rule when the QP is
   // not OPTIMAL: apply the previous plan shifted by one (c = previous c_1, c_2, ..., then 0: the
   // LQR alone) and report the status. Does not allocate (tested under EIGEN_RUNTIME_NO_MALLOC).
-  const AxisStepResult& step(int k, const Eigen::Vector3d& x);
+  const AxisStepResult& step(int k, const Eigen::Vector3d& x) override;
 
   // The ZMP bounds along the horizon at sample k, before and after the restriction (j = 1..N),
   // in absolute coordinates (Figure 4).
@@ -90,13 +100,13 @@ class LqrTubeAxis {
   QpProblem condensed_qp(int k, const Eigen::Vector3d& x) const;
   const QpResult& last_qp() const { return solver_.result(); }
 
-  double omega() const { return omega_; }
+  double omega() const override { return omega_; }
   const LtiSystem& model() const { return model_; }
   const LqrSolution& lqr() const { return lqr_; }
   // h_{R_j}(C') and h_{R_j}(-C'), j = 0..N.
   const Eigen::VectorXd& tightening_upper() const { return tight_up_; }
   const Eigen::VectorXd& tightening_lower() const { return tight_lo_; }
-  const Eigen::MatrixXd& reference_states() const { return ref_states_; }  // padded x 3
+  const Eigen::MatrixXd& reference_states() const override { return ref_states_; }  // padded x 3
   const Eigen::VectorXd& reference_inputs() const { return ref_inputs_; }  // padded - 1
   const LqrTubeOptions& options() const { return options_; }
   // The first empty restriction along the plan (nullopt: none); computed without throwing.
@@ -172,7 +182,10 @@ struct GaitRunResult {
 // the initial double support already moves towards the first support foot; a robot at rest
 // on the initial box centre cannot catch up with it, its DCM being behind the moving box) for
 // every sample of the plan. Both axes at once; the plant is simulated exactly (its own omega*).
-GaitRunResult simulate_lqr_tube_gait(const SampledPlan& plan, LqrTubeAxis& ax, LqrTubeAxis& ay, const GaitPlant& plant);
+GaitRunResult simulate_gait(const SampledPlan& plan, GaitAxisController& ax, GaitAxisController& ay, const GaitPlant& plant);
+inline GaitRunResult simulate_lqr_tube_gait(const SampledPlan& plan, LqrTubeAxis& ax, LqrTubeAxis& ay, const GaitPlant& plant) {
+  return simulate_gait(plan, ax, ay, plant);
+}
 
 // The ZMP bounds along the horizon at sample k on both axes, before and after the restriction:
 // columns j, t, x_lower, x_upper, x_restricted_lower, x_restricted_upper, then the same for y.

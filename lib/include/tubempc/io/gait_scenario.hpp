@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 
+#include "tubempc/gait/is_mpc_gait.hpp"
 #include "tubempc/gait/lqr_tube_gait.hpp"
 #include "tubempc/io/files.hpp"
 
@@ -27,8 +28,9 @@ struct GaitScenario {
   double gravity = 9.81;
   double delta = 0.01;
   int horizon = 100;
-  std::string formulation = "lqr-tube";
+  std::string formulation = "lqr-tube";  // or "is-mpc"
   LqrTubeOptions lqr;              // weights and restriction (horizon copied from `horizon`)
+  IsMpcGaitOptions is_mpc;         // formulation is-mpc: Psi, beta, tail (restriction from `restriction`)
   Eigen::Vector3d D = Eigen::Vector3d(0, 0.01, 0);  // as given
   bool continuous_disturbance = false;               // D in continuous time (eqs. 17-18)
   GaitAxisDisturbance axis[2];
@@ -50,8 +52,11 @@ struct GaitExperiment {
   SampledPlan plan;
   AxisDisturbance tube_disturbance[2];  // what the restriction uses
   std::optional<OmegaUncertaintyBound> omega_bound;
-  std::unique_ptr<LqrTubeAxis> x, y;
+  std::unique_ptr<GaitAxisController> x, y;
   GaitPlant plant;
+  // The formulation's axis objects (one pair is null).
+  LqrTubeAxis* lqr(int axis) const { return dynamic_cast<LqrTubeAxis*>(axis == 0 ? x.get() : y.get()); }
+  IsMpcAxis* is_mpc(int axis) const { return dynamic_cast<IsMpcAxis*>(axis == 0 ? x.get() : y.get()); }
 };
 // Throws DegenerateSetError (where the restriction empties) or ScenarioError (unsupported
 // formulation). `restriction` overrides the scenario's.

@@ -7,7 +7,9 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "tubempc/gait/footstep_plan.hpp"
 #include "tubempc/qp/dense_qp_solver.hpp"
@@ -33,12 +35,35 @@ struct IsMpcOptions {
   bool IsValid(std::string* why) const;
 };
 
+// The restricted IS-MPC (paper Sec. 4, DESIGN §4): the ZMP bound of prediction step n tightened
+// by h_{R_n}(+-C'), R_n = (+)_{i<n} A^i D W with the *open-loop* LIP A (no pre-stabiliser, so
+// R_n grows like e^{omega n delta} and the restricted sets run empty). The paper's rule: the
+// last non-empty set's restriction is held for the steps beyond it. Per sample k of the
+// schedule, hold(k) = the largest h in 0..N such that every step n = 1..N of the horizon keeps
+// a non-empty restricted box Y(k+n) (-) C R_{min(n, h)} (the boxes move along the gait, so the
+// hold is applied to each step's own box; h is the paper's "sets exist for the first h
+// predictions").
+struct IsMpcRestriction {
+  Eigen::VectorXd tight_upper, tight_lower;  // h_{R_n}(C'), h_{R_n}(-C'), n = 0..N
+  std::vector<int> hold;                     // per schedule sample: h(k)
+  int first_empty_step = -1;                 // the first n with tight_upper + tight_lower > the narrowest box (-1: none)
+  int min_hold() const;
+};
+// D discrete (3 x 1), W = [w_lower, w_upper]. Throws InvalidValueError for bad sizes or values.
+IsMpcRestriction is_mpc_restriction(double omega, double delta, int horizon, const Eigen::Vector3d& D_discrete,
+                                    double w_lower, double w_upper, const ZmpSchedule& schedule);
+
 // Immutable: the matrices of the dense QP are fixed; only the vectors depend on (x, k).
 class IsMpcQp {
  public:
   // `schedule` gives the ZMP bounds and reference at t_k; indices past its end hold its last
-  // sample. Throws InvalidValueError naming the option.
-  IsMpcQp(IsMpcOptions options, ZmpSchedule schedule);
+  // sample. With `restriction` the bounds are tightened as above. Throws InvalidValueError
+  // naming the option.
+  IsMpcQp(IsMpcOptions options, ZmpSchedule schedule, std::optional<IsMpcRestriction> restriction = std::nullopt);
+  const std::optional<IsMpcRestriction>& restriction() const { return restriction_; }
+  // The (restricted) ZMP bounds of prediction step n = 1..N at sample k.
+  double lower_bound(Eigen::Index k, int n) const;
+  double upper_bound(Eigen::Index k, int n) const;
 
   const IsMpcOptions& options() const { return options_; }
   const ZmpSchedule& schedule() const { return schedule_; }
@@ -64,6 +89,7 @@ class IsMpcQp {
   double bound_at(const Eigen::VectorXd& v, Eigen::Index k) const;
   IsMpcOptions options_;
   ZmpSchedule schedule_;
+  std::optional<IsMpcRestriction> restriction_;
   double lambda_ = 0.0;
   QpProblem template_;
   Eigen::VectorXd tail_weights_;  // lambda^i, i = 0..N-1

@@ -1,0 +1,48 @@
+// IS-MPC on a plane plan, per axis (paper Sec. 4, DESIGN §4): no pre-stabiliser, the
+// stability (boundedness) equality, the ZMP boxes of the sampled plan, nominal or restricted by
+// the reachable sets of the open-loop LIP with the hold rule (IsMpcRestriction). The structured
+// ZMP-position solver serves both (the restriction only moves the bounds).
+#pragma once
+
+#include <memory>
+
+#include "tubempc/gait/lqr_tube_gait.hpp"
+#include "tubempc/mpc/is_mpc.hpp"
+
+namespace tubempc {
+
+struct IsMpcGaitOptions {
+  int horizon = 100;
+  double input_weight = 10.0;        // Psi
+  double zmp_tracking_weight = 0.0;  // beta (0: the paper's cost)
+  IsMpcTail tail = IsMpcTail::kAnticipative;
+  bool restriction = true;
+};
+
+// The axis's ZMP schedule (box and centre) of a sampled plan.
+ZmpSchedule axis_schedule(const SampledPlan& plan, int axis);
+
+class IsMpcAxis : public GaitAxisController {
+ public:
+  // D discrete; W = [d.lower, d.upper]. Throws InvalidValueError for bad options.
+  IsMpcAxis(const SampledPlan& plan, int axis, double omega, const AxisDisturbance& d, const IsMpcGaitOptions& options);
+  // The IS-MPC input at sample k. Rule when the QP is not OPTIMAL: the previous plan's next
+  // input (IsMpcController::step), reported in the status.
+  const AxisStepResult& step(int k, const Eigen::Vector3d& x) override;
+  const Eigen::MatrixXd& reference_states() const override { return ref_states_; }
+  double omega() const override { return omega_; }
+  const IsMpcQp& qp() const { return *qp_; }
+
+ private:
+  double omega_;
+  std::unique_ptr<IsMpcQp> qp_;  // the controller keeps a reference: a stable address
+  std::unique_ptr<IsMpcController> controller_;
+  Eigen::MatrixXd ref_states_;
+  AxisStepResult result_;
+};
+
+// The IS-MPC ZMP bounds along the horizon at sample k (same columns as horizon_bounds_table),
+// the restricted ones with the hold rule applied.
+CsvTable is_mpc_horizon_table(const IsMpcAxis& ax, const IsMpcAxis& ay, int k, double dt);
+
+}  // namespace tubempc
