@@ -57,6 +57,7 @@ tubempc_test(test_io LIBS tubempc::io)
 target_compile_definitions(test_io PRIVATE TUBEMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 tubempc_test(test_gait_plans LIBS tubempc::io)
 tubempc_test(test_gait_tube LIBS tubempc::io tubempc::exact)
+tubempc_test(test_gait_is_mpc LIBS tubempc::exact)
 target_compile_definitions(test_gait_tube PRIVATE TUBEMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_definitions(test_gait_plans PRIVATE TUBEMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
