@@ -13,3 +13,4 @@ target_link_libraries(tubempc_bench_support PUBLIC tubempc::core)
 
 tubempc_benchmark(bench_sets LIBS tubempc::exact tubempc_bench_support)
 tubempc_benchmark(bench_qp LIBS tubempc::core)
+tubempc_benchmark(bench_margins LIBS tubempc::report)

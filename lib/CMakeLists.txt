@@ -70,11 +70,13 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_
              ${PROJECT_SOURCE_DIR}/datasets/scenarios/section3_lqr_tube.yaml ${PROJECT_SOURCE_DIR}/datasets/scenarios/section3_omega.yaml
              ${PROJECT_SOURCE_DIR}/datasets/scenarios/section4_is_mpc.yaml)
 
-add_library(tubempc_report src/report/reproduce.cpp)
+find_package(Threads REQUIRED)
+add_library(tubempc_report src/report/reproduce.cpp src/report/margins.cpp)
 add_library(tubempc::report ALIAS tubempc_report)
 set_target_properties(tubempc_report PROPERTIES EXPORT_NAME report OUTPUT_NAME tubempc_report POSITION_INDEPENDENT_CODE ON)
 target_include_directories(tubempc_report PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(tubempc_report PUBLIC tubempc_io tubempc_exact PRIVATE $<BUILD_INTERFACE:tubempc_warnings>)
+target_link_libraries(tubempc_report PUBLIC tubempc_io tubempc_exact Threads::Threads
+                      PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:tubempc_warnings>)
 
 if(TUBEMPC_BUILD_CLI)
   find_package(CLI11 REQUIRED)

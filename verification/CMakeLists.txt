@@ -58,6 +58,7 @@ target_compile_definitions(test_io PRIVATE TUBEMPC_SOURCE_DIR="${PROJECT_SOURCE_
 tubempc_test(test_gait_plans LIBS tubempc::io)
 tubempc_test(test_gait_tube LIBS tubempc::io tubempc::exact)
 tubempc_test(test_gait_is_mpc LIBS tubempc::exact)
+tubempc_test(test_margins LIBS tubempc::report)
 target_compile_definitions(test_gait_tube PRIVATE TUBEMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_definitions(test_gait_plans PRIVATE TUBEMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

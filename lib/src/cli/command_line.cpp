@@ -65,6 +65,14 @@ Command parse_command_line(const std::vector<std::string>& args, std::string* he
   walkq->add_option("--com-height", c.com_height, "h_CoM in m (default 0.8)")->check(CLI::Range(0.05, 10.0));
   walkq->add_option("--tail", c.tail, "anticipative | periodic | truncated")->check(CLI::IsMember({"anticipative", "periodic", "truncated"}));
 
+  auto* marg = app.add_subcommand("margins", "robustness margins of the four gait formulations (DESIGN §7): table, DIR/margins.{csv,json,md}");
+  marg->add_option("scenario", c.scenario, "gait scenario YAML")->required()->check(nonempty);
+  marg->add_option("-o,--output", c.out_dir, "output folder")->required()->check(nonempty);
+  marg->add_option("--threads", c.threads, "worker threads (default: the machine's cores)")->check(CLI::Range(1, 1024));
+  marg->add_option("--seeds", c.seeds, "seeds of the random generator per amplitude (default 20)")->check(CLI::Range(1, 100000));
+  marg->add_option("--precision", c.precision, "relative precision of the bisection (default 0.01)")->check(CLI::Range(1e-6, 0.5));
+  limits(marg);
+
   auto* plans = app.add_subcommand("standard-plans", "write the four standard footstep plans (datasets/plans/) into a folder");
   plans->add_option("-o,--output", c.out_dir, "output folder")->required()->check(nonempty);
 
@@ -73,7 +81,7 @@ Command parse_command_line(const std::vector<std::string>& args, std::string* he
     app.parse(reversed);
   } catch (const CLI::CallForHelp&) {
     std::string text = app.help();
-    for (CLI::App* sub : {sets, run, rep, qps, walkq, plans}) {
+    for (CLI::App* sub : {sets, run, rep, qps, walkq, marg, plans}) {
       if (sub->parsed()) text = sub->help();
     }
     if (help_out) *help_out = text;
@@ -82,7 +90,7 @@ Command parse_command_line(const std::vector<std::string>& args, std::string* he
   } catch (const CLI::ParseError& e) {
     throw ArgumentError{one_line(e.what())};
   }
-  for (CLI::App* sub : {sets, run, rep, qps, walkq, plans}) {
+  for (CLI::App* sub : {sets, run, rep, qps, walkq, marg, plans}) {
     if (sub->parsed()) c.name = sub->get_name();
   }
   return c;

@@ -13,7 +13,9 @@ struct Command {
   std::string scenario, out_dir, disturbance, dump_dir, qp_file, solver = "dense", section, tail = "anticipative";
   bool nominal = false, terminal = false, no_figures = false;
   long steps = -1;  // -1: the scenario's
-  long sample = 0;  // sets on a gait scenario: the sample whose horizon is printed
+  long sample = 0;
+  int threads = 0, seeds = 20;  // margins
+  double precision = 0.01;  // sets on a gait scenario: the sample whose horizon is printed
   int horizon = 100;
   double delta = 0.01, beta = 100.0, com_height = 0.8;
   std::uint64_t max_memory_mb = 2048, max_input_mb = 16;

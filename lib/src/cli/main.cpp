@@ -3,6 +3,7 @@
 // exit code 2; an output that cannot be written: exit 1. Outputs appear all together or not at
 // all (OutputDirectory).
 #include <signal.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -22,6 +23,7 @@
 #include "tubempc/model/lti_system.hpp"
 #include "tubempc/mpc/is_mpc.hpp"
 #include "tubempc/qp/dense_qp_solver.hpp"
+#include "tubempc/report/margins.hpp"
 #include "tubempc/report/reproduce.hpp"
 #include "tubempc/sets/reachable_sets.hpp"
 #include "tubempc/sim/closed_loop.hpp"
@@ -292,6 +294,28 @@ int cmd_walk_qps(const cli::Command& c) {
   return 0;
 }
 
+int cmd_margins(const cli::Command& c) {
+  if (!is_gait(c)) throw ScenarioError("margins: " + c.scenario + " is not a gait scenario (kind: gait)");
+  const GaitScenario s = load_gait_scenario(c.scenario, c.max_input_mb * kMiB);
+  OutputDirectory out(c.out_dir, "-o");
+  MarginOptions o;
+  o.threads = c.threads;
+  o.random_seeds = c.seeds;
+  o.relative_precision = c.precision;
+  o.progress = ::isatty(2) != 0;
+  const MarginTable t = robustness_margins(s, o);
+  const std::string md = t.to_markdown();
+  out.write("margins.md", md);
+  out.write("margins.csv", "# formulation: 0 nominal MPC, 1 LQR tube, 2 nominal IS-MPC, 3 restricted IS-MPC; direction: 17, 18, 19 "
+                           "(paper eqs.), 1 omega+, -1 omega-; generator: 1 constant+, 2 constant-, 3 alternating, 4 random, "
+                           "5 adversarial, 0 zero\n" + t.to_csv().to_string());
+  out.write("margins.json", t.to_json());
+  out.commit();
+  std::cout << md << "(" << t.cells.size() << " cells in " << format_double(t.seconds) << " s on " << t.threads
+            << " threads; wrote " << (out.target() / "margins.md").string() << ", .csv, .json)\n";
+  return 0;
+}
+
 int cmd_standard_plans(const cli::Command& c) {
   OutputDirectory out(c.out_dir, "-o");
   for (const PlanePlan& p : standard_plans()) out.write(p.name + ".yaml", plan_to_yaml(p));
@@ -337,6 +361,7 @@ int main(int argc, char** argv) {
     if (c.name == "qp-solve") return cmd_qp_solve(c);
     if (c.name == "walk-qps") return cmd_walk_qps(c);
     if (c.name == "standard-plans") return cmd_standard_plans(c);
+    if (c.name == "margins") return cmd_margins(c);
   } catch (const tubempc::Error& e) {  // bad input, refused limits, unreadable input files
     return fail(e.what(), 2);
   } catch (const IoError& e) {  // an output that could not be written

@@ -267,7 +267,11 @@ GaitExperiment build_gait_experiment(const GaitScenario& s, std::optional<bool> 
     g.plant.w_upper[a] = s.axis[a].upper;
     g.plant.disturbance[a] = s.axis[a].generator;
   }
-  g.plant.dcm_limit = s.dcm_limit > 0 ? s.dcm_limit : s.plan.sole.half_length;
+  // The DCM x_u(t) = omega int_t^inf e^{-omega (tau - t)} x_z(tau) dtau is a weighted mean of the
+  // future ZMP, so a balanced robot whose ZMP keeps to the box (IS-MPC with beta = 0 rides its
+  // edge) is already up to the box half-size from the reference's DCM; the default limit is
+  // twice the sole's half-length, which a falling robot's exponentially growing error crosses.
+  g.plant.dcm_limit = s.dcm_limit > 0 ? s.dcm_limit : 2.0 * s.plan.sole.half_length;
   g.plant.fall_distance = s.fall_distance;
   return g;
 }

@@ -468,7 +468,7 @@ void section4(ReportBuilder& rb) {
   // Every generator, and the hold rule down to h = 1 (lateral half-width (h + 1/2) delta wbar).
   md += "Every generator (both axes), and the lateral box shrunk until h = 1 (a = (h + 1/2) delta wbar; sagittal "
         "unchanged). Cells: yes = the whole plan with the ZMP inside the true polygon at every sample, no infeasible QP "
-        "and the DCM within the sole's half-length (DESIGN §7); the infeasible QPs in brackets:\n\n| lateral h | a [m] |";
+        "and the DCM within twice the sole's half-length (DESIGN §7); the infeasible QPs in brackets:\n\n| lateral h | a [m] |";
   const std::vector<std::pair<DisturbanceKind, int>> gens = {{DisturbanceKind::kConstantVertex, 1},
                                                              {DisturbanceKind::kConstantVertex, 0},
                                                              {DisturbanceKind::kAlternatingVertices, 0},

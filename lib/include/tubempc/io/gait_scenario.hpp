@@ -36,7 +36,7 @@ struct GaitScenario {
   GaitAxisDisturbance axis[2];
   double plant_omega_scale = 1.0;  // omega* = omega * scale (plant.omega_scale or plant.com_height)
   std::optional<double> tube_omega_error;  // the tube's W from omega (1 +- e) (DESIGN §5) instead
-  double dcm_limit = 0.0;          // 0: the sole's half-length
+  double dcm_limit = 0.0;          // 0: twice the sole's half-length (see build_gait_experiment)
   double fall_distance = 1.0;
   double omega() const;
 };

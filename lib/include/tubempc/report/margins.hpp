@@ -1,0 +1,57 @@
+// Robustness margins of the gait formulations (DESIGN §7): for a formulation, a disturbance
+// direction and a generator, the largest amplitude wbar for which the closed loop of the true
+// system completes the plan with the true ZMP inside the true support polygon at every sample,
+// no infeasible QP, and the divergent component within the sole's half-length of the
+// reference's. Monotonicity in wbar is not guaranteed: a doubling search brackets the first
+// failure, bisection narrows it to the requested relative precision, then a grid below the
+// result is re-checked and the first failing grid point (if any) reported beside it. The
+// omega margin is the same with the plant's omega* = omega (1 + eps), for each sign of eps.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "tubempc/io/gait_scenario.hpp"
+
+namespace tubempc {
+
+enum class GaitFormulation { kNominalMpc, kLqrTube, kNominalIsMpc, kRestrictedIsMpc };
+const char* to_string(GaitFormulation f);
+
+struct MarginOptions {
+  double relative_precision = 0.01;  // bisection stops at (hi - lo) <= this * lo
+  double start = 0.02;               // the doubling search's first amplitude
+  double max_amplitude = 10.0;       // stop doubling here (the margin is then ">= max")
+  int grid_points = 5;               // checked below the bisection result
+  int random_seeds = 20;             // a random cell passes only if every seed does
+  int threads = 0;                   // 0: the machine's cores
+  bool progress = false;             // a progress line on standard error
+  bool IsValid(std::string* why) const;
+};
+
+struct MarginCell {
+  GaitFormulation formulation = GaitFormulation::kNominalMpc;
+  std::string direction;            // "eq17", "eq18", "eq19", "omega+", "omega-"
+  std::string generator;            // constant, alternating, random, adversarial (zero for omega)
+  double margin = 0.0;              // largest passing amplitude found (0: fails at the start)
+  bool unbounded = false;           // passed at max_amplitude
+  double grid_failure = -1.0;       // the first grid point below `margin` that fails (-1: none)
+  int runs = 0;                     // closed loops simulated
+  std::string first_failure;        // why the first failing amplitude failed
+};
+
+struct MarginTable {
+  std::vector<MarginCell> cells;
+  double seconds = 0.0;
+  int threads = 1;
+  std::string to_markdown() const;
+  CsvTable to_csv() const;
+  std::string to_json() const;
+};
+
+// Every formulation x direction (eqs. 17, 18, 19) x generator, and the omega margins, on the
+// scenario's plan and parameters (its own disturbance bound is replaced by each amplitude).
+MarginTable robustness_margins(const GaitScenario& scenario, const MarginOptions& options = {});
+
+}  // namespace tubempc

@@ -1,0 +1,80 @@
+// Robustness margins (DESIGN §7): each reported margin is re-checked by an independent closed
+// loop built here from the library's parts (not through the margin code): at the margin the
+// criterion holds, a little above it (the bisection's bracket) it does not.
+#include <gtest/gtest.h>
+
+#include "tubempc/report/margins.hpp"
+
+using namespace tubempc;
+
+namespace {
+
+GaitScenario short_walk() {
+  GaitScenario s;
+  s.plan = straight_plan(4, 0.2);
+  s.com_height = s.plan.com_height;
+  s.delta = 0.02;
+  s.horizon = 50;
+  s.lqr.horizon = 50;
+  s.is_mpc.horizon = 50;
+  return s;
+}
+
+// The DESIGN §7 criterion for the LQR formulations under eq. 19, both axes, constant upper vertex.
+bool lqr_passes(const GaitScenario& s, bool restriction, double w) {
+  const SampledPlan sp = sample_plan(s.plan, s.delta, s.horizon);
+  const double omega = s.omega();
+  const Eigen::Vector3d D(0, 0.01, 0);
+  LqrTubeOptions o = s.lqr;
+  o.restriction = restriction;
+  try {
+    LqrTubeAxis ax(sp, 0, omega, {D, -w, w}, o), ay(sp, 1, omega, {D, -w, w}, o);
+    GaitPlant p;
+    p.omega = omega;
+    p.D = D;
+    for (int a = 0; a < 2; ++a) {
+      p.w_lower[a] = -w;
+      p.w_upper[a] = w;
+      p.disturbance[a].kind = DisturbanceKind::kConstantVertex;
+      p.disturbance[a].vertex = 1;
+    }
+    p.dcm_limit = 2 * s.plan.sole.half_length;
+    const GaitSummary m = simulate_gait(sp, ax, ay, p).summary;
+    return m.steps == sp.samples && m.polygon_violations == 0 && m.infeasible_steps[0] + m.infeasible_steps[1] == 0 &&
+           m.max_dcm_error <= p.dcm_limit;
+  } catch (const DegenerateSetError&) {
+    return false;  // the tube does not exist at this amplitude
+  }
+}
+
+}  // namespace
+
+TEST(Margins, EveryCellIsComputedAndTheLqrMarginsHoldIndependently) {
+  const GaitScenario s = short_walk();
+  MarginOptions o;
+  o.relative_precision = 0.02;
+  o.random_seeds = 2;
+  o.threads = 2;
+  const MarginTable t = robustness_margins(s, o);
+  ASSERT_EQ(t.cells.size(), 4u * (3 * 5 + 2));
+  int checked = 0;
+  for (const MarginCell& c : t.cells) {
+    EXPECT_GE(c.margin, 0.0);
+    EXPECT_GT(c.runs, 0);
+    if (c.direction != "eq19" || c.generator != "constant+") continue;
+    if (c.formulation != GaitFormulation::kNominalMpc && c.formulation != GaitFormulation::kLqrTube) continue;
+    const bool tube = c.formulation == GaitFormulation::kLqrTube;
+    ASSERT_GT(c.margin, 0.0) << to_string(c.formulation);
+    EXPECT_TRUE(lqr_passes(s, tube, c.margin)) << to_string(c.formulation) << " at its margin " << c.margin;
+    if (!c.unbounded) {
+      // The bisection's upper end failed: within (1 + precision) of the margin something fails.
+      EXPECT_FALSE(lqr_passes(s, tube, c.margin * (1 + 2.5 * o.relative_precision)) && c.grid_failure < 0)
+          << to_string(c.formulation) << ": passes above its margin " << c.margin << " (" << c.first_failure << ")";
+    }
+    ++checked;
+  }
+  EXPECT_EQ(checked, 2);
+  // Output formats carry every cell.
+  EXPECT_EQ(t.to_csv().rows.size(), t.cells.size());
+  EXPECT_NE(t.to_json().find("\"restricted IS-MPC\""), std::string::npos);
+}
