@@ -23,6 +23,7 @@ set(TUBEMPC_CORE_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/gait/lip_reference.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/gait/lqr_tube_gait.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/gait/is_mpc_gait.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/fit/gait_log.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/mpc/is_mpc.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/mpc/restricted_mpc.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/io/files.cpp
@@ -78,6 +79,13 @@ target_include_directories(tubempc_report PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/ge
 target_link_libraries(tubempc_report PUBLIC tubempc_io tubempc_exact Threads::Threads
                       PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:tubempc_warnings>)
 
+# tubempc::fit: identification with Ceres (the only target that sees Ceres).
+find_package(Ceres 2.1 REQUIRED)
+add_library(tubempc_fit src/fit/lip_fit.cpp)
+add_library(tubempc::fit ALIAS tubempc_fit)
+set_target_properties(tubempc_fit PROPERTIES EXPORT_NAME fit OUTPUT_NAME tubempc_fit POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(tubempc_fit PUBLIC tubempc_core PRIVATE Ceres::ceres $<BUILD_INTERFACE:tubempc_warnings>)
+
 if(TUBEMPC_BUILD_CLI)
   find_package(CLI11 REQUIRED)
   # The argument parser alone (also driven by the command-line fuzz target).
@@ -85,13 +93,13 @@ if(TUBEMPC_BUILD_CLI)
   target_include_directories(tubempc_cli_parse PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/cli)
   target_link_libraries(tubempc_cli_parse PUBLIC CLI11::CLI11 PRIVATE tubempc_warnings)
   add_executable(tubempc src/cli/main.cpp)
-  target_link_libraries(tubempc PRIVATE tubempc_cli_parse tubempc_report tubempc_io tubempc_exact tubempc_warnings)
+  target_link_libraries(tubempc PRIVATE tubempc_cli_parse tubempc_report tubempc_fit tubempc_io tubempc_exact tubempc_warnings)
   set_target_properties(tubempc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
   install(TARGETS tubempc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 
 include(CMakePackageConfigHelpers)
-install(TARGETS tubempc_core tubempc_exact tubempc_io tubempc_report EXPORT tubempcTargets
+install(TARGETS tubempc_core tubempc_exact tubempc_io tubempc_report tubempc_fit EXPORT tubempcTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/tubempc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -1,0 +1,62 @@
+// Logs of a walking robot (CSV with a header; documented in datasets/README.md): time, CoM and
+// ZMP on both axes, optionally the CoM velocity. Errors are ScenarioErrors naming the line and
+// the column. Non-uniform sampling is accepted (the fit discretises the model per interval);
+// gaps (an interval above gap_factor times the median) are reported, and the fit's windows
+// and one-step residuals do not span them.
+#pragma once
+
+#include <Eigen/Core>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "tubempc/gait/lqr_tube_gait.hpp"
+#include "tubempc/io/files.hpp"
+
+namespace tubempc {
+
+struct GaitLogColumns {
+  // The header names of each quantity (a column-mapping option maps other names onto them).
+  std::string t = "t", com_x = "com_x", com_y = "com_y", zmp_x = "zmp_x", zmp_y = "zmp_y", com_vx = "com_vx",
+              com_vy = "com_vy";
+  // "quantity=name,quantity=name" (e.g. "t=time,com_x=cx"); ScenarioError on an unknown quantity.
+  static GaitLogColumns parse_mapping(const std::string& mapping);
+};
+
+struct GaitLog {
+  Eigen::VectorXd t;
+  Eigen::MatrixXd com, zmp;    // samples x 2 (x, y)
+  Eigen::MatrixXd com_velocity;  // samples x 2, or empty when not logged
+  bool has_velocity() const { return com_velocity.rows() > 0; }
+  Eigen::Index size() const { return t.size(); }
+  double median_interval = 0.0;
+  std::vector<Eigen::Index> gaps;  // sample k where (t_k, t_{k+1}) is a gap
+  std::string to_csv() const;
+};
+
+struct GaitLogOptions {
+  GaitLogColumns columns;
+  double gap_factor = 5.0;
+  Eigen::Index min_samples = 10;
+};
+
+GaitLog parse_gait_log(const std::string& csv_text, const GaitLogOptions& options = {});
+GaitLog load_gait_log(const std::filesystem::path& path, const GaitLogOptions& options = {},
+                      std::uintmax_t max_input_bytes = kDefaultMaxInputBytes);
+
+// A synthetic log from a simulated walk (the project's own simulator, known omega*): the true
+// CoM, ZMP and CoM velocity of each sample plus Gaussian noise, and outliers (a sample's CoM or
+// ZMP on one axis displaced by +-outlier_size) in a fraction of the samples.
+struct LogNoise {
+  double position_sigma = 0.001;  // m, CoM and ZMP
+  double velocity_sigma = 0.01;   // m/s
+  double outlier_fraction = 0.0;
+  double outlier_size = 0.05;     // m
+  bool velocity = true;           // log com_vx, com_vy
+  std::uint32_t seed = 1;
+  bool IsValid(std::string* why) const;
+};
+GaitLog make_gait_log(const GaitRunResult& run, const LogNoise& noise);
+
+}  // namespace tubempc

@@ -1,0 +1,356 @@
+// The only translation unit with Ceres (with the benchmark's and the tests' callers of fit_lip).
+#include "tubempc/fit/lip_fit.hpp"
+
+#include <ceres/ceres.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "tubempc/common/errors.hpp"
+#include "tubempc/gait/lqr_tube_gait.hpp"
+
+namespace tubempc {
+
+namespace {
+
+// The exact discrete LIP over dt with the ZMP linear from z0 to z1 (DESIGN §3).
+template <typename T>
+void lip_step(const T& om, double dt, const T& xc, const T& vc, const T& z0, const T& z1, T* xn, T* vn) {
+  using std::cosh;
+  using std::sinh;
+  const T ch = cosh(om * dt), sh = sinh(om * dt);
+  const T u = (z1 - z0) / dt;
+  *xn = ch * xc + sh / om * vc + (T(1.0) - ch) * z0 + (T(dt) - sh / om) * u;
+  *vn = om * sh * xc + ch * vc - om * sh * z0 + (T(1.0) - ch) * u;
+}
+
+// One-step prediction of the logged state (velocity logged), residuals normalised by scale.
+struct OneStep {
+  double dt, x0, v0, z0, z1, x1, v1, sx, sv;
+  template <typename T>
+  bool operator()(const T* om, const T* b, T* r) const {
+    T xn, vn;
+    lip_step(om[0], dt, T(x0), T(v0), T(z0) - b[0], T(z1) - b[0], &xn, &vn);
+    r[0] = (T(x1) - xn) / sx;
+    r[1] = (T(v1) - vn) / sv;
+    return true;
+  }
+};
+
+// Multiple shooting: a window's CoM positions from its own initial state s = (x0, v0).
+struct Window {
+  std::vector<double> dt, z, x;  // dt[j]: from sample j to j + 1; z, x: the window's samples
+  double sx;
+  template <typename T>
+  bool operator()(T const* const* p, T* r) const {
+    const T om = p[0][0], b = p[1][0];
+    T xc = p[2][0], vc = p[2][1];
+    r[0] = (T(x[0]) - xc) / sx;
+    for (size_t j = 0; j + 1 < x.size(); ++j) {
+      T xn, vn;
+      lip_step(om, dt[j], xc, vc, T(z[j]) - b, T(z[j + 1]) - b, &xn, &vn);
+      xc = xn;
+      vc = vn;
+      r[j + 1] = (T(x[j + 1]) - xc) / sx;
+    }
+    return true;
+  }
+};
+
+double robust_scale(std::vector<double> v) {
+  if (v.empty()) return 1.0;
+  for (double& e : v) e = std::abs(e);
+  std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
+  const double s = 1.4826 * v[v.size() / 2];
+  return s > 0 ? s : 1e-12;
+}
+
+double quantile_abs(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  for (double& e : v) e = std::abs(e);
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, size_t(q * double(v.size() - 1) + 0.5))];
+}
+
+// Windows of `w` samples that do not cross a gap: [begin, end) sample ranges.
+std::vector<std::pair<Eigen::Index, Eigen::Index>> windows(const GaitLog& log, int w) {
+  std::vector<std::pair<Eigen::Index, Eigen::Index>> out;
+  std::vector<char> gap(size_t(log.size()), 0);
+  for (Eigen::Index g : log.gaps) gap[size_t(g)] = 1;
+  Eigen::Index start = 0;
+  for (Eigen::Index k = 0; k < log.size(); ++k) {
+    const bool last = k + 1 == log.size() || gap[size_t(k)];
+    if (k + 1 - start == w || last) {
+      if (k + 1 - start >= 3) out.push_back({start, k + 1});
+      start = k + 1;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+double normal_two_sided_quantile(double confidence) {
+  if (!(confidence > 0 && confidence < 1)) throw InvalidValueError("confidence = " + std::to_string(confidence) + " must lie in (0, 1)");
+  // P(|Z| <= z) = erf(z / sqrt 2): bisection.
+  double lo = 0, hi = 40;
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (std::erf(mid / std::sqrt(2.0)) < confidence ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+bool LipFitOptions::IsValid(std::string* why) const {
+  auto fail = [&](const std::string& m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (!(gravity > 0)) return fail("gravity must be positive");
+  if (!(confidence > 0 && confidence < 1)) return fail("confidence must lie in (0, 1)");
+  if (window < 3) return fail("window = " + std::to_string(window) + " must be >= 3");
+  if (!(initial_com_height > 0)) return fail("initial_com_height must be positive");
+  if (!(residual_quantile > 0 && residual_quantile <= 1)) return fail("residual_quantile must lie in (0, 1]");
+  if (max_iterations < 1) return fail("max_iterations must be >= 1");
+  return true;
+}
+
+LipFitResult fit_lip(const GaitLog& log, const LipFitOptions& o) {
+  std::string why;
+  if (!o.IsValid(&why)) throw InvalidValueError("LipFitOptions: " + why);
+  if (log.size() < 10) throw InvalidValueError("fit_lip: the log has " + std::to_string(log.size()) + " samples (>= 10 needed)");
+  const auto t0 = std::chrono::steady_clock::now();
+  LipFitResult res;
+  res.confidence = o.confidence;
+  res.gaps = int(log.gaps.size());
+  const bool vel = log.has_velocity();
+  std::vector<char> gap(size_t(log.size()), 0);
+  for (Eigen::Index g : log.gaps) gap[size_t(g)] = 1;
+  const auto wins = windows(log, o.window);
+  double omega = std::sqrt(o.gravity / o.initial_com_height);
+  double b[2] = {0.0, 0.0};
+  std::vector<std::array<double, 2>> states;  // window initial states (position-only logs)
+  for (int axis = 0; axis < 2; ++axis)
+    for (const auto& [s, e] : wins) {
+      const double dt = log.t(s + 1) - log.t(s);
+      states.push_back({log.com(s, axis), (log.com(s + 1, axis) - log.com(s, axis)) / dt});  // a start only
+    }
+  double sx = 1.0, sv = 1.0;
+  // The robust scales (1.4826 MAD) of the position and velocity residuals at the current parameters.
+  auto update_scales = [&]() {
+      std::vector<double> rx, rv;
+    if (vel) {
+      for (int axis = 0; axis < 2; ++axis)
+        for (Eigen::Index k = 0; k + 1 < log.size(); ++k) {
+          if (gap[size_t(k)]) continue;
+          double xn, vn;
+          lip_step(omega, log.t(k + 1) - log.t(k), log.com(k, axis), log.com_velocity(k, axis), log.zmp(k, axis) - b[axis],
+                   log.zmp(k + 1, axis) - b[axis], &xn, &vn);
+          rx.push_back(log.com(k + 1, axis) - xn);
+          rv.push_back(log.com_velocity(k + 1, axis) - vn);
+        }
+      sv = robust_scale(rv);
+    } else {
+      size_t wi = 0;
+      for (int axis = 0; axis < 2; ++axis)
+        for (const auto& [s, e] : wins) {
+          double xc = states[wi][0], vc = states[wi][1];
+          rx.push_back(log.com(s, axis) - xc);
+          for (Eigen::Index k = s; k + 1 < e; ++k) {
+            double xn, vn;
+            lip_step(omega, log.t(k + 1) - log.t(k), xc, vc, log.zmp(k, axis) - b[axis], log.zmp(k + 1, axis) - b[axis], &xn, &vn);
+            xc = xn;
+            vc = vn;
+            rx.push_back(log.com(k + 1, axis) - xc);
+          }
+          ++wi;
+        }
+    }
+    sx = robust_scale(rx);
+    res.residual_scale = sx;
+  };
+  update_scales();  // at the starting point: both passes use the robust loss on normalised residuals
+  ceres::Solver::Summary summary;
+  for (int pass = 0; pass < 2; ++pass) {
+    ceres::Problem::Options po;
+    ceres::Problem problem(po);
+    ceres::LossFunction* loss = nullptr;
+    problem.AddParameterBlock(&omega, 1);
+    problem.SetParameterLowerBound(&omega, 0, 0.05);
+    for (int axis = 0; axis < 2; ++axis) {
+      problem.AddParameterBlock(&b[axis], 1);
+      if (!o.fit_offsets) problem.SetParameterBlockConstant(&b[axis]);
+    }
+    auto make_loss = [&]() -> ceres::LossFunction* {
+      if (o.loss == LipFitOptions::Loss::kNone) return nullptr;
+      if (o.loss == LipFitOptions::Loss::kHuber) return new ceres::HuberLoss(1.345);
+      return new ceres::CauchyLoss(2.385);
+    };
+    int nres = 0;
+    if (vel) {
+      res.method = "one-step prediction of the logged state (velocity logged)";
+      for (int axis = 0; axis < 2; ++axis) {
+        for (Eigen::Index k = 0; k + 1 < log.size(); ++k) {
+          if (gap[size_t(k)]) continue;
+          auto* f = new ceres::AutoDiffCostFunction<OneStep, 2, 1, 1>(
+              new OneStep{log.t(k + 1) - log.t(k), log.com(k, axis), log.com_velocity(k, axis), log.zmp(k, axis),
+                          log.zmp(k + 1, axis), log.com(k + 1, axis), log.com_velocity(k + 1, axis), sx, sv});
+          problem.AddResidualBlock(f, make_loss(), &omega, &b[axis]);
+          nres += 2;
+        }
+      }
+    } else {
+      res.method = "multiple shooting over windows of " + std::to_string(o.window) + " samples (position only)";
+      size_t wi = 0;
+      for (int axis = 0; axis < 2; ++axis) {
+        for (const auto& [s, e] : wins) {
+          auto* w = new Window;
+          for (Eigen::Index k = s; k < e; ++k) {
+            w->z.push_back(log.zmp(k, axis));
+            w->x.push_back(log.com(k, axis));
+            if (k + 1 < e) w->dt.push_back(log.t(k + 1) - log.t(k));
+          }
+          w->sx = sx;
+          auto* f = new ceres::DynamicAutoDiffCostFunction<Window, 4>(w);
+          f->AddParameterBlock(1);
+          f->AddParameterBlock(1);
+          f->AddParameterBlock(2);
+          f->SetNumResiduals(int(e - s));
+          problem.AddResidualBlock(f, make_loss(), std::vector<double*>{&omega, &b[axis], states[wi].data()});
+          nres += int(e - s);
+          ++wi;
+        }
+      }
+    }
+    (void)loss;
+    ceres::Solver::Options so;
+    so.linear_solver_type = vel ? ceres::DENSE_QR : ceres::DENSE_SCHUR;
+    so.max_num_iterations = o.max_iterations;
+    so.function_tolerance = 1e-12;
+    so.parameter_tolerance = 1e-12;
+    so.num_threads = 1;
+    ceres::Solve(so, &problem, &summary);
+    res.iterations += int(summary.iterations.size());
+    res.residuals = nres;
+    if (!summary.IsSolutionUsable()) {
+      res.status = LipFitResult::Status::kFailed;
+      res.message = "Ceres: " + summary.message;
+      res.ceres_report = summary.BriefReport();
+      return res;
+    }
+    if (pass == 0) {
+      update_scales();
+      continue;
+    }
+    // Covariance of omega on the normalised problem.
+    ceres::Covariance::Options co;
+    co.algorithm_type = ceres::DENSE_SVD;
+    co.null_space_rank = -1;
+    ceres::Covariance cov(co);
+    std::vector<std::pair<const double*, const double*>> blocks{{&omega, &omega}};
+    double var = 0.0;
+    if (cov.Compute(blocks, &problem) && cov.GetCovarianceBlock(&omega, &omega, &var) && var >= 0) {
+      res.omega_sigma = std::sqrt(var);
+    } else {
+      res.status = LipFitResult::Status::kFailed;
+      res.message = "ceres::Covariance could not be computed (the problem is rank deficient)";
+    }
+  }
+  res.ceres_report = summary.BriefReport();
+  res.omega = omega;
+  res.zmp_offset = Eigen::Vector2d(b[0], b[1]);
+  const double z = normal_two_sided_quantile(o.confidence);
+  res.omega_lower = omega - z * res.omega_sigma;
+  res.omega_upper = omega + z * res.omega_sigma;
+  res.omega_relative_error = z * res.omega_sigma / omega;
+  res.com_height = o.gravity / (omega * omega);
+  res.com_height_lower = o.gravity / (res.omega_upper * res.omega_upper);
+  res.com_height_upper = o.gravity / (std::max(res.omega_lower, 1e-9) * std::max(res.omega_lower, 1e-9));
+  // The equivalent push: over each window, predict from the logged (or fitted) window-start
+  // state through the logged ZMP and compare at the window's end; the constant w on xdot_c that
+  // moves the end state by the same amount (its unit response over the window) explains it.
+  // The window lets noise average out against a persistent push (one-step residuals would
+  // divide the noise by dt).
+  size_t wi = 0;
+  for (int axis = 0; axis < 2; ++axis) {
+    std::vector<double> rres, ws;
+    for (const auto& [s, e] : wins) {
+      double xc = vel ? log.com(s, axis) : states[wi][0], vc = vel ? log.com_velocity(s, axis) : states[wi][1];
+      double ux = 0.0, uv = 0.0;  // response to a unit constant w: x+ = A x + D_d w
+      for (Eigen::Index k = s; k + 1 < e; ++k) {
+        const double dt = log.t(k + 1) - log.t(k);
+        double xn, vn;
+        lip_step(omega, dt, xc, vc, log.zmp(k, axis) - b[axis], log.zmp(k + 1, axis) - b[axis], &xn, &vn);
+        xc = xn;
+        vc = vn;
+        const Eigen::Vector3d Dd = discretize_lip_disturbance(omega, dt, Eigen::Vector3d(0, 1, 0));
+        double uxn, uvn;
+        lip_step(omega, dt, ux, uv, 0.0, 0.0, &uxn, &uvn);
+        ux = uxn + Dd(0);
+        uv = uvn + Dd(1);
+      }
+      const Eigen::Index last = e - 1;
+      if (vel) {
+        const double r = log.com_velocity(last, axis) - vc;
+        rres.push_back(r);
+        ws.push_back(r / uv);
+      } else {
+        const double r = log.com(last, axis) - xc;
+        rres.push_back(r);
+        ws.push_back(r / ux);
+      }
+      ++wi;
+    }
+    res.residual_max(axis) = quantile_abs(rres, 1.0);
+    res.residual_quantile(axis) = quantile_abs(rres, o.residual_quantile);
+    res.w_max(axis) = quantile_abs(ws, 1.0);
+    res.w_quantile(axis) = quantile_abs(ws, o.residual_quantile);
+  }
+  if (res.status == LipFitResult::Status::kNotRun) {
+    res.status = summary.termination_type == ceres::CONVERGENCE ? LipFitResult::Status::kConverged
+                                                                : LipFitResult::Status::kNoConvergence;
+    if (res.status == LipFitResult::Status::kNoConvergence) res.message = "Ceres: " + summary.message;
+  }
+  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return res;
+}
+
+std::string LipFitResult::BriefReport() const {
+  std::ostringstream os;
+  os.precision(6);
+  os << "fit: " << (status == Status::kConverged ? "CONVERGED" : status == Status::kNoConvergence ? "NO_CONVERGENCE"
+                                                                 : status == Status::kFailed     ? "FAILED"
+                                                                                                 : "NOT_RUN")
+     << " (" << method << ")\n"
+     << "omega = " << omega << " 1/s, " << confidence * 100 << " % interval [" << omega_lower << ", " << omega_upper
+     << "] (sigma " << omega_sigma << ")\n"
+     << "h_CoM = " << com_height << " m, interval [" << com_height_lower << ", " << com_height_upper << "]\n"
+     << "ZMP offsets: x " << zmp_offset(0) << " m, y " << zmp_offset(1) << " m\n"
+     << "window-end residuals: max " << residual_max(0) << " / " << residual_max(1) << ", quantile " << residual_quantile(0)
+     << " / " << residual_quantile(1) << " (x / y)\n"
+     << "equivalent push on xdot_c (D = [0; 1; 0]): max " << w_max(0) << " / " << w_max(1) << " m/s^2, quantile "
+     << w_quantile(0) << " / " << w_quantile(1) << "\n"
+     << residuals << " residuals, " << gaps << " gaps, " << iterations << " iterations, " << seconds << " s\n"
+     << "Ceres: " << ceres_report << "\n";
+  if (!message.empty()) os << "message: " << message << "\n";
+  return os.str();
+}
+
+std::string LipFitResult::to_yaml(const std::string& source) const {
+  std::ostringstream os;
+  os.precision(17);
+  os << "# tubempc fit " << source << ": " << method << "\n"
+     << "# omega = " << omega << " 1/s (" << confidence * 100 << " % interval [" << omega_lower << ", " << omega_upper
+     << "]), h_CoM = " << com_height << " m, ZMP offsets " << zmp_offset(0) << ", " << zmp_offset(1) << " m\n"
+     << "# the tube: the omega interval as a relative error (DESIGN §5) and the largest equivalent push per axis\n"
+     << "model: {com_height: " << com_height << "}\n"
+     << "tube: {omega_error: " << omega_relative_error << "}\n"
+     << "disturbance:\n  D: [0, 1, 0]\n  time: continuous\n"
+     << "  x: {lower: " << -w_max(0) << ", upper: " << w_max(0) << "}\n"
+     << "  y: {lower: " << -w_max(1) << ", upper: " << w_max(1) << "}\n";
+  return os.str();
+}
+
+}  // namespace tubempc
