@@ -59,6 +59,7 @@ tubempc_test(test_gait_plans LIBS tubempc::io)
 tubempc_test(test_gait_tube LIBS tubempc::io tubempc::exact)
 tubempc_test(test_gait_is_mpc LIBS tubempc::exact)
 tubempc_test(test_margins LIBS tubempc::report)
+tubempc_test(test_fit LIBS tubempc::fit tubempc::io)
 target_compile_definitions(test_gait_tube PRIVATE TUBEMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_definitions(test_gait_plans PRIVATE TUBEMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -73,6 +73,26 @@ Command parse_command_line(const std::vector<std::string>& args, std::string* he
   marg->add_option("--precision", c.precision, "relative precision of the bisection (default 0.01)")->check(CLI::Range(1e-6, 0.5));
   limits(marg);
 
+  auto* fit = app.add_subcommand("fit", "identify omega and the disturbance bound from a log (Ceres); writes a bounds.yaml fragment");
+  fit->add_option("log", c.log_file, "log CSV (format: datasets/README.md)")->required()->check(nonempty);
+  fit->add_option("-o,--output", c.out_dir, "the bounds YAML fragment to write")->required()->check(nonempty);
+  fit->add_option("--columns", c.columns, "column mapping, e.g. t=time,com_x=cx (default names: t, com_x, com_y, zmp_x, zmp_y, com_vx, com_vy)");
+  fit->add_option("--loss", c.loss, "cauchy (default) | huber | none")->check(CLI::IsMember({"cauchy", "huber", "none"}));
+  fit->add_option("--window", c.window, "multiple-shooting window in samples (default 25)")->check(CLI::Range(3, 100000));
+  fit->add_option("--confidence", c.confidence, "of the omega interval (default 0.95)")->check(CLI::Range(0.5, 0.999999));
+  limits(fit);
+
+  auto* slog = app.add_subcommand("simulate-log", "a synthetic log of a gait scenario's closed loop (its plant's omega*) with noise and outliers");
+  slog->add_option("scenario", c.scenario, "gait scenario YAML")->required()->check(nonempty);
+  slog->add_option("-o,--output", c.out_dir, "the log CSV to write")->required()->check(nonempty);
+  slog->add_option("--noise", c.noise, "position noise sigma in m (CoM and ZMP; default 0.001)")->check(CLI::Range(0.0, 1.0));
+  slog->add_option("--velocity-noise", c.velocity_noise, "velocity noise sigma in m/s (default 0.01)")->check(CLI::Range(0.0, 10.0));
+  slog->add_option("--outliers", c.outliers, "fraction of samples with an outlier (default 0)")->check(CLI::Range(0.0, 1.0));
+  slog->add_option("--outlier-size", c.outlier_size, "outlier displacement in m (default 0.1)")->check(CLI::Range(0.0, 10.0));
+  slog->add_flag("--no-velocity", c.no_velocity, "do not log the CoM velocity");
+  slog->add_option("--seed", c.seed, "noise seed (default 1)");
+  limits(slog);
+
   auto* plans = app.add_subcommand("standard-plans", "write the four standard footstep plans (datasets/plans/) into a folder");
   plans->add_option("-o,--output", c.out_dir, "output folder")->required()->check(nonempty);
 
@@ -81,7 +101,7 @@ Command parse_command_line(const std::vector<std::string>& args, std::string* he
     app.parse(reversed);
   } catch (const CLI::CallForHelp&) {
     std::string text = app.help();
-    for (CLI::App* sub : {sets, run, rep, qps, walkq, marg, plans}) {
+    for (CLI::App* sub : {sets, run, rep, qps, walkq, marg, fit, slog, plans}) {
       if (sub->parsed()) text = sub->help();
     }
     if (help_out) *help_out = text;
@@ -90,7 +110,7 @@ Command parse_command_line(const std::vector<std::string>& args, std::string* he
   } catch (const CLI::ParseError& e) {
     throw ArgumentError{one_line(e.what())};
   }
-  for (CLI::App* sub : {sets, run, rep, qps, walkq, marg, plans}) {
+  for (CLI::App* sub : {sets, run, rep, qps, walkq, marg, fit, slog, plans}) {
     if (sub->parsed()) c.name = sub->get_name();
   }
   return c;

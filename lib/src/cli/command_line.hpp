@@ -15,7 +15,13 @@ struct Command {
   long steps = -1;  // -1: the scenario's
   long sample = 0;
   int threads = 0, seeds = 20;  // margins
-  double precision = 0.01;  // sets on a gait scenario: the sample whose horizon is printed
+  double precision = 0.01;
+  // fit / simulate-log
+  std::string log_file, columns, loss = "cauchy";
+  int window = 25;
+  double confidence = 0.95, noise = 0.001, velocity_noise = 0.01, outliers = 0.0, outlier_size = 0.1;
+  bool no_velocity = false;
+  unsigned seed = 1;  // sets on a gait scenario: the sample whose horizon is printed
   int horizon = 100;
   double delta = 0.01, beta = 100.0, com_height = 0.8;
   std::uint64_t max_memory_mb = 2048, max_input_mb = 16;

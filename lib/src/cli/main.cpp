@@ -15,6 +15,8 @@
 #include "tubempc/common/errors.hpp"
 #include "tubempc/exact/certificates.hpp"
 #include "tubempc/exact/qp_oracle.hpp"
+#include "tubempc/fit/gait_log.hpp"
+#include "tubempc/fit/lip_fit.hpp"
 #include "tubempc/gait/footstep_plan.hpp"
 #include "tubempc/io/files.hpp"
 #include "tubempc/io/gait_scenario.hpp"
@@ -316,6 +318,46 @@ int cmd_margins(const cli::Command& c) {
   return 0;
 }
 
+int cmd_fit(const cli::Command& c) {
+  GaitLogOptions lo;
+  lo.columns = GaitLogColumns::parse_mapping(c.columns);
+  const GaitLog log = load_gait_log(c.log_file, lo, c.max_input_mb * kMiB);
+  LipFitOptions o;
+  o.loss = c.loss == "huber" ? LipFitOptions::Loss::kHuber : c.loss == "none" ? LipFitOptions::Loss::kNone : LipFitOptions::Loss::kCauchy;
+  o.window = c.window;
+  o.confidence = c.confidence;
+  const LipFitResult r = fit_lip(log, o);
+  std::cout << r.BriefReport();
+  for (Eigen::Index g : log.gaps)
+    std::cout << "gap: t = " << format_double(log.t(g)) << " .. " << format_double(log.t(g + 1)) << " s (not spanned by the fit)\n";
+  if (r.status == LipFitResult::Status::kFailed) throw InvalidValueError("fit failed: " + r.message);
+  write_file_atomic(c.out_dir, r.to_yaml(c.log_file));
+  std::cout << "wrote " << c.out_dir << "\n";
+  return 0;
+}
+
+int cmd_simulate_log(const cli::Command& c) {
+  const GaitScenario s = load_gait_scenario(c.scenario, c.max_input_mb * kMiB);
+  GaitExperiment g = build_gait_experiment(s);
+  const GaitRunResult run = simulate_gait(g.plan, *g.x, *g.y, g.plant);
+  LogNoise n;
+  n.position_sigma = c.noise;
+  n.velocity_sigma = c.velocity_noise;
+  n.outlier_fraction = c.outliers;
+  n.outlier_size = c.outlier_size;
+  n.velocity = !c.no_velocity;
+  n.seed = c.seed;
+  const GaitLog log = make_gait_log(run, n);
+  std::ostringstream head;
+  head << "# tubempc simulate-log " << c.scenario << ": omega* = " << format_double(g.plant.omega) << " (h* = "
+       << format_double(s.gravity / (g.plant.omega * g.plant.omega)) << " m), noise " << format_double(c.noise) << " m / "
+       << format_double(c.velocity_noise) << " m/s, outliers " << format_double(c.outliers) << " x "
+       << format_double(c.outlier_size) << " m, seed " << c.seed << "\n";
+  write_file_atomic(c.out_dir, head.str() + log.to_csv());
+  std::cout << "wrote " << c.out_dir << ": " << log.size() << " samples, omega* = " << format_double(g.plant.omega) << "\n";
+  return 0;
+}
+
 int cmd_standard_plans(const cli::Command& c) {
   OutputDirectory out(c.out_dir, "-o");
   for (const PlanePlan& p : standard_plans()) out.write(p.name + ".yaml", plan_to_yaml(p));
@@ -362,6 +404,8 @@ int main(int argc, char** argv) {
     if (c.name == "walk-qps") return cmd_walk_qps(c);
     if (c.name == "standard-plans") return cmd_standard_plans(c);
     if (c.name == "margins") return cmd_margins(c);
+    if (c.name == "fit") return cmd_fit(c);
+    if (c.name == "simulate-log") return cmd_simulate_log(c);
   } catch (const tubempc::Error& e) {  // bad input, refused limits, unreadable input files
     return fail(e.what(), 2);
   } catch (const IoError& e) {  // an output that could not be written

@@ -246,8 +246,9 @@ LipFitResult fit_lip(const GaitLog& log, const LipFitOptions& o) {
     }
     // Covariance of omega on the normalised problem.
     ceres::Covariance::Options co;
-    co.algorithm_type = ceres::DENSE_SVD;
-    co.null_space_rank = -1;
+    // Sparse QR: the multiple-shooting problem has thousands of window states, and a dense
+    // SVD of its Jacobian would cost O(params^3) (100 s for a 10 000-sample log).
+    co.algorithm_type = ceres::SPARSE_QR;
     ceres::Covariance cov(co);
     std::vector<std::pair<const double*, const double*>> blocks{{&omega, &omega}};
     double var = 0.0;

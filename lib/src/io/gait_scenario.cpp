@@ -135,10 +135,33 @@ bool is_gait_scenario_text(const std::string& text) {
 }
 
 GaitScenario parse_gait_scenario(const std::string& text, const std::filesystem::path& base) {
-  const YAML::Node root = load_one_document(text, "gait scenario");
+  YAML::Node root = load_one_document(text, "gait scenario");
   if (!root || !root.IsMap()) throw ScenarioError("gait scenario: expected a mapping at the top level");
   only_keys(root, "", {"name", "kind", "model", "sampling", "plan", "formulation", "lqr", "is_mpc", "restriction",
-                       "disturbance", "plant", "tube", "simulation"});
+                       "disturbance", "plant", "tube", "simulation", "include"});
+  if (const YAML::Node inc = root["include"]) {
+    // A fragment (e.g. the bounds.yaml of `tubempc fit`): its top-level keys join the scenario's;
+    // a key in both is an error, so nothing is overridden silently.
+    if (!inc.IsScalar()) fail("include", "expected a file name");
+    std::filesystem::path p = inc.Scalar();
+    if (p.is_relative()) p = base / p;
+    std::string frag;
+    try {
+      frag = read_file(p, kDefaultMaxInputBytes);
+    } catch (const InputFileError& e) {
+      fail("include", e.what());
+    }
+    const YAML::Node f = load_one_document(frag, "include " + inc.Scalar());
+    if (!f || !f.IsMap()) fail("include", inc.Scalar() + ": expected a mapping");
+    only_keys(f, "include", {"model", "tube", "disturbance", "plant", "simulation"});
+    root = YAML::Clone(root);
+    root.remove("include");
+    for (const auto& kv : f) {
+      const std::string key = kv.first.Scalar();
+      if (root[key]) fail("include", inc.Scalar() + " sets '" + key + "', which the scenario sets too");
+      root[key] = kv.second;
+    }
+  }
   if (!root["kind"] || word(root["kind"], "kind") != "gait") fail("kind", "expected 'gait'");
   GaitScenario s;
   if (root["name"]) {
@@ -245,9 +268,15 @@ GaitExperiment build_gait_experiment(const GaitScenario& s, std::optional<bool> 
   for (int a = 0; a < 2; ++a) g.tube_disturbance[a] = AxisDisturbance{D, s.axis[a].lower, s.axis[a].upper};
   if (s.tube_omega_error) {
     // DESIGN §5: w = (omega*^2 - omega^2)(x_c - x_z) on xdot_c, bounded over the nominal gait.
+    // A disturbance given in the same direction (D = [0; 1; 0], continuous: what `tubempc fit`
+    // writes) adds to it; any other direction is replaced by the omega bound.
     g.omega_bound = omega_uncertainty_bound(g.plan, omega, *s.tube_omega_error);
     const Eigen::Vector3d Dw = discretize_lip_disturbance(omega, s.delta, Eigen::Vector3d(0, 1, 0));
-    for (int a = 0; a < 2; ++a) g.tube_disturbance[a] = AxisDisturbance{Dw, -g.omega_bound->wbar_exact, g.omega_bound->wbar_exact};
+    const bool same = s.continuous_disturbance && s.D == Eigen::Vector3d(0, 1, 0);
+    for (int a = 0; a < 2; ++a) {
+      const double wb = g.omega_bound->wbar_exact;
+      g.tube_disturbance[a] = same ? AxisDisturbance{Dw, s.axis[a].lower - wb, s.axis[a].upper + wb} : AxisDisturbance{Dw, -wb, wb};
+    }
   }
   if (s.formulation == "is-mpc") {
     IsMpcGaitOptions io = s.is_mpc;

@@ -1,0 +1,184 @@
+// Identification (DESIGN §6): the log reader's errors; the omega interval's coverage over
+// seeded logs with a known omega* (the simulator's plant); the robust loss against outliers where
+// plain least squares fails; and the whole path log -> fit -> bounds.yaml -> scenario -> tube on
+// the true plant, checked against the true support polygon.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <unistd.h>
+
+#include "tubempc/common/errors.hpp"
+#include "tubempc/fit/gait_log.hpp"
+#include "tubempc/fit/lip_fit.hpp"
+#include "tubempc/io/gait_scenario.hpp"
+
+using namespace tubempc;
+
+namespace {
+
+std::string log_error(const std::string& text, const GaitLogOptions& o = {}) {
+  try {
+    parse_gait_log(text, o);
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string rows(int n, double dt = 0.01) {
+  std::string s;
+  for (int k = 0; k < n; ++k) s += std::to_string(k * dt) + ",0,0,0,0\n";
+  return s;
+}
+
+// The closed loop whose logs are fitted: the LQR tube on straight_10, plant h* (model 0.8 m).
+const GaitRunResult& walk(double h_star) {
+  static std::map<double, GaitRunResult> cache;
+  auto it = cache.find(h_star);
+  if (it != cache.end()) return it->second;
+  GaitScenario s;
+  s.plan = standard_plans()[0];
+  s.com_height = 0.8;
+  s.plant_omega_scale = std::sqrt(0.8 / h_star);
+  GaitExperiment g = build_gait_experiment(s);
+  return cache.emplace(h_star, simulate_gait(g.plan, *g.x, *g.y, g.plant)).first->second;
+}
+
+struct Coverage {
+  int covered = 0, n = 0;
+  double rate() const { return double(covered) / n; }
+  // The stated confidence minus three binomial standard deviations (a one-sided check that can
+  // fail: an interval half as wide would cover ~66 %).
+  double floor(double c) const { return c - 3.0 * std::sqrt(c * (1 - c) / n); }
+};
+
+Coverage coverage(double h_star, LogNoise noise, int logs, LipFitOptions o = {}) {
+  const double omega = std::sqrt(9.81 / h_star);
+  Coverage c;
+  for (int seed = 1; seed <= logs; ++seed) {
+    noise.seed = std::uint32_t(seed);
+    const LipFitResult r = fit_lip(make_gait_log(walk(h_star), noise), o);
+    EXPECT_EQ(r.status, LipFitResult::Status::kConverged) << r.message;
+    c.covered += omega >= r.omega_lower && omega <= r.omega_upper;
+    ++c.n;
+  }
+  return c;
+}
+
+}  // namespace
+
+TEST(GaitLog, BadRowsNameTheLine) {
+  const std::string head = "t,com_x,com_y,zmp_x,zmp_y\n";
+  EXPECT_NE(log_error(head + rows(12) + "0.2,1,2,3\n").find("line 14: 4 fields"), std::string::npos);
+  EXPECT_NE(log_error(head + rows(12) + "0.2,nan,0,0,0\n").find("line 14: column 'com_x'"), std::string::npos);
+  EXPECT_NE(log_error(head + rows(12) + "0.05,0,0,0,0\n").find("line 14: time 0.05 does not increase"), std::string::npos);
+  EXPECT_NE(log_error(head + rows(12) + "0.2,1e999,0,0,0\n").find("line 14"), std::string::npos);
+  EXPECT_NE(log_error("t,com_x,com_y,zmp_x\n" + rows(12)).find("no column 'zmp_y'"), std::string::npos);
+  EXPECT_NE(log_error(head + rows(3)).find("at least 10"), std::string::npos);
+  EXPECT_NE(log_error("t,com_x,com_y,zmp_x,zmp_y,com_vx\n").find("com_vy"), std::string::npos);
+  // A column mapping reads other names.
+  GaitLogOptions o;
+  o.columns = GaitLogColumns::parse_mapping("t=time,com_x=cx");
+  const GaitLog g = parse_gait_log("time,cx,com_y,zmp_x,zmp_y\n" + rows(12), o);
+  EXPECT_EQ(g.size(), 12);
+  EXPECT_THROW(GaitLogColumns::parse_mapping("tt=time"), ScenarioError);
+  // Non-uniform sampling is accepted; a gap is reported.
+  std::string nu = head;
+  double t = 0;
+  for (int k = 0; k < 40; ++k) {
+    t += k == 20 ? 0.5 : (k % 2 ? 0.01 : 0.012);
+    nu += std::to_string(t) + ",0,0,0,0\n";
+  }
+  const GaitLog n = parse_gait_log(nu);
+  ASSERT_EQ(n.gaps.size(), 1u);
+  EXPECT_EQ(n.gaps[0], 19);
+}
+
+TEST(LipFit, RecoversOmegaWithVelocityAndWithout) {
+  for (double h : {0.72, 0.8}) {
+    const double omega = std::sqrt(9.81 / h);
+    for (bool vel : {true, false}) {
+      LogNoise n;
+      n.velocity = vel;
+      n.position_sigma = 0.0005;
+      n.velocity_sigma = 0.005;
+      const LipFitResult r = fit_lip(make_gait_log(walk(h), n));
+      ASSERT_EQ(r.status, LipFitResult::Status::kConverged) << r.message;
+      EXPECT_LE(r.omega_lower, omega) << r.BriefReport();
+      EXPECT_GE(r.omega_upper, omega) << r.BriefReport();
+      EXPECT_LT(r.omega_relative_error, 0.1) << r.BriefReport();
+      EXPECT_NEAR(r.com_height, h, 0.1 * h);
+    }
+  }
+  // Without noise the fit is exact (the model is the plant's).
+  LogNoise none;
+  none.position_sigma = 0;
+  none.velocity_sigma = 0;
+  const LipFitResult exact = fit_lip(make_gait_log(walk(0.72), none));
+  EXPECT_NEAR(exact.omega, std::sqrt(9.81 / 0.72), 1e-6) << exact.BriefReport();
+}
+
+TEST(LipFit, IntervalCoverageOverSeededLogs) {
+  // 200 logs per noise level (velocity logged) and 100 position-only logs.
+  for (const auto& [ps, vs] : std::vector<std::pair<double, double>>{{0.0005, 0.005}, {0.002, 0.02}}) {
+    LogNoise n;
+    n.position_sigma = ps;
+    n.velocity_sigma = vs;
+    const Coverage c = coverage(0.72, n, 200);
+    std::cout << "coverage, velocity logged, noise " << ps << " m / " << vs << " m/s: " << c.rate() << " over " << c.n << "\n";
+    RecordProperty("coverage_velocity_" + std::to_string(ps), std::to_string(c.rate()));
+    EXPECT_GE(c.rate(), c.floor(0.95));
+  }
+  LogNoise p;
+  p.velocity = false;
+  p.position_sigma = 0.001;
+  const Coverage c = coverage(0.8, p, 100);
+  std::cout << "coverage, position only, noise 0.001 m: " << c.rate() << " over " << c.n << "\n";
+  EXPECT_GE(c.rate(), c.floor(0.95));
+}
+
+TEST(LipFit, RobustLossHoldsWithOutliersWherePlainLeastSquaresDoesNot) {
+  LogNoise n;
+  n.outlier_fraction = 0.05;
+  n.outlier_size = 0.1;
+  LipFitOptions plain;
+  plain.loss = LipFitOptions::Loss::kNone;
+  const Coverage robust = coverage(0.72, n, 40), ls = coverage(0.72, n, 40, plain);
+  std::cout << "5 % outliers of 0.1 m: robust coverage " << robust.rate() << ", plain least squares " << ls.rate() << "\n";
+  EXPECT_GE(robust.rate(), robust.floor(0.95));
+  EXPECT_LE(ls.rate(), 0.5);
+}
+
+TEST(LipFit, FromALogToATubeThatHoldsOnTheTruePlant) {
+  // Fit a position-only log of the h* = 0.72 plant, write bounds.yaml, include it in a scenario
+  // with the true plant, and run the tube: the true ZMP stays in the true polygon, no QP fails.
+  LogNoise n;
+  n.velocity = false;
+  const LipFitResult r = fit_lip(make_gait_log(walk(0.72), n));
+  ASSERT_EQ(r.status, LipFitResult::Status::kConverged);
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("tubempc_fit_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  write_file_atomic(dir / "bounds.yaml", r.to_yaml("test"));
+  const std::string scenario = "kind: gait\ninclude: bounds.yaml\nplan: {standard: straight_10}\nplant: {com_height: 0.72}\n";
+  const GaitScenario s = parse_gait_scenario(scenario, dir);
+  EXPECT_NEAR(s.com_height, r.com_height, 1e-12);
+  ASSERT_TRUE(s.tube_omega_error.has_value());
+  GaitExperiment g = build_gait_experiment(s);
+  // The tube's W: the fitted push plus the omega interval's equivalent bound (DESIGN §5).
+  EXPECT_GT(g.tube_disturbance[0].upper, r.w_max(0));
+  const GaitSummary m = simulate_gait(g.plan, *g.x, *g.y, g.plant).summary;
+  EXPECT_EQ(m.polygon_violations, 0) << m.to_json();
+  EXPECT_EQ(m.infeasible_steps[0] + m.infeasible_steps[1], 0);
+  EXPECT_TRUE(m.balanced) << m.to_json();
+  // A key both in the fragment and in the scenario is refused, naming the key.
+  try {
+    parse_gait_scenario(scenario + "tube: {omega_error: 0.1}\n", dir);
+    FAIL() << "a duplicate key was accepted";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("'tube'"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove_all(dir);
+}
