@@ -83,7 +83,8 @@ if(TUBEMPC_CLANGXX)
     INSTALL_COMMAND ""
     BUILD_ALWAYS ON)
   set(fuzz_seeds_scenario ${PROJECT_SOURCE_DIR}/datasets/scenarios/section2_3.yaml
-      ${PROJECT_SOURCE_DIR}/datasets/plans/straight_10.yaml)
+      ${PROJECT_SOURCE_DIR}/datasets/plans/straight_10.yaml ${PROJECT_SOURCE_DIR}/datasets/scenarios/section4_is_mpc.yaml
+      ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds/log_small.csv)
   set(fuzz_seeds_qp_json ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds/qp_small.json)
   set(fuzz_seeds_cli ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds/cli_run ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds/cli_qp)
   foreach(target scenario qp_json cli)

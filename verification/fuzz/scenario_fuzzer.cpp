@@ -7,6 +7,7 @@
 #include <string>
 
 #include "tubempc/common/errors.hpp"
+#include "tubempc/fit/gait_log.hpp"
 #include "tubempc/io/gait_scenario.hpp"
 #include "tubempc/io/plan.hpp"
 #include "tubempc/io/scenario.hpp"
@@ -30,6 +31,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const tubempc::Error&) {
   } catch (const std::exception& e) {
     std::fprintf(stderr, "FAIL(untyped exception, gait scenario): %s\n", e.what());
+    std::abort();
+  }
+  try {
+    const tubempc::GaitLog l = tubempc::parse_gait_log(text);  // the log reader of `tubempc fit`
+    (void)l;
+  } catch (const tubempc::Error&) {
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "FAIL(untyped exception, gait log): %s\n", e.what());
     std::abort();
   }
   try {
