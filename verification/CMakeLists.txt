@@ -11,12 +11,24 @@ target_link_libraries(tubempc_test_support PUBLIC tubempc::core GTest::gtest tub
 # samples and the night's seed under the `nightly` label (ctest -L nightly, see nightly.sh).
 set(TUBEMPC_RC_CI "seed=20261213 max_success=60 verbose_progress=0")
 
+# Labels: ci (what CI runs) plus unit, property (the program has rapidcheck properties) or
+# reproduction (KIND reproduction: the paper's claims on plans and scenarios); nightly for the
+# large-sample runs (ctest -L unit, -L property, -L reproduction, -L nightly).
 function(tubempc_test name)
-  cmake_parse_arguments(T "" "" "LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "KIND" "LIBS" ${ARGN})
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE tubempc_test_support rapidcheck_gtest rapidcheck GTest::gtest_main ${T_LIBS})
   add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES LABELS "ci" ENVIRONMENT "RC_PARAMS=${TUBEMPC_RC_CI}")
+  if(NOT T_KIND)
+    file(READ ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp src)
+    string(FIND "${src}" "RC_GTEST_PROP" has_property)
+    if(has_property GREATER -1)
+      set(T_KIND property)
+    else()
+      set(T_KIND unit)
+    endif()
+  endif()
+  set_tests_properties(${name} PROPERTIES LABELS "ci;${T_KIND}" ENVIRONMENT "RC_PARAMS=${TUBEMPC_RC_CI}")
   # Nightly: many more samples and a seed that changes every night (printed by nightly.sh).
   add_test(NAME ${name}.nightly COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/nightly.sh $<TARGET_FILE:${name}>)
   set_tests_properties(${name}.nightly PROPERTIES LABELS "nightly")
@@ -32,7 +44,7 @@ tubempc_test(test_exact LIBS tubempc::exact)
 add_test(NAME package_consumer
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package_consumer/run.sh ${PROJECT_BINARY_DIR}
           ${CMAKE_CURRENT_SOURCE_DIR}/package_consumer ${CMAKE_CURRENT_BINARY_DIR}/package_consumer_work)
-set_tests_properties(package_consumer PROPERTIES LABELS "ci" TIMEOUT 600)
+set_tests_properties(package_consumer PROPERTIES LABELS "ci;unit" TIMEOUT 600)
 
 tubempc_test(test_qp LIBS tubempc::exact)
 
@@ -46,7 +58,7 @@ target_link_libraries(tubempc_core_nomalloc PUBLIC Eigen3::Eigen nlohmann_json::
 add_executable(test_qp_no_malloc test_qp_no_malloc.cpp)
 target_link_libraries(test_qp_no_malloc PRIVATE tubempc_core_nomalloc GTest::gtest_main tubempc_warnings)
 add_test(NAME test_qp_no_malloc COMMAND test_qp_no_malloc)
-set_tests_properties(test_qp_no_malloc PROPERTIES LABELS "ci")
+set_tests_properties(test_qp_no_malloc PROPERTIES LABELS "ci;unit")
 tubempc_test(test_qp_is_mpc LIBS tubempc::exact)
 tubempc_test(test_qp_stage LIBS tubempc::exact)
 tubempc_test(test_mpc LIBS tubempc::io)
@@ -56,17 +68,17 @@ tubempc_test(test_mpc_properties LIBS tubempc::exact)
 tubempc_test(test_io LIBS tubempc::io)
 target_compile_definitions(test_io PRIVATE TUBEMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 tubempc_test(test_gait_plans LIBS tubempc::io)
-tubempc_test(test_gait_tube LIBS tubempc::io tubempc::exact)
+tubempc_test(test_gait_tube KIND reproduction LIBS tubempc::io tubempc::exact)
 tubempc_test(test_gait_is_mpc LIBS tubempc::exact)
-tubempc_test(test_margins LIBS tubempc::report)
-tubempc_test(test_fit LIBS tubempc::fit tubempc::io)
+tubempc_test(test_margins KIND reproduction LIBS tubempc::report)
+tubempc_test(test_fit KIND reproduction LIBS tubempc::fit tubempc::io)
 target_compile_definitions(test_gait_tube PRIVATE TUBEMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_definitions(test_gait_plans PRIVATE TUBEMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 if(TUBEMPC_BUILD_CLI)
   add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:tubempc> ${PROJECT_SOURCE_DIR}
            ${CMAKE_CURRENT_BINARY_DIR}/cli_work)
-  set_tests_properties(cli PROPERTIES LABELS "ci")
+  set_tests_properties(cli PROPERTIES LABELS "ci;reproduction")
 endif()
 
 # libFuzzer targets (clang): built with the project as an external clang build, run for a few
@@ -90,7 +102,7 @@ if(TUBEMPC_CLANGXX)
   foreach(target scenario qp_json cli)
     add_test(NAME fuzz_${target}_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzer.sh ${fuzz_bin}/${target}_fuzzer
              ${CMAKE_CURRENT_BINARY_DIR}/fuzz_work_${target} 5 ${fuzz_seeds_${target}})
-    set_tests_properties(fuzz_${target}_smoke PROPERTIES LABELS "ci" TIMEOUT 120)
+    set_tests_properties(fuzz_${target}_smoke PROPERTIES LABELS "ci;property" TIMEOUT 120)
     add_test(NAME fuzz_${target} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzer.sh ${fuzz_bin}/${target}_fuzzer
              ${CMAKE_CURRENT_BINARY_DIR}/fuzz_work_${target}_nightly 600 ${fuzz_seeds_${target}})
     set_tests_properties(fuzz_${target} PROPERTIES LABELS "nightly" TIMEOUT 1800)

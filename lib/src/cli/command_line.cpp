@@ -93,6 +93,13 @@ Command parse_command_line(const std::vector<std::string>& args, std::string* he
   slog->add_option("--seed", c.seed, "noise seed (default 1)");
   limits(slog);
 
+  auto* cmp = app.add_subcommand("compare", "LQR tube vs IS-MPC tube and their nominal versions: DIR/compare.{md,tex,csv}");
+  cmp->add_option("scenario", c.scenario, "gait scenario YAML (its plan, disturbance and parameters)")->required()->check(nonempty);
+  cmp->add_option("-o,--output", c.out_dir, "output folder")->required()->check(nonempty);
+  cmp->add_option("--plans", c.plans_dir, "run every plan file of this folder instead (each with its own CoM height)")->check(nonempty);
+  cmp->add_flag("--margins", c.with_margins, "add the constant-push margin of each formulation (slow)");
+  limits(cmp);
+
   auto* plans = app.add_subcommand("standard-plans", "write the four standard footstep plans (datasets/plans/) into a folder");
   plans->add_option("-o,--output", c.out_dir, "output folder")->required()->check(nonempty);
 
@@ -101,7 +108,7 @@ Command parse_command_line(const std::vector<std::string>& args, std::string* he
     app.parse(reversed);
   } catch (const CLI::CallForHelp&) {
     std::string text = app.help();
-    for (CLI::App* sub : {sets, run, rep, qps, walkq, marg, fit, slog, plans}) {
+    for (CLI::App* sub : {sets, run, rep, qps, walkq, marg, fit, slog, cmp, plans}) {
       if (sub->parsed()) text = sub->help();
     }
     if (help_out) *help_out = text;
@@ -110,7 +117,7 @@ Command parse_command_line(const std::vector<std::string>& args, std::string* he
   } catch (const CLI::ParseError& e) {
     throw ArgumentError{one_line(e.what())};
   }
-  for (CLI::App* sub : {sets, run, rep, qps, walkq, marg, fit, slog, plans}) {
+  for (CLI::App* sub : {sets, run, rep, qps, walkq, marg, fit, slog, cmp, plans}) {
     if (sub->parsed()) c.name = sub->get_name();
   }
   return c;

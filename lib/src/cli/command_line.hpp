@@ -21,6 +21,9 @@ struct Command {
   int window = 25;
   double confidence = 0.95, noise = 0.001, velocity_noise = 0.01, outliers = 0.0, outlier_size = 0.1;
   bool no_velocity = false;
+  // compare
+  std::string plans_dir;
+  bool with_margins = false;
   unsigned seed = 1;  // sets on a gait scenario: the sample whose horizon is printed
   int horizon = 100;
   double delta = 0.01, beta = 100.0, com_height = 0.8;

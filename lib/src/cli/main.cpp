@@ -5,6 +5,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -25,6 +26,7 @@
 #include "tubempc/model/lti_system.hpp"
 #include "tubempc/mpc/is_mpc.hpp"
 #include "tubempc/qp/dense_qp_solver.hpp"
+#include "tubempc/report/compare.hpp"
 #include "tubempc/report/margins.hpp"
 #include "tubempc/report/reproduce.hpp"
 #include "tubempc/sets/reachable_sets.hpp"
@@ -358,6 +360,57 @@ int cmd_simulate_log(const cli::Command& c) {
   return 0;
 }
 
+int cmd_compare(const cli::Command& c) {
+  if (!is_gait(c)) throw ScenarioError("compare: " + c.scenario + " is not a gait scenario (kind: gait)");
+  const GaitScenario base = load_gait_scenario(c.scenario, c.max_input_mb * kMiB);
+  OutputDirectory out(c.out_dir, "-o");
+  std::vector<GaitScenario> runs;
+  std::string skipped;
+  if (c.plans_dir.empty()) {
+    runs.push_back(base);
+  } else {
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(c.plans_dir))
+      if (e.path().extension() == ".yaml") files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    for (const fs::path& f : files) {
+      try {
+        GaitScenario s = base;
+        s.plan = load_plan(f);
+        s.com_height = s.plan.com_height;
+        s.plan_source = "file " + f.filename().string();
+        runs.push_back(s);
+      } catch (const ScenarioError& e) {
+        skipped += "- " + f.filename().string() + ": " + e.what() + "\n";
+      }
+    }
+  }
+  CompareOptions o;
+  o.margins = c.with_margins;
+  std::vector<ComparisonReport> reports;
+  for (const GaitScenario& s : runs) {
+    reports.push_back(compare_formulations(s, o));
+    if (::isatty(2)) std::cerr << "\rcompare: " << reports.size() << "/" << runs.size() << " plans" << std::flush;
+  }
+  if (::isatty(2)) std::cerr << "\n";
+  std::ostringstream head;
+  head << "# tubempc compare " << c.scenario << (c.plans_dir.empty() ? std::string() : " --plans " + c.plans_dir) << "\n\n"
+       << "Formulations: nominal MPC (LQR pre-stabilised, no restriction), LQR tube, nominal IS-MPC, restricted IS-MPC with the "
+          "hold; the scenario's disturbance, delta = " << format_double(base.delta) << " s, N = " << base.horizon
+       << ". Balanced: the whole plan with the true ZMP in the true polygon, no infeasible QP and the DCM within the limit. "
+          "Conservatism: the mean width of the restricted ZMP bounds over the horizon (every 10th sample), and the area of "
+          "initial sagittal (x_c, xdot_c) on a 41 x 41 grid (+-0.3 m, +-1.5 m/s around the reference) whose first QP is "
+          "feasible (the LQR tube's QP is feasible from every state: u = xdot_z always meets the ZMP rows).\n\n";
+  if (!skipped.empty()) head << "Plans refused:\n" << skipped << "\n";
+  const std::string md = comparison_markdown(reports, head.str());
+  out.write("compare.md", md);
+  out.write("compare.tex", comparison_latex(reports));
+  out.write("compare.csv", comparison_csv(reports).to_string());
+  out.commit();
+  std::cout << md << "wrote " << (out.target() / "compare.md").string() << ", compare.tex, compare.csv\n";
+  return 0;
+}
+
 int cmd_standard_plans(const cli::Command& c) {
   OutputDirectory out(c.out_dir, "-o");
   for (const PlanePlan& p : standard_plans()) out.write(p.name + ".yaml", plan_to_yaml(p));
@@ -405,6 +458,7 @@ int main(int argc, char** argv) {
     if (c.name == "standard-plans") return cmd_standard_plans(c);
     if (c.name == "margins") return cmd_margins(c);
     if (c.name == "fit") return cmd_fit(c);
+    if (c.name == "compare") return cmd_compare(c);
     if (c.name == "simulate-log") return cmd_simulate_log(c);
   } catch (const tubempc::Error& e) {  // bad input, refused limits, unreadable input files
     return fail(e.what(), 2);

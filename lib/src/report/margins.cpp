@@ -172,6 +172,21 @@ MarginCell compute_cell(const GaitScenario& base, GaitFormulation f, int directi
 
 }  // namespace
 
+MarginCell margin_cell(const GaitScenario& scenario, GaitFormulation f, const std::string& direction,
+                       const std::string& generator, const MarginOptions& o) {
+  std::string why;
+  if (!o.IsValid(&why)) throw InvalidValueError("MarginOptions: " + why);
+  if (direction == "omega+" || direction == "omega-") return compute_cell(scenario, f, -1, 0, direction == "omega+", o);
+  int d = -1, g = -1;
+  for (int i = 0; i < 3; ++i)
+    if (direction == kDirections[i].name) d = i;
+  for (int i = 0; i < 5; ++i)
+    if (generator == kGenerators[i].name) g = i;
+  if (d < 0) throw InvalidValueError("margin_cell: direction '" + direction + "' (eq17, eq18, eq19, omega+, omega-)");
+  if (g < 0) throw InvalidValueError("margin_cell: generator '" + generator + "' (constant+, constant-, alternating, random, adversarial)");
+  return compute_cell(scenario, f, d, g, false, o);
+}
+
 MarginTable robustness_margins(const GaitScenario& scenario, const MarginOptions& o) {
   std::string why;
   if (!o.IsValid(&why)) throw InvalidValueError("MarginOptions: " + why);

@@ -53,5 +53,9 @@ struct MarginTable {
 // Every formulation x direction (eqs. 17, 18, 19) x generator, and the omega margins, on the
 // scenario's plan and parameters (its own disturbance bound is replaced by each amplitude).
 MarginTable robustness_margins(const GaitScenario& scenario, const MarginOptions& options = {});
+// One cell: direction eq17 | eq18 | eq19 | omega+ | omega-, generator constant+ | constant- |
+// alternating | random | adversarial (ignored for omega). InvalidValueError for other names.
+MarginCell margin_cell(const GaitScenario& scenario, GaitFormulation formulation, const std::string& direction,
+                       const std::string& generator, const MarginOptions& options = {});
 
 }  // namespace tubempc

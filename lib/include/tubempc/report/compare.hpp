@@ -1,0 +1,49 @@
+// `tubempc compare`: the LQR-pre-stabilised tube against the boundedness-constraint (IS-MPC)
+// tube, and their nominal versions, on one plan and disturbance set (issue 12): the closed loop
+// (true-polygon margin, CoM deviation from the reference, infeasible QPs, QP time median and
+// p90), conservatism (the mean width of the restricted ZMP bounds along the horizon; the area of
+// the initial (x_c, xdot_c) of the sagittal axis from which the first QP is feasible, on a grid
+// around the reference's initial state), and optionally the robustness margins.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "tubempc/report/margins.hpp"
+
+namespace tubempc {
+
+struct CompareOptions {
+  bool margins = false;      // add the eq.-scenario-direction margins (slow: a bisection per cell)
+  MarginOptions margin_options;
+  int feasible_grid = 41;    // points per side of the (x_c, xdot_c) grid
+  double grid_position = 0.3, grid_velocity = 1.5;  // half-sizes of the grid (m, m/s)
+};
+
+struct ComparisonRow {
+  GaitFormulation formulation = GaitFormulation::kNominalMpc;
+  bool built = false;          // false: the restriction is empty (the formulation does not exist here)
+  std::string why_not;
+  GaitSummary run;
+  double max_com_deviation = 0.0;    // max over samples and axes of |x_c - x_c,ref|
+  double mean_width[2] = {0, 0};     // mean restricted ZMP width over samples and horizon steps
+  double feasible_area = 0.0;        // m^2/s: grid cells with a feasible first QP
+  bool area_is_grid = false;         // every grid point feasible: the area is at least the grid's
+  double margin = -1.0;              // the constant-push margin in the scenario's direction (-1: not run)
+};
+
+struct ComparisonReport {
+  std::string plan;
+  std::vector<ComparisonRow> rows;
+  std::string to_markdown() const;
+  std::string to_latex() const;       // booktabs
+};
+
+ComparisonReport compare_formulations(const GaitScenario& scenario, const CompareOptions& options = {});
+
+// Several plans: one Markdown document and one LaTeX table with a block per plan.
+std::string comparison_markdown(const std::vector<ComparisonReport>& reports, const std::string& header);
+std::string comparison_latex(const std::vector<ComparisonReport>& reports);
+CsvTable comparison_csv(const std::vector<ComparisonReport>& reports);
+
+}  // namespace tubempc

@@ -1,0 +1,180 @@
+#include "tubempc/report/compare.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "tubempc/common/errors.hpp"
+
+namespace tubempc {
+
+namespace {
+
+const GaitFormulation kFormulations[] = {GaitFormulation::kNominalMpc, GaitFormulation::kLqrTube,
+                                         GaitFormulation::kNominalIsMpc, GaitFormulation::kRestrictedIsMpc};
+
+GaitScenario with(const GaitScenario& base, GaitFormulation f) {
+  GaitScenario s = base;
+  const bool is_mpc = f == GaitFormulation::kNominalIsMpc || f == GaitFormulation::kRestrictedIsMpc;
+  const bool restricted = f == GaitFormulation::kLqrTube || f == GaitFormulation::kRestrictedIsMpc;
+  s.formulation = is_mpc ? "is-mpc" : "lqr-tube";
+  s.lqr.restriction = restricted;
+  s.is_mpc.restriction = restricted;
+  if (is_mpc) s.tube_omega_error.reset();
+  return s;
+}
+
+std::string num(double v, int prec = 4) {
+  std::ostringstream os;
+  os.precision(prec);
+  os << v;
+  return os.str();
+}
+
+// The scenario's disturbance as a margin direction name (for the margin column).
+std::string direction_of(const GaitScenario& s) {
+  if (!s.continuous_disturbance) return "eq19";
+  return s.D(2) != 0 ? "eq18" : "eq17";
+}
+
+}  // namespace
+
+ComparisonReport compare_formulations(const GaitScenario& base, const CompareOptions& o) {
+  if (o.feasible_grid < 2) throw InvalidValueError("CompareOptions: feasible_grid must be >= 2");
+  ComparisonReport rep;
+  rep.plan = base.plan.name;
+  for (GaitFormulation f : kFormulations) {
+    ComparisonRow row;
+    row.formulation = f;
+    const GaitScenario s = with(base, f);
+    try {
+      GaitExperiment g = build_gait_experiment(s);
+      row.built = true;
+      const GaitRunResult r = simulate_gait(g.plan, *g.x, *g.y, g.plant);
+      row.run = r.summary;
+      for (const GaitStepLog& L : r.log)
+        for (int a = 0; a < 2; ++a) row.max_com_deviation = std::max(row.max_com_deviation, std::abs(L.x[a](0) - L.x_ref[a](0)));
+      // Conservatism 1: the restricted ZMP width along the horizon, averaged over every 10th sample.
+      for (int a = 0; a < 2; ++a) {
+        double sum = 0.0;
+        long count = 0;
+        for (int k = 0; k < g.plan.samples; k += 10) {
+          for (int n = 1; n <= s.horizon; ++n) {
+            double lo, hi;
+            if (const IsMpcAxis* ia = g.is_mpc(a)) {
+              lo = ia->qp().lower_bound(k, n);
+              hi = ia->qp().upper_bound(k, n);
+            } else {
+              const LqrTubeAxis* la = g.lqr(a);
+              const int sidx = std::min(k + n, g.plan.padded() - 1);
+              lo = g.plan.box_lower(sidx, a) + la->tightening_lower()(n);
+              hi = g.plan.box_upper(sidx, a) - la->tightening_upper()(n);
+            }
+            sum += hi - lo;
+            ++count;
+          }
+        }
+        row.mean_width[a] = sum / double(count);
+      }
+      // Conservatism 2: the sagittal initial states (x_c, xdot_c) whose first QP is feasible.
+      GaitExperiment fresh = build_gait_experiment(s);
+      GaitAxisController& ax = *fresh.x;
+      const Eigen::Vector3d x0 = ax.reference_states().row(0).transpose();
+      const int G = o.feasible_grid;
+      int feasible = 0;
+      for (int i = 0; i < G; ++i) {
+        for (int j = 0; j < G; ++j) {
+          Eigen::Vector3d x = x0;
+          x(0) += o.grid_position * (2.0 * i / (G - 1) - 1.0);
+          x(1) += o.grid_velocity * (2.0 * j / (G - 1) - 1.0);
+          feasible += ax.step(0, x).status == QpStatus::kOptimal;
+        }
+      }
+      const double cell = (2 * o.grid_position / (G - 1)) * (2 * o.grid_velocity / (G - 1));
+      row.feasible_area = feasible * cell;
+      row.area_is_grid = feasible == G * G;
+      if (o.margins) row.margin = margin_cell(s, f, direction_of(s), "constant+", o.margin_options).margin;
+    } catch (const DegenerateSetError& e) {
+      row.built = false;
+      row.why_not = e.what();
+    }
+    rep.rows.push_back(row);
+  }
+  return rep;
+}
+
+std::string ComparisonReport::to_markdown() const { return comparison_markdown({*this}, ""); }
+std::string ComparisonReport::to_latex() const { return comparison_latex({*this}); }
+
+std::string comparison_markdown(const std::vector<ComparisonReport>& reports, const std::string& header) {
+  std::ostringstream os;
+  os << header;
+  const bool margins = !reports.empty() && !reports[0].rows.empty() && reports[0].rows[0].margin >= 0;
+  os << "| plan | formulation | balanced | ZMP outside | min polygon margin [m] | max CoM deviation [m] | max DCM error [m] | "
+        "infeasible QPs | QP median / p90 [us] | mean restricted width x / y [m] | feasible (x_c, xdot_c) area [m^2/s] |"
+     << (margins ? " margin (constant push) |" : "") << "\n|---|---|---|---|---|---|---|---|---|---|---|" << (margins ? "---|" : "")
+     << "\n";
+  for (const ComparisonReport& r : reports) {
+    for (const ComparisonRow& w : r.rows) {
+      os << "| " << r.plan << " | " << to_string(w.formulation) << " | ";
+      if (!w.built) {
+        os << "not built: restriction empty | | | | | | | | |" << (margins ? " |" : "") << "\n";
+        continue;
+      }
+      const GaitSummary& m = w.run;
+      os << (m.balanced && m.infeasible_steps[0] + m.infeasible_steps[1] == 0 ? "yes" : "**no**") << " | "
+         << m.polygon_violations << " | " << num(m.min_polygon_margin) << " | " << num(w.max_com_deviation) << " | "
+         << num(m.max_dcm_error) << " | " << m.infeasible_steps[0] + m.infeasible_steps[1] << " | " << num(m.solve_median_us, 3)
+         << " / " << num(m.solve_p90_us, 3) << " | " << num(w.mean_width[0]) << " / " << num(w.mean_width[1]) << " | "
+         << (w.area_is_grid ? ">= " : "") << num(w.feasible_area) << " |";
+      if (margins) os << " " << num(w.margin) << " |";
+      os << "\n";
+    }
+  }
+  return os.str();
+}
+
+std::string comparison_latex(const std::vector<ComparisonReport>& reports) {
+  std::ostringstream os;
+  os << "% Generated by tubempc compare; needs \\usepackage{booktabs}\n\\begin{tabular}{llrrrrrrr}\n\\toprule\n"
+     << "plan & formulation & outside & min margin [m] & CoM dev. [m] & infeasible & QP median [$\\mu$s] & width $x$ [m] & "
+        "width $y$ [m] \\\\\n\\midrule\n";
+  for (size_t p = 0; p < reports.size(); ++p) {
+    const ComparisonReport& r = reports[p];
+    std::string plan = r.plan;
+    std::string escaped;
+    for (char c : plan) escaped += c == '_' ? std::string("\\_") : std::string(1, c);
+    for (const ComparisonRow& w : r.rows) {
+      os << escaped << " & " << to_string(w.formulation) << " & ";
+      if (!w.built) {
+        os << "\\multicolumn{7}{l}{restriction empty} \\\\\n";
+        continue;
+      }
+      const GaitSummary& m = w.run;
+      os << m.polygon_violations << " & " << num(m.min_polygon_margin) << " & " << num(w.max_com_deviation) << " & "
+         << m.infeasible_steps[0] + m.infeasible_steps[1] << " & " << num(m.solve_median_us, 3) << " & " << num(w.mean_width[0])
+         << " & " << num(w.mean_width[1]) << " \\\\\n";
+    }
+    if (p + 1 < reports.size()) os << "\\midrule\n";
+  }
+  os << "\\bottomrule\n\\end{tabular}\n";
+  return os.str();
+}
+
+CsvTable comparison_csv(const std::vector<ComparisonReport>& reports) {
+  CsvTable t;
+  t.header = {"plan_index", "formulation", "built", "balanced", "polygon_violations", "min_polygon_margin", "max_com_deviation",
+              "max_dcm_error", "infeasible", "solve_median_us", "solve_p90_us", "mean_width_x", "mean_width_y", "feasible_area",
+              "margin"};
+  for (size_t p = 0; p < reports.size(); ++p) {
+    for (const ComparisonRow& w : reports[p].rows) {
+      const GaitSummary& m = w.run;
+      t.rows.push_back({double(p), double(int(w.formulation)), double(w.built), double(m.balanced), double(m.polygon_violations),
+                        m.min_polygon_margin, w.max_com_deviation, m.max_dcm_error,
+                        double(m.infeasible_steps[0] + m.infeasible_steps[1]), m.solve_median_us, m.solve_p90_us,
+                        w.mean_width[0], w.mean_width[1], w.feasible_area, w.margin});
+    }
+  }
+  return t;
+}
+
+}  // namespace tubempc
