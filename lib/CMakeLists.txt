@@ -72,12 +72,12 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_
              ${PROJECT_SOURCE_DIR}/datasets/scenarios/section4_is_mpc.yaml)
 
 find_package(Threads REQUIRED)
-add_library(tubempc_report src/report/reproduce.cpp src/report/margins.cpp src/report/compare.cpp src/report/feasibility.cpp)
+add_library(tubempc_report src/report/reproduce.cpp src/report/margins.cpp src/report/compare.cpp src/report/feasibility.cpp src/report/sweep.cpp)
 add_library(tubempc::report ALIAS tubempc_report)
 set_target_properties(tubempc_report PROPERTIES EXPORT_NAME report OUTPUT_NAME tubempc_report POSITION_INDEPENDENT_CODE ON)
 target_include_directories(tubempc_report PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(tubempc_report PUBLIC tubempc_io tubempc_exact Threads::Threads
-                      PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:tubempc_warnings>)
+                      PRIVATE yaml-cpp $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:tubempc_warnings>)
 
 # tubempc::fit: identification with Ceres (the only target that sees Ceres).
 find_package(Ceres 2.1 REQUIRED)

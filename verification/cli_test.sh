@@ -68,6 +68,20 @@ one_line_error() {  # args: description, expected key, command...
   check "$what: one line 'tubempc: error:' naming $key" "[ \$(wc -l < $work/err.txt) -eq 1 ] && grep -q '^tubempc: error: ' $work/err.txt && grep -qF -- '$key' $work/err.txt"
 }
 sc="$src/datasets/scenarios/section2_3.yaml"
+# --- Sweeps: sharded + merged equals unsharded byte for byte; a lost cell is redone on resume.
+grid="$src/reports/sweep/example_grid.yaml"
+"$bin" sweep "$grid" -o "$work/sw_all" --threads 2 > /dev/null; rc=$?
+check "sweep exits 0" "[ $rc -eq 0 ] && [ -s $work/sw_all/sweep.csv ]"
+"$bin" sweep "$grid" -o "$work/sw_0" --shard 0/3 > /dev/null && "$bin" sweep "$grid" -o "$work/sw_1" --shard 1/3 > /dev/null &&
+  "$bin" sweep "$grid" -o "$work/sw_2" --shard 2/3 > /dev/null && "$bin" merge "$work/sw_0" "$work/sw_1" "$work/sw_2" -o "$work/sw_m" > /dev/null
+check "three shards merged equal the unsharded table" "cmp -s $work/sw_all/sweep.csv $work/sw_m/sweep.csv"
+rm "$work/sw_1/cells/cell_4.csv"
+"$bin" sweep "$grid" -o "$work/sw_1" --shard 1/3 > "$work/resume.txt"
+check "a resumed shard runs only the missing cell" "grep -q '1 run, 7 already done' $work/resume.txt"
+"$bin" merge "$work/sw_0" "$work/sw_1" "$work/sw_2" -o "$work/sw_m2" > /dev/null
+check "the resumed table is identical" "cmp -s $work/sw_all/sweep.csv $work/sw_m2/sweep.csv"
+one_line_error "merge with a shard missing" "cells missing" "$bin" merge "$work/sw_0" "$work/sw_1" -o "$work/sw_m3"
+one_line_error "a bad --shard" "--shard" "$bin" sweep "$grid" -o "$work/sw_bad" --shard 3/3
 # --- Gait scenarios: run and sets on a real HRP-4 plan; errors name the key.
 gs="$src/datasets/scenarios/hrp4_forward_30cm.yaml"
 "$bin" run "$gs" -o "$work/gait" --dump-qp "$work/gait_qps" > "$work/gait.txt"; rc=$?

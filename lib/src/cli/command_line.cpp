@@ -100,6 +100,17 @@ Command parse_command_line(const std::vector<std::string>& args, std::string* he
   cmp->add_flag("--margins", c.with_margins, "add the constant-push margin of each formulation (slow)");
   limits(cmp);
 
+  auto* swp = app.add_subcommand("sweep", "closed loops over a grid (GRID.yaml), parallel, sharded, resumable: DIR/sweep.csv");
+  swp->add_option("grid", c.scenario, "sweep grid YAML (format: datasets/README.md)")->required()->check(nonempty);
+  swp->add_option("-o,--output", c.out_dir, "the sweep's folder (cells are kept there: re-running resumes)")->required()->check(nonempty);
+  swp->add_option("--shard", c.shard, "i/n: run the cells with index % n == i (0 <= i < n)")->check(nonempty);
+  swp->add_option("--threads", c.threads, "worker threads (default: the machine's cores)")->check(CLI::Range(1, 1024));
+  limits(swp);
+
+  auto* mrg = app.add_subcommand("merge", "join sweep shard folders into OUT/sweep.csv (identical to an unsharded run)");
+  mrg->add_option("dirs", c.merge_dirs, "the shards' folders")->required()->check(nonempty);
+  mrg->add_option("-o,--output", c.out_dir, "output folder")->required()->check(nonempty);
+
   auto* plans = app.add_subcommand("standard-plans", "write the four standard footstep plans (datasets/plans/) into a folder");
   plans->add_option("-o,--output", c.out_dir, "output folder")->required()->check(nonempty);
 
@@ -108,7 +119,7 @@ Command parse_command_line(const std::vector<std::string>& args, std::string* he
     app.parse(reversed);
   } catch (const CLI::CallForHelp&) {
     std::string text = app.help();
-    for (CLI::App* sub : {sets, run, rep, qps, walkq, marg, fit, slog, cmp, plans}) {
+    for (CLI::App* sub : {sets, run, rep, qps, walkq, marg, fit, slog, cmp, swp, mrg, plans}) {
       if (sub->parsed()) text = sub->help();
     }
     if (help_out) *help_out = text;
@@ -117,7 +128,7 @@ Command parse_command_line(const std::vector<std::string>& args, std::string* he
   } catch (const CLI::ParseError& e) {
     throw ArgumentError{one_line(e.what())};
   }
-  for (CLI::App* sub : {sets, run, rep, qps, walkq, marg, fit, slog, cmp, plans}) {
+  for (CLI::App* sub : {sets, run, rep, qps, walkq, marg, fit, slog, cmp, swp, mrg, plans}) {
     if (sub->parsed()) c.name = sub->get_name();
   }
   return c;

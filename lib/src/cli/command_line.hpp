@@ -24,6 +24,9 @@ struct Command {
   // compare
   std::string plans_dir;
   bool with_margins = false;
+  // sweep / merge
+  std::string shard;
+  std::vector<std::string> merge_dirs;
   unsigned seed = 1;  // sets on a gait scenario: the sample whose horizon is printed
   int horizon = 100;
   double delta = 0.01, beta = 100.0, com_height = 0.8;

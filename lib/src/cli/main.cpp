@@ -29,6 +29,7 @@
 #include "tubempc/report/compare.hpp"
 #include "tubempc/report/margins.hpp"
 #include "tubempc/report/reproduce.hpp"
+#include "tubempc/report/sweep.hpp"
 #include "tubempc/sets/reachable_sets.hpp"
 #include "tubempc/sim/closed_loop.hpp"
 
@@ -411,6 +412,41 @@ int cmd_compare(const cli::Command& c) {
   return 0;
 }
 
+int cmd_sweep(const cli::Command& c) {
+  const SweepGrid g = load_sweep_grid(c.scenario);
+  SweepOptions o;
+  o.threads = c.threads;
+  o.progress = ::isatty(2) != 0;
+  if (!c.shard.empty()) {
+    const size_t slash = c.shard.find('/');
+    try {
+      if (slash == std::string::npos) throw std::invalid_argument("no /");
+      size_t used = 0;
+      o.shard = std::stoi(c.shard.substr(0, slash), &used);
+      if (used != slash) throw std::invalid_argument("i");
+      const std::string n = c.shard.substr(slash + 1);
+      o.shards = std::stoi(n, &used);
+      if (used != n.size()) throw std::invalid_argument("n");
+    } catch (const std::exception&) {
+      throw InvalidValueError("--shard: '" + c.shard + "' is not i/n");
+    }
+  }
+  const SweepRun r = run_sweep(g, c.out_dir, o);
+  std::cout << "sweep: " << r.cells_total << " cells in the grid, " << r.cells_in_shard << " in this shard: " << r.cells_run
+            << " run, " << r.cells_skipped << " already done; " << format_double(r.seconds) << " s; wrote "
+            << (fs::path(c.out_dir) / (o.shards == 1 ? "sweep.csv" : "sweep_shard_" + std::to_string(o.shard) + "_of_" +
+                                                                          std::to_string(o.shards) + ".csv")).string()
+            << "\n";
+  return 0;
+}
+
+int cmd_merge(const cli::Command& c) {
+  std::vector<fs::path> dirs(c.merge_dirs.begin(), c.merge_dirs.end());
+  merge_sweeps(dirs, c.out_dir);
+  std::cout << "wrote " << (fs::path(c.out_dir) / "sweep.csv").string() << "\n";
+  return 0;
+}
+
 int cmd_standard_plans(const cli::Command& c) {
   OutputDirectory out(c.out_dir, "-o");
   for (const PlanePlan& p : standard_plans()) out.write(p.name + ".yaml", plan_to_yaml(p));
@@ -459,6 +495,8 @@ int main(int argc, char** argv) {
     if (c.name == "margins") return cmd_margins(c);
     if (c.name == "fit") return cmd_fit(c);
     if (c.name == "compare") return cmd_compare(c);
+    if (c.name == "sweep") return cmd_sweep(c);
+    if (c.name == "merge") return cmd_merge(c);
     if (c.name == "simulate-log") return cmd_simulate_log(c);
   } catch (const tubempc::Error& e) {  // bad input, refused limits, unreadable input files
     return fail(e.what(), 2);
