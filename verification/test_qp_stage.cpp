@@ -323,6 +323,33 @@ TEST(StageQp, Section23BackendsAgreeAlongAClosedLoop) {
     x = stage.system().A() * x + stage.system().B() * a.input + w;
   }
   EXPECT_GE(active, 3);
+  // Section 2.3 sits on a vertex (y >= 0.05 excludes the origin: every c is fixed by a row), so
+  // the vertex warm start answers most steps; each answer above was checked against the dense
+  // solver, and here also against the exact oracle.
+  EXPECT_GE(stage.stage_solver().vertex_warm_starts(), 20);
+}
+
+TEST(StageQp, VertexWarmStartAgreesWithTheOracle) {
+  RestrictedConstraintMpc mpc = examples::section23_mpc(12);
+  Eigen::VectorXd x(2);
+  x << 1.0, -0.5;
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> U(-0.2, 0.2);
+  int compared = 0;
+  for (int k = 0; k < 40; ++k) {
+    const MpcSolution s = mpc.solve(x);
+    ASSERT_EQ(s.status, MpcStatus::kOptimal) << k;
+    const ExactQpSolution exact = solve_qp_exact(mpc.qp_at(x));
+    ASSERT_EQ(exact.status, QpStatus::kOptimal);
+    EXPECT_LE(rel_gap(s.qp.objective, exact.objective), 1e-9) << k;
+    EXPECT_LE((s.c - exact.x).cwiseAbs().maxCoeff(), 1e-8) << k;
+    ++compared;
+    Eigen::VectorXd w(2);
+    w << U(rng), U(rng);
+    x = mpc.system().A() * x + mpc.system().B() * s.input + w;
+  }
+  EXPECT_GE(mpc.stage_solver().vertex_warm_starts(), 20);
+  EXPECT_EQ(compared, 40);
 }
 
 TEST(StageQp, BadProblemsAreRefusedNamingTheField) {

@@ -93,6 +93,36 @@ StageQpSolver::StageQpSolver(StageQpProblem problem, StageQpOptions options) : p
     gradient_v(r, 1.0, g.data());
     grad_norm_(r) = g.head(grad_len_(r)).norm();
   }
+  // The vertex warm start's maps (m = 1).
+  fixes_.assign(size_t(rows_), -1);
+  prev_row_.assign(size_t(rows_), -1);
+  fix_coef_ = Eigen::VectorXd::Zero(rows_);
+  if (m_ == 1) {
+    for (Eigen::Index r = 0; r < rows_; ++r) {
+      const int st = p_.row_stage[size_t(r)];
+      const double b = st < N_ ? p_.row_input(r, 0) : 0.0;
+      const double aB = p_.row_state.row(r).dot(p_.B.col(0));
+      const double scale = p_.row_state.row(r).cwiseAbs().sum() * p_.B.cwiseAbs().maxCoeff() + std::abs(b);
+      if (b != 0.0 && std::abs(b) > 1e-12 * scale) {
+        fixes_[size_t(r)] = st;
+        fix_coef_(r) = b;
+      } else if (b == 0.0 && st >= 1 && std::abs(aB) > 1e-12 * scale) {
+        fixes_[size_t(r)] = st - 1;
+        fix_coef_(r) = aB;
+      }
+      for (int o = stage_begin_[size_t(std::max(st - 1, 0))]; st >= 1 && o < stage_begin_[size_t(st)]; ++o) {
+        const int q = order_[size_t(o)];
+        if (p_.row_state.row(q) == p_.row_state.row(r) && p_.row_input.row(q) == p_.row_input.row(r)) prev_row_[size_t(r)] = q;
+      }
+    }
+  }
+  vertex_row_.assign(size_t(N_), -1);
+  vertex_sign_.assign(size_t(N_), 0);
+  vertex_c_.setZero(N_);
+  vertex_z_.setZero(rows_);
+  lam_a_.setZero(n_);
+  lam_b_.setZero(n_);
+  warm_.reserve(size_t(N_) + 1);
   cap_ = int(std::max<Eigen::Index>(1, std::min<Eigen::Index>(nv_, 2 * rows_)));
   max_iterations_ = options_.max_iterations > 0 ? options_.max_iterations : int(10 * (rows_ + nv_) + 50);
   act_.setZero(nv_, cap_);
@@ -288,6 +318,12 @@ const QpResult& StageQpSolver::solve(const Eigen::VectorXd& e0, const Eigen::Vec
   res.message.clear();
   res.iterations = 0;
   res.setup_time = 0.0;
+  if (options_.vertex_warm_start && m_ == 1 && Eigen::Index(warm_.size()) == Eigen::Index(N_) && try_vertex(e0, lower, upper)) {
+    ++vertex_hits_;
+    warm_ = res.active_set;
+    res.solve_time = seconds_since(t0);
+    return res;
+  }
   // Start at the unconstrained optimum c = 0 (v = 0) with an empty working set: dual feasible.
   for (int i = 0; i < nact_; ++i) is_active_[size_t(2 * act_row_[size_t(i)] + (act_sign_[size_t(i)] > 0 ? 0 : 1))] = 0;
   nact_ = 0;
@@ -451,6 +487,8 @@ const QpResult& StageQpSolver::solve(const Eigen::VectorXd& e0, const Eigen::Vec
     simulate_rows(e0.data(), res.x.data(), values_.data());
   }
 done:
+  warm_.clear();
+  if (res.status == QpStatus::kOptimal) warm_ = res.active_set;
   if (res.status != QpStatus::kOptimal) {
     v_to_c(v_.data(), res.x.data());
     res.objective = 0.5 * v_.squaredNorm();
@@ -458,6 +496,151 @@ done:
   }
   res.solve_time = seconds_since(t0);
   return res;
+}
+
+bool StageQpSolver::try_vertex(const Eigen::VectorXd& e0, const Eigen::VectorXd& lower, const Eigen::VectorXd& upper) {
+  // The previous vertex's rows, one stage earlier; the row that fixed the last c keeps its stage.
+  std::fill(vertex_row_.begin(), vertex_row_.end(), -1);
+  for (const ActiveConstraint& a : warm_) {
+    const int r = a.index;
+    const signed char sg = a.kind == ActiveConstraint::Kind::kUpper ? 1 : -1;
+    const int q = prev_row_[size_t(r)];
+    if (q >= 0 && fixes_[size_t(q)] >= 0) {
+      if (vertex_row_[size_t(fixes_[size_t(q)])] >= 0) return false;
+      vertex_row_[size_t(fixes_[size_t(q)])] = q;
+      vertex_sign_[size_t(fixes_[size_t(q)])] = sg;
+    }
+    if (fixes_[size_t(r)] == N_ - 1 && vertex_row_[size_t(N_ - 1)] < 0) {
+      vertex_row_[size_t(N_ - 1)] = r;
+      vertex_sign_[size_t(N_ - 1)] = sg;
+    }
+  }
+  for (int k = 0; k < N_; ++k)
+    if (vertex_row_[size_t(k)] < 0) return false;
+  const Eigen::Index n = n_;
+  const double H = 2.0 * p_.Psi(0, 0);
+  // Forward: each row fixes its c_k exactly at its bound.
+  double* e = traj_.data();
+  double* nx = e + n;
+  for (Eigen::Index i = 0; i < n; ++i) e[i] = e0(i);
+  for (int k = 0; k < N_; ++k) {
+    const int r = vertex_row_[size_t(k)];
+    const double bound = vertex_sign_[size_t(k)] > 0 ? upper(r) : lower(r);
+    if (!std::isfinite(bound)) return false;
+    double free_part = 0.0;  // the row's value with c_k = 0
+    if (p_.row_stage[size_t(r)] == k) {
+      for (Eigen::Index i = 0; i < n; ++i) free_part += p_.row_state(r, i) * e[i];
+    } else {
+      for (Eigen::Index i = 0; i < n; ++i) {
+        double acc = 0.0;
+        for (Eigen::Index q = 0; q < n; ++q) acc += p_.Phi(i, q) * e[q];
+        free_part += p_.row_state(r, i) * acc;
+      }
+    }
+    const double ck = (bound - free_part) / fix_coef_(r);
+    vertex_c_(k) = ck;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      double acc = p_.B(i, 0) * ck;
+      for (Eigen::Index q = 0; q < n; ++q) acc += p_.Phi(i, q) * e[q];
+      nx[i] = acc;
+    }
+    std::swap(e, nx);
+  }
+  // Every row must hold.
+  QpResult& res = result_;
+  for (int k = 0; k < N_; ++k) res.x(k) = vertex_c_(k);
+  simulate_rows(e0.data(), res.x.data(), values_.data());
+  const double tol = options_.primal_tolerance;
+  double primal = 0.0;
+  for (Eigen::Index r = 0; r < rows_; ++r) primal = std::max({primal, lower(r) - values_(r), values_(r) - upper(r)});
+  if (primal > tol) return false;
+  // Backward: H c_j + sum_r z_r d(row_r)/dc_j = 0 fixes the multiplier of the row fixing c_j;
+  // lam_{s} = Phi' lam_{s+1} + sum_{rows at s} z_r a_r carries the later rows' sensitivities.
+  vertex_z_.setZero();
+  double* lam = lam_a_.data();
+  double* tmp = lam_b_.data();
+  for (Eigen::Index i = 0; i < n; ++i) lam[i] = 0.0;  // lam_{N+1}
+  for (int j = N_ - 1; j >= 0; --j) {
+    const int st = j + 1;
+    // lam0_{j+1} = Phi' lam_{j+2} + input-type rows at stage j+1 (their z known).
+    for (Eigen::Index i = 0; i < n; ++i) {
+      double acc = 0.0;
+      for (Eigen::Index q = 0; q < n; ++q) acc += p_.Phi(q, i) * lam[q];
+      tmp[i] = acc;
+    }
+    if (st < N_) {
+      const int rin = vertex_row_[size_t(st)];
+      if (p_.row_stage[size_t(rin)] == st)
+        for (Eigen::Index i = 0; i < n; ++i) tmp[i] += vertex_z_(rin) * p_.row_state(rin, i);
+    }
+    const int r = vertex_row_[size_t(j)];
+    double Blam = 0.0;
+    for (Eigen::Index i = 0; i < n; ++i) Blam += p_.B(i, 0) * tmp[i];
+    if (p_.row_stage[size_t(r)] == st) {  // output-type: its z enters lam_{j+1}
+      const double z = -(H * vertex_c_(j) + Blam) / fix_coef_(r);
+      vertex_z_(r) = z;
+      for (Eigen::Index i = 0; i < n; ++i) tmp[i] += z * p_.row_state(r, i);
+    } else {  // input-type at stage j
+      vertex_z_(r) = -(H * vertex_c_(j) + Blam) / fix_coef_(r);
+    }
+    std::swap(lam, tmp);
+  }
+  // Signs (> 0 at an upper, < 0 at a lower bound) and complementarity.
+  double zmax = 0.0;
+  for (int k = 0; k < N_; ++k) zmax = std::max(zmax, std::abs(vertex_z_(vertex_row_[size_t(k)])));
+  for (int k = 0; k < N_; ++k) {
+    const int r = vertex_row_[size_t(k)];
+    const double z = vertex_z_(r);
+    if (vertex_sign_[size_t(k)] * z < -options_.dual_tolerance * std::max(1.0, zmax)) return false;
+    const double slack = vertex_sign_[size_t(k)] > 0 ? upper(r) - values_(r) : values_(r) - lower(r);
+    if (std::abs(slack) > tol) return false;
+  }
+  // Stationarity, recomputed by a second route: the adjoint recursion over every row with a
+  // multiplier (by stage, not by the rows' roles above): (A'z)_j = B' lam_{j+1} + sum_{rows at j} z b,
+  // lam_s = Phi' lam_{s+1} + sum_{rows at s} z a, in O(N n^2 + rows n).
+  for (Eigen::Index i = 0; i < n; ++i) lam[i] = 0.0;
+  double stat = 0.0, hcmax = 0.0;
+  for (int st = N_; st >= 0; --st) {
+    // lam_st = Phi' lam_{st+1} + sum_{rows at st} z_r a_r
+    for (Eigen::Index i = 0; i < n; ++i) {
+      double acc = 0.0;
+      for (Eigen::Index q = 0; q < n; ++q) acc += p_.Phi(q, i) * lam[q];
+      tmp[i] = acc;
+    }
+    double zb = 0.0;
+    for (int o = stage_begin_[size_t(st)]; o < stage_begin_[size_t(st) + 1]; ++o) {
+      const int r = order_[size_t(o)];
+      const double z = vertex_z_(r);
+      if (z == 0.0) continue;
+      for (Eigen::Index i = 0; i < n; ++i) tmp[i] += z * p_.row_state(r, i);
+      if (st < N_) zb += z * p_.row_input(r, 0);
+    }
+    if (st < N_) {
+      // (A'z)_st uses lam_{st+1} (held in `lam` before the swap below) and the stage's b terms.
+      double Blam = 0.0;
+      for (Eigen::Index i = 0; i < n; ++i) Blam += p_.B(i, 0) * lam[i];
+      const double g = Blam + zb + H * vertex_c_(st);
+      stat = std::max(stat, std::abs(g));
+      hcmax = std::max(hcmax, std::abs(H * vertex_c_(st)));
+    }
+    std::swap(lam, tmp);
+  }
+  const double L = L_(0, 0);
+  if (stat > options_.dual_tolerance * std::max({1.0, hcmax, zmax * L * L})) return false;
+  // Accepted: the result.
+  res.status = QpStatus::kOptimal;
+  res.iterations = 0;
+  res.primal_residual = primal > 0 ? primal : 0.0;
+  res.dual_residual = stat;
+  res.objective = 0.5 * H * vertex_c_.squaredNorm();
+  res.z_inequality.setZero();
+  res.active_set.clear();
+  for (int k = 0; k < N_; ++k) {
+    const int r = vertex_row_[size_t(k)];
+    res.z_inequality(r) = vertex_z_(r);
+    res.active_set.push_back({vertex_sign_[size_t(k)] > 0 ? ActiveConstraint::Kind::kUpper : ActiveConstraint::Kind::kLower, r});
+  }
+  return true;
 }
 
 void StageQpSolver::cholesky_solve(Eigen::VectorXd* x) const {

@@ -37,6 +37,11 @@ struct StageQpOptions {
   double dual_tolerance = 1e-9;       // stationarity, relative to max(1, |H c|, |L| sum |z_i| |a_i|)
   double dependency_tolerance = 1e-12;  // |z|^2 <= this |a_p|^2: a_p lies in the working set's span
   int max_iterations = 0;             // 0: 10 (rows + N m) + 50
+  // Single input (m = 1): when the last solution was a vertex (N active rows, one fixing each
+  // c_k), try the previous working set shifted by one stage first: c from one forward pass,
+  // the multipliers from one backward (adjoint) pass, both O(N n^2); accepted only if every row
+  // holds and every multiplier has its sign (a full KKT check), otherwise the cold dual method runs.
+  bool vertex_warm_start = true;
   bool IsValid(std::string* why) const;
 };
 
@@ -63,6 +68,7 @@ class StageQpSolver {
   const StageQpProblem& problem() const { return p_; }
   const StageQpOptions& options() const { return options_; }
   int active_capacity() const { return cap_; }
+  int vertex_warm_starts() const { return vertex_hits_; }  // solves answered by the vertex warm start
 
  private:
   void gradient_v(Eigen::Index r, double sign, double* out) const;  // sign * L^{-1} blocks of row r's gradient
@@ -73,6 +79,7 @@ class StageQpSolver {
   void cholesky_solve(Eigen::VectorXd* x) const;  // S x = x on the working set
   void polish(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper, const double* reference_values);
   bool check_and_finish(const Eigen::VectorXd& e0, const Eigen::VectorXd& lower, const Eigen::VectorXd& upper);
+  bool try_vertex(const Eigen::VectorXd& e0, const Eigen::VectorXd& lower, const Eigen::VectorXd& upper);
 
   StageQpProblem p_;
   StageQpOptions options_;
@@ -84,6 +91,15 @@ class StageQpSolver {
   std::vector<int> stage_begin_;     // order_[stage_begin_[k] .. stage_begin_[k+1]) at stage k
   Eigen::VectorXd grad_norm_;        // |L^{-1} gradient| per row (0: the row does not depend on c)
   Eigen::VectorXi grad_len_;         // entries of the gradient that can be nonzero
+  // Vertex warm start (m = 1): the c_k a row fixes (-1: none) and its coefficient on c_k; the
+  // same row one stage earlier (-1: none).
+  std::vector<int> fixes_, prev_row_;
+  Eigen::VectorXd fix_coef_;
+  std::vector<ActiveConstraint> warm_;
+  std::vector<int> vertex_row_;
+  std::vector<signed char> vertex_sign_;
+  Eigen::VectorXd vertex_c_, vertex_z_, lam_a_, lam_b_;
+  int vertex_hits_ = 0;
   // Workspace.
   Eigen::MatrixXd act_;              // nv x cap: the working set's rows (v-space, signed)
   Eigen::MatrixXd chol_;             // cap x cap: lower Cholesky factor of their Gram matrix
