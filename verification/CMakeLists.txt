@@ -80,6 +80,8 @@ if(TUBEMPC_BUILD_CLI)
   add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:tubempc> ${PROJECT_SOURCE_DIR}
            ${CMAKE_CURRENT_BINARY_DIR}/cli_work)
   set_tests_properties(cli PROPERTIES LABELS "ci;reproduction")
+  add_test(NAME paper_regression COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paper_regression.sh $<TARGET_FILE:tubempc> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(paper_regression PROPERTIES LABELS "ci;reproduction")
 endif()
 
 # libFuzzer targets (clang): built with the project as an external clang build, run for a few
