@@ -73,6 +73,11 @@ tubempc_test(test_gait_is_mpc LIBS tubempc::exact)
 tubempc_test(test_margins KIND reproduction LIBS tubempc::report)
 tubempc_test(test_feasibility KIND reproduction LIBS tubempc::report)
 tubempc_test(test_fit KIND reproduction LIBS tubempc::fit tubempc::io)
+# Nightly only: the exact oracle on every QP of two full gaits (minutes).
+add_executable(test_gait_oracle test_gait_oracle.cpp)
+target_link_libraries(test_gait_oracle PRIVATE tubempc::io tubempc::exact GTest::gtest_main)
+add_test(NAME test_gait_oracle.nightly COMMAND test_gait_oracle)
+set_tests_properties(test_gait_oracle.nightly PROPERTIES LABELS "nightly" TIMEOUT 3600)
 target_compile_definitions(test_gait_tube PRIVATE TUBEMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_definitions(test_gait_plans PRIVATE TUBEMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
