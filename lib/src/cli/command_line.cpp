@@ -98,6 +98,7 @@ Command parse_command_line(const std::vector<std::string>& args, std::string* he
   cmp->add_option("-o,--output", c.out_dir, "output folder")->required()->check(nonempty);
   cmp->add_option("--plans", c.plans_dir, "run every plan file of this folder instead (each with its own CoM height)")->check(nonempty);
   cmp->add_flag("--margins", c.with_margins, "add the constant-push margin of each formulation (slow)");
+  cmp->add_flag("--no-figures", c.no_figures, "write the CSV and gnuplot scripts but do not run gnuplot");
   limits(cmp);
 
   auto* swp = app.add_subcommand("sweep", "closed loops over a grid (GRID.yaml), parallel, sharded, resumable: DIR/sweep.csv");

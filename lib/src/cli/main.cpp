@@ -403,10 +403,15 @@ int cmd_compare(const cli::Command& c) {
           "initial sagittal (x_c, xdot_c) on a 41 x 41 grid (+-0.3 m, +-1.5 m/s around the reference) whose first QP is "
           "feasible (the LQR tube's QP is feasible from every state: u = xdot_z always meets the ZMP rows).\n\n";
   if (!skipped.empty()) head << "Plans refused:\n" << skipped << "\n";
+  head << "![minimum polygon margin](compare_margin.svg)\n\n![restricted lateral width](compare_width.svg)\n\n";
   const std::string md = comparison_markdown(reports, head.str());
   out.write("compare.md", md);
   out.write("compare.tex", comparison_latex(reports));
   out.write("compare.csv", comparison_csv(reports).to_string());
+  ReportBuilder rb;
+  rb.output = &out;
+  rb.figures = !c.no_figures;
+  comparison_figures(reports, rb);
   out.commit();
   std::cout << md << "wrote " << (out.target() / "compare.md").string() << ", compare.tex, compare.csv\n";
   return 0;

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "tubempc/common/errors.hpp"
+#include "tubempc/report/reproduce.hpp"
 
 namespace tubempc {
 
@@ -158,6 +159,37 @@ std::string comparison_latex(const std::vector<ComparisonReport>& reports) {
   }
   os << "\\bottomrule\n\\end{tabular}\n";
   return os.str();
+}
+
+void comparison_figures(const std::vector<ComparisonReport>& reports, ReportBuilder& rb) {
+  auto table = [&](auto value) {
+    std::ostringstream os;
+    os.precision(10);
+    os << "index,plan,nominal_mpc,lqr_tube,nominal_is_mpc,restricted_is_mpc\n";
+    for (size_t p = 0; p < reports.size(); ++p) {
+      os << p << "," << reports[p].plan;
+      for (const ComparisonRow& w : reports[p].rows) {
+        os << ",";
+        if (w.built) os << value(w);
+        else os << "NaN";
+      }
+      os << "\n";
+    }
+    return os.str();
+  };
+  rb.write("compare_margin.csv", table([](const ComparisonRow& w) { return w.run.min_polygon_margin; }));
+  rb.write("compare_width.csv", table([](const ComparisonRow& w) { return w.mean_width[1]; }));
+  const std::string style =
+      "set style data histograms\nset style histogram clustered gap 1\nset style fill solid 0.8 border -1\n"
+      "set xtics rotate by -40 scale 0 font ',8'\nset key outside right top\nset xlabel 'plan'\n";
+  auto bars = [&](const std::string& file) {
+    return "plot '" + file + "' skip 1 using 3:xtic(2) title 'nominal MPC', '' skip 1 using 4 title 'LQR tube', "
+           "'' skip 1 using 5 title 'nominal IS-MPC', '' skip 1 using 6 title 'restricted IS-MPC'\n";
+  };
+  rb.plot("compare_margin", "set title 'Minimum signed distance of the true ZMP to the true support polygon (< 0: outside)'\n" +
+                                style + "set ylabel 'min polygon margin [m]'\n" + bars("compare_margin.csv"));
+  rb.plot("compare_width", "set title 'Mean restricted lateral ZMP width over the horizon (conservatism)'\n" + style +
+                               "set ylabel 'width [m]'\nset yrange [0:*]\n" + bars("compare_width.csv"));
 }
 
 CsvTable comparison_csv(const std::vector<ComparisonReport>& reports) {

@@ -46,4 +46,10 @@ std::string comparison_markdown(const std::vector<ComparisonReport>& reports, co
 std::string comparison_latex(const std::vector<ComparisonReport>& reports);
 CsvTable comparison_csv(const std::vector<ComparisonReport>& reports);
 
+struct ReportBuilder;
+// Two figures (SVG and PDF, data as CSV): the minimum true-polygon ZMP margin and the mean
+// restricted lateral width of each formulation, per plan (clustered bars; a formulation whose
+// restriction is empty has no bar).
+void comparison_figures(const std::vector<ComparisonReport>& reports, ReportBuilder& rb);
+
 }  // namespace tubempc
