@@ -82,6 +82,8 @@ check "a resumed shard runs only the missing cell" "grep -q '1 run, 7 already do
 check "the resumed table is identical" "cmp -s $work/sw_all/sweep.csv $work/sw_m2/sweep.csv"
 one_line_error "merge with a shard missing" "cells missing" "$bin" merge "$work/sw_0" "$work/sw_1" -o "$work/sw_m3"
 one_line_error "a bad --shard" "--shard" "$bin" sweep "$grid" -o "$work/sw_bad" --shard 3/3
+one_line_error "compare with a missing --bench file" "--bench" "$bin" compare "$src/datasets/scenarios/section3_lqr_tube.yaml" -o "$work/cmp_bad" --bench "$work/none.json"
+check "nothing written for the refused compare" "[ ! -e $work/cmp_bad ]"
 # --- Gait scenarios: run and sets on a real HRP-4 plan; errors name the key.
 gs="$src/datasets/scenarios/hrp4_forward_30cm.yaml"
 "$bin" run "$gs" -o "$work/gait" --dump-qp "$work/gait_qps" > "$work/gait.txt"; rc=$?

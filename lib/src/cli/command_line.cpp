@@ -99,6 +99,7 @@ Command parse_command_line(const std::vector<std::string>& args, std::string* he
   cmp->add_option("--plans", c.plans_dir, "run every plan file of this folder instead (each with its own CoM height)")->check(nonempty);
   cmp->add_flag("--margins", c.with_margins, "add the constant-push margin of each formulation (slow)");
   cmp->add_flag("--no-figures", c.no_figures, "write the CSV and gnuplot scripts but do not run gnuplot");
+  cmp->add_option("--bench", c.bench_json, "a Google Benchmark JSON file (reports/bench/bench_qp.json) whose table joins the report")->check(nonempty);
   limits(cmp);
 
   auto* swp = app.add_subcommand("sweep", "closed loops over a grid (GRID.yaml), parallel, sharded, resumable: DIR/sweep.csv");

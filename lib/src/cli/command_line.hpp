@@ -22,7 +22,7 @@ struct Command {
   double confidence = 0.95, noise = 0.001, velocity_noise = 0.01, outliers = 0.0, outlier_size = 0.1;
   bool no_velocity = false;
   // compare
-  std::string plans_dir;
+  std::string plans_dir, bench_json;
   bool with_margins = false;
   // sweep / merge
   std::string shard;

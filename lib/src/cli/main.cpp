@@ -364,6 +364,16 @@ int cmd_simulate_log(const cli::Command& c) {
 int cmd_compare(const cli::Command& c) {
   if (!is_gait(c)) throw ScenarioError("compare: " + c.scenario + " is not a gait scenario (kind: gait)");
   const GaitScenario base = load_gait_scenario(c.scenario, c.max_input_mb * kMiB);
+  std::string bench_table;  // checked before any work
+  if (!c.bench_json.empty()) {
+    std::string text;
+    try {
+      text = read_file(c.bench_json, c.max_input_mb * kMiB);
+    } catch (const InputFileError& e) {
+      throw ScenarioError(std::string("--bench: ") + e.what());
+    }
+    bench_table = benchmark_table_markdown(text, c.bench_json);
+  }
   OutputDirectory out(c.out_dir, "-o");
   std::vector<GaitScenario> runs;
   std::string skipped;
@@ -404,7 +414,8 @@ int cmd_compare(const cli::Command& c) {
           "feasible (the LQR tube's QP is feasible from every state: u = xdot_z always meets the ZMP rows).\n\n";
   if (!skipped.empty()) head << "Plans refused:\n" << skipped << "\n";
   head << "![minimum polygon margin](compare_margin.svg)\n\n![restricted lateral width](compare_width.svg)\n\n";
-  const std::string md = comparison_markdown(reports, head.str());
+  std::string md = comparison_markdown(reports, head.str());
+  if (!bench_table.empty()) md += "\n" + bench_table;
   out.write("compare.md", md);
   out.write("compare.tex", comparison_latex(reports));
   out.write("compare.csv", comparison_csv(reports).to_string());

@@ -1,6 +1,7 @@
 #include "tubempc/report/compare.hpp"
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "tubempc/common/errors.hpp"
@@ -159,6 +160,39 @@ std::string comparison_latex(const std::vector<ComparisonReport>& reports) {
   }
   os << "\\bottomrule\n\\end{tabular}\n";
   return os.str();
+}
+
+std::string benchmark_table_markdown(const std::string& text, const std::string& source) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    throw ScenarioError("benchmark file " + source + ": not JSON (" + e.what() + ")");
+  }
+  if (!j.is_object() || !j.contains("benchmarks") || !j["benchmarks"].is_array())
+    throw ScenarioError("benchmark file " + source + ": no 'benchmarks' array (Google Benchmark JSON expected)");
+  std::ostringstream os;
+  os << "### Benchmarks (`" << source << "`)\n\n";
+  if (j.contains("context") && j["context"].is_object()) {
+    const auto& c = j["context"];
+    auto str = [&](const char* k) { return c.contains(k) ? (c[k].is_string() ? c[k].get<std::string>() : c[k].dump()) : std::string("?"); };
+    os << "Machine: " << str("host_name") << ", " << str("num_cpus") << " CPUs at " << str("mhz_per_cpu") << " MHz, run "
+       << str("date") << ", library build " << str("library_build_type") << ".\n\n";
+  }
+  os << "| benchmark | median per QP [us] | p90 per QP [us] | time per iteration |\n|---|---|---|---|\n";
+  for (const auto& b : j["benchmarks"]) {
+    if (!b.is_object() || !b.contains("name")) continue;
+    if (b.contains("error_occurred") && b["error_occurred"].is_boolean() && b["error_occurred"].get<bool>()) continue;
+    os << "| " << b["name"].get<std::string>() << " | ";
+    if (b.contains("median_us") && b["median_us"].is_number()) os << num(b["median_us"].get<double>(), 4);
+    os << " | ";
+    if (b.contains("p90_us") && b["p90_us"].is_number()) os << num(b["p90_us"].get<double>(), 4);
+    os << " | ";
+    if (b.contains("real_time") && b["real_time"].is_number())
+      os << num(b["real_time"].get<double>(), 4) << " " << (b.contains("time_unit") ? b["time_unit"].get<std::string>() : "");
+    os << " |\n";
+  }
+  return os.str() + "\n";
 }
 
 void comparison_figures(const std::vector<ComparisonReport>& reports, ReportBuilder& rb) {

@@ -46,6 +46,11 @@ std::string comparison_markdown(const std::vector<ComparisonReport>& reports, co
 std::string comparison_latex(const std::vector<ComparisonReport>& reports);
 CsvTable comparison_csv(const std::vector<ComparisonReport>& reports);
 
+// A Markdown table of a Google Benchmark JSON file (`--benchmark_out_format=json`): the machine
+// (context), then per benchmark its median and p90 per QP where it counts them, else its time.
+// Throws ScenarioError on a file that is not such JSON.
+std::string benchmark_table_markdown(const std::string& json_text, const std::string& source);
+
 struct ReportBuilder;
 // Two figures (SVG and PDF, data as CSV): the minimum true-polygon ZMP margin and the mean
 // restricted lateral width of each formulation, per plan (clustered bars; a formulation whose
