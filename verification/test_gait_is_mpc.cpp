@@ -14,6 +14,7 @@
 
 #include <cmath>
 
+#include "gait_plants.hpp"
 #include "tubempc/exact/certificates.hpp"
 #include "tubempc/gait/is_mpc_gait.hpp"
 
@@ -36,17 +37,7 @@ GaitSummary run_is_mpc(const SampledPlan& sp, double wbar, bool restriction, Dis
   o.horizon = sp.horizon;
   o.restriction = restriction;
   IsMpcAxis ax(sp, 0, omega, {D, -wbar, wbar}, o), ay(sp, 1, omega, {D, -wbar, wbar}, o);
-  GaitPlant p;
-  p.omega = omega;
-  p.D = D;
-  for (int a = 0; a < 2; ++a) {
-    p.w_lower[a] = -wbar;
-    p.w_upper[a] = wbar;
-    p.disturbance[a].kind = kind;
-    p.disturbance[a].vertex = vertex;
-    p.disturbance[a].seed = 3u + unsigned(a);
-  }
-  p.dcm_limit = half_length;
+  const GaitPlant p = verify::gait_plant(omega, D, wbar, kind, vertex, vertex, half_length, 3);
   return simulate_gait(sp, ax, ay, p).summary;
 }
 

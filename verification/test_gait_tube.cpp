@@ -20,6 +20,7 @@
 #include "tubempc/exact/qp_oracle.hpp"
 #include "tubempc/gait/lqr_tube_gait.hpp"
 #include "tubempc/io/plan.hpp"
+#include "gait_plants.hpp"
 #include "tubempc/qp/dense_qp_solver.hpp"
 
 using namespace tubempc;
@@ -80,18 +81,7 @@ GaitSummary run(const PlanePlan& plan, const SampledPlan& sp, const AxisDisturba
   o.horizon = kN;
   o.restriction = restriction;
   LqrTubeAxis ax(sp, 0, omega, tube_d, o), ay(sp, 1, omega, tube_d, o);
-  GaitPlant p;
-  p.omega = plant_omega;
-  p.D = plant_D;
-  for (int a = 0; a < 2; ++a) {
-    p.w_lower[a] = -wbar;
-    p.w_upper[a] = wbar;
-    p.disturbance[a].kind = kind;
-    p.disturbance[a].seed = 17u + unsigned(a);
-  }
-  p.disturbance[0].vertex = vertex_x;
-  p.disturbance[1].vertex = vertex_y;
-  p.dcm_limit = plan.sole.half_length;
+  const GaitPlant p = verify::gait_plant(plant_omega, plant_D, wbar, kind, vertex_x, vertex_y, plan.sole.half_length);
   return simulate_lqr_tube_gait(sp, ax, ay, p).summary;
 }
 

@@ -3,6 +3,7 @@
 // criterion holds, a little above it (the bisection's bracket) it does not.
 #include <gtest/gtest.h>
 
+#include "gait_plants.hpp"
 #include "tubempc/report/margins.hpp"
 
 using namespace tubempc;
@@ -29,16 +30,7 @@ bool lqr_passes(const GaitScenario& s, bool restriction, double w) {
   o.restriction = restriction;
   try {
     LqrTubeAxis ax(sp, 0, omega, {D, -w, w}, o), ay(sp, 1, omega, {D, -w, w}, o);
-    GaitPlant p;
-    p.omega = omega;
-    p.D = D;
-    for (int a = 0; a < 2; ++a) {
-      p.w_lower[a] = -w;
-      p.w_upper[a] = w;
-      p.disturbance[a].kind = DisturbanceKind::kConstantVertex;
-      p.disturbance[a].vertex = 1;
-    }
-    p.dcm_limit = 2 * s.plan.sole.half_length;
+    const GaitPlant p = verify::gait_plant(omega, D, w, DisturbanceKind::kConstantVertex, 1, 1, 2 * s.plan.sole.half_length);
     const GaitSummary m = simulate_gait(sp, ax, ay, p).summary;
     return m.steps == sp.samples && m.polygon_violations == 0 && m.infeasible_steps[0] + m.infeasible_steps[1] == 0 &&
            m.max_dcm_error <= p.dcm_limit;
