@@ -43,7 +43,7 @@ tubempc_test(test_exact LIBS tubempc::exact)
 # find_package(tubempc) from an install, in a separate downstream project.
 add_test(NAME package_consumer
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package_consumer/run.sh ${PROJECT_BINARY_DIR}
-          ${CMAKE_CURRENT_SOURCE_DIR}/package_consumer ${CMAKE_CURRENT_BINARY_DIR}/package_consumer_work)
+          ${CMAKE_CURRENT_SOURCE_DIR}/package_consumer ${CMAKE_CURRENT_BINARY_DIR}/package_consumer_work "${CMAKE_CXX_FLAGS}")
 set_tests_properties(package_consumer PROPERTIES LABELS "ci;unit" TIMEOUT 600)
 
 tubempc_test(test_qp LIBS tubempc::exact)
