@@ -92,34 +92,51 @@ std::optional<EmptyRestriction> LqrTubeAxis::find_empty_restriction(const Sample
   return std::nullopt;
 }
 
+namespace {
+
+const LqrTubeOptions& checked(const LqrTubeOptions& options, int axis, const SampledPlan& plan) {
+  std::string why;
+  if (!options.IsValid(&why)) throw InvalidValueError("LqrTubeOptions: " + why);
+  if (axis != 0 && axis != 1) throw InvalidValueError("LqrTubeAxis: axis = " + std::to_string(axis) + " (0: x, 1: y)");
+  if (options.horizon != plan.horizon) {
+    throw InvalidValueError("LqrTubeAxis: horizon = " + std::to_string(options.horizon) + " but the plan was sampled for " +
+                            std::to_string(plan.horizon));
+  }
+  return options;
+}
+
+// F from the DARE of the exact LIP (Q = state_weight I, R = input_weight), the cost weight Psi.
+LqrSolution tube_lqr(const LtiSystem& model, const LqrTubeOptions& o) {
+  LqrSolution lqr = solve_lqr(model.A(), model.B(), o.state_weight * Eigen::MatrixXd::Identity(3, 3),
+                              Eigen::MatrixXd::Constant(1, 1, o.input_weight));
+  lqr.Psi = Eigen::MatrixXd::Constant(1, 1, o.psi);
+  return lqr;
+}
+
+// The ZMP rows of e_1..e_N in stage form.
+StageQpProblem zmp_rows(const LqrSolution& lqr, const LtiSystem& model, int N) {
+  StageQpProblem p;
+  p.Phi = lqr.Phi;
+  p.B = model.B();
+  p.Psi = lqr.Psi;
+  p.horizon = N;
+  p.row_state.setZero(N, 3);
+  p.row_input.setZero(N, 1);
+  for (int j = 0; j < N; ++j) {
+    p.row_stage.push_back(j + 1);  // the ZMP of e_{j+1}
+    p.row_state(j, 2) = 1.0;
+  }
+  return p;
+}
+
+}  // namespace
+
 LqrTubeAxis::LqrTubeAxis(const SampledPlan& plan, int axis, double omega, const AxisDisturbance& d,
                          const LqrTubeOptions& options)
-    : axis_(axis), omega_(omega), options_(options),
+    : axis_(axis), omega_(omega), options_(checked(options, axis, plan)),
       model_(lip_discrete_closed_form(omega, plan.dt, Eigen::MatrixXd(d.D))),
-      solver_([&] {
-        std::string why;
-        if (!options.IsValid(&why)) throw InvalidValueError("LqrTubeOptions: " + why);
-        if (axis != 0 && axis != 1) throw InvalidValueError("LqrTubeAxis: axis = " + std::to_string(axis) + " (0: x, 1: y)");
-        if (options.horizon != plan.horizon) {
-          throw InvalidValueError("LqrTubeAxis: horizon = " + std::to_string(options.horizon) +
-                                  " but the plan was sampled for " + std::to_string(plan.horizon));
-        }
-        const LtiSystem sys = lip_discrete_closed_form(omega, plan.dt, Eigen::MatrixXd(d.D));
-        LqrSolution lqr = solve_lqr(sys.A(), sys.B(), options.state_weight * Eigen::MatrixXd::Identity(3, 3),
-                                    Eigen::MatrixXd::Constant(1, 1, options.input_weight));
-        StageQpProblem p;
-        p.Phi = lqr.Phi;
-        p.B = sys.B();
-        p.Psi = Eigen::MatrixXd::Constant(1, 1, options.psi);
-        p.horizon = options.horizon;
-        p.row_state.setZero(options.horizon, 3);
-        p.row_input.setZero(options.horizon, 1);
-        for (int j = 0; j < options.horizon; ++j) {
-          p.row_stage.push_back(j + 1);  // the ZMP of e_{j+1}
-          p.row_state(j, 2) = 1.0;
-        }
-        return StageQpSolver(std::move(p));
-      }()) {
+      lqr_(tube_lqr(model_, options_)),
+      solver_(zmp_rows(lqr_, model_, options_.horizon)) {
   if (!(d.lower <= d.upper) || !std::isfinite(d.lower) || !std::isfinite(d.upper)) {
     std::ostringstream os;
     os << "AxisDisturbance: [" << d.lower << ", " << d.upper << "] is not an interval";
@@ -127,9 +144,6 @@ LqrTubeAxis::LqrTubeAxis(const SampledPlan& plan, int axis, double omega, const 
   }
   N_ = options_.horizon;
   padded_ = plan.padded();
-  lqr_ = solve_lqr(model_.A(), model_.B(), options_.state_weight * Eigen::MatrixXd::Identity(3, 3),
-                   Eigen::MatrixXd::Constant(1, 1, options_.input_weight));
-  lqr_.Psi = Eigen::MatrixXd::Constant(1, 1, options_.psi);
   box_lower_ = plan.box_lower.col(axis);
   box_upper_ = plan.box_upper.col(axis);
   zref_ = plan.zmp_reference.col(axis);
