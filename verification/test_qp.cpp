@@ -301,6 +301,24 @@ TEST(QpOracle, NonConvexUnboundedAndZeroRowsAreDiagnosed) {
   ex = solve_qp_exact(qp, tolerant);
   EXPECT_EQ(ex.status, QpStatus::kOptimal) << ex.message;
   EXPECT_EQ(ex.dropped_zero_rows, 1);
+  // A zero row with one infinite side holds, exactly as well (0 * inf must not make its
+  // tolerance NaN): tonight's seed 546 drew 0 in [-0.1875, inf] and the oracle said INFEASIBLE.
+  for (double tol : {0.0, 1e-10}) {
+    ExactQpOptions o;
+    o.zero_row_tolerance = tol;
+    qp.l = Eigen::Vector2d(-0.1875, -1.0);
+    qp.u = Eigen::Vector2d(INFINITY, 1.0);
+    ex = solve_qp_exact(qp, o);
+    EXPECT_EQ(ex.status, QpStatus::kOptimal) << "tolerance " << tol << ": " << ex.message;
+    qp.l = Eigen::Vector2d(-INFINITY, -1.0);
+    qp.u = Eigen::Vector2d(0.25, 1.0);
+    ex = solve_qp_exact(qp, o);
+    EXPECT_EQ(ex.status, QpStatus::kOptimal) << "tolerance " << tol << ": " << ex.message;
+    qp.l = Eigen::Vector2d(0.25, -1.0);
+    qp.u = Eigen::Vector2d(INFINITY, 1.0);
+    ex = solve_qp_exact(qp, o);
+    EXPECT_EQ(ex.status, QpStatus::kInfeasible) << "tolerance " << tol;
+  }
 }
 
 // Exact PSD test against matrices whose definiteness is known by construction: B B' with an

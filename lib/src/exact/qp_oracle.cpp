@@ -5,12 +5,17 @@
 #include <CGAL/QP_models.h>
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <vector>
 
 #include "tubempc/io/files.hpp"
 
 namespace tubempc {
+
+namespace {
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+}  // namespace
 
 using ET = CGAL::Gmpq;
 
@@ -93,7 +98,8 @@ ExactQpSolution solve_qp_exact(const QpProblem& qp, const ExactQpOptions& option
   auto zero_row_fails = [&](const char* name, Eigen::Index k, double lo, double hi) {
     auto tol = [&](double b) { return options.zero_row_tolerance * std::max(1.0, std::abs(b)); };
     const double margin = std::min(-lo, hi);  // < 0: 0 is outside [lo, hi]
-    const bool ok = (lo <= tol(lo)) && (hi >= -tol(hi));
+    // An infinite side holds for 0 (and 0 * inf would make its tolerance NaN).
+    const bool ok = (lo == -kInfinity || lo <= tol(lo)) && (hi == kInfinity || hi >= -tol(hi));
     if (ok) {
       ++out.dropped_zero_rows;
       return false;
