@@ -214,6 +214,46 @@ TEST(StructuredWarmStart, NeverFallsBackOnDisturbedWalks) {
   }
 }
 
+// Issue 8 item 4: the dense solver's shifted warm start (the previous QP's working set, one
+// row earlier) on nominal and disturbed walks gives the cold start's status and optimum, and
+// saves iterations (a warm row joins the factor without an iteration of its own).
+TEST(DenseWarmStart, ShiftedWarmStartEqualsColdStartOnDisturbedWalks) {
+  for (const Case c : {Case{0.05, 40, 100.0, IsMpcTail::kAnticipative}, Case{0.01, 100, 100.0, IsMpcTail::kAnticipative},
+                       Case{0.05, 20, 0.0, IsMpcTail::kPeriodic}}) {
+    const IsMpcQp qp = make_qp(c);
+    for (const double wbar : {0.0, 0.2}) {
+      std::vector<Eigen::Vector3d> states;
+      disturbed_walk(qp, wbar, false, 5, Eigen::Vector3d::Zero(), &states);
+      DenseQpSolver cold, warm;
+      cold.setup(qp.dense_template());
+      warm.setup(qp.dense_template());
+      std::vector<ActiveConstraint> shifted;
+      long cold_iterations = 0, warm_iterations = 0;
+      int optimal = 0;
+      for (size_t k = 0; k < states.size(); ++k) {
+        const QpProblem d = qp.dense(states[k], Eigen::Index(k));
+        cold.update_vectors(d.f, d.e, d.l, d.u);
+        warm.update_vectors(d.f, d.e, d.l, d.u);
+        const QpResult& rc = cold.solve();
+        const QpResult& rw = warm.solve(shifted);
+        ASSERT_EQ(rw.status, rc.status) << "k " << k << ": warm " << rw.BriefReport() << "\ncold " << rc.BriefReport();
+        if (rc.status == QpStatus::kOptimal) {
+          ++optimal;
+          EXPECT_LE(rel(rw.objective, rc.objective), 1e-9) << "k " << k;
+          EXPECT_LE(kkt_residuals(d, rw.x, rw.y_equality, rw.z_inequality).max(), 1e-9) << "k " << k;
+        }
+        cold_iterations += rc.iterations;
+        warm_iterations += rw.iterations;
+        shifted.clear();
+        for (const ActiveConstraint& a : rw.active_set)
+          if (a.kind != ActiveConstraint::Kind::kEquality && a.index > 0) shifted.push_back({a.kind, a.index - 1});
+      }
+      EXPECT_GT(optimal, int(states.size()) / 2) << "delta " << c.delta << " N " << c.horizon << " wbar " << wbar;
+      EXPECT_LT(warm_iterations, cold_iterations) << "delta " << c.delta << " N " << c.horizon << " wbar " << wbar;
+    }
+  }
+}
+
 TEST(StructuredWarmStart, AWarmSetFixingEveryVariableIsRepaired) {
   const IsMpcQp qp = make_qp({0.05, 20, 100.0, IsMpcTail::kAnticipative});
   const TridiagonalQp t = qp.zmp_form(Eigen::Vector3d(0.01, 0.05, 0.0), 3);

@@ -52,17 +52,20 @@ void DenseQpSolver::setup(const QpProblem& problem) {
     if (problem.num_variables() > settings_.max_variables) {
       throw ResourceLimitError("DenseQpSolver: " + std::to_string(problem.num_variables()) +
                                " variables, above max_variables = " + std::to_string(settings_.max_variables) +
-                               " (the dense method costs O(n^3) per solve; use a structured solver or raise the limit)");
+                               " (the dense method costs O(n^3) per setup; use a structured solver or raise the limit)");
     }
-    // H, L^{-T}, J, R and the copy of the rows.
-    check_memory_estimate("DenseQpSolver with " + std::to_string(problem.num_variables()) + " variables",
-                          8.0 * (4.0 * n * n + rows * n) + 64.0 * rows, settings_.max_memory_bytes);
+    // H, L, K, C (twice), P, M, G, U and the vectors.
+    check_memory_estimate("DenseQpSolver with " + std::to_string(problem.num_variables()) + " variables and " +
+                              std::to_string(problem.num_equalities() + problem.num_inequalities()) + " rows",
+                          8.0 * (4.0 * n * n + 6.0 * rows * n + rows * rows) + 128.0 * rows, settings_.max_memory_bytes);
   }
   problem_ = problem;
   if (problem_.E.rows() == 0) problem_.E.resize(0, problem_.H.rows());
   if (problem_.A.rows() == 0) problem_.A.resize(0, problem_.H.rows());
   const Eigen::Index n = problem_.num_variables();
-  const Eigen::Index me = problem_.num_equalities(), mi = problem_.num_inequalities();
+  me_ = static_cast<int>(problem_.num_equalities());
+  mi_ = static_cast<int>(problem_.num_inequalities());
+  rows_ = me_ + mi_;
   Eigen::LLT<Eigen::MatrixXd> llt(problem_.H);
   convex_ = llt.info() == Eigen::Success;
   factor_status_ = QpStatus::kNotRun;
@@ -81,34 +84,53 @@ void DenseQpSolver::setup(const QpProblem& problem) {
       factor_message_ = os.str();
     }
   }
+  C_.resize(rows_, n);
+  C_.topRows(me_) = problem_.E;
+  C_.bottomRows(mi_) = problem_.A;
   if (convex_) {
-    // J0 = L^{-T}: J0 J0' = H^{-1}.
-    L_inv_t_ = Eigen::MatrixXd::Identity(n, n);
-    llt.matrixL().transpose().solveInPlace(L_inv_t_);
-    convex_ = L_inv_t_.allFinite();
+    // M = L^{-1} C', P = L^{-T} M = H^{-1} C', G = M'M, H^{-1} = L^{-T} L^{-1}.
+    M_ = C_.transpose();
+    llt.matrixL().solveInPlace(M_);
+    P_ = M_;
+    llt.matrixL().transpose().solveInPlace(P_);
+    G_.setZero(rows_, rows_);
+    G_.selfadjointView<Eigen::Lower>().rankUpdate(M_.transpose());
+    G_.triangularView<Eigen::StrictlyUpper>() = G_.transpose();
+    K_.resize(n + rows_, n);
+    K_.topRows(n).setIdentity();
+    llt.solveInPlace(K_.topRows(n));
+    K_.bottomRows(rows_) = P_.transpose();
+    convex_ = K_.allFinite() && G_.allFinite();
     if (!convex_) {
       factor_status_ = QpStatus::kIllConditioned;
-      factor_message_ = "H is numerically singular: L^{-1} overflows";
+      factor_message_ = "H is numerically singular: H^{-1} C' overflows";
     }
   }
   recovery_set_.reserve(static_cast<size_t>(n));
-  J_.resize(n, n);
-  R_.setZero(n, n);
+  U_.setZero(n, n);
+  kf_.resize(n + rows_);
+  x0_.resize(n);
+  r0_.resize(rows_);
+  val_.resize(rows_);
   x_.resize(n);
-  d_.resize(n);
-  z_.resize(n);
-  r_.resize(n);
-  u_.resize(n);
-  np_.resize(n);
-  tmp_.resize(std::max<Eigen::Index>(n, mi));
-  eq_sign_.assign(static_cast<size_t>(me), 1.0);
+  hx_.resize(n);
+  u_.setZero(n);
+  wvec_.resize(n);
+  lvec_.resize(n);
+  rvec_.resize(n);
+  zvec_.resize(n);
+  tmp_.resize(std::max<Eigen::Index>(n, rows_));
+  inv_scale_.resize(2 * mi_);
+  inv_diag_.resize(n);
+  eq_sign_.assign(static_cast<size_t>(me_), 1.0);
   active_.reserve(static_cast<size_t>(n));
-  is_active_.assign(static_cast<size_t>(me + 2 * mi), 0);
+  is_active_.assign(static_cast<size_t>(me_ + 2 * mi_), 0);
+  q_ = 0;
   result_ = QpResult{};
   result_.message.reserve(256);
   result_.x.resize(n);
-  result_.y_equality.resize(me);
-  result_.z_inequality.resize(mi);
+  result_.y_equality.resize(me_);
+  result_.z_inequality.resize(mi_);
   result_.active_set.reserve(static_cast<size_t>(n));
   result_.setup_time = seconds_since(t0);
 }
@@ -123,6 +145,13 @@ void DenseQpSolver::update_vectors(const Eigen::VectorXd& f, const Eigen::Vector
        << ", " << problem_.l.size() << ", " << problem_.u.size() << ")";
     throw DimensionError(os.str());
   }
+  for (Eigen::Index i = 0; i < f.size(); ++i) {
+    if (!std::isfinite(f(i))) {
+      std::ostringstream os;
+      os << "DenseQpSolver::update_vectors: f(" << i << ") = " << f(i) << " is not finite";
+      throw InvalidValueError(os.str());
+    }
+  }
   for (Eigen::Index i = 0; i < l.size(); ++i) {
     if (!(l(i) <= u(i)) || std::isnan(l(i)) || std::isnan(u(i))) {
       std::ostringstream os;
@@ -136,104 +165,106 @@ void DenseQpSolver::update_vectors(const Eigen::VectorXd& f, const Eigen::Vector
   problem_.u = u;
 }
 
-// Constraint ids: c < me equality (sign eq_sign_), me + 2i lower side of row i (a'x >= l),
-// me + 2i + 1 upper side (-a'x >= -u). Every constraint reads n'x >= b.
 double DenseQpSolver::bound(int c) const {
-  const int me = static_cast<int>(problem_.num_equalities());
-  if (c < me) return eq_sign_[size_t(c)] * problem_.e(c);
-  const int i = (c - me) / 2;
-  return ((c - me) % 2 == 0) ? problem_.l(i) : -problem_.u(i);
+  if (c < me_) return eq_sign_[size_t(c)] * problem_.e(c);
+  const int i = (c - me_) / 2;
+  return ((c - me_) % 2 == 0) ? problem_.l(i) : -problem_.u(i);
 }
 
 double DenseQpSolver::row_value(int c, const Eigen::VectorXd& x) const {
-  const int me = static_cast<int>(problem_.num_equalities());
-  if (c < me) return eq_sign_[size_t(c)] * problem_.E.row(c).dot(x);
-  const int i = (c - me) / 2;
-  const double v = problem_.A.row(i).dot(x);
-  return ((c - me) % 2 == 0) ? v : -v;
+  return sign_of(c) * C_.row(row_of(c)).dot(x);
 }
 
-void DenseQpSolver::normal(int c, Eigen::Ref<Eigen::VectorXd> out) const {
-  const int me = static_cast<int>(problem_.num_equalities());
-  if (c < me) {
-    out = eq_sign_[size_t(c)] * problem_.E.row(c).transpose();
-    return;
+// wvec_(j) = m_{a_j}' m_c for the working set: signed entries of G.
+void DenseQpSolver::gram_column(int c) {
+  const int rc = row_of(c);
+  const double sc = sign_of(c);
+  const double* col = G_.data() + Eigen::Index(rc) * rows_;
+  for (int j = 0; j < q_; ++j) {
+    const int a = active_[size_t(j)];
+    wvec_(j) = sc * sign_of(a) * col[row_of(a)];
   }
-  const int i = (c - me) / 2;
-  if ((c - me) % 2 == 0) out = problem_.A.row(i).transpose();
-  else out = -problem_.A.row(i).transpose();
 }
 
-// d = J' n_p is in d_. Rotate d(q..n-1) onto d(q) (Givens, bottom up; J's columns alike), then
-// R(:, q) = d(0..q).
-bool DenseQpSolver::add_to_factor(int c) {
-  const Eigen::Index n = J_.rows();
-  for (Eigen::Index k = n - 1; k > q_; --k) {
-    const double a = d_(k - 1), b = d_(k);
-    if (std::abs(b) < kNegligible) {
-      d_(k) = 0.0;
-      continue;
-    }
-    const double h = std::hypot(a, b), cs = a / h, sn = b / h;
-    d_(k - 1) = h;
-    d_(k) = 0.0;
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const double j1 = J_(i, k - 1), j2 = J_(i, k);
-      J_(i, k - 1) = cs * j1 + sn * j2;
-      J_(i, k) = -sn * j1 + cs * j2;
-    }
+// G_W = U'U: lvec_ = U^{-T} wvec_, rvec_ = U^{-1} lvec_.
+void DenseQpSolver::solve_factor(Eigen::Index q) {
+  for (Eigen::Index i = 0; i < q; ++i) {
+    const double* ui = U_.data() + i * U_.rows();  // column i of U = row i of L
+    double acc = wvec_(i);
+    for (Eigen::Index j = 0; j < i; ++j) acc -= ui[j] * lvec_(j);
+    lvec_(i) = acc * inv_diag_(i);
   }
-  R_.col(q_).head(q_ + 1) = d_.head(q_ + 1);
+  for (Eigen::Index i = q - 1; i >= 0; --i) {
+    double acc = lvec_(i);
+    for (Eigen::Index j = i + 1; j < q; ++j) acc -= U_(i, j) * rvec_(j);
+    rvec_(i) = acc * inv_diag_(i);
+  }
+}
+
+void DenseQpSolver::append_to_factor(int c, double diagonal) {
+  const Eigen::Index q = q_;
+  for (Eigen::Index j = 0; j < q; ++j) U_(j, q) = lvec_(j);
+  U_(q, q) = diagonal;
+  inv_diag_(q) = 1.0 / diagonal;
   active_.push_back(c);
   is_active_[size_t(c)] = 1;
   ++q_;
-  return true;
 }
 
-// Removes the active constraint at `pos`: delete its column of R, restore the triangle with
-// Givens rotations on rows pos..q-1 (and the same on J's columns).
+// Removes the active constraint at `pos`: delete its column of U, restore the triangle with
+// Givens rotations on rows pos..q-1.
 void DenseQpSolver::drop_from_factor(int pos) {
-  const Eigen::Index n = J_.rows();
   is_active_[size_t(active_[size_t(pos)])] = 0;
   for (int j = pos; j < q_ - 1; ++j) {
-    R_.col(j).head(j + 2) = R_.col(j + 1).head(j + 2);
+    U_.col(j).head(j + 2) = U_.col(j + 1).head(j + 2);
     u_(j) = u_(j + 1);
     active_[size_t(j)] = active_[size_t(j + 1)];
   }
   active_.pop_back();
   --q_;
   for (int j = pos; j < q_; ++j) {
-    const double a = R_(j, j), b = R_(j + 1, j);
+    const double a = U_(j, j), b = U_(j + 1, j);
     if (std::abs(b) < kNegligible) {
-      R_(j + 1, j) = 0.0;
+      U_(j + 1, j) = 0.0;
       continue;
     }
     const double h = std::hypot(a, b), cs = a / h, sn = b / h;
     for (int k = j; k < q_; ++k) {
-      const double r1 = R_(j, k), r2 = R_(j + 1, k);
-      R_(j, k) = cs * r1 + sn * r2;
-      R_(j + 1, k) = -sn * r1 + cs * r2;
+      const double r1 = U_(j, k), r2 = U_(j + 1, k);
+      U_(j, k) = cs * r1 + sn * r2;
+      U_(j + 1, k) = -sn * r1 + cs * r2;
     }
-    R_(j + 1, j) = 0.0;
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const double j1 = J_(i, j), j2 = J_(i, j + 1);
-      J_(i, j) = cs * j1 + sn * j2;
-      J_(i, j + 1) = -sn * j1 + cs * j2;
-    }
+    U_(j + 1, j) = 0.0;
+  }
+  for (int j = pos; j < q_; ++j) inv_diag_(j) = 1.0 / U_(j, j);
+  u_(q_) = 0.0;
+}
+
+// beta_j = b_j - n_j' x0 on the working set; u = G_W^{-1} beta.
+void DenseQpSolver::multipliers_from_scratch() {
+  for (int j = 0; j < q_; ++j) {
+    const int c = active_[size_t(j)];
+    wvec_(j) = bound(c) - sign_of(c) * r0_(row_of(c));
+  }
+  solve_factor(q_);
+  u_.head(q_) = rvec_.head(q_);
+}
+
+void DenseQpSolver::row_values_from_multipliers() {
+  val_ = r0_;
+  for (int j = 0; j < q_; ++j) {
+    const int c = active_[size_t(j)];
+    val_.noalias() += (u_(j) * sign_of(c)) * G_.col(row_of(c));
   }
 }
 
-void DenseQpSolver::reset_iterate() {
-  J_ = L_inv_t_;
-  // R is not cleared: only its upper triangle of the first q columns (and, while a column is
-  // dropped, the subdiagonal entry the shift writes) is ever read, and every column is written
-  // whole when its constraint enters.
-  q_ = 0;
-  for (int c : active_) is_active_[size_t(c)] = 0;
-  active_.clear();
-  // x = -H^{-1} f = -J J' f.
-  tmp_.head(J_.rows()).noalias() = J_.transpose() * problem_.f;
-  x_.noalias() = -J_ * tmp_.head(J_.rows());
+void DenseQpSolver::primal_from_multipliers() {
+  x_ = x0_;
+  for (int j = 0; j < q_; ++j) {
+    const int c = active_[size_t(j)];
+    x_.noalias() += (u_(j) * sign_of(c)) * P_.col(row_of(c));
+  }
+  if (rows_ > 0) val_.noalias() = C_ * x_;
 }
 
 const QpResult& DenseQpSolver::solve() { return run(nullptr); }
@@ -251,7 +282,7 @@ const QpResult& DenseQpSolver::run(const std::vector<ActiveConstraint>* warm) {
   }
   iterate(warm);
   if (result_.status == QpStatus::kOptimal && !optimality_holds()) {
-    // Recovery: J and R rebuilt from L^{-T}, the final working set made active again.
+    // Recovery: the factor rebuilt from G, the final working set made active again.
     const int first = result_.iterations;
     recovery_set_.assign(result_.active_set.begin(), result_.active_set.end());
     iterate(&recovery_set_);
@@ -266,11 +297,9 @@ const QpResult& DenseQpSolver::run(const std::vector<ActiveConstraint>* warm) {
 }
 
 bool DenseQpSolver::optimality_holds() {
-  const Eigen::Index n = problem_.num_variables();
-  const int me = static_cast<int>(problem_.num_equalities());
   const double tol = settings_.optimality_tolerance;
-  tmp_.head(n).noalias() = problem_.H * x_;
-  const double gscale = std::max({1.0, problem_.f.cwiseAbs().maxCoeff(), tmp_.head(n).cwiseAbs().maxCoeff()});
+  // hx_ = H x was computed by finish().
+  const double gscale = std::max({1.0, problem_.f.cwiseAbs().maxCoeff(), hx_.cwiseAbs().maxCoeff()});
   const double stationarity = result_.dual_residual / gscale;
   const double primal = relative_primal_;  // computed by finish() with the absolute one
   double umax = 1.0;
@@ -278,8 +307,8 @@ bool DenseQpSolver::optimality_holds() {
   double sign = 0.0, slack = 0.0;
   for (int j = 0; j < q_; ++j) {
     const int c = active_[size_t(j)];
-    slack = std::max(slack, std::abs(row_value(c, x_) - bound(c)) / std::max(1.0, std::abs(bound(c))));
-    if (c >= me) sign = std::max(sign, -u_(j) / umax);
+    slack = std::max(slack, std::abs(sign_of(c) * val_(row_of(c)) - bound(c)) / std::max(1.0, std::abs(bound(c))));
+    if (c >= me_) sign = std::max(sign, -u_(j) / umax);
   }
   const char* worst = nullptr;
   double value = 0.0;
@@ -298,12 +327,23 @@ const QpResult& DenseQpSolver::iterate(const std::vector<ActiveConstraint>* warm
   const auto t0 = Clock::now();
   result_.iterations = 0;
   const Eigen::Index n = problem_.num_variables();
-  const int me = static_cast<int>(problem_.num_equalities());
-  const int mi = static_cast<int>(problem_.num_inequalities());
+  const int me = me_, mi = mi_;
   const int max_iter = settings_.max_iterations > 0 ? settings_.max_iterations
                                                     : static_cast<int>(10 * (n + me + mi) + 50);
   const double ftol = settings_.feasibility_tolerance, dtol = settings_.dependency_tolerance;
-  reset_iterate();
+  for (int c : active_) is_active_[size_t(c)] = 0;
+  active_.clear();
+  q_ = 0;
+  // The unconstrained minimiser x0 = -H^{-1} f and every row's value there, in one product.
+  kf_.noalias() = K_ * problem_.f;
+  x0_ = -kf_.head(n);
+  r0_ = -kf_.tail(rows_);
+  val_ = r0_;
+  // 1 / max(1, |bound|) per side: the violation scale, without a division per row and iteration.
+  for (int i = 0; i < mi; ++i) {
+    inv_scale_(2 * i) = 1.0 / std::max(1.0, std::abs(problem_.l(i)));
+    inv_scale_(2 * i + 1) = 1.0 / std::max(1.0, std::abs(problem_.u(i)));
+  }
   int iter = 0;
   auto done = [&](QpStatus status) -> const QpResult& {
     finish(status);
@@ -311,58 +351,75 @@ const QpResult& DenseQpSolver::iterate(const std::vector<ActiveConstraint>* warm
     result_.solve_time = seconds_since(t0);
     return result_;
   };
-
   auto violation_scale = [&](int c) { return std::max(1.0, std::abs(bound(c))); };
   bool infeasibility_certified = false;
+  // The most negative multiplier of an inequality below rounding level (-1: none). A tolerance
+  // like -ftol kept constraints with multipliers of -1e-12 and left x off the optimum by as much.
+  auto most_negative = [&]() {
+    double umax = 1.0;
+    for (int j = 0; j < q_; ++j) umax = std::max(umax, std::abs(u_(j)));
+    double most = -64.0 * std::numeric_limits<double>::epsilon() * umax;
+    int worst = -1;
+    for (int j = 0; j < q_; ++j) {
+      if (active_[size_t(j)] >= me && u_(j) < most) {
+        most = u_(j);
+        worst = j;
+      }
+    }
+    return worst;
+  };
 
-  // One GI step sequence making constraint p active (or proving infeasibility). `force` adds
-  // p with a full step of any sign (warm start); otherwise p is violated and t >= 0.
-  // Returns false on infeasibility.
-  auto make_active = [&](int p, bool force, bool is_equality) -> bool {
+  // The GI step sequence making violated constraint p active (t >= 0), or proving the problem
+  // infeasible (returns false).
+  auto make_active = [&](int p, bool is_equality) -> bool {
     double up = 0.0;  // multiplier of p so far
+    const int rp = row_of(p);
+    const double sp = sign_of(p);
+    const double gpp = G_(rp, rp);
     while (true) {
       if (++iter > max_iter) return true;  // caller sees iter > max_iter
-      normal(p, np_);
-      d_.noalias() = J_.transpose() * np_;
-      const Eigen::Index free = n - q_;
-      if (free > 0) z_.noalias() = J_.rightCols(free) * d_.tail(free);
-      else z_.setZero();
-      if (q_ > 0) {
-        r_.head(q_) = d_.head(q_);
-        R_.topLeftCorner(q_, q_).triangularView<Eigen::Upper>().solveInPlace(r_.head(q_));
+      const Eigen::Index q = q_;
+      gram_column(p);
+      solve_factor(q);
+      // z = m_p - M_W r; |z|^2 = m_p'z = G_pp - w'r, recomputed from M when that cancels.
+      double zz = gpp - lvec_.head(q).squaredNorm();
+      if (q > 0 && !(zz > 1e-6 * gpp)) {
+        zvec_ = sp * M_.col(rp);
+        for (Eigen::Index j = 0; j < q; ++j) {
+          const int a = active_[size_t(j)];
+          zvec_.noalias() -= (rvec_(j) * sign_of(a)) * M_.col(row_of(a));
+        }
+        zz = zvec_.squaredNorm();
       }
-      const double s = row_value(p, x_) - bound(p);
-      const double znp = z_.dot(np_);
-      const bool dependent = znp <= dtol * dtol * np_.squaredNorm() || free == 0;
+      const bool dependent = q >= n || !(zz > dtol * dtol * gpp);
+      const double s = sp * val_(rp) - bound(p);  // < 0: violated
       double t1 = kInf;
       int block = -1;
-      if (!force) {
-        for (int j = 0; j < q_; ++j) {
-          if (active_[size_t(j)] < me) continue;  // equality multipliers are free
-          if (r_(j) > 0.0) {
-            const double ratio = u_(j) / r_(j);
-            if (ratio < t1) {
-              t1 = ratio;
-              block = j;
-            }
+      for (Eigen::Index j = 0; j < q; ++j) {
+        if (active_[size_t(j)] < me) continue;  // equality multipliers are free
+        if (rvec_(j) > 0.0) {
+          const double ratio = u_(j) / rvec_(j);
+          if (ratio < t1) {
+            t1 = ratio;
+            block = int(j);
           }
         }
       }
-      const double t2 = dependent ? kInf : -s / znp;
-      if (dependent && (force || is_equality) && std::abs(s) <= ftol * violation_scale(p)) {
+      const double t2 = dependent ? kInf : -s / zz;
+      if (dependent && is_equality && std::abs(s) <= ftol * violation_scale(p)) {
         return true;  // redundant: consistent with the active set, nothing to add
       }
       if (t1 == kInf && t2 == kInf) {
         // Dependent and no multiplier can decrease: n_p = sum_j r_j n_j with r_j <= 0 on the
-        // inequalities (Farkas). Checked before it is believed: the combination must reproduce
-        // n_p and give b_p - sum_j r_j b_j > 0 (then n_p'x <= sum r_j b_j < b_p for every x).
-        tmp_.head(n) = np_;
-        double gap = bound(p), scale = np_.cwiseAbs().maxCoeff();
-        for (int j = 0; j < q_; ++j) {
-          normal(active_[size_t(j)], z_);
-          tmp_.head(n) -= r_(j) * z_;
-          gap -= r_(j) * bound(active_[size_t(j)]);
-          scale = std::max(scale, std::abs(r_(j)) * z_.cwiseAbs().maxCoeff());
+        // inequalities (Farkas). Checked in the original rows before it is believed: the
+        // combination must reproduce n_p and give b_p - sum_j r_j b_j > 0.
+        tmp_.head(n) = sp * C_.row(rp).transpose();
+        double gap = bound(p), scale = tmp_.head(n).cwiseAbs().maxCoeff();
+        for (Eigen::Index j = 0; j < q; ++j) {
+          const int a = active_[size_t(j)];
+          tmp_.head(n).noalias() -= (rvec_(j) * sign_of(a)) * C_.row(row_of(a)).transpose();
+          gap -= rvec_(j) * bound(a);
+          scale = std::max(scale, std::abs(rvec_(j)) * C_.row(row_of(a)).cwiseAbs().maxCoeff());
         }
         const double residual = tmp_.head(n).cwiseAbs().maxCoeff();
         infeasibility_certified = residual <= 1e-9 * std::max(1.0, scale) && gap > ftol * violation_scale(p);
@@ -376,17 +433,22 @@ const QpResult& DenseQpSolver::iterate(const std::vector<ActiveConstraint>* warm
       }
       if (t2 == kInf) {
         // Dual step only: shift multipliers, then drop the blocking constraint.
-        for (int j = 0; j < q_; ++j) u_(j) -= t1 * r_(j);
+        for (Eigen::Index j = 0; j < q; ++j) u_(j) -= t1 * rvec_(j);
         up += t1;
         drop_from_factor(block);
         continue;
       }
       const double t = std::min(t1, t2);
-      x_.noalias() += t * z_;
-      for (int j = 0; j < q_; ++j) u_(j) -= t * r_(j);
+      // v += t z: the row values move by t M'z = t (sign_p G(:, p) - sum_j r_j sign_j G(:, j)).
+      val_.noalias() += (t * sp) * G_.col(rp);
+      for (Eigen::Index j = 0; j < q; ++j) {
+        const int a = active_[size_t(j)];
+        val_.noalias() -= (t * rvec_(j) * sign_of(a)) * G_.col(row_of(a));
+      }
+      for (Eigen::Index j = 0; j < q; ++j) u_(j) -= t * rvec_(j);
       up += t;
       if (t == t2) {
-        add_to_factor(p);
+        append_to_factor(p, std::sqrt(zz));
         u_(q_ - 1) = up;
         return true;
       }
@@ -394,17 +456,20 @@ const QpResult& DenseQpSolver::iterate(const std::vector<ActiveConstraint>* warm
     }
   };
 
-  // Equalities: always active, the sign chosen so that the row starts violated or satisfied.
+  // Equalities: always active, the sign chosen so that the row starts violated (or satisfied).
   for (int c = 0; c < me; ++c) {
     eq_sign_[size_t(c)] = 1.0;
-    if (row_value(c, x_) - bound(c) > 0) eq_sign_[size_t(c)] = -1.0;
-    if (!make_active(c, false, true)) {
+    if (val_(c) - problem_.e(c) > 0) eq_sign_[size_t(c)] = -1.0;
+    if (!make_active(c, true)) {
       return done(infeasibility_certified ? QpStatus::kInfeasible : QpStatus::kInaccurate);
     }
     if (iter > max_iter) break;
   }
 
   if (warm != nullptr && iter <= max_iter) {
+    // The warm rows join the factor without moving x (no GI step); the multipliers then come
+    // from G_W u = beta_W, and wrong-signed ones leave until every multiplier has its sign.
+    bool added = false;
     for (const ActiveConstraint& w : *warm) {
       if (w.kind == ActiveConstraint::Kind::kEquality || w.index < 0 || w.index >= mi) continue;
       const int lower_side = me + 2 * w.index;
@@ -412,79 +477,80 @@ const QpResult& DenseQpSolver::iterate(const std::vector<ActiveConstraint>* warm
       // Skip a row already in the working set on either side.
       if (is_active_[size_t(lower_side)] || is_active_[size_t(lower_side + 1)] || !std::isfinite(bound(c))) continue;
       if (q_ >= n) break;
-      make_active(c, true, false);
-      if (iter > max_iter) break;
+      const double gcc = G_(row_of(c), row_of(c));
+      gram_column(c);
+      solve_factor(q_);
+      const double zz = gcc - lvec_.head(q_).squaredNorm();
+      if (!(zz > 1e-6 * gcc)) continue;  // (nearly) dependent: left to the iteration
+      append_to_factor(c, std::sqrt(zz));
+      added = true;
     }
-    // Restore dual feasibility: multipliers from J1' g = R u, drop the most negative until none.
-    while (iter <= max_iter) {
-      tmp_.head(n).noalias() = problem_.H * x_;
-      tmp_.head(n) += problem_.f;
-      if (q_ > 0) {
-        u_.head(q_).noalias() = J_.leftCols(q_).transpose() * tmp_.head(n);
-        R_.topLeftCorner(q_, q_).triangularView<Eigen::Upper>().solveInPlace(u_.head(q_));
+    if (added) {
+      while (true) {
+        multipliers_from_scratch();
+        const int worst = most_negative();
+        if (worst < 0) break;
+        drop_from_factor(worst);
+        ++iter;
       }
-      // Any multiplier below rounding level is wrong-signed (a tolerance like -ftol kept
-      // constraints with multipliers of -1e-12 and left x off the optimum by as much).
-      int worst = -1;
-      double umax = 1.0;
-      for (int j = 0; j < q_; ++j) umax = std::max(umax, std::abs(u_(j)));
-      double most = -64.0 * std::numeric_limits<double>::epsilon() * umax;
-      for (int j = 0; j < q_; ++j) {
-        if (active_[size_t(j)] >= me && u_(j) < most) {
-          most = u_(j);
-          worst = j;
-        }
-      }
-      if (worst < 0) break;
-      drop_from_factor(worst);
-      ++iter;
-      // Optimum on the larger face: x -= J2 J2' (H x + f).
-      tmp_.head(n).noalias() = problem_.H * x_;
-      tmp_.head(n) += problem_.f;
-      const Eigen::Index free = n - q_;
-      d_.head(free).noalias() = J_.rightCols(free).transpose() * tmp_.head(n);
-      x_.noalias() -= J_.rightCols(free) * d_.head(free);
+      row_values_from_multipliers();
     }
   }
 
-  // Main loop: add the most violated inequality until none is.
-  while (iter <= max_iter) {
-    int p = -1;
-    double worst = 0.0;
-    if (mi > 0) tmp_.head(mi).noalias() = problem_.A * x_;
-    for (int i = 0; i < mi; ++i) {
-      const double ax = tmp_(i);
-      const double lo = problem_.l(i), hi = problem_.u(i);
-      const int cl = me + 2 * i;
-      if (!is_active_[size_t(cl)] && lo > -kInf) {
-        const double v = (lo - ax) / std::max(1.0, std::abs(lo));
-        if (v > ftol && v > worst) {
-          worst = v;
-          p = cl;
+  // Main loop: add the most violated inequality until none is; then x afresh from the
+  // multipliers and the row values from it, and again if that shows a violation.
+  for (int pass = 0; pass < 3; ++pass) {
+    while (iter <= max_iter) {
+      int p = -1;
+      double worst = 0.0;
+      for (int i = 0; i < mi; ++i) {
+        const double ax = val_(me + i);
+        const double lo = problem_.l(i), hi = problem_.u(i);
+        const int cl = me + 2 * i;
+        if (!is_active_[size_t(cl)] && lo > -kInf) {
+          const double v = (lo - ax) * inv_scale_(2 * i);
+          if (v > ftol && v > worst) {
+            worst = v;
+            p = cl;
+          }
+        }
+        if (!is_active_[size_t(cl + 1)] && hi < kInf) {
+          const double v = (ax - hi) * inv_scale_(2 * i + 1);
+          if (v > ftol && v > worst) {
+            worst = v;
+            p = cl + 1;
+          }
         }
       }
-      if (!is_active_[size_t(cl + 1)] && hi < kInf) {
-        const double v = (ax - hi) / std::max(1.0, std::abs(hi));
-        if (v > ftol && v > worst) {
-          worst = v;
-          p = cl + 1;
-        }
+      if (p < 0) break;
+      if (!make_active(p, false)) {
+        return done(infeasibility_certified ? QpStatus::kInfeasible : QpStatus::kInaccurate);
       }
     }
-    if (p < 0) {
-      return done(QpStatus::kOptimal);
+    if (iter > max_iter) return done(QpStatus::kMaxIterations);
+    // Polish: the multipliers from scratch on the final working set (the incremental updates
+    // drift over many adds and drops); a multiplier that turns wrong-signed leaves.
+    multipliers_from_scratch();
+    for (int worst = most_negative(); worst >= 0 && iter <= max_iter; worst = most_negative()) {
+      drop_from_factor(worst);
+      ++iter;
+      multipliers_from_scratch();
     }
-    if (!make_active(p, false, false)) {
-      return done(infeasibility_certified ? QpStatus::kInfeasible : QpStatus::kInaccurate);
+    primal_from_multipliers();
+    bool violated = false;
+    for (int i = 0; i < mi && !violated; ++i) {
+      const double ax = val_(me + i), lo = problem_.l(i), hi = problem_.u(i);
+      violated = (lo - ax) / std::max(1.0, std::abs(lo)) > ftol || (ax - hi) / std::max(1.0, std::abs(hi)) > ftol;
     }
+    if (!violated) return done(QpStatus::kOptimal);
   }
-  return done(QpStatus::kMaxIterations);
+  return done(QpStatus::kOptimal);  // the KKT check in finish()/optimality_holds() decides
 }
 
 void DenseQpSolver::finish(QpStatus status) {
   result_.status = status;
   const Eigen::Index n = problem_.num_variables();
-  const int me = static_cast<int>(problem_.num_equalities());
+  const int me = me_;
   result_.active_set.clear();
   result_.y_equality.setZero();
   result_.z_inequality.setZero();
@@ -494,35 +560,41 @@ void DenseQpSolver::finish(QpStatus status) {
     result_.primal_residual = result_.dual_residual = std::numeric_limits<double>::quiet_NaN();
     return;
   }
+  if (status != QpStatus::kOptimal) {
+    // x and the row values from the current multipliers (the optimal path formed them already).
+    primal_from_multipliers();
+  }
   result_.x = x_;
+  // Stationarity, fresh: Hx + f + E'y + A'z over the active rows only (z is zero elsewhere).
+  hx_.noalias() = problem_.H * x_;
+  result_.objective = 0.5 * x_.dot(hx_) + problem_.f.dot(x_);
+  tmp_.head(n) = hx_ + problem_.f;
   for (int j = 0; j < q_; ++j) {
     const int c = active_[size_t(j)];
+    const int r = row_of(c);
     if (c < me) {
       result_.y_equality(c) = -eq_sign_[size_t(c)] * u_(j);
       result_.active_set.push_back({ActiveConstraint::Kind::kEquality, c});
+      tmp_.head(n).noalias() += result_.y_equality(c) * C_.row(r).transpose();
     } else {
       const int i = (c - me) / 2;
       const bool lower = (c - me) % 2 == 0;
       result_.z_inequality(i) = lower ? -u_(j) : u_(j);
       result_.active_set.push_back({lower ? ActiveConstraint::Kind::kLower : ActiveConstraint::Kind::kUpper, i});
+      tmp_.head(n).noalias() += result_.z_inequality(i) * C_.row(r).transpose();
     }
   }
-  // Residuals (absolute): stationarity and the worst constraint violation.
-  d_.noalias() = problem_.H * x_;
-  result_.objective = 0.5 * x_.dot(d_) + problem_.f.dot(x_);
-  d_ += problem_.f;
-  if (me > 0) d_.noalias() += problem_.E.transpose() * result_.y_equality;
-  if (problem_.num_inequalities() > 0) d_.noalias() += problem_.A.transpose() * result_.z_inequality;
-  result_.dual_residual = d_.head(n).cwiseAbs().maxCoeff();
-  // Primal violation, absolute (reported) and relative to max(1, |bound|) (the KKT gate).
+  result_.dual_residual = n > 0 ? tmp_.head(n).cwiseAbs().maxCoeff() : 0.0;
+  // Primal violation from the fresh row values val_ = C x, absolute (reported) and relative to
+  // max(1, |bound|) (the KKT gate).
   double primal = 0.0, relative = 0.0;
   for (int c = 0; c < me; ++c) {
-    const double v = std::abs(problem_.E.row(c).dot(x_) - problem_.e(c));
+    const double v = std::abs(val_(c) - problem_.e(c));
     primal = std::max(primal, v);
     relative = std::max(relative, v / std::max(1.0, std::abs(problem_.e(c))));
   }
-  for (Eigen::Index i = 0; i < problem_.num_inequalities(); ++i) {
-    const double ax = problem_.A.row(i).dot(x_), lo = problem_.l(i), hi = problem_.u(i);
+  for (int i = 0; i < mi_; ++i) {
+    const double ax = val_(me + i), lo = problem_.l(i), hi = problem_.u(i);
     primal = std::max({primal, lo - ax, ax - hi});
     if (std::isfinite(lo)) relative = std::max(relative, (lo - ax) / std::max(1.0, std::abs(lo)));
     if (std::isfinite(hi)) relative = std::max(relative, (ax - hi) / std::max(1.0, std::abs(hi)));

@@ -1,25 +1,34 @@
 // Goldfarb-Idnani dual active-set method (Goldfarb & Idnani 1983, Math. Prog. 27) for strictly
-// convex dense QPs. The Cholesky factor of H is computed once in setup(); each solve keeps
-// J = L^{-T} Q and the triangular R of the active normals (J' N = [R; 0]) and updates them by
-// Givens rotations when a constraint enters or leaves (no refactorisation per iteration).
+// convex dense QPs, in the whitened variables of its least-distance form: with H = L L',
+// x = x0 + L^{-T} v and x0 = -H^{-1} f the objective is 1/2 |v|^2 + const and every row reads
+// m'v >= beta with m = L^{-1} a. setup() computes, once per H and rows C = [E; A], the Gram
+// matrix G = C H^{-1} C' (= M'M), P = H^{-1} C' and K = [H^{-1}; C H^{-1}]. A solve is then one
+// product K f (the unconstrained minimiser and every row's value there), an iteration costs
+// O(q^2 + rows q) (a Cholesky factor of the working set's Gram matrix, appended per added row
+// and downdated by Givens rotations per dropped one; the row values move by q + 1 columns of G),
+// and x = x0 + P_W lambda at the end. A warm start makes its rows active at the cost of a
+// q x q factorisation (no iteration per row), then drops wrong-signed multipliers.
 // After setup() no solve allocates (checked under EIGEN_RUNTIME_NO_MALLOC).
 //
 // Tolerance policy (QpSettings): a row counts as violated when its violation exceeds
-// `feasibility_tolerance * max(1, |bound|)`; a new normal is linearly dependent on the active
-// ones when |J2' n| <= `dependency_tolerance * |n|`; the problem is reported infeasible when a
-// violated constraint is dependent on the active set and no multiplier can decrease
-// (t1 = t2 = inf in the paper's notation): a certificate of primal infeasibility.
+// `feasibility_tolerance * max(1, |bound|)`; a new row is linearly dependent on the active ones
+// when its whitened normal's component orthogonal to them, z, has |z| <= `dependency_tolerance`
+// * |m| (recomputed from M when the Gram matrix's cancellation makes it uncertain); the problem
+// is reported infeasible when a violated row is dependent on the active set and no multiplier
+// can decrease (t1 = t2 = inf in the paper's notation), after the Farkas combination was checked
+// in the original rows: a certificate of primal infeasibility.
 //
-// Nothing is reported OPTIMAL unchecked: at the end the KKT conditions are evaluated
-// (primal violation relative to max(1, |bound|), stationarity |Hx + f + E'y + A'z|_inf relative
-// to max(1, |f|_inf, |Hx|_inf), multiplier signs, active rows at their bounds), each against
-// `optimality_tolerance`. On a failure the solver refactorises (J = L^{-T}, R anew) and
-// resumes from the final working set once; if the check still fails the status is INACCURATE
-// with the failing residual in `message`. H is refused as numerically singular (status
-// ILL_CONDITIONED) when the reciprocal 1-norm condition estimate of its Cholesky factorisation
-// is below `min_rcond`. The dense method costs O(n^3) per solve and O(n^2) memory: setup()
-// refuses (ResourceLimitError) more than `max_variables` variables or an estimated memory
-// above `max_memory_bytes`.
+// Nothing is reported OPTIMAL unchecked: at the end x is formed afresh from the multipliers and
+// the KKT conditions are evaluated on the original data (primal violation relative to
+// max(1, |bound|) from a fresh C x, stationarity |Hx + f + E'y + A'z|_inf relative to
+// max(1, |f|_inf, |Hx|_inf), multiplier signs, active rows at their bounds), each against
+// `optimality_tolerance`. On a failure the solver refactorises from the final working set and
+// resumes once; if the check still fails the status is INACCURATE with the failing residual in
+// `message`. H is refused as numerically singular (status ILL_CONDITIONED) when the reciprocal
+// 1-norm condition estimate of its Cholesky factorisation is below `min_rcond`. setup() costs
+// O(n^2 rows + n rows^2) and the workspace O(n^2 + n rows + rows^2) memory: setup() refuses
+// (ResourceLimitError) more than `max_variables` variables or an estimated memory above
+// `max_memory_bytes`.
 #pragma once
 
 #include <Eigen/Core>
@@ -64,12 +73,20 @@ class DenseQpSolver {
   const QpProblem& problem() const { return problem_; }
 
  private:
-  void reset_iterate();
-  double row_value(int constraint, const Eigen::VectorXd& x) const;
-  void normal(int constraint, Eigen::Ref<Eigen::VectorXd> out) const;
+  // Constraint ids: c < me equality (sign eq_sign_), me + 2i lower side of row i (a'x >= l),
+  // me + 2i + 1 upper side (-a'x >= -u). Every constraint reads n'x >= b; its row in C is
+  // row_of(c) and n = sign_of(c) C.row(row_of(c)).
+  int row_of(int c) const { return c < me_ ? c : me_ + (c - me_) / 2; }
+  double sign_of(int c) const { return c < me_ ? eq_sign_[size_t(c)] : ((c - me_) % 2 == 0 ? 1.0 : -1.0); }
   double bound(int constraint) const;
-  bool add_to_factor(int constraint);  // false if dependent
+  double row_value(int constraint, const Eigen::VectorXd& x) const;
+  void append_to_factor(int constraint, double diagonal);  // the new row of L is in lvec_
   void drop_from_factor(int position);
+  void gram_column(int constraint);         // wvec_(j) = m_j' m_c over the working set
+  void solve_factor(Eigen::Index q);        // rvec_ = G_W^{-1} wvec_ (two triangular solves)
+  void multipliers_from_scratch();          // u_ = G_W^{-1} beta_W
+  void row_values_from_multipliers();       // val_ = r0 + sum_j u_j sign_j G(:, row_j)
+  void primal_from_multipliers();           // x_ = x0 + sum_j u_j sign_j P(:, row_j), val_ = C x_
   const QpResult& run(const std::vector<ActiveConstraint>* warm_start);
   const QpResult& iterate(const std::vector<ActiveConstraint>* warm_start);
   void finish(QpStatus status);
@@ -78,16 +95,21 @@ class DenseQpSolver {
 
   QpSettings settings_;
   QpProblem problem_;
+  int me_ = 0, mi_ = 0, rows_ = 0;
   bool convex_ = false;
   QpStatus factor_status_ = QpStatus::kNotRun;  // kNotConvex / kIllConditioned when refused
   std::string factor_message_;
   std::vector<ActiveConstraint> recovery_set_;  // preallocated for the recovery solve
   double relative_primal_ = 0.0;                // set by finish(), read by optimality_holds()
-  Eigen::MatrixXd L_inv_t_;  // L^{-T} of H = L L'
-  // Workspace. Constraint ids: 0..me-1 equalities, me + 2i lower side of row i (a'x >= l as
-  // -(-a)'x...), me + 2i + 1 upper side; every constraint is written as n'x >= b.
-  Eigen::MatrixXd J_, R_;
-  Eigen::VectorXd x_, d_, z_, r_, u_, np_, tmp_;
+  // Set up once per H and rows.
+  Eigen::MatrixXd C_;     // rows x n: [E; A]
+  Eigen::MatrixXd K_;     // (n + rows) x n: [H^{-1}; C H^{-1}]
+  Eigen::MatrixXd P_;     // n x rows: H^{-1} C'
+  Eigen::MatrixXd M_;     // n x rows: L^{-1} C' (the whitened normals)
+  Eigen::MatrixXd G_;     // rows x rows: M'M = C H^{-1} C'
+  // Workspace.
+  Eigen::MatrixXd U_;     // upper Cholesky factor of the working set's Gram matrix (U'U)
+  Eigen::VectorXd kf_, x0_, r0_, val_, x_, hx_, u_, wvec_, lvec_, rvec_, zvec_, tmp_, inv_scale_, inv_diag_;
   std::vector<double> eq_sign_;  // +-1: the side from which each equality is approached
   std::vector<int> active_;   // constraint ids, size q
   std::vector<char> is_active_;
