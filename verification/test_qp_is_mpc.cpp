@@ -307,3 +307,31 @@ TEST(StructuredWarmStart, AWalkShiftedBy100mGivesTheSameIterationsAndPlans) {
     EXPECT_EQ(differing_iterations, 0);
   }
 }
+
+// The pivot table (issue 8 item 2) is an exact cache: with it, without it (max_pivot_table_size
+// = 0), and after H changed under it (two sequences of different delta through one solver), the
+// structured solver gives bit-identical plans and iterations.
+TEST(StructuredSolver, PivotTableIsAnExactCache) {
+  const IsMpcQp qa = make_qp(Case{0.05, 40, 100.0, IsMpcTail::kAnticipative});
+  const IsMpcQp qb = make_qp(Case{0.05, 40, 0.0, IsMpcTail::kAnticipative});  // another H, same N
+  std::vector<Eigen::Vector3d> sa, sb;
+  disturbed_walk(qa, 0.1, false, 7, Eigen::Vector3d::Zero(), &sa);
+  disturbed_walk(qb, 0.1, false, 7, Eigen::Vector3d::Zero(), &sb);
+  TridiagonalQpSolver::Settings no_table;
+  no_table.max_pivot_table_size = 0;
+  TridiagonalQpSolver shared, plain_a(no_table), plain_b(no_table);
+  int solved = 0;
+  for (size_t k = 0; k < std::min(sa.size(), sb.size()); k += 3) {
+    for (int which = 0; which < 2; ++which) {
+      const IsMpcQp& qp = which == 0 ? qa : qb;
+      const TridiagonalQp z = qp.zmp_form((which == 0 ? sa : sb)[k], Eigen::Index(k));
+      const TridiagonalQpResult r = shared.solve(z);
+      const TridiagonalQpResult& p = (which == 0 ? plain_a : plain_b).solve(z);
+      ASSERT_EQ(r.status, p.status) << "k " << k << " sequence " << which;
+      EXPECT_EQ(r.iterations, p.iterations) << "k " << k;
+      EXPECT_EQ((r.z - p.z).cwiseAbs().maxCoeff(), 0.0) << "k " << k << " sequence " << which;
+      solved += r.status == QpStatus::kOptimal;
+    }
+  }
+  EXPECT_GT(solved, 50);
+}

@@ -78,9 +78,63 @@ void TridiagonalQpSolver::reserve(Eigen::Index n) {
     if (v->size() < n) v->resize(n);
   }
   state_.reserve(size_t(n));
+  if (scratch_pivots_.size() < n) scratch_pivots_.resize(n);
+  if (n <= settings_.max_pivot_table_size) {
+    const size_t cells = size_t(n) * size_t(n + 1) / 2;
+    if (pivot_table_.size() < cells) pivot_table_.resize(cells);
+    pivot_rows_.reserve(size_t(n));
+    table_diagonal_.resize(n);
+    table_off_diagonal_.resize(std::max<Eigen::Index>(n - 1, 0));
+  }
   result_.z.resize(n);
   result_.bound_multipliers.resize(n);
   result_.bound_state.reserve(size_t(n));
+}
+
+// The reciprocal pivots of the block [s, e) of H; nullptr if a pivot is not positive. From the
+// table (row s holds the pivots of runs starting at s, extended on demand) when n fits it,
+// otherwise computed into a scratch vector for this run only.
+const double* TridiagonalQpSolver::run_pivots(Eigen::Index s, Eigen::Index e) {
+  const TridiagonalQp& qp = *qp_;
+  const auto& D = qp.diagonal;
+  const auto& O = qp.off_diagonal;
+  const Eigen::Index n = qp.size();
+  double* row;
+  Eigen::Index have;
+  if (table_valid_) {
+    row = pivot_table_.data() + size_t(s) * size_t(n) - size_t(s) * size_t(s - 1) / 2;  // n - s cells
+    have = pivot_rows_[size_t(s)];
+  } else {
+    row = scratch_pivots_.data() + s;
+    have = 0;
+  }
+  for (Eigen::Index k = s + have; k < e; ++k) {
+    const double denom = k == s ? D(k) : D(k) - O(k - 1) * O(k - 1) * row[k - s - 1];
+    if (!(denom > 0.0)) return nullptr;
+    row[k - s] = 1.0 / denom;
+  }
+  if (table_valid_ && e - s > have) pivot_rows_[size_t(s)] = int(e - s);
+  return row;
+}
+
+// Keeps the pivot table when H is the one it was filled for (2 n comparisons), else resets it.
+void TridiagonalQpSolver::prepare_pivots(const TridiagonalQp& qp) {
+  const Eigen::Index n = qp.size();
+  table_valid_ = false;
+  if (n > settings_.max_pivot_table_size || Eigen::Index(pivot_table_.size()) < n * (n + 1) / 2) {
+    if (scratch_pivots_.size() < n) scratch_pivots_.resize(n);
+    table_n_ = -1;
+    return;
+  }
+  const bool same = table_n_ == n && table_diagonal_.head(n) == qp.diagonal.head(n) &&
+                    (n < 2 || table_off_diagonal_.head(n - 1) == qp.off_diagonal.head(n - 1));
+  if (!same) {
+    table_diagonal_.head(n) = qp.diagonal.head(n);
+    if (n > 1) table_off_diagonal_.head(n - 1) = qp.off_diagonal.head(n - 1);
+    pivot_rows_.assign(size_t(n), 0);
+    table_n_ = n;
+  }
+  table_valid_ = true;
 }
 
 // With the bounded variables fixed, solves H_FF z_F = -f_F - H_FA z_A - mu a_F and a'z = b.
@@ -107,22 +161,23 @@ bool TridiagonalQpSolver::solve_free(Eigen::Index n) {
     const Eigen::Index s = i;
     while (i < n && state_[size_t(i)] == 0) ++i;
     const Eigen::Index e = i;  // free run [s, e)
+    // 1 / pivot of the block's LDL' (denom_k = D_k - O_{k-1}^2 / denom_{k-1}): they depend on
+    // the run and H only, so they come from the table (filled once per H) when there is one.
+    const double* inv = run_pivots(s, e);
+    if (inv == nullptr) return false;  // H not positive definite on this block
     for (Eigen::Index k = s; k < e; ++k) {
       double r1 = -f_(k);
       if (k == s && k > 0) r1 -= O(k - 1) * z_(k - 1);
       if (k + 1 == e && k + 1 < n) r1 -= O(k) * z_(k + 1);
       const double r2 = qp.has_equality ? qp.equality_row(k) : 0.0;
+      const double ik = inv[k - s];
+      cp_(k) = (k + 1 < e) ? O(k) * ik : 0.0;
       if (k == s) {
-        const double denom = D(k);
-        cp_(k) = (k + 1 < e) ? O(k) / denom : 0.0;
-        d1_(k) = r1 / denom;
-        d2_(k) = r2 / denom;
+        d1_(k) = r1 * ik;
+        d2_(k) = r2 * ik;
       } else {
-        const double denom = D(k) - O(k - 1) * cp_(k - 1);
-        if (!(denom > 0.0)) return false;  // H not positive definite on this block
-        cp_(k) = (k + 1 < e) ? O(k) / denom : 0.0;
-        d1_(k) = (r1 - O(k - 1) * d1_(k - 1)) / denom;
-        d2_(k) = (r2 - O(k - 1) * d2_(k - 1)) / denom;
+        d1_(k) = (r1 - O(k - 1) * d1_(k - 1)) * ik;
+        d2_(k) = (r2 - O(k - 1) * d2_(k - 1)) * ik;
       }
     }
     w1_(e - 1) = d1_(e - 1);
@@ -219,6 +274,7 @@ const TridiagonalQpResult& TridiagonalQpSolver::solve(const TridiagonalQp& qp, c
     reserve(n);
   }
   qp_ = &qp;
+  prepare_pivots(qp);
   const auto& D = qp.diagonal;
   const auto& O = qp.off_diagonal;
   // Relative coordinates z' = z - shift (shift: the midpoint of the first variable's bounds).

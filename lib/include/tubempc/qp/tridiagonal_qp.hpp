@@ -64,6 +64,9 @@ class TridiagonalQpSolver {
   struct Settings {
     int max_iterations = 0;          // 0: 2 n + 20
     double feasibility_tolerance = 1e-10;
+    // Up to this n the reciprocal pivots of every block are kept in a table of n (n + 1) / 2
+    // (filled on demand, reset when H changes): a solve then divides only where it meets a new block.
+    Eigen::Index max_pivot_table_size = 512;
   };
   TridiagonalQpSolver() = default;
   explicit TridiagonalQpSolver(Settings s) : settings_(s) {}
@@ -75,6 +78,8 @@ class TridiagonalQpSolver {
 
  private:
   bool solve_free(Eigen::Index n);  // fills z_, mu_ for the shifted problem
+  const double* run_pivots(Eigen::Index s, Eigen::Index e);
+  void prepare_pivots(const TridiagonalQp& qp);
   int iterate(Eigen::Index n, int max_iter, QpStatus* status);
   Settings settings_;
   const TridiagonalQp* qp_ = nullptr;
@@ -82,6 +87,11 @@ class TridiagonalQpSolver {
   Eigen::VectorXd f_, lo_, hi_;       // f + H 1 shift, lower - shift, upper - shift
   Eigen::VectorXd z_, g_, w1_, w2_, cp_, d1_, d2_;
   std::vector<signed char> state_;
+  std::vector<double> pivot_table_;   // row s: 1 / pivots of the blocks starting at s
+  std::vector<int> pivot_rows_;       // how many of row s are filled
+  Eigen::VectorXd table_diagonal_, table_off_diagonal_, scratch_pivots_;
+  Eigen::Index table_n_ = -1;
+  bool table_valid_ = false;
   double mu_ = 0.0;
   TridiagonalQpResult result_;
 };
