@@ -135,12 +135,12 @@ void LargeN(benchmark::internal::Benchmark* b) {
 }
 BENCHMARK(BM_IsMpcSequence)->Name("BM_IsMpcSequenceLargeN")->Apply(LargeN)->Unit(benchmark::kMillisecond)->MinTime(0.2);
 
-// Issue 8 item 4: the dense solver on the six sequences of the DAQP comparison (delta 0.05 with
+// Issue 8 items 2 and 4: the dense and structured solvers on the six sequences of the DAQP comparison (delta 0.05 with
 // N = 20, 40, 80, 160; delta 0.01 with N = 100, 200; tracking), cold and shifted warm start.
 //   bench_qp --benchmark_filter=IsMpcDense --benchmark_counters_tabular=true
 void DaqpConfigs(benchmark::internal::Benchmark* b) {
   for (auto [N, dt] : {std::pair{20, 0}, {40, 0}, {80, 0}, {160, 0}, {100, 1}, {200, 1}})
-    for (int s : {kDenseCold, kDenseWarm}) b->Args({N, dt, 1, s});
+    for (int s : {kDenseCold, kDenseWarm, kStructuredWarm}) b->Args({N, dt, 1, s});
   b->ArgNames({"N", "dt001", "track", "solver"});
 }
 BENCHMARK(BM_IsMpcSequence)->Name("BM_IsMpcDense")->Apply(DaqpConfigs)->Unit(benchmark::kMillisecond)->MinTime(0.2);

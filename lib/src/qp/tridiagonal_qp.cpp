@@ -1,6 +1,7 @@
 #include "tubempc/qp/tridiagonal_qp.hpp"
 
 #include <cmath>
+#include <cstring>
 #include <sstream>
 
 #include "tubempc/common/errors.hpp"
@@ -34,13 +35,13 @@ bool TridiagonalQp::IsValid(std::string* why) const {
 }
 
 double TridiagonalQp::objective(const Eigen::VectorXd& z) const {
-  double v = 0.0;
+  // 1/2 z'Hz + f'z as three vectorised reductions (one serial chain of additions was a fifth
+  // of a warm solve).
   const Eigen::Index n = size();
-  for (Eigen::Index i = 0; i < n; ++i) {
-    v += 0.5 * diagonal(i) * z(i) * z(i) + f(i) * z(i);
-    if (i + 1 < n) v += off_diagonal(i) * z(i) * z(i + 1);
-  }
-  return v;
+  if (n == 0) return 0.0;
+  const double quad = (diagonal.array() * z.array().square()).sum();
+  const double cross = n > 1 ? (off_diagonal.head(n - 1).array() * z.head(n - 1).array() * z.tail(n - 1).array()).sum() : 0.0;
+  return 0.5 * quad + cross + f.dot(z);
 }
 
 QpProblem TridiagonalQp::to_dense() const {
@@ -74,7 +75,7 @@ std::string TridiagonalQpResult::BriefReport() const {
 }
 
 void TridiagonalQpSolver::reserve(Eigen::Index n) {
-  for (Eigen::VectorXd* v : {&z_, &g_, &w1_, &w2_, &cp_, &d1_, &d2_, &f_, &lo_, &hi_}) {
+  for (Eigen::VectorXd* v : {&z_, &g_, &w1_, &w2_, &cp_, &d1_, &d2_, &f_, &lo_, &hi_, &lo_tol_, &hi_tol_}) {
     if (v->size() < n) v->resize(n);
   }
   state_.reserve(size_t(n));
@@ -126,8 +127,10 @@ void TridiagonalQpSolver::prepare_pivots(const TridiagonalQp& qp) {
     table_n_ = -1;
     return;
   }
-  const bool same = table_n_ == n && table_diagonal_.head(n) == qp.diagonal.head(n) &&
-                    (n < 2 || table_off_diagonal_.head(n - 1) == qp.off_diagonal.head(n - 1));
+  // Bitwise comparison (memcmp): a -0 for a 0 only costs a refill, never a stale table.
+  const bool same = table_n_ == n &&
+                    std::memcmp(table_diagonal_.data(), qp.diagonal.data(), sizeof(double) * size_t(n)) == 0 &&
+                    (n < 2 || std::memcmp(table_off_diagonal_.data(), qp.off_diagonal.data(), sizeof(double) * size_t(n - 1)) == 0);
   if (!same) {
     table_diagonal_.head(n) = qp.diagonal.head(n);
     if (n > 1) table_off_diagonal_.head(n - 1) = qp.off_diagonal.head(n - 1);
@@ -165,31 +168,47 @@ bool TridiagonalQpSolver::solve_free(Eigen::Index n) {
     // the run and H only, so they come from the table (filled once per H) when there is one.
     const double* inv = run_pivots(s, e);
     if (inv == nullptr) return false;  // H not positive definite on this block
+    // The sweeps carry their last value in a register (raw pointers: the vectors cannot alias,
+    // which the compiler cannot see), so each step waits for one multiply-add, not a reload.
+    const double* Op = O.data();
+    const double* fp = f_.data();
+    const double* ap = eq ? qp.equality_row.data() : nullptr;
+    double* cp = cp_.data();
+    double* d1 = d1_.data();
+    double* d2 = d2_.data();
+    double p1 = 0.0, p2 = 0.0;  // d1, d2 of the previous k
     for (Eigen::Index k = s; k < e; ++k) {
-      double r1 = -f_(k);
-      if (k == s && k > 0) r1 -= O(k - 1) * z_(k - 1);
-      if (k + 1 == e && k + 1 < n) r1 -= O(k) * z_(k + 1);
-      const double r2 = qp.has_equality ? qp.equality_row(k) : 0.0;
+      double r1 = -fp[k];
+      if (k == s && k > 0) r1 -= Op[k - 1] * z_(k - 1);
+      if (k + 1 == e && k + 1 < n) r1 -= Op[k] * z_(k + 1);
+      const double r2 = ap != nullptr ? ap[k] : 0.0;
       const double ik = inv[k - s];
-      cp_(k) = (k + 1 < e) ? O(k) * ik : 0.0;
+      cp[k] = (k + 1 < e) ? Op[k] * ik : 0.0;
       if (k == s) {
-        d1_(k) = r1 * ik;
-        d2_(k) = r2 * ik;
+        p1 = r1 * ik;
+        p2 = r2 * ik;
       } else {
-        d1_(k) = (r1 - O(k - 1) * d1_(k - 1)) * ik;
-        d2_(k) = (r2 - O(k - 1) * d2_(k - 1)) * ik;
+        p1 = (r1 - Op[k - 1] * p1) * ik;
+        p2 = (r2 - Op[k - 1] * p2) * ik;
       }
+      d1[k] = p1;
+      d2[k] = p2;
     }
-    w1_(e - 1) = d1_(e - 1);
-    w2_(e - 1) = d2_(e - 1);
+    double* w1 = w1_.data();
+    double* w2 = w2_.data();
+    double n1 = d1[e - 1], n2 = d2[e - 1];  // w1, w2 of the next k
+    w1[e - 1] = n1;
+    w2[e - 1] = n2;
     for (Eigen::Index k = e - 2; k >= s; --k) {
-      w1_(k) = d1_(k) - cp_(k) * w1_(k + 1);
-      w2_(k) = d2_(k) - cp_(k) * w2_(k + 1);
+      n1 = d1[k] - cp[k] * n1;
+      n2 = d2[k] - cp[k] * n2;
+      w1[k] = n1;
+      w2[k] = n2;
     }
     if (eq) {
       for (Eigen::Index k = s; k < e; ++k) {
-        aw1 += qp.equality_row(k) * w1_(k);
-        aw2 += qp.equality_row(k) * w2_(k);
+        aw1 += ap[k] * w1[k];
+        aw2 += ap[k] * w2[k];
       }
     }
   }
@@ -235,22 +254,28 @@ int TridiagonalQpSolver::iterate(Eigen::Index n, int max_iter, QpStatus* status)
     // g = H z + f + mu a; the multiplier of a bounded variable is -g.
     // The decision for k reads only state_[k], so the states are updated in place.
     bool changed = false;
+    const double* Dp = D.data();
+    const double* Op = O.data();
+    const double* zp = z_.data();
+    const double* fp = f_.data();
+    const double* ap = qp.has_equality ? qp.equality_row.data() : nullptr;
+    double* gp = g_.data();
     for (Eigen::Index k = 0; k < n; ++k) {
-      double g = D(k) * z_(k) + f_(k);
-      if (k > 0) g += O(k - 1) * z_(k - 1);
-      if (k + 1 < n) g += O(k) * z_(k + 1);
-      if (qp.has_equality) g += mu_ * qp.equality_row(k);
-      g_(k) = g;
-      // Relative coordinates: these scales do not grow with the distance from the origin.
-      const double scale = std::max(1.0, std::abs(f_(k)) + D(k) * std::abs(z_(k)));
+      const double zk = zp[k];
+      double g = Dp[k] * zk + fp[k];
+      if (k > 0) g += Op[k - 1] * zp[k - 1];
+      if (k + 1 < n) g += Op[k] * zp[k + 1];
+      if (ap != nullptr) g += mu_ * ap[k];
+      gp[k] = g;
       signed char st = state_[size_t(k)];
       if (st == +1) {
-        if (g > tol * scale) st = 0;  // wrong-signed multiplier: release
+        // Relative coordinates: these scales do not grow with the distance from the origin.
+        if (g > tol * std::max(1.0, std::abs(fp[k]) + Dp[k] * std::abs(zk))) st = 0;  // wrong-signed multiplier: release
       } else if (st == -1) {
-        if (g < -tol * scale) st = 0;
+        if (g < -tol * std::max(1.0, std::abs(fp[k]) + Dp[k] * std::abs(zk))) st = 0;
       } else {
-        if (z_(k) > hi_(k) + tol * std::max(1.0, std::abs(hi_(k)))) st = +1;
-        else if (z_(k) < lo_(k) - tol * std::max(1.0, std::abs(lo_(k)))) st = -1;
+        if (zk > hi_tol_(k)) st = +1;
+        else if (zk < lo_tol_(k)) st = -1;
       }
       if (st != state_[size_t(k)]) {
         changed = true;
@@ -294,6 +319,9 @@ const TridiagonalQpResult& TridiagonalQpSolver::solve(const TridiagonalQp& qp, c
     const double l = qp.lower(k) - shift_, u = qp.upper(k) - shift_;
     lo_(k) = l;
     hi_(k) = u;
+    // The bounds a free variable must pass to become bounded (hoisted out of the iterations).
+    lo_tol_(k) = l - settings_.feasibility_tolerance * std::max(1.0, std::abs(l));
+    hi_tol_(k) = u + settings_.feasibility_tolerance * std::max(1.0, std::abs(u));
     if (eq) {
       const double a = qp.equality_row(k), p = a * l, q = a * u;
       a_sum += a;
@@ -336,12 +364,15 @@ const TridiagonalQpResult& TridiagonalQpSolver::solve(const TridiagonalQp& qp, c
   for (Eigen::Index k = 0; k < n; ++k) r.z(k) = z_(k) + shift_;
   r.equality_multiplier = mu_;
   r.bound_state.assign(state_.begin(), state_.end());
-  double primal = 0.0, dual = 0.0;
+  // Three independent max chains (one long chain of maxsd was a fifth of this function).
+  double below = 0.0, above = 0.0, dual = 0.0;
   for (Eigen::Index k = 0; k < n; ++k) {
     r.bound_multipliers(k) = state_[size_t(k)] != 0 ? -g_(k) : 0.0;
     if (state_[size_t(k)] == 0) dual = std::max(dual, std::abs(g_(k)));
-    primal = std::max({primal, lo_(k) - z_(k), z_(k) - hi_(k)});
+    below = std::max(below, lo_(k) - z_(k));
+    above = std::max(above, z_(k) - hi_(k));
   }
+  double primal = std::max(below, above);
   if (qp.has_equality) primal = std::max(primal, std::abs(qp.equality_row.head(n).dot(z_.head(n)) - rhs_));
   r.primal_residual = primal;
   r.dual_residual = dual;

@@ -85,6 +85,7 @@ class TridiagonalQpSolver {
   const TridiagonalQp* qp_ = nullptr;
   double shift_ = 0.0, rhs_ = 0.0;    // z = z' + shift; a'z' = rhs_
   Eigen::VectorXd f_, lo_, hi_;       // f + H 1 shift, lower - shift, upper - shift
+  Eigen::VectorXd lo_tol_, hi_tol_;   // lo_, hi_ widened by the feasibility tolerance
   Eigen::VectorXd z_, g_, w1_, w2_, cp_, d1_, d2_;
   std::vector<signed char> state_;
   std::vector<double> pivot_table_;   // row s: 1 / pivots of the blocks starting at s
