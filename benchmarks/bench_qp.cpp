@@ -62,7 +62,9 @@ void report(benchmark::State& state, std::vector<double>& us, int fails) {
   state.counters["not_optimal"] = fails;
 }
 
-enum Solver { kDenseCold, kDenseWarm, kStructuredCold, kStructuredWarm };
+// kDenseHot: the dense solver started from the optimal working set of the same QP (found by an
+// untimed cold solve): the floor of any warm start, i.e. the solve's fixed work and its KKT check.
+enum Solver { kDenseCold, kDenseWarm, kStructuredCold, kStructuredWarm, kDenseHot };
 
 void BM_IsMpcSequence(benchmark::State& state) {
   const int N = static_cast<int>(state.range(0));
@@ -75,7 +77,7 @@ void BM_IsMpcSequence(benchmark::State& state) {
   int fails = 0;
   DenseQpSolver dense;
   QpProblem d = seq.qp->dense_template();
-  if (solver == kDenseCold || solver == kDenseWarm) dense.setup(d);
+  if (solver == kDenseCold || solver == kDenseWarm || solver == kDenseHot) dense.setup(d);
   TridiagonalQpSolver tri;
   tri.reserve(N);
   TridiagonalQp zq;
@@ -87,11 +89,15 @@ void BM_IsMpcSequence(benchmark::State& state) {
     warm_states.clear();
     for (size_t k = 0; k < seq.states.size(); ++k) {
       const Eigen::Vector3d& x = seq.states[k];
-      if (solver == kDenseCold || solver == kDenseWarm) {
+      if (solver == kDenseCold || solver == kDenseWarm || solver == kDenseHot) {
         seq.qp->fill_dense_vectors(x, Eigen::Index(k), &d);
+        if (solver == kDenseHot) {
+          dense.update_vectors(d.f, d.e, d.l, d.u);
+          warm = dense.solve().active_set;
+        }
         const auto t0 = Clock::now();
         dense.update_vectors(d.f, d.e, d.l, d.u);
-        const QpResult& r = solver == kDenseWarm ? dense.solve(warm) : dense.solve();
+        const QpResult& r = solver == kDenseCold ? dense.solve() : dense.solve(warm);
         us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
         if (r.status != QpStatus::kOptimal) ++fails;
         if (solver == kDenseWarm) {
@@ -140,7 +146,7 @@ BENCHMARK(BM_IsMpcSequence)->Name("BM_IsMpcSequenceLargeN")->Apply(LargeN)->Unit
 //   bench_qp --benchmark_filter=IsMpcDense --benchmark_counters_tabular=true
 void DaqpConfigs(benchmark::internal::Benchmark* b) {
   for (auto [N, dt] : {std::pair{20, 0}, {40, 0}, {80, 0}, {160, 0}, {100, 1}, {200, 1}})
-    for (int s : {kDenseCold, kDenseWarm, kStructuredWarm}) b->Args({N, dt, 1, s});
+    for (int s : {kDenseCold, kDenseWarm, kDenseHot, kStructuredWarm}) b->Args({N, dt, 1, s});
   b->ArgNames({"N", "dt001", "track", "solver"});
 }
 BENCHMARK(BM_IsMpcSequence)->Name("BM_IsMpcDense")->Apply(DaqpConfigs)->Unit(benchmark::kMillisecond)->MinTime(0.2);

@@ -89,6 +89,11 @@ if(TUBEMPC_BUILD_CLI)
   set_tests_properties(paper_regression PROPERTIES LABELS "ci;reproduction")
 endif()
 
+# The nightly verdict (verify.sh's verdict.json) on fixtures and on a real GoogleTest XML.
+add_test(NAME verify_verdict COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/verdict_test.sh ${CMAKE_CURRENT_SOURCE_DIR}/verdict.sh
+         $<TARGET_FILE:test_io> ${CMAKE_CURRENT_BINARY_DIR}/verdict_work)
+set_tests_properties(verify_verdict PROPERTIES LABELS "ci;unit")
+
 # libFuzzer targets (clang): built with the project as an external clang build, run for a few
 # seconds each in CI and ten minutes each nightly.
 find_program(TUBEMPC_CLANGXX clang++)

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Nightly verification in one command: the `nightly` label (property suites with 1500 samples
 # and the night's seed, the fuzz targets for 10 minutes each) and, unless --no-asan, the
-# sanitizer build's suite; writes DIR/junit.xml (CTest's JUnit) and DIR/verdict.json
-# (pass/fail, time and, for the property programs, the seed, per test).
+# sanitizer build's suite; writes DIR/junit.xml (CTest's JUnit) and DIR/verdict.json (the seed
+# and samples, and pass/fail and time per CTest test and per property: verdict.sh).
 #   usage: verification/verify.sh [-o DIR] [--no-asan]      (default DIR: reports/verify)
 set -euo pipefail
 out=reports/verify asan=1
@@ -14,8 +14,13 @@ while [ $# -gt 0 ]; do
   esac
 done
 seed=${TUBEMPC_NIGHTLY_SEED:-$(date -u +%Y%m%d)}
-export TUBEMPC_NIGHTLY_SEED=$seed
+samples=${TUBEMPC_NIGHTLY_SAMPLES:-1500}
+export TUBEMPC_NIGHTLY_SEED=$seed TUBEMPC_NIGHTLY_SAMPLES=$samples
 mkdir -p "$out"
+# nightly.sh writes each property program's GoogleTest XML here (one case per property).
+export TUBEMPC_VERIFY_GTEST_DIR="$(realpath "$out")/gtest"
+rm -rf "$TUBEMPC_VERIFY_GTEST_DIR" "$out"/junit*.xml
+mkdir -p "$TUBEMPC_VERIFY_GTEST_DIR"
 cmake --preset release > /dev/null && cmake --build --preset release > /dev/null
 status=0
 ctest --preset nightly --output-junit "$(realpath "$out")/junit.xml" || status=1
@@ -23,27 +28,10 @@ if [ "$asan" = 1 ]; then
   cmake --preset debug-asan > /dev/null && cmake --build --preset debug-asan > /dev/null
   ctest --preset debug-asan --output-junit "$(realpath "$out")/junit_asan.xml" || status=1
 fi
-# The verdict: one entry per <testcase> of the JUnit files.
-{
-  echo "{"
-  echo "  \"seed\": $seed,"
-  echo "  \"passed\": $([ $status = 0 ] && echo true || echo false),"
-  echo "  \"tests\": ["
-  first=1
-  for f in "$out"/junit*.xml; do
-    [ -f "$f" ] || continue
-    grep -o '<testcase [^>]*>' "$f" | while read -r line; do
-      name=$(sed -n 's/.*name="\([^"]*\)".*/\1/p' <<< "$line")
-      time=$(sed -n 's/.*time="\([^"]*\)".*/\1/p' <<< "$line")
-      st=$(sed -n 's/.*status="\([^"]*\)".*/\1/p' <<< "$line")
-      printf '%s    {"suite": "%s", "name": "%s", "status": "%s", "seconds": %s}' \
-        "$([ $first = 1 ] || echo ',')" "$(basename "$f" .xml)" "$name" "${st:-run}" "${time:-0}"
-      echo
-      first=0
-    done
-  done
-  echo "  ]"
-  echo "}"
-} > "$out/verdict.json.tmp" && mv "$out/verdict.json.tmp" "$out/verdict.json"
+# The verdict: one entry per CTest test and per GoogleTest case (verdict.sh); written to a
+# temporary file and renamed into place.
+"$(dirname "$0")/verdict.sh" "$out" "$TUBEMPC_VERIFY_GTEST_DIR" "$seed" "$samples" > "$out/verdict.json.tmp"
+mv "$out/verdict.json.tmp" "$out/verdict.json"
+grep -q '"passed": true' "$out/verdict.json" || status=1
 echo "verify: $([ $status = 0 ] && echo PASSED || echo FAILED), seed $seed; wrote $out/junit.xml and $out/verdict.json"
 exit $status
