@@ -177,7 +177,8 @@ std::string benchmark_table_markdown(const std::string& text, const std::string&
     const auto& c = j["context"];
     auto str = [&](const char* k) { return c.contains(k) ? (c[k].is_string() ? c[k].get<std::string>() : c[k].dump()) : std::string("?"); };
     os << "Machine: " << str("host_name") << ", " << str("num_cpus") << " CPUs at " << str("mhz_per_cpu") << " MHz, run "
-       << str("date") << ", library build " << str("library_build_type") << ".\n\n";
+       << str("date") << " (Google Benchmark's own library build: " << str("library_build_type")
+       << "; the code measured is this project's build).\n\n";
   }
   os << "| benchmark | median per QP [us] | p90 per QP [us] | time per iteration |\n|---|---|---|---|\n";
   for (const auto& b : j["benchmarks"]) {
