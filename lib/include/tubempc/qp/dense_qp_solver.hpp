@@ -7,7 +7,8 @@
 // O(q^2 + rows q) (a Cholesky factor of the working set's Gram matrix, appended per added row
 // and downdated by Givens rotations per dropped one; the row values move by q + 1 columns of G),
 // and x = x0 + P_W lambda at the end. A warm start makes its rows active at the cost of a
-// q x q factorisation (no iteration per row), then drops wrong-signed multipliers.
+// q x q factorisation (no iteration per row; a row nearly dependent on the others, |z|^2 <=
+// 1e-6 |m|^2, is left to the iteration), then drops wrong-signed multipliers.
 // After setup() no solve allocates (checked under EIGEN_RUNTIME_NO_MALLOC).
 //
 // Tolerance policy (QpSettings): a row counts as violated when its violation exceeds
