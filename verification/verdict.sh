@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Writes the JSON verdict of a verification run to standard output: one entry per CTest test
-# (from CTest's JUnit files) and one per property or test case of the GoogleTest programs
+# (from CTest's JUnit files, kind "program") and one per GoogleTest case (kind "case"; each
+# rapidcheck property is one) of the property programs
 # (from their --gtest_output XML files, written by nightly.sh), each with its status and time;
 # the rapidcheck seed and sample count of the run at the top.
 #   usage: verdict.sh JUNIT_DIR GTEST_DIR SEED SAMPLES
@@ -26,7 +27,7 @@ cases() {
     }
     /<testcase / {
       name = attr($0, "name"); cls = attr($0, "classname"); time = attr($0, "time")
-      if (kind == "property" && cls != "") name = cls "." name
+      if (kind == "case" && cls != "") name = cls "." name
       st = attr($0, "status"); failed = (st == "fail"); skipped = (st == "notrun" || st == "disabled")
       open = 1
       if ($0 ~ /\/>[[:space:]]*$/) emit()
@@ -45,7 +46,7 @@ done
 if [ -d "$gtest_dir" ]; then
   for f in "$gtest_dir"/*.xml; do
     [ -f "$f" ] || continue
-    while IFS= read -r line; do entries+=("$line"); done < <(cases property "$f")
+    while IFS= read -r line; do entries+=("$line"); done < <(cases case "$f")
   done
 fi
 failed=0
