@@ -90,12 +90,15 @@ void DenseQpSolver::setup(const QpProblem& problem) {
   if (convex_) {
     // M = L^{-1} C', P = L^{-T} M = H^{-1} C', G = M'M, H^{-1} = L^{-T} L^{-1}.
     M_ = C_.transpose();
-    llt.matrixL().solveInPlace(M_);
-    P_ = M_;
-    llt.matrixL().transpose().solveInPlace(P_);
+    P_.resize(n, rows_);
     G_.setZero(rows_, rows_);
-    G_.selfadjointView<Eigen::Lower>().rankUpdate(M_.transpose());
-    G_.triangularView<Eigen::StrictlyUpper>() = G_.transpose();
+    if (rows_ > 0) {  // (Eigen's triangular solve takes a reference to the first entry)
+      llt.matrixL().solveInPlace(M_);
+      P_ = M_;
+      llt.matrixL().transpose().solveInPlace(P_);
+      G_.selfadjointView<Eigen::Lower>().rankUpdate(M_.transpose());
+      G_.triangularView<Eigen::StrictlyUpper>() = G_.transpose();
+    }
     K_.resize(n + rows_, n);
     K_.topRows(n).setIdentity();
     llt.solveInPlace(K_.topRows(n));
