@@ -51,10 +51,21 @@ SimplexOutcome run_simplex(Eigen::MatrixXd& T, std::vector<int>& basis, Eigen::I
 
 }  // namespace
 
+namespace {
+LpResult maximize_linear_once(const Eigen::MatrixXd& G, const Eigen::VectorXd& g, const Eigen::VectorXd& a,
+                              bool widened);
+}  // namespace
+
 LpResult maximize_linear(const Eigen::MatrixXd& G, const Eigen::VectorXd& g, const Eigen::VectorXd& a) {
+  require_size("g", g, G.rows(), 1);
+  require_size("a", a, G.cols(), 1);
+  return maximize_linear_once(G, g, a, false);
+}
+
+namespace {
+LpResult maximize_linear_once(const Eigen::MatrixXd& G, const Eigen::VectorXd& g, const Eigen::VectorXd& a,
+                              bool widened) {
   const Eigen::Index m = G.rows(), n = G.cols();
-  require_size("g", g, m, 1);
-  require_size("a", a, n, 1);
   // Dual: min g'y s.t. G'y = a, y >= 0. Rows n, columns m + n artificials + rhs.
   const double scale = std::max({1.0, G.cwiseAbs().maxCoeff(), g.cwiseAbs().maxCoeff(),
                                  a.cwiseAbs().maxCoeff()});
@@ -103,13 +114,21 @@ LpResult maximize_linear(const Eigen::MatrixXd& G, const Eigen::VectorXd& g, con
   // Artificials still basic sit at zero on redundant rows; keep them out of entering.
   const SimplexOutcome out = run_simplex(T, basis, m, tol);
   if (out == SimplexOutcome::kUnbounded) {
-    res.status = LpStatus::kInfeasible;  // dual unbounded: primal empty
+    // Dual unbounded: the primal is empty in exact arithmetic. If it is not, the dual was
+    // degenerate (facet pairs of a thin set form cycles of cost ~0 that rounding makes
+    // negative): solved once more with g widened by 1e-10 scale, whose value bounds the true
+    // maximum from above within 1e-10 scale |y|_1 (found by the nightly seed 20261213).
+    if (!widened && !polyhedron_is_empty(G, g)) {
+      return maximize_linear_once(G, (g.array() + 1e-10 * scale).matrix(), a, true);
+    }
+    res.status = LpStatus::kInfeasible;
     return res;
   }
   res.status = LpStatus::kOptimal;
   res.value = -T(n, m + n);
   return res;
 }
+}  // namespace
 
 bool polyhedron_is_empty(const Eigen::MatrixXd& G, const Eigen::VectorXd& g) {
   // Farkas: empty iff exists y >= 0 with G'y = 0 and g'y < 0, i.e. the dual with a = 0 is
