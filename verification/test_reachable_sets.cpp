@@ -158,23 +158,27 @@ RC_GTEST_PROP(ReachableSets, TheReturnedOuterApproximationIsCertifiedRpiUpToSixS
   RC_ASSERT(!certify_returned_rinf(shrunk, s.Phi, s.D, s.W).holds());
 }
 
-// Found by the nightly seed 20261213 (case 497 of the property above): D W is a thin 2-D set in
-// R^5 (a column of D has an entry of 1.3e-5; the inflation eta = 1.3e-5), and the LP over its
-// exact 70-facet H-representation declared -e_4 unbounded (a degenerate dual). Now the LP's
-// support equals the zonotope's closed-form support in every +-e_i and in random directions,
-// and the returned R_inf approximation is certified.
-TEST(ReachableSets, ThinDisturbanceSetOfTheNightlySeedIsCertified) {
-  const auto s = verify::random_stable_system(336181606u, 5, 2, 0.2, 0.9, false, true);
-  const RinfApproximation F = approximate_minimal_rpi(s.Phi, s.D, s.W, {1e-4});
-  const Zonotope WD(Eigen::VectorXd::Zero(5), F.inflated_disturbance_generators);
-  const HPolytope& h = F.inflated_disturbance_hrep;
-  const Eigen::MatrixXd directions = test_directions(5, 40, 11);  // with every +-e_i
-  for (Eigen::Index c = 0; c < directions.cols(); ++c) {
-    const Eigen::VectorXd d = directions.col(c);
-    const LpResult lp = maximize_linear(h.G(), h.g(), d);
-    ASSERT_EQ(lp.status, LpStatus::kOptimal) << "direction " << d.transpose();
-    EXPECT_NEAR(lp.value, WD.support(d), 1e-9 * std::max(1.0, WD.support(d))) << "direction " << d.transpose();
+// Found by the nightly seed 20261213 (case 497 of the property above and its shrinks): D W is
+// a thin set in R^5 (a column of D has an entry of 1.3e-5; the inflation eta ~ 1e-5), and the
+// LP over its exact H-representation (70 or 140 facets) declared a direction unbounded (a
+// degenerate dual, or a drifted phase 1) or returned a support below the zonotope's (a drifted
+// tableau). Now the LP's support equals the zonotope's closed-form support in every +-e_i and
+// in random directions, and the returned R_inf approximation is certified.
+TEST(ReachableSets, ThinDisturbanceSetsOfTheNightlySeedAreCertified) {
+  for (const auto& [p, seed] : {std::pair{2, 336181606u}, std::pair{3, 336181606u}, std::pair{3, 336181526u}}) {
+    const auto s = verify::random_stable_system(seed, 5, p, 0.2, 0.9, false, true);
+    const RinfApproximation F = approximate_minimal_rpi(s.Phi, s.D, s.W, {1e-4});
+    const Zonotope WD(Eigen::VectorXd::Zero(5), F.inflated_disturbance_generators);
+    const HPolytope& h = F.inflated_disturbance_hrep;
+    const Eigen::MatrixXd directions = test_directions(5, 40, 11);  // with every +-e_i
+    for (Eigen::Index c = 0; c < directions.cols(); ++c) {
+      const Eigen::VectorXd d = directions.col(c);
+      const LpResult lp = maximize_linear(h.G(), h.g(), d);
+      ASSERT_EQ(lp.status, LpStatus::kOptimal) << "p " << p << " seed " << seed << " direction " << d.transpose();
+      EXPECT_NEAR(lp.value, WD.support(d), 1e-9 * std::max(1.0, WD.support(d)))
+          << "p " << p << " seed " << seed << " direction " << d.transpose();
+    }
+    const Certificate cert = certify_returned_rinf(F, s.Phi, s.D, s.W);
+    EXPECT_TRUE(cert.holds()) << "p " << p << " seed " << seed << ": " << cert.BriefReport();
   }
-  const Certificate cert = certify_returned_rinf(F, s.Phi, s.D, s.W);
-  EXPECT_TRUE(cert.holds()) << cert.BriefReport();
 }
