@@ -2,9 +2,12 @@
 //   maximise a'x  subject to  G x <= g   (x free).
 // It is solved through its dual  min g'y  s.t.  G'y = a, y >= 0  by a two-phase tableau
 // simplex with Bland's rule (no cycling). Intended for the small sets of this library
-// (tens of rows, a handful of columns), not as a general LP solver. When the dual reads as
-// unbounded although the polyhedron is not empty (a degenerate dual of a thin set), the LP is
-// solved once more with g widened by 1e-10 max(1, |G|, |g|): an upper bound within that margin.
+// (tens of rows, a handful of columns), not as a general LP solver. Each phase's final basis is
+// re-solved from the data (the tableau drifts over many pivots on thin sets) and the tableau is
+// rebuilt from it when that shows it infeasible or not optimal; the value returned is the fresh
+// one. When the dual reads as unbounded although the polyhedron is not empty (a degenerate dual
+// of a thin set), the LP is solved once more with g widened by 1e-10 max(1, |G|, |g|): an upper
+// bound within that margin.
 #pragma once
 
 #include <Eigen/Core>
