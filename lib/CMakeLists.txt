@@ -72,7 +72,8 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_
              ${PROJECT_SOURCE_DIR}/datasets/scenarios/section4_is_mpc.yaml)
 
 find_package(Threads REQUIRED)
-add_library(tubempc_report src/report/reproduce.cpp src/report/margins.cpp src/report/compare.cpp src/report/feasibility.cpp src/report/sweep.cpp)
+add_library(tubempc_report src/report/reproduce.cpp src/report/margins.cpp src/report/compare.cpp src/report/feasibility.cpp src/report/sweep.cpp
+  src/report/parallel.cpp)
 add_library(tubempc::report ALIAS tubempc_report)
 set_target_properties(tubempc_report PROPERTIES EXPORT_NAME report OUTPUT_NAME tubempc_report POSITION_INDEPENDENT_CODE ON)
 target_include_directories(tubempc_report PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -1,10 +1,10 @@
 #include "tubempc/report/margins.hpp"
 
-#include <atomic>
+#include "parallel.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <mutex>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
@@ -208,30 +208,17 @@ MarginTable robustness_margins(const GaitScenario& scenario, const MarginOptions
   table.cells.resize(jobs.size());
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
   table.threads = int(o.threads > 0 ? unsigned(o.threads) : hw);
-  std::atomic<size_t> next{0}, done{0};
-  std::mutex err_mutex;
-  std::string error;
-  auto worker = [&] {
-    for (size_t i = next++; i < jobs.size(); i = next++) {
-      try {
+  const std::string error = report_detail::parallel_for(
+      jobs.size(), table.threads,
+      [&](size_t i) {
         table.cells[i] = compute_cell(scenario, jobs[i].f, jobs[i].direction, jobs[i].generator, jobs[i].plus, o);
-      } catch (const std::exception& e) {
-        std::lock_guard<std::mutex> lock(err_mutex);
-        if (error.empty()) error = e.what();
-      }
-      const size_t d = ++done;
-      if (o.progress) {
-        std::lock_guard<std::mutex> lock(err_mutex);
+      },
+      [&](size_t d) {
+        if (!o.progress) return;
         std::fprintf(stderr, "\rmargins: %zu/%zu cells", d, jobs.size());
         if (d == jobs.size()) std::fprintf(stderr, "\n");
         std::fflush(stderr);
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < table.threads; ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
+      });
   if (!error.empty()) throw InvalidValueError("robustness_margins: " + error);
   table.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return table;

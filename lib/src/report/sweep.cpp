@@ -1,14 +1,14 @@
 #include "tubempc/report/sweep.hpp"
 
+#include "parallel.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <map>
-#include <mutex>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -267,33 +267,20 @@ SweepRun run_sweep(const SweepGrid& g, const fs::path& dir, const SweepOptions& 
   run.cells_in_shard = mine.size();
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
   const int threads = o.threads > 0 ? o.threads : int(hw);
-  std::atomic<size_t> next{0}, done{0};
-  std::mutex m;
-  std::string error;
-  auto worker = [&] {
-    for (size_t t = next++; t < todo.size(); t = next++) {
-      try {
+  const std::string error = report_detail::parallel_for(
+      todo.size(), threads,
+      [&](size_t t) {
         const std::string row = run_cell(g, todo[t]);
         write_file_atomic(cell_file(dir, todo[t]), row);  // a cell is there whole or not at all
-      } catch (const std::exception& e) {
-        std::lock_guard<std::mutex> lock(m);
-        if (error.empty()) error = e.what();
-      }
-      const size_t d = ++done;
-      if (o.progress) {
-        std::lock_guard<std::mutex> lock(m);
+      },
+      [&](size_t d) {
+        if (!o.progress) return;
         const int width = 30, bar = int(width * double(d) / double(todo.size()));
         std::fprintf(stderr, "\rsweep [%s%s] %zu/%zu cells", std::string(size_t(bar), '#').c_str(),
                      std::string(size_t(width - bar), ' ').c_str(), d, todo.size());
         if (d == todo.size()) std::fprintf(stderr, "\n");
         std::fflush(stderr);
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
+      });
   if (!error.empty()) throw InvalidValueError("sweep: " + error);
   run.cells_run = todo.size();
   std::string table = std::string(kHeader) + "\n";
