@@ -267,7 +267,7 @@ void BM_GaitTubeQp(benchmark::State& state) {
   report(state, us, fails);
 }
 BENCHMARK(BM_GaitTubeQp)
-    ->ArgsProduct({{50, 100, 200, 400}, {0, 1}})
+    ->ArgsProduct({{50, 100, 200, 300}, {0, 1}})
     ->ArgNames({"N", "solver"})
     ->Unit(benchmark::kMillisecond);
 
@@ -283,6 +283,51 @@ void BM_GaitTubeClosedLoop(benchmark::State& state) {
   state.counters["steps"] = steps;
 }
 BENCHMARK(BM_GaitTubeClosedLoop)->Arg(100)->Arg(200)->ArgNames({"N"})->Unit(benchmark::kMillisecond);
+
+// The worst case (issue 23): the nominal MPC (no restriction) on the 20-step walk under a
+// constant push of wbar (eq. 19, the upper vertex) at the longest accepted horizons. Above
+// wbar = 0.3 the robot falls and the cold dual active set meets hard, badly scaled QPs at every
+// sample; the closed loop's time per step is reported as its median and its maximum (the tail,
+// not only the median), and the ratio to the same walk at wbar = 0.12 is read off one run.
+void BM_GaitTubeWorstCase(benchmark::State& state) {
+  const int N = static_cast<int>(state.range(0));
+  const double wbar = double(state.range(1)) / 100.0;
+  const PlanePlan plan = straight_plan(20, 0.2);
+  const SampledPlan sampled = sample_plan(plan, 0.01, N);
+  const double omega = lip_omega(9.81, plan.com_height);
+  const Eigen::Vector3d D(0, 0.01, 0);
+  LqrTubeOptions o;
+  o.horizon = N;
+  o.restriction = false;
+  GaitPlant plant;
+  plant.omega = omega;
+  plant.D = D;
+  for (int a = 0; a < 2; ++a) {
+    plant.w_lower[a] = -wbar;
+    plant.w_upper[a] = wbar;
+    plant.disturbance[a].kind = DisturbanceKind::kConstantVertex;
+    plant.disturbance[a].vertex = 1;
+  }
+  plant.dcm_limit = plan.sole.half_length;
+  std::vector<double> us;
+  int fails = 0, steps = 0;
+  for (auto _ : state) {
+    LqrTubeAxis x(sampled, 0, omega, AxisDisturbance{D, -wbar, wbar}, o), y(sampled, 1, omega, AxisDisturbance{D, -wbar, wbar}, o);
+    const GaitRunResult run = simulate_lqr_tube_gait(sampled, x, y, plant);
+    steps = run.summary.steps;
+    fails = run.summary.infeasible_steps[0] + run.summary.infeasible_steps[1];
+    for (const GaitStepLog& l : run.log) us.push_back(l.solve_us[0] + l.solve_us[1]);
+  }
+  std::sort(us.begin(), us.end());
+  state.counters["steps"] = steps;
+  state.counters["qps_not_optimal"] = fails;
+  state.counters["median_step_us"] = us.empty() ? 0.0 : us[us.size() / 2];
+  state.counters["max_step_us"] = us.empty() ? 0.0 : us.back();
+}
+BENCHMARK(BM_GaitTubeWorstCase)
+    ->ArgsProduct({{100, 300}, {12, 35, 50}})
+    ->ArgNames({"N", "wbar_pct"})
+    ->Unit(benchmark::kMillisecond);
 }  // namespace
 
 BENCHMARK_MAIN();

@@ -27,6 +27,7 @@ set(TUBEMPC_CORE_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/mpc/is_mpc.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/mpc/restricted_mpc.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/io/files.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/io/text_limits.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/sim/closed_loop.cpp
   CACHE INTERNAL "core sources (also rebuilt with EIGEN_RUNTIME_NO_MALLOC by the allocation test)")
 add_library(tubempc_core ${TUBEMPC_CORE_SOURCES})
@@ -77,6 +78,7 @@ add_library(tubempc_report src/report/reproduce.cpp src/report/margins.cpp src/r
 add_library(tubempc::report ALIAS tubempc_report)
 set_target_properties(tubempc_report PROPERTIES EXPORT_NAME report OUTPUT_NAME tubempc_report POSITION_INDEPENDENT_CODE ON)
 target_include_directories(tubempc_report PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_compile_definitions(tubempc_report PRIVATE TUBEMPC_VERSION="${PROJECT_VERSION}")
 target_link_libraries(tubempc_report PUBLIC tubempc_io tubempc_exact Threads::Threads
                       PRIVATE yaml-cpp $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:tubempc_warnings>)
 

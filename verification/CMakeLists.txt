@@ -87,6 +87,9 @@ if(TUBEMPC_BUILD_CLI)
   set_tests_properties(cli PROPERTIES LABELS "ci;reproduction")
   add_test(NAME paper_regression COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paper_regression.sh $<TARGET_FILE:tubempc> ${PROJECT_SOURCE_DIR})
   set_tests_properties(paper_regression PROPERTIES LABELS "ci;reproduction")
+  add_test(NAME cli_refusal COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_refusal_test.sh $<TARGET_FILE:tubempc> ${PROJECT_SOURCE_DIR}
+           ${CMAKE_CURRENT_BINARY_DIR}/cli_refusal_work)
+  set_tests_properties(cli_refusal PROPERTIES LABELS "ci;reproduction" TIMEOUT 600)
 endif()
 
 # The nightly verdict (verify.sh's verdict.json) on fixtures and on a real GoogleTest XML.
@@ -112,7 +115,8 @@ if(TUBEMPC_CLANGXX)
       ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds/log_small.csv)
   set(fuzz_seeds_qp_json ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds/qp_small.json)
   set(fuzz_seeds_cli ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds/cli_run ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds/cli_qp)
-  foreach(target scenario qp_json cli)
+  set(fuzz_seeds_sweep ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds/sweep_grid.yaml ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds/sweep_cell.csv)
+  foreach(target scenario qp_json cli sweep)
     add_test(NAME fuzz_${target}_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzer.sh ${fuzz_bin}/${target}_fuzzer
              ${CMAKE_CURRENT_BINARY_DIR}/fuzz_work_${target} 5 ${fuzz_seeds_${target}})
     set_tests_properties(fuzz_${target}_smoke PROPERTIES LABELS "ci;property" TIMEOUT 120)

@@ -152,12 +152,137 @@ TEST(LipFit, RobustLossHoldsWithOutliersWherePlainLeastSquaresDoesNot) {
   EXPECT_LE(ls.rate(), 0.5);
 }
 
+// The closed loop of the LQR tube on straight_10 under a push on xdot_c (D = [0; 1; 0],
+// continuous) of amplitude 0.3 m/s^2 drawn by `kind` (the plant of `tubempc simulate-log`).
+GaitRunResult pushed_walk(DisturbanceKind kind, int vertex) {
+  GaitScenario s;
+  s.plan = standard_plans()[0];
+  s.com_height = 0.8;
+  s.D = Eigen::Vector3d(0, 1, 0);
+  s.continuous_disturbance = true;
+  for (int a = 0; a < 2; ++a) {
+    s.axis[a].lower = -0.3;
+    s.axis[a].upper = 0.3;
+    s.axis[a].generator.kind = kind;
+    s.axis[a].generator.vertex = vertex;
+    s.axis[a].generator.seed = std::uint32_t(a + 1);
+  }
+  GaitExperiment g = build_gait_experiment(s);
+  return simulate_gait(g.plan, *g.x, *g.y, g.plant);
+}
+
+TEST(LipFit, TheFittedPushBoundCoversTheInjectedPush) {
+  // Constant (both signs), alternating, random and adversarial pushes of 0.3 m/s^2, noise-free
+  // logs: the fragment's bound (the default, shortest window) covers the push on both axes and
+  // is tight (within 2 %). A constant push is what the ZMP offset absorbs (0.3 / omega^2 =
+  // 0.0245 m): before the fix it came out as 5e-13.
+  struct Case {
+    const char* name;
+    DisturbanceKind kind;
+    int vertex;
+    bool position_only_visible;
+  };
+  const Case cases[] = {{"constant+", DisturbanceKind::kConstantVertex, 1, true},
+                        {"constant-", DisturbanceKind::kConstantVertex, 0, true},
+                        {"alternating", DisturbanceKind::kAlternatingVertices, 1, false},
+                        {"random", DisturbanceKind::kRandom, 0, true},
+                        {"adversarial", DisturbanceKind::kAdversarial, 0, true}};
+  LogNoise none;
+  none.position_sigma = 0;
+  none.velocity_sigma = 0;
+  for (const Case& c : cases) {
+    const GaitRunResult run = pushed_walk(c.kind, c.vertex);
+    for (bool vel : {true, false}) {
+      none.velocity = vel;
+      const LipFitResult r = fit_lip(make_gait_log(run, none));
+      std::cout << c.name << (vel ? ", velocity logged" : ", position only") << ": bound " << r.w_max.transpose()
+                << " over " << r.push_window << " intervals, offsets absorbed " << r.offset_push.transpose() << "\n";
+      ASSERT_EQ(r.status, LipFitResult::Status::kConverged) << c.name << "\n" << r.BriefReport();
+      if (!vel && !c.position_only_visible) {
+        // A finding, not a pass: a push that flips sign every sample moves the CoM by O(delta^3)
+        // per pair of samples; a position-only log cannot show it at any window length.
+        EXPECT_LT(r.w_max.maxCoeff(), 0.01) << "the position-only log now sees an alternating push: update the docs";
+        continue;
+      }
+      for (int a = 0; a < 2; ++a) {
+        EXPECT_GE(r.w_max(a), 0.3 * (1 - 1e-6)) << c.name << " axis " << a << "\n" << r.BriefReport();
+        EXPECT_LE(r.w_max(a), 0.3 * 1.02) << c.name << " axis " << a << "\n" << r.BriefReport();
+      }
+    }
+  }
+}
+
+TEST(LipFit, ANoisyLogStillCoversTheInjectedPushByDefault) {
+  // With the default noise of simulate-log (1 mm, 0.01 m/s) the shortest window's bound covers
+  // a random push (the noise adds to it), while the longest window averages it away.
+  const GaitRunResult run = pushed_walk(DisturbanceKind::kRandom, 0);
+  const LipFitResult r = fit_lip(make_gait_log(run, LogNoise{}));
+  ASSERT_EQ(r.status, LipFitResult::Status::kConverged) << r.BriefReport();
+  EXPECT_GE(r.w_max.minCoeff(), 0.3) << r.BriefReport();
+  LipFitOptions longest;
+  longest.push_window = longest.window - 1;
+  const LipFitResult avg = fit_lip(make_gait_log(run, LogNoise{}), longest);
+  EXPECT_LT(avg.w_max.maxCoeff(), 0.3) << "the averaging window was expected to under-cover a random push";
+}
+
+TEST(LipFit, AZmpSensorBiasIsRecoveredAndCoveredAsAPush) {
+  // A log whose ZMP reads 1 cm high on x and -5 mm on y (no push): the offsets are recovered,
+  // and the bound covers omega^2 b (a bias and a steady push are the same in the LIP).
+  LogNoise none;
+  none.position_sigma = 0;
+  none.velocity_sigma = 0;
+  GaitLog log = make_gait_log(walk(0.8), none);
+  log.zmp.col(0).array() += 0.01;
+  log.zmp.col(1).array() -= 0.005;
+  const LipFitResult r = fit_lip(log);
+  ASSERT_EQ(r.status, LipFitResult::Status::kConverged) << r.BriefReport();
+  EXPECT_NEAR(r.zmp_offset(0), 0.01, 1e-8) << r.BriefReport();
+  EXPECT_NEAR(r.zmp_offset(1), -0.005, 1e-8) << r.BriefReport();
+  const double w2 = r.omega * r.omega;
+  EXPECT_GE(r.w_max(0), w2 * 0.01 * (1 - 1e-6));
+  EXPECT_GE(r.w_max(1), w2 * 0.005 * (1 - 1e-6));
+}
+
+TEST(LipFit, NonsenseIsRefusedNotConverged) {
+  LogNoise n;
+  const GaitLog good = make_gait_log(walk(0.8), n);
+  // Times in milliseconds: omega runs to its search bound.
+  GaitLog ms = good;
+  ms.t *= 1000.0;
+  ms.median_interval *= 1000.0;
+  const LipFitResult a = fit_lip(ms);
+  EXPECT_EQ(a.status, LipFitResult::Status::kRefused) << a.BriefReport();
+  EXPECT_NE(a.message.find("search bound"), std::string::npos) << a.message;
+  // The two velocity columns swapped.
+  GaitLog swapped = good;
+  swapped.com_velocity.col(0).swap(swapped.com_velocity.col(1));
+  const LipFitResult b = fit_lip(swapped);
+  EXPECT_EQ(b.status, LipFitResult::Status::kRefused) << b.BriefReport();
+  // A 3-sample multiple-shooting window on a position-only log: the interval leaves the range.
+  n.velocity = false;
+  LipFitOptions w3;
+  w3.window = 3;
+  const LipFitResult c = fit_lip(make_gait_log(walk(0.8), n), w3);
+  EXPECT_EQ(c.status, LipFitResult::Status::kRefused) << c.BriefReport();
+  // A slow misfit (a ZMP column from another run): the residuals are not white.
+  GaitLog other = good;
+  other.zmp.col(0) = make_gait_log(walk(0.72), n).zmp.col(0);
+  const LipFitResult d = fit_lip(other);
+  EXPECT_EQ(d.status, LipFitResult::Status::kRefused) << d.BriefReport();
+  // The good log itself is a result.
+  EXPECT_EQ(fit_lip(good).status, LipFitResult::Status::kConverged);
+}
+
 TEST(LipFit, FromALogToATubeThatHoldsOnTheTruePlant) {
   // Fit a position-only log of the h* = 0.72 plant, write bounds.yaml, include it in a scenario
   // with the true plant, and run the tube: the true ZMP stays in the true polygon, no QP fails.
+  // The push bound over the longest window (24 intervals): the plant has no push, and the
+  // shortest window's bound would be the 1 mm noise over 2 intervals (tens of m/s^2).
   LogNoise n;
   n.velocity = false;
-  const LipFitResult r = fit_lip(make_gait_log(walk(0.72), n));
+  LipFitOptions o;
+  o.push_window = o.window - 1;
+  const LipFitResult r = fit_lip(make_gait_log(walk(0.72), n), o);
   ASSERT_EQ(r.status, LipFitResult::Status::kConverged);
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("tubempc_fit_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);

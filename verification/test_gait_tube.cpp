@@ -282,3 +282,65 @@ TEST(GaitTube, StageQpEqualsTheOracleAndTheDenseSolverOnGaitQps) {
   }
   EXPECT_GE(active, 10);
 }
+
+// Issue 23: the LQR tube's ZMP rows form a lower-triangular Toeplitz matrix whose inverse grows
+// like e^{omega delta N} (the CoM's unstable mode is a zero of the ZMP output). At N = 600 a
+// nominal MPC under a 0.4 push ran 12 000 dual iterations per sample (1.5 s each) and once read
+// rounding as a Farkas certificate of a QP that is feasible by construction (each row fixes its
+// own c_{s-1}); a sweep cell at that size ended in SIGSEGV in drop_active.
+TEST(GaitTube, AHorizonBeyondDoublePrecisionIsRefusedByItsCondition) {
+  const PlanePlan plan = standard_plans()[0];
+  const double omega = std::sqrt(9.81 / 0.8);
+  const AxisDisturbance d{Eigen::Vector3d(0, 0.01, 0), -0.4, 0.4};
+  LqrTubeOptions o;
+  o.restriction = false;
+  o.horizon = 600;
+  const SampledPlan long_plan = sample_plan(plan, kDt, 600);
+  try {
+    LqrTubeAxis ax(long_plan, 1, omega, d, o);
+    FAIL() << "N = 600 was accepted";
+  } catch (const IllConditionedError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("sampling.horizon = 600"), std::string::npos) << m;
+    EXPECT_NE(m.find("at most 3"), std::string::npos) << m;  // the longest accepted horizon, 3xx samples
+  }
+  // The condition is computed, not guessed: the independent SVD-free bound cond_1 >= cond_2 of
+  // the same Toeplitz matrix, and N = 300 (cond_1 2e5) is accepted.
+  o.horizon = 300;
+  EXPECT_NO_THROW(LqrTubeAxis(sample_plan(plan, kDt, 300), 1, omega, d, o));
+}
+
+TEST(GaitTube, TheHardestAcceptedHorizonSolvesTheFallenStatesWithoutFalseInfeasibility) {
+  // The closed loop of the refused cell at the longest accepted horizon: nominal MPC, constant
+  // push 0.4 on both axes: every QP is feasible by construction, so no sample may be reported
+  // INFEASIBLE, and every OPTIMAL one was KKT-checked by the solver.
+  const PlanePlan plan = standard_plans()[0];
+  const double omega = std::sqrt(9.81 / 0.8);
+  const AxisDisturbance d{Eigen::Vector3d(0, 0.01, 0), -0.4, 0.4};
+  LqrTubeOptions o;
+  o.restriction = false;
+  o.horizon = 300;
+  const SampledPlan sp = sample_plan(plan, kDt, o.horizon);
+  LqrTubeAxis x(sp, 0, omega, d, o), y(sp, 1, omega, d, o);
+  GaitPlant plant;
+  plant.omega = omega;
+  plant.D = d.D;
+  for (int a = 0; a < 2; ++a) {
+    plant.w_lower[a] = -0.4;
+    plant.w_upper[a] = 0.4;
+    plant.disturbance[a].kind = DisturbanceKind::kConstantVertex;
+    plant.disturbance[a].vertex = 1;
+  }
+  plant.dcm_limit = plan.sole.half_length;
+  const GaitRunResult run = simulate_lqr_tube_gait(sp, x, y, plant);
+  int infeasible = 0, not_optimal = 0;
+  for (const GaitStepLog& l : run.log)
+    for (int a = 0; a < 2; ++a) {
+      infeasible += l.status[a] == QpStatus::kInfeasible;
+      not_optimal += l.status[a] != QpStatus::kOptimal;
+    }
+  std::cout << "N = 300, push 0.4: " << run.log.size() << " samples, fallen at " << run.summary.fallen_at << ", "
+            << not_optimal << " QPs not optimal\n";
+  EXPECT_EQ(infeasible, 0);
+  EXPECT_GE(run.summary.fallen_at, 0) << "the nominal MPC was expected to fall under a 0.4 push";
+}

@@ -18,7 +18,7 @@ add_library(fuzz_core STATIC
   ${SRC}/qp/dense_qp_solver.cpp ${SRC}/qp/stage_qp.cpp ${SRC}/mpc/restricted_mpc.cpp ${SRC}/io/files.cpp ${SRC}/io/process.cpp
   ${SRC}/sim/closed_loop.cpp ${SRC}/io/scenario.cpp ${SRC}/io/qp_json.cpp ${SRC}/io/yaml_strict.cpp
   ${SRC}/io/plan.cpp ${SRC}/io/gait_scenario.cpp ${SRC}/gait/lqr_tube_gait.cpp ${SRC}/fit/gait_log.cpp ${SRC}/gait/is_mpc_gait.cpp ${SRC}/mpc/is_mpc.cpp ${SRC}/qp/tridiagonal_qp.cpp ${SRC}/gait/footstep_plan.cpp ${SRC}/gait/plane_plan.cpp ${SRC}/gait/support_polygon.cpp
-  ${SRC}/gait/lip_reference.cpp)
+  ${SRC}/gait/lip_reference.cpp ${SRC}/io/text_limits.cpp)
 target_include_directories(fuzz_core PUBLIC ${TUBEMPC_SOURCE_DIR}/lib/include)
 target_link_libraries(fuzz_core PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json)
 foreach(name scenario_fuzzer qp_json_fuzzer)
@@ -30,3 +30,8 @@ add_executable(cli_fuzzer cli_fuzzer.cpp ${SRC}/cli/command_line.cpp)
 target_include_directories(cli_fuzzer PRIVATE ${SRC}/cli)
 target_link_libraries(cli_fuzzer PRIVATE CLI11::CLI11)
 target_link_options(cli_fuzzer PRIVATE -fsanitize=fuzzer,address)
+# The sweep grid parser and the cell-file check (issue 23).
+add_executable(sweep_fuzzer sweep_fuzzer.cpp ${SRC}/report/sweep.cpp ${SRC}/report/parallel.cpp)
+target_compile_definitions(sweep_fuzzer PRIVATE TUBEMPC_VERSION="fuzz" TUBEMPC_SOURCE_DIR="${TUBEMPC_SOURCE_DIR}")
+target_link_libraries(sweep_fuzzer PRIVATE fuzz_core)
+target_link_options(sweep_fuzzer PRIVATE -fsanitize=fuzzer,address)

@@ -68,7 +68,7 @@ Command parse_command_line(const std::vector<std::string>& args, std::string* he
   auto* marg = app.add_subcommand("margins", "robustness margins of the four gait formulations (DESIGN §7): table, DIR/margins.{csv,json,md}");
   marg->add_option("scenario", c.scenario, "gait scenario YAML")->required()->check(nonempty);
   marg->add_option("-o,--output", c.out_dir, "output folder")->required()->check(nonempty);
-  marg->add_option("--threads", c.threads, "worker threads (default: the machine's cores)")->check(CLI::Range(1, 1024));
+  marg->add_option("--threads", c.threads, "worker threads (default: the machine's cores; at most the cores)")->check(CLI::Range(1, 1024));
   marg->add_option("--seeds", c.seeds, "seeds of the random generator per amplitude (default 20)")->check(CLI::Range(1, 100000));
   marg->add_option("--precision", c.precision, "relative precision of the bisection (default 0.01)")->check(CLI::Range(1e-6, 0.5));
   limits(marg);
@@ -79,6 +79,8 @@ Command parse_command_line(const std::vector<std::string>& args, std::string* he
   fit->add_option("--columns", c.columns, "column mapping, e.g. t=time,com_x=cx (default names: t, com_x, com_y, zmp_x, zmp_y, com_vx, com_vy)");
   fit->add_option("--loss", c.loss, "cauchy (default) | huber | none")->check(CLI::IsMember({"cauchy", "huber", "none"}));
   fit->add_option("--window", c.window, "multiple-shooting window in samples (default 25)")->check(CLI::Range(3, 100000));
+  fit->add_option("--push-window", c.push_window, "intervals per push estimate in the fragment (default: the shortest, 1 with velocity and 2 without, which covers fast pushes and noise; longer windows average the noise out and cover pushes steady over the window)")
+      ->check(CLI::Range(1, 100000));
   fit->add_option("--confidence", c.confidence, "of the omega interval (default 0.95)")->check(CLI::Range(0.5, 0.999999));
   limits(fit);
 
@@ -106,7 +108,9 @@ Command parse_command_line(const std::vector<std::string>& args, std::string* he
   swp->add_option("grid", c.scenario, "sweep grid YAML (format: datasets/README.md)")->required()->check(nonempty);
   swp->add_option("-o,--output", c.out_dir, "the sweep's folder (cells are kept there: re-running resumes)")->required()->check(nonempty);
   swp->add_option("--shard", c.shard, "i/n: run the cells with index % n == i (0 <= i < n)")->check(nonempty);
-  swp->add_option("--threads", c.threads, "worker threads (default: the machine's cores)")->check(CLI::Range(1, 1024));
+  swp->add_option("--threads", c.threads, "worker threads (default: the machine's cores; at most the cores)")->check(CLI::Range(1, 1024));
+  swp->add_option("--max-work", c.max_work, "refuse a shard estimated above this many stage evaluations, samples x (N + 1) per cell (default 3.6e10, about an hour)")
+      ->check(CLI::Range(1.0, 1e18));
   limits(swp);
 
   auto* mrg = app.add_subcommand("merge", "join sweep shard folders into OUT/sweep.csv (identical to an unsharded run)");

@@ -18,7 +18,7 @@ struct Command {
   double precision = 0.01;
   // fit / simulate-log
   std::string log_file, columns, loss = "cauchy";
-  int window = 25;
+  int window = 25, push_window = 0;
   double confidence = 0.95, noise = 0.001, velocity_noise = 0.01, outliers = 0.0, outlier_size = 0.1;
   bool no_velocity = false;
   // compare
@@ -27,6 +27,7 @@ struct Command {
   // sweep / merge
   std::string shard;
   std::vector<std::string> merge_dirs;
+  double max_work = 3.6e10;
   unsigned seed = 1;  // sets on a gait scenario: the sample whose horizon is printed
   int horizon = 100;
   double delta = 0.01, beta = 100.0, com_height = 0.8;

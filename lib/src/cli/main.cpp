@@ -11,6 +11,7 @@
 #include <iostream>
 #include <optional>
 #include <sstream>
+#include <thread>
 
 #include "command_line.hpp"
 #include "tubempc/common/errors.hpp"
@@ -22,6 +23,7 @@
 #include "tubempc/io/files.hpp"
 #include "tubempc/io/gait_scenario.hpp"
 #include "tubempc/io/plan.hpp"
+#include "tubempc/io/text_limits.hpp"
 #include "tubempc/io/scenario.hpp"
 #include "tubempc/model/lti_system.hpp"
 #include "tubempc/mpc/is_mpc.hpp"
@@ -39,6 +41,15 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr std::uint64_t kMiB = std::uint64_t(1) << 20;
+
+// --threads beyond the machine's cores only costs memory (each worker holds a closed loop).
+void check_threads(int threads) {
+  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  if (threads > int(hw)) {
+    throw InvalidValueError("--threads " + std::to_string(threads) + ": this machine has " + std::to_string(hw) +
+                            " cores; more threads than cores do not run faster");
+  }
+}
 
 Scenario load(const cli::Command& c) {
   Scenario s = load_scenario(c.scenario, c.max_input_mb * kMiB);
@@ -113,9 +124,13 @@ int cmd_gait_run(const cli::Command& c) {
   if (!c.disturbance.empty())
     for (auto& a : s.axis) a.generator.kind = parse_disturbance_kind(c.disturbance);
   if (c.terminal) throw InvalidValueError("--terminal: the gait's LQR tube has no terminal tail");
+  if (c.steps >= 0) throw InvalidValueError("--steps " + std::to_string(c.steps) + ": a gait scenario runs every sample of its plan (--steps is for LTI scenarios)");
   OutputDirectory out(c.out_dir, "-o");
   std::optional<OutputDirectory> dump;
-  if (!c.dump_dir.empty()) dump.emplace(c.dump_dir, "--dump-qp");
+  if (!c.dump_dir.empty()) {
+    check_distinct_outputs(c.out_dir, "-o", c.dump_dir, "--dump-qp");
+    dump.emplace(c.dump_dir, "--dump-qp");
+  }
   GaitExperiment g = build_gait_experiment(s, c.nominal ? std::optional<bool>(false) : std::nullopt);
   if (g.plan.samples > c.max_steps) {
     throw ResourceLimitError("the plan has " + std::to_string(g.plan.samples) + " samples, above the limit of " +
@@ -210,7 +225,10 @@ int cmd_run(const cli::Command& c) {
   // Every output folder is checked before any work, and all appear together at the end.
   OutputDirectory out(c.out_dir, "-o");
   std::optional<OutputDirectory> dump;
-  if (!c.dump_dir.empty()) dump.emplace(c.dump_dir, "--dump-qp");
+  if (!c.dump_dir.empty()) {
+    check_distinct_outputs(c.out_dir, "-o", c.dump_dir, "--dump-qp");
+    dump.emplace(c.dump_dir, "--dump-qp");
+  }
   RestrictedConstraintMpc mpc = scenario_mpc(s, c.nominal ? std::optional<bool>(false) : std::nullopt,
                                              c.terminal ? std::optional<bool>(true) : std::nullopt);
   // The log keeps x, y, u, c_0, w and five numbers per step; the CSV about 25 bytes a number.
@@ -301,6 +319,7 @@ int cmd_walk_qps(const cli::Command& c) {
 
 int cmd_margins(const cli::Command& c) {
   if (!is_gait(c)) throw ScenarioError("margins: " + c.scenario + " is not a gait scenario (kind: gait)");
+  check_threads(c.threads);
   const GaitScenario s = load_gait_scenario(c.scenario, c.max_input_mb * kMiB);
   OutputDirectory out(c.out_dir, "-o");
   MarginOptions o;
@@ -322,6 +341,7 @@ int cmd_margins(const cli::Command& c) {
 }
 
 int cmd_fit(const cli::Command& c) {
+  check_output_file(c.out_dir, "-o", {fs::path(c.log_file)});
   GaitLogOptions lo;
   lo.columns = GaitLogColumns::parse_mapping(c.columns);
   const GaitLog log = load_gait_log(c.log_file, lo, c.max_input_mb * kMiB);
@@ -329,17 +349,24 @@ int cmd_fit(const cli::Command& c) {
   o.loss = c.loss == "huber" ? LipFitOptions::Loss::kHuber : c.loss == "none" ? LipFitOptions::Loss::kNone : LipFitOptions::Loss::kCauchy;
   o.window = c.window;
   o.confidence = c.confidence;
+  o.push_window = c.push_window;
   const LipFitResult r = fit_lip(log, o);
   std::cout << r.BriefReport();
   for (Eigen::Index g : log.gaps)
     std::cout << "gap: t = " << format_double(log.t(g)) << " .. " << format_double(log.t(g + 1)) << " s (not spanned by the fit)\n";
-  if (r.status == LipFitResult::Status::kFailed) throw InvalidValueError("fit failed: " + r.message);
+  // Only a checked result becomes a fragment: REFUSED, FAILED and NO_CONVERGENCE exit 2.
+  if (r.status != LipFitResult::Status::kConverged) {
+    throw InvalidValueError(std::string("fit ") +
+                            (r.status == LipFitResult::Status::kRefused ? "refused" : r.status == LipFitResult::Status::kFailed ? "failed" : "did not converge") +
+                            ", no fragment written: " + r.message);
+  }
   write_file_atomic(c.out_dir, r.to_yaml(c.log_file));
   std::cout << "wrote " << c.out_dir << "\n";
   return 0;
 }
 
 int cmd_simulate_log(const cli::Command& c) {
+  check_output_file(c.out_dir, "-o", {fs::path(c.scenario)});
   const GaitScenario s = load_gait_scenario(c.scenario, c.max_input_mb * kMiB);
   GaitExperiment g = build_gait_experiment(s);
   const GaitRunResult run = simulate_gait(g.plan, *g.x, *g.y, g.plant);
@@ -376,25 +403,32 @@ int cmd_compare(const cli::Command& c) {
   }
   OutputDirectory out(c.out_dir, "-o");
   std::vector<GaitScenario> runs;
-  std::string skipped;
+  std::string skipped, height_notes;
   if (c.plans_dir.empty()) {
     runs.push_back(base);
   } else {
     std::vector<fs::path> files;
+    if (!fs::is_directory(c.plans_dir)) throw InvalidValueError("--plans: '" + c.plans_dir + "' is not a folder");
     for (const auto& e : fs::directory_iterator(c.plans_dir))
       if (e.path().extension() == ".yaml") files.push_back(e.path());
     std::sort(files.begin(), files.end());
     for (const fs::path& f : files) {
       try {
-        GaitScenario s = base;
-        s.plan = load_plan(f);
-        s.com_height = s.plan.com_height;
-        s.plan_source = "file " + f.filename().string();
+        const PlanePlan plan = load_plan(f);
+        GaitScenario s = scenario_on_plan(base, plan, "file " + f.filename().string());
+        if (s.com_height != plan.com_height) {
+          height_notes += "- " + f.filename().string() + ": the plan states com_height " + format_double(plan.com_height) +
+                          " m; the scenario's model.com_height " + format_double(s.com_height) + " m is used\n";
+        }
         runs.push_back(s);
       } catch (const ScenarioError& e) {
         skipped += "- " + f.filename().string() + ": " + e.what() + "\n";
       }
     }
+  }
+  if (runs.empty()) {
+    throw InvalidValueError("--plans: '" + c.plans_dir + "' holds no readable plan (*.yaml)" +
+                            (skipped.empty() ? std::string() : "; refused: " + skipped.substr(2, skipped.find('\n') - 2) + " ..."));
   }
   CompareOptions o;
   o.margins = c.with_margins;
@@ -413,6 +447,7 @@ int cmd_compare(const cli::Command& c) {
           "initial sagittal (x_c, xdot_c) on a 41 x 41 grid (+-0.3 m, +-1.5 m/s around the reference) whose first QP is "
           "feasible (the LQR tube's QP is feasible from every state: u = xdot_z always meets the ZMP rows).\n\n";
   if (!skipped.empty()) head << "Plans refused:\n" << skipped << "\n";
+  if (!height_notes.empty()) head << "CoM height (the scenario's model.com_height when stated, else each plan's own):\n" << height_notes << "\n";
   head << "![minimum polygon margin](compare_margin.svg)\n\n![restricted lateral width](compare_width.svg)\n\n";
   std::string md = comparison_markdown(reports, head.str());
   if (!bench_table.empty()) md += "\n" + bench_table;
@@ -429,9 +464,11 @@ int cmd_compare(const cli::Command& c) {
 }
 
 int cmd_sweep(const cli::Command& c) {
+  check_threads(c.threads);
   const SweepGrid g = load_sweep_grid(c.scenario);
   SweepOptions o;
   o.threads = c.threads;
+  o.max_work = c.max_work;
   o.progress = ::isatty(2) != 0;
   if (!c.shard.empty()) {
     const size_t slash = c.shard.find('/');
@@ -447,7 +484,9 @@ int cmd_sweep(const cli::Command& c) {
       throw InvalidValueError("--shard: '" + c.shard + "' is not i/n");
     }
   }
+  for (const std::string& n : g.notes) std::cout << "sweep: note: " << n << "\n";
   const SweepRun r = run_sweep(g, c.out_dir, o);
+  for (const std::string& n : r.redone) std::cout << "sweep: redone (the cell file was invalid): " << n << "\n";
   std::cout << "sweep: " << r.cells_total << " cells in the grid, " << r.cells_in_shard << " in this shard: " << r.cells_run
             << " run, " << r.cells_skipped << " already done; " << format_double(r.seconds) << " s; wrote "
             << (fs::path(c.out_dir) / (o.shards == 1 ? "sweep.csv" : "sweep_shard_" + std::to_string(o.shard) + "_of_" +
@@ -472,7 +511,7 @@ int cmd_standard_plans(const cli::Command& c) {
 }
 
 int fail(const std::string& message, int code) {
-  std::string line = message;
+  std::string line = bounded_message(message, 1000);
   for (char& ch : line) {
     if (ch == '\n' || ch == '\r') ch = ' ';
   }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <random>
+#include <set>
 #include <sstream>
 
 #include "tubempc/common/errors.hpp"
@@ -30,11 +31,31 @@ std::vector<std::string> split(const std::string& s) {
     }
   }
   out.push_back(cur);
-  for (auto& f : out) {  // trim spaces
-    const size_t a = f.find_first_not_of(" \t"), b = f.find_last_not_of(" \t");
-    f = a == std::string::npos ? std::string() : f.substr(a, b - a + 1);
-  }
   return out;
+}
+
+// A decimal number as the log format defines it: [+-]digits[.digits][(e|E)[+-]digits] (or
+// .digits), nothing else: no spaces, no hexadecimal, no inf or nan.
+bool is_decimal(const std::string& s) {
+  size_t i = 0;
+  const auto digits = [&]() {
+    const size_t b = i;
+    while (i < s.size() && s[i] >= '0' && s[i] <= '9') ++i;
+    return i - b;
+  };
+  if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+  size_t n = digits();
+  if (i < s.size() && s[i] == '.') {
+    ++i;
+    n += digits();
+  }
+  if (n == 0) return false;
+  if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+    ++i;
+    if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+    if (digits() == 0) return false;
+  }
+  return i == s.size();
 }
 
 }  // namespace
@@ -45,6 +66,7 @@ GaitLogColumns GaitLogColumns::parse_mapping(const std::string& mapping) {
                                            {"zmp_y", &c.zmp_y}, {"com_vx", &c.com_vx}, {"com_vy", &c.com_vy}};
   std::stringstream ss(mapping);
   std::string item;
+  std::set<std::string> given;
   while (std::getline(ss, item, ',')) {
     if (item.empty()) continue;
     const size_t eq = item.find('=');
@@ -53,6 +75,7 @@ GaitLogColumns GaitLogColumns::parse_mapping(const std::string& mapping) {
     auto it = slot.find(q);
     if (it == slot.end()) throw ScenarioError("--columns: unknown quantity '" + q + "' (t, com_x, com_y, zmp_x, zmp_y, com_vx, com_vy)");
     if (name.empty()) throw ScenarioError("--columns: empty column name for " + q);
+    if (!given.insert(q).second) throw ScenarioError("--columns: " + q + " is mapped twice");
     *it->second = name;
   }
   return c;
@@ -84,6 +107,15 @@ GaitLog parse_gait_log(const std::string& text, const GaitLogOptions& o) {
   const GaitLogColumns& c = o.columns;
   const int it = find(c.t, true), icx = find(c.com_x, true), icy = find(c.com_y, true), izx = find(c.zmp_x, true),
             izy = find(c.zmp_y, true), ivx = find(c.com_vx, false), ivy = find(c.com_vy, false);
+  {
+    const std::pair<const char*, int> used[7] = {{"t", it},      {"com_x", icx},  {"com_y", icy}, {"zmp_x", izx},
+                                                 {"zmp_y", izy}, {"com_vx", ivx}, {"com_vy", ivy}};
+    for (int a = 0; a < 7; ++a)
+      for (int b = a + 1; b < 7; ++b)
+        if (used[a].second >= 0 && used[a].second == used[b].second) {
+          fail_line(lineno, "column '" + header[size_t(used[a].second)] + "' is mapped to both " + used[a].first + " and " + used[b].first);
+        }
+  }
   if ((ivx < 0) != (ivy < 0)) fail_line(lineno, "give both " + c.com_vx + " and " + c.com_vy + " or neither");
   const bool vel = ivx >= 0;
   std::vector<std::array<double, 7>> rows;
@@ -101,7 +133,7 @@ GaitLog parse_gait_log(const std::string& text, const GaitLogOptions& o) {
       char* end = nullptr;
       errno = 0;
       const double v = std::strtod(s.c_str(), &end);
-      if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(v)) {
+      if (!is_decimal(s) || end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(v)) {
         fail_line(lineno, "column '" + header[size_t(idx[q])] + "': '" + s + "' is not a finite number");
       }
       r[size_t(q)] = v;

@@ -90,6 +90,102 @@ std::vector<std::pair<Eigen::Index, Eigen::Index>> windows(const GaitLog& log, i
   return out;
 }
 
+constexpr double kOmegaLowerBound = 0.05;
+
+// Signed estimates of the push on xdot_c (D = [0; 1; 0], continuous) over non-overlapping windows
+// of L intervals that span no gap, each plus omega^2 b (the push the offset absorbed):
+//  - velocity logged: from the logged state at the window's start, the velocity at its end;
+//  - position only: the start velocity and the push both fitted to the window's positions
+//    (least squares, L >= 2).
+std::vector<double> push_estimates(const GaitLog& log, const std::vector<char>& gap, int axis, double omega, double b, int L,
+                                   bool vel) {
+  std::vector<double> out;
+  for (Eigen::Index s = 0; s + L < log.size(); s += L) {
+    bool spans_gap = false;
+    for (Eigen::Index k = s; k < s + L; ++k) spans_gap = spans_gap || gap[size_t(k)];
+    if (spans_gap) continue;
+    double xc = log.com(s, axis), vc = vel ? log.com_velocity(s, axis) : 0.0;
+    double ax = 0.0, av = 1.0;  // response to a unit start velocity
+    double ux = 0.0, uv = 0.0;  // response to a unit constant push
+    double saa = 0, sab = 0, sbb = 0, sar = 0, sbr = 0;
+    for (Eigen::Index k = s; k < s + L; ++k) {
+      const double dt = log.t(k + 1) - log.t(k);
+      double xn, vn;
+      lip_step(omega, dt, xc, vc, log.zmp(k, axis) - b, log.zmp(k + 1, axis) - b, &xn, &vn);
+      xc = xn;
+      vc = vn;
+      lip_step(omega, dt, ax, av, 0.0, 0.0, &xn, &vn);
+      ax = xn;
+      av = vn;
+      const Eigen::Vector3d Dd = discretize_lip_disturbance(omega, dt, Eigen::Vector3d(0, 1, 0));
+      lip_step(omega, dt, ux, uv, 0.0, 0.0, &xn, &vn);
+      ux = xn + Dd(0);
+      uv = vn + Dd(1);
+      const double r = log.com(k + 1, axis) - xc;
+      saa += ax * ax;
+      sab += ax * ux;
+      sbb += ux * ux;
+      sar += ax * r;
+      sbr += ux * r;
+    }
+    double w = 0.0;
+    if (vel) {
+      w = (log.com_velocity(s + L, axis) - vc) / uv;
+    } else {
+      const double det = saa * sbb - sab * sab;
+      if (!(det > 1e-14 * saa * sbb)) continue;
+      w = (saa * sbr - sab * sar) / det;
+    }
+    out.push_back(w + omega * omega * b);
+  }
+  return out;
+}
+
+// The lag-1 correlation of the one-step position residuals (velocity logged) or of the
+// second-difference residuals x_{k+1} - pred(x_k, x_{k-1}) (position only), both axes pooled.
+double lag1_correlation(const GaitLog& log, const std::vector<char>& gap, double omega, const double* b, bool vel) {
+  double num = 0.0, den = 0.0;
+  for (int axis = 0; axis < 2; ++axis) {
+    std::vector<double> r;
+    for (Eigen::Index k = 1; k + 1 < log.size(); ++k) {
+      if (gap[size_t(k)] || gap[size_t(k - 1)]) {
+        r.push_back(std::nan(""));
+        continue;
+      }
+      double xn, vn;
+      if (vel) {
+        lip_step(omega, log.t(k + 1) - log.t(k), log.com(k, axis), log.com_velocity(k, axis), log.zmp(k, axis) - b[axis],
+                 log.zmp(k + 1, axis) - b[axis], &xn, &vn);
+      } else {
+        // The velocity at k from the positions at k - 1 and k (the exact LIP, no push).
+        const double dt0 = log.t(k) - log.t(k - 1);
+        double x1, v1, x2, v2;
+        lip_step(omega, dt0, log.com(k - 1, axis), 0.0, log.zmp(k - 1, axis) - b[axis], log.zmp(k, axis) - b[axis], &x1, &v1);
+        lip_step(omega, dt0, 0.0, 1.0, 0.0, 0.0, &x2, &v2);
+        const double v0 = (log.com(k, axis) - x1) / x2;
+        const double vk = v1 + v2 * v0;
+        lip_step(omega, log.t(k + 1) - log.t(k), log.com(k, axis), vk, log.zmp(k, axis) - b[axis], log.zmp(k + 1, axis) - b[axis],
+                 &xn, &vn);
+      }
+      r.push_back(log.com(k + 1, axis) - xn);
+    }
+    double mean = 0.0;
+    int n = 0;
+    for (double v : r)
+      if (std::isfinite(v)) {
+        mean += v;
+        ++n;
+      }
+    mean = n ? mean / n : 0.0;
+    for (size_t i = 0; i < r.size(); ++i) {
+      if (!std::isfinite(r[i])) continue;
+      den += (r[i] - mean) * (r[i] - mean);
+      if (i + 1 < r.size() && std::isfinite(r[i + 1])) num += (r[i] - mean) * (r[i + 1] - mean);
+    }
+  }
+  return den > 0 ? num / den : 0.0;
+}
+
 }  // namespace
 
 double normal_two_sided_quantile(double confidence) {
@@ -109,19 +205,30 @@ bool LipFitOptions::IsValid(std::string* why) const {
     return false;
   };
   if (!(gravity > 0)) return fail("gravity must be positive");
-  if (!(confidence > 0 && confidence < 1)) return fail("confidence must lie in (0, 1)");
-  if (window < 3) return fail("window = " + std::to_string(window) + " must be >= 3");
+  if (!(confidence > 0 && confidence < 1)) return fail("--confidence = " + std::to_string(confidence) + " must lie in (0, 1)");
+  if (window < 3) return fail("--window = " + std::to_string(window) + " must be >= 3");
   if (!(initial_com_height > 0)) return fail("initial_com_height must be positive");
   if (!(residual_quantile > 0 && residual_quantile <= 1)) return fail("residual_quantile must lie in (0, 1]");
   if (max_iterations < 1) return fail("max_iterations must be >= 1");
+  if (push_window < 0) return fail("--push-window = " + std::to_string(push_window) + " must be >= 0 (0: the shortest)");
+  if (!(min_com_height > 0 && max_com_height > min_com_height)) return fail("need 0 < min_com_height < max_com_height");
+  if (!(max_omega_relative_error > 0)) return fail("max_omega_relative_error must be positive");
+  if (!(max_residual_correlation > 0 && max_residual_correlation <= 1)) return fail("max_residual_correlation must lie in (0, 1]");
   return true;
 }
 
 LipFitResult fit_lip(const GaitLog& log, const LipFitOptions& o) {
   std::string why;
-  if (!o.IsValid(&why)) throw InvalidValueError("LipFitOptions: " + why);
+  if (!o.IsValid(&why)) throw InvalidValueError("fit: " + why);
   if (log.size() < 10) throw InvalidValueError("fit_lip: the log has " + std::to_string(log.size()) + " samples (>= 10 needed)");
   const auto t0 = std::chrono::steady_clock::now();
+  // Ceres' and glog's own lines (e.g. a rank-deficient covariance) would interleave with the
+  // report: the result carries every message instead.
+  struct QuietGlog {
+    int saved = FLAGS_minloglevel;
+    QuietGlog() { FLAGS_minloglevel = google::GLOG_FATAL; }
+    ~QuietGlog() { FLAGS_minloglevel = saved; }
+  } quiet;
   LipFitResult res;
   res.confidence = o.confidence;
   res.gaps = int(log.gaps.size());
@@ -178,7 +285,7 @@ LipFitResult fit_lip(const GaitLog& log, const LipFitOptions& o) {
     ceres::Problem problem(po);
     ceres::LossFunction* loss = nullptr;
     problem.AddParameterBlock(&omega, 1);
-    problem.SetParameterLowerBound(&omega, 0, 0.05);
+    problem.SetParameterLowerBound(&omega, 0, kOmegaLowerBound);
     for (int axis = 0; axis < 2; ++axis) {
       problem.AddParameterBlock(&b[axis], 1);
       if (!o.fit_offsets) problem.SetParameterBlockConstant(&b[axis]);
@@ -231,6 +338,7 @@ LipFitResult fit_lip(const GaitLog& log, const LipFitOptions& o) {
     so.function_tolerance = 1e-12;
     so.parameter_tolerance = 1e-12;
     so.num_threads = 1;
+    so.logging_type = ceres::SILENT;
     ceres::Solve(so, &problem, &summary);
     res.iterations += int(summary.iterations.size());
     res.residuals = nres;
@@ -269,45 +377,88 @@ LipFitResult fit_lip(const GaitLog& log, const LipFitOptions& o) {
   res.com_height = o.gravity / (omega * omega);
   res.com_height_lower = o.gravity / (res.omega_upper * res.omega_upper);
   res.com_height_upper = o.gravity / (std::max(res.omega_lower, 1e-9) * std::max(res.omega_lower, 1e-9));
-  // The equivalent push: over each window, predict from the logged (or fitted) window-start
-  // state through the logged ZMP and compare at the window's end; the constant w on xdot_c that
-  // moves the end state by the same amount (its unit response over the window) explains it.
-  // The window lets noise average out against a persistent push (one-step residuals would
-  // divide the noise by dt).
-  size_t wi = 0;
+  // The equivalent push on xdot_c (D = [0; 1; 0]): the fitted ZMP offset b absorbs a steady
+  // push w = omega^2 b (xddot = omega^2 (x - z + b) = omega^2 (x - z) + omega^2 b), so every
+  // estimate is the window's push plus omega^2 b: a constant offset and a constant push cannot be
+  // told apart from one log, and the fragment's bound covers either.
+  res.offset_push = omega * omega * Eigen::Vector2d(b[0], b[1]);
+  const int longest = std::max(1, o.window - 1);
+  const int first = vel ? 1 : 2;
+  std::vector<int> lengths;
+  for (int L = first; L < longest; L *= 2) lengths.push_back(L);
+  lengths.push_back(longest);
+  if (o.push_window > 0 && std::find(lengths.begin(), lengths.end(), o.push_window) == lengths.end()) {
+    lengths.push_back(o.push_window);
+    std::sort(lengths.begin(), lengths.end());
+  }
+  const int chosen = o.push_window > 0 ? o.push_window : first;
+  for (int L : lengths) {
+    LipFitResult::PushEstimate pe;
+    pe.intervals = L;
+    for (int axis = 0; axis < 2; ++axis) {
+      const std::vector<double> w = push_estimates(log, gap, axis, omega, b[axis], L, vel);
+      pe.windows = int(w.size());
+      pe.max(axis) = quantile_abs(w, 1.0);
+      pe.quantile(axis) = quantile_abs(w, o.residual_quantile);
+    }
+    if (L == chosen) {
+      res.w_max = pe.max;
+      res.w_quantile = pe.quantile;
+      res.push_window = L;
+      if (pe.windows == 0) {
+        res.status = LipFitResult::Status::kRefused;
+        res.message = "no window of " + std::to_string(L) + " intervals without a gap: no push estimate";
+      }
+    }
+    res.push_estimates.push_back(pe);
+  }
+  // Window-end residuals (the model's fit quality, in the logged units).
   for (int axis = 0; axis < 2; ++axis) {
-    std::vector<double> rres, ws;
-    for (const auto& [s, e] : wins) {
-      double xc = vel ? log.com(s, axis) : states[wi][0], vc = vel ? log.com_velocity(s, axis) : states[wi][1];
-      double ux = 0.0, uv = 0.0;  // response to a unit constant w: x+ = A x + D_d w
-      for (Eigen::Index k = s; k + 1 < e; ++k) {
-        const double dt = log.t(k + 1) - log.t(k);
+    std::vector<double> rres;
+    size_t wi = size_t(axis) * wins.size();
+    for (const auto& [s0, e] : wins) {
+      double xc = vel ? log.com(s0, axis) : states[wi][0], vc = vel ? log.com_velocity(s0, axis) : states[wi][1];
+      for (Eigen::Index k = s0; k + 1 < e; ++k) {
         double xn, vn;
-        lip_step(omega, dt, xc, vc, log.zmp(k, axis) - b[axis], log.zmp(k + 1, axis) - b[axis], &xn, &vn);
+        lip_step(omega, log.t(k + 1) - log.t(k), xc, vc, log.zmp(k, axis) - b[axis], log.zmp(k + 1, axis) - b[axis], &xn, &vn);
         xc = xn;
         vc = vn;
-        const Eigen::Vector3d Dd = discretize_lip_disturbance(omega, dt, Eigen::Vector3d(0, 1, 0));
-        double uxn, uvn;
-        lip_step(omega, dt, ux, uv, 0.0, 0.0, &uxn, &uvn);
-        ux = uxn + Dd(0);
-        uv = uvn + Dd(1);
       }
-      const Eigen::Index last = e - 1;
-      if (vel) {
-        const double r = log.com_velocity(last, axis) - vc;
-        rres.push_back(r);
-        ws.push_back(r / uv);
-      } else {
-        const double r = log.com(last, axis) - xc;
-        rres.push_back(r);
-        ws.push_back(r / ux);
-      }
+      rres.push_back(vel ? log.com_velocity(e - 1, axis) - vc : log.com(e - 1, axis) - xc);
       ++wi;
     }
     res.residual_max(axis) = quantile_abs(rres, 1.0);
     res.residual_quantile(axis) = quantile_abs(rres, o.residual_quantile);
-    res.w_max(axis) = quantile_abs(ws, 1.0);
-    res.w_quantile(axis) = quantile_abs(ws, o.residual_quantile);
+  }
+  // A result only where it is one: omega off its search bound, a physical CoM height and
+  // interval, and one-step residuals that are not one systematic misfit (lag-1 correlation).
+  if (res.status == LipFitResult::Status::kNotRun) {
+    const double h = res.com_height;
+    std::ostringstream why;
+    why.precision(6);
+    const double lag1 = lag1_correlation(log, gap, omega, b, vel);
+    res.residual_lag1 = lag1;
+    if (omega <= kOmegaLowerBound * (1 + 1e-3)) {
+      why << "omega = " << omega << " 1/s sits on its search bound " << kOmegaLowerBound
+          << " (are the times in seconds? the columns mapped right?)";
+    } else if (!(h >= o.min_com_height && h <= o.max_com_height)) {
+      why << "h_CoM = " << h << " m lies outside the physical range [" << o.min_com_height << ", " << o.max_com_height << "] m";
+    } else if (!(res.omega_lower > 0) || !(res.omega_relative_error <= o.max_omega_relative_error) ||
+               !(res.com_height_upper <= o.max_com_height) || !(res.com_height_lower >= o.min_com_height)) {
+      why << "the omega interval [" << res.omega_lower << ", " << res.omega_upper << "] (h in [" << res.com_height_lower << ", "
+          << res.com_height_upper << "] m, relative error " << res.omega_relative_error
+          << ") leaves the physical range or is wider than +-" << o.max_omega_relative_error
+          << " (too short a --window, too few samples?)";
+    } else if (!(lag1 <= o.max_residual_correlation)) {
+      // White measurement noise gives -0.5 (one-step residuals difference it) and a push that
+      // flips every sample -1; a slow component the model misses gives close to +1.
+      why << "the one-step residuals are one slow misfit: lag-1 correlation " << lag1 << " above " << o.max_residual_correlation
+          << " (the model does not explain the log: swapped or mislabelled columns, wrong units?)";
+    }
+    if (!why.str().empty()) {
+      res.status = LipFitResult::Status::kRefused;
+      res.message = why.str();
+    }
   }
   if (res.status == LipFitResult::Status::kNotRun) {
     res.status = summary.termination_type == ceres::CONVERGENCE ? LipFitResult::Status::kConverged
@@ -323,6 +474,7 @@ std::string LipFitResult::BriefReport() const {
   os.precision(6);
   os << "fit: " << (status == Status::kConverged ? "CONVERGED" : status == Status::kNoConvergence ? "NO_CONVERGENCE"
                                                                  : status == Status::kFailed     ? "FAILED"
+                                                                 : status == Status::kRefused    ? "REFUSED"
                                                                                                  : "NOT_RUN")
      << " (" << method << ")\n"
      << "omega = " << omega << " 1/s, " << confidence * 100 << " % interval [" << omega_lower << ", " << omega_upper
@@ -331,8 +483,14 @@ std::string LipFitResult::BriefReport() const {
      << "ZMP offsets: x " << zmp_offset(0) << " m, y " << zmp_offset(1) << " m\n"
      << "window-end residuals: max " << residual_max(0) << " / " << residual_max(1) << ", quantile " << residual_quantile(0)
      << " / " << residual_quantile(1) << " (x / y)\n"
-     << "equivalent push on xdot_c (D = [0; 1; 0]): max " << w_max(0) << " / " << w_max(1) << " m/s^2, quantile "
-     << w_quantile(0) << " / " << w_quantile(1) << "\n"
+     << "push on xdot_c absorbed by the ZMP offsets (omega^2 b): " << offset_push(0) << " / " << offset_push(1)
+     << " m/s^2 (a steady push and a sensor bias look alike: the bound covers either)\n"
+     << "equivalent push on xdot_c (D = [0; 1; 0]) over windows of " << push_window << " intervals, offsets included: max "
+     << w_max(0) << " / " << w_max(1) << " m/s^2, quantile " << w_quantile(0) << " / " << w_quantile(1) << "\n"
+     << "push bound by window length (intervals: max x / y; short windows see fast pushes, long ones average the noise):";
+  for (const PushEstimate& p : push_estimates) os << " " << p.intervals << ": " << p.max(0) << " / " << p.max(1) << ";";
+  os << "\n"
+     << "one-step residuals: lag-1 correlation " << residual_lag1 << "\n"
      << residuals << " residuals, " << gaps << " gaps, " << iterations << " iterations, " << seconds << " s\n"
      << "Ceres: " << ceres_report << "\n";
   if (!message.empty()) os << "message: " << message << "\n";
@@ -345,7 +503,9 @@ std::string LipFitResult::to_yaml(const std::string& source) const {
   os << "# tubempc fit " << source << ": " << method << "\n"
      << "# omega = " << omega << " 1/s (" << confidence * 100 << " % interval [" << omega_lower << ", " << omega_upper
      << "]), h_CoM = " << com_height << " m, ZMP offsets " << zmp_offset(0) << ", " << zmp_offset(1) << " m\n"
-     << "# the tube: the omega interval as a relative error (DESIGN §5) and the largest equivalent push per axis\n"
+     << "# the tube: the omega interval as a relative error (DESIGN §5) and the largest equivalent push per axis over\n"
+     << "# windows of " << push_window << " intervals, including the push the ZMP offsets absorbed (" << offset_push(0) << ", "
+     << offset_push(1) << " m/s^2)\n"
      << "model: {com_height: " << com_height << "}\n"
      << "tube: {omega_error: " << omega_relative_error << "}\n"
      << "disturbance:\n  D: [0, 1, 0]\n  time: continuous\n"

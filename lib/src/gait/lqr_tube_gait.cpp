@@ -26,10 +26,22 @@ double percentile(std::vector<double> v, double q) {
 }
 }  // namespace
 
+void check_plan_samples(const PlanePlan& plan, double dt, int horizon) {
+  const double samples = plan.duration() / dt + double(horizon) + 2.0;
+  if (!(samples <= double(kMaxPlanSamples))) {
+    std::ostringstream os;
+    os.precision(6);
+    os << "sampling.delta = " << dt << " s: the plan's " << plan.duration() << " s and the horizon " << horizon << " need " << samples
+       << " samples, above the limit of " << kMaxPlanSamples << " (about 1 kB each in the closed loop's log)";
+    throw ResourceLimitError(os.str());
+  }
+}
+
 SampledPlan sample_plan(const PlanePlan& plan, double dt, int horizon) {
   if (!(dt > 0) || !std::isfinite(dt)) throw InvalidValueError("sample_plan: dt = " + std::to_string(dt) + " must be positive");
   if (horizon < 1) throw InvalidValueError("sample_plan: horizon = " + std::to_string(horizon) + " must be >= 1");
   validate_plan(plan);
+  check_plan_samples(plan, dt, horizon);
   SampledPlan s;
   s.dt = dt;
   s.horizon = horizon;
@@ -68,6 +80,7 @@ bool LqrTubeOptions::IsValid(std::string* why) const {
     return fail("state_weight = " + std::to_string(state_weight) + " must be positive");
   if (!(input_weight > 0) || !std::isfinite(input_weight))
     return fail("input_weight = " + std::to_string(input_weight) + " must be positive");
+  if (!(max_row_condition > 1)) return fail("max_row_condition = " + std::to_string(max_row_condition) + " must be > 1");
   return true;
 }
 
@@ -143,6 +156,7 @@ LqrTubeAxis::LqrTubeAxis(const SampledPlan& plan, int axis, double omega, const 
     throw InvalidValueError(os.str());
   }
   N_ = options_.horizon;
+  check_row_condition();
   padded_ = plan.padded();
   box_lower_ = plan.box_lower.col(axis);
   box_upper_ = plan.box_upper.col(axis);
@@ -171,6 +185,40 @@ LqrTubeAxis::LqrTubeAxis(const SampledPlan& plan, int axis, double omega, const 
   hi_.resize(N_);
   e0_.resize(3);
   previous_c_ = Eigen::VectorXd::Zero(N_);
+}
+
+void LqrTubeAxis::check_row_condition() const {
+  // T lower-triangular Toeplitz with g_k = C Phi^k B (C = [0 0 1]); its inverse is Toeplitz too,
+  // h_0 = 1 / g_0, h_k = -(sum_{j=1..k} g_j h_{k-j}) / g_0, and cond_1(T) = sum |g| sum |h|.
+  const int N = N_;
+  std::vector<double> g(size_t(N)), h(size_t(N));
+  Eigen::RowVector3d lam(0, 0, 1);
+  for (int k = 0; k < N; ++k) {
+    g[size_t(k)] = lam.dot(model_.B().col(0));
+    lam = lam * lqr_.Phi;
+  }
+  if (!(std::abs(g[0]) > 0) || N == 0) return;  // no ZMP row depends on c directly (not the LIP's)
+  double sg = 0.0, sh = 0.0, cond = 0.0;
+  int longest = 0;
+  for (int k = 0; k < N; ++k) {
+    double acc = k == 0 ? -1.0 : 0.0;
+    for (int j = 1; j <= k; ++j) acc += g[size_t(j)] * h[size_t(k - j)];
+    h[size_t(k)] = -acc / g[0];
+    sg += std::abs(g[size_t(k)]);
+    sh += std::abs(h[size_t(k)]);
+    cond = sg * sh;
+    if (cond <= options_.max_row_condition) longest = k + 1;
+  }
+  if (!(cond <= options_.max_row_condition)) {
+    std::ostringstream os;
+    os.precision(3);
+    os << "sampling.horizon = " << N << ": the LQR tube's ZMP rows have condition " << cond << " (1-norm), above the limit "
+       << options_.max_row_condition << "; the CoM's unstable mode e^(omega delta) = " << std::exp(omega_ * model_.sample_time())
+       << " is a zero of the ZMP output, so the condition grows like e^(omega delta N) and double precision cannot solve "
+          "the QP reliably: a horizon of at most "
+       << longest << " samples here";
+    throw IllConditionedError(os.str());
+  }
 }
 
 void LqrTubeAxis::fill_bounds(int k) {

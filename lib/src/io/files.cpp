@@ -57,13 +57,15 @@ void carry_over(const fs::path& from, const fs::path& to) {
   for (const fs::directory_entry& e : fs::directory_iterator(from)) {
     const fs::path dst = to / e.path().filename();
     std::error_code ec;
-    if (e.is_directory() && !e.is_symlink()) {
+    // A link (even one in a loop) is carried over as a link, never followed.
+    const bool link = e.is_symlink(ec);
+    if (!link && e.is_directory(ec)) {
       if (!fs::exists(dst)) fs::create_directory(dst);
       if (fs::is_directory(dst)) carry_over(e.path(), dst);
       continue;
     }
     if (fs::exists(fs::symlink_status(dst))) continue;  // this command writes it anew
-    if (e.is_symlink()) {
+    if (link) {
       fs::copy_symlink(e.path(), dst);
       continue;
     }
@@ -108,6 +110,42 @@ std::string read_file(const fs::path& path, std::uintmax_t max_bytes) {
   return text;
 }
 
+bool path_is_within(const fs::path& inner, const fs::path& outer) {
+  auto i = inner.begin();
+  for (auto o = outer.begin(); o != outer.end(); ++o, ++i) {
+    if (o->empty()) continue;  // a trailing separator
+    if (i == inner.end() || *i != *o) return false;
+  }
+  return true;
+}
+
+void check_distinct_outputs(const fs::path& a, const std::string& what_a, const fs::path& b, const std::string& what_b) {
+  std::error_code ea, eb;
+  const fs::path ra = fs::weakly_canonical(fs::absolute(a), ea), rb = fs::weakly_canonical(fs::absolute(b), eb);
+  if (ea || eb) return;
+  if (path_is_within(ra, rb) || path_is_within(rb, ra)) {
+    throw InvalidValueError(what_b + ": '" + b.string() + "' and " + what_a + " '" + a.string() +
+                            "' are the same folder or one holds the other");
+  }
+}
+
+void check_output_file(const fs::path& path, const std::string& what, const std::vector<fs::path>& inputs) {
+  if (path.empty()) throw InvalidValueError(what + ": empty file name");
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (fs::exists(st) && !fs::is_regular_file(st)) throw InvalidValueError(what + ": '" + path.string() + "' exists and is not a file");
+  for (const fs::path& in : inputs) {
+    std::error_code e2;
+    if (fs::exists(st) && fs::exists(in, e2) && fs::equivalent(path, in, e2)) {
+      throw InvalidValueError(what + ": '" + path.string() + "' is the input file " + in.string() + " (it would be overwritten)");
+    }
+  }
+  const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
+  const fs::file_status ds = fs::status(dir, ec);
+  if (fs::exists(ds) && !fs::is_directory(ds)) throw InvalidValueError(what + ": '" + dir.string() + "' is not a folder");
+  if (fs::exists(ds) && ::access(dir.c_str(), W_OK) != 0) throw InvalidValueError(what + ": cannot write into " + dir.string());
+}
+
 OutputDirectory::OutputDirectory(fs::path target, std::string what) : target_(std::move(target)) {
   if (target_.empty()) throw InvalidValueError(what + ": empty output folder");
   std::error_code ec;
@@ -121,6 +159,18 @@ OutputDirectory::OutputDirectory(fs::path target, std::string what) : target_(st
   if (target_.empty() || target_.filename() == "." || target_.filename() == "..") {
     target_ = fs::absolute(target_).lexically_normal();
     if (!target_.has_filename()) target_ = target_.parent_path();
+  }
+  // The swap replaces the whole target: never a filesystem root or a folder holding the caller's
+  // working directory (-o ., -o .., -o /).
+  const fs::path resolved = fs::weakly_canonical(fs::absolute(target_), ec);
+  if (!ec) {
+    if (resolved == resolved.root_path()) throw InvalidValueError(what + ": '" + target_.string() + "' is a filesystem root");
+    std::error_code cec;
+    const fs::path cwd = fs::weakly_canonical(fs::current_path(cec), cec);
+    if (!cec && path_is_within(cwd, resolved)) {
+      throw InvalidValueError(what + ": '" + target_.string() + "' contains the working directory " + cwd.string() +
+                              " (the output folder is replaced as a whole): name a folder of its own");
+    }
   }
   const fs::path parent = target_.has_parent_path() ? target_.parent_path() : fs::path(".");
   fs::create_directories(parent, ec);

@@ -172,7 +172,10 @@ GaitScenario parse_gait_scenario(const std::string& text, const std::filesystem:
   s.com_height = s.plan.com_height;
   if (const YAML::Node m = root["model"]) {
     only_keys(m, "model", {"com_height", "gravity"});
-    if (m["com_height"]) s.com_height = positive(m["com_height"], "model.com_height");
+    if (m["com_height"]) {
+      s.com_height = positive(m["com_height"], "model.com_height");
+      s.com_height_from_plan = false;
+    }
     if (m["gravity"]) s.gravity = positive(m["gravity"], "model.gravity");
   }
   if (const YAML::Node m = root["sampling"]) {
@@ -180,6 +183,11 @@ GaitScenario parse_gait_scenario(const std::string& text, const std::filesystem:
     if (m["delta"]) s.delta = positive(m["delta"], "sampling.delta");
     if (s.delta > 0.5) fail("sampling.delta", "expected at most 0.5 s, got " + format_double(s.delta));
     if (m["horizon"]) s.horizon = int(integer(m["horizon"], "sampling.horizon", 1, 5000));
+  }
+  try {
+    check_plan_samples(s.plan, s.delta, s.horizon);
+  } catch (const ResourceLimitError& e) {
+    throw ScenarioError(e.what());
   }
   if (root["formulation"]) {
     s.formulation = word(root["formulation"], "formulation");
@@ -244,6 +252,14 @@ GaitScenario parse_gait_scenario(const std::string& text, const std::filesystem:
     if (m["dcm_limit"]) s.dcm_limit = positive(m["dcm_limit"], "simulation.dcm_limit");
     if (m["fall_distance"]) s.fall_distance = positive(m["fall_distance"], "simulation.fall_distance");
   }
+  return s;
+}
+
+GaitScenario scenario_on_plan(const GaitScenario& base, const PlanePlan& plan, const std::string& source) {
+  GaitScenario s = base;
+  s.plan = plan;
+  s.plan_source = source;
+  if (base.com_height_from_plan) s.com_height = plan.com_height;
   return s;
 }
 

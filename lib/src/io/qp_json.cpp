@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "tubempc/common/errors.hpp"
+#include "tubempc/io/text_limits.hpp"
 #include "tubempc/io/files.hpp"
 
 namespace tubempc {
@@ -95,11 +96,12 @@ QpProblem qp_from_json(const std::string& text) {
       path_of_duplicate = parsed.get<std::string>();
     return true;
   };
+  check_nesting_depth(text, "qp");
   Json root;
   try {
     root = Json::parse(text, check_keys, true, false);
   } catch (const Json::exception& e) {  // syntax errors, numbers out of range
-    throw ScenarioError(std::string("qp: not valid JSON: ") + e.what());
+    throw ScenarioError("qp: not valid JSON: " + bounded_message(e.what()));
   }
   if (!path_of_duplicate.empty()) fail("qp." + path_of_duplicate, "duplicate key");
   if (!root.is_object()) fail("qp", "expected an object");

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "tubempc/common/errors.hpp"
+#include "tubempc/io/text_limits.hpp"
 
 namespace tubempc::yaml_strict {
 
@@ -129,6 +130,7 @@ int yaml_document_count(const std::string& text) {
 
 
 YAML::Node load_one_document(const std::string& text, const std::string& what) {
+  check_nesting_depth(text, what);
   YAML::Node root;
   try {
     root = YAML::Load(text);

@@ -2,6 +2,11 @@
 
 #include <cmath>
 #include <nlohmann/json.hpp>
+
+#include <set>
+#include <vector>
+
+#include "tubempc/io/text_limits.hpp"
 #include <sstream>
 
 #include "tubempc/common/errors.hpp"
@@ -163,12 +168,25 @@ std::string comparison_latex(const std::vector<ComparisonReport>& reports) {
 }
 
 std::string benchmark_table_markdown(const std::string& text, const std::string& source) {
+  check_nesting_depth(text, "benchmark file " + source);
+  // Strict as every reader: a duplicate key is an error (nlohmann would keep the last one).
+  std::vector<std::set<std::string>> keys;
+  std::string duplicate;
+  const nlohmann::json::parser_callback_t check_keys = [&](int, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+    if (event == nlohmann::json::parse_event_t::object_start) keys.emplace_back();
+    else if (event == nlohmann::json::parse_event_t::object_end && !keys.empty()) keys.pop_back();
+    else if (event == nlohmann::json::parse_event_t::key && !keys.empty() && !keys.back().insert(parsed.get<std::string>()).second &&
+             duplicate.empty())
+      duplicate = parsed.get<std::string>();
+    return true;
+  };
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(text);
+    j = nlohmann::json::parse(text, check_keys, true, false);
   } catch (const nlohmann::json::exception& e) {
-    throw ScenarioError("benchmark file " + source + ": not JSON (" + e.what() + ")");
+    throw ScenarioError("benchmark file " + source + ": not JSON (" + bounded_message(e.what()) + ")");
   }
+  if (!duplicate.empty()) throw ScenarioError("benchmark file " + source + ": duplicate key '" + bounded_message(duplicate, 80) + "'");
   if (!j.is_object() || !j.contains("benchmarks") || !j["benchmarks"].is_array())
     throw ScenarioError("benchmark file " + source + ": no 'benchmarks' array (Google Benchmark JSON expected)");
   std::ostringstream os;

@@ -28,9 +28,13 @@ bool MarginOptions::IsValid(std::string* why) const {
     if (why) *why = m;
     return false;
   };
-  if (!(relative_precision > 0 && relative_precision < 1)) return fail("relative_precision must lie in (0, 1)");
-  if (!(start > 0) || !(max_amplitude > start)) return fail("need 0 < start < max_amplitude");
-  if (grid_points < 0 || random_seeds < 1 || threads < 0) return fail("grid_points >= 0, random_seeds >= 1, threads >= 0");
+  if (!(relative_precision > 0 && relative_precision < 1))
+    return fail("--precision (relative_precision) = " + format_double(relative_precision) + " must lie in (0, 1)");
+  if (!(start > 0) || !(max_amplitude > start))
+    return fail("need 0 < start < max_amplitude (start " + format_double(start) + ", max_amplitude " + format_double(max_amplitude) + ")");
+  if (grid_points < 0) return fail("grid_points = " + std::to_string(grid_points) + " must be >= 0");
+  if (random_seeds < 1) return fail("--seeds (random_seeds) = " + std::to_string(random_seeds) + " must be >= 1");
+  if (threads < 0) return fail("--threads = " + std::to_string(threads) + " must be >= 0 (0: the machine's cores)");
   return true;
 }
 
@@ -175,7 +179,7 @@ MarginCell compute_cell(const GaitScenario& base, GaitFormulation f, int directi
 MarginCell margin_cell(const GaitScenario& scenario, GaitFormulation f, const std::string& direction,
                        const std::string& generator, const MarginOptions& o) {
   std::string why;
-  if (!o.IsValid(&why)) throw InvalidValueError("MarginOptions: " + why);
+  if (!o.IsValid(&why)) throw InvalidValueError("margins: " + why);
   if (direction == "omega+" || direction == "omega-") return compute_cell(scenario, f, -1, 0, direction == "omega+", o);
   int d = -1, g = -1;
   for (int i = 0; i < 3; ++i)
@@ -189,7 +193,7 @@ MarginCell margin_cell(const GaitScenario& scenario, GaitFormulation f, const st
 
 MarginTable robustness_margins(const GaitScenario& scenario, const MarginOptions& o) {
   std::string why;
-  if (!o.IsValid(&why)) throw InvalidValueError("MarginOptions: " + why);
+  if (!o.IsValid(&why)) throw InvalidValueError("margins: " + why);
   const auto t0 = std::chrono::steady_clock::now();
   struct Job {
     GaitFormulation f;
@@ -206,9 +210,8 @@ MarginTable robustness_margins(const GaitScenario& scenario, const MarginOptions
   }
   MarginTable table;
   table.cells.resize(jobs.size());
-  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-  table.threads = int(o.threads > 0 ? unsigned(o.threads) : hw);
-  const std::string error = report_detail::parallel_for(
+  table.threads = report_detail::worker_threads(o.threads, jobs.size());
+  const std::exception_ptr error = report_detail::parallel_for(
       jobs.size(), table.threads,
       [&](size_t i) {
         table.cells[i] = compute_cell(scenario, jobs[i].f, jobs[i].direction, jobs[i].generator, jobs[i].plus, o);
@@ -219,7 +222,7 @@ MarginTable robustness_margins(const GaitScenario& scenario, const MarginOptions
         if (d == jobs.size()) std::fprintf(stderr, "\n");
         std::fflush(stderr);
       });
-  if (!error.empty()) throw InvalidValueError("robustness_margins: " + error);
+  if (error) std::rethrow_exception(error);
   table.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return table;
 }

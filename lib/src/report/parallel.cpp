@@ -1,25 +1,31 @@
 #include "parallel.hpp"
 
+#include <algorithm>
 #include <atomic>
-#include <exception>
 #include <mutex>
 #include <thread>
 #include <vector>
 
 namespace tubempc::report_detail {
 
-std::string parallel_for(size_t count, int threads, const std::function<void(size_t)>& job,
-                         const std::function<void(size_t)>& progress) {
+int worker_threads(int requested, size_t jobs) {
+  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  const size_t want = requested > 0 ? size_t(requested) : size_t(hw);
+  return int(std::max<size_t>(1, std::min(want, jobs)));
+}
+
+std::exception_ptr parallel_for(size_t count, int threads, const std::function<void(size_t)>& job,
+                                const std::function<void(size_t)>& progress) {
   std::atomic<size_t> next{0}, done{0};
   std::mutex mutex;
-  std::string error;
+  std::exception_ptr error;
   auto worker = [&] {
     for (size_t i = next++; i < count; i = next++) {
       try {
         job(i);
-      } catch (const std::exception& e) {
+      } catch (...) {
         std::lock_guard<std::mutex> lock(mutex);
-        if (error.empty()) error = e.what();
+        if (!error) error = std::current_exception();
       }
       const size_t d = ++done;
       std::lock_guard<std::mutex> lock(mutex);
@@ -27,7 +33,8 @@ std::string parallel_for(size_t count, int threads, const std::function<void(siz
     }
   };
   std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+  const int n = int(std::max<size_t>(1, std::min(size_t(std::max(threads, 1)), count)));
+  for (int t = 1; t < n; ++t) pool.emplace_back(worker);
   worker();
   for (auto& t : pool) t.join();
   return error;

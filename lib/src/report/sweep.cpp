@@ -12,6 +12,9 @@
 #include <set>
 #include <sstream>
 #include <thread>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
 
 #include "../io/yaml_strict.hpp"
 #include "tubempc/common/errors.hpp"
@@ -85,12 +88,22 @@ Cell cell_at(const SweepGrid& g, size_t index) {
 const char* kHeader =
     "index,plan,formulation,direction,generator,wbar,omega_error,horizon,delta,built,balanced,polygon_violations,"
     "min_polygon_margin,max_dcm_error,infeasible_qps,samples,fallen_at";
+constexpr int kKeyFields = 9, kResultFields = 8;
 
-std::string run_cell(const SweepGrid& g, size_t index) {
+// The cell's key: its index and grid coordinates, the first nine fields of its row.
+std::string cell_key(const SweepGrid& g, size_t index) {
   const Cell c = cell_at(g, index);
-  GaitScenario s = g.base;
-  s.plan = g.plans[c.plan];
-  if (g.plan_names[c.plan] != "(scenario)") s.com_height = s.plan.com_height;
+  std::ostringstream os;
+  os.precision(17);
+  os << index << "," << g.plan_names[c.plan] << "," << formulation_key(g.formulation[c.formulation]) << ","
+     << g.direction[c.direction] << "," << g.generator[c.generator] << "," << g.wbar[c.wbar] << ","
+     << g.omega_error[c.omega_error] << "," << g.horizon[c.horizon] << "," << g.delta[c.delta] << ",";
+  return os.str();
+}
+
+GaitScenario cell_scenario(const SweepGrid& g, size_t index) {
+  const Cell c = cell_at(g, index);
+  GaitScenario s = g.plan_names[c.plan] == "(scenario)" ? g.base : scenario_on_plan(g.base, g.plans[c.plan], g.plan_names[c.plan]);
   const GaitFormulation f = g.formulation[c.formulation];
   const bool is_mpc = f == GaitFormulation::kNominalIsMpc || f == GaitFormulation::kRestrictedIsMpc;
   const bool restricted = f == GaitFormulation::kLqrTube || f == GaitFormulation::kRestrictedIsMpc;
@@ -116,10 +129,14 @@ std::string run_cell(const SweepGrid& g, size_t index) {
   }
   s.axis[1].generator.seed = 2;
   s.plant_omega_scale = 1.0 + g.omega_error[c.omega_error];
+  return s;
+}
+
+std::string run_cell(const SweepGrid& g, size_t index) {
+  const GaitScenario s = cell_scenario(g, index);
   std::ostringstream os;
   os.precision(17);
-  os << index << "," << g.plan_names[c.plan] << "," << formulation_key(f) << "," << dir << "," << gen << "," << g.wbar[c.wbar]
-     << "," << g.omega_error[c.omega_error] << "," << s.horizon << "," << s.delta << ",";
+  os << cell_key(g, index);
   try {
     GaitExperiment e = build_gait_experiment(s);
     const GaitSummary m = simulate_gait(e.plan, *e.x, *e.y, e.plant).summary;
@@ -127,6 +144,8 @@ std::string run_cell(const SweepGrid& g, size_t index) {
        << m.max_dcm_error << "," << m.infeasible_steps[0] + m.infeasible_steps[1] << "," << m.steps << "," << m.fallen_at;
   } catch (const DegenerateSetError&) {
     os << "0,0,0,0,0,0,0,-1";  // the restriction is empty: the formulation does not exist here
+  } catch (const IllConditionedError&) {
+    os << "0,0,0,0,0,0,0,-1";  // the horizon's QP is beyond double precision (LqrTubeOptions::max_row_condition)
   }
   os << "\n";
   return os.str();
@@ -134,7 +153,97 @@ std::string run_cell(const SweepGrid& g, size_t index) {
 
 fs::path cell_file(const fs::path& dir, size_t index) { return dir / "cells" / ("cell_" + std::to_string(index) + ".csv"); }
 
+// A cell file: "# tubempc sweep cell INDEX grid IDENTITY" and the cell's row.
+std::string cell_content(const std::string& identity, size_t index, const std::string& row) {
+  return "# tubempc sweep cell " + std::to_string(index) + " grid " + identity + "\n" + row;
+}
+
+bool is_number(const std::string& f) {
+  if (f.empty() || f.size() > 40) return false;
+  for (char ch : f)
+    if (!(std::isdigit(static_cast<unsigned char>(ch)) || ch == '-' || ch == '+' || ch == '.' || ch == 'e' || ch == 'E'))
+      return false;
+  char* end = nullptr;
+  const double v = std::strtod(f.c_str(), &end);
+  return end == f.c_str() + f.size() && std::isfinite(v);
+}
+
+// The row of a cell file, or "" with *why set when the file is not this grid's cell `index`
+// (another grid, another index, a truncated or corrupt row). `key` (may be empty) is the
+// expected key; merge, which has no grid, checks the index and the shape only.
+std::string checked_row(const std::string& content, const std::string& identity, size_t index, const std::string& key,
+                        std::string* why) {
+  std::string scratch;
+  if (!why) why = &scratch;
+  const std::string head = "# tubempc sweep cell " + std::to_string(index) + " grid " + identity + "\n";
+  if (content.compare(0, head.size(), head) != 0) {
+    *why = content.rfind("# tubempc sweep cell ", 0) == 0 ? "its header names another cell or grid" : "no cell header";
+    return "";
+  }
+  const std::string row = content.substr(head.size());
+  if (row.empty() || row.back() != '\n' || std::count(row.begin(), row.end(), '\n') != 1) {
+    *why = "not exactly one row";
+    return "";
+  }
+  std::vector<std::string> fields;
+  std::string cur;
+  for (char ch : row.substr(0, row.size() - 1)) {
+    if (ch == ',') {
+      fields.push_back(cur);
+      cur.clear();
+    } else {
+      cur += ch;
+    }
+  }
+  fields.push_back(cur);
+  if (fields.size() != size_t(kKeyFields + kResultFields)) {
+    *why = "the row has " + std::to_string(fields.size()) + " fields, not " + std::to_string(kKeyFields + kResultFields);
+    return "";
+  }
+  if (fields[0] != std::to_string(index)) {
+    *why = "the row is cell " + fields[0].substr(0, 40) + "'s";
+    return "";
+  }
+  if (!key.empty() && row.compare(0, key.size(), key) != 0) {
+    *why = "the row's grid coordinates are not this cell's";
+    return "";
+  }
+  for (int i : {5, 6, 7, 8})
+    if (!is_number(fields[size_t(i)])) {
+      *why = "field " + std::to_string(i + 1) + " is not a number";
+      return "";
+    }
+  for (int i = kKeyFields; i < kKeyFields + kResultFields; ++i)
+    if (!is_number(fields[size_t(i)])) {
+      *why = "field " + std::to_string(i + 1) + " is not a number";
+      return "";
+    }
+  if (fields[9] != "0" && fields[9] != "1") {
+    *why = "field 10 (built) is neither 0 nor 1";
+    return "";
+  }
+  return row;
+}
+
 std::string read_all(const fs::path& p) { return read_file(p, 1 << 20); }
+
+// Every input a cell's result depends on, written out: the parsed scenario (so that an edited
+// scenario, plan or included file changes it, whichever file it came from).
+void write_scenario(std::ostream& os, const GaitScenario& s) {
+  os.precision(17);
+  os << "name " << s.name << "\ncom_height " << s.com_height << " from_plan " << s.com_height_from_plan << " gravity "
+     << s.gravity << " delta " << s.delta << " horizon " << s.horizon << " formulation " << s.formulation << "\nlqr "
+     << s.lqr.horizon << " " << s.lqr.psi << " " << s.lqr.state_weight << " " << s.lqr.input_weight << " "
+     << s.lqr.restriction << "\nis_mpc " << s.is_mpc.horizon << " " << s.is_mpc.input_weight << " "
+     << s.is_mpc.zmp_tracking_weight << " " << int(s.is_mpc.tail) << " " << s.is_mpc.restriction << "\nD " << s.D.transpose()
+     << " continuous " << s.continuous_disturbance << "\n";
+  for (const auto& a : s.axis)
+    os << "axis " << a.lower << " " << a.upper << " " << int(a.generator.kind) << " " << a.generator.seed << " "
+       << a.generator.vertex << "\n";
+  os << "plant " << s.plant_omega_scale << " tube_omega_error " << (s.tube_omega_error ? *s.tube_omega_error : -1.0)
+     << " dcm " << s.dcm_limit << " fall " << s.fall_distance << "\nplan " << s.plan_source << "\n"
+     << plan_to_yaml(s.plan) << "\n";
+}
 
 }  // namespace
 
@@ -222,9 +331,32 @@ SweepGrid parse_sweep_grid(const std::string& text, const fs::path& base_dir) {
       }
     }
   }
+  for (size_t i = 0; i < g.plans.size(); ++i)
+    for (double d : g.delta)
+      for (int n : g.horizon) {
+        try {
+          check_plan_samples(g.plans[i], d, n);
+        } catch (const ResourceLimitError& e) {
+          fail("grid.delta", std::string("plan ") + g.plan_names[i] + ": " + e.what());
+        }
+      }
+  for (size_t i = 0; i < g.plans.size(); ++i) {
+    if (g.plan_names[i] == "(scenario)") continue;
+    const GaitScenario cell = scenario_on_plan(g.base, g.plans[i], g.plan_names[i]);
+    if (cell.com_height != g.plans[i].com_height) {
+      g.notes.push_back("plan " + g.plan_names[i] + " states com_height " + format_double(g.plans[i].com_height) +
+                        " m; the scenario's model.com_height " + format_double(cell.com_height) + " m is used");
+    }
+  }
+  // The identity: the grid's text and everything a cell's result depends on (the parsed base
+  // scenario with its plan and included files, every plan of the grid, the program's version).
+  std::ostringstream all;
+  all << "tubempc " << TUBEMPC_VERSION << "\n" << text << "\n";
+  write_scenario(all, g.base);
+  for (size_t i = 0; i < g.plans.size(); ++i) all << "grid plan " << g.plan_names[i] << "\n" << plan_to_yaml(g.plans[i]) << "\n";
   std::ostringstream h;
-  h << std::hex << fnv1a(text);
-  g.text_hash = h.str();
+  h << std::hex << fnv1a(all.str());
+  g.identity = h.str();
   return g;
 }
 
@@ -238,20 +370,43 @@ SweepGrid load_sweep_grid(const fs::path& path) {
   return parse_sweep_grid(text, path.parent_path().empty() ? fs::path(".") : path.parent_path());
 }
 
+std::string check_sweep_cell(const std::string& content, const std::string& identity, std::size_t index, std::string* why) {
+  return checked_row(content, identity, index, "", why);
+}
+
+double SweepGrid::estimated_work() const {
+  // Per cell: samples x (horizon + 1) stage evaluations, the cost unit of one closed loop.
+  double work = 0.0;
+  const double cells_per_plan_delta_horizon = double(formulation.size() * direction.size() * generator.size() *
+                                                     omega_error.size() * wbar.size());
+  for (const PlanePlan& p : plans)
+    for (double d : delta)
+      for (int n : horizon) work += cells_per_plan_delta_horizon * std::ceil(p.duration() / d) * double(n + 1);
+  return work;
+}
+
 SweepRun run_sweep(const SweepGrid& g, const fs::path& dir, const SweepOptions& o) {
   if (o.shards < 1 || o.shard < 0 || o.shard >= o.shards) {
     throw InvalidValueError("--shard " + std::to_string(o.shard) + "/" + std::to_string(o.shards) + ": need 0 <= i < n");
   }
+  const double work = g.estimated_work() / double(o.shards);
+  if (work > o.max_work) {
+    std::ostringstream os;
+    os << "sweep: the shard's " << (g.size() + size_t(o.shards) - 1 - size_t(o.shard)) / size_t(o.shards) << " cells are estimated at " << format_double(work)
+       << " stage evaluations (samples x (N + 1) per cell), above --max-work " << format_double(o.max_work)
+       << " (about " << format_double(o.max_work * 1e-7 / 3600) << " h on one core): raise --max-work or shard the grid";
+    throw InvalidValueError(os.str());
+  }
   const auto t0 = std::chrono::steady_clock::now();
   fs::create_directories(dir / "cells");
-  // The grid's identity: a folder of another grid is refused, not mixed.
+  // The grid's identity: a folder of another grid (or of an edited scenario) is refused, not mixed.
   const fs::path id = dir / "grid.id";
-  const std::string want = g.text_hash + " " + std::to_string(g.size()) + "\n";  // the grid's hash and cell count
+  const std::string want = g.identity + " " + std::to_string(g.size()) + "\n";  // the identity and cell count
   if (fs::exists(id)) {
     const std::string have = read_all(id);
     if (have != want) {
-      throw InvalidValueError("sweep: " + dir.string() + " holds cells of another grid (grid.id " + have.substr(0, have.size() - 1) +
-                              ", this grid " + g.text_hash + ")");
+      throw InvalidValueError("sweep: " + dir.string() + " holds cells of another grid or scenario (grid.id " +
+                              have.substr(0, std::min<size_t>(64, have.find('\n'))) + ", this grid " + g.identity + ")");
     }
   } else {
     write_file_atomic(id, want);
@@ -261,17 +416,32 @@ SweepRun run_sweep(const SweepGrid& g, const fs::path& dir, const SweepOptions& 
   std::vector<size_t> todo, mine;
   for (size_t i = size_t(o.shard); i < run.cells_total; i += size_t(o.shards)) {
     mine.push_back(i);
-    if (fs::exists(cell_file(dir, i))) ++run.cells_skipped;
-    else todo.push_back(i);
+    const fs::path f = cell_file(dir, i);
+    if (!fs::exists(f)) {
+      todo.push_back(i);
+      continue;
+    }
+    std::string why;
+    std::string content;
+    try {
+      content = read_all(f);
+    } catch (const InputFileError& e) {
+      why = e.what();
+    }
+    if (why.empty() && !checked_row(content, g.identity, i, cell_key(g, i), &why).empty()) {
+      ++run.cells_skipped;
+    } else {
+      run.redone.push_back(f.string() + ": " + why);
+      todo.push_back(i);
+    }
   }
   run.cells_in_shard = mine.size();
-  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-  const int threads = o.threads > 0 ? o.threads : int(hw);
-  const std::string error = report_detail::parallel_for(
-      todo.size(), threads,
+  run.threads = report_detail::worker_threads(o.threads, todo.size());
+  const std::exception_ptr error = report_detail::parallel_for(
+      todo.size(), run.threads,
       [&](size_t t) {
         const std::string row = run_cell(g, todo[t]);
-        write_file_atomic(cell_file(dir, todo[t]), row);  // a cell is there whole or not at all
+        write_file_atomic(cell_file(dir, todo[t]), cell_content(g.identity, todo[t], row));  // whole or not at all
       },
       [&](size_t d) {
         if (!o.progress) return;
@@ -281,10 +451,15 @@ SweepRun run_sweep(const SweepGrid& g, const fs::path& dir, const SweepOptions& 
         if (d == todo.size()) std::fprintf(stderr, "\n");
         std::fflush(stderr);
       });
-  if (!error.empty()) throw InvalidValueError("sweep: " + error);
+  if (error) std::rethrow_exception(error);
   run.cells_run = todo.size();
   std::string table = std::string(kHeader) + "\n";
-  for (size_t i : mine) table += read_all(cell_file(dir, i));
+  for (size_t i : mine) {
+    std::string why;
+    const std::string row = checked_row(read_all(cell_file(dir, i)), g.identity, i, cell_key(g, i), &why);
+    if (row.empty()) throw InvalidValueError("sweep: " + cell_file(dir, i).string() + ": " + why + " (changed during the run)");
+    table += row;
+  }
   const std::string name = o.shards == 1 ? "sweep.csv"
                                          : "sweep_shard_" + std::to_string(o.shard) + "_of_" + std::to_string(o.shards) + ".csv";
   write_file_atomic(dir / name, table);
@@ -295,25 +470,52 @@ SweepRun run_sweep(const SweepGrid& g, const fs::path& dir, const SweepOptions& 
 void merge_sweeps(const std::vector<fs::path>& dirs, const fs::path& out) {
   if (dirs.empty()) throw InvalidValueError("merge: no folders");
   std::string id;
-  std::map<size_t, std::string> rows;
+  std::map<size_t, std::pair<std::string, fs::path>> rows;  // index -> (row, folder)
+  std::set<fs::path> seen;
   for (const fs::path& d : dirs) {
+    std::error_code ec;
+    const fs::path canon = fs::weakly_canonical(d, ec);
+    if (!seen.insert(ec ? d : canon).second) throw InvalidValueError("merge: " + d.string() + " is named twice");
     if (!fs::exists(d / "grid.id")) throw InvalidValueError("merge: " + d.string() + " is not a sweep folder (no grid.id)");
     const std::string this_id = read_all(d / "grid.id");
+    const size_t space = this_id.find(' ');
+    if (space == std::string::npos || this_id.empty() || this_id.back() != '\n' ||
+        !std::all_of(this_id.begin() + std::ptrdiff_t(space) + 1, this_id.end() - 1, [](char ch) { return std::isdigit(static_cast<unsigned char>(ch)); }) ||
+        space + 2 > this_id.size() - 1) {
+      throw InvalidValueError("merge: " + (d / "grid.id").string() + " is not 'IDENTITY CELLS'");
+    }
     if (id.empty()) id = this_id;
-    if (this_id != id) throw InvalidValueError("merge: " + d.string() + " holds another grid's cells");
+    if (this_id != id) throw InvalidValueError("merge: " + d.string() + " holds another grid's cells (or an edited scenario's)");
+    const std::string identity = id.substr(0, space);
+    const size_t count = std::stoul(id.substr(space + 1));
+    if (!fs::is_directory(d / "cells")) throw InvalidValueError("merge: " + d.string() + " has no cells folder");
     for (const auto& e : fs::directory_iterator(d / "cells")) {
       const std::string fname = e.path().filename().string();
       if (fname.rfind("cell_", 0) != 0 || e.path().extension() != ".csv") continue;
-      const size_t index = std::stoul(fname.substr(5));
-      if (index >= std::stoul(id.substr(id.find(' ') + 1))) throw InvalidValueError("merge: " + e.path().string() + " is outside the grid");
-      const std::string row = read_all(e.path());
-      auto [it, inserted] = rows.emplace(index, row);
-      if (!inserted && it->second != row) {
-        throw InvalidValueError("merge: cell " + std::to_string(index) + " differs between folders");
+      const std::string digits = fname.substr(5, fname.size() - 9);
+      if (digits.empty() || digits.size() > 18 || !std::all_of(digits.begin(), digits.end(), [](char ch) { return std::isdigit(static_cast<unsigned char>(ch)); }) ||
+          (digits.size() > 1 && digits[0] == '0')) {
+        throw InvalidValueError("merge: " + e.path().string() + " is not named cell_INDEX.csv");
+      }
+      const size_t index = std::stoul(digits);
+      if (index >= count) throw InvalidValueError("merge: " + e.path().string() + " is outside the grid of " + std::to_string(count) + " cells");
+      std::string why;
+      std::string content;
+      try {
+        content = read_all(e.path());
+      } catch (const InputFileError& err) {
+        why = err.what();
+      }
+      const std::string row = why.empty() ? checked_row(content, identity, index, "", &why) : "";
+      if (row.empty()) throw InvalidValueError("merge: " + e.path().string() + ": " + why + " (resume that sweep to redo it)");
+      auto [it, inserted] = rows.emplace(index, std::make_pair(row, d));
+      if (!inserted) {
+        throw InvalidValueError("merge: cell " + std::to_string(index) + " is in both " + it->second.second.string() + " and " +
+                                d.string() + " (shards overlap: every cell must come exactly once)");
       }
     }
   }
-  // Complete: every index 0..C-1 of the grid's C cells (grid.id: "HASH C").
+  // Complete: every index 0..C-1 of the grid's C cells (grid.id: "IDENTITY C").
   const size_t count = std::stoul(id.substr(id.find(' ') + 1));
   std::string missing;
   int nmiss = 0;
@@ -325,7 +527,7 @@ void merge_sweeps(const std::vector<fs::path>& dirs, const fs::path& out) {
   }
   if (nmiss) throw InvalidValueError("merge: " + std::to_string(nmiss) + " cells missing (" + missing + (nmiss > 10 ? ", ..." : "") + ")");
   std::string table = std::string(kHeader) + "\n";
-  for (const auto& [i, row] : rows) table += row;
+  for (const auto& [i, row] : rows) table += row.first;
   fs::create_directories(out);
   write_file_atomic(out / "sweep.csv", table);
 }

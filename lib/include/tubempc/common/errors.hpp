@@ -43,6 +43,13 @@ class DegenerateSetError : public Error {
   using Error::Error;
 };
 
+// A problem that double precision cannot solve reliably (its condition number is stated),
+// refused before the work.
+class IllConditionedError : public Error {
+ public:
+  using Error::Error;
+};
+
 // An iterative computation stopped without meeting its tolerance.
 class ConvergenceError : public Error {
  public:

@@ -9,10 +9,29 @@
 // the first pass's solution) with the robust loss (Cauchy at 2.385 or Huber at 1.345 scales, the
 // 95 %-efficiency constants). The interval comes from ceres::Covariance on the normalised
 // problem (normal approximation). This header is Ceres-free.
+//
+// The push bound: a ZMP offset b and a constant push w on xdot_c are one and the same in the
+// LIP, xddot = omega^2 (x - (z - b)) = omega^2 (x - z) + omega^2 b, so one log cannot tell them
+// apart; every push estimate therefore includes omega^2 b (the fragment's bound covers a steady
+// push and a sensor bias alike). The push over a window of L intervals is estimated from the
+// window's start state (velocity logged) or with the start velocity fitted too (position only,
+// L >= 2). A window averages the push over its length, so a push that changes faster than the
+// window is seen smaller, while measurement noise enters in proportion to 1 / L (velocity) or
+// 1 / L^2 (position). The fragment's default is therefore the safe one, the shortest window
+// (1 interval with velocity, 2 without), which covers any push the log can show, noise
+// included; a longer push_window trades that for a tighter bound valid for pushes steady over
+// the window (BriefReport lists the bound at every length). Without velocity, a push that flips
+// sign every sample is invisible at every length (a finding of the coverage test).
+//
+// A fit is REFUSED, and no fragment should be written, when omega sits on its search bound, the
+// CoM height or its interval leaves [min_com_height, max_com_height], the interval is wider than
+// +-max_omega_relative_error, or the one-step residuals are one systematic misfit (lag-1
+// correlation above max_residual_correlation: swapped columns, wrong units).
 #pragma once
 
 #include <Eigen/Core>
 #include <string>
+#include <vector>
 
 #include "tubempc/fit/gait_log.hpp"
 
@@ -28,11 +47,15 @@ struct LipFitOptions {
   bool fit_offsets = true;           // a ZMP offset per axis
   double residual_quantile = 0.99;   // the high quantile reported beside the maximum
   int max_iterations = 100;
+  int push_window = 0;               // intervals per push estimate in the fragment; 0: the shortest (1 or 2)
+  double min_com_height = 0.1, max_com_height = 5.0;  // m, the physical range of a result
+  double max_omega_relative_error = 0.5;
+  double max_residual_correlation = 0.9;
   bool IsValid(std::string* why) const;
 };
 
 struct LipFitResult {
-  enum class Status { kNotRun, kConverged, kNoConvergence, kFailed };
+  enum class Status { kNotRun, kConverged, kNoConvergence, kFailed, kRefused };
   Status status = Status::kNotRun;
   std::string method;
   double omega = 0.0, omega_sigma = 0.0, omega_lower = 0.0, omega_upper = 0.0;
@@ -44,7 +67,16 @@ struct LipFitResult {
   // and the equivalent continuous disturbance on xdot_c (D = [0; 1; 0], DESIGN §5) that would
   // explain them: residual / the matching entry of D_d = int_0^dt e^{A tau} dtau D.
   Eigen::Vector2d residual_max = Eigen::Vector2d::Zero(), residual_quantile = Eigen::Vector2d::Zero();
+  // The bound in the fragment: windows of push_window intervals, offsets included.
   Eigen::Vector2d w_max = Eigen::Vector2d::Zero(), w_quantile = Eigen::Vector2d::Zero();
+  int push_window = 0;
+  Eigen::Vector2d offset_push = Eigen::Vector2d::Zero();  // omega^2 b per axis
+  struct PushEstimate {
+    int intervals = 0, windows = 0;
+    Eigen::Vector2d max = Eigen::Vector2d::Zero(), quantile = Eigen::Vector2d::Zero();
+  };
+  std::vector<PushEstimate> push_estimates;  // by window length (1 or 2, 4, 8, ..., window - 1)
+  double residual_lag1 = 0.0;
   double residual_scale = 0.0;  // the robust scale of the first pass (the normalisation)
   int residuals = 0, iterations = 0, gaps = 0;
   double seconds = 0.0;

@@ -37,6 +37,10 @@ struct SampledPlan {
 };
 // Throws InvalidValueError for dt <= 0 or horizon < 1; validates the plan.
 SampledPlan sample_plan(const PlanePlan& plan, double dt, int horizon);
+// Refused before any allocation: a plan sampled into more than kMaxPlanSamples samples
+// (ResourceLimitError naming sampling.delta).
+inline constexpr long kMaxPlanSamples = 2000000;
+void check_plan_samples(const PlanePlan& plan, double dt, int horizon);
 
 struct LqrTubeOptions {
   int horizon = 100;
@@ -44,6 +48,13 @@ struct LqrTubeOptions {
   double state_weight = 1.0;   // LQR Q = state_weight I_3
   double input_weight = 0.01;  // LQR R
   bool restriction = true;     // false: the nominal MPC (bounds not tightened)
+  // The ZMP rows' 1-norm condition number above which the axis is refused (IllConditionedError):
+  // the rows' gradients in c form the lower-triangular Toeplitz matrix T of g_k = C Phi^k B, and
+  // the CoM's unstable mode e^{omega delta} is a zero of that output, so cond(T) grows like
+  // e^{omega delta N} (omega = 3.5, delta = 0.01: 1.7e2 at N = 100, 2e5 at 300, 4e7 at 450,
+  // 7e9 at 600). The QP's Gram matrix has cond(T)^2: above about 1e6 the dual active set no
+  // longer passes its KKT check on hard states and at N = 600 it ran 12 000 iterations per step.
+  double max_row_condition = 1e6;
   bool IsValid(std::string* why) const;
 };
 
@@ -116,6 +127,7 @@ class LqrTubeAxis : public GaitAxisController {
 
  private:
   void fill_bounds(int k);
+  void check_row_condition() const;  // IllConditionedError above options_.max_row_condition
   int axis_ = 0, N_ = 0, padded_ = 0;
   double omega_ = 0.0;
   LqrTubeOptions options_;

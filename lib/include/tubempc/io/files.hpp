@@ -67,6 +67,17 @@ class OutputDirectory {
   bool committed_ = false;
 };
 
+// True when `inner` is `outer` or lies inside it (both absolute and normal).
+bool path_is_within(const std::filesystem::path& inner, const std::filesystem::path& outer);
+// Two output targets of one command must be apart (run -o D --dump-qp D): InvalidValueError
+// naming the second option otherwise.
+void check_distinct_outputs(const std::filesystem::path& a, const std::string& what_a, const std::filesystem::path& b,
+                            const std::string& what_b);
+// An output file checked before any work (fit -o, simulate-log -o): not a folder, not one of the
+// input files, in a writable folder. InvalidValueError naming `what`.
+void check_output_file(const std::filesystem::path& path, const std::string& what,
+                       const std::vector<std::filesystem::path>& inputs);
+
 // Doubles printed so that they read back exactly (%.17g); inf/nan as "inf", "-inf", "nan".
 std::string format_double(double v);
 

@@ -25,6 +25,7 @@ struct GaitScenario {
   PlanePlan plan;
   std::string plan_source;         // "file PATH", "standard NAME" or "generator ..."
   double com_height = 0.0;         // the model's h (default: the plan's)
+  bool com_height_from_plan = true;  // false: model.com_height was stated
   double gravity = 9.81;
   double delta = 0.01;
   int horizon = 100;
@@ -44,6 +45,10 @@ struct GaitScenario {
 // `base_dir` resolves a relative plan.file. Throws ScenarioError naming the key.
 GaitScenario parse_gait_scenario(const std::string& yaml_text, const std::filesystem::path& base_dir = ".");
 GaitScenario load_gait_scenario(const std::filesystem::path& path, std::uintmax_t max_input_bytes = kDefaultMaxInputBytes);
+// The scenario with another plan (sweep grids, compare --plans): one rule for every command —
+// the model's CoM height is the scenario's model.com_height when it states one, else the new
+// plan's own; the caller reports a plan whose stated height is not the one used.
+GaitScenario scenario_on_plan(const GaitScenario& base, const PlanePlan& plan, const std::string& source);
 // True when the file's top level has `kind: gait` (the other scenarios are LTI ones).
 bool is_gait_scenario_text(const std::string& yaml_text);
 

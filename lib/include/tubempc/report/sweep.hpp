@@ -4,6 +4,17 @@
 // as DIR/cells/cell_INDEX.csv and skipped when the sweep is run again), and `tubempc merge`
 // joining shard folders into the table an unsharded run writes. The table holds deterministic
 // results only (no timings), so that merged and unsharded tables are byte-identical.
+//
+// A cell file is "# tubempc sweep cell INDEX grid IDENTITY" and the cell's row. The identity
+// hashes the grid's text, the parsed base scenario (with its plan and every included file's
+// values), every plan of the grid and the program's version, so that an edited scenario is a new
+// grid. On resume a cell file that is not this grid's cell INDEX (another identity or index, a
+// row whose grid coordinates or shape are wrong, garbage) is redone and named; merge refuses it
+// by name, and refuses a cell that two folders both hold.
+//
+// The model's CoM height in a cell (one rule for sweep and compare, scenario_on_plan): the base
+// scenario's model.com_height when it states one, else the plan's own; a plan whose height
+// differs from the one used is listed in SweepGrid::notes.
 #pragma once
 
 #include <filesystem>
@@ -24,8 +35,13 @@ struct SweepGrid {
   std::vector<PlanePlan> plans;
   std::vector<std::string> direction{"eq19"};   // eq17 | eq18 | eq19
   std::vector<std::string> generator{"random"};  // constant+ | constant- | alternating | random | adversarial
-  std::string text_hash;                   // of the grid file: shards of different grids are not merged
+  std::string identity;                    // see above: shards of different grids are not merged
+  std::vector<std::string> notes;          // plans whose own CoM height is not the one used
   std::size_t size() const;
+  // The work of the whole grid: the sum over cells of samples x (N + 1) (the closed loop's cost
+  // grows with both; about 1e-7 s per unit on one core here (LQR tube 0.9e-7, IS-MPC 1.7e-7,
+  // measured on small grids of straight_10; hard cells with many infeasible QPs cost more)).
+  double estimated_work() const;
 };
 
 // Throws ScenarioError naming the key. `base_dir` resolves the scenario and plan files.
@@ -36,16 +52,24 @@ struct SweepOptions {
   int shard = 0, shards = 1;
   int threads = 0;        // 0: the machine's cores
   bool progress = false;  // a progress line on standard error
+  double max_work = 3.6e10; // refuse a shard whose estimated_work() / shards exceeds this (about 1 h)
 };
 
 struct SweepRun {
   std::size_t cells_total = 0, cells_in_shard = 0, cells_run = 0, cells_skipped = 0;
+  int threads = 1;
+  std::vector<std::string> redone;  // "FILE: why" for each cell file that was invalid and redone
   double seconds = 0.0;
 };
 
 // Runs the shard's cells not yet in dir/cells, then writes dir/sweep_shard_I_of_N.csv (or
 // dir/sweep.csv for one shard) from the cell files. dir is created if needed.
 SweepRun run_sweep(const SweepGrid& grid, const std::filesystem::path& dir, const SweepOptions& options);
+
+// The row of a cell file when it is cell `index` of the grid `identity` (header, index, 17
+// fields, numbers where numbers belong), else "" with *why saying what is wrong (also the fuzz
+// target's entry point).
+std::string check_sweep_cell(const std::string& content, const std::string& identity, std::size_t index, std::string* why);
 
 // Joins the cell files of the folders (every cell exactly once, the same grid) into out/sweep.csv.
 // Throws InvalidValueError naming missing or duplicated cells, or a different grid.

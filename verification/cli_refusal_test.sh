@@ -1,0 +1,178 @@
+#!/usr/bin/env bash
+# Right or refused (issue 23): the sweep's cell files, identity and merge; the fit on pushes and
+# on nonsense; output targets; readers' limits. Every check runs the program as a user would.
+set -u
+bin=$(realpath "$1"); src=$(realpath "$2"); work=$3
+rm -rf "$work"; mkdir -p "$work"
+fail=0
+check() { if ! eval "$2"; then echo "FAILED: $1"; fail=1; else echo "ok: $1"; fi; }
+one_line_error() {  # args: description, expected exit code, expected text, command...
+  local what=$1 code=$2 key=$3; shift 3
+  "$@" > "$work/out.txt" 2> "$work/err.txt"; local rc=$?
+  check "$what: exit $code" "[ $rc -eq $code ]"
+  check "$what: one line 'tubempc: error:' naming $key" "[ \$(wc -l < $work/err.txt) -eq 1 ] && grep -q '^tubempc: error: ' $work/err.txt && grep -qF -- '$key' $work/err.txt"
+}
+cores=$(nproc)
+
+# --- Sweep: a small grid (4 cells) on its own scenario copy, so that the scenario can be edited.
+mkdir -p "$work/exp"
+cp "$src/datasets/scenarios/section3_lqr_tube.yaml" "$work/exp/base.yaml"
+cat > "$work/exp/grid.yaml" <<GRID
+kind: sweep
+scenario: base.yaml
+grid:
+  plan: [straight_10]
+  formulation: [nominal-mpc, lqr-tube]
+  direction: [eq19]
+  generator: [constant+]
+  wbar: [0.1, 0.5]
+GRID
+g="$work/exp/grid.yaml"
+"$bin" sweep "$g" -o "$work/all" > "$work/all.txt"; rc=$?
+check "sweep of the small grid exits 0" "[ $rc -eq 0 ] && [ \$(wc -l < $work/all/sweep.csv) -eq 5 ]"
+check "a plan's own CoM height that the scenario overrides is reported" "grep -q 'note: plan straight_10 states com_height 0.78' $work/all.txt"
+# One cell equals a direct run of the same scenario (the scenario's model.com_height = 0.8 in both).
+sed -e 's/upper: 0.12, generator: constant, vertex: 1/upper: 0.5, generator: constant, vertex: 1/' -e 's/lower: -0.12/lower: -0.5/' \
+  -e 's/^restriction: true/restriction: false/' "$work/exp/base.yaml" > "$work/exp/cell1.yaml"
+"$bin" run "$work/exp/cell1.yaml" -o "$work/cell1" > /dev/null
+fallen=$(sed -n 's/.*"fallen_at": \(-\?[0-9]*\).*/\1/p' "$work/cell1/summary.json")
+check "sweep cell 1 (nominal MPC, wbar 0.5) falls where 'run' falls (sample $fallen)" "[ -n '$fallen' ] && grep -q '^1,straight_10,nominal-mpc,.*,$fallen\$' $work/all/sweep.csv"
+
+# Corrupt cell files: each is redone on resume (named), and refused by merge (named).
+cp -r "$work/all" "$work/bad"
+printf 'garbage\n' > "$work/bad/cells/cell_0.csv"
+: > "$work/bad/cells/cell_1.csv"
+cp "$work/all/cells/cell_3.csv" "$work/bad/cells/cell_2.csv"          # another index's row
+cat "$work/all/cells/cell_3.csv" "$work/all/cells/cell_3.csv" > "$work/bad/cells/cell_3.csv"  # two rows
+one_line_error "merge refuses a garbage cell file" 2 "cell_" "$bin" merge "$work/bad" -o "$work/bad_m"
+check "merge of corrupt cells writes nothing" "[ ! -e $work/bad_m/sweep.csv ]"
+"$bin" sweep "$g" -o "$work/bad" > "$work/bad.txt"; rc=$?
+check "resume redoes the four corrupt cells, naming each" "[ $rc -eq 0 ] && [ \$(grep -c 'redone' $work/bad.txt) -eq 4 ] && grep -q '4 run, 0 already done' $work/bad.txt"
+check "the resumed table equals the clean one" "cmp -s $work/all/sweep.csv $work/bad/sweep.csv"
+# A cell file of a shard that another shard also holds: merge refuses (exactly once).
+"$bin" sweep "$g" -o "$work/s0" --shard 0/2 > /dev/null; "$bin" sweep "$g" -o "$work/s1" --shard 1/2 > /dev/null
+"$bin" merge "$work/s0" "$work/s1" -o "$work/m" > /dev/null
+check "two shards merge into the unsharded table" "cmp -s $work/all/sweep.csv $work/m/sweep.csv"
+one_line_error "merge refuses the same shard twice" 2 "named twice" "$bin" merge "$work/s0" "$work/s0" "$work/s1" -o "$work/m2"
+one_line_error "merge refuses overlapping shards" 2 "exactly once" "$bin" merge "$work/s0" "$work/s1" "$work/all" -o "$work/m3"
+# Editing the base scenario between runs makes it another experiment.
+sed -i 's/psi: 10}/psi: 20}/' "$work/exp/base.yaml"
+one_line_error "resume after editing the scenario is refused" 2 "another grid or scenario" "$bin" sweep "$g" -o "$work/s0" --shard 0/2
+"$bin" sweep "$g" -o "$work/s1e" --shard 1/2 > /dev/null
+one_line_error "merge of shards of two scenario versions is refused" 2 "another grid" "$bin" merge "$work/s0" "$work/s1e" -o "$work/m4"
+sed -i 's/psi: 20}/psi: 10}/' "$work/exp/base.yaml"
+one_line_error "--threads above the cores" 2 "--threads" "$bin" sweep "$g" -o "$work/t" --threads $((cores + 1))
+check "the refused --threads wrote nothing" "[ ! -e $work/t ]"
+# A huge grid is refused before any work by its estimate.
+cat > "$work/exp/huge.yaml" <<GRID
+kind: sweep
+scenario: base.yaml
+grid:
+  formulation: [nominal-mpc, lqr-tube, nominal-is-mpc, restricted-is-mpc]
+  direction: [eq17, eq18, eq19]
+  generator: [constant+, constant-, alternating, random, adversarial]
+  wbar: [$(seq -s, 0.001 0.001 1.0 | sed 's/,$//')]
+  horizon: [100, 200, 300, 400, 500]
+GRID
+start=$(date +%s)
+one_line_error "a 300 000-cell grid is refused by its work estimate" 2 "--max-work" "$bin" sweep "$work/exp/huge.yaml" -o "$work/huge"
+check "the huge grid is refused within 10 s and writes nothing" "[ \$(( \$(date +%s) - start )) -le 10 ] && [ ! -e $work/huge ]"
+sed 's/^  horizon: .*/  delta: [1e-9]/' "$work/exp/huge.yaml" > "$work/exp/tiny_delta.yaml"
+one_line_error "a sweep with delta 1e-9 names grid.delta" 2 "grid.delta" "$bin" sweep "$work/exp/tiny_delta.yaml" -o "$work/td"
+# A full disk during a sweep is an output error: exit 1.
+cat > "$work/exp/grid12.yaml" <<GRID
+kind: sweep
+scenario: base.yaml
+grid:
+  formulation: [nominal-mpc, lqr-tube, nominal-is-mpc, restricted-is-mpc]
+  wbar: [0.1, 0.2, 0.3]
+GRID
+( ulimit -f 1; "$bin" sweep "$work/exp/grid12.yaml" -o "$work/full" > /dev/null 2> "$work/err.txt" ); rc=$?  # sweep.csv > 1 KiB
+check "a failing write during a sweep exits 1 with one line" "[ $rc -eq 1 ] && [ \$(wc -l < $work/err.txt) -eq 1 ]"
+
+# A worker killed mid-run: the resumed sweep equals an unsharded one byte for byte.
+"$bin" sweep "$work/exp/grid12.yaml" -o "$work/g12" --threads 1 > /dev/null
+"$bin" sweep "$work/exp/grid12.yaml" -o "$work/g12k" --threads 1 > /dev/null 2>&1 &
+pid=$!
+for _ in $(seq 1 200); do [ "$(ls "$work/g12k/cells" 2> /dev/null | wc -l)" -ge 3 ] && break; sleep 0.02; done
+kill -9 $pid 2> /dev/null; wait $pid 2> /dev/null
+done_before=$(ls "$work/g12k/cells" 2> /dev/null | grep -c '^cell_')
+"$bin" sweep "$work/exp/grid12.yaml" -o "$work/g12k" > "$work/g12k.txt"
+check "a sweep killed after $done_before of 12 cells resumes to the unsharded table" "cmp -s $work/g12/sweep.csv $work/g12k/sweep.csv"
+
+# --- Gait scenarios: delta too small, --steps ignored.
+for d in 1e-9 1e-7; do
+  sed "s/delta: 0.01/delta: $d/" "$src/datasets/scenarios/section3_lqr_tube.yaml" > "$work/d.yaml"
+  one_line_error "gait delta $d names sampling.delta" 2 "sampling.delta" "$bin" run "$work/d.yaml" -o "$work/d"
+done
+one_line_error "run --steps on a gait scenario is refused" 2 "--steps" "$bin" run "$src/datasets/scenarios/section3_lqr_tube.yaml" -o "$work/st" --steps 10
+
+# --- Output targets: never the working directory, its parent or a root; -o and --dump-qp apart.
+mkdir -p "$work/cwd/inner"; echo keep > "$work/cwd/inner/mine.txt"
+for t in . .. / "$work/cwd"; do
+  ( cd "$work/cwd/inner" && "$bin" standard-plans -o "$t" > /dev/null 2> "$work/err.txt" ); rc=$?
+  check "-o '$t' (holds the working directory) is refused with exit 2" "[ $rc -eq 2 ] && grep -q 'working directory\|filesystem root' $work/err.txt"
+done
+check "the working directory is untouched" "[ -f $work/cwd/inner/mine.txt ] && [ \$(ls -A $work/cwd/inner | wc -l) -eq 1 ]"
+mkdir -p "$work/loop"; ln -s loop_a "$work/loop/loop_b"; ln -s loop_b "$work/loop/loop_a"
+"$bin" standard-plans -o "$work/loop" > /dev/null 2> "$work/err.txt"; rc=$?
+check "a symlink loop inside the target is kept as it is" "[ $rc -eq 0 ] && [ -L $work/loop/loop_a ] && [ -L $work/loop/loop_b ] && [ -s $work/loop/straight_10.yaml ]"
+one_line_error "run -o D --dump-qp D" 2 "--dump-qp" "$bin" run "$src/datasets/scenarios/section3_lqr_tube.yaml" -o "$work/dd" --dump-qp "$work/dd"
+check "run -o D --dump-qp D wrote nothing" "[ ! -e $work/dd ]"
+
+# --- Fit: a steady push is not lost in the ZMP offset; nonsense is refused; -o checked first.
+cat > "$work/push.yaml" <<SC
+kind: gait
+model: {com_height: 0.8}
+plan: {standard: straight_10}
+disturbance:
+  D: [0, 1, 0]
+  time: continuous
+  x: {lower: -0.3, upper: 0.3, generator: constant, vertex: 1}
+  y: {lower: -0.3, upper: 0.3, generator: constant, vertex: 1}
+SC
+"$bin" simulate-log "$work/push.yaml" -o "$work/push.csv" --noise 0 --velocity-noise 0 > /dev/null
+"$bin" fit "$work/push.csv" -o "$work/push_bounds.yaml" > "$work/fit.txt"; rc=$?
+wx=$(sed -n 's/^  x: {lower: [^,]*, upper: \([^}]*\)}/\1/p' "$work/push_bounds.yaml")
+check "fit of a constant 0.3 m/s^2 push: the fragment's bound covers it (upper $wx)" "[ $rc -eq 0 ] && awk -v w='$wx' 'BEGIN { exit !(w >= 0.3 - 1e-6 && w <= 0.31) }'"
+awk -F, '/^#/ || /^t,/ { print; next } { $1 = $1 * 1000; print }' OFS=, "$work/push.csv" > "$work/ms.csv"
+one_line_error "fit of a log in milliseconds is refused" 2 "refused" "$bin" fit "$work/ms.csv" -o "$work/ms_bounds.yaml"
+check "the refused fit wrote no fragment" "[ ! -e $work/ms_bounds.yaml ]"
+sed '0,/^t,/s/com_vx,com_vy/com_vy,com_vx/' "$work/push.csv" > "$work/swapped.csv"
+"$bin" simulate-log "$work/push.yaml" -o "$work/noisy.csv" > /dev/null
+sed '0,/^t,/s/com_vx,com_vy/com_vy,com_vx/' "$work/noisy.csv" > "$work/swapped.csv"
+one_line_error "fit with the velocity columns swapped is refused" 2 "refused" "$bin" fit "$work/swapped.csv" -o "$work/sw_bounds.yaml"
+"$bin" simulate-log "$work/push.yaml" -o "$work/nov.csv" --no-velocity > /dev/null
+one_line_error "fit with --window 3 on a position-only log is refused" 2 "refused" "$bin" fit "$work/nov.csv" -o "$work/w3.yaml" --window 3
+one_line_error "fit -o the input log" 2 "input file" "$bin" fit "$work/push.csv" -o "$work/push.csv"
+check "the log was not overwritten" "head -1 $work/push.csv | grep -q '^# tubempc simulate-log'"
+mkdir -p "$work/adir"
+start=$(date +%s)
+one_line_error "fit -o a folder, checked before the fit" 2 "-o" "$bin" fit "$work/push.csv" -o "$work/adir"
+one_line_error "simulate-log -o a folder, checked before the run" 2 "-o" "$bin" simulate-log "$work/push.yaml" -o "$work/adir"
+check "both refusals before any work (within 2 s)" "[ \$(( \$(date +%s) - start )) -le 2 ]"
+"$bin" fit "$work/swapped.csv" -o "$work/x.yaml" > "$work/fit_out.txt" 2> "$work/fit_err.txt"
+check "a refused fit prints no glog lines" "! grep -q '^[IWEF][0-9]\{4\}' $work/fit_err.txt $work/fit_out.txt"
+
+# --- Readers: strict numbers, one mapping per column, no duplicate JSON keys, bounded depth.
+sed '0,/^0,/s/^0,/0x0,/' "$work/push.csv" > "$work/hex.csv"
+one_line_error "a hexadecimal number in a log" 2 "0x0" "$bin" fit "$work/hex.csv" -o "$work/h.yaml"
+sed '0,/^0,/s/^0,/ 0,/' "$work/push.csv" > "$work/space.csv"
+one_line_error "a leading space in a log field" 2 "' 0'" "$bin" fit "$work/space.csv" -o "$work/h.yaml"
+one_line_error "a column mapped to two quantities" 2 "mapped to both" "$bin" fit "$work/push.csv" -o "$work/h.yaml" --columns com_x=com_y
+printf '{"context": {}, "benchmarks": [], "benchmarks": []}' > "$work/dup_bench.json"
+one_line_error "--bench JSON with a duplicate key" 2 "duplicate key" "$bin" compare "$src/datasets/scenarios/section3_lqr_tube.yaml" -o "$work/c" --bench "$work/dup_bench.json"
+python3 -c "print('[' * 70000 + ']' * 70000)" > "$work/deep.json"
+one_line_error "a QP nested 70 000 levels deep" 2 "nested deeper" "$bin" qp-solve "$work/deep.json"
+python3 -c "print('{\"format\": ' + '[' * 30000 + ']' * 30000 + '}')" > "$work/deep2.json"
+"$bin" qp-solve "$work/deep2.json" > /dev/null 2> "$work/err.txt"
+check "error lines stay short (30 000 levels: $(wc -c < $work/err.txt) bytes)" "[ \$(wc -c < $work/err.txt) -le 1100 ]"
+python3 -c "print('kind: gait\nplan: ' + '[' * 70000 + ']' * 70000)" > "$work/deep.yaml"
+one_line_error "a scenario nested 70 000 levels deep" 2 "nested deeper" "$bin" run "$work/deep.yaml" -o "$work/dy"
+mkdir -p "$work/empty_plans" "$work/bad_plans"; echo "name: [" > "$work/bad_plans/bad.yaml"
+one_line_error "compare --plans on an empty folder" 2 "no readable plan" "$bin" compare "$src/datasets/scenarios/section3_lqr_tube.yaml" -o "$work/ce" --plans "$work/empty_plans"
+one_line_error "compare --plans on a folder of bad plans" 2 "no readable plan" "$bin" compare "$src/datasets/scenarios/section3_lqr_tube.yaml" -o "$work/cb" --plans "$work/bad_plans"
+check "the refused compares wrote nothing" "[ ! -e $work/ce ] && [ ! -e $work/cb ]"
+
+[ $fail -eq 0 ] && echo "cli_refusal: all checks passed"
+exit $fail
