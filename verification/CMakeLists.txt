@@ -90,6 +90,10 @@ if(TUBEMPC_BUILD_CLI)
   add_test(NAME cli_refusal COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_refusal_test.sh $<TARGET_FILE:tubempc> ${PROJECT_SOURCE_DIR}
            ${CMAKE_CURRENT_BINARY_DIR}/cli_refusal_work)
   set_tests_properties(cli_refusal PROPERTIES LABELS "ci;reproduction" TIMEOUT 600)
+  # The nightly run of the same checks (a corrupted cell, an edited scenario, a killed worker).
+  add_test(NAME cli_refusal.nightly COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_refusal_test.sh $<TARGET_FILE:tubempc> ${PROJECT_SOURCE_DIR}
+           ${CMAKE_CURRENT_BINARY_DIR}/cli_refusal_nightly_work)
+  set_tests_properties(cli_refusal.nightly PROPERTIES LABELS "nightly" TIMEOUT 600)
 endif()
 
 # The nightly verdict (verify.sh's verdict.json) on fixtures and on a real GoogleTest XML.

@@ -90,6 +90,12 @@ GRID
 ( ulimit -f 1; "$bin" sweep "$work/exp/grid12.yaml" -o "$work/full" > /dev/null 2> "$work/err.txt" ); rc=$?  # sweep.csv > 1 KiB
 check "a failing write during a sweep exits 1 with one line" "[ $rc -eq 1 ] && [ \$(wc -l < $work/err.txt) -eq 1 ]"
 
+# A cell that cannot be written inside the worker pool (its file name taken by a folder): the
+# output error keeps its type across the pool, exit 1 (it was exit 2).
+mkdir -p "$work/unwritable/cells/cell_2.csv"
+"$bin" sweep "$g" -o "$work/unwritable" > /dev/null 2> "$work/err.txt"; rc=$?
+check "a cell write failing in a worker exits 1 with one line" "[ $rc -eq 1 ] && [ \$(wc -l < $work/err.txt) -eq 1 ]"
+
 # A worker killed mid-run: the resumed sweep equals an unsharded one byte for byte.
 "$bin" sweep "$work/exp/grid12.yaml" -o "$work/g12" --threads 1 > /dev/null
 "$bin" sweep "$work/exp/grid12.yaml" -o "$work/g12k" --threads 1 > /dev/null 2>&1 &

@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # The committed reports/paper/ is regenerated and its numbers compared (a drift check of the
 # published report, not a correctness test: those are the independent checks of the other
-# tests). Every CSV is compared field by field, numbers to a relative 1e-9; the columns of
-# solve times (solve_us*, solve_time*) vary from run to run and are skipped.
+# tests). Every CSV is compared field by field: a field that is a finite decimal number on both
+# sides to a relative 1e-9, every other field (nan, inf, text) as a string, the field count
+# exactly; the columns of solve times (solve_us*, solve_time*, by header name) vary from run to
+# run and are skipped. report.md is compared line by line: its text exactly and every number in
+# it to a relative 1e-9 (Markdown table columns whose header names a solve time are skipped).
 # usage: paper_regression.sh TUBEMPC_BINARY SOURCE_DIR
 set -uo pipefail
 bin=$1 src=$2
@@ -18,9 +21,12 @@ for ref in "$src"/reports/paper/*.csv; do
     NR == FNR { a[FNR] = $0; n = FNR; next }
     FNR == 1 { if ($0 != a[1]) { print "FAIL: " name ": header changed"; bad = 1; exit }
                for (i = 1; i <= NF; ++i) skip[i] = ($i ~ /^solve_(us|time)/); next }
-    { split(a[FNR], r, ",")
+    { nr = split(a[FNR], r, ",")
+      if (nr != NF) { print "FAIL: " name " line " FNR ": " nr " fields, now " NF; bad = 1; exit }
       for (i = 1; i <= NF; ++i) {
         if (skip[i] || $i == r[i]) continue
+        num = "^[-+]?([0-9]+[.]?[0-9]*|[.][0-9]+)([eE][-+]?[0-9]+)?$"
+        if ($i !~ num || r[i] !~ num) { print "FAIL: " name " line " FNR " column " i ": " r[i] " -> " $i; bad = 1; exit }
         x = $i + 0; y = r[i] + 0; d = x - y; if (d < 0) d = -d
         s = (y < 0 ? -y : y); if (s < 1) s = 1
         if (d > 1e-9 * s) { print "FAIL: " name " line " FNR " column " i ": " r[i] " -> " $i; bad = 1; exit }
@@ -31,5 +37,41 @@ for ref in "$src"/reports/paper/*.csv; do
   count=$((count + 1))
 done
 [ "$count" -gt 10 ] || { echo "FAIL: only $count CSV files in reports/paper"; status=1; }
-[ $status -eq 0 ] && echo "reports/paper: $count CSV files regenerate with the same numbers"
+# report.md: the text exactly, the numbers to a relative 1e-9; in a Markdown table the cells of
+# a column whose header names a time ([us], [ms], solve) are skipped, by name.
+if ! awk '
+  function same(ca, cb,    ra, rb, sa, sb, i, x, y, d, s) {
+    sa = skeleton(ca, ra); sb = skeleton(cb, rb)
+    if (sa != sb || ra[0] != rb[0]) return 0
+    for (i = 1; i <= ra[0]; ++i) {
+      if (ra[i] == rb[i]) continue
+      x = rb[i] + 0; y = ra[i] + 0; d = x - y; if (d < 0) d = -d; s = (y < 0 ? -y : y); if (s < 1) s = 1
+      if (d > 1e-9 * s) return 0
+    }
+    return 1
+  }
+  function skeleton(line, nums,    n, out) {
+    n = 0; out = ""
+    while (match(line, /[-+]?([0-9]+[.]?[0-9]*|[.][0-9]+)([eE][-+]?[0-9]+)?/)) {
+      out = out substr(line, 1, RSTART - 1) "#"; nums[++n] = substr(line, RSTART, RLENGTH); line = substr(line, RSTART + RLENGTH)
+    }
+    nums[0] = n
+    return out line
+  }
+  NR == FNR { a[FNR] = $0; n = FNR; next }
+  {
+    ref = a[FNR]
+    if ($0 !~ /^[|]/) { inside = 0; if (!same(ref, $0)) { print "FAIL: report.md line " FNR ": \"" ref "\" -> \"" $0 "\""; bad = 1; exit } ; next }
+    nb = split($0, cb, "|"); na = split(ref, ca, "|")
+    if (na != nb) { print "FAIL: report.md line " FNR ": " na " cells, now " nb; bad = 1; exit }
+    if (!inside) { inside = 1; for (j = 1; j <= nb; ++j) timed[j] = (cb[j] ~ /\[us\]|\[ms\]|solve|µs/) }
+    for (j = 1; j <= nb; ++j) {
+      if (timed[j] && ca[j] != cb[j] && cb[j] !~ /[a-zA-Z]/) continue
+      if (!same(ca[j], cb[j])) { print "FAIL: report.md line " FNR " cell " j ": \"" ca[j] "\" -> \"" cb[j] "\""; bad = 1; exit }
+    }
+  }
+  END { if (!bad && FNR != n) { print "FAIL: report.md: " n " lines, now " FNR; bad = 1 } exit bad }' "$src/reports/paper/report.md" "$work/paper/report.md"; then
+  status=1
+fi
+[ $status -eq 0 ] && echo "reports/paper: $count CSV files and report.md regenerate with the same numbers"
 exit $status

@@ -141,6 +141,46 @@ std::vector<double> push_estimates(const GaitLog& log, const std::vector<char>& 
   return out;
 }
 
+// The least-squares slope s of (x_{k+1} - x_k) / dt against (v_k + v_{k+1}) / 2 (both centred):
+// 1 up to O(dt^2) and noise when the velocity columns are the positions' velocity.
+double velocity_slope(const GaitLog& log, const std::vector<char>& gap, int axis) {
+  std::vector<double> d, v;
+  for (Eigen::Index k = 0; k + 1 < log.size(); ++k) {
+    if (gap[size_t(k)]) continue;
+    d.push_back((log.com(k + 1, axis) - log.com(k, axis)) / (log.t(k + 1) - log.t(k)));
+    v.push_back(0.5 * (log.com_velocity(k, axis) + log.com_velocity(k + 1, axis)));
+  }
+  if (d.size() < 2) return 1.0;
+  // Least squares, then twice again without the pairs whose residual exceeds 4 robust scales
+  // (an outlier in one position makes two differences wild).
+  std::vector<char> keep(d.size(), 1);
+  double slope = 0.0;
+  for (int pass = 0; pass < 3; ++pass) {
+    double md = 0, mv = 0, n = 0;
+    for (size_t i = 0; i < d.size(); ++i)
+      if (keep[i]) {
+        md += d[i];
+        mv += v[i];
+        ++n;
+      }
+    if (n < 2) break;
+    md /= n;
+    mv /= n;
+    double sdv = 0, svv = 0;
+    for (size_t i = 0; i < d.size(); ++i)
+      if (keep[i]) {
+        sdv += (d[i] - md) * (v[i] - mv);
+        svv += (v[i] - mv) * (v[i] - mv);
+      }
+    slope = svv > 0 ? sdv / svv : 0.0;
+    std::vector<double> r(d.size());
+    for (size_t i = 0; i < d.size(); ++i) r[i] = d[i] - md - slope * (v[i] - mv);
+    const double scale = robust_scale(r);
+    for (size_t i = 0; i < d.size(); ++i) keep[i] = std::abs(r[i]) <= 4.0 * scale;
+  }
+  return slope;
+}
+
 // The lag-1 correlation of the one-step position residuals (velocity logged) or of the
 // second-difference residuals x_{k+1} - pred(x_k, x_{k-1}) (position only), both axes pooled.
 double lag1_correlation(const GaitLog& log, const std::vector<char>& gap, double omega, const double* b, bool vel) {
@@ -396,7 +436,15 @@ LipFitResult fit_lip(const GaitLog& log, const LipFitOptions& o) {
     LipFitResult::PushEstimate pe;
     pe.intervals = L;
     for (int axis = 0; axis < 2; ++axis) {
-      const std::vector<double> w = push_estimates(log, gap, axis, omega, b[axis], L, vel);
+      // The estimates at omega-hat and at both ends of its interval: the bound holds for every
+      // omega the log allows (an unmodelled push biases omega-hat itself).
+      std::vector<double> w = push_estimates(log, gap, axis, omega, b[axis], L, vel);
+      for (double om : {res.omega_lower, res.omega_upper}) {
+        // Only physical ends (a refused fit's interval may run to 1e5 1/s, where e^{omega dt} overflows).
+        if (!(om >= std::sqrt(o.gravity / o.max_com_height) && om <= std::sqrt(o.gravity / o.min_com_height))) continue;
+        const std::vector<double> e = push_estimates(log, gap, axis, om, b[axis], L, vel);
+        w.insert(w.end(), e.begin(), e.end());
+      }
       pe.windows = int(w.size());
       pe.max(axis) = quantile_abs(w, 1.0);
       pe.quantile(axis) = quantile_abs(w, o.residual_quantile);
@@ -438,9 +486,15 @@ LipFitResult fit_lip(const GaitLog& log, const LipFitOptions& o) {
     why.precision(6);
     const double lag1 = lag1_correlation(log, gap, omega, b, vel);
     res.residual_lag1 = lag1;
+    for (int axis = 0; axis < 2 && vel; ++axis) res.velocity_slope(axis) = velocity_slope(log, gap, axis);
+    const double slope_error = vel ? (res.velocity_slope.array() - 1.0).abs().maxCoeff() : 0.0;
     if (omega <= kOmegaLowerBound * (1 + 1e-3)) {
       why << "omega = " << omega << " 1/s sits on its search bound " << kOmegaLowerBound
           << " (are the times in seconds? the columns mapped right?)";
+    } else if (vel && !(slope_error <= o.max_velocity_slope_error)) {
+      why << "the logged velocity disagrees with the logged positions: (x_{k+1} - x_k) / dt = s (v_k + v_{k+1}) / 2 with s = "
+          << res.velocity_slope(0) << " / " << res.velocity_slope(1) << " (x / y), not 1 +- " << o.max_velocity_slope_error
+          << " (velocity columns in other units, swapped or mislabelled?)";
     } else if (!(h >= o.min_com_height && h <= o.max_com_height)) {
       why << "h_CoM = " << h << " m lies outside the physical range [" << o.min_com_height << ", " << o.max_com_height << "] m";
     } else if (!(res.omega_lower > 0) || !(res.omega_relative_error <= o.max_omega_relative_error) ||

@@ -191,7 +191,7 @@ void LqrTubeAxis::check_row_condition() const {
   // T lower-triangular Toeplitz with g_k = C Phi^k B (C = [0 0 1]); its inverse is Toeplitz too,
   // h_0 = 1 / g_0, h_k = -(sum_{j=1..k} g_j h_{k-j}) / g_0, and cond_1(T) = sum |g| sum |h|.
   const int N = N_;
-  std::vector<double> g(size_t(N)), h(size_t(N));
+  std::vector<double> g(static_cast<size_t>(N)), h(static_cast<size_t>(N));
   Eigen::RowVector3d lam(0, 0, 1);
   for (int k = 0; k < N; ++k) {
     g[size_t(k)] = lam.dot(model_.B().col(0));

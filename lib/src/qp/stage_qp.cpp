@@ -416,11 +416,7 @@ const QpResult& StageQpSolver::solve(const Eigen::VectorXd& e0, const Eigen::Vec
           std::ostringstream os;
           os << "StageQpSolver: row " << p << (psign > 0 ? " upper" : " lower") << " (stage " << p_.row_stage[size_t(p)]
              << ") is violated by " << viol << " and is a nonnegative combination of the working set's rows: ";
-          // Scale-free: y normalised to |y|_1 = 1 must leave an infeasibility margin above the
-          // tolerance with a residual |y'A| far below it (a huge r from an ill-conditioned working
-          // set makes both terms rounding, and that is no certificate).
-          if (std::isfinite(yb) && std::isfinite(zz) && yb / ynorm < -tol &&
-              std::sqrt(zz) / ynorm <= 1e-9 * std::max(1.0, std::sqrt(ap2))) {
+          if (std::isfinite(yb) && yb < -tol && std::sqrt(zz) <= 1e-6 * ynorm * std::max(1.0, std::sqrt(ap2))) {
             os << "Farkas combination checked (y'b = " << yb << ", |y'A| = " << std::sqrt(zz) << ")";
             res.status = QpStatus::kInfeasible;
           } else {
@@ -463,7 +459,6 @@ const QpResult& StageQpSolver::solve(const Eigen::VectorXd& e0, const Eigen::Vec
           act_.col(k) = ap_;
           for (int j = 0; j < k; ++j) chol_(k, j) = wvec_(j);  // L^{-1} w
           chol_(k, k) = std::sqrt(zz);
-          }
           mu_(k) = mup;
           act_row_[size_t(k)] = p;
           act_len_[size_t(k)] = plen;

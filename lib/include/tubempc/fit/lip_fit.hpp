@@ -23,7 +23,9 @@
 // the window (BriefReport lists the bound at every length). Without velocity, a push that flips
 // sign every sample is invisible at every length (a finding of the coverage test).
 //
-// A fit is REFUSED, and no fragment should be written, when omega sits on its search bound, the
+// A fit is REFUSED, and no fragment should be written, when the logged velocity disagrees with
+// the logged positions (the slope s of (x_{k+1} - x_k) / dt against the mean logged velocity is
+// not 1 +- max_velocity_slope_error: velocity in other units, swapped columns), omega sits on its search bound, the
 // CoM height or its interval leaves [min_com_height, max_com_height], the interval is wider than
 // +-max_omega_relative_error, or the one-step residuals are one systematic misfit (lag-1
 // correlation above max_residual_correlation: swapped columns, wrong units).
@@ -51,6 +53,7 @@ struct LipFitOptions {
   double min_com_height = 0.1, max_com_height = 5.0;  // m, the physical range of a result
   double max_omega_relative_error = 0.5;
   double max_residual_correlation = 0.9;
+  double max_velocity_slope_error = 0.1;  // the velocity-consistency check (velocity logged)
   bool IsValid(std::string* why) const;
 };
 
@@ -77,6 +80,7 @@ struct LipFitResult {
   };
   std::vector<PushEstimate> push_estimates;  // by window length (1 or 2, 4, 8, ..., window - 1)
   double residual_lag1 = 0.0;
+  Eigen::Vector2d velocity_slope = Eigen::Vector2d::Ones();  // s of (x_{k+1} - x_k) / dt = s v-bar
   double residual_scale = 0.0;  // the robust scale of the first pass (the normalisation)
   int residuals = 0, iterations = 0, gaps = 0;
   double seconds = 0.0;
