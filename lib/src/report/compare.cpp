@@ -234,7 +234,8 @@ void comparison_figures(const std::vector<ComparisonReport>& reports, ReportBuil
   rb.write("compare_width.csv", table([](const ComparisonRow& w) { return w.mean_width[1]; }));
   const std::string style =
       "set style data histograms\nset style histogram clustered gap 1\nset style fill solid 0.8 border -1\n"
-      "set xtics rotate by -40 scale 0 font ',8'\nset key outside right top\nset xlabel 'plan'\n";
+      "set xtics rotate by -40 scale 0 font ',8'\nset key outside right top\nset xlabel 'plan'\n"
+      "set termoption noenhanced\n";  // plan names keep their underscores
   auto bars = [&](const std::string& file) {
     return "plot '" + file + "' skip 1 using 3:xtic(2) title 'nominal MPC', '' skip 1 using 4 title 'LQR tube', "
            "'' skip 1 using 5 title 'nominal IS-MPC', '' skip 1 using 6 title 'restricted IS-MPC'\n";

@@ -11,6 +11,7 @@ set style fill solid 0.8 border -1
 set xtics rotate by -40 scale 0 font ',8'
 set key outside right top
 set xlabel 'plan'
+set termoption noenhanced
 set ylabel 'min polygon margin [m]'
 plot 'compare_margin.csv' skip 1 using 3:xtic(2) title 'nominal MPC', '' skip 1 using 4 title 'LQR tube', '' skip 1 using 5 title 'nominal IS-MPC', '' skip 1 using 6 title 'restricted IS-MPC'
 
@@ -28,6 +29,7 @@ set style fill solid 0.8 border -1
 set xtics rotate by -40 scale 0 font ',8'
 set key outside right top
 set xlabel 'plan'
+set termoption noenhanced
 set ylabel 'min polygon margin [m]'
 plot 'compare_margin.csv' skip 1 using 3:xtic(2) title 'nominal MPC', '' skip 1 using 4 title 'LQR tube', '' skip 1 using 5 title 'nominal IS-MPC', '' skip 1 using 6 title 'restricted IS-MPC'
 
