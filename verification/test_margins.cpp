@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "gait_plants.hpp"
+#include "tubempc/report/compare.hpp"
 #include "tubempc/report/margins.hpp"
 
 using namespace tubempc;
@@ -69,4 +70,33 @@ TEST(Margins, EveryCellIsComputedAndTheLqrMarginsHoldIndependently) {
   // Output formats carry every cell.
   EXPECT_EQ(t.to_csv().rows.size(), t.cells.size());
   EXPECT_NE(t.to_json().find("\"restricted IS-MPC\""), std::string::npos);
+}
+
+// Issue 18 item 3: the feasible-area column of `compare`. A fully feasible grid must report the
+// sampled region's area, (2 * 0.3 m) (2 * 1.5 m/s) = 1.8 m^2/s; G^2 full cells reported
+// 1.8 (G / (G - 1))^2 (1.891 at G = 41). The area is the trapezoidal rule on the grid points.
+TEST(Compare, AFullyFeasibleGridReportsTheSampledRegionsArea) {
+  GaitScenario s;
+  s.plan = standard_plans()[0];
+  s.com_height = s.plan.com_height;
+  for (auto& a : s.axis) {
+    a.lower = -0.12;
+    a.upper = 0.12;
+  }
+  CompareOptions o;
+  o.feasible_grid = 9;
+  const ComparisonReport r = compare_formulations(s, o);
+  int full = 0;
+  for (const ComparisonRow& row : r.rows) {
+    if (!row.built) continue;
+    EXPECT_GE(row.feasible_area, 0.0);
+    EXPECT_LE(row.feasible_area, 1.8 * (1 + 1e-12)) << to_string(row.formulation);
+    if (row.area_is_grid) {
+      ++full;
+      EXPECT_NEAR(row.feasible_area, 1.8, 1e-12) << to_string(row.formulation);
+    }
+  }
+  // The LQR tube's QP is feasible from every state (u = xdot_z meets every ZMP row): both of its
+  // rows are full grids.
+  EXPECT_GE(full, 2);
 }

@@ -87,17 +87,23 @@ ComparisonReport compare_formulations(const GaitScenario& base, const CompareOpt
       GaitAxisController& ax = *fresh.x;
       const Eigen::Vector3d x0 = ax.reference_states().row(0).transpose();
       const int G = o.feasible_grid;
+      // The area by the trapezoidal rule on the G x G points (edge points carry half a cell,
+      // corners a quarter), so that a fully feasible grid gives the sampled region's area
+      // (2 grid_position) (2 grid_velocity) exactly; G^2 full cells overstated it by (G/(G-1))^2.
       int feasible = 0;
+      double weight = 0.0;
       for (int i = 0; i < G; ++i) {
         for (int j = 0; j < G; ++j) {
           Eigen::Vector3d x = x0;
           x(0) += o.grid_position * (2.0 * i / (G - 1) - 1.0);
           x(1) += o.grid_velocity * (2.0 * j / (G - 1) - 1.0);
-          feasible += ax.step(0, x).status == QpStatus::kOptimal;
+          if (ax.step(0, x).status != QpStatus::kOptimal) continue;
+          ++feasible;
+          weight += (i == 0 || i == G - 1 ? 0.5 : 1.0) * (j == 0 || j == G - 1 ? 0.5 : 1.0);
         }
       }
       const double cell = (2 * o.grid_position / (G - 1)) * (2 * o.grid_velocity / (G - 1));
-      row.feasible_area = feasible * cell;
+      row.feasible_area = weight * cell;
       row.area_is_grid = feasible == G * G;
       if (o.margins) row.margin = margin_cell(s, f, direction_of(s), "constant+", o.margin_options).margin;
     } catch (const DegenerateSetError& e) {

@@ -27,7 +27,7 @@ struct ComparisonRow {
   GaitSummary run;
   double max_com_deviation = 0.0;    // max over samples and axes of |x_c - x_c,ref|
   double mean_width[2] = {0, 0};     // mean restricted ZMP width over samples and horizon steps
-  double feasible_area = 0.0;        // m^2/s: grid cells with a feasible first QP
+  double feasible_area = 0.0;        // m^2/s: the trapezoidal-rule area of the grid points with a feasible first QP
   bool area_is_grid = false;         // every grid point feasible: the area is at least the grid's
   double margin = -1.0;              // the constant-push margin in the scenario's direction (-1: not run)
 };
