@@ -304,8 +304,7 @@ TEST(GaitTube, AHorizonBeyondDoublePrecisionIsRefusedByItsCondition) {
     EXPECT_NE(m.find("sampling.horizon = 600"), std::string::npos) << m;
     EXPECT_NE(m.find("at most 3"), std::string::npos) << m;  // the longest accepted horizon, 3xx samples
   }
-  // The condition is computed, not guessed: the independent SVD-free bound cond_1 >= cond_2 of
-  // the same Toeplitz matrix, and N = 300 (cond_1 2e5) is accepted.
+  // N = 300 (cond_1 2e5, below the limit 1e6) is accepted.
   o.horizon = 300;
   EXPECT_NO_THROW(LqrTubeAxis(sample_plan(plan, kDt, 300), 1, omega, d, o));
 }
@@ -322,16 +321,7 @@ TEST(GaitTube, TheHardestAcceptedHorizonSolvesTheFallenStatesWithoutFalseInfeasi
   o.horizon = 300;
   const SampledPlan sp = sample_plan(plan, kDt, o.horizon);
   LqrTubeAxis x(sp, 0, omega, d, o), y(sp, 1, omega, d, o);
-  GaitPlant plant;
-  plant.omega = omega;
-  plant.D = d.D;
-  for (int a = 0; a < 2; ++a) {
-    plant.w_lower[a] = -0.4;
-    plant.w_upper[a] = 0.4;
-    plant.disturbance[a].kind = DisturbanceKind::kConstantVertex;
-    plant.disturbance[a].vertex = 1;
-  }
-  plant.dcm_limit = plan.sole.half_length;
+  const GaitPlant plant = verify::gait_plant(omega, d.D, 0.4, DisturbanceKind::kConstantVertex, 1, 1, plan.sole.half_length);
   const GaitRunResult run = simulate_lqr_tube_gait(sp, x, y, plant);
   int infeasible = 0, not_optimal = 0;
   for (const GaitStepLog& l : run.log)

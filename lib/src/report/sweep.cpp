@@ -469,7 +469,11 @@ SweepRun run_sweep(const SweepGrid& g, const fs::path& dir, const SweepOptions& 
 
 void merge_sweeps(const std::vector<fs::path>& dirs, const fs::path& out) {
   if (dirs.empty()) throw InvalidValueError("merge: no folders");
-  std::string id;
+  const auto all_digits = [](const std::string& t) {
+    return !t.empty() && std::all_of(t.begin(), t.end(), [](char ch) { return std::isdigit(static_cast<unsigned char>(ch)); });
+  };
+  std::string id, identity;  // grid.id as read, and its IDENTITY part
+  size_t count = 0;          // its CELLS part
   std::map<size_t, std::pair<std::string, fs::path>> rows;  // index -> (row, folder)
   std::set<fs::path> seen;
   for (const fs::path& d : dirs) {
@@ -479,22 +483,22 @@ void merge_sweeps(const std::vector<fs::path>& dirs, const fs::path& out) {
     if (!fs::exists(d / "grid.id")) throw InvalidValueError("merge: " + d.string() + " is not a sweep folder (no grid.id)");
     const std::string this_id = read_all(d / "grid.id");
     const size_t space = this_id.find(' ');
-    if (space == std::string::npos || this_id.empty() || this_id.back() != '\n' ||
-        !std::all_of(this_id.begin() + std::ptrdiff_t(space) + 1, this_id.end() - 1, [](char ch) { return std::isdigit(static_cast<unsigned char>(ch)); }) ||
-        space + 2 > this_id.size() - 1) {
+    if (space == std::string::npos || this_id.back() != '\n' || !all_digits(this_id.substr(space + 1, this_id.size() - space - 2)) ||
+        this_id.size() - space - 2 > 18) {
       throw InvalidValueError("merge: " + (d / "grid.id").string() + " is not 'IDENTITY CELLS'");
     }
-    if (id.empty()) id = this_id;
+    if (id.empty()) {
+      id = this_id;
+      identity = id.substr(0, space);
+      count = std::stoul(id.substr(space + 1));
+    }
     if (this_id != id) throw InvalidValueError("merge: " + d.string() + " holds another grid's cells (or an edited scenario's)");
-    const std::string identity = id.substr(0, space);
-    const size_t count = std::stoul(id.substr(space + 1));
     if (!fs::is_directory(d / "cells")) throw InvalidValueError("merge: " + d.string() + " has no cells folder");
     for (const auto& e : fs::directory_iterator(d / "cells")) {
       const std::string fname = e.path().filename().string();
       if (fname.rfind("cell_", 0) != 0 || e.path().extension() != ".csv") continue;
       const std::string digits = fname.substr(5, fname.size() - 9);
-      if (digits.empty() || digits.size() > 18 || !std::all_of(digits.begin(), digits.end(), [](char ch) { return std::isdigit(static_cast<unsigned char>(ch)); }) ||
-          (digits.size() > 1 && digits[0] == '0')) {
+      if (!all_digits(digits) || digits.size() > 18 || (digits.size() > 1 && digits[0] == '0')) {
         throw InvalidValueError("merge: " + e.path().string() + " is not named cell_INDEX.csv");
       }
       const size_t index = std::stoul(digits);
@@ -516,7 +520,6 @@ void merge_sweeps(const std::vector<fs::path>& dirs, const fs::path& out) {
     }
   }
   // Complete: every index 0..C-1 of the grid's C cells (grid.id: "IDENTITY C").
-  const size_t count = std::stoul(id.substr(id.find(' ') + 1));
   std::string missing;
   int nmiss = 0;
   for (size_t i = 0; i < count; ++i) {
