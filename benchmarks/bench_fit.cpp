@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "tubempc/fit/lip_fit.hpp"
-#include "tubempc/io/gait_scenario.hpp"
+#include "tubempc/experiment/gait_experiment.hpp"
 
 using namespace tubempc;
 

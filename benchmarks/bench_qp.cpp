@@ -231,7 +231,7 @@ GaitWalk make_gait_walk(int N) {
     g.plant.disturbance[a].kind = DisturbanceKind::kRandom;
     g.plant.disturbance[a].seed = 5u + unsigned(a);
   }
-  g.plant.dcm_limit = g.plan.sole.half_length;
+  g.plant.dcm_limit[0] = g.plant.dcm_limit[1] = g.plan.sole.half_length;
   return g;
 }
 
@@ -239,7 +239,7 @@ void BM_GaitTubeQp(benchmark::State& state) {
   const int N = static_cast<int>(state.range(0));
   const bool dense_solver = state.range(1) == 0;
   GaitWalk g = make_gait_walk(N);
-  const GaitRunResult run = simulate_lqr_tube_gait(g.sampled, *g.x, *g.y, g.plant);
+  const GaitRunResult run = simulate_gait(g.sampled, *g.x, *g.y, g.plant);
   DenseQpSolver dense;
   if (dense_solver) dense.setup(g.y->condensed_qp(0, run.log[0].x[1]));
   std::vector<ActiveConstraint> warm;
@@ -276,7 +276,7 @@ void BM_GaitTubeClosedLoop(benchmark::State& state) {
   GaitWalk g = make_gait_walk(static_cast<int>(state.range(0)));
   int steps = 0;
   for (auto _ : state) {
-    const GaitRunResult run = simulate_lqr_tube_gait(g.sampled, *g.x, *g.y, g.plant);
+    const GaitRunResult run = simulate_gait(g.sampled, *g.x, *g.y, g.plant);
     steps = run.summary.steps;
     benchmark::DoNotOptimize(run.summary.min_polygon_margin);
   }
@@ -308,12 +308,12 @@ void BM_GaitTubeWorstCase(benchmark::State& state) {
     plant.disturbance[a].kind = DisturbanceKind::kConstantVertex;
     plant.disturbance[a].vertex = 1;
   }
-  plant.dcm_limit = plan.sole.half_length;
+  plant.dcm_limit[0] = plant.dcm_limit[1] = plan.sole.half_length;
   std::vector<double> us;
   int fails = 0, steps = 0;
   for (auto _ : state) {
     LqrTubeAxis x(sampled, 0, omega, AxisDisturbance{D, -wbar, wbar}, o), y(sampled, 1, omega, AxisDisturbance{D, -wbar, wbar}, o);
-    const GaitRunResult run = simulate_lqr_tube_gait(sampled, x, y, plant);
+    const GaitRunResult run = simulate_gait(sampled, x, y, plant);
     steps = run.summary.steps;
     fails = run.summary.infeasible_steps[0] + run.summary.infeasible_steps[1];
     for (const GaitStepLog& l : run.log) us.push_back(l.solve_us[0] + l.solve_us[1]);

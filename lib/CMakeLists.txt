@@ -23,6 +23,7 @@ set(TUBEMPC_CORE_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/gait/lip_reference.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/gait/lqr_tube_gait.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/gait/is_mpc_gait.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/gait/balance.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/fit/gait_log.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/mpc/is_mpc.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/mpc/restricted_mpc.cpp
@@ -62,6 +63,33 @@ add_library(tubempc::io ALIAS tubempc_io)
 set_target_properties(tubempc_io PROPERTIES EXPORT_NAME io OUTPUT_NAME tubempc_io POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(tubempc_io PUBLIC tubempc_core PRIVATE yaml-cpp $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:tubempc_warnings>)
 
+# tubempc::formulations - the gait controller formulations, one file each, and their registry
+# (the restricted IS-MPC's exact check links tubempc::exact).
+add_library(tubempc_formulations
+  src/formulations/registry.cpp
+  src/formulations/nominal_mpc.cpp
+  src/formulations/lqr_tube.cpp
+  src/formulations/nominal_is_mpc.cpp
+  src/formulations/restricted_is_mpc.cpp
+  src/formulations/shrinking_box_is_mpc.cpp
+  src/formulations/tracking_is_mpc.cpp
+  src/formulations/restricted_tracking_is_mpc.cpp
+)
+add_library(tubempc::formulations ALIAS tubempc_formulations)
+set_target_properties(tubempc_formulations PROPERTIES EXPORT_NAME formulations OUTPUT_NAME tubempc_formulations
+  POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(tubempc_formulations PUBLIC tubempc_core PRIVATE tubempc_exact $<BUILD_INTERFACE:tubempc_warnings>)
+
+# tubempc::experiment - scenario -> experiment (formulation, plant, disturbance), the pushes.
+add_library(tubempc_experiment
+  src/experiment/gait_experiment.cpp
+  src/experiment/push.cpp
+)
+add_library(tubempc::experiment ALIAS tubempc_experiment)
+set_target_properties(tubempc_experiment PROPERTIES EXPORT_NAME experiment OUTPUT_NAME tubempc_experiment
+  POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(tubempc_experiment PUBLIC tubempc_io tubempc_formulations PRIVATE $<BUILD_INTERFACE:tubempc_warnings>)
+
 # The embedded default scenarios (the README's main job needs no file).
 file(READ ${PROJECT_SOURCE_DIR}/datasets/scenarios/section2_3.yaml SECTION23_YAML)
 file(READ ${PROJECT_SOURCE_DIR}/datasets/scenarios/section3_lqr_tube.yaml SECTION3_YAML)
@@ -79,7 +107,7 @@ add_library(tubempc::report ALIAS tubempc_report)
 set_target_properties(tubempc_report PROPERTIES EXPORT_NAME report OUTPUT_NAME tubempc_report POSITION_INDEPENDENT_CODE ON)
 target_include_directories(tubempc_report PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_definitions(tubempc_report PRIVATE TUBEMPC_VERSION="${PROJECT_VERSION}")
-target_link_libraries(tubempc_report PUBLIC tubempc_io tubempc_exact Threads::Threads
+target_link_libraries(tubempc_report PUBLIC tubempc_experiment tubempc_io tubempc_exact Threads::Threads
                       PRIVATE yaml-cpp $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:tubempc_warnings>)
 
 # tubempc::fit: identification with Ceres (the only target that sees Ceres).
@@ -102,7 +130,7 @@ if(TUBEMPC_BUILD_CLI)
 endif()
 
 include(CMakePackageConfigHelpers)
-install(TARGETS tubempc_core tubempc_exact tubempc_io tubempc_report tubempc_fit EXPORT tubempcTargets
+install(TARGETS tubempc_core tubempc_exact tubempc_formulations tubempc_experiment tubempc_io tubempc_report tubempc_fit EXPORT tubempcTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/tubempc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -3,7 +3,7 @@
 # published report, not a correctness test: those are the independent checks of the other
 # tests). Every CSV is compared field by field: a field that is a finite decimal number on both
 # sides to a relative 1e-9, every other field (nan, inf, text) as a string, the field count
-# exactly; the columns of solve times (solve_us*, solve_time*, by header name) vary from run to
+# exactly; the columns of solve times (solve_*: solve_us_x, solve_time, solve_median_us, by header name) vary from run to
 # run and are skipped. report.md is compared line by line: its text exactly and every number in
 # it to a relative 1e-9 (Markdown table columns whose header names a solve time are skipped).
 # usage: paper_regression.sh TUBEMPC_BINARY SOURCE_DIR
@@ -20,7 +20,7 @@ for ref in "$src"/reports/paper/*.csv; do
   if ! awk -F, -v name="$name" '
     NR == FNR { a[FNR] = $0; n = FNR; next }
     FNR == 1 { if ($0 != a[1]) { print "FAIL: " name ": header changed"; bad = 1; exit }
-               for (i = 1; i <= NF; ++i) skip[i] = ($i ~ /^solve_(us|time)/); next }
+               for (i = 1; i <= NF; ++i) skip[i] = ($i ~ /^solve_/); next }
     { nr = split(a[FNR], r, ",")
       if (nr != NF) { print "FAIL: " name " line " FNR ": " nr " fields, now " NF; bad = 1; exit }
       for (i = 1; i <= NF; ++i) {

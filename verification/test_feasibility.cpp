@@ -14,12 +14,12 @@ TEST(RecursiveFeasibility, RestrictedIsMpcBelowItsMarginEveryVertexSequenceStays
   s.plan = standard_plans()[0];
   s.plan.sole.half_width = 0.04;
   s.com_height = 0.8;
-  s.formulation = "is-mpc";
+  s.formulation = "restricted-is-mpc";
   s.D = Eigen::Vector3d(0, 1, 1);
   s.continuous_disturbance = true;
   MarginOptions mo;
   mo.relative_precision = 0.02;
-  const MarginCell c = margin_cell(s, GaitFormulation::kRestrictedIsMpc, "eq18", "constant+", mo);
+  const MarginCell c = margin_cell(s, "restricted-is-mpc", "eq18", "constant+", mo);
   ASSERT_GT(c.margin, 0.1) << c.first_failure;
   for (double f : {0.5, 0.9}) {
     const FeasibilityRates r = recursive_feasibility(s, f * c.margin, 10, 50);

@@ -13,7 +13,8 @@
 #include "tubempc/common/errors.hpp"
 #include "tubempc/fit/gait_log.hpp"
 #include "tubempc/fit/lip_fit.hpp"
-#include "tubempc/io/gait_scenario.hpp"
+#include "tubempc/experiment/gait_experiment.hpp"
+#include "tubempc/gait/balance.hpp"
 
 using namespace tubempc;
 
@@ -305,7 +306,7 @@ TEST(LipFit, FromALogToATubeThatHoldsOnTheTruePlant) {
   const GaitSummary m = simulate_gait(g.plan, *g.x, *g.y, g.plant).summary;
   EXPECT_EQ(m.polygon_violations, 0) << m.to_json();
   EXPECT_EQ(m.infeasible_steps[0] + m.infeasible_steps[1], 0);
-  EXPECT_TRUE(m.balanced) << m.to_json();
+  EXPECT_TRUE(is_balanced(m)) << m.to_json();
   // A key both in the fragment and in the scenario is refused, naming the key.
   try {
     parse_gait_scenario(scenario + "tube: {omega_error: 0.1}\n", dir);

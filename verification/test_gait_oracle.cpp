@@ -1,11 +1,14 @@
-// Nightly: every QP of a full gait checked against the exact CGAL oracle (issue 12). The LQR
-// tube and the restricted IS-MPC (dense form) on straight_10 at delta = 0.05, N = 20 under a
-// random eq.-18 disturbance on both axes: for each sample and axis the controller's QP status
-// must equal the oracle's and, when OPTIMAL, the objective agree to 1e-9.
+// Nightly: every QP of a full gait checked against the exact CGAL oracle (issue 12), for every
+// registered formulation (condensed_qp of the axis interface) on straight_10 at delta = 0.05,
+// N = 20 under a random eq.-18 disturbance on both axes: for each sample and axis the
+// controller's QP status must equal the oracle's and, when OPTIMAL and the controller reports
+// its objective (AxisStepResult::objective), the objective agree to 1e-9.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "tubempc/exact/qp_oracle.hpp"
-#include "tubempc/io/gait_scenario.hpp"
+#include "tubempc/experiment/gait_experiment.hpp"
 
 using namespace tubempc;
 
@@ -31,9 +34,10 @@ GaitScenario walk(const std::string& formulation) {
 }  // namespace
 
 TEST(GaitOracle, EveryQpOfAFullGaitMatchesTheExactOracle) {
-  for (const std::string f : {"lqr-tube", "is-mpc"}) {
+  for (const Formulation& formulation : default_formulations().all()) {
+    const std::string& f = formulation.key;
     GaitExperiment g = build_gait_experiment(walk(f));
-    const GaitRunResult r = simulate_gait(g.plan, *g.x, *g.y, g.plant);
+    const GaitRunResult r = g.run();
     // Re-run the controllers along the logged states (the same QPs), comparing each with CGAL.
     GaitExperiment h = build_gait_experiment(walk(f));
     int compared = 0;
@@ -42,18 +46,11 @@ TEST(GaitOracle, EveryQpOfAFullGaitMatchesTheExactOracle) {
         const Eigen::Vector3d& x = r.log[k].x[a];
         GaitAxisController& ctl = a == 0 ? *h.x : *h.y;
         const AxisStepResult& st = ctl.step(int(k), x);
-        QpProblem qp;
-        double objective = 0.0;
-        if (const LqrTubeAxis* l = h.lqr(a)) {
-          qp = l->condensed_qp(int(k), x);
-          objective = l->last_qp().objective;
-        } else {
-          qp = h.is_mpc(a)->qp().dense(x, Eigen::Index(k));
-        }
+        const QpProblem qp = ctl.condensed_qp(int(k), x);
         const ExactQpSolution ex = solve_qp_exact(qp);
         ASSERT_EQ(st.status, ex.status) << f << " k " << k << " axis " << a;
-        if (ex.status == QpStatus::kOptimal && h.lqr(a)) {
-          EXPECT_LE(std::abs(objective - ex.objective), 1e-9 * std::max(1.0, std::abs(ex.objective))) << f << " k " << k;
+        if (ex.status == QpStatus::kOptimal && std::isfinite(st.objective)) {
+          EXPECT_LE(std::abs(st.objective - ex.objective), 1e-9 * std::max(1.0, std::abs(ex.objective))) << f << " k " << k;
         }
         ++compared;
       }

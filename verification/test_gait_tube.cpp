@@ -21,6 +21,7 @@
 #include "tubempc/gait/lqr_tube_gait.hpp"
 #include "tubempc/io/plan.hpp"
 #include "gait_plants.hpp"
+#include "tubempc/gait/balance.hpp"
 #include "tubempc/qp/dense_qp_solver.hpp"
 
 using namespace tubempc;
@@ -82,7 +83,7 @@ GaitSummary run(const PlanePlan& plan, const SampledPlan& sp, const AxisDisturba
   o.restriction = restriction;
   LqrTubeAxis ax(sp, 0, omega, tube_d, o), ay(sp, 1, omega, tube_d, o);
   const GaitPlant p = verify::gait_plant(plant_omega, plant_D, wbar, kind, vertex_x, vertex_y, plan.sole.half_length);
-  return simulate_lqr_tube_gait(sp, ax, ay, p).summary;
+  return simulate_gait(sp, ax, ay, p).summary;
 }
 
 }  // namespace
@@ -167,8 +168,8 @@ TEST(GaitTube, KeepsTheZmpInTheTruePolygonOnEveryPlanGeneratorAndVertex) {
           // The paper's disturbance: the whole plan, the DCM within the sole's half-length.
           EXPECT_EQ(s.steps, sp.samples) << where;
           EXPECT_LE(s.max_dcm_error, plan.sole.half_length) << where;
-          EXPECT_TRUE(s.balanced) << where;
-        } else if (!s.balanced) {
+          EXPECT_TRUE(is_balanced(s)) << where;
+        } else if (!is_balanced(s)) {
           falls.push_back(where + ": DCM error " + std::to_string(s.max_dcm_error) + " m, fallen at sample " +
                           std::to_string(s.fallen_at) + ", ZMP margin still " + std::to_string(s.min_polygon_margin));
         }
@@ -210,7 +211,7 @@ TEST(GaitTube, OmegaUncertaintyTenPercentWhereTheBoundLeavesTheRestrictionNonEmp
     for (double sign : {-1.0, 1.0}) {
       const GaitSummary s =
           run(plan, sp, ad, true, omega * (1 + sign * 0.10), Eigen::Vector3d::Zero(), 0.0, DisturbanceKind::kZero, 0, 0);
-      EXPECT_TRUE(s.balanced) << plan.name << " omega* = omega (1 " << (sign > 0 ? "+" : "-") << " 10 %): margin "
+      EXPECT_TRUE(is_balanced(s)) << plan.name << " omega* = omega (1 " << (sign > 0 ? "+" : "-") << " 10 %): margin "
                               << s.min_polygon_margin << ", dcm " << s.max_dcm_error;
       EXPECT_EQ(s.polygon_violations, 0) << plan.name;
     }
@@ -238,9 +239,9 @@ TEST(GaitTube, NominalLosesBalanceWhereMeasuredAndTheTubeIsThenEmpty) {
   const double omega = lip_omega(9.81, plan.com_height);
   const Eigen::Vector3d D(0, 0.01, 0);
   const GaitSummary at_paper = run(plan, sp, {D, -0.12, 0.12}, false, omega, D, 0.12, DisturbanceKind::kConstantVertex, 1, 1);
-  EXPECT_TRUE(at_paper.balanced) << at_paper.to_json();
+  EXPECT_TRUE(is_balanced(at_paper)) << at_paper.to_json();
   const GaitSummary strong = run(plan, sp, {D, -0.6, 0.6}, false, omega, D, 0.6, DisturbanceKind::kConstantVertex, 1, 1);
-  EXPECT_FALSE(strong.balanced) << strong.to_json();
+  EXPECT_FALSE(is_balanced(strong)) << strong.to_json();
   LqrTubeOptions o;
   o.horizon = kN;
   EXPECT_THROW(LqrTubeAxis(sp, 1, omega, {D, -0.6, 0.6}, o), DegenerateSetError);
@@ -322,7 +323,7 @@ TEST(GaitTube, TheHardestAcceptedHorizonSolvesTheFallenStatesWithoutFalseInfeasi
   const SampledPlan sp = sample_plan(plan, kDt, o.horizon);
   LqrTubeAxis x(sp, 0, omega, d, o), y(sp, 1, omega, d, o);
   const GaitPlant plant = verify::gait_plant(omega, d.D, 0.4, DisturbanceKind::kConstantVertex, 1, 1, plan.sole.half_length);
-  const GaitRunResult run = simulate_lqr_tube_gait(sp, x, y, plant);
+  const GaitRunResult run = simulate_gait(sp, x, y, plant);
   int infeasible = 0, not_optimal = 0;
   for (const GaitStepLog& l : run.log)
     for (int a = 0; a < 2; ++a) {

@@ -271,7 +271,7 @@ TEST(Files, OutputDirectoryIsAllOrNothing) {
   fs::remove_all(root);
 }
 
-#include "tubempc/io/gait_scenario.hpp"
+#include "tubempc/experiment/gait_experiment.hpp"
 
 namespace {
 const char* kGait = R"(

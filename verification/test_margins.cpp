@@ -31,10 +31,12 @@ bool lqr_passes(const GaitScenario& s, bool restriction, double w) {
   o.restriction = restriction;
   try {
     LqrTubeAxis ax(sp, 0, omega, {D, -w, w}, o), ay(sp, 1, omega, {D, -w, w}, o);
-    const GaitPlant p = verify::gait_plant(omega, D, w, DisturbanceKind::kConstantVertex, 1, 1, 2 * s.plan.sole.half_length);
+    const GaitPlant p = verify::gait_plant(omega, D, w, DisturbanceKind::kConstantVertex, 1, 1, 0.0);
     const GaitSummary m = simulate_gait(sp, ax, ay, p).summary;
+    // DESIGN §7 restated here: the true DCM (the plant's omega*, here omega) within twice the
+    // sole's half-size on each axis.
     return m.steps == sp.samples && m.polygon_violations == 0 && m.infeasible_steps[0] + m.infeasible_steps[1] == 0 &&
-           m.max_dcm_error <= p.dcm_limit;
+           m.max_dcm_error_axis[0] <= 2 * s.plan.sole.half_length && m.max_dcm_error_axis[1] <= 2 * s.plan.sole.half_width;
   } catch (const DegenerateSetError&) {
     return false;  // the tube does not exist at this amplitude
   }
@@ -49,20 +51,20 @@ TEST(Margins, EveryCellIsComputedAndTheLqrMarginsHoldIndependently) {
   o.random_seeds = 2;
   o.threads = 2;
   const MarginTable t = robustness_margins(s, o);
-  ASSERT_EQ(t.cells.size(), 4u * (3 * 5 + 2));
+  ASSERT_EQ(t.cells.size(), default_formulations().size() * (3 * 5 + 2));
   int checked = 0;
   for (const MarginCell& c : t.cells) {
     EXPECT_GE(c.margin, 0.0);
     EXPECT_GT(c.runs, 0);
     if (c.direction != "eq19" || c.generator != "constant+") continue;
-    if (c.formulation != GaitFormulation::kNominalMpc && c.formulation != GaitFormulation::kLqrTube) continue;
-    const bool tube = c.formulation == GaitFormulation::kLqrTube;
-    ASSERT_GT(c.margin, 0.0) << to_string(c.formulation);
-    EXPECT_TRUE(lqr_passes(s, tube, c.margin)) << to_string(c.formulation) << " at its margin " << c.margin;
+    if (c.formulation != "nominal-mpc" && c.formulation != "lqr-tube") continue;
+    const bool tube = c.formulation == "lqr-tube";
+    ASSERT_GT(c.margin, 0.0) << c.formulation;
+    EXPECT_TRUE(lqr_passes(s, tube, c.margin)) << c.formulation << " at its margin " << c.margin;
     if (!c.unbounded) {
       // The bisection's upper end failed: within (1 + precision) of the margin something fails.
       EXPECT_FALSE(lqr_passes(s, tube, c.margin * (1 + 2.5 * o.relative_precision)) && c.grid_failure < 0)
-          << to_string(c.formulation) << ": passes above its margin " << c.margin << " (" << c.first_failure << ")";
+          << c.formulation << ": passes above its margin " << c.margin << " (" << c.first_failure << ")";
     }
     ++checked;
   }
@@ -90,10 +92,10 @@ TEST(Compare, AFullyFeasibleGridReportsTheSampledRegionsArea) {
   for (const ComparisonRow& row : r.rows) {
     if (!row.built) continue;
     EXPECT_GE(row.feasible_area, 0.0);
-    EXPECT_LE(row.feasible_area, 1.8 * (1 + 1e-12)) << to_string(row.formulation);
+    EXPECT_LE(row.feasible_area, 1.8 * (1 + 1e-12)) << row.formulation;
     if (row.area_is_grid) {
       ++full;
-      EXPECT_NEAR(row.feasible_area, 1.8, 1e-12) << to_string(row.formulation);
+      EXPECT_NEAR(row.feasible_area, 1.8, 1e-12) << row.formulation;
     }
   }
   // The LQR tube's QP is feasible from every state (u = xdot_z meets every ZMP row): both of its

@@ -18,7 +18,7 @@ add_library(fuzz_core STATIC
   ${SRC}/qp/dense_qp_solver.cpp ${SRC}/qp/stage_qp.cpp ${SRC}/mpc/restricted_mpc.cpp ${SRC}/io/files.cpp ${SRC}/io/process.cpp
   ${SRC}/sim/closed_loop.cpp ${SRC}/io/scenario.cpp ${SRC}/io/qp_json.cpp ${SRC}/io/yaml_strict.cpp
   ${SRC}/io/plan.cpp ${SRC}/io/gait_scenario.cpp ${SRC}/gait/lqr_tube_gait.cpp ${SRC}/fit/gait_log.cpp ${SRC}/gait/is_mpc_gait.cpp ${SRC}/mpc/is_mpc.cpp ${SRC}/qp/tridiagonal_qp.cpp ${SRC}/gait/footstep_plan.cpp ${SRC}/gait/plane_plan.cpp ${SRC}/gait/support_polygon.cpp
-  ${SRC}/gait/lip_reference.cpp ${SRC}/io/text_limits.cpp)
+  ${SRC}/gait/lip_reference.cpp ${SRC}/gait/balance.cpp ${SRC}/io/text_limits.cpp)
 target_include_directories(fuzz_core PUBLIC ${TUBEMPC_SOURCE_DIR}/lib/include)
 target_link_libraries(fuzz_core PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json)
 foreach(name scenario_fuzzer qp_json_fuzzer)
@@ -31,7 +31,16 @@ target_include_directories(cli_fuzzer PRIVATE ${SRC}/cli)
 target_link_libraries(cli_fuzzer PRIVATE CLI11::CLI11)
 target_link_options(cli_fuzzer PRIVATE -fsanitize=fuzzer,address)
 # The sweep grid parser and the cell-file check (issue 23).
-add_executable(sweep_fuzzer sweep_fuzzer.cpp ${SRC}/report/sweep.cpp ${SRC}/report/parallel.cpp)
+# The sweep runs cells through the formulation registry, whose restricted IS-MPC has an exact
+# (CGAL) check: the experiment, formulation and exact sources join it.
+set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
+find_package(CGAL REQUIRED)
+add_executable(sweep_fuzzer sweep_fuzzer.cpp ${SRC}/report/sweep.cpp ${SRC}/report/parallel.cpp
+  ${SRC}/experiment/gait_experiment.cpp ${SRC}/experiment/push.cpp
+  ${SRC}/formulations/registry.cpp ${SRC}/formulations/nominal_mpc.cpp ${SRC}/formulations/lqr_tube.cpp
+  ${SRC}/formulations/nominal_is_mpc.cpp ${SRC}/formulations/restricted_is_mpc.cpp ${SRC}/formulations/shrinking_box_is_mpc.cpp
+  ${SRC}/formulations/tracking_is_mpc.cpp ${SRC}/formulations/restricted_tracking_is_mpc.cpp
+  ${SRC}/exact/rational.cpp ${SRC}/exact/certificates.cpp ${SRC}/exact/vertex_enumeration.cpp ${SRC}/exact/qp_oracle.cpp)
 target_compile_definitions(sweep_fuzzer PRIVATE TUBEMPC_VERSION="fuzz" TUBEMPC_SOURCE_DIR="${TUBEMPC_SOURCE_DIR}")
-target_link_libraries(sweep_fuzzer PRIVATE fuzz_core)
+target_link_libraries(sweep_fuzzer PRIVATE fuzz_core CGAL::CGAL)
 target_link_options(sweep_fuzzer PRIVATE -fsanitize=fuzzer,address)

@@ -1,5 +1,5 @@
 // The plant of the gait tests: the exact LIP with omega*, a disturbance W = [-wbar, wbar] on both
-// axes through D (discrete), one generator with a vertex per axis, and the DCM limit.
+// axes through D (discrete), one generator with a vertex per axis, and the DCM limit (both axes).
 #pragma once
 
 #include "tubempc/gait/lqr_tube_gait.hpp"
@@ -19,7 +19,7 @@ inline GaitPlant gait_plant(double omega, const Eigen::Vector3d& D, double wbar,
   }
   p.disturbance[0].vertex = vertex_x;
   p.disturbance[1].vertex = vertex_y;
-  p.dcm_limit = dcm_limit;
+  p.dcm_limit[0] = p.dcm_limit[1] = dcm_limit;
   return p;
 }
 

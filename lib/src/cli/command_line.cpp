@@ -15,9 +15,11 @@ std::string one_line(std::string s) {
 }
 }  // namespace
 
-Command parse_command_line(const std::vector<std::string>& args, std::string* help_out) {
+Command parse_command_line(const std::vector<std::string>& args, std::string* help_out, const std::string& formulations) {
   Command c;
   CLI::App app{"tubempc: robust MPC by constraint restriction (tube MPC)", "tubempc"};
+  const std::string registered = formulations.empty() ? std::string() : "\n\nGait formulations (registry keys):\n" + formulations;
+  app.footer(registered);
   app.require_subcommand(1);
   auto nonempty = CLI::Validator(
       [](std::string& s) { return s.empty() ? std::string("must not be empty") : std::string(); }, "PATH");
@@ -30,17 +32,21 @@ Command parse_command_line(const std::vector<std::string>& args, std::string* he
 
   auto* sets = app.add_subcommand("sets", "restricted output/input bounds per prediction step (CSV) and the R_inf summary");
   sets->add_option("scenario", c.scenario, "scenario YAML")->required()->check(nonempty);
+  sets->add_option("--formulation", c.formulation, "gait scenarios: this registered formulation instead of the scenario's (see tubempc --help)")->check(nonempty);
   sets->add_option("--sample", c.sample, "gait scenarios: the sample k whose horizon is printed (default 0)")
       ->check(CLI::Range(0L, 100000000L));
+  sets->footer(registered);
   limits(sets);
 
   auto* run = app.add_subcommand("run", "simulate the closed loop; writes DIR/trajectory.csv and DIR/summary.json");
   run->add_option("scenario", c.scenario, "scenario YAML")->required()->check(nonempty);
   run->add_option("-o,--output", c.out_dir, "output folder")->required()->check(nonempty);
-  run->add_flag("--nominal", c.nominal, "no restriction (the nominal MPC)");
+  run->add_flag("--nominal", c.nominal, "no restriction (the formulation's nominal counterpart)");
+  run->add_option("--formulation", c.formulation, "gait scenarios: this registered formulation instead of the scenario's (see tubempc --help)")->check(nonempty);
   run->add_flag("--terminal", c.terminal, "impose the terminal tail (Gilbert-Tan)");
   run->add_option("--disturbance", c.disturbance, "zero | constant | alternating | random | adversarial")
       ->check(CLI::IsMember({"zero", "constant", "alternating", "random", "adversarial"}));
+  run->footer(registered);
   run->add_option("--steps", c.steps, "number of steps, >= 1 (default: the scenario's)")->check(CLI::Range(1L, 1000000000L));
   run->add_option("--max-steps", c.max_steps, "refuse runs longer than this (default 1000000)")->check(CLI::Range(1L, 1000000000L));
   run->add_option("--dump-qp", c.dump_dir, "write every step's QP as JSON into this folder")->check(nonempty);
@@ -65,7 +71,8 @@ Command parse_command_line(const std::vector<std::string>& args, std::string* he
   walkq->add_option("--com-height", c.com_height, "h_CoM in m (default 0.8)")->check(CLI::Range(0.05, 10.0));
   walkq->add_option("--tail", c.tail, "anticipative | periodic | truncated")->check(CLI::IsMember({"anticipative", "periodic", "truncated"}));
 
-  auto* marg = app.add_subcommand("margins", "robustness margins of the four gait formulations (DESIGN §7): table, DIR/margins.{csv,json,md}");
+  auto* marg = app.add_subcommand("margins", "robustness margins of every registered gait formulation (DESIGN §7): table, DIR/margins.{csv,json,md}");
+  marg->footer(registered);
   marg->add_option("scenario", c.scenario, "gait scenario YAML")->required()->check(nonempty);
   marg->add_option("-o,--output", c.out_dir, "output folder")->required()->check(nonempty);
   marg->add_option("--threads", c.threads, "worker threads (default: the machine's cores; at most the cores)")->check(CLI::Range(1, 1024));
@@ -95,7 +102,8 @@ Command parse_command_line(const std::vector<std::string>& args, std::string* he
   slog->add_option("--seed", c.seed, "noise seed (default 1)");
   limits(slog);
 
-  auto* cmp = app.add_subcommand("compare", "LQR tube vs IS-MPC tube and their nominal versions: DIR/compare.{md,tex,csv}");
+  auto* cmp = app.add_subcommand("compare", "every registered gait formulation on one scenario or a folder of plans: DIR/compare.{md,tex,csv}");
+  cmp->footer(registered);
   cmp->add_option("scenario", c.scenario, "gait scenario YAML (its plan, disturbance and parameters)")->required()->check(nonempty);
   cmp->add_option("-o,--output", c.out_dir, "output folder")->required()->check(nonempty);
   cmp->add_option("--plans", c.plans_dir, "run every plan file of this folder instead (each with its own CoM height)")->check(nonempty);
@@ -105,6 +113,7 @@ Command parse_command_line(const std::vector<std::string>& args, std::string* he
   limits(cmp);
 
   auto* swp = app.add_subcommand("sweep", "closed loops over a grid (GRID.yaml), parallel, sharded, resumable: DIR/sweep.csv");
+  swp->footer(registered);
   swp->add_option("grid", c.scenario, "sweep grid YAML (format: datasets/README.md)")->required()->check(nonempty);
   swp->add_option("-o,--output", c.out_dir, "the sweep's folder (cells are kept there: re-running resumes)")->required()->check(nonempty);
   swp->add_option("--shard", c.shard, "i/n: run the cells with index % n == i (0 <= i < n)")->check(nonempty);

@@ -12,6 +12,7 @@ struct Command {
   std::string name;  // sets | run | reproduce | qp-solve | walk-qps; empty: help was printed
   std::string scenario, out_dir, disturbance, dump_dir, qp_file, solver = "dense", section, tail = "anticipative";
   bool nominal = false, terminal = false, no_figures = false;
+  std::string formulation;  // run / sets on a gait scenario: a registry key instead of the scenario's
   long steps = -1;  // -1: the scenario's
   long sample = 0;
   int threads = 0, seeds = 20;  // margins
@@ -41,6 +42,9 @@ struct ArgumentError {
 };
 
 // Parses argv; help (-h) prints to `help_out` and returns a Command with an empty name.
-Command parse_command_line(const std::vector<std::string>& args, std::string* help_out);
+// `formulations`: the registry's "key: label - description" lines, for the help texts (the
+// parser does not link the library; main passes default_formulations().describe()).
+Command parse_command_line(const std::vector<std::string>& args, std::string* help_out,
+                           const std::string& formulations = "");
 
 }  // namespace tubempc::cli

@@ -17,7 +17,9 @@
 #include "tubempc/common/errors.hpp"
 #include "tubempc/exact/certificates.hpp"
 #include "tubempc/exact/qp_oracle.hpp"
+#include "tubempc/experiment/gait_experiment.hpp"
 #include "tubempc/fit/gait_log.hpp"
+#include "tubempc/gait/balance.hpp"
 #include "tubempc/fit/lip_fit.hpp"
 #include "tubempc/gait/footstep_plan.hpp"
 #include "tubempc/io/files.hpp"
@@ -67,8 +69,20 @@ bool is_gait(const cli::Command& c) {
   return is_gait_scenario_text(text);
 }
 
+// The scenario with --formulation applied (a registry key) and, with --nominal, the formulation's
+// nominal counterpart.
+GaitScenario gait_scenario_of(const cli::Command& c) {
+  GaitScenario s = load_gait_scenario(c.scenario, c.max_input_mb * kMiB);
+  if (!c.formulation.empty()) s.formulation = default_formulations().at(c.formulation, "--formulation").key;
+  if (c.nominal) {
+    const Formulation& f = default_formulations().at(s.formulation);
+    if (!f.nominal.empty()) s.formulation = f.nominal;
+  }
+  return s;
+}
+
 int cmd_gait_sets(const cli::Command& c) {
-  const GaitScenario s = load_gait_scenario(c.scenario, c.max_input_mb * kMiB);
+  const GaitScenario s = gait_scenario_of(c);
   const SampledPlan sp = sample_plan(s.plan, s.delta, s.horizon);
   if (c.sample >= sp.samples) {
     throw InvalidValueError("--sample " + std::to_string(c.sample) + ": the plan has samples 0.." + std::to_string(sp.samples - 1));
@@ -79,32 +93,21 @@ int cmd_gait_sets(const cli::Command& c) {
     g.emplace(build_gait_experiment(s));
   } catch (const DegenerateSetError& e) {
     empty = e.what();
-    g.emplace(build_gait_experiment(s, false));  // the bounds before the restriction
+    GaitScenario n = s;
+    n.formulation = default_formulations().at(s.formulation).nominal;
+    if (n.formulation.empty()) throw;
+    g.emplace(build_gait_experiment(n));  // the bounds before the restriction
   }
   std::ostringstream os;
-  if (g->lqr(0)) os << horizon_bounds_table(*g->lqr(0), *g->lqr(1), int(c.sample), s.delta).to_string();
-  else os << is_mpc_horizon_table(*g->is_mpc(0), *g->is_mpc(1), int(c.sample), s.delta).to_string();
+  os << horizon_bounds_table(*g->x, *g->y, int(c.sample), s.delta).to_string();
   os << "# plan " << s.plan_source << ": " << s.plan.num_steps() << " steps, " << sp.samples << " samples of "
      << format_double(s.delta) << " s, horizon " << s.horizon << "; omega = " << format_double(s.omega()) << "; formulation "
-     << s.formulation << "\n";
+     << s.formulation << " (" << default_formulations().at(s.formulation).label << ")\n";
   for (int a = 0; a < 2; ++a) {
     os << "# " << (a == 0 ? "x" : "y") << ": W = [" << format_double(g->tube_disturbance[a].lower) << ", "
-       << format_double(g->tube_disturbance[a].upper) << "]";
-    if (const LqrTubeAxis* ax = g->lqr(a)) {
-      os << ", tightening at N: upper " << format_double(ax->tightening_upper()(s.horizon)) << ", lower "
-         << format_double(ax->tightening_lower()(s.horizon)) << ", rho(Phi) = " << format_double(ax->lqr().spectral_radius);
-    } else if (const auto& r = g->is_mpc(a)->qp().restriction()) {
-      os << ", open-loop tightening at n = 1: " << format_double(r->tight_upper(1) + r->tight_lower(1))
-         << " per side pair; h (the last step whose restricted box is non-empty, held beyond) at sample " << c.sample
-         << ": " << r->hold[size_t(c.sample)] << ", smallest over the plan: " << r->min_hold()
-         << ", first step empty in the narrowest box: " << r->first_empty_step;
-      const RestrictionHorizonReport cert =
-          certify_is_mpc_horizon(g->is_mpc(a)->qp(), g->tube_disturbance[a].D, g->tube_disturbance[a].lower,
-                                 g->tube_disturbance[a].upper);
-      os << "\n#   exact (CGAL): tightest box at sample " << cert.sample << " (width " << format_double(cert.width)
-         << "): Y_" << cert.h << " non-empty and Y_" << cert.h + 1 << " empty "
-         << (cert.certificate.holds() ? "PROVED" : "NOT proved") << ": " << cert.certificate.what;
-    }
+       << format_double(g->tube_disturbance[a].upper) << "], " << g->axis(a).describe_restriction(int(c.sample));
+    if (g->formulation->exact_check && empty.empty())
+      os << "\n#   " << g->formulation->exact_check(g->axis(a), g->tube_disturbance[a]);
     os << "\n";
   }
   if (g->omega_bound) {
@@ -120,7 +123,7 @@ int cmd_gait_sets(const cli::Command& c) {
 }
 
 int cmd_gait_run(const cli::Command& c) {
-  GaitScenario s = load_gait_scenario(c.scenario, c.max_input_mb * kMiB);
+  GaitScenario s = gait_scenario_of(c);
   if (!c.disturbance.empty())
     for (auto& a : s.axis) a.generator.kind = parse_disturbance_kind(c.disturbance);
   if (c.terminal) throw InvalidValueError("--terminal: the gait's LQR tube has no terminal tail");
@@ -131,19 +134,19 @@ int cmd_gait_run(const cli::Command& c) {
     check_distinct_outputs(c.out_dir, "-o", c.dump_dir, "--dump-qp");
     dump.emplace(c.dump_dir, "--dump-qp");
   }
-  GaitExperiment g = build_gait_experiment(s, c.nominal ? std::optional<bool>(false) : std::nullopt);
+  GaitExperiment g = build_gait_experiment(s);
   if (g.plan.samples > c.max_steps) {
     throw ResourceLimitError("the plan has " + std::to_string(g.plan.samples) + " samples, above the limit of " +
                              std::to_string(c.max_steps) + " (--max-steps)");
   }
   if (s.plan.has_height_changes())
     std::cout << "note: the plan's contacts change height (z); the constant-height LIP runs it in the plane\n";
-  const GaitRunResult r = simulate_gait(g.plan, *g.x, *g.y, g.plant);
+  const GaitRunResult r = g.run();
   if (dump) {
     for (size_t k = 0; k < r.log.size(); ++k) {
       for (int a = 0; a < 2; ++a) {
         const Eigen::Vector3d& x = r.log[k].x[a];
-        const QpProblem qp = g.lqr(a) ? g.lqr(a)->condensed_qp(int(k), x) : g.is_mpc(a)->qp().dense(x, Eigen::Index(k));
+        const QpProblem qp = g.axis(a).condensed_qp(int(k), x);
         dump->write(std::string("qp_") + (a == 0 ? "x_" : "y_") + std::to_string(k) + ".json", qp_to_json(qp));
       }
     }
@@ -156,7 +159,7 @@ int cmd_gait_run(const cli::Command& c) {
   std::cout << "wrote " << (out.target() / "trajectory.csv").string() << " and " << (out.target() / "summary.json").string()
             << ": " << m.steps << " samples, " << m.polygon_violations << " outside the true polygon (min margin "
             << format_double(m.min_polygon_margin) << " m), max DCM error " << format_double(m.max_dcm_error) << " m, "
-            << m.infeasible_steps[0] + m.infeasible_steps[1] << " infeasible QPs, " << (m.balanced ? "balanced" : "NOT balanced")
+            << m.infeasible_steps[0] + m.infeasible_steps[1] << " infeasible QPs, " << (is_balanced(m) ? "balanced" : "NOT balanced: " + balance_failure(m))
             << (m.fallen_at >= 0 ? " (fell at sample " + std::to_string(m.fallen_at) + ")" : std::string()) << "\n";
   return 0;
 }
@@ -330,7 +333,9 @@ int cmd_margins(const cli::Command& c) {
   const MarginTable t = robustness_margins(s, o);
   const std::string md = t.to_markdown();
   out.write("margins.md", md);
-  out.write("margins.csv", "# formulation: 0 nominal MPC, 1 LQR tube, 2 nominal IS-MPC, 3 restricted IS-MPC; direction: 17, 18, 19 "
+  std::string codes;
+  for (size_t i = 0; i < t.formulations.size(); ++i) codes += (i ? ", " : "") + std::to_string(i) + " " + t.formulations[i];
+  out.write("margins.csv", "# formulation: " + codes + "; direction: 17, 18, 19 "
                            "(paper eqs.), 1 omega+, -1 omega-; generator: 1 constant+, 2 constant-, 3 alternating, 4 random, "
                            "5 adversarial, 0 zero\n" + t.to_csv().to_string());
   out.write("margins.json", t.to_json());
@@ -440,9 +445,10 @@ int cmd_compare(const cli::Command& c) {
   if (::isatty(2)) std::cerr << "\n";
   std::ostringstream head;
   head << "# tubempc compare " << c.scenario << (c.plans_dir.empty() ? std::string() : " --plans " + c.plans_dir) << "\n\n"
-       << "Formulations: nominal MPC (LQR pre-stabilised, no restriction), LQR tube, nominal IS-MPC, restricted IS-MPC with the "
-          "hold; the scenario's disturbance, delta = " << format_double(base.delta) << " s, N = " << base.horizon
-       << ". Balanced: the whole plan with the true ZMP in the true polygon, no infeasible QP and the DCM within the limit. "
+       << "Formulations: every registered one (the table after the results names each one's source); the scenario's "
+          "disturbance, delta = " << format_double(base.delta) << " s, N = " << base.horizon
+       << ". Balanced (DESIGN §7): the whole plan with the true ZMP in the true polygon, no infeasible QP and the DCM of "
+          "the plant's omega* within twice the sole's half-size on each axis. "
           "Conservatism: the mean width of the restricted ZMP bounds over the horizon (every 10th sample), and the area of "
           "initial sagittal (x_c, xdot_c) on a 41 x 41 grid (+-0.3 m, +-1.5 m/s around the reference) whose first QP is "
           "feasible (the LQR tube's QP is feasible from every state: u = xdot_z always meets the ZMP rows).\n\n";
@@ -528,7 +534,7 @@ int main(int argc, char** argv) {
   cli::Command c;
   try {
     std::string help;
-    c = cli::parse_command_line(std::vector<std::string>(argv + 1, argv + argc), &help);
+    c = cli::parse_command_line(std::vector<std::string>(argv + 1, argv + argc), &help, default_formulations().describe());
     if (c.name.empty()) {
       std::cout << help;
       return 0;

@@ -1,5 +1,8 @@
 #include "tubempc/gait/is_mpc_gait.hpp"
 
+#include <cmath>
+#include <sstream>
+
 #include "tubempc/common/errors.hpp"
 #include "tubempc/gait/lip_reference.hpp"
 
@@ -15,8 +18,21 @@ ZmpSchedule axis_schedule(const SampledPlan& plan, int axis) {
   return s;
 }
 
+namespace {
+std::optional<IsMpcRestriction> reachable_restriction(const SampledPlan& plan, int axis, double omega, const AxisDisturbance& d,
+                                                      const IsMpcGaitOptions& options) {
+  if (!options.restriction) return std::nullopt;
+  if (axis != 0 && axis != 1) throw InvalidValueError("IsMpcAxis: axis = " + std::to_string(axis) + " (0: x, 1: y)");
+  return is_mpc_restriction(omega, plan.dt, options.horizon, d.D, d.lower, d.upper, axis_schedule(plan, axis));
+}
+}  // namespace
+
 IsMpcAxis::IsMpcAxis(const SampledPlan& plan, int axis, double omega, const AxisDisturbance& d,
                      const IsMpcGaitOptions& options)
+    : IsMpcAxis(plan, axis, omega, options, reachable_restriction(plan, axis, omega, d, options)) {}
+
+IsMpcAxis::IsMpcAxis(const SampledPlan& plan, int axis, double omega, const IsMpcGaitOptions& options,
+                     std::optional<IsMpcRestriction> r)
     : omega_(omega) {
   IsMpcOptions o;
   o.omega = omega;
@@ -30,8 +46,6 @@ IsMpcAxis::IsMpcAxis(const SampledPlan& plan, int axis, double omega, const Axis
                             std::to_string(plan.horizon));
   }
   ZmpSchedule sched = axis_schedule(plan, axis);
-  std::optional<IsMpcRestriction> r;
-  if (options.restriction) r = is_mpc_restriction(omega, plan.dt, options.horizon, d.D, d.lower, d.upper, sched);
   qp_ = std::make_unique<IsMpcQp>(o, std::move(sched), std::move(r));
   controller_ = std::make_unique<IsMpcController>(*qp_);
   ref_states_ = lip_reference(omega, plan.dt, plan.zmp_reference.col(axis)).states;
@@ -49,24 +63,57 @@ const AxisStepResult& IsMpcAxis::step(int k, const Eigen::Vector3d& x) {
   return result_;
 }
 
-CsvTable is_mpc_horizon_table(const IsMpcAxis& ax, const IsMpcAxis& ay, int k, double dt) {
-  CsvTable t;
-  t.header = {"j", "t", "x_lower", "x_upper", "x_restricted_lower", "x_restricted_upper",
-              "y_lower", "y_upper", "y_restricted_lower", "y_restricted_upper"};
-  const int N = ax.qp().options().horizon;
+void IsMpcAxis::horizon_bounds(int k, Eigen::VectorXd* lower, Eigen::VectorXd* upper, Eigen::VectorXd* rlower,
+                               Eigen::VectorXd* rupper) const {
+  const int N = qp_->options().horizon;
+  const ZmpSchedule& s = qp_->schedule();
+  for (Eigen::VectorXd* v : {lower, upper, rlower, rupper}) v->resize(N);
   for (int n = 1; n <= N; ++n) {
-    std::vector<double> row{double(n), (k + n) * dt};
-    for (const IsMpcAxis* a : {&ax, &ay}) {
-      const ZmpSchedule& s = a->qp().schedule();
-      const Eigen::Index idx = std::min<Eigen::Index>(k + n, s.size() - 1);
-      row.push_back(s.lower(idx));
-      row.push_back(s.upper(idx));
-      row.push_back(a->qp().lower_bound(k, n));
-      row.push_back(a->qp().upper_bound(k, n));
-    }
-    t.rows.push_back(row);
+    const Eigen::Index idx = std::min<Eigen::Index>(k + n, s.size() - 1);
+    (*lower)(n - 1) = s.lower(idx);
+    (*upper)(n - 1) = s.upper(idx);
+    (*rlower)(n - 1) = qp_->lower_bound(k, n);
+    (*rupper)(n - 1) = qp_->upper_bound(k, n);
   }
-  return t;
+}
+
+std::string IsMpcAxis::describe_restriction(int k) const {
+  std::ostringstream os;
+  const auto& r = qp_->restriction();
+  if (!r) return "IS-MPC, nominal: no restriction";
+  const int N = qp_->options().horizon;
+  os << "IS-MPC: tightening per side pair at n = 1: " << r->tight_upper(1) + r->tight_lower(1) << ", at n = N = " << N << ": "
+     << r->tight_upper(N) + r->tight_lower(N) << "; h (the last step whose restricted box is non-empty, held beyond) at sample "
+     << k << ": " << r->hold[size_t(std::min<size_t>(size_t(k), r->hold.size() - 1))] << ", smallest over the plan: " << r->min_hold()
+     << ", first step empty in the narrowest box: " << r->first_empty_step;
+  return os.str();
+}
+
+IsMpcRestriction linear_is_mpc_restriction(double shrink, int N, const ZmpSchedule& schedule, double dt) {
+  if (!(shrink >= 0) || !std::isfinite(shrink))
+    throw InvalidValueError("linear_is_mpc_restriction: shrink = " + std::to_string(shrink) + " m must be finite and >= 0");
+  if (N < 1 || schedule.size() == 0) throw InvalidValueError("linear_is_mpc_restriction: horizon >= 1 and a schedule are needed");
+  IsMpcRestriction r;
+  r.tight_upper.resize(N + 1);
+  for (int n = 0; n <= N; ++n) r.tight_upper(n) = shrink * double(n) / double(N);
+  r.tight_lower = r.tight_upper;
+  const Eigen::Index K = schedule.size();
+  r.hold.assign(size_t(K), N);
+  const Eigen::VectorXd width = schedule.upper - schedule.lower;
+  for (int n = 1; n <= N && r.first_empty_step < 0; ++n)
+    if (2 * r.tight_upper(n) > width.minCoeff()) r.first_empty_step = n;
+  for (Eigen::Index k = 0; k < K; ++k) {
+    for (int n = 1; n <= N; ++n) {
+      const double w = width(std::min<Eigen::Index>(k + n, K - 1));
+      if (w < 2 * r.tight_upper(n)) {
+        std::ostringstream os;
+        os << "the linearly shrinking ZMP bounds are empty at t = " << double(k) * dt << " s (sample " << k << "), prediction step "
+           << n << ": box width " << w << " m < 2 x " << r.tight_upper(n) << " m";
+        throw DegenerateSetError(os.str());
+      }
+    }
+  }
+  return r;
 }
 
 }  // namespace tubempc

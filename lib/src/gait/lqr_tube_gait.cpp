@@ -10,6 +10,7 @@
 
 #include "tubempc/common/checks.hpp"
 #include "tubempc/common/errors.hpp"
+#include "tubempc/gait/balance.hpp"
 #include "tubempc/gait/lip_reference.hpp"
 
 namespace tubempc {
@@ -242,6 +243,7 @@ const AxisStepResult& LqrTubeAxis::step(int k, const Eigen::Vector3d& x) {
   s.active = int(r.active_set.size());
   s.solve_time = r.solve_time;
   s.used_previous_plan = r.status != QpStatus::kOptimal;
+  s.objective = s.used_previous_plan ? std::numeric_limits<double>::quiet_NaN() : r.objective;
   if (!s.used_previous_plan) {
     previous_c_ = r.x;
     has_previous_ = true;
@@ -283,6 +285,14 @@ QpProblem LqrTubeAxis::condensed_qp(int k, const Eigen::Vector3d& x) const {
   return solver_.condensed(e0, lo, hi);
 }
 
+std::string LqrTubeAxis::describe_restriction(int k) const {
+  (void)k;  // the tube's tightening is the same at every sample
+  std::ostringstream os;
+  os << "LQR tube: tightening at N = " << N_ << ": upper " << tight_up_(N_) << ", lower " << tight_lo_(N_)
+     << " (the same at every sample), rho(Phi) = " << lqr_.spectral_radius << (options_.restriction ? "" : "; restriction off");
+  return os.str();
+}
+
 std::string GaitSummary::to_json() const {
   nlohmann::ordered_json j;
   j["steps"] = steps;
@@ -290,7 +300,10 @@ std::string GaitSummary::to_json() const {
   j["polygon_violations"] = polygon_violations;
   j["min_polygon_margin"] = min_polygon_margin;
   j["max_dcm_error"] = max_dcm_error;
-  j["balanced"] = balanced;
+  j["max_dcm_error_axis"] = {max_dcm_error_axis[0], max_dcm_error_axis[1]};
+  j["planned_steps"] = planned_steps;
+  j["balanced"] = is_balanced(*this);
+  j["why_not_balanced"] = balance_failure(*this);
   j["first_dcm_violation"] = first_dcm_violation;
   j["fallen_at"] = fallen_at;
   j["solve_median_us"] = solve_median_us;
@@ -331,7 +344,7 @@ GaitRunResult simulate_gait(const SampledPlan& plan, GaitAxisController& ax, Gai
   for (int a = 0; a < 2; ++a) x[a] = axes[a]->reference_states().row(0).transpose();
   GaitSummary& sum = out.summary;
   sum.min_polygon_margin = kInf;
-  const double dcm_limit = plant.dcm_limit > 0 ? plant.dcm_limit : kInf;
+  const double om = plant.omega;  // the true divergent component: the plant's omega* (DESIGN §7)
   for (int k = 0; k < plan.samples; ++k) {
     GaitStepLog& L = out.log[size_t(k)];
     L.t = k * plan.dt;
@@ -341,7 +354,6 @@ GaitRunResult simulate_gait(const SampledPlan& plan, GaitAxisController& ax, Gai
       L.x_ref[a] = ctl.reference_states().row(k).transpose();
       L.box_lower[a] = plan.box_lower(k, a);
       L.box_upper[a] = plan.box_upper(k, a);
-      const double om = ctl.omega();
       L.dcm_error[a] = std::abs((x[a](0) + x[a](1) / om) - (L.x_ref[a](0) + L.x_ref[a](1) / om));
       const AxisStepResult& r = ctl.step(k, x[a]);
       L.u[a] = r.input;
@@ -383,7 +395,10 @@ GaitRunResult simulate_gait(const SampledPlan& plan, GaitAxisController& ax, Gai
     if (L.polygon_margin < -1e-9) ++sum.polygon_violations;
     const double dcm = std::max(L.dcm_error[0], L.dcm_error[1]);
     sum.max_dcm_error = std::max(sum.max_dcm_error, dcm);
-    if (dcm > dcm_limit && sum.first_dcm_violation < 0) sum.first_dcm_violation = k;
+    for (int a = 0; a < 2; ++a) {
+      sum.max_dcm_error_axis[a] = std::max(sum.max_dcm_error_axis[a], L.dcm_error[a]);
+      if (plant.dcm_limit[a] > 0 && L.dcm_error[a] > plant.dcm_limit[a] && sum.first_dcm_violation < 0) sum.first_dcm_violation = k;
+    }
     if (plant.fall_distance > 0 && dcm > plant.fall_distance) {
       sum.fallen_at = k;
       out.log.resize(size_t(k) + 1);
@@ -392,14 +407,14 @@ GaitRunResult simulate_gait(const SampledPlan& plan, GaitAxisController& ax, Gai
     for (int a = 0; a < 2; ++a) x[a] = A * x[a] + B * L.u[a] + plant.D * L.w[a];
   }
   sum.steps = int(out.log.size());
-  sum.balanced = sum.polygon_violations == 0 && sum.first_dcm_violation < 0 && sum.fallen_at < 0;
+  sum.planned_steps = plan.samples;
   sum.solve_median_us = percentile(times, 0.5);
   sum.solve_p90_us = percentile(times, 0.9);
   sum.loop_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   return out;
 }
 
-CsvTable horizon_bounds_table(const LqrTubeAxis& ax, const LqrTubeAxis& ay, int k, double dt) {
+CsvTable horizon_bounds_table(const GaitAxisController& ax, const GaitAxisController& ay, int k, double dt) {
   CsvTable t;
   t.header = {"j", "t", "x_lower", "x_upper", "x_restricted_lower", "x_restricted_upper",
               "y_lower", "y_upper", "y_restricted_lower", "y_restricted_upper"};

@@ -189,11 +189,11 @@ GaitScenario parse_gait_scenario(const std::string& text, const std::filesystem:
   } catch (const ResourceLimitError& e) {
     throw ScenarioError(e.what());
   }
-  if (root["formulation"]) {
-    s.formulation = word(root["formulation"], "formulation");
-    if (s.formulation != "lqr-tube" && s.formulation != "is-mpc")
-      fail("formulation", "'" + s.formulation + "' is not one of lqr-tube, is-mpc");
-  }
+  if (root["formulation"]) s.formulation = word(root["formulation"], "formulation");
+  // The older spelling: lqr-tube | is-mpc with restriction: BOOL (default true).
+  const bool legacy = s.formulation == "lqr-tube" || s.formulation == "is-mpc";
+  if (root["restriction"] && !legacy)
+    fail("restriction", "only with formulation lqr-tube or is-mpc; '" + s.formulation + "' states its restriction itself");
   if (const YAML::Node m = root["is_mpc"]) {
     only_keys(m, "is_mpc", {"input_weight", "zmp_tracking_weight", "tail"});
     if (m["input_weight"]) s.is_mpc.input_weight = positive(m["input_weight"], "is_mpc.input_weight");
@@ -216,12 +216,12 @@ GaitScenario parse_gait_scenario(const std::string& text, const std::filesystem:
     if (m["input_weight"]) s.lqr.input_weight = positive(m["input_weight"], "lqr.input_weight");
     if (m["psi"]) s.lqr.psi = positive(m["psi"], "lqr.psi");
   }
-  if (root["restriction"]) s.lqr.restriction = boolean(root["restriction"], "restriction");
-  s.lqr.horizon = s.horizon;
-  s.is_mpc.restriction = s.lqr.restriction;
-  s.is_mpc.horizon = s.horizon;
+  const bool restricted = root["restriction"] ? boolean(root["restriction"], "restriction") : true;
   if (s.formulation == "is-mpc" && root["lqr"]) fail("lqr", "the is-mpc formulation has no LQR pre-stabiliser (use is_mpc:)");
-  if (s.formulation == "is-mpc" && root["tube"]) fail("tube", "omega_error is built for the lqr-tube formulation only");
+  if (s.formulation == "lqr-tube" && !restricted) s.formulation = "nominal-mpc";
+  else if (s.formulation == "is-mpc") s.formulation = restricted ? "restricted-is-mpc" : "nominal-is-mpc";
+  s.lqr.horizon = s.horizon;
+  s.is_mpc.horizon = s.horizon;
   if (const YAML::Node d = root["disturbance"]) {
     only_keys(d, "disturbance", {"D", "time", "x", "y"});
     if (d["D"]) s.D = vec(d["D"], "disturbance.D", 3);
@@ -249,7 +249,19 @@ GaitScenario parse_gait_scenario(const std::string& text, const std::filesystem:
   }
   if (const YAML::Node m = root["simulation"]) {
     only_keys(m, "simulation", {"dcm_limit", "fall_distance"});
-    if (m["dcm_limit"]) s.dcm_limit = positive(m["dcm_limit"], "simulation.dcm_limit");
+    if (const YAML::Node d = m["dcm_limit"]) {
+      // One limit for both axes, or [x, y].
+      if (d.IsSequence()) {
+        const Eigen::VectorXd v = vec(d, "simulation.dcm_limit", 2);
+        for (int a = 0; a < 2; ++a) {
+          if (!(v(a) > 0) || !std::isfinite(v(a)))
+            fail("simulation.dcm_limit", "expected positive finite numbers, got " + format_double(v(a)));
+          s.dcm_limit[a] = v(a);
+        }
+      } else {
+        s.dcm_limit[0] = s.dcm_limit[1] = positive(d, "simulation.dcm_limit");
+      }
+    }
     if (m["fall_distance"]) s.fall_distance = positive(m["fall_distance"], "simulation.fall_distance");
   }
   return s;
@@ -271,54 +283,6 @@ GaitScenario load_gait_scenario(const std::filesystem::path& path, std::uintmax_
     throw ScenarioError(std::string("scenario file ") + e.what());
   }
   return parse_gait_scenario(text, path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path());
-}
-
-GaitExperiment build_gait_experiment(const GaitScenario& s, std::optional<bool> restriction) {
-  GaitExperiment g;
-  g.plan = sample_plan(s.plan, s.delta, s.horizon);
-  const double omega = s.omega();
-  const Eigen::Vector3d D = s.continuous_disturbance ? discretize_lip_disturbance(omega, s.delta, s.D) : s.D;
-  LqrTubeOptions o = s.lqr;
-  o.horizon = s.horizon;
-  if (restriction) o.restriction = *restriction;
-  for (int a = 0; a < 2; ++a) g.tube_disturbance[a] = AxisDisturbance{D, s.axis[a].lower, s.axis[a].upper};
-  if (s.tube_omega_error) {
-    // DESIGN §5: w = (omega*^2 - omega^2)(x_c - x_z) on xdot_c, bounded over the nominal gait.
-    // A disturbance given in the same direction (D = [0; 1; 0], continuous: what `tubempc fit`
-    // writes) adds to it; any other direction is replaced by the omega bound.
-    g.omega_bound = omega_uncertainty_bound(g.plan, omega, *s.tube_omega_error);
-    const Eigen::Vector3d Dw = discretize_lip_disturbance(omega, s.delta, Eigen::Vector3d(0, 1, 0));
-    const bool same = s.continuous_disturbance && s.D == Eigen::Vector3d(0, 1, 0);
-    for (int a = 0; a < 2; ++a) {
-      const double wb = g.omega_bound->wbar_exact;
-      g.tube_disturbance[a] = same ? AxisDisturbance{Dw, s.axis[a].lower - wb, s.axis[a].upper + wb} : AxisDisturbance{Dw, -wb, wb};
-    }
-  }
-  if (s.formulation == "is-mpc") {
-    IsMpcGaitOptions io = s.is_mpc;
-    io.horizon = s.horizon;
-    if (restriction) io.restriction = *restriction;
-    g.x = std::make_unique<IsMpcAxis>(g.plan, 0, omega, g.tube_disturbance[0], io);
-    g.y = std::make_unique<IsMpcAxis>(g.plan, 1, omega, g.tube_disturbance[1], io);
-  } else {
-    g.x = std::make_unique<LqrTubeAxis>(g.plan, 0, omega, g.tube_disturbance[0], o);
-    g.y = std::make_unique<LqrTubeAxis>(g.plan, 1, omega, g.tube_disturbance[1], o);
-  }
-  g.plant.omega = omega * s.plant_omega_scale;
-  // The plant's disturbance input, discretised with the plant's own omega when continuous.
-  g.plant.D = s.continuous_disturbance ? discretize_lip_disturbance(g.plant.omega, s.delta, s.D) : s.D;
-  for (int a = 0; a < 2; ++a) {
-    g.plant.w_lower[a] = s.axis[a].lower;
-    g.plant.w_upper[a] = s.axis[a].upper;
-    g.plant.disturbance[a] = s.axis[a].generator;
-  }
-  // The DCM x_u(t) = omega int_t^inf e^{-omega (tau - t)} x_z(tau) dtau is a weighted mean of the
-  // future ZMP, so a balanced robot whose ZMP keeps to the box (IS-MPC with beta = 0 rides its
-  // edge) is already up to the box half-size from the reference's DCM; the default limit is
-  // twice the sole's half-length, which a falling robot's exponentially growing error crosses.
-  g.plant.dcm_limit = s.dcm_limit > 0 ? s.dcm_limit : 2.0 * s.plan.sole.half_length;
-  g.plant.fall_distance = s.fall_distance;
-  return g;
 }
 
 }  // namespace tubempc

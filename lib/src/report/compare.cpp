@@ -10,31 +10,28 @@
 #include <sstream>
 
 #include "tubempc/common/errors.hpp"
+#include "tubempc/gait/balance.hpp"
 #include "tubempc/report/reproduce.hpp"
 
 namespace tubempc {
 
 namespace {
 
-const GaitFormulation kFormulations[] = {GaitFormulation::kNominalMpc, GaitFormulation::kLqrTube,
-                                         GaitFormulation::kNominalIsMpc, GaitFormulation::kRestrictedIsMpc};
-
-GaitScenario with(const GaitScenario& base, GaitFormulation f) {
-  GaitScenario s = base;
-  const bool is_mpc = f == GaitFormulation::kNominalIsMpc || f == GaitFormulation::kRestrictedIsMpc;
-  const bool restricted = f == GaitFormulation::kLqrTube || f == GaitFormulation::kRestrictedIsMpc;
-  s.formulation = is_mpc ? "is-mpc" : "lqr-tube";
-  s.lqr.restriction = restricted;
-  s.is_mpc.restriction = restricted;
-  if (is_mpc) s.tube_omega_error.reset();
-  return s;
-}
-
 std::string num(double v, int prec = 4) {
   std::ostringstream os;
   os.precision(prec);
   os << v;
   return os.str();
+}
+
+// Text for a LaTeX cell: its special characters escaped.
+std::string latex_text(const std::string& t) {
+  std::string out;
+  for (char c : t) {
+    if (c == '_' || c == '&' || c == '%' || c == '#' || c == '$' || c == '{' || c == '}') out += '\\';
+    out += c;
+  }
+  return out;
 }
 
 // The scenario's disturbance as a margin direction name (for the margin column).
@@ -45,18 +42,23 @@ std::string direction_of(const GaitScenario& s) {
 
 }  // namespace
 
-ComparisonReport compare_formulations(const GaitScenario& base, const CompareOptions& o) {
+std::string comparison_balanced_cell(const GaitSummary& m) { return is_balanced(m) ? "yes" : "**no**"; }
+
+ComparisonReport compare_formulations(const GaitScenario& base, const CompareOptions& o, const FormulationRegistry& registry) {
   if (o.feasible_grid < 2) throw InvalidValueError("CompareOptions: feasible_grid must be >= 2");
   ComparisonReport rep;
   rep.plan = base.plan.name;
-  for (GaitFormulation f : kFormulations) {
+  for (const Formulation& f : registry.all()) {
     ComparisonRow row;
-    row.formulation = f;
-    const GaitScenario s = with(base, f);
+    row.formulation = f.key;
+    row.label = f.label;
+    row.source = f.source;
+    GaitScenario s = base;
+    s.formulation = f.key;
     try {
-      GaitExperiment g = build_gait_experiment(s);
+      GaitExperiment g = build_gait_experiment(s, registry);
       row.built = true;
-      const GaitRunResult r = simulate_gait(g.plan, *g.x, *g.y, g.plant);
+      const GaitRunResult r = g.run();
       row.run = r.summary;
       for (const GaitStepLog& L : r.log)
         for (int a = 0; a < 2; ++a) row.max_com_deviation = std::max(row.max_com_deviation, std::abs(L.x[a](0) - L.x_ref[a](0)));
@@ -64,26 +66,16 @@ ComparisonReport compare_formulations(const GaitScenario& base, const CompareOpt
       for (int a = 0; a < 2; ++a) {
         double sum = 0.0;
         long count = 0;
+        Eigen::VectorXd lo, hi, rlo, rhi;
         for (int k = 0; k < g.plan.samples; k += 10) {
-          for (int n = 1; n <= s.horizon; ++n) {
-            double lo, hi;
-            if (const IsMpcAxis* ia = g.is_mpc(a)) {
-              lo = ia->qp().lower_bound(k, n);
-              hi = ia->qp().upper_bound(k, n);
-            } else {
-              const LqrTubeAxis* la = g.lqr(a);
-              const int sidx = std::min(k + n, g.plan.padded() - 1);
-              lo = g.plan.box_lower(sidx, a) + la->tightening_lower()(n);
-              hi = g.plan.box_upper(sidx, a) - la->tightening_upper()(n);
-            }
-            sum += hi - lo;
-            ++count;
-          }
+          g.axis(a).horizon_bounds(k, &lo, &hi, &rlo, &rhi);
+          sum += (rhi - rlo).sum();
+          count += rhi.size();
         }
         row.mean_width[a] = sum / double(count);
       }
       // Conservatism 2: the sagittal initial states (x_c, xdot_c) whose first QP is feasible.
-      GaitExperiment fresh = build_gait_experiment(s);
+      GaitExperiment fresh = build_gait_experiment(s, registry);
       GaitAxisController& ax = *fresh.x;
       const Eigen::Vector3d x0 = ax.reference_states().row(0).transpose();
       const int G = o.feasible_grid;
@@ -105,8 +97,11 @@ ComparisonReport compare_formulations(const GaitScenario& base, const CompareOpt
       const double cell = (2 * o.grid_position / (G - 1)) * (2 * o.grid_velocity / (G - 1));
       row.feasible_area = weight * cell;
       row.area_is_grid = feasible == G * G;
-      if (o.margins) row.margin = margin_cell(s, f, direction_of(s), "constant+", o.margin_options).margin;
+      if (o.margins) row.margin = margin_cell(s, f.key, direction_of(s), "constant+", o.margin_options, registry).margin;
     } catch (const DegenerateSetError& e) {
+      row.built = false;
+      row.why_not = e.what();
+    } catch (const IllConditionedError& e) {
       row.built = false;
       row.why_not = e.what();
     }
@@ -128,13 +123,13 @@ std::string comparison_markdown(const std::vector<ComparisonReport>& reports, co
      << "\n";
   for (const ComparisonReport& r : reports) {
     for (const ComparisonRow& w : r.rows) {
-      os << "| " << r.plan << " | " << to_string(w.formulation) << " | ";
+      os << "| " << r.plan << " | " << w.label << " | ";
       if (!w.built) {
         os << "not built: restriction empty | | | | | | | | |" << (margins ? " |" : "") << "\n";
         continue;
       }
       const GaitSummary& m = w.run;
-      os << (m.balanced && m.infeasible_steps[0] + m.infeasible_steps[1] == 0 ? "yes" : "**no**") << " | "
+      os << comparison_balanced_cell(m) << " | "
          << m.polygon_violations << " | " << num(m.min_polygon_margin) << " | " << num(w.max_com_deviation) << " | "
          << num(m.max_dcm_error) << " | " << m.infeasible_steps[0] + m.infeasible_steps[1] << " | " << num(m.solve_median_us, 3)
          << " / " << num(m.solve_p90_us, 3) << " | " << num(w.mean_width[0]) << " / " << num(w.mean_width[1]) << " | "
@@ -142,6 +137,10 @@ std::string comparison_markdown(const std::vector<ComparisonReport>& reports, co
       if (margins) os << " " << num(w.margin) << " |";
       os << "\n";
     }
+  }
+  if (!reports.empty()) {
+    os << "\n| formulation | key | source |\n|---|---|---|\n";
+    for (const ComparisonRow& w : reports[0].rows) os << "| " << w.label << " | `" << w.formulation << "` | " << w.source << " |\n";
   }
   return os.str();
 }
@@ -153,11 +152,9 @@ std::string comparison_latex(const std::vector<ComparisonReport>& reports) {
         "width $y$ [m] \\\\\n\\midrule\n";
   for (size_t p = 0; p < reports.size(); ++p) {
     const ComparisonReport& r = reports[p];
-    std::string plan = r.plan;
-    std::string escaped;
-    for (char c : plan) escaped += c == '_' ? std::string("\\_") : std::string(1, c);
+    const std::string escaped = latex_text(r.plan);
     for (const ComparisonRow& w : r.rows) {
-      os << escaped << " & " << to_string(w.formulation) << " & ";
+      os << escaped << " & " << latex_text(w.label) << " & ";
       if (!w.built) {
         os << "\\multicolumn{7}{l}{restriction empty} \\\\\n";
         continue;
@@ -170,6 +167,11 @@ std::string comparison_latex(const std::vector<ComparisonReport>& reports) {
     if (p + 1 < reports.size()) os << "\\midrule\n";
   }
   os << "\\bottomrule\n\\end{tabular}\n";
+  if (!reports.empty()) {
+    os << "\n% The formulations' sources\n\\begin{tabular}{ll}\n\\toprule\nformulation & source \\\\\n\\midrule\n";
+    for (const ComparisonRow& w : reports[0].rows) os << latex_text(w.label) << " & " << latex_text(w.source) << " \\\\\n";
+    os << "\\bottomrule\n\\end{tabular}\n";
+  }
   return os.str();
 }
 
@@ -224,7 +226,10 @@ void comparison_figures(const std::vector<ComparisonReport>& reports, ReportBuil
   auto table = [&](auto value) {
     std::ostringstream os;
     os.precision(10);
-    os << "index,plan,nominal_mpc,lqr_tube,nominal_is_mpc,restricted_is_mpc\n";
+    os << "index,plan";
+    if (!reports.empty())
+      for (const ComparisonRow& w : reports[0].rows) os << "," << w.formulation;
+    os << "\n";
     for (size_t p = 0; p < reports.size(); ++p) {
       os << p << "," << reports[p].plan;
       for (const ComparisonRow& w : reports[p].rows) {
@@ -243,8 +248,13 @@ void comparison_figures(const std::vector<ComparisonReport>& reports, ReportBuil
       "set xtics rotate by -40 scale 0 font ',8'\nset key outside right top\nset xlabel 'plan'\n"
       "set termoption noenhanced\n";  // plan names keep their underscores
   auto bars = [&](const std::string& file) {
-    return "plot '" + file + "' skip 1 using 3:xtic(2) title 'nominal MPC', '' skip 1 using 4 title 'LQR tube', "
-           "'' skip 1 using 5 title 'nominal IS-MPC', '' skip 1 using 6 title 'restricted IS-MPC'\n";
+    std::string cmd = "plot ";
+    if (reports.empty()) return cmd + "NaN notitle\n";
+    for (size_t i = 0; i < reports[0].rows.size(); ++i) {
+      cmd += (i == 0 ? "'" + file + "' skip 1 using 3:xtic(2)" : std::string(", '' skip 1 using ") + std::to_string(3 + i)) +
+             " title '" + reports[0].rows[i].label + "'";
+    }
+    return cmd + "\n";
   };
   rb.plot("compare_margin", "set title 'Minimum signed distance of the true ZMP to the true support polygon (< 0: outside)'\n" +
                                 style + "set ylabel 'min polygon margin [m]'\n" + bars("compare_margin.csv"));
@@ -256,14 +266,15 @@ CsvTable comparison_csv(const std::vector<ComparisonReport>& reports) {
   CsvTable t;
   t.header = {"plan_index", "formulation", "built", "balanced", "polygon_violations", "min_polygon_margin", "max_com_deviation",
               "max_dcm_error", "infeasible", "solve_median_us", "solve_p90_us", "mean_width_x", "mean_width_y", "feasible_area",
-              "margin"};
+              "margin", "max_dcm_error_x", "max_dcm_error_y"};
   for (size_t p = 0; p < reports.size(); ++p) {
     for (const ComparisonRow& w : reports[p].rows) {
       const GaitSummary& m = w.run;
-      t.rows.push_back({double(p), double(int(w.formulation)), double(w.built), double(m.balanced), double(m.polygon_violations),
+      t.rows.push_back({double(p), double(&w - reports[p].rows.data()), double(w.built), double(w.built && is_balanced(m)), double(m.polygon_violations),
                         m.min_polygon_margin, w.max_com_deviation, m.max_dcm_error,
                         double(m.infeasible_steps[0] + m.infeasible_steps[1]), m.solve_median_us, m.solve_p90_us,
-                        w.mean_width[0], w.mean_width[1], w.feasible_area, w.margin});
+                        w.mean_width[0], w.mean_width[1], w.feasible_area, w.margin, m.max_dcm_error_axis[0],
+                        m.max_dcm_error_axis[1]});
     }
   }
   return t;

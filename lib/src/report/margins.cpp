@@ -10,18 +10,10 @@
 #include <thread>
 
 #include "tubempc/common/errors.hpp"
+#include "tubempc/experiment/push.hpp"
+#include "tubempc/gait/balance.hpp"
 
 namespace tubempc {
-
-const char* to_string(GaitFormulation f) {
-  switch (f) {
-    case GaitFormulation::kNominalMpc: return "nominal MPC";
-    case GaitFormulation::kLqrTube: return "LQR tube";
-    case GaitFormulation::kNominalIsMpc: return "nominal IS-MPC";
-    case GaitFormulation::kRestrictedIsMpc: return "restricted IS-MPC";
-  }
-  return "?";
-}
 
 bool MarginOptions::IsValid(std::string* why) const {
   auto fail = [&](const std::string& m) {
@@ -40,87 +32,48 @@ bool MarginOptions::IsValid(std::string* why) const {
 
 namespace {
 
-struct Direction {
-  const char* name;
-  Eigen::Vector3d D;
-  bool continuous;
-};
-const Direction kDirections[] = {{"eq17", Eigen::Vector3d(0, 1, 0), true},
-                                 {"eq18", Eigen::Vector3d(0, 1, 1), true},
-                                 {"eq19", Eigen::Vector3d(0, 0.01, 0), false}};
-
-struct Generator {
-  const char* name;
-  DisturbanceKind kind;
-  int vertex;
-};
-const Generator kGenerators[] = {{"constant+", DisturbanceKind::kConstantVertex, 1},
-                                 {"constant-", DisturbanceKind::kConstantVertex, 0},
-                                 {"alternating", DisturbanceKind::kAlternatingVertices, 0},
-                                 {"random", DisturbanceKind::kRandom, 0},
-                                 {"adversarial", DisturbanceKind::kAdversarial, 0}};
-
-GaitScenario with_formulation(const GaitScenario& base, GaitFormulation f) {
-  GaitScenario s = base;
-  const bool is_mpc = f == GaitFormulation::kNominalIsMpc || f == GaitFormulation::kRestrictedIsMpc;
-  s.formulation = is_mpc ? "is-mpc" : "lqr-tube";
-  const bool restricted = f == GaitFormulation::kLqrTube || f == GaitFormulation::kRestrictedIsMpc;
-  s.lqr.restriction = restricted;
-  s.is_mpc.restriction = restricted;
-  s.tube_omega_error.reset();
-  return s;
-}
-
-// One closed loop: passes (the DESIGN §7 criterion) or the reason it does not.
-bool passes(const GaitScenario& s, std::string* why) {
+// One closed loop of the scenario under `registry`: passes (is_balanced) or the reason it does not.
+bool passes(const GaitScenario& s, const FormulationRegistry& registry, std::string* why) {
   try {
-    GaitExperiment g = build_gait_experiment(s);
-    const GaitSummary m = simulate_gait(g.plan, *g.x, *g.y, g.plant).summary;
-    const int infeasible = m.infeasible_steps[0] + m.infeasible_steps[1];
-    if (m.balanced && infeasible == 0 && m.steps == g.plan.samples) return true;
-    std::ostringstream os;
-    os << m.polygon_violations << " samples outside the polygon, " << infeasible << " infeasible QPs, max DCM error "
-       << m.max_dcm_error << (m.fallen_at >= 0 ? " (fell)" : "");
-    *why = os.str();
+    GaitExperiment g = build_gait_experiment(s, registry);
+    return margin_run_passes(g.run().summary, why);
   } catch (const DegenerateSetError& e) {
     *why = std::string("restriction empty: ") + e.what();
+  } catch (const IllConditionedError& e) {
+    *why = std::string("ill-conditioned: ") + e.what();
   }
   return false;
 }
 
-MarginCell compute_cell(const GaitScenario& base, GaitFormulation f, int direction, int generator, bool omega_sign_plus,
-                        const MarginOptions& o) {
+// direction: a push direction's name, or "" for the omega margin (sign by omega_sign_plus).
+MarginCell compute_cell(const GaitScenario& base, const Formulation& f, const std::string& direction,
+                        const std::string& generator, bool omega_sign_plus, const MarginOptions& o,
+                        const FormulationRegistry& registry) {
   MarginCell c;
-  c.formulation = f;
-  const bool omega = direction < 0;
-  c.direction = omega ? (omega_sign_plus ? "omega+" : "omega-") : kDirections[direction].name;
-  c.generator = omega ? "zero" : kGenerators[generator].name;
-  const GaitScenario fs = with_formulation(base, f);
+  c.formulation = f.key;
+  c.label = f.label;
+  const bool omega = direction.empty();
+  c.direction = omega ? (omega_sign_plus ? "omega+" : "omega-") : direction;
+  c.generator = omega ? "zero" : generator;
+  GaitScenario fs = base;
+  fs.formulation = f.key;
   auto ok = [&](double w) {
     bool all = true;
-    const int seeds = !omega && kGenerators[generator].kind == DisturbanceKind::kRandom ? o.random_seeds : 1;
+    const int seeds = !omega && push_generator(generator).kind == DisturbanceKind::kRandom ? o.random_seeds : 1;
     for (int seed = 1; seed <= seeds && all; ++seed) {
-      GaitScenario s = fs;
+      GaitScenario s;
       if (omega) {
+        s = fs;
         s.plant_omega_scale = omega_sign_plus ? 1 + w : 1 - w;
         for (auto& a : s.axis) a = GaitAxisDisturbance{};
-        // The tubes are built for this omega error (DESIGN §5); the nominal ones ignore it.
-        if (f == GaitFormulation::kLqrTube || f == GaitFormulation::kRestrictedIsMpc) s.tube_omega_error = w;
+        // The tube is built for this omega error (DESIGN §5); a nominal formulation ignores it.
+        s.tube_omega_error = w;
       } else {
-        s.D = kDirections[direction].D;
-        s.continuous_disturbance = kDirections[direction].continuous;
-        for (auto& a : s.axis) {
-          a.lower = -w;
-          a.upper = w;
-          a.generator.kind = kGenerators[generator].kind;
-          a.generator.vertex = kGenerators[generator].vertex;
-          a.generator.seed = std::uint32_t(seed);
-        }
-        s.axis[1].generator.seed = std::uint32_t(1000 + seed);
+        s = with_push(fs, direction, generator, w, std::uint32_t(seed));
       }
       std::string why;
       ++c.runs;
-      if (!passes(s, &why)) {
+      if (!passes(s, registry, &why)) {
         all = false;
         if (c.first_failure.empty()) {
           std::ostringstream os;
@@ -176,45 +129,48 @@ MarginCell compute_cell(const GaitScenario& base, GaitFormulation f, int directi
 
 }  // namespace
 
-MarginCell margin_cell(const GaitScenario& scenario, GaitFormulation f, const std::string& direction,
-                       const std::string& generator, const MarginOptions& o) {
-  std::string why;
-  if (!o.IsValid(&why)) throw InvalidValueError("margins: " + why);
-  if (direction == "omega+" || direction == "omega-") return compute_cell(scenario, f, -1, 0, direction == "omega+", o);
-  int d = -1, g = -1;
-  for (int i = 0; i < 3; ++i)
-    if (direction == kDirections[i].name) d = i;
-  for (int i = 0; i < 5; ++i)
-    if (generator == kGenerators[i].name) g = i;
-  if (d < 0) throw InvalidValueError("margin_cell: direction '" + direction + "' (eq17, eq18, eq19, omega+, omega-)");
-  if (g < 0) throw InvalidValueError("margin_cell: generator '" + generator + "' (constant+, constant-, alternating, random, adversarial)");
-  return compute_cell(scenario, f, d, g, false, o);
+bool margin_run_passes(const GaitSummary& m, std::string* why) {
+  const std::string failure = balance_failure(m);
+  if (failure.empty()) return true;
+  if (why) *why = failure;
+  return false;
 }
 
-MarginTable robustness_margins(const GaitScenario& scenario, const MarginOptions& o) {
+MarginCell margin_cell(const GaitScenario& scenario, const std::string& formulation, const std::string& direction,
+                       const std::string& generator, const MarginOptions& o, const FormulationRegistry& registry) {
+  std::string why;
+  if (!o.IsValid(&why)) throw InvalidValueError("margins: " + why);
+  const Formulation& f = registry.at(formulation);
+  if (direction == "omega+" || direction == "omega-") return compute_cell(scenario, f, "", "", direction == "omega+", o, registry);
+  push_direction(direction, "margin_cell: direction (or omega+, omega-)");
+  push_generator(generator, "margin_cell: generator");
+  return compute_cell(scenario, f, direction, generator, false, o, registry);
+}
+
+MarginTable robustness_margins(const GaitScenario& scenario, const MarginOptions& o, const FormulationRegistry& registry) {
   std::string why;
   if (!o.IsValid(&why)) throw InvalidValueError("margins: " + why);
   const auto t0 = std::chrono::steady_clock::now();
   struct Job {
-    GaitFormulation f;
-    int direction, generator;
+    const Formulation* f;
+    std::string direction, generator;
     bool plus;
   };
   std::vector<Job> jobs;
-  for (GaitFormulation f : {GaitFormulation::kNominalMpc, GaitFormulation::kLqrTube, GaitFormulation::kNominalIsMpc,
-                            GaitFormulation::kRestrictedIsMpc}) {
-    for (int d = 0; d < 3; ++d)
-      for (int g = 0; g < 5; ++g) jobs.push_back({f, d, g, false});
-    jobs.push_back({f, -1, 0, true});
-    jobs.push_back({f, -1, 0, false});
-  }
   MarginTable table;
+  for (const Formulation& f : registry.all()) {
+    table.formulations.push_back(f.key);
+    for (const PushDirection& d : push_directions())
+      for (const PushGenerator& g : push_generators()) jobs.push_back({&f, d.name, g.name, false});
+    jobs.push_back({&f, "", "", true});
+    jobs.push_back({&f, "", "", false});
+  }
   table.cells.resize(jobs.size());
   table.threads = report_detail::worker_threads(o.threads, jobs.size());
   const std::exception_ptr error = report_detail::parallel_for(
       jobs.size(), table.threads,
       [&](size_t i) {
-        table.cells[i] = compute_cell(scenario, jobs[i].f, jobs[i].direction, jobs[i].generator, jobs[i].plus, o);
+        table.cells[i] = compute_cell(scenario, *jobs[i].f, jobs[i].direction, jobs[i].generator, jobs[i].plus, o, registry);
       },
       [&](size_t d) {
         if (!o.progress) return;
@@ -231,7 +187,7 @@ std::string MarginTable::to_markdown() const {
   std::ostringstream os;
   os << "| formulation | direction | generator | margin | grid check below | runs | first failure |\n|---|---|---|---|---|---|---|\n";
   for (const MarginCell& c : cells) {
-    os << "| " << to_string(c.formulation) << " | " << c.direction << " | " << c.generator << " | "
+    os << "| " << c.label << " | " << c.direction << " | " << c.generator << " | "
        << (c.unbounded ? ">= " : "") << format_double(c.margin) << " | "
        << (c.grid_failure < 0 ? std::string("passes") : "fails at " + format_double(c.grid_failure)) << " | " << c.runs << " | "
        << c.first_failure << " |\n";
@@ -246,9 +202,12 @@ CsvTable MarginTable::to_csv() const {
     const double dir = c.direction == "eq17" ? 17 : c.direction == "eq18" ? 18 : c.direction == "eq19" ? 19
                      : c.direction == "omega+" ? 1 : -1;
     double gen = 0;
-    for (int g = 0; g < 5; ++g)
-      if (c.generator == kGenerators[g].name) gen = g + 1;
-    t.rows.push_back({double(int(c.formulation)), dir, gen, c.margin, double(c.unbounded), c.grid_failure, double(c.runs)});
+    for (size_t g = 0; g < push_generators().size(); ++g)
+      if (c.generator == push_generators()[g].name) gen = double(g + 1);
+    double code = -1;
+    for (size_t f = 0; f < formulations.size(); ++f)
+      if (formulations[f] == c.formulation) code = double(f);
+    t.rows.push_back({code, dir, gen, c.margin, double(c.unbounded), c.grid_failure, double(c.runs)});
   }
   return t;
 }
@@ -259,7 +218,8 @@ std::string MarginTable::to_json() const {
   j["threads"] = threads;
   for (const MarginCell& c : cells) {
     nlohmann::ordered_json e;
-    e["formulation"] = to_string(c.formulation);
+    e["formulation"] = c.formulation;
+    e["label"] = c.label;
     e["direction"] = c.direction;
     e["generator"] = c.generator;
     e["margin"] = c.margin;

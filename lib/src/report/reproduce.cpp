@@ -7,6 +7,9 @@
 #include "tubempc/common/errors.hpp"
 #include "tubempc/embedded_scenarios.hpp"
 #include "tubempc/exact/certificates.hpp"
+#include "tubempc/experiment/gait_experiment.hpp"
+#include "tubempc/gait/balance.hpp"
+#include "tubempc/report/compare.hpp"
 #include "tubempc/io/files.hpp"
 #include "tubempc/io/gait_scenario.hpp"
 #include "tubempc/io/process.hpp"
@@ -195,16 +198,24 @@ void section2(ReportBuilder& rb) {
 }
 
 
-// Section 3: the LQR tube gait. A balance check of one run (DESIGN §7).
-GaitSummary gait_run(const GaitScenario& s, bool restriction, double wbar, double omega_scale = 1.0) {
+// The scenario with its formulation's nominal counterpart (the registry's `nominal`).
+GaitScenario nominal_of(const GaitScenario& s) {
   GaitScenario t = s;
+  const Formulation& f = default_formulations().at(s.formulation);
+  if (!f.nominal.empty()) t.formulation = f.nominal;
+  return t;
+}
+
+// Section 3: the LQR tube gait. One run (its balance: is_balanced, DESIGN §7).
+GaitSummary gait_run(const GaitScenario& s, bool restriction, double wbar, double omega_scale = 1.0) {
+  GaitScenario t = restriction ? s : nominal_of(s);
   for (auto& a : t.axis) {
     a.lower = -wbar;
     a.upper = wbar;
   }
   t.plant_omega_scale = omega_scale;
-  GaitExperiment g = build_gait_experiment(t, restriction);
-  return simulate_gait(g.plan, *g.x, *g.y, g.plant).summary;
+  GaitExperiment g = build_gait_experiment(t);
+  return g.run().summary;
 }
 
 // The largest wbar in [0, hi] for which `ok` holds, by bisection (14 halvings), then checked on
@@ -246,7 +257,7 @@ std::string gait_plots(const std::string& title, const std::string& a, const std
 std::string summary_row(const std::string& label, const GaitSummary& m) {
   return "| " + label + " | " + std::to_string(m.steps) + " | " + std::to_string(m.polygon_violations) + " | " +
          fmt(m.min_polygon_margin, 4) + " | " + fmt(m.max_dcm_error, 4) + " | " +
-         std::to_string(m.infeasible_steps[0] + m.infeasible_steps[1]) + " | " + (m.balanced ? "yes" : "**no**") + " | " +
+         std::to_string(m.infeasible_steps[0] + m.infeasible_steps[1]) + " | " + (is_balanced(m) ? "yes" : "**no**") + " | " +
          fmt(m.solve_median_us, 3) + " |\n";
 }
 
@@ -268,9 +279,14 @@ void section3(ReportBuilder& rb) {
         "polygon (sole rectangle, convex hull of both soles).\n\n";
 
   // Figure 4: the horizon at t = 1 s (single support), before and after the restriction.
-  GaitExperiment tube = build_gait_experiment(s, true);
+  GaitExperiment tube = build_gait_experiment(s);
   const int k4 = int(std::lround(1.0 / s.delta));
-  rb.write("fig4_horizon_bounds.csv", horizon_bounds_table(*tube.lqr(0), *tube.lqr(1), k4, s.delta).to_string());
+  rb.write("fig4_horizon_bounds.csv", horizon_bounds_table(*tube.x, *tube.y, k4, s.delta).to_string());
+  // The paper's LQR tube itself, for the numbers of its tube (rho(Phi), h_{R_N}).
+  LqrTubeOptions lqr_options = s.lqr;
+  lqr_options.horizon = s.horizon;
+  lqr_options.restriction = true;
+  const LqrTubeAxis paper_tube(tube.plan, 0, omega, tube.tube_disturbance[0], lqr_options);
   {
     std::ostringstream gp;
     gp << "set multiplot layout 2,1 title 'Figure 4: ZMP bounds along the horizon at t = 1 s, before (band) and after the "
@@ -287,13 +303,13 @@ void section3(ReportBuilder& rb) {
     rb.plot("fig4_horizon_bounds", gp.str());
   }
   md += "Figure 4: the ZMP bounds along the horizon at t = 1 s. The tightening h_{R_N}(C') after N = " +
-        std::to_string(s.horizon) + " steps is " + fmt(tube.lqr(0)->tightening_upper()(s.horizon), 5) +
-        " m on each side (rho(Phi) = " + fmt(tube.lqr(0)->lqr().spectral_radius, 5) + ").\n\n![Figure 4](fig4_horizon_bounds.svg)\n\n";
+        std::to_string(s.horizon) + " steps is " + fmt(paper_tube.tightening_upper()(s.horizon), 5) +
+        " m on each side (rho(Phi) = " + fmt(paper_tube.lqr().spectral_radius, 5) + ").\n\n![Figure 4](fig4_horizon_bounds.svg)\n\n";
 
   // Figure 5: nominal vs tube under the constant eq.-19 push.
-  GaitExperiment nominal = build_gait_experiment(s, false);
-  const GaitRunResult rn = simulate_gait(nominal.plan, *nominal.x, *nominal.y, nominal.plant);
-  const GaitRunResult rt = simulate_gait(tube.plan, *tube.x, *tube.y, tube.plant);
+  GaitExperiment nominal = build_gait_experiment(nominal_of(s));
+  const GaitRunResult rn = nominal.run();
+  const GaitRunResult rt = tube.run();
   rb.write("fig5_nominal.csv", rn.to_csv().to_string());
   rb.write("fig5_tube.csv", rt.to_csv().to_string());
   rb.plot("fig5_gait_disturbance",
@@ -326,7 +342,7 @@ void section3(ReportBuilder& rb) {
   md += "\n![Figure 5](fig5_gait_disturbance.svg)\n\n![Figure 5, plane](fig5_plane.svg)\n\n";
 
   // Where the nominal MPC loses balance and where the tube stops existing (constant push).
-  const auto nominal_limit = largest_passing([&](double w) { return gait_run(s, false, w).balanced; }, 2.0);
+  const auto nominal_limit = largest_passing([&](double w) { return is_balanced(gait_run(s, false, w)); }, 2.0);
   const auto tube_exists = largest_passing(
       [&](double w) {
         try {
@@ -335,7 +351,7 @@ void section3(ReportBuilder& rb) {
             a.lower = -w;
             a.upper = w;
           }
-          build_gait_experiment(t, true);
+          build_gait_experiment(t);
           return true;
         } catch (const DegenerateSetError&) {
           return false;
@@ -345,7 +361,7 @@ void section3(ReportBuilder& rb) {
   const auto tube_limit = largest_passing(
       [&](double w) {
         if (w > tube_exists.first) return false;
-        return gait_run(s, true, w).balanced;
+        return is_balanced(gait_run(s, true, w));
       },
       2.0);
   auto grid = [](const std::pair<double, double>& r) {
@@ -366,15 +382,19 @@ void section3(ReportBuilder& rb) {
 
   // Figure 6: omega* = omega (1 -+ 10 %), the tube from the omega bound (DESIGN §5).
   const GaitScenario so = parse_gait_scenario(embedded::kSection3OmegaScenario);
-  GaitExperiment tube_o = build_gait_experiment(so, true);
+  GaitExperiment tube_o = build_gait_experiment(so);
   const OmegaUncertaintyBound& b = *tube_o.omega_bound;
+  LqrTubeOptions lqr_options_o = so.lqr;
+  lqr_options_o.horizon = so.horizon;
+  lqr_options_o.restriction = true;
+  const LqrTubeAxis paper_tube_o(tube_o.plan, 0, so.omega(), tube_o.tube_disturbance[0], lqr_options_o);
   md += "### Figure 6: omega uncertainty\n\nScenario `datasets/scenarios/section3_omega.yaml` (embedded). A 10 % error in "
         "omega is h*/h - 1 = " + fmt(b.height_relative_exact[0], 4) + " (omega* = 0.9 omega) or " +
         fmt(b.height_relative_exact[1], 4) + " (1.1 omega) exactly, +-" + fmt(b.height_relative_first_order, 3) +
         " to first order (the paper's 4.6 % does not follow from its eq. 20). Over the nominal gait max |x_c - x_z| = " +
         fmt(b.max_com_zmp_distance, 4) + " m, so the equivalent disturbance on xdot_c (D = [0; 1; 0], continuous) is "
         "bounded by wbar = " + fmt(b.wbar_exact, 4) + " m/s^2 (first order " + fmt(b.wbar_first_order, 4) +
-        "); the tube built from it tightens the ZMP box by " + fmt(tube_o.lqr(0)->tightening_upper()(so.horizon), 4) +
+        "); the tube built from it tightens the ZMP box by " + fmt(paper_tube_o.tightening_upper()(so.horizon), 4) +
         " m per side at n = N.\n\n| run | samples | ZMP outside | min margin [m] | max DCM error [m] | infeasible | balanced | "
         "QP median [us] |\n|---|---|---|---|---|---|---|---|\n";
   const char* names[2] = {"fig6_minus", "fig6_plus"};
@@ -383,8 +403,8 @@ void section3(ReportBuilder& rb) {
     for (int restricted = 0; restricted < 2; ++restricted) {
       GaitScenario t = so;
       t.plant_omega_scale = scale;
-      GaitExperiment g = build_gait_experiment(t, restricted == 1);
-      const GaitRunResult r = simulate_gait(g.plan, *g.x, *g.y, g.plant);
+      GaitExperiment g = build_gait_experiment(restricted == 1 ? t : nominal_of(t));
+      const GaitRunResult r = g.run();
       rb.write(std::string(names[sign]) + (restricted ? "_tube.csv" : "_nominal.csv"), r.to_csv().to_string());
       md += summary_row(std::string(restricted ? "tube" : "nominal") + ", omega* = " + fmt(scale) + " omega", r.summary);
     }
@@ -400,9 +420,14 @@ void section4(ReportBuilder& rb) {
   const GaitScenario s = parse_gait_scenario(embedded::kSection4Scenario);
   std::string& md = rb.markdown;
   const double wbar = s.axis[1].upper;
-  GaitExperiment restricted = build_gait_experiment(s, true);
-  GaitExperiment nominal = build_gait_experiment(s, false);
-  const IsMpcAxis& ry = *restricted.is_mpc(1);
+  GaitExperiment restricted = build_gait_experiment(s);
+  GaitExperiment nominal = build_gait_experiment(nominal_of(s));
+  // The paper's restricted IS-MPC itself, for its hold and the exact certificate.
+  IsMpcGaitOptions io = s.is_mpc;
+  io.horizon = s.horizon;
+  io.restriction = true;
+  const IsMpcAxis rx(restricted.plan, 0, s.omega(), restricted.tube_disturbance[0], io);
+  const IsMpcAxis ry(restricted.plan, 1, s.omega(), restricted.tube_disturbance[1], io);
   const IsMpcRestriction& rest = *ry.qp().restriction();
   md += "## Section 4: IS-MPC restricted by the open-loop reachable sets, with the hold rule\n\n"
         "Scenario `datasets/scenarios/section4_is_mpc.yaml` (embedded): plan `" + s.plan_source + "`, h = " +
@@ -418,11 +443,11 @@ void section4(ReportBuilder& rb) {
         "h_{R_n}(C') = n delta wbar: a box of half-width a keeps non-empty restricted sets exactly for n <= floor(a / "
         "(delta wbar)). Here: lateral a = " + fmt(a_y) + " m gives h = " + std::to_string(rest.min_hold()) +
         " (closed form " + std::to_string(int(std::floor(a_y / (s.delta * wbar) + 1e-9))) + "), sagittal a = " +
-        fmt(s.plan.sole.half_length) + " m gives h = " + std::to_string(restricted.is_mpc(0)->qp().restriction()->min_hold()) +
+        fmt(s.plan.sole.half_length) + " m gives h = " + std::to_string(rx.qp().restriction()->min_hold()) +
         ". The paper's 30 therefore needs a = 0.04 m at delta = 0.01 (any h_CoM), or, with HRP-4's a = 0.065 m, delta in (" +
         fmt(0.065 / (31 * wbar), 4) + ", " + fmt(0.065 / (30 * wbar), 4) + "] s.\n\n";
   for (int axis = 0; axis < 2; ++axis) {
-    const RestrictionHorizonReport c = certify_is_mpc_horizon(restricted.is_mpc(axis)->qp(), restricted.tube_disturbance[axis].D,
+    const RestrictionHorizonReport c = certify_is_mpc_horizon((axis ? ry : rx).qp(), restricted.tube_disturbance[axis].D,
                                                               -wbar, wbar);
     md += std::string("- exact (CGAL) on the ") + (axis ? "lateral" : "sagittal") + " axis, tightest box (sample " +
           std::to_string(c.sample) + ", width " + fmt(c.width, 4) + " m): Y_" + std::to_string(c.h) + " non-empty, Y_" +
@@ -432,14 +457,14 @@ void section4(ReportBuilder& rb) {
   md += "\n";
   // Figure 7: the restricted sets along the horizon at t = 1 s, with the hold.
   const int k7 = int(std::lround(1.0 / s.delta));
-  rb.write("fig7_restricted_sets.csv", is_mpc_horizon_table(*restricted.is_mpc(0), ry, k7, s.delta).to_string());
+  rb.write("fig7_restricted_sets.csv", horizon_bounds_table(*restricted.x, *restricted.y, k7, s.delta).to_string());
   {
     std::ostringstream gp;
     gp << "set multiplot layout 2,1 title 'Figure 7: IS-MPC ZMP bounds along the horizon at t = 1 s, restricted by C R_{n} "
           "and held beyond h'\nset xlabel 'predicted time t + n delta [s]'\n";
     for (int axis = 0; axis < 2; ++axis) {
       const int c = axis ? 7 : 3;
-      const int h = (axis ? ry : *restricted.is_mpc(0)).qp().restriction()->hold[size_t(k7)];
+      const int h = (axis ? ry : rx).qp().restriction()->hold[size_t(k7)];
       gp << "set ylabel 'ZMP " << (axis ? "y" : "x") << " [m]'\nset arrow 1 from " << (k7 + h) * s.delta
          << ", graph 0 to " << (k7 + h) * s.delta << ", graph 1 nohead dt 3 lc rgb 'gray'\nset label 1 'h = " << h
          << "' at " << (k7 + h) * s.delta << ", graph 0.92 offset 0.5,0\n"
@@ -453,8 +478,8 @@ void section4(ReportBuilder& rb) {
   }
   md += "![Figure 7](fig7_restricted_sets.svg)\n\n";
   // Figure 8: nominal vs restricted IS-MPC under the constant push.
-  const GaitRunResult rn = simulate_gait(nominal.plan, *nominal.x, *nominal.y, nominal.plant);
-  const GaitRunResult rr = simulate_gait(restricted.plan, *restricted.x, *restricted.y, restricted.plant);
+  const GaitRunResult rn = nominal.run();
+  const GaitRunResult rr = restricted.run();
   rb.write("fig8_nominal.csv", rn.to_csv().to_string());
   rb.write("fig8_restricted.csv", rr.to_csv().to_string());
   rb.plot("fig8_is_mpc_disturbance",
@@ -467,8 +492,9 @@ void section4(ReportBuilder& rb) {
   md += "\n![Figure 8](fig8_is_mpc_disturbance.svg)\n\n";
   // Every generator, and the hold rule down to h = 1 (lateral half-width (h + 1/2) delta wbar).
   md += "Every generator (both axes), and the lateral box shrunk until h = 1 (a = (h + 1/2) delta wbar; sagittal "
-        "unchanged). Cells: yes = the whole plan with the ZMP inside the true polygon at every sample, no infeasible QP "
-        "and the DCM within twice the sole's half-length (DESIGN §7); the infeasible QPs in brackets:\n\n| lateral h | a [m] |";
+        "unchanged). Cells: yes = balanced (DESIGN §7: the whole plan with the ZMP inside the true polygon at every sample, "
+        "no infeasible QP, and the DCM of the plant's omega* within twice the sole's half-size on each axis); the "
+        "infeasible QPs in brackets:\n\n| lateral h | a [m] |";
   const std::vector<std::pair<DisturbanceKind, int>> gens = {{DisturbanceKind::kConstantVertex, 1},
                                                              {DisturbanceKind::kConstantVertex, 0},
                                                              {DisturbanceKind::kAlternatingVertices, 0},
@@ -487,17 +513,39 @@ void section4(ReportBuilder& rb) {
         a.generator.kind = kind;
         a.generator.vertex = v;
       }
-      GaitExperiment g = build_gait_experiment(t, true);
-      const GaitSummary m = simulate_gait(g.plan, *g.x, *g.y, g.plant).summary;
+      GaitExperiment g = build_gait_experiment(t);
+      const GaitSummary m = g.run().summary;
       const int inf = m.infeasible_steps[0] + m.infeasible_steps[1];
-      md += std::string(" ") + (m.balanced && inf == 0 ? "yes" : "**no**") + " (" + std::to_string(inf) + ") |";
-      hold_table.rows.push_back({double(h), t.plan.sole.half_width, double(int(kind)), double(v), double(m.balanced), double(inf),
+      md += std::string(" ") + (is_balanced(m) ? "yes" : "**no**") + " (" + std::to_string(inf) + ") |";
+      hold_table.rows.push_back({double(h), t.plan.sole.half_width, double(int(kind)), double(v), double(is_balanced(m)), double(inf),
                                  m.min_polygon_margin, m.max_dcm_error});
     }
     md += "\n";
   }
   rb.write("section4_hold_rule.csv", hold_table.to_string());
   md += "\n(`section4_hold_rule.csv`: generator 1 constant, 2 alternating, 3 random, 4 adversarial.)\n\n";
+}
+
+// Every registered formulation on the paper's two gait scenarios (the compare table).
+void formulations(ReportBuilder& rb) {
+  const FormulationRegistry& registry = rb.formulations ? *rb.formulations : default_formulations();
+  CompareOptions o;
+  o.feasible_grid = 11;
+  std::vector<ComparisonReport> reports;
+  for (const char* text : {embedded::kSection3Scenario, embedded::kSection4Scenario}) {
+    ComparisonReport r = compare_formulations(parse_gait_scenario(text), o, registry);
+    reports.push_back(std::move(r));
+  }
+  reports[0].plan += " (Section 3 scenario)";
+  reports[1].plan += " (Section 4 scenario)";
+  rb.markdown += "## Every registered formulation on the paper's scenarios\n\n"
+                 "The formulation registry (`tubempc --help` lists it) run on the Section 3 scenario (eq. 19 push 0.12) "
+                 "and the Section 4 scenario (eq. 18 push 0.133), each with its own disturbance. Columns as in `tubempc "
+                 "compare`; the feasible area here on an 11 x 11 grid. A restricted formulation's mean width against the "
+                 "box's shows its conservatism (the shrinking box does not depend on the disturbance).\n\n";
+  rb.markdown += comparison_markdown(reports, "") + "\n";
+  // formulation: the row's position in the registry (the table's order).
+  rb.write("formulations.csv", comparison_csv(reports).to_string());
 }
 
 void departures(ReportBuilder& rb) {
@@ -523,8 +571,9 @@ void departures(ReportBuilder& rb) {
       "- **Parameters the paper does not state** (delta, N, Q, R, the sole, the start) are ours and written in each "
       "scenario; where a paper figure depends on them (Figure 5's destabilised nominal MPC) we report what our parameters "
       "give instead of tuning them.\n"
-      "- **Balance** is judged by the DESIGN §7 criterion: the true ZMP in the true polygon, no infeasible QP, and the "
-      "divergent component x_u = x_c + xdot_c / omega within twice the sole's half-length of the reference's (with "
+      "- **Balance** is judged by the DESIGN §7 criterion (one function for every table, `is_balanced`): the whole plan "
+      "run, the true ZMP in the true polygon, no infeasible QP, and on each axis the true divergent component x_u = x_c "
+      "+ xdot_c / omega* (the plant's omega*) within twice the sole's half-size on that axis of the reference's (with "
       "u = xdot_z the ZMP alone never shows a fall).\n\n";
 }
 
@@ -535,12 +584,13 @@ const std::vector<ReproductionSection>& reproduction_sections() {
       {"section2", "Systems with persistent disturbances: restricted constraints", section2},
       {"section3", "Humanoid gait: the LQR-pre-stabilised tube", section3},
       {"section4", "IS-MPC with the boundedness constraint, restricted, with the hold rule", section4},
+      {"formulations", "Every registered formulation on the paper's scenarios", formulations},
       {"departures", "Where the implementation departs from the paper", departures},
   };
   return sections;
 }
 
-void reproduce(const std::filesystem::path& dir, const std::string& only, bool figures) {
+void reproduce(const std::filesystem::path& dir, const std::string& only, bool figures, const FormulationRegistry* formulations) {
   bool known = only.empty();
   for (const auto& s : reproduction_sections()) known = known || s.id == only;
   if (!known) throw InvalidValueError("--section: no section named '" + only + "'");
@@ -548,6 +598,7 @@ void reproduce(const std::filesystem::path& dir, const std::string& only, bool f
   ReportBuilder rb;
   rb.output = &output;
   rb.figures = figures;
+  rb.formulations = formulations;
   rb.markdown = "# tubempc: reproduction of \"Robust MPC humanoid gait generation: a constraint restriction approach\"\n\n"
                 "Generated by `tubempc reproduce`. Every number below is computed by this run; the CSV files beside this "
                 "report hold the data of each figure, the `.gp` files the gnuplot scripts.\n\n";

@@ -18,6 +18,8 @@
 
 #include "../io/yaml_strict.hpp"
 #include "tubempc/common/errors.hpp"
+#include "tubempc/experiment/push.hpp"
+#include "tubempc/gait/balance.hpp"
 #include "tubempc/io/plan.hpp"
 
 namespace tubempc {
@@ -34,24 +36,6 @@ std::uint64_t fnv1a(const std::string& s) {
     h *= 1099511628211ull;
   }
   return h;
-}
-
-GaitFormulation parse_formulation(const std::string& s, const std::string& path) {
-  if (s == "nominal-mpc") return GaitFormulation::kNominalMpc;
-  if (s == "lqr-tube") return GaitFormulation::kLqrTube;
-  if (s == "nominal-is-mpc") return GaitFormulation::kNominalIsMpc;
-  if (s == "restricted-is-mpc") return GaitFormulation::kRestrictedIsMpc;
-  fail(path, "'" + s + "' is not one of nominal-mpc, lqr-tube, nominal-is-mpc, restricted-is-mpc");
-}
-
-const char* formulation_key(GaitFormulation f) {
-  switch (f) {
-    case GaitFormulation::kNominalMpc: return "nominal-mpc";
-    case GaitFormulation::kLqrTube: return "lqr-tube";
-    case GaitFormulation::kNominalIsMpc: return "nominal-is-mpc";
-    case GaitFormulation::kRestrictedIsMpc: return "restricted-is-mpc";
-  }
-  return "?";
 }
 
 template <typename T, typename F>
@@ -95,7 +79,7 @@ std::string cell_key(const SweepGrid& g, size_t index) {
   const Cell c = cell_at(g, index);
   std::ostringstream os;
   os.precision(17);
-  os << index << "," << g.plan_names[c.plan] << "," << formulation_key(g.formulation[c.formulation]) << ","
+  os << index << "," << g.plan_names[c.plan] << "," << g.formulation[c.formulation] << ","
      << g.direction[c.direction] << "," << g.generator[c.generator] << "," << g.wbar[c.wbar] << ","
      << g.omega_error[c.omega_error] << "," << g.horizon[c.horizon] << "," << g.delta[c.delta] << ",";
   return os.str();
@@ -104,33 +88,27 @@ std::string cell_key(const SweepGrid& g, size_t index) {
 GaitScenario cell_scenario(const SweepGrid& g, size_t index) {
   const Cell c = cell_at(g, index);
   GaitScenario s = g.plan_names[c.plan] == "(scenario)" ? g.base : scenario_on_plan(g.base, g.plans[c.plan], g.plan_names[c.plan]);
-  const GaitFormulation f = g.formulation[c.formulation];
-  const bool is_mpc = f == GaitFormulation::kNominalIsMpc || f == GaitFormulation::kRestrictedIsMpc;
-  const bool restricted = f == GaitFormulation::kLqrTube || f == GaitFormulation::kRestrictedIsMpc;
-  s.formulation = is_mpc ? "is-mpc" : "lqr-tube";
-  s.lqr.restriction = restricted;
-  s.is_mpc.restriction = restricted;
+  s.formulation = g.formulation[c.formulation];
   s.horizon = g.horizon[c.horizon];
   s.lqr.horizon = s.horizon;
   s.is_mpc.horizon = s.horizon;
   s.delta = g.delta[c.delta];
-  const std::string& dir = g.direction[c.direction];
-  s.D = dir == "eq19" ? Eigen::Vector3d(0, 0.01, 0) : dir == "eq17" ? Eigen::Vector3d(0, 1, 0) : Eigen::Vector3d(0, 1, 1);
-  s.continuous_disturbance = dir != "eq19";
-  const std::string& gen = g.generator[c.generator];
-  for (auto& a : s.axis) {
-    a.lower = -g.wbar[c.wbar];
-    a.upper = g.wbar[c.wbar];
-    a.generator.kind = gen == "alternating" ? DisturbanceKind::kAlternatingVertices
-                       : gen == "random"    ? DisturbanceKind::kRandom
-                       : gen == "adversarial" ? DisturbanceKind::kAdversarial
-                                            : DisturbanceKind::kConstantVertex;
-    a.generator.vertex = gen == "constant-" ? 0 : 1;
-  }
-  s.axis[1].generator.seed = 2;
+  s = with_push(s, g.direction[c.direction], g.generator[c.generator], g.wbar[c.wbar], 1);
   s.plant_omega_scale = 1.0 + g.omega_error[c.omega_error];
   return s;
 }
+
+}  // namespace
+
+std::string sweep_result_fields(const GaitSummary& m) {
+  std::ostringstream os;
+  os.precision(17);
+  os << 1 << "," << (is_balanced(m) ? 1 : 0) << "," << m.polygon_violations << "," << m.min_polygon_margin << ","
+     << m.max_dcm_error << "," << m.infeasible_steps[0] + m.infeasible_steps[1] << "," << m.steps << "," << m.fallen_at;
+  return os.str();
+}
+
+namespace {
 
 std::string run_cell(const SweepGrid& g, size_t index) {
   const GaitScenario s = cell_scenario(g, index);
@@ -138,10 +116,8 @@ std::string run_cell(const SweepGrid& g, size_t index) {
   os.precision(17);
   os << cell_key(g, index);
   try {
-    GaitExperiment e = build_gait_experiment(s);
-    const GaitSummary m = simulate_gait(e.plan, *e.x, *e.y, e.plant).summary;
-    os << 1 << "," << (m.balanced ? 1 : 0) << "," << m.polygon_violations << "," << m.min_polygon_margin << ","
-       << m.max_dcm_error << "," << m.infeasible_steps[0] + m.infeasible_steps[1] << "," << m.steps << "," << m.fallen_at;
+    GaitExperiment e = build_gait_experiment(s, *g.registry);
+    os << sweep_result_fields(e.run().summary);
   } catch (const DegenerateSetError&) {
     os << "0,0,0,0,0,0,0,-1";  // the restriction is empty: the formulation does not exist here
   } catch (const IllConditionedError&) {
@@ -233,15 +209,15 @@ void write_scenario(std::ostream& os, const GaitScenario& s) {
   os.precision(17);
   os << "name " << s.name << "\ncom_height " << s.com_height << " from_plan " << s.com_height_from_plan << " gravity "
      << s.gravity << " delta " << s.delta << " horizon " << s.horizon << " formulation " << s.formulation << "\nlqr "
-     << s.lqr.horizon << " " << s.lqr.psi << " " << s.lqr.state_weight << " " << s.lqr.input_weight << " "
-     << s.lqr.restriction << "\nis_mpc " << s.is_mpc.horizon << " " << s.is_mpc.input_weight << " "
-     << s.is_mpc.zmp_tracking_weight << " " << int(s.is_mpc.tail) << " " << s.is_mpc.restriction << "\nD " << s.D.transpose()
+     << s.lqr.horizon << " " << s.lqr.psi << " " << s.lqr.state_weight << " " << s.lqr.input_weight << "\nis_mpc "
+     << s.is_mpc.horizon << " " << s.is_mpc.input_weight << " " << s.is_mpc.zmp_tracking_weight << " " << int(s.is_mpc.tail)
+     << "\nD " << s.D.transpose()
      << " continuous " << s.continuous_disturbance << "\n";
   for (const auto& a : s.axis)
     os << "axis " << a.lower << " " << a.upper << " " << int(a.generator.kind) << " " << a.generator.seed << " "
        << a.generator.vertex << "\n";
   os << "plant " << s.plant_omega_scale << " tube_omega_error " << (s.tube_omega_error ? *s.tube_omega_error : -1.0)
-     << " dcm " << s.dcm_limit << " fall " << s.fall_distance << "\nplan " << s.plan_source << "\n"
+     << " dcm " << s.dcm_limit[0] << " " << s.dcm_limit[1] << " fall " << s.fall_distance << "\nplan " << s.plan_source << "\n"
      << plan_to_yaml(s.plan) << "\n";
 }
 
@@ -252,13 +228,14 @@ std::size_t SweepGrid::size() const {
          omega_error.size() * wbar.size();
 }
 
-SweepGrid parse_sweep_grid(const std::string& text, const fs::path& base_dir) {
+SweepGrid parse_sweep_grid(const std::string& text, const fs::path& base_dir, const FormulationRegistry& registry) {
   const YAML::Node root = load_one_document(text, "sweep grid");
   if (!root || !root.IsMap()) throw ScenarioError("sweep grid: expected a mapping at the top level");
   only_keys(root, "", {"kind", "scenario", "grid"});
   if (!root["kind"] || word(root["kind"], "kind") != "sweep") fail("kind", "expected 'sweep'");
   if (!root["scenario"] || !root["scenario"].IsScalar()) fail("scenario", "expected the base gait scenario's file");
   SweepGrid g;
+  g.registry = &registry;
   fs::path sc = root["scenario"].Scalar();
   if (sc.is_relative()) sc = base_dir / sc;
   try {
@@ -288,18 +265,27 @@ SweepGrid parse_sweep_grid(const std::string& text, const fs::path& base_dir) {
     if (gr["horizon"]) g.horizon = list<int>(gr["horizon"], "grid.horizon", [](const YAML::Node& n, const std::string& p) {
       return int(integer(n, p, 1, 5000));
     });
-    if (gr["formulation"]) g.formulation = list<GaitFormulation>(gr["formulation"], "grid.formulation", [](const YAML::Node& n, const std::string& p) {
-      return parse_formulation(word(n, p), p);
+    if (gr["formulation"]) g.formulation = list<std::string>(gr["formulation"], "grid.formulation", [&](const YAML::Node& n, const std::string& p) {
+      const std::string key = word(n, p);
+      registry.at(key, p);
+      return key;
     });
     if (gr["direction"]) g.direction = list<std::string>(gr["direction"], "grid.direction", [](const YAML::Node& n, const std::string& p) {
       const std::string d = word(n, p);
-      if (d != "eq17" && d != "eq18" && d != "eq19") fail(p, "'" + d + "' is not one of eq17, eq18, eq19");
+      try {
+        push_direction(d, p);
+      } catch (const InvalidValueError& e) {
+        throw ScenarioError(e.what());
+      }
       return d;
     });
     if (gr["generator"]) g.generator = list<std::string>(gr["generator"], "grid.generator", [](const YAML::Node& n, const std::string& p) {
       const std::string d = word(n, p);
-      static const std::set<std::string> ok{"constant+", "constant-", "alternating", "random", "adversarial"};
-      if (!ok.count(d)) fail(p, "'" + d + "' is not one of constant+, constant-, alternating, random, adversarial");
+      try {
+        push_generator(d, p);
+      } catch (const InvalidValueError& e) {
+        throw ScenarioError(e.what());
+      }
       return d;
     });
     if (gr["plan"]) {
@@ -360,14 +346,14 @@ SweepGrid parse_sweep_grid(const std::string& text, const fs::path& base_dir) {
   return g;
 }
 
-SweepGrid load_sweep_grid(const fs::path& path) {
+SweepGrid load_sweep_grid(const fs::path& path, const FormulationRegistry& registry) {
   std::string text;
   try {
     text = read_file(path, kDefaultMaxInputBytes);
   } catch (const InputFileError& e) {
     throw ScenarioError(std::string("sweep grid file ") + e.what());
   }
-  return parse_sweep_grid(text, path.parent_path().empty() ? fs::path(".") : path.parent_path());
+  return parse_sweep_grid(text, path.parent_path().empty() ? fs::path(".") : path.parent_path(), registry);
 }
 
 std::string check_sweep_cell(const std::string& content, const std::string& identity, std::size_t index, std::string* why) {

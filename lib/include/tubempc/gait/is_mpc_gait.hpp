@@ -24,13 +24,22 @@ ZmpSchedule axis_schedule(const SampledPlan& plan, int axis);
 
 class IsMpcAxis : public GaitAxisController {
  public:
-  // D discrete; W = [d.lower, d.upper]. Throws InvalidValueError for bad options.
+  // D discrete; W = [d.lower, d.upper]; options.restriction: the reachable-set restriction with
+  // the hold rule (is_mpc_restriction). Throws InvalidValueError for bad options.
   IsMpcAxis(const SampledPlan& plan, int axis, double omega, const AxisDisturbance& d, const IsMpcGaitOptions& options);
+  // Any other restriction of the ZMP bounds (tightening per prediction step and hold per sample),
+  // e.g. linear_is_mpc_restriction; nullopt: nominal. options.restriction is ignored.
+  IsMpcAxis(const SampledPlan& plan, int axis, double omega, const IsMpcGaitOptions& options,
+            std::optional<IsMpcRestriction> restriction);
   // The IS-MPC input at sample k. Rule when the QP is not OPTIMAL: the previous plan's next
   // input (IsMpcController::step), reported in the status.
   const AxisStepResult& step(int k, const Eigen::Vector3d& x) override;
   const Eigen::MatrixXd& reference_states() const override { return ref_states_; }
   double omega() const override { return omega_; }
+  void horizon_bounds(int k, Eigen::VectorXd* lower, Eigen::VectorXd* upper, Eigen::VectorXd* restricted_lower,
+                      Eigen::VectorXd* restricted_upper) const override;
+  QpProblem condensed_qp(int k, const Eigen::Vector3d& x) const override { return qp_->dense(x, Eigen::Index(k)); }
+  std::string describe_restriction(int k) const override;
   const IsMpcQp& qp() const { return *qp_; }
 
  private:
@@ -41,8 +50,9 @@ class IsMpcAxis : public GaitAxisController {
   AxisStepResult result_;
 };
 
-// The IS-MPC ZMP bounds along the horizon at sample k (same columns as horizon_bounds_table),
-// the restricted ones with the hold rule applied.
-CsvTable is_mpc_horizon_table(const IsMpcAxis& ax, const IsMpcAxis& ay, int k, double dt);
+// A restriction that does not come from reachable sets: each bound of prediction step n moves in
+// by shrink * n / N (n = 0..N), at every sample (hold = N). Throws DegenerateSetError naming the
+// first sample and step where a box is narrower than 2 shrink n / N.
+IsMpcRestriction linear_is_mpc_restriction(double shrink, int horizon, const ZmpSchedule& schedule, double dt);
 
 }  // namespace tubempc

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -19,6 +20,7 @@
 #include "tubempc/model/lti_system.hpp"
 #include "tubempc/qp/stage_qp.hpp"
 #include "tubempc/sets/reachable_sets.hpp"
+#include "tubempc/qp/qp_problem.hpp"
 #include "tubempc/sim/closed_loop.hpp"
 
 namespace tubempc {
@@ -78,9 +80,14 @@ struct AxisStepResult {
   int iterations = 0, active = 0;
   double solve_time = 0.0;  // seconds (the QP)
   bool used_previous_plan = false;  // the QP was not OPTIMAL: the rule of step() applied
+  // The objective of condensed_qp(k, x) at the solution (NaN: the controller does not report it).
+  double objective = std::numeric_limits<double>::quiet_NaN();
 };
 
-// What the two-axis gait loop needs of a per-axis controller (the LQR tube, the IS-MPC).
+// What every tool needs of a per-axis gait controller (the LQR tube, the IS-MPC variants, and any
+// formulation registered in formulations/registry.hpp): the closed loop steps it, `sets` and
+// `compare` read its restricted bounds, `run --dump-qp` and the oracle tests read its QP. No tool
+// downcasts to a concrete controller.
 class GaitAxisController {
  public:
   virtual ~GaitAxisController() = default;
@@ -88,6 +95,14 @@ class GaitAxisController {
   // The nominal trajectory (padded samples x 3) that the DCM check compares with.
   virtual const Eigen::MatrixXd& reference_states() const = 0;
   virtual double omega() const = 0;
+  // The ZMP bounds of prediction steps j = 1..N at sample k, before and after the restriction,
+  // in absolute coordinates (equal for a nominal formulation).
+  virtual void horizon_bounds(int k, Eigen::VectorXd* lower, Eigen::VectorXd* upper, Eigen::VectorXd* restricted_lower,
+                              Eigen::VectorXd* restricted_upper) const = 0;
+  // The QP that step(k, x) solves, in condensed form (the dense solver, the exact oracle, --dump-qp).
+  virtual QpProblem condensed_qp(int k, const Eigen::Vector3d& x) const = 0;
+  // One line on the restriction at sample k (what it tightens, by how much), for `tubempc sets`.
+  virtual std::string describe_restriction(int k) const = 0;
 };
 
 // One axis of the gait controller. Immutable model data plus the workspace of its QP.
@@ -106,9 +121,10 @@ class LqrTubeAxis : public GaitAxisController {
   // The ZMP bounds along the horizon at sample k, before and after the restriction (j = 1..N),
   // in absolute coordinates (Figure 4).
   void horizon_bounds(int k, Eigen::VectorXd* lower, Eigen::VectorXd* upper, Eigen::VectorXd* restricted_lower,
-                      Eigen::VectorXd* restricted_upper) const;
+                      Eigen::VectorXd* restricted_upper) const override;
   // The QP at sample k in condensed form (for the dense solver and the oracle).
-  QpProblem condensed_qp(int k, const Eigen::Vector3d& x) const;
+  QpProblem condensed_qp(int k, const Eigen::Vector3d& x) const override;
+  std::string describe_restriction(int k) const override;
   const QpResult& last_qp() const { return solver_.result(); }
 
   double omega() const override { return omega_; }
@@ -150,9 +166,10 @@ struct GaitPlant {
   Eigen::Vector3d D = Eigen::Vector3d::Zero();  // discrete disturbance input (per axis)
   double w_lower[2] = {0.0, 0.0}, w_upper[2] = {0.0, 0.0};
   DisturbanceOptions disturbance[2];
-  // The divergent-component check of DESIGN §7: |x_u - x_u,ref| <= this (default: the sole's
-  // half-length), x_u = x_c + xdot_c / omega with the model's omega.
-  double dcm_limit = 0.0;
+  // The divergent-component check of DESIGN §7, per axis (0: x, 1: y): |x_u - x_u,ref| <= this,
+  // x_u = x_c + xdot_c / omega* with the plant's omega* (the true divergent component of the
+  // true state); 0: no check on that axis. build_gait_experiment's default is in balance.hpp.
+  double dcm_limit[2] = {0.0, 0.0};
   // The run stops once the DCM error exceeds this (the robot has fallen; 0: never stop).
   double fall_distance = 1.0;
 };
@@ -175,9 +192,10 @@ struct GaitSummary {
   int infeasible_steps[2] = {0, 0};
   int polygon_violations = 0;    // samples with the ZMP outside the true polygon (margin < -1e-9)
   double min_polygon_margin = 0.0;
-  double max_dcm_error = 0.0;
-  bool balanced = true;          // no polygon violation and the DCM within dcm_limit throughout
-  int first_dcm_violation = -1;  // sample index, -1: none
+  double max_dcm_error = 0.0;    // over both axes
+  double max_dcm_error_axis[2] = {0, 0};
+  int planned_steps = 0;         // the plan's samples (steps < planned_steps: the run stopped)
+  int first_dcm_violation = -1;  // sample index, -1: none (either axis above its dcm_limit)
   int fallen_at = -1;            // the sample where the DCM error passed fall_distance (run stopped)
   double solve_median_us = 0.0, solve_p90_us = 0.0;  // per QP (both axes)
   double loop_ms = 0.0;          // wall time of the whole loop
@@ -194,14 +212,12 @@ struct GaitRunResult {
 // the initial double support already moves towards the first support foot; a robot at rest
 // on the initial box centre cannot catch up with it, its DCM being behind the moving box) for
 // every sample of the plan. Both axes at once; the plant is simulated exactly (its own omega*).
+// Whether the robot balanced is is_balanced(summary) (balance.hpp), the one definition every tool uses.
 GaitRunResult simulate_gait(const SampledPlan& plan, GaitAxisController& ax, GaitAxisController& ay, const GaitPlant& plant);
-inline GaitRunResult simulate_lqr_tube_gait(const SampledPlan& plan, LqrTubeAxis& ax, LqrTubeAxis& ay, const GaitPlant& plant) {
-  return simulate_gait(plan, ax, ay, plant);
-}
 
 // The ZMP bounds along the horizon at sample k on both axes, before and after the restriction:
 // columns j, t, x_lower, x_upper, x_restricted_lower, x_restricted_upper, then the same for y.
-CsvTable horizon_bounds_table(const LqrTubeAxis& ax, const LqrTubeAxis& ay, int k, double dt);
+CsvTable horizon_bounds_table(const GaitAxisController& ax, const GaitAxisController& ay, int k, double dt);
 
 // The equivalent disturbance of an omega error (DESIGN §5): w = (omega*^2 - omega^2)(x_c - x_z)
 // on xdot_c (D = [0;1;0] in continuous time), bounded over the nominal gait.

@@ -29,15 +29,18 @@ struct GaitScenario {
   double gravity = 9.81;
   double delta = 0.01;
   int horizon = 100;
-  std::string formulation = "lqr-tube";  // or "is-mpc"
-  LqrTubeOptions lqr;              // weights and restriction (horizon copied from `horizon`)
-  IsMpcGaitOptions is_mpc;         // formulation is-mpc: Psi, beta, tail (restriction from `restriction`)
+  // A key of the formulation registry (formulations/formulation.hpp), checked when the experiment
+  // is built. The older spelling `formulation: lqr-tube | is-mpc` with `restriction: BOOL` is
+  // read as nominal-mpc / lqr-tube / nominal-is-mpc / restricted-is-mpc.
+  std::string formulation = "lqr-tube";
+  LqrTubeOptions lqr;              // weights (the formulation sets horizon and restriction)
+  IsMpcGaitOptions is_mpc;         // Psi, beta, tail (likewise)
   Eigen::Vector3d D = Eigen::Vector3d(0, 0.01, 0);  // as given
   bool continuous_disturbance = false;               // D in continuous time (eqs. 17-18)
   GaitAxisDisturbance axis[2];
   double plant_omega_scale = 1.0;  // omega* = omega * scale (plant.omega_scale or plant.com_height)
   std::optional<double> tube_omega_error;  // the tube's W from omega (1 +- e) (DESIGN §5) instead
-  double dcm_limit = 0.0;          // 0: twice the sole's half-length (see build_gait_experiment)
+  double dcm_limit[2] = {0.0, 0.0};  // per axis; 0: default_dcm_limit (gait/balance.hpp)
   double fall_distance = 1.0;
   double omega() const;
 };
@@ -51,20 +54,5 @@ GaitScenario load_gait_scenario(const std::filesystem::path& path, std::uintmax_
 GaitScenario scenario_on_plan(const GaitScenario& base, const PlanePlan& plan, const std::string& source);
 // True when the file's top level has `kind: gait` (the other scenarios are LTI ones).
 bool is_gait_scenario_text(const std::string& yaml_text);
-
-// A gait scenario made runnable: the sampled plan, the two axis controllers and the plant.
-struct GaitExperiment {
-  SampledPlan plan;
-  AxisDisturbance tube_disturbance[2];  // what the restriction uses
-  std::optional<OmegaUncertaintyBound> omega_bound;
-  std::unique_ptr<GaitAxisController> x, y;
-  GaitPlant plant;
-  // The formulation's axis objects (one pair is null).
-  LqrTubeAxis* lqr(int axis) const { return dynamic_cast<LqrTubeAxis*>(axis == 0 ? x.get() : y.get()); }
-  IsMpcAxis* is_mpc(int axis) const { return dynamic_cast<IsMpcAxis*>(axis == 0 ? x.get() : y.get()); }
-};
-// Throws DegenerateSetError (where the restriction empties) or ScenarioError (unsupported
-// formulation). `restriction` overrides the scenario's.
-GaitExperiment build_gait_experiment(const GaitScenario& s, std::optional<bool> restriction = std::nullopt);
 
 }  // namespace tubempc

@@ -1,5 +1,5 @@
-// `tubempc compare`: the LQR-pre-stabilised tube against the boundedness-constraint (IS-MPC)
-// tube, and their nominal versions, on one plan and disturbance set (issue 12): the closed loop
+// `tubempc compare`: every registered formulation (formulations/formulation.hpp: the LQR tube,
+// the IS-MPC variants and their nominal versions) on one plan and disturbance set: the closed loop
 // (true-polygon margin, CoM deviation from the reference, infeasible QPs, QP time median and
 // p90), conservatism (the mean width of the restricted ZMP bounds along the horizon; the area of
 // the initial (x_c, xdot_c) of the sagittal axis from which the first QP is feasible, on a grid
@@ -21,7 +21,7 @@ struct CompareOptions {
 };
 
 struct ComparisonRow {
-  GaitFormulation formulation = GaitFormulation::kNominalMpc;
+  std::string formulation, label, source;  // the registry entry's key, label and source
   bool built = false;          // false: the restriction is empty (the formulation does not exist here)
   std::string why_not;
   GaitSummary run;
@@ -39,7 +39,11 @@ struct ComparisonReport {
   std::string to_latex() const;       // booktabs
 };
 
-ComparisonReport compare_formulations(const GaitScenario& scenario, const CompareOptions& options = {});
+// One row per registered formulation, in the registry's order.
+ComparisonReport compare_formulations(const GaitScenario& scenario, const CompareOptions& options = {},
+                                      const FormulationRegistry& registry = default_formulations());
+// The Markdown "balanced" cell of a run: "yes" exactly when is_balanced (gait/balance.hpp).
+std::string comparison_balanced_cell(const GaitSummary& run);
 
 // Several plans: one Markdown document and one LaTeX table with a block per plan.
 std::string comparison_markdown(const std::vector<ComparisonReport>& reports, const std::string& header);

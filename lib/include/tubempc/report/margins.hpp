@@ -12,12 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "tubempc/io/gait_scenario.hpp"
+#include "tubempc/experiment/gait_experiment.hpp"
 
 namespace tubempc {
-
-enum class GaitFormulation { kNominalMpc, kLqrTube, kNominalIsMpc, kRestrictedIsMpc };
-const char* to_string(GaitFormulation f);
 
 struct MarginOptions {
   double relative_precision = 0.01;  // bisection stops at (hi - lo) <= this * lo
@@ -31,7 +28,8 @@ struct MarginOptions {
 };
 
 struct MarginCell {
-  GaitFormulation formulation = GaitFormulation::kNominalMpc;
+  std::string formulation;          // the registry key
+  std::string label;                // the registry label
   std::string direction;            // "eq17", "eq18", "eq19", "omega+", "omega-"
   std::string generator;            // constant, alternating, random, adversarial (zero for omega)
   double margin = 0.0;              // largest passing amplitude found (0: fails at the start)
@@ -45,17 +43,24 @@ struct MarginTable {
   std::vector<MarginCell> cells;
   double seconds = 0.0;
   int threads = 1;
+  std::vector<std::string> formulations;  // the registry keys, in order (the CSV's formulation codes)
   std::string to_markdown() const;
   CsvTable to_csv() const;
   std::string to_json() const;
 };
 
-// Every formulation x direction (eqs. 17, 18, 19) x generator, and the omega margins, on the
-// scenario's plan and parameters (its own disturbance bound is replaced by each amplitude).
-MarginTable robustness_margins(const GaitScenario& scenario, const MarginOptions& options = {});
-// One cell: direction eq17 | eq18 | eq19 | omega+ | omega-, generator constant+ | constant- |
-// alternating | random | adversarial (ignored for omega). InvalidValueError for other names.
-MarginCell margin_cell(const GaitScenario& scenario, GaitFormulation formulation, const std::string& direction,
-                       const std::string& generator, const MarginOptions& options = {});
+// Whether one closed loop passes: the run is balanced (is_balanced, gait/balance.hpp). `why` gets
+// balance_failure's text.
+bool margin_run_passes(const GaitSummary& summary, std::string* why);
+
+// Every registered formulation x direction (eqs. 17, 18, 19) x generator, and the omega margins,
+// on the scenario's plan and parameters (its disturbance replaced by each push: with_push).
+MarginTable robustness_margins(const GaitScenario& scenario, const MarginOptions& options = {},
+                               const FormulationRegistry& registry = default_formulations());
+// One cell: a registry key, direction eq17 | eq18 | eq19 | omega+ | omega-, generator as in
+// experiment/push.hpp (ignored for omega). InvalidValueError / ScenarioError for other names.
+MarginCell margin_cell(const GaitScenario& scenario, const std::string& formulation, const std::string& direction,
+                       const std::string& generator, const MarginOptions& options = {},
+                       const FormulationRegistry& registry = default_formulations());
 
 }  // namespace tubempc

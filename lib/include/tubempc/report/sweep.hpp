@@ -30,7 +30,8 @@ struct SweepGrid {
   GaitScenario base;
   std::vector<double> wbar{0.12}, omega_error{0.0}, delta{0.01};
   std::vector<int> horizon{100};
-  std::vector<GaitFormulation> formulation{GaitFormulation::kLqrTube};
+  std::vector<std::string> formulation{"lqr-tube"};  // registry keys
+  const FormulationRegistry* registry = &default_formulations();  // where the keys are looked up
   std::vector<std::string> plan_names;   // "(scenario)" for the base's plan, or standard names / files
   std::vector<PlanePlan> plans;
   std::vector<std::string> direction{"eq19"};   // eq17 | eq18 | eq19
@@ -44,9 +45,15 @@ struct SweepGrid {
   double estimated_work() const;
 };
 
-// Throws ScenarioError naming the key. `base_dir` resolves the scenario and plan files.
-SweepGrid parse_sweep_grid(const std::string& yaml_text, const std::filesystem::path& base_dir);
-SweepGrid load_sweep_grid(const std::filesystem::path& path);
+// Throws ScenarioError naming the key. `base_dir` resolves the scenario and plan files; the
+// formulation keys are checked against `registry` (which must outlive the grid).
+SweepGrid parse_sweep_grid(const std::string& yaml_text, const std::filesystem::path& base_dir,
+                           const FormulationRegistry& registry = default_formulations());
+SweepGrid load_sweep_grid(const std::filesystem::path& path, const FormulationRegistry& registry = default_formulations());
+
+// A cell's result fields (built = 1): balanced (is_balanced), polygon violations, min margin, max
+// DCM error, infeasible QPs, samples, fallen_at.
+std::string sweep_result_fields(const GaitSummary& m);
 
 struct SweepOptions {
   int shard = 0, shards = 1;

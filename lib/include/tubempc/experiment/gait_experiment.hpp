@@ -1,0 +1,36 @@
+// A gait scenario made runnable, the one scenario -> experiment mapping every tool uses:
+//   plan      sampled at the scenario's delta for its horizon;
+//   tube W    per axis: the scenario's disturbance bound, plus, when tube.omega_error = e is
+//             stated, the equivalent disturbance of an omega error (DESIGN §5,
+//             omega_uncertainty_bound) on xdot_c. A restricted formulation tightens by it; a
+//             nominal one is handed it and ignores it (Formulation::restricted);
+//   x, y      the formulation's axis controllers, from the registry's factory;
+//   plant     the exact LIP with omega* = omega * plant.omega_scale, the scenario's disturbance
+//             and generators, and the balance limits (gait/balance.hpp).
+#pragma once
+
+#include <memory>
+#include <optional>
+
+#include "tubempc/formulations/formulation.hpp"
+#include "tubempc/io/gait_scenario.hpp"
+
+namespace tubempc {
+
+struct GaitExperiment {
+  const Formulation* formulation = nullptr;  // the registry's entry
+  SampledPlan plan;
+  AxisDisturbance tube_disturbance[2];  // what a restricted formulation tightens by
+  std::optional<OmegaUncertaintyBound> omega_bound;
+  std::unique_ptr<GaitAxisController> x, y;
+  GaitPlant plant;
+  GaitAxisController& axis(int a) const { return a == 0 ? *x : *y; }
+  // Runs the closed loop on the plant (simulate_gait).
+  GaitRunResult run();
+};
+
+// Throws ScenarioError naming `formulation` for a key the registry lacks, DegenerateSetError
+// where the restriction empties, IllConditionedError for a horizon beyond double precision.
+GaitExperiment build_gait_experiment(const GaitScenario& s, const FormulationRegistry& registry = default_formulations());
+
+}  // namespace tubempc

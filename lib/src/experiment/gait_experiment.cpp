@@ -1,0 +1,45 @@
+#include "tubempc/experiment/gait_experiment.hpp"
+
+#include "tubempc/gait/balance.hpp"
+
+namespace tubempc {
+
+GaitRunResult GaitExperiment::run() { return simulate_gait(plan, *x, *y, plant); }
+
+GaitExperiment build_gait_experiment(const GaitScenario& s, const FormulationRegistry& registry) {
+  GaitExperiment g;
+  g.formulation = &registry.at(s.formulation);
+  g.plan = sample_plan(s.plan, s.delta, s.horizon);
+  const double omega = s.omega();
+  const Eigen::Vector3d D = s.continuous_disturbance ? discretize_lip_disturbance(omega, s.delta, s.D) : s.D;
+  for (int a = 0; a < 2; ++a) g.tube_disturbance[a] = AxisDisturbance{D, s.axis[a].lower, s.axis[a].upper};
+  if (s.tube_omega_error) {
+    // DESIGN §5: w = (omega*^2 - omega^2)(x_c - x_z) on xdot_c, bounded over the nominal gait.
+    // A disturbance given in the same direction (D = [0; 1; 0], continuous: what `tubempc fit`
+    // writes) adds to it; any other direction is replaced by the omega bound.
+    g.omega_bound = omega_uncertainty_bound(g.plan, omega, *s.tube_omega_error);
+    const Eigen::Vector3d Dw = discretize_lip_disturbance(omega, s.delta, Eigen::Vector3d(0, 1, 0));
+    const bool same = s.continuous_disturbance && s.D == Eigen::Vector3d(0, 1, 0);
+    for (int a = 0; a < 2; ++a) {
+      const double wb = g.omega_bound->wbar_exact;
+      g.tube_disturbance[a] = same ? AxisDisturbance{Dw, s.axis[a].lower - wb, s.axis[a].upper + wb} : AxisDisturbance{Dw, -wb, wb};
+    }
+  }
+  for (int a = 0; a < 2; ++a) {
+    const FormulationInputs in{g.plan, a, omega, g.tube_disturbance[a], s.lqr, s.is_mpc};
+    (a == 0 ? g.x : g.y) = g.formulation->make_axis(in);
+  }
+  g.plant.omega = omega * s.plant_omega_scale;
+  // The plant's disturbance input, discretised with the plant's own omega when continuous.
+  g.plant.D = s.continuous_disturbance ? discretize_lip_disturbance(g.plant.omega, s.delta, s.D) : s.D;
+  for (int a = 0; a < 2; ++a) {
+    g.plant.w_lower[a] = s.axis[a].lower;
+    g.plant.w_upper[a] = s.axis[a].upper;
+    g.plant.disturbance[a] = s.axis[a].generator;
+    g.plant.dcm_limit[a] = s.dcm_limit[a] > 0 ? s.dcm_limit[a] : default_dcm_limit(s.plan.sole, a);
+  }
+  g.plant.fall_distance = s.fall_distance;
+  return g;
+}
+
+}  // namespace tubempc

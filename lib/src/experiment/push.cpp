@@ -1,0 +1,65 @@
+#include "tubempc/experiment/push.hpp"
+
+#include "tubempc/common/errors.hpp"
+
+namespace tubempc {
+
+const std::vector<PushDirection>& push_directions() {
+  static const std::vector<PushDirection> d{{"eq17", Eigen::Vector3d(0, 1, 0), true},
+                                            {"eq18", Eigen::Vector3d(0, 1, 1), true},
+                                            {"eq19", Eigen::Vector3d(0, 0.01, 0), false}};
+  return d;
+}
+
+const std::vector<PushGenerator>& push_generators() {
+  static const std::vector<PushGenerator> g{{"constant+", DisturbanceKind::kConstantVertex, 1},
+                                            {"constant-", DisturbanceKind::kConstantVertex, 0},
+                                            {"alternating", DisturbanceKind::kAlternatingVertices, 0},
+                                            {"random", DisturbanceKind::kRandom, 0},
+                                            {"adversarial", DisturbanceKind::kAdversarial, 0}};
+  return g;
+}
+
+std::string push_direction_names() {
+  std::string s;
+  for (const PushDirection& d : push_directions()) s += (s.empty() ? "" : ", ") + d.name;
+  return s;
+}
+
+std::string push_generator_names() {
+  std::string s;
+  for (const PushGenerator& g : push_generators()) s += (s.empty() ? "" : ", ") + g.name;
+  return s;
+}
+
+const PushDirection& push_direction(const std::string& name, const std::string& field) {
+  for (const PushDirection& d : push_directions())
+    if (d.name == name) return d;
+  throw InvalidValueError(field + ": '" + name + "' is not one of " + push_direction_names());
+}
+
+const PushGenerator& push_generator(const std::string& name, const std::string& field) {
+  for (const PushGenerator& g : push_generators())
+    if (g.name == name) return g;
+  throw InvalidValueError(field + ": '" + name + "' is not one of " + push_generator_names());
+}
+
+GaitScenario with_push(const GaitScenario& base, const std::string& direction, const std::string& generator, double wbar,
+                       std::uint32_t seed) {
+  const PushDirection& d = push_direction(direction);
+  const PushGenerator& g = push_generator(generator);
+  GaitScenario s = base;
+  s.D = d.D;
+  s.continuous_disturbance = d.continuous;
+  s.tube_omega_error.reset();
+  for (int a = 0; a < 2; ++a) {
+    s.axis[a].lower = -wbar;
+    s.axis[a].upper = wbar;
+    s.axis[a].generator.kind = g.kind;
+    s.axis[a].generator.vertex = g.vertex;
+    s.axis[a].generator.seed = a == 0 ? seed : 1000 + seed;
+  }
+  return s;
+}
+
+}  // namespace tubempc

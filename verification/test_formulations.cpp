@@ -1,0 +1,279 @@
+// The formulation registry and the one definition of balance (issue 17):
+// - every registered formulation, and an eighth one added here as one entry, runs through
+//   compare, margins, sweep and reproduce with no other edit;
+// - every tool's "balanced" is is_balanced: one closed-loop summary per failure clause is fed to
+//   margins, compare, sweep and summary.json, and their verdicts are checked against the truth
+//   table of DESIGN §7 written out here;
+// - the DCM check uses the plant's omega* and each axis's own limit (recomputed from the log);
+// - the linearly shrinking box is t(n) = 0.02 n / N exactly;
+// - a discriminating case: on the Section 4 scenario the restricted tracking IS-MPC balances and
+//   its nominal version does not.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+#include "tubempc/common/errors.hpp"
+#include "tubempc/embedded_scenarios.hpp"
+#include "tubempc/experiment/gait_experiment.hpp"
+#include "tubempc/gait/balance.hpp"
+#include "tubempc/report/compare.hpp"
+#include "tubempc/report/margins.hpp"
+#include "tubempc/report/reproduce.hpp"
+#include "tubempc/report/sweep.hpp"
+
+using namespace tubempc;
+namespace fs = std::filesystem;
+
+namespace {
+
+GaitScenario short_walk() {
+  GaitScenario s;
+  s.plan = straight_plan(3, 0.2);
+  s.com_height = s.plan.com_height;
+  s.delta = 0.04;
+  s.horizon = 25;
+  for (auto& a : s.axis) {
+    a.lower = -0.05;
+    a.upper = 0.05;
+    a.generator.kind = DisturbanceKind::kConstantVertex;
+    a.generator.vertex = 1;
+  }
+  return s;
+}
+
+// The test's own formulation, one entry: the LQR tube with a cost ten times heavier.
+Formulation heavy_tube_formulation() {
+  Formulation f;
+  f.key = "test-heavy-lqr-tube";
+  f.label = "heavy LQR tube (test)";
+  f.description = "the LQR tube with Psi x 10, registered by the test";
+  f.source = "verification/test_formulations.cpp";
+  f.restricted = true;
+  f.make_axis = [](const FormulationInputs& in) -> std::unique_ptr<GaitAxisController> {
+    LqrTubeOptions o = in.lqr;
+    o.horizon = in.plan.horizon;
+    o.restriction = true;
+    o.psi *= 10;
+    return std::make_unique<LqrTubeAxis>(in.plan, in.axis, in.omega, in.disturbance, o);
+  };
+  return f;
+}
+
+FormulationRegistry with_test_formulation() {
+  FormulationRegistry r = default_formulations();
+  r.add(heavy_tube_formulation());
+  return r;
+}
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("tubempc_formulations_" + std::to_string(::getpid()) + "_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+}  // namespace
+
+TEST(FormulationRegistry, RefusesBadAndDuplicateEntriesByName) {
+  FormulationRegistry r = default_formulations();
+  EXPECT_EQ(r.size(), 7u);
+  Formulation dup = heavy_tube_formulation();
+  dup.key = "lqr-tube";
+  try {
+    r.add(dup);
+    FAIL() << "a duplicate key was accepted";
+  } catch (const InvalidValueError& e) {
+    EXPECT_NE(std::string(e.what()).find("'lqr-tube'"), std::string::npos) << e.what();
+  }
+  Formulation bad = heavy_tube_formulation();
+  bad.key = "Bad Key";
+  EXPECT_THROW(r.add(bad), InvalidValueError);
+  Formulation no_factory = heavy_tube_formulation();
+  no_factory.make_axis = nullptr;
+  EXPECT_THROW(r.add(no_factory), InvalidValueError);
+  try {
+    (void)r.at("no-such-formulation");
+    FAIL();
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("formulation: 'no-such-formulation' is not one of nominal-mpc, lqr-tube"), std::string::npos)
+        << e.what();
+  }
+  // The scenario's key is checked when the experiment is built, naming the field.
+  GaitScenario s = short_walk();
+  s.formulation = "no-such-formulation";
+  EXPECT_THROW(build_gait_experiment(s), ScenarioError);
+}
+
+TEST(FormulationRegistry, EveryEntryAndAnAddedOneRunThroughCompareMarginsSweepAndReproduce) {
+  const FormulationRegistry registry = with_test_formulation();
+  const GaitScenario s = short_walk();
+  // compare: one row per entry, in order, each built and run.
+  CompareOptions co;
+  co.feasible_grid = 3;
+  const ComparisonReport cr = compare_formulations(s, co, registry);
+  ASSERT_EQ(cr.rows.size(), registry.size());
+  for (size_t i = 0; i < registry.size(); ++i) {
+    EXPECT_EQ(cr.rows[i].formulation, registry.all()[i].key);
+    EXPECT_TRUE(cr.rows[i].built) << cr.rows[i].formulation << ": " << cr.rows[i].why_not;
+    EXPECT_EQ(cr.rows[i].run.steps, cr.rows[i].run.planned_steps) << cr.rows[i].formulation;
+  }
+  EXPECT_NE(cr.to_markdown().find("heavy LQR tube (test)"), std::string::npos);
+  EXPECT_NE(cr.to_latex().find("verification/test\\_formulations.cpp"), std::string::npos) << cr.to_latex();
+  // margins: one short cell each.
+  MarginOptions mo;
+  mo.relative_precision = 0.2;
+  mo.grid_points = 0;
+  mo.max_amplitude = 0.1;
+  for (const Formulation& f : registry.all()) {
+    const MarginCell c = margin_cell(s, f.key, "eq19", "constant+", mo, registry);
+    EXPECT_EQ(c.formulation, f.key);
+    EXPECT_EQ(c.label, f.label);
+    EXPECT_GT(c.runs, 0) << f.key;
+  }
+  // sweep: a grid naming every key.
+  const fs::path dir = temp_dir("sweep");
+  {
+    std::ofstream(dir / "base.yaml") << "kind: gait\nplan: {generator: straight, steps: 3, step_length: 0.2}\n"
+                                        "sampling: {delta: 0.04, horizon: 25}\n";
+    std::ofstream grid(dir / "grid.yaml");
+    grid << "kind: sweep\nscenario: base.yaml\ngrid:\n  formulation: [" << registry.keys() << "]\n  wbar: [0.05]\n";
+  }
+  EXPECT_THROW(load_sweep_grid(dir / "grid.yaml"), ScenarioError);  // the built-in registry lacks the test's key
+  const SweepGrid g = load_sweep_grid(dir / "grid.yaml", registry);
+  ASSERT_EQ(g.size(), registry.size());
+  SweepOptions so;
+  so.threads = 1;
+  const SweepRun run = run_sweep(g, dir / "out", so);
+  EXPECT_EQ(run.cells_run, registry.size());
+  const std::string table = slurp(dir / "out" / "sweep.csv");
+  for (const Formulation& f : registry.all()) EXPECT_NE(table.find("," + f.key + ","), std::string::npos) << f.key;
+  // reproduce: the formulations section lists every entry.
+  reproduce(dir / "paper", "formulations", false, &registry);
+  const std::string md = slurp(dir / "paper" / "report.md");
+  for (const Formulation& f : registry.all()) EXPECT_NE(md.find("| " + f.label + " |"), std::string::npos) << f.key;
+  fs::remove_all(dir);
+}
+
+// DESIGN §7, clause by clause: each summary fails exactly one clause (or none).
+TEST(Balance, EveryToolGivesTheSameVerdictOnTheSameRun) {
+  struct Case {
+    const char* what;
+    GaitSummary m;
+    bool balanced;
+  };
+  GaitSummary ok;
+  ok.steps = ok.planned_steps = 100;
+  ok.min_polygon_margin = 0.01;
+  std::vector<Case> cases{{"clean", ok, true}};
+  GaitSummary m = ok;
+  m.infeasible_steps[1] = 1;
+  cases.push_back({"one infeasible QP", m, false});
+  m = ok;
+  m.polygon_violations = 1;
+  cases.push_back({"one sample outside the polygon", m, false});
+  m = ok;
+  m.first_dcm_violation = 40;
+  cases.push_back({"DCM above its limit", m, false});
+  m = ok;
+  m.steps = 60;
+  m.fallen_at = 59;
+  cases.push_back({"fell", m, false});
+  m = ok;
+  m.steps = 99;
+  cases.push_back({"stopped early", m, false});
+  for (const Case& c : cases) {
+    EXPECT_EQ(is_balanced(c.m), c.balanced) << c.what;
+    EXPECT_EQ(balance_failure(c.m).empty(), c.balanced) << c.what;
+    std::string why;
+    EXPECT_EQ(margin_run_passes(c.m, &why), c.balanced) << c.what << ": " << why;
+    EXPECT_EQ(comparison_balanced_cell(c.m) == "yes", c.balanced) << c.what;
+    EXPECT_EQ(sweep_result_fields(c.m).rfind(c.balanced ? "1,1," : "1,0,", 0), 0u) << c.what << ": " << sweep_result_fields(c.m);
+    EXPECT_NE(c.m.to_json().find(c.balanced ? "\"balanced\": true" : "\"balanced\": false"), std::string::npos) << c.what;
+  }
+}
+
+// The DCM error is the true one: x_u = x_c + xdot_c / omega* with the plant's omega*, against
+// each axis's own limit (twice the sole's half-length on x, half-width on y).
+TEST(Balance, TheDcmUsesThePlantsOmegaAndEachAxisOwnLimit) {
+  GaitScenario s = short_walk();
+  s.plant_omega_scale = 1.1;
+  GaitExperiment g = build_gait_experiment(s);
+  EXPECT_DOUBLE_EQ(g.plant.dcm_limit[0], 2 * s.plan.sole.half_length);
+  EXPECT_DOUBLE_EQ(g.plant.dcm_limit[1], 2 * s.plan.sole.half_width);
+  const double om = g.plant.omega;
+  ASSERT_NEAR(om, 1.1 * s.omega(), 1e-15);
+  const GaitRunResult r = g.run();
+  double worst[2] = {0, 0};
+  for (const GaitStepLog& L : r.log) {
+    for (int a = 0; a < 2; ++a) {
+      const double e = std::abs((L.x[a](0) + L.x[a](1) / om) - (L.x_ref[a](0) + L.x_ref[a](1) / om));
+      EXPECT_NEAR(L.dcm_error[a], e, 1e-12) << "t = " << L.t << " axis " << a;
+      worst[a] = std::max(worst[a], e);
+    }
+  }
+  EXPECT_NEAR(r.summary.max_dcm_error_axis[0], worst[0], 1e-12);
+  EXPECT_NEAR(r.summary.max_dcm_error_axis[1], worst[1], 1e-12);
+  // A y error between the y limit and the x limit is a violation on y only.
+  GaitScenario t = s;
+  t.dcm_limit[0] = 10.0;
+  t.dcm_limit[1] = 0.5 * worst[1];
+  GaitExperiment h = build_gait_experiment(t);
+  EXPECT_GE(h.run().summary.first_dcm_violation, 0);
+  t.dcm_limit[1] = 2 * worst[1];
+  GaitExperiment h2 = build_gait_experiment(t);
+  EXPECT_LT(h2.run().summary.first_dcm_violation, 0);
+}
+
+// The shrinking box of the public robust IS-MPC: each bound moves in by 0.02 n / N.
+TEST(ShrinkingBoxIsMpc, TheRestrictionIsLinearInThePredictionStep) {
+  const GaitScenario base = short_walk();
+  GaitScenario s = base;
+  s.formulation = "shrinking-box-is-mpc";
+  GaitExperiment g = build_gait_experiment(s);
+  Eigen::VectorXd lo, hi, rlo, rhi;
+  for (int k : {0, 7, 20}) {
+    for (int a = 0; a < 2; ++a) {
+      g.axis(a).horizon_bounds(k, &lo, &hi, &rlo, &rhi);
+      ASSERT_EQ(lo.size(), s.horizon);
+      for (int n = 1; n <= s.horizon; ++n) {
+        const double t = 0.02 * n / s.horizon;
+        EXPECT_NEAR(rlo(n - 1), lo(n - 1) + t, 1e-15) << "k " << k << " n " << n;
+        EXPECT_NEAR(rhi(n - 1), hi(n - 1) - t, 1e-15) << "k " << k << " n " << n;
+      }
+    }
+  }
+  // Independent of the disturbance bound (not a reachable-set restriction).
+  GaitScenario w = s;
+  for (auto& a : w.axis) a.upper = 0.3;
+  GaitExperiment gw = build_gait_experiment(w);
+  Eigen::VectorXd lo2, hi2, rlo2, rhi2;
+  gw.axis(1).horizon_bounds(7, &lo2, &hi2, &rlo2, &rhi2);
+  g.axis(1).horizon_bounds(7, &lo, &hi, &rlo, &rhi);
+  EXPECT_EQ((rlo2 - rlo).cwiseAbs().maxCoeff(), 0.0);
+  // A box narrower than 2 x 0.02 empties it.
+  GaitScenario narrow = s;
+  narrow.plan.sole.half_width = 0.015;
+  EXPECT_THROW(build_gait_experiment(narrow), DegenerateSetError);
+}
+
+// A comparison that discriminates: under the Section 4 push (eq. 18, constant 0.133) the
+// tracking IS-MPC leaves the polygon and the same controller with the reachable-set restriction
+// does not.
+TEST(TrackingIsMpc, TheRestrictionIsWhatKeepsTheSectionFourWalkBalanced) {
+  GaitScenario s = parse_gait_scenario(embedded::kSection4Scenario);
+  s.formulation = "tracking-is-mpc";
+  const GaitSummary nominal = build_gait_experiment(s).run().summary;
+  s.formulation = "restricted-tracking-is-mpc";
+  const GaitSummary restricted = build_gait_experiment(s).run().summary;
+  EXPECT_FALSE(is_balanced(nominal)) << nominal.to_json();
+  EXPECT_GT(nominal.polygon_violations, 0);
+  EXPECT_TRUE(is_balanced(restricted)) << restricted.to_json();
+}
