@@ -10,7 +10,12 @@ one_line_error() {  # args: description, expected exit code, expected text, comm
   local what=$1 code=$2 key=$3; shift 3
   "$@" > "$work/out.txt" 2> "$work/err.txt"; local rc=$?
   check "$what: exit $code" "[ $rc -eq $code ]"
-  check "$what: one line 'tubempc: error:' naming $key" "[ \$(wc -l < $work/err.txt) -eq 1 ] && grep -q '^tubempc: error: ' $work/err.txt && grep -qF -- '$key' $work/err.txt"
+  # Not through check's eval: the expected text may hold quotes.
+  if [ "$(wc -l < "$work/err.txt")" -eq 1 ] && grep -q '^tubempc: error: ' "$work/err.txt" && grep -qF -- "$key" "$work/err.txt"; then
+    echo "ok: $what: one line 'tubempc: error:' naming $key"
+  else
+    echo "FAILED: $what: one line 'tubempc: error:' naming $key"; fail=1
+  fi
 }
 cores=$(nproc)
 
@@ -179,6 +184,22 @@ mkdir -p "$work/empty_plans" "$work/bad_plans"; echo "name: [" > "$work/bad_plan
 one_line_error "compare --plans on an empty folder" 2 "no readable plan" "$bin" compare "$src/datasets/scenarios/section3_lqr_tube.yaml" -o "$work/ce" --plans "$work/empty_plans"
 one_line_error "compare --plans on a folder of bad plans" 2 "no readable plan" "$bin" compare "$src/datasets/scenarios/section3_lqr_tube.yaml" -o "$work/cb" --plans "$work/bad_plans"
 check "the refused compares wrote nothing" "[ ! -e $work/ce ] && [ ! -e $work/cb ]"
+
+# --- The formulation registry (issue 17): --help lists every key; a key the registry lacks is
+# refused naming the field, from the command line and from a scenario or grid file.
+"$bin" --help > "$work/help.txt" 2>&1
+for key in nominal-mpc lqr-tube nominal-is-mpc restricted-is-mpc shrinking-box-is-mpc tracking-is-mpc restricted-tracking-is-mpc; do
+  check "--help lists $key" "grep -q '^  $key: ' $work/help.txt"
+done
+one_line_error "run --formulation with an unknown key" 2 "--formulation: 'no-such' is not one of nominal-mpc" "$bin" run "$src/datasets/scenarios/section3_lqr_tube.yaml" -o "$work/rf" --formulation no-such
+sed 's/^formulation: lqr-tube/formulation: no-such/' "$src/datasets/scenarios/section3_lqr_tube.yaml" | grep -v '^restriction:' > "$work/exp/badkey.yaml"
+check "... and lists the registered keys" "grep -q 'is not one of nominal-mpc, lqr-tube, nominal-is-mpc' $work/err.txt"
+one_line_error "a scenario with an unknown formulation" 2 "error: formulation: 'no-such' is not one of" "$bin" run "$work/exp/badkey.yaml" -o "$work/rk"
+sed 's/^formulation: lqr-tube/formulation: tracking-is-mpc/' "$src/datasets/scenarios/section3_lqr_tube.yaml" | grep -v '^lqr:' > "$work/exp/withres.yaml"
+one_line_error "restriction: with a key that states its own" 2 "restriction: only with formulation lqr-tube or is-mpc" "$bin" run "$work/exp/withres.yaml" -o "$work/rr"
+check "the refused runs wrote nothing" "[ ! -e $work/rf ] && [ ! -e $work/rk ] && [ ! -e $work/rr ]"
+"$bin" run "$src/datasets/scenarios/section3_lqr_tube.yaml" -o "$work/rt" --formulation restricted-tracking-is-mpc > "$work/out.txt" 2>&1
+check "run --formulation restricted-tracking-is-mpc runs the registry's entry" "grep -q 'balanced' $work/out.txt && [ -f $work/rt/summary.json ]"
 
 [ $fail -eq 0 ] && echo "cli_refusal: all checks passed"
 exit $fail

@@ -10,9 +10,8 @@ kind: gait
 model: {com_height: 0.8, gravity: 9.81}
 sampling: {delta: 0.01, horizon: 100}
 plan: {standard: straight_10, sole: {half_length: 0.112, half_width: 0.04}}
-formulation: is-mpc
+formulation: restricted-is-mpc   # a key of `tubempc --help`
 is_mpc: {input_weight: 10, zmp_tracking_weight: 0, tail: anticipative}
-restriction: true
 disturbance:
   D: [0, 1, 1]
   time: continuous
