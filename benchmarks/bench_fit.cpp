@@ -7,6 +7,7 @@
 
 #include "tubempc/fit/lip_fit.hpp"
 #include "tubempc/experiment/gait_experiment.hpp"
+#include "tubempc/experiment/synthetic_log.hpp"
 
 using namespace tubempc;
 

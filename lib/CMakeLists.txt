@@ -3,6 +3,13 @@
 # tubempc::io     - YAML scenarios and the QP exchange format (yaml-cpp)
 include(GNUInstallDirs)
 
+# The build refuses an include against the module direction (docs/ARCHITECTURE.md): this target
+# scans lib/ at every build, and every library target depends on it.
+add_custom_target(include_direction ALL
+  COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_include_direction.cmake
+  COMMENT "Checking the include direction of lib/ (cmake/check_include_direction.cmake)"
+  VERBATIM)
+
 set(TUBEMPC_CORE_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/common/checks.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/common/resources.cpp
@@ -74,6 +81,7 @@ add_library(tubempc_formulations
   src/formulations/shrinking_box_is_mpc.cpp
   src/formulations/tracking_is_mpc.cpp
   src/formulations/restricted_tracking_is_mpc.cpp
+  src/formulations/is_mpc_certificate.cpp
 )
 add_library(tubempc::formulations ALIAS tubempc_formulations)
 set_target_properties(tubempc_formulations PROPERTIES EXPORT_NAME formulations OUTPUT_NAME tubempc_formulations
@@ -84,6 +92,7 @@ target_link_libraries(tubempc_formulations PUBLIC tubempc_core PRIVATE tubempc_e
 add_library(tubempc_experiment
   src/experiment/gait_experiment.cpp
   src/experiment/push.cpp
+  src/experiment/synthetic_log.cpp
 )
 add_library(tubempc::experiment ALIAS tubempc_experiment)
 set_target_properties(tubempc_experiment PROPERTIES EXPORT_NAME experiment OUTPUT_NAME tubempc_experiment
@@ -130,6 +139,10 @@ if(TUBEMPC_BUILD_CLI)
 endif()
 
 include(CMakePackageConfigHelpers)
+foreach(t tubempc_core tubempc_exact tubempc_formulations tubempc_experiment tubempc_io tubempc_report tubempc_fit)
+  add_dependencies(${t} include_direction)
+endforeach()
+
 install(TARGETS tubempc_core tubempc_exact tubempc_formulations tubempc_experiment tubempc_io tubempc_report tubempc_fit EXPORT tubempcTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

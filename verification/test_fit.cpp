@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "tubempc/common/errors.hpp"
+#include "tubempc/experiment/synthetic_log.hpp"
 #include "tubempc/fit/gait_log.hpp"
 #include "tubempc/fit/lip_fit.hpp"
 #include "tubempc/experiment/gait_experiment.hpp"

@@ -16,6 +16,7 @@
 
 #include "gait_plants.hpp"
 #include "tubempc/exact/certificates.hpp"
+#include "tubempc/formulations/is_mpc_certificate.hpp"
 #include "tubempc/gait/is_mpc_gait.hpp"
 
 using namespace tubempc;

@@ -10,6 +10,7 @@
 
 #include "tubempc/common/errors.hpp"
 #include "tubempc/io/files.hpp"
+#include "tubempc/io/qp_json.hpp"
 #include "tubempc/io/scenario.hpp"
 #include "tubempc/qp/random_qp.hpp"
 

@@ -39,7 +39,7 @@ add_executable(sweep_fuzzer sweep_fuzzer.cpp ${SRC}/report/sweep.cpp ${SRC}/repo
   ${SRC}/experiment/gait_experiment.cpp ${SRC}/experiment/push.cpp
   ${SRC}/formulations/registry.cpp ${SRC}/formulations/nominal_mpc.cpp ${SRC}/formulations/lqr_tube.cpp
   ${SRC}/formulations/nominal_is_mpc.cpp ${SRC}/formulations/restricted_is_mpc.cpp ${SRC}/formulations/shrinking_box_is_mpc.cpp
-  ${SRC}/formulations/tracking_is_mpc.cpp ${SRC}/formulations/restricted_tracking_is_mpc.cpp
+  ${SRC}/formulations/tracking_is_mpc.cpp ${SRC}/formulations/restricted_tracking_is_mpc.cpp ${SRC}/formulations/is_mpc_certificate.cpp
   ${SRC}/exact/rational.cpp ${SRC}/exact/certificates.cpp ${SRC}/exact/vertex_enumeration.cpp ${SRC}/exact/qp_oracle.cpp)
 target_compile_definitions(sweep_fuzzer PRIVATE TUBEMPC_VERSION="fuzz" TUBEMPC_SOURCE_DIR="${TUBEMPC_SOURCE_DIR}")
 target_link_libraries(sweep_fuzzer PRIVATE fuzz_core CGAL::CGAL)

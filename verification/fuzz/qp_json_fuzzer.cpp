@@ -8,6 +8,7 @@
 
 #include "tubempc/common/errors.hpp"
 #include "tubempc/io/files.hpp"
+#include "tubempc/io/qp_json.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "tubempc/common/errors.hpp"
-#include "tubempc/gait/lqr_tube_gait.hpp"
+#include "tubempc/model/lti_system.hpp"
 
 namespace tubempc {
 

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "tubempc/exact/certificates.hpp"
+#include "tubempc/formulations/is_mpc_certificate.hpp"
 #include "is_mpc_parts.hpp"
 
 namespace tubempc {

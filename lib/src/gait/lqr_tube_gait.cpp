@@ -451,9 +451,5 @@ OmegaUncertaintyBound omega_uncertainty_bound(const SampledPlan& plan, double om
   return b;
 }
 
-Eigen::Vector3d discretize_lip_disturbance(double omega, double dt, const Eigen::Vector3d& D) {
-  // The exact ZOH of the continuous LIP with w held over the sample (DESIGN §3).
-  return discretize_zoh(lip_continuous(omega, Eigen::MatrixXd(D)), dt).D().col(0);
-}
 
 }  // namespace tubempc

@@ -8,7 +8,7 @@
 
 #include "tubempc/common/errors.hpp"
 #include "tubempc/io/plan.hpp"
-#include "yaml_strict.hpp"
+#include "tubempc/io/yaml_strict.hpp"
 
 namespace tubempc {
 

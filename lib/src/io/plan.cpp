@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "tubempc/common/errors.hpp"
-#include "yaml_strict.hpp"
+#include "tubempc/io/yaml_strict.hpp"
 
 namespace tubempc {
 

@@ -10,6 +10,7 @@
 #include "tubempc/common/errors.hpp"
 #include "tubempc/io/text_limits.hpp"
 #include "tubempc/io/files.hpp"
+#include "tubempc/io/qp_json.hpp"
 
 namespace tubempc {
 

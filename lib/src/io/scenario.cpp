@@ -11,7 +11,7 @@
 
 #include "tubempc/common/errors.hpp"
 #include "tubempc/io/files.hpp"
-#include "yaml_strict.hpp"
+#include "tubempc/io/yaml_strict.hpp"
 
 namespace tubempc {
 

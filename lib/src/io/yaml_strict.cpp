@@ -1,4 +1,4 @@
-#include "yaml_strict.hpp"
+#include "tubempc/io/yaml_strict.hpp"
 
 #include <yaml-cpp/eventhandler.h>
 

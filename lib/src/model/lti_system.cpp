@@ -93,4 +93,9 @@ LtiSystem lip_discrete_closed_form(double omega, double dt, const Eigen::MatrixX
   return LtiSystem(A, B, C, D_discrete, TimeDomain::kDiscrete, dt);
 }
 
+Eigen::Vector3d discretize_lip_disturbance(double omega, double dt, const Eigen::Vector3d& D) {
+  // The exact ZOH of the continuous LIP with w held over the sample (DESIGN §3).
+  return discretize_zoh(lip_continuous(omega, Eigen::MatrixXd(D)), dt).D().col(0);
+}
+
 }  // namespace tubempc

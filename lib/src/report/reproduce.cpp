@@ -7,6 +7,7 @@
 #include "tubempc/common/errors.hpp"
 #include "tubempc/embedded_scenarios.hpp"
 #include "tubempc/exact/certificates.hpp"
+#include "tubempc/formulations/is_mpc_certificate.hpp"
 #include "tubempc/experiment/gait_experiment.hpp"
 #include "tubempc/gait/balance.hpp"
 #include "tubempc/report/compare.hpp"

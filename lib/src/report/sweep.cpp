@@ -16,7 +16,7 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "../io/yaml_strict.hpp"
+#include "tubempc/io/yaml_strict.hpp"
 #include "tubempc/common/errors.hpp"
 #include "tubempc/experiment/push.hpp"
 #include "tubempc/gait/balance.hpp"

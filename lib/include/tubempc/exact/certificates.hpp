@@ -6,7 +6,6 @@
 #include <Eigen/Core>
 #include <string>
 
-#include "tubempc/mpc/is_mpc.hpp"
 #include "tubempc/sets/reachable_sets.hpp"
 #include "tubempc/sets/sets.hpp"
 
@@ -63,17 +62,16 @@ Certificate certify_returned_rinf(const RinfApproximation& rinf, const Eigen::Ma
 Certificate certify_restriction_horizon(const Eigen::MatrixXd& A, const Eigen::VectorXd& D, const Eigen::RowVectorXd& c,
                                         double w_lower, double w_upper, double lower, double upper, int h);
 
-// For a restricted IS-MPC QP: the plan's tightest support phase (the sample with the narrowest
-// ZMP box), h there (the last n <= N whose restricted box is non-empty, in floating point) and
-// the exact certificate that Y_h is non-empty and Y_{h+1} empty for that box.
+// A restriction's hold checked exactly on a schedule's tightest box (the sample with the
+// narrowest box), h there (the last n <= N whose restricted box is non-empty, in floating point)
+// and the certificate that Y_h is non-empty and Y_{h+1} empty for that box
+// (formulations/is_mpc_certificate.hpp builds it for an IS-MPC QP).
 struct RestrictionHorizonReport {
   Eigen::Index sample = -1;
   double width = 0.0;
   int h = -1;
   Certificate certificate;
 };
-RestrictionHorizonReport certify_is_mpc_horizon(const IsMpcQp& qp, const Eigen::Vector3d& D_discrete, double w_lower,
-                                                double w_upper);
 
 // Vertices (columns) of a bounded H-polytope in 1-3 dimensions: candidate points from every
 // choice of `dim` active facets, then CGAL's convex hull keeps the extreme ones (counter-

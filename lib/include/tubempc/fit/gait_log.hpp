@@ -11,7 +11,6 @@
 #include <string>
 #include <vector>
 
-#include "tubempc/gait/lqr_tube_gait.hpp"
 #include "tubempc/io/files.hpp"
 
 namespace tubempc {
@@ -44,19 +43,5 @@ struct GaitLogOptions {
 GaitLog parse_gait_log(const std::string& csv_text, const GaitLogOptions& options = {});
 GaitLog load_gait_log(const std::filesystem::path& path, const GaitLogOptions& options = {},
                       std::uintmax_t max_input_bytes = kDefaultMaxInputBytes);
-
-// A synthetic log from a simulated walk (the project's own simulator, known omega*): the true
-// CoM, ZMP and CoM velocity of each sample plus Gaussian noise, and outliers (a sample's CoM or
-// ZMP on one axis displaced by +-outlier_size) in a fraction of the samples.
-struct LogNoise {
-  double position_sigma = 0.001;  // m, CoM and ZMP
-  double velocity_sigma = 0.01;   // m/s
-  double outlier_fraction = 0.0;
-  double outlier_size = 0.05;     // m
-  bool velocity = true;           // log com_vx, com_vy
-  std::uint32_t seed = 1;
-  bool IsValid(std::string* why) const;
-};
-GaitLog make_gait_log(const GaitRunResult& run, const LogNoise& noise);
 
 }  // namespace tubempc

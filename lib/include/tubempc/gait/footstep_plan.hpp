@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "tubempc/mpc/zmp_schedule.hpp"
+
 namespace tubempc {
 
 // One support phase on one axis: the ZMP box centre moves linearly from `center_start` to
@@ -42,11 +44,6 @@ FootstepPlan straight_walk(const StraightWalkOptions& options = {});
 
 // ZMP bounds and reference (the box centre) sampled at t_k = k delta, k = 0..count-1; times
 // past the end of the plan hold the final phase.
-struct ZmpSchedule {
-  Eigen::VectorXd lower, upper, reference;
-  double delta = 0.0;
-  Eigen::Index size() const { return lower.size(); }
-};
 ZmpSchedule sample_zmp_bounds(const FootstepPlan& plan, double delta, Eigen::Index count);
 
 }  // namespace tubempc

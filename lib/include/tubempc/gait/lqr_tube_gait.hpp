@@ -231,7 +231,4 @@ struct OmegaUncertaintyBound {
 };
 OmegaUncertaintyBound omega_uncertainty_bound(const SampledPlan& plan, double omega, double relative_error);
 
-// D_d = int_0^dt e^{A tau} dtau D for the LIP with omega (DESIGN §3), D continuous (3 x 1).
-Eigen::Vector3d discretize_lip_disturbance(double omega, double dt, const Eigen::Vector3d& D_continuous);
-
 }  // namespace tubempc

@@ -9,7 +9,6 @@
 #include <vector>
 
 #include "tubempc/common/errors.hpp"
-#include "tubempc/qp/qp_problem.hpp"
 
 namespace tubempc {
 
@@ -87,13 +86,5 @@ struct CsvTable {
   std::vector<std::vector<double>> rows;
   std::string to_string() const;
 };
-
-// The QP exchange format (JSON, documented in datasets/README.md):
-//   {"format": "tubempc-qp", "version": 1, "n": n, "H": [[...]], "f": [...],
-//    "E": [[...]], "e": [...], "A": [[...]], "l": [...], "u": [...]}
-// with infinite bounds written as the strings "inf" / "-inf". Values round-trip exactly.
-std::string qp_to_json(const QpProblem& qp);
-// Throws ScenarioError naming the key on bad content.
-QpProblem qp_from_json(const std::string& text);
 
 }  // namespace tubempc

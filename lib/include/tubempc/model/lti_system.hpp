@@ -49,5 +49,8 @@ LtiSystem lip_continuous(double omega, const Eigen::MatrixXd& D);
 // The closed-form exact discretisation of DESIGN §3 (ch = cosh(omega dt), sh = sinh(omega dt)).
 // `D_discrete` is used as is (a disturbance "in discrete domain", paper eq. 19).
 LtiSystem lip_discrete_closed_form(double omega, double dt, const Eigen::MatrixXd& D_discrete);
+// D_d = int_0^dt e^{A tau} dtau D for the LIP with omega (DESIGN §3), D continuous (3 x 1): the
+// exact zero-order hold of a disturbance held over the sample.
+Eigen::Vector3d discretize_lip_disturbance(double omega, double dt, const Eigen::Vector3d& D_continuous);
 
 }  // namespace tubempc

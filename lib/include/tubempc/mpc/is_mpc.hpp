@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "tubempc/gait/footstep_plan.hpp"
+#include "tubempc/mpc/zmp_schedule.hpp"
 #include "tubempc/qp/dense_qp_solver.hpp"
 #include "tubempc/qp/qp_problem.hpp"
 #include "tubempc/qp/tridiagonal_qp.hpp"
