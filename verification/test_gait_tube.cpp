@@ -4,12 +4,14 @@
 //  - the restricted ZMP bounds equal Y (-) C R_j computed independently (vertex enumeration of
 //    W through explicit powers of Phi, not the library's support-function recursion);
 //  - the tube keeps the true ZMP inside the true support polygon and the divergent component
-//    within the sole's half-length of the reference's, for every generator and vertex, for the
+//    (the plant's omega*) within the sole's half-size on each axis, for every generator and vertex, for the
 //    paper's eq. 19 disturbance and for the continuous eqs. 17 and 18, on both axes at once;
 //  - with the bound of the omega uncertainty (DESIGN §5) the tube keeps a plant with
 //    omega* = omega (1 +- 10 %) balanced wherever that bound leaves the restriction non-empty;
 //    where it empties, the place is reported (and counted);
-//  - the nominal MPC's balance is measured and asserted where it is lost;
+//  - the nominal MPC's balance is measured and asserted where it is lost, and under a ZMP-moving
+//    adversary (eq. 18) with a soft LQR the nominal MPC falls on four plans where the tube holds;
+//  - the runs that lose the DCM with the ZMP inside are asserted as a set (12 of 348);
 //  - the stage QP equals the CGAL oracle on gait QPs with active rows.
 #include <gtest/gtest.h>
 
@@ -82,7 +84,10 @@ GaitSummary run(const PlanePlan& plan, const SampledPlan& sp, const AxisDisturba
   o.horizon = kN;
   o.restriction = restriction;
   LqrTubeAxis ax(sp, 0, omega, tube_d, o), ay(sp, 1, omega, tube_d, o);
-  const GaitPlant p = verify::gait_plant(plant_omega, plant_D, wbar, kind, vertex_x, vertex_y, plan.sole.half_length);
+  GaitPlant p = verify::gait_plant(plant_omega, plant_D, wbar, kind, vertex_x, vertex_y, 0.0);
+  // DESIGN §7's limits: each axis's own half-size (here the sole's, not doubled: stricter).
+  p.dcm_limit[0] = plan.sole.half_length;
+  p.dcm_limit[1] = plan.sole.half_width;
   return simulate_gait(sp, ax, ay, p).summary;
 }
 
@@ -165,9 +170,11 @@ TEST(GaitTube, KeepsTheZmpInTheTruePolygonOnEveryPlanGeneratorAndVertex) {
         EXPECT_EQ(s.polygon_violations, 0) << where << ": min margin " << s.min_polygon_margin;
         EXPECT_EQ(s.infeasible_steps[0] + s.infeasible_steps[1], 0) << where;
         if (d.name.rfind("eq19", 0) == 0) {
-          // The paper's disturbance: the whole plan, the DCM within the sole's half-length.
+          // The paper's disturbance: the whole plan, the DCM (the plant's omega*) within the
+          // sole's half-size on each axis.
           EXPECT_EQ(s.steps, sp.samples) << where;
-          EXPECT_LE(s.max_dcm_error, plan.sole.half_length) << where;
+          EXPECT_LE(s.max_dcm_error_axis[0], plan.sole.half_length) << where;
+          EXPECT_LE(s.max_dcm_error_axis[1], plan.sole.half_width) << where;
           EXPECT_TRUE(is_balanced(s)) << where;
         } else if (!is_balanced(s)) {
           falls.push_back(where + ": DCM error " + std::to_string(s.max_dcm_error) + " m, fallen at sample " +
@@ -180,10 +187,69 @@ TEST(GaitTube, KeepsTheZmpInTheTruePolygonOnEveryPlanGeneratorAndVertex) {
   RecordProperty("worst_polygon_margin_m", std::to_string(worst_margin));
   // DESIGN §7: with u = xdot_z some input always meets the ZMP rows, so the LQR tube (no
   // terminal condition) can fall with its ZMP inside the polygon. Measured and listed here.
+  // Asserted, not only printed: exactly the eq17 push on the three curved plans, under the four
+  // generators that hold one vertex on the lateral axis for long (constant and adversarial),
+  // 12 of 348 runs; every other eq17/eq18 run is balanced.
   std::string list;
   for (const auto& f : falls) list += f + "\n";
   std::cout << falls.size() << " of " << 29 * 2 * 6 << " eq17/eq18 runs lose the DCM with the ZMP inside:\n" << list;
   RecordProperty("falls_with_zmp_inside", list);
+  EXPECT_EQ(falls.size(), 12u) << list;
+  for (const std::string& f : falls) {
+    const bool curved = f.rfind("turning_12, ", 0) == 0 || f.rfind("curved_15cm_steps, ", 0) == 0 || f.rfind("curved_20cm_steps, ", 0) == 0;
+    EXPECT_TRUE(curved && f.find(", eq17 ") != std::string::npos &&
+                (f.find(", constant ") != std::string::npos || f.find(", adversarial ") != std::string::npos))
+        << "an unexpected fall: " << f;
+  }
+}
+
+// A tube test that fails when the tube is broken (issue 18): a disturbance that moves the ZMP
+// (eq. 18, D_z != 0), the adversary, an off-centre W (so that the two sides of the tightening
+// differ) and a soft pre-stabiliser (R = 100: the LQR alone lets the ZMP error grow, so the MPC's
+// bounds are active). The nominal MPC measurably fails on every plan (ZMP outside the polygon,
+// the robot falls); the tube holds, with its ZMP strictly inside and its final DCM within limits.
+TEST(GaitTube, HoldsUnderAZmpMovingAdversaryWhereTheNominalMpcFalls) {
+  struct Case {
+    const char* plan;
+    double lower, upper;
+  };
+  // turning_12 (rotated soles) empties the tube at the larger W: a smaller one there.
+  const Case cases[] = {{"straight_10", -0.25, 0.12}, {"side_step_8", -0.25, 0.12}, {"stop_and_go_10", -0.25, 0.12},
+                        {"turning_12", -0.1, 0.1}};
+  for (const Case& c : cases) {
+    PlanePlan plan;
+    for (const PlanePlan& p : standard_plans())
+      if (p.name == c.plan) plan = p;
+    ASSERT_EQ(plan.name, c.plan);
+    const SampledPlan sp = sample_plan(plan, kDt, kN);
+    const double omega = lip_omega(9.81, plan.com_height);
+    const Eigen::Vector3d D = discretize_lip_disturbance(omega, kDt, Eigen::Vector3d(0, 1, 1));
+    GaitSummary result[2];
+    for (int restricted = 0; restricted < 2; ++restricted) {
+      LqrTubeOptions o;
+      o.horizon = kN;
+      o.input_weight = 100;
+      o.restriction = restricted == 1;
+      const AxisDisturbance ad{D, c.lower, c.upper};
+      LqrTubeAxis ax(sp, 0, omega, ad, o), ay(sp, 1, omega, ad, o);
+      GaitPlant p = verify::gait_plant(omega, D, 0.0, DisturbanceKind::kAdversarial, 0, 0, 0.0);
+      for (int a = 0; a < 2; ++a) {
+        p.w_lower[a] = c.lower;
+        p.w_upper[a] = c.upper;
+        p.dcm_limit[a] = default_dcm_limit(plan.sole, a);
+      }
+      const GaitRunResult r = simulate_gait(sp, ax, ay, p);
+      result[restricted] = r.summary;
+      if (restricted) {
+        ASSERT_FALSE(r.log.empty());
+        for (int a = 0; a < 2; ++a) EXPECT_LE(r.log.back().dcm_error[a], p.dcm_limit[a]) << c.plan << ": final DCM, axis " << a;
+      }
+    }
+    EXPECT_FALSE(is_balanced(result[0])) << c.plan << ": the nominal MPC " << result[0].to_json();
+    EXPECT_TRUE(result[0].polygon_violations > 0 || result[0].fallen_at >= 0) << c.plan;
+    EXPECT_TRUE(is_balanced(result[1])) << c.plan << ": the tube " << balance_failure(result[1]);
+    EXPECT_GT(result[1].min_polygon_margin, 0.005) << c.plan;
+  }
 }
 
 TEST(GaitTube, OmegaUncertaintyTenPercentWhereTheBoundLeavesTheRestrictionNonEmpty) {
