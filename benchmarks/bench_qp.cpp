@@ -195,7 +195,7 @@ void BM_RestrictedMpcStep(benchmark::State& state) {
       us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
       if (s.status != MpcStatus::kOptimal) ++fails;
       const Eigen::VectorXd u = s.input;
-      x = A * x + B * u + gen.next(k, sys, x, u, Y, Bounds{});
+      x = A * x + B * u + gen.next(k, lti_badness(sys, x, u, Y, Bounds{}));
     }
   }
   report(state, us, fails);

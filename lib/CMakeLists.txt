@@ -37,6 +37,7 @@ set(TUBEMPC_CORE_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/io/files.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/io/text_limits.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/sim/closed_loop.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/sim/disturbance_source.cpp
   CACHE INTERNAL "core sources (also rebuilt with EIGEN_RUNTIME_NO_MALLOC by the allocation test)")
 add_library(tubempc_core ${TUBEMPC_CORE_SOURCES})
 add_library(tubempc::core ALIAS tubempc_core)

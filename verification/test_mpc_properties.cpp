@@ -131,7 +131,7 @@ RC_GTEST_PROP(DisturbanceGenerators, TheAdversaryPicksTheWorstVertex, (std::uint
   Bounds Y{c.C * nominal - Eigen::VectorXd::Constant(c.C.rows(), 0.01), c.C * nominal + Eigen::VectorXd::Constant(c.C.rows(), 0.02)};
   Bounds X{nominal - Eigen::VectorXd::Constant(x.size(), 0.03), nominal + Eigen::VectorXd::Constant(x.size(), 0.015)};
   DisturbanceGenerator adversary(c.W, {DisturbanceKind::kAdversarial, 1, 0});
-  const Eigen::VectorXd w = adversary.next(0, sys, x, u, Y, X);
+  const Eigen::VectorXd w = adversary.next(0, lti_badness(sys, x, u, Y, X));
   auto margin = [&](const Eigen::VectorXd& wv) {
     const Eigen::VectorXd xn = nominal + c.D * wv;
     return std::min(bounds_margin(Y, c.C * xn), bounds_margin(X, xn));

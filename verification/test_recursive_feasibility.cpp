@@ -107,7 +107,7 @@ Outcome long_run(RestrictedConstraintMpc& mpc, const Case& c, const Eigen::Vecto
   for (int k = 0; k < steps; ++k) {
     Outcome o = check_step(mpc, c, x, &u);
     if (!o.ok) return {false, std::string(to_string(kind)) + " step " + std::to_string(k) + ": " + o.what};
-    x = c.sys.A() * x + c.sys.B() * u + c.sys.D() * gen.next(k, c.sys, x, u, c.Y, Bounds{});
+    x = c.sys.A() * x + c.sys.B() * u + c.sys.D() * gen.next(k, lti_badness(c.sys, x, u, c.Y, Bounds{}));
   }
   return {};
 }
@@ -237,7 +237,7 @@ RC_GTEST_PROP(RecursiveFeasibility, HoldsOnTheHardGenerator, (std::uint32_t seed
       const std::string err = step(x, &u);
       RC_LOG() << to_string(kind) << " step " << k << ": " << err;
       RC_ASSERT(err.empty());
-      x = c.A * x + c.B * u + c.D * gen.next(k, sys, x, u, Y, X);
+      x = c.A * x + c.B * u + c.D * gen.next(k, lti_badness(sys, x, u, Y, X));
     }
   }
 }

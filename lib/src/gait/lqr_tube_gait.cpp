@@ -185,7 +185,7 @@ LqrTubeAxis::LqrTubeAxis(const SampledPlan& plan, int axis, double omega, const 
   lo_.resize(N_);
   hi_.resize(N_);
   e0_.resize(3);
-  previous_c_ = Eigen::VectorXd::Zero(N_);
+  previous_c_ = ShiftedPlan(N_);
 }
 
 void LqrTubeAxis::check_row_condition() const {
@@ -245,14 +245,12 @@ const AxisStepResult& LqrTubeAxis::step(int k, const Eigen::Vector3d& x) {
   s.used_previous_plan = r.status != QpStatus::kOptimal;
   s.objective = s.used_previous_plan ? std::numeric_limits<double>::quiet_NaN() : r.objective;
   if (!s.used_previous_plan) {
-    previous_c_ = r.x;
-    has_previous_ = true;
+    previous_c_.accept(r.x);
   } else {
     // The previous plan shifted by one sample, then c = 0.
-    for (int j = 0; j + 1 < N_; ++j) previous_c_(j) = has_previous_ ? previous_c_(j + 1) : 0.0;
-    previous_c_(N_ - 1) = 0.0;
+    previous_c_.shift();
   }
-  s.c0 = previous_c_(0);
+  s.c0 = previous_c_.first();
   double fe = 0.0;
   for (int i = 0; i < 3; ++i) fe += lqr_.F(0, i) * e0_(i);
   s.input = fe + ref_inputs_(k) + s.c0;
@@ -335,7 +333,11 @@ GaitRunResult simulate_gait(const SampledPlan& plan, GaitAxisController& ax, Gai
   const LtiSystem P = lip_discrete_closed_form(plant.omega, plan.dt, Eigen::MatrixXd(plant.D));
   const Eigen::Matrix3d A = P.A();
   const Eigen::Vector3d B = P.B();
-  std::mt19937 rng[2] = {std::mt19937(plant.disturbance[0].seed), std::mt19937(plant.disturbance[1].seed)};
+  DisturbanceGenerator sources[2] = {
+      DisturbanceGenerator(Box(Eigen::VectorXd::Constant(1, plant.w_lower[0]), Eigen::VectorXd::Constant(1, plant.w_upper[0])),
+                           plant.disturbance[0]),
+      DisturbanceGenerator(Box(Eigen::VectorXd::Constant(1, plant.w_lower[1]), Eigen::VectorXd::Constant(1, plant.w_upper[1])),
+                           plant.disturbance[1])};
   GaitRunResult out;
   out.log.resize(size_t(plan.samples));
   std::vector<double> times;
@@ -362,32 +364,15 @@ GaitRunResult simulate_gait(const SampledPlan& plan, GaitAxisController& ax, Gai
       L.solve_us[a] = r.solve_time * 1e6;
       times.push_back(L.solve_us[a]);
       if (r.status != QpStatus::kOptimal) ++sum.infeasible_steps[a];
-      // The disturbance: the generators of the simulator on W = [lower, upper].
-      const double lo = plant.w_lower[a], hi = plant.w_upper[a];
-      const DisturbanceOptions& d = plant.disturbance[a];
-      double w = 0.0;
-      switch (d.kind) {
-        case DisturbanceKind::kZero: w = 0.0; break;
-        case DisturbanceKind::kConstantVertex: w = (d.vertex & 1) ? hi : lo; break;
-        case DisturbanceKind::kAlternatingVertices: w = ((d.vertex & 1) ^ (k & 1)) ? hi : lo; break;
-        case DisturbanceKind::kRandom: w = std::uniform_real_distribution<double>(lo, hi)(rng[a]); break;
-        case DisturbanceKind::kAdversarial: {
-          // One step ahead: the vertex that drives the divergent component furthest from the
-          // reference's (the ZMP itself is not moved by w when D_z = 0), ties to the margin.
-          double best = -kInf;
-          for (double cand : {lo, hi}) {
-            const Eigen::Vector3d xn = A * x[a] + B * r.input + plant.D * cand;
-            const Eigen::Vector3d rn = ctl.reference_states().row(k + 1).transpose();
-            const double bad = std::abs((xn(0) + xn(1) / om) - (rn(0) + rn(1) / om)) +
-                               std::max(plan.box_lower(k + 1, a) - xn(2), xn(2) - plan.box_upper(k + 1, a));
-            if (bad > best) {
-              best = bad;
-              w = cand;
-            }
-          }
-          break;
-        }
-      }
+      // The disturbance: the axis's source on W = [lower, upper] (sim/disturbance_source.hpp); the
+      // adversary looks one step ahead for the vertex that drives the divergent component
+      // furthest from the reference's, plus the ZMP's excess over the next box.
+      const double w = sources[a].next(k, [&](const Eigen::VectorXd& cand) {
+        const Eigen::Vector3d xn = A * x[a] + B * r.input + plant.D * cand(0);
+        const Eigen::Vector3d rn = ctl.reference_states().row(k + 1).transpose();
+        return std::abs((xn(0) + xn(1) / om) - (rn(0) + rn(1) / om)) +
+               std::max(plan.box_lower(k + 1, a) - xn(2), xn(2) - plan.box_upper(k + 1, a));
+      })(0);
       L.w[a] = w;
     }
     L.polygon_margin = plan.polygon(k).signed_distance(Eigen::Vector2d(x[0](2), x[1](2)));

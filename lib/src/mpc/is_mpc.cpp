@@ -245,7 +245,7 @@ IsMpcController::IsMpcController(const IsMpcQp& qp) : qp_(qp) {
     dense_available_ = false;
   }
   warm_.reserve(size_t(N));
-  plan_ = Eigen::VectorXd::Zero(N);
+  plan_ = ShiftedPlan(N);
 }
 
 IsMpcController::Step IsMpcController::step(const Eigen::Vector3d& x, Eigen::Index k) {
@@ -264,7 +264,7 @@ IsMpcController::Step IsMpcController::step(const Eigen::Vector3d& x, Eigen::Ind
     warm_ = r.bound_state;
     double prev = x(2);
     for (int i = 0; i < N; ++i) {
-      plan_(i) = (r.z(i) - prev) / qp_.options().delta;
+      plan_.values()(i) = (r.z(i) - prev) / qp_.options().delta;
       prev = r.z(i);
     }
   } else if (r.status == QpStatus::kInfeasible) {
@@ -284,16 +284,17 @@ IsMpcController::Step IsMpcController::step(const Eigen::Vector3d& x, Eigen::Ind
     out.iterations += d.iterations;
     out.solve_time += d.solve_time;
     warm_.clear();
-    if (d.status == QpStatus::kOptimal) plan_ = d.x;
+    if (d.status == QpStatus::kOptimal) plan_.accept(d.x);
   }
   if (out.status == QpStatus::kOptimal) {
-    have_plan_ = true;
-    out.input = plan_(0);
-    out.cost = qp_.cost(plan_, x, k);
+    plan_.mark_accepted();
+    out.input = plan_.first();
+    out.cost = qp_.cost(plan_.plan(), x, k);
   } else {
-    // Documented rule: apply the previous plan's next input, then shift it (0 if none).
-    out.input = have_plan_ && N > 1 ? plan_(1) : 0.0;
-    for (int i = 0; i + 1 < N; ++i) plan_(i) = plan_(i + 1);
+    // Documented rule (mpc/shifted_plan.hpp): the previous plan shifted by one step, zeros
+    // entering at the end; its first input applied (0 if there is none).
+    plan_.shift();
+    out.input = plan_.first();
     out.cost = std::numeric_limits<double>::quiet_NaN();
   }
   return out;

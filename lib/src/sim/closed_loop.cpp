@@ -7,36 +7,9 @@
 #include <sstream>
 
 #include "tubempc/common/errors.hpp"
+#include "tubempc/mpc/shifted_plan.hpp"
 
 namespace tubempc {
-
-const char* to_string(DisturbanceKind k) {
-  switch (k) {
-    case DisturbanceKind::kZero: return "zero";
-    case DisturbanceKind::kConstantVertex: return "constant";
-    case DisturbanceKind::kAlternatingVertices: return "alternating";
-    case DisturbanceKind::kRandom: return "random";
-    case DisturbanceKind::kAdversarial: return "adversarial";
-  }
-  return "?";
-}
-
-DisturbanceKind parse_disturbance_kind(const std::string& s) {
-  for (DisturbanceKind k : {DisturbanceKind::kZero, DisturbanceKind::kConstantVertex, DisturbanceKind::kAlternatingVertices,
-                            DisturbanceKind::kRandom, DisturbanceKind::kAdversarial}) {
-    if (s == to_string(k)) return k;
-  }
-  throw InvalidValueError("disturbance '" + s + "' is not one of zero, constant, alternating, random, adversarial");
-}
-
-DisturbanceGenerator::DisturbanceGenerator(const Box& W, DisturbanceOptions options)
-    : W_(W), options_(options), rng_(options.seed) {}
-
-Eigen::VectorXd DisturbanceGenerator::vertex(int index) const {
-  Eigen::VectorXd v(W_.dimension());
-  for (Eigen::Index i = 0; i < v.size(); ++i) v(i) = ((index >> i) & 1) ? W_.upper()(i) : W_.lower()(i);
-  return v;
-}
 
 double bounds_margin(const Bounds& b, const Eigen::VectorXd& v) {
   double m = std::numeric_limits<double>::infinity();
@@ -44,39 +17,13 @@ double bounds_margin(const Bounds& b, const Eigen::VectorXd& v) {
   return m;
 }
 
-Eigen::VectorXd DisturbanceGenerator::next(int k, const LtiSystem& sys, const Eigen::VectorXd& x,
-                                           const Eigen::VectorXd& u, const Bounds& output, const Bounds& state) {
-  const Eigen::Index p = W_.dimension();
-  switch (options_.kind) {
-    case DisturbanceKind::kZero:
-      return Eigen::VectorXd::Zero(p);
-    case DisturbanceKind::kConstantVertex:
-      return vertex(options_.vertex);
-    case DisturbanceKind::kAlternatingVertices:
-      return vertex(k % 2 == 0 ? options_.vertex : ~options_.vertex);
-    case DisturbanceKind::kRandom: {
-      Eigen::VectorXd w(p);
-      for (Eigen::Index i = 0; i < p; ++i) {
-        w(i) = std::uniform_real_distribution<double>(W_.lower()(i), W_.upper()(i))(rng_);
-      }
-      return w;
-    }
-    case DisturbanceKind::kAdversarial: {
-      const Eigen::VectorXd nominal = sys.A() * x + sys.B() * u;
-      double best = std::numeric_limits<double>::infinity();
-      int arg = 0;
-      for (int v = 0; v < (1 << p); ++v) {
-        const Eigen::VectorXd xn = nominal + sys.D() * vertex(v);
-        const double m = std::min(bounds_margin(output, sys.C() * xn), bounds_margin(state, xn));
-        if (m < best) {
-          best = m;
-          arg = v;
-        }
-      }
-      return vertex(arg);
-    }
-  }
-  return Eigen::VectorXd::Zero(p);
+std::function<double(const Eigen::VectorXd&)> lti_badness(const LtiSystem& sys, const Eigen::VectorXd& x,
+                                                          const Eigen::VectorXd& u, const Bounds& output, const Bounds& state) {
+  const Eigen::VectorXd nominal = sys.A() * x + sys.B() * u;
+  return [C = sys.C(), D = sys.D(), nominal, output, state](const Eigen::VectorXd& w) {
+    const Eigen::VectorXd xn = nominal + D * w;
+    return -std::min(bounds_margin(output, C * xn), bounds_margin(state, xn));
+  };
 }
 
 std::string ClosedLoopSummary::to_json() const {
@@ -133,7 +80,8 @@ ClosedLoopResult simulate_closed_loop(RestrictedConstraintMpc& mpc, const Eigen:
   ClosedLoopResult res;
   ClosedLoopSummary& sum = res.summary;
   sum.worst_output_margin = sum.worst_input_margin = sum.worst_state_margin = std::numeric_limits<double>::infinity();
-  Eigen::VectorXd x = x0, plan = Eigen::VectorXd::Zero(N * m);
+  Eigen::VectorXd x = x0;
+  ShiftedPlan plan(N, m);  // the fallback (mpc/shifted_plan.hpp)
   for (int k = 0; k < steps; ++k) {
     ClosedLoopStep s;
     s.k = k;
@@ -144,12 +92,10 @@ ClosedLoopResult simulate_closed_loop(RestrictedConstraintMpc& mpc, const Eigen:
     s.iterations = sol.qp.iterations;
     s.solve_time = sol.qp.solve_time;
     if (sol.status == MpcStatus::kOptimal) {
-      plan = sol.c;
+      plan.accept(sol.c);
     } else {
       // Documented rule: the previous plan shifted by one step (zeros enter at the end).
-      Eigen::VectorXd shifted = Eigen::VectorXd::Zero(N * m);
-      shifted.head((N - 1) * m) = plan.tail((N - 1) * m);
-      plan = shifted;
+      plan.shift();
       ++sum.infeasible_steps;
       if (sum.first_infeasibility.empty()) sum.first_infeasibility = "step " + std::to_string(k) + ": " + sol.message;
       if (k == 0) {
@@ -157,12 +103,12 @@ ClosedLoopResult simulate_closed_loop(RestrictedConstraintMpc& mpc, const Eigen:
         s.status = MpcStatus::kInfeasibleInitialState;
       }
     }
-    s.c0 = plan.head(m);
+    s.c0 = plan.first_block();
     s.u = mpc.lqr().F * (x - mpc.target().state) + mpc.target().input + s.c0;
     s.output_margin = bounds_margin(Y, s.y);
     s.input_margin = bounds_margin(U, s.u);
     const double state_margin = bounds_margin(X, x);
-    s.w = disturbance.next(k, sys, x, s.u, Y, X);
+    s.w = disturbance.next(k, lti_badness(sys, x, s.u, Y, X));
     sum.worst_state_margin = std::min(sum.worst_state_margin, state_margin);
     if (state_margin < -1e-9) ++sum.state_violations;
     sum.worst_output_margin = std::min(sum.worst_output_margin, s.output_margin);

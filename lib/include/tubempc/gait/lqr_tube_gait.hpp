@@ -18,6 +18,7 @@
 #include "tubempc/gait/support_polygon.hpp"
 #include "tubempc/lqr/dare.hpp"
 #include "tubempc/model/lti_system.hpp"
+#include "tubempc/mpc/shifted_plan.hpp"
 #include "tubempc/qp/stage_qp.hpp"
 #include "tubempc/sets/reachable_sets.hpp"
 #include "tubempc/qp/qp_problem.hpp"
@@ -155,8 +156,8 @@ class LqrTubeAxis : public GaitAxisController {
   Eigen::VectorXd ref_inputs_;
   StageQpSolver solver_;
   // Workspace.
-  Eigen::VectorXd lo_, hi_, e0_, previous_c_;
-  bool has_previous_ = false;
+  Eigen::VectorXd lo_, hi_, e0_;
+  ShiftedPlan previous_c_;  // the fallback of step()
   AxisStepResult result_;
 };
 

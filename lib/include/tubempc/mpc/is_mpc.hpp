@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "tubempc/mpc/shifted_plan.hpp"
 #include "tubempc/mpc/zmp_schedule.hpp"
 #include "tubempc/qp/dense_qp_solver.hpp"
 #include "tubempc/qp/qp_problem.hpp"
@@ -112,7 +113,7 @@ class IsMpcController {
     double cost = 0.0;        // J of the plan (NaN if infeasible)
   };
   Step step(const Eigen::Vector3d& x, Eigen::Index k);
-  const Eigen::VectorXd& plan() const { return plan_; }  // u_0..u_{N-1} of the last feasible solve
+  const Eigen::VectorXd& plan() const { return plan_.plan(); }  // u_0..u_{N-1}: the last feasible solve, shifted since
 
  private:
   const IsMpcQp& qp_;
@@ -122,8 +123,7 @@ class IsMpcController {
   DenseQpSolver dense_solver_;
   bool dense_available_ = false;  // false above the dense solver's size limit
   std::vector<signed char> warm_;
-  Eigen::VectorXd plan_;
-  bool have_plan_ = false;
+  ShiftedPlan plan_;  // the fallback (mpc/shifted_plan.hpp)
 };
 
 // Nominal closed loop of the exact LIP (lip_discrete_closed_form) under IsMpcController from x0

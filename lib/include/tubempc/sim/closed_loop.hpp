@@ -4,45 +4,16 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <functional>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "tubempc/io/files.hpp"
+#include "tubempc/sim/disturbance_source.hpp"
 #include "tubempc/mpc/restricted_mpc.hpp"
 
 namespace tubempc {
-
-enum class DisturbanceKind {
-  kZero,
-  kConstantVertex,       // the vertex `vertex` of W at every step
-  kAlternatingVertices,  // vertex and its opposite, alternating
-  kRandom,               // uniform in the box W, seeded
-  kAdversarial,          // each step the vertex of W that minimises the next output/state margin
-};
-const char* to_string(DisturbanceKind k);
-// "zero", "constant", "alternating", "random", "adversarial"; throws InvalidValueError otherwise.
-DisturbanceKind parse_disturbance_kind(const std::string& s);
-
-struct DisturbanceOptions {
-  DisturbanceKind kind = DisturbanceKind::kRandom;
-  std::uint32_t seed = 1;
-  int vertex = 0;  // bit i selects the upper bound of w_i
-};
-
-class DisturbanceGenerator {
- public:
-  DisturbanceGenerator(const Box& W, DisturbanceOptions options);
-  // w_k given the state and the input about to be applied (the adversary looks one step ahead).
-  Eigen::VectorXd next(int k, const LtiSystem& sys, const Eigen::VectorXd& x, const Eigen::VectorXd& u,
-                       const Bounds& output, const Bounds& state);
-  Eigen::VectorXd vertex(int index) const;
-
- private:
-  Box W_;
-  DisturbanceOptions options_;
-  std::mt19937 rng_;
-};
 
 struct ClosedLoopStep {
   int k = 0;
@@ -78,5 +49,10 @@ ClosedLoopResult simulate_closed_loop(RestrictedConstraintMpc& mpc, const Eigen:
 
 // min_i min(v_i - lower_i, upper_i - v_i); +inf for empty bounds.
 double bounds_margin(const Bounds& b, const Eigen::VectorXd& v);
+
+// The LTI loop's adversary (DisturbanceGenerator::next): how bad w is from (x, u), the smallest
+// margin of the next output y+ = C (A x + B u + D w) and state to their bounds, negated.
+std::function<double(const Eigen::VectorXd&)> lti_badness(const LtiSystem& sys, const Eigen::VectorXd& x,
+                                                          const Eigen::VectorXd& u, const Bounds& output, const Bounds& state);
 
 }  // namespace tubempc

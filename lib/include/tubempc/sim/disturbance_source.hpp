@@ -1,0 +1,50 @@
+// The disturbance w_k in a box W = [lower, upper] (p-dimensional), one source for every closed
+// loop (the LTI loop of sim/closed_loop.hpp and the gait loop, one source per axis):
+//   zero          w_k = 0;
+//   constant      the vertex `vertex` of W at every step (bit i selects upper_i);
+//   alternating   period 2 samples: the vertex `vertex` at even k, the opposite vertex at odd k
+//                 (a sign flip every sample for a centred W);
+//   random        uniform in W, from std::mt19937(seed), one draw per component and step;
+//   adversarial   the vertex that maximises the loop's one-step-ahead `badness` (ties: the lowest
+//                 vertex index); the loop states what is bad (the LTI loop: the smallest margin
+//                 of the next output and state to their bounds; the gait loop: the DCM error and
+//                 the ZMP's excess over the box at the next sample).
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <functional>
+#include <random>
+#include <string>
+
+#include "tubempc/sets/sets.hpp"
+
+namespace tubempc {
+
+enum class DisturbanceKind { kZero, kConstantVertex, kAlternatingVertices, kRandom, kAdversarial };
+// The one name table: "zero", "constant", "alternating", "random", "adversarial".
+const char* to_string(DisturbanceKind k);
+// Throws InvalidValueError listing the names.
+DisturbanceKind parse_disturbance_kind(const std::string& s);
+
+struct DisturbanceOptions {
+  DisturbanceKind kind = DisturbanceKind::kRandom;
+  std::uint32_t seed = 1;
+  int vertex = 0;  // bit i selects the upper bound of w_i
+};
+
+class DisturbanceGenerator {
+ public:
+  DisturbanceGenerator(const Box& W, DisturbanceOptions options);
+  // w_k; `badness(w)` is evaluated (for each vertex) only by the adversary.
+  Eigen::VectorXd next(int k, const std::function<double(const Eigen::VectorXd& w)>& badness);
+  Eigen::VectorXd vertex(int index) const;
+  const Box& box() const { return W_; }
+
+ private:
+  Box W_;
+  DisturbanceOptions options_;
+  std::mt19937 rng_;
+};
+
+}  // namespace tubempc

@@ -1,0 +1,67 @@
+#include "tubempc/sim/disturbance_source.hpp"
+
+#include <limits>
+
+#include "tubempc/common/errors.hpp"
+
+namespace tubempc {
+
+const char* to_string(DisturbanceKind k) {
+  switch (k) {
+    case DisturbanceKind::kZero: return "zero";
+    case DisturbanceKind::kConstantVertex: return "constant";
+    case DisturbanceKind::kAlternatingVertices: return "alternating";
+    case DisturbanceKind::kRandom: return "random";
+    case DisturbanceKind::kAdversarial: return "adversarial";
+  }
+  return "?";
+}
+
+DisturbanceKind parse_disturbance_kind(const std::string& s) {
+  for (DisturbanceKind k : {DisturbanceKind::kZero, DisturbanceKind::kConstantVertex, DisturbanceKind::kAlternatingVertices,
+                            DisturbanceKind::kRandom, DisturbanceKind::kAdversarial}) {
+    if (s == to_string(k)) return k;
+  }
+  throw InvalidValueError("disturbance '" + s + "' is not one of zero, constant, alternating, random, adversarial");
+}
+
+DisturbanceGenerator::DisturbanceGenerator(const Box& W, DisturbanceOptions options)
+    : W_(W), options_(options), rng_(options.seed) {}
+
+Eigen::VectorXd DisturbanceGenerator::vertex(int index) const {
+  Eigen::VectorXd v(W_.dimension());
+  for (Eigen::Index i = 0; i < v.size(); ++i) v(i) = ((index >> i) & 1) ? W_.upper()(i) : W_.lower()(i);
+  return v;
+}
+
+Eigen::VectorXd DisturbanceGenerator::next(int k, const std::function<double(const Eigen::VectorXd&)>& badness) {
+  const Eigen::Index p = W_.dimension();
+  switch (options_.kind) {
+    case DisturbanceKind::kZero:
+      return Eigen::VectorXd::Zero(p);
+    case DisturbanceKind::kConstantVertex:
+      return vertex(options_.vertex);
+    case DisturbanceKind::kAlternatingVertices:
+      return vertex(k % 2 == 0 ? options_.vertex : ~options_.vertex);
+    case DisturbanceKind::kRandom: {
+      Eigen::VectorXd w(p);
+      for (Eigen::Index i = 0; i < p; ++i) w(i) = std::uniform_real_distribution<double>(W_.lower()(i), W_.upper()(i))(rng_);
+      return w;
+    }
+    case DisturbanceKind::kAdversarial: {
+      double worst = -std::numeric_limits<double>::infinity();
+      int arg = 0;
+      for (int v = 0; v < (1 << p); ++v) {
+        const double b = badness(vertex(v));
+        if (b > worst) {
+          worst = b;
+          arg = v;
+        }
+      }
+      return vertex(arg);
+    }
+  }
+  return Eigen::VectorXd::Zero(p);
+}
+
+}  // namespace tubempc
