@@ -94,6 +94,7 @@ add_library(tubempc_experiment
   src/experiment/gait_experiment.cpp
   src/experiment/push.cpp
   src/experiment/synthetic_log.cpp
+  src/experiment/amplitude_search.cpp
 )
 add_library(tubempc::experiment ALIAS tubempc_experiment)
 set_target_properties(tubempc_experiment PROPERTIES EXPORT_NAME experiment OUTPUT_NAME tubempc_experiment

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "tubempc/common/errors.hpp"
+#include "tubempc/experiment/amplitude_search.hpp"
 #include "tubempc/experiment/push.hpp"
 #include "tubempc/gait/balance.hpp"
 
@@ -84,46 +85,15 @@ MarginCell compute_cell(const GaitScenario& base, const Formulation& f, const st
     }
     return all;
   };
-  const double cap = omega ? std::min(o.max_amplitude, 0.9) : o.max_amplitude;
-  double lo = 0.0, hi = o.start;
-  if (!ok(hi)) {
-    // Below the start: halve until an amplitude passes (8 halvings: below start / 256 the
-    // margin is reported as 0).
-    double w = hi / 2;
-    for (int i = 0; i < 8 && lo == 0.0; ++i, w /= 2) {
-      if (ok(w)) lo = w;
-      else hi = w;
-    }
-    if (lo == 0.0) {
-      c.margin = 0.0;
-      return c;
-    }
-  } else {
-    while (hi <= cap && ok(hi)) {
-      lo = hi;
-      hi *= 2;
-    }
-  }
-  if (hi > cap) {
-    if (ok(cap)) {
-      c.margin = cap;
-      c.unbounded = true;
-      return c;
-    }
-    hi = cap;
-  }
-  while (hi - lo > o.relative_precision * std::max(lo, o.start)) {
-    const double mid = 0.5 * (lo + hi);
-    (ok(mid) ? lo : hi) = mid;
-  }
-  c.margin = lo;
-  for (int i = 1; i <= o.grid_points && lo > 0; ++i) {
-    const double w = lo * i / (o.grid_points + 1);
-    if (!ok(w)) {
-      c.grid_failure = w;
-      break;
-    }
-  }
+  AmplitudeSearchOptions search;
+  search.start = o.start;
+  search.cap = omega ? std::min(o.max_amplitude, 0.9) : o.max_amplitude;
+  search.relative_precision = o.relative_precision;
+  search.grid_points = o.grid_points;
+  const AmplitudeSearchResult r = largest_passing_amplitude(ok, search);
+  c.margin = r.amplitude;
+  c.unbounded = r.unbounded;
+  c.grid_failure = r.grid_failure;
   return c;
 }
 

@@ -8,6 +8,7 @@
 #include "tubempc/embedded_scenarios.hpp"
 #include "tubempc/exact/certificates.hpp"
 #include "tubempc/formulations/is_mpc_certificate.hpp"
+#include "tubempc/experiment/amplitude_search.hpp"
 #include "tubempc/experiment/gait_experiment.hpp"
 #include "tubempc/gait/balance.hpp"
 #include "tubempc/report/compare.hpp"
@@ -219,21 +220,17 @@ GaitSummary gait_run(const GaitScenario& s, bool restriction, double wbar, doubl
   return g.run().summary;
 }
 
-// The largest wbar in [0, hi] for which `ok` holds, by bisection (14 halvings), then checked on
-// a grid of 10 points below it (DESIGN §7: monotonicity is not guaranteed). Returns the
-// bisection value and the first grid point that fails (or -1).
+// The largest wbar in (0, hi] for which `ok` holds: the one amplitude search of margins
+// (experiment/amplitude_search.hpp: doubling from 0.02, bisection to a relative 2.5e-4, then a
+// grid of 10 below). Returns the amplitude and the first grid point that fails (or -1).
 std::pair<double, double> largest_passing(const std::function<bool(double)>& ok, double hi) {
-  double lo = 0.0;
-  if (ok(hi)) return {hi, -1.0};
-  for (int i = 0; i < 14; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (ok(mid) ? lo : hi) = mid;
-  }
-  for (int i = 1; i <= 10; ++i) {
-    const double w = lo * i / 10.0;
-    if (!ok(w)) return {lo, w};
-  }
-  return {lo, -1.0};
+  AmplitudeSearchOptions o;
+  o.start = 0.02;
+  o.cap = hi;
+  o.relative_precision = 2.5e-4;
+  o.grid_points = 10;
+  const AmplitudeSearchResult r = largest_passing_amplitude(ok, o);
+  return {r.amplitude, r.grid_failure};
 }
 
 std::string gait_plots(const std::string& title, const std::string& a, const std::string& b, const std::string& la,
@@ -369,7 +366,7 @@ void section3(ReportBuilder& rb) {
     return r.second < 0 ? std::string("confirmed on a grid of 10 below") : "grid point " + fmt(r.second, 4) + " fails";
   };
   md += "The paper's Figure 5 shows the nominal MPC destabilised at |w| = 0.12. Here it is not: with the parameters above "
-        "both stay balanced. Measured by bisection on the amplitude of the constant eq. 19 push (both axes): the nominal "
+        "both stay balanced. Measured by the amplitude search of `tubempc margins` (doubling, then bisection to a relative 2.5e-4) on the constant eq. 19 push (both axes): the nominal "
         "MPC keeps balance up to |w| = " + fmt(nominal_limit.first, 4) + " (" + grid(nominal_limit) +
         "); the tube's restriction stays non-empty up to |w| = " + fmt(tube_exists.first, 4) + " (" + grid(tube_exists) +
         "), and the tube keeps balance up to |w| = " + fmt(tube_limit.first, 4) + " (" + grid(tube_limit) +
