@@ -14,6 +14,7 @@
 
 #include "tubempc/gait/footstep_plan.hpp"
 #include "tubempc/gait/lqr_tube_gait.hpp"
+#include "tubempc/gait/gait_loop.hpp"
 #include "tubempc/model/examples.hpp"
 #include "tubempc/model/lti_system.hpp"
 #include "tubempc/mpc/is_mpc.hpp"

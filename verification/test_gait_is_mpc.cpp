@@ -18,6 +18,7 @@
 #include "tubempc/exact/certificates.hpp"
 #include "tubempc/formulations/is_mpc_certificate.hpp"
 #include "tubempc/gait/is_mpc_gait.hpp"
+#include "tubempc/gait/gait_loop.hpp"
 
 using namespace tubempc;
 

@@ -21,9 +21,11 @@
 #include "tubempc/common/errors.hpp"
 #include "tubempc/exact/qp_oracle.hpp"
 #include "tubempc/gait/lqr_tube_gait.hpp"
+#include "tubempc/gait/gait_loop.hpp"
 #include "tubempc/io/plan.hpp"
 #include "gait_plants.hpp"
 #include "tubempc/gait/balance.hpp"
+#include "tubempc/gait/omega_bound.hpp"
 #include "tubempc/qp/dense_qp_solver.hpp"
 
 using namespace tubempc;

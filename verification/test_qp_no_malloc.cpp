@@ -96,6 +96,7 @@ TEST(MpcNoMalloc, IsMpcControllerStepDoesNotAllocate) {
 }
 
 #include "tubempc/gait/lqr_tube_gait.hpp"
+#include "tubempc/gait/gait_loop.hpp"
 
 TEST(MpcNoMalloc, LqrTubeGaitStepDoesNotAllocate) {
   // The two-axis gait controller's step on straight_10 (N = 100, delta = 0.01), with velocity

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "tubempc/gait/lqr_tube_gait.hpp"
+#include "tubempc/gait/gait_loop.hpp"
 
 namespace tubempc::verify {
 

@@ -13,6 +13,8 @@
 #include <optional>
 
 #include "tubempc/formulations/formulation.hpp"
+#include "tubempc/gait/gait_loop.hpp"
+#include "tubempc/gait/omega_bound.hpp"
 #include "tubempc/io/gait_scenario.hpp"
 
 namespace tubempc {

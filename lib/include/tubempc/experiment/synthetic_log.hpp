@@ -6,7 +6,7 @@
 #include <string>
 
 #include "tubempc/fit/gait_log.hpp"
-#include "tubempc/gait/lqr_tube_gait.hpp"
+#include "tubempc/gait/gait_loop.hpp"
 
 namespace tubempc {
 

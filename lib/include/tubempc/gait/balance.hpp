@@ -10,7 +10,7 @@
 
 #include <string>
 
-#include "tubempc/gait/lqr_tube_gait.hpp"
+#include "tubempc/gait/gait_loop.hpp"
 #include "tubempc/gait/plane_plan.hpp"
 
 namespace tubempc {

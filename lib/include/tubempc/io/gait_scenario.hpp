@@ -11,6 +11,7 @@
 
 #include "tubempc/gait/is_mpc_gait.hpp"
 #include "tubempc/gait/lqr_tube_gait.hpp"
+#include "tubempc/sim/disturbance_source.hpp"
 #include "tubempc/io/files.hpp"
 
 namespace tubempc {

@@ -1,0 +1,76 @@
+// The closed loop of the gait: both axis controllers on the exact discrete LIP with the plant's own
+// omega* (DESIGN §5), its disturbance source per axis, the true support polygon and the DCM
+// checked at every sample; a log per sample and a summary (balance: gait/balance.hpp).
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "tubempc/gait/axis_controller.hpp"
+#include "tubempc/gait/sampled_plan.hpp"
+#include "tubempc/io/files.hpp"
+#include "tubempc/sim/disturbance_source.hpp"
+
+namespace tubempc {
+
+// The plant: the exact discrete LIP with its own omega* (DESIGN §5) and disturbance input.
+struct GaitPlant {
+  double omega = 0.0;                          // omega* (the true CoM height)
+  Eigen::Vector3d D = Eigen::Vector3d::Zero();  // discrete disturbance input (per axis)
+  double w_lower[2] = {0.0, 0.0}, w_upper[2] = {0.0, 0.0};
+  DisturbanceOptions disturbance[2];
+  // The divergent-component check of DESIGN §7, per axis (0: x, 1: y): |x_u - x_u,ref| <= this,
+  // x_u = x_c + xdot_c / omega* with the plant's omega* (the true divergent component of the
+  // true state); 0: no check on that axis. build_gait_experiment's default is in balance.hpp.
+  double dcm_limit[2] = {0.0, 0.0};
+  // The run stops once the DCM error exceeds this (the robot has fallen; 0: never stop).
+  double fall_distance = 1.0;
+};
+
+struct GaitStepLog {
+  double t = 0.0;
+  Eigen::Vector3d x[2];  // true state per axis
+  Eigen::Vector3d x_ref[2];
+  double u[2] = {0, 0}, w[2] = {0, 0};
+  QpStatus status[2] = {QpStatus::kNotRun, QpStatus::kNotRun};
+  int iterations[2] = {0, 0};
+  double solve_us[2] = {0, 0};
+  double box_lower[2] = {0, 0}, box_upper[2] = {0, 0};
+  double polygon_margin = 0.0;  // signed distance of the true ZMP to the true support polygon
+  double dcm_error[2] = {0, 0};
+};
+
+struct GaitSummary {
+  int steps = 0;
+  int infeasible_steps[2] = {0, 0};
+  int polygon_violations = 0;    // samples with the ZMP outside the true polygon (margin < -1e-9)
+  double min_polygon_margin = 0.0;
+  double max_dcm_error = 0.0;    // over both axes
+  double max_dcm_error_axis[2] = {0, 0};
+  int planned_steps = 0;         // the plan's samples (steps < planned_steps: the run stopped)
+  int first_dcm_violation = -1;  // sample index, -1: none (either axis above its dcm_limit)
+  int fallen_at = -1;            // the sample where the DCM error passed fall_distance (run stopped)
+  double solve_median_us = 0.0, solve_p90_us = 0.0;  // per QP (both axes)
+  double loop_ms = 0.0;          // wall time of the whole loop
+  std::string to_json() const;
+};
+
+struct GaitRunResult {
+  std::vector<GaitStepLog> log;
+  GaitSummary summary;
+  CsvTable to_csv() const;
+};
+
+// Runs the plan from the reference's initial state (e_0 = 0: the nominal gait's CoM, which in
+// the initial double support already moves towards the first support foot; a robot at rest
+// on the initial box centre cannot catch up with it, its DCM being behind the moving box) for
+// every sample of the plan. Both axes at once; the plant is simulated exactly (its own omega*).
+// Whether the robot balanced is is_balanced(summary) (balance.hpp), the one definition every tool uses.
+GaitRunResult simulate_gait(const SampledPlan& plan, GaitAxisController& ax, GaitAxisController& ay, const GaitPlant& plant);
+
+// The ZMP bounds along the horizon at sample k on both axes, before and after the restriction:
+// columns j, t, x_lower, x_upper, x_restricted_lower, x_restricted_upper, then the same for y.
+CsvTable horizon_bounds_table(const GaitAxisController& ax, const GaitAxisController& ay, int k, double dt);
+
+}  // namespace tubempc

@@ -1,0 +1,148 @@
+#include "tubempc/gait/gait_loop.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <nlohmann/json.hpp>
+
+#include "tubempc/common/errors.hpp"
+#include "tubempc/gait/balance.hpp"
+#include "tubempc/model/lti_system.hpp"
+
+namespace tubempc {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+using Clock = std::chrono::steady_clock;
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  const size_t i = std::min(v.size() - 1, size_t(q * double(v.size() - 1) + 0.5));
+  std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(i), v.end());
+  return v[i];
+}
+}  // namespace
+
+std::string GaitSummary::to_json() const {
+  nlohmann::ordered_json j;
+  j["steps"] = steps;
+  j["infeasible_steps"] = {infeasible_steps[0], infeasible_steps[1]};
+  j["polygon_violations"] = polygon_violations;
+  j["min_polygon_margin"] = min_polygon_margin;
+  j["max_dcm_error"] = max_dcm_error;
+  j["max_dcm_error_axis"] = {max_dcm_error_axis[0], max_dcm_error_axis[1]};
+  j["planned_steps"] = planned_steps;
+  j["balanced"] = is_balanced(*this);
+  j["why_not_balanced"] = balance_failure(*this);
+  j["first_dcm_violation"] = first_dcm_violation;
+  j["fallen_at"] = fallen_at;
+  j["solve_median_us"] = solve_median_us;
+  j["solve_p90_us"] = solve_p90_us;
+  j["loop_ms"] = loop_ms;
+  return j.dump(2) + "\n";
+}
+
+CsvTable GaitRunResult::to_csv() const {
+  CsvTable t;
+  t.header = {"t",        "com_x",   "com_vx",  "zmp_x",   "com_y",   "com_vy",   "zmp_y",    "ref_com_x", "ref_zmp_x",
+              "ref_com_y", "ref_zmp_y", "box_x_lo", "box_x_hi", "box_y_lo", "box_y_hi", "w_x",      "w_y",       "u_x",
+              "u_y",      "polygon_margin", "dcm_error_x", "dcm_error_y", "status_x", "status_y", "iterations_x",
+              "iterations_y", "solve_us_x", "solve_us_y"};
+  for (const GaitStepLog& s : log) {
+    t.rows.push_back({s.t, s.x[0](0), s.x[0](1), s.x[0](2), s.x[1](0), s.x[1](1), s.x[1](2), s.x_ref[0](0), s.x_ref[0](2),
+                      s.x_ref[1](0), s.x_ref[1](2), s.box_lower[0], s.box_upper[0], s.box_lower[1], s.box_upper[1], s.w[0],
+                      s.w[1], s.u[0], s.u[1], s.polygon_margin, s.dcm_error[0], s.dcm_error[1], double(int(s.status[0])),
+                      double(int(s.status[1])), double(s.iterations[0]), double(s.iterations[1]), s.solve_us[0],
+                      s.solve_us[1]});
+  }
+  return t;
+}
+
+GaitRunResult simulate_gait(const SampledPlan& plan, GaitAxisController& ax, GaitAxisController& ay, const GaitPlant& plant) {
+  if (!(plant.omega > 0)) throw InvalidValueError("GaitPlant: omega = " + std::to_string(plant.omega) + " must be positive");
+  const auto t0 = Clock::now();
+  GaitAxisController* axes[2] = {&ax, &ay};
+  const LtiSystem P = lip_discrete_closed_form(plant.omega, plan.dt, Eigen::MatrixXd(plant.D));
+  const Eigen::Matrix3d A = P.A();
+  const Eigen::Vector3d B = P.B();
+  DisturbanceGenerator sources[2] = {
+      DisturbanceGenerator(Box(Eigen::VectorXd::Constant(1, plant.w_lower[0]), Eigen::VectorXd::Constant(1, plant.w_upper[0])),
+                           plant.disturbance[0]),
+      DisturbanceGenerator(Box(Eigen::VectorXd::Constant(1, plant.w_lower[1]), Eigen::VectorXd::Constant(1, plant.w_upper[1])),
+                           plant.disturbance[1])};
+  GaitRunResult out;
+  out.log.resize(size_t(plan.samples));
+  std::vector<double> times;
+  times.reserve(size_t(2 * plan.samples));
+  Eigen::Vector3d x[2];
+  for (int a = 0; a < 2; ++a) x[a] = axes[a]->reference_states().row(0).transpose();
+  GaitSummary& sum = out.summary;
+  sum.min_polygon_margin = kInf;
+  const double om = plant.omega;  // the true divergent component: the plant's omega* (DESIGN §7)
+  for (int k = 0; k < plan.samples; ++k) {
+    GaitStepLog& L = out.log[size_t(k)];
+    L.t = k * plan.dt;
+    for (int a = 0; a < 2; ++a) {
+      GaitAxisController& ctl = *axes[a];
+      L.x[a] = x[a];
+      L.x_ref[a] = ctl.reference_states().row(k).transpose();
+      L.box_lower[a] = plan.box_lower(k, a);
+      L.box_upper[a] = plan.box_upper(k, a);
+      L.dcm_error[a] = std::abs((x[a](0) + x[a](1) / om) - (L.x_ref[a](0) + L.x_ref[a](1) / om));
+      const AxisStepResult& r = ctl.step(k, x[a]);
+      L.u[a] = r.input;
+      L.status[a] = r.status;
+      L.iterations[a] = r.iterations;
+      L.solve_us[a] = r.solve_time * 1e6;
+      times.push_back(L.solve_us[a]);
+      if (r.status != QpStatus::kOptimal) ++sum.infeasible_steps[a];
+      // The disturbance: the axis's source on W = [lower, upper] (sim/disturbance_source.hpp); the
+      // adversary looks one step ahead for the vertex that drives the divergent component
+      // furthest from the reference's, plus the ZMP's excess over the next box.
+      const double w = sources[a].next(k, [&](const Eigen::VectorXd& cand) {
+        const Eigen::Vector3d xn = A * x[a] + B * r.input + plant.D * cand(0);
+        const Eigen::Vector3d rn = ctl.reference_states().row(k + 1).transpose();
+        return std::abs((xn(0) + xn(1) / om) - (rn(0) + rn(1) / om)) +
+               std::max(plan.box_lower(k + 1, a) - xn(2), xn(2) - plan.box_upper(k + 1, a));
+      })(0);
+      L.w[a] = w;
+    }
+    L.polygon_margin = plan.polygon(k).signed_distance(Eigen::Vector2d(x[0](2), x[1](2)));
+    sum.min_polygon_margin = std::min(sum.min_polygon_margin, L.polygon_margin);
+    if (L.polygon_margin < -1e-9) ++sum.polygon_violations;
+    const double dcm = std::max(L.dcm_error[0], L.dcm_error[1]);
+    sum.max_dcm_error = std::max(sum.max_dcm_error, dcm);
+    for (int a = 0; a < 2; ++a) {
+      sum.max_dcm_error_axis[a] = std::max(sum.max_dcm_error_axis[a], L.dcm_error[a]);
+      if (plant.dcm_limit[a] > 0 && L.dcm_error[a] > plant.dcm_limit[a] && sum.first_dcm_violation < 0) sum.first_dcm_violation = k;
+    }
+    if (plant.fall_distance > 0 && dcm > plant.fall_distance) {
+      sum.fallen_at = k;
+      out.log.resize(size_t(k) + 1);
+      break;
+    }
+    for (int a = 0; a < 2; ++a) x[a] = A * x[a] + B * L.u[a] + plant.D * L.w[a];
+  }
+  sum.steps = int(out.log.size());
+  sum.planned_steps = plan.samples;
+  sum.solve_median_us = percentile(times, 0.5);
+  sum.solve_p90_us = percentile(times, 0.9);
+  sum.loop_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  return out;
+}
+
+CsvTable horizon_bounds_table(const GaitAxisController& ax, const GaitAxisController& ay, int k, double dt) {
+  CsvTable t;
+  t.header = {"j", "t", "x_lower", "x_upper", "x_restricted_lower", "x_restricted_upper",
+              "y_lower", "y_upper", "y_restricted_lower", "y_restricted_upper"};
+  Eigen::VectorXd l[2], u[2], rl[2], ru[2];
+  ax.horizon_bounds(k, &l[0], &u[0], &rl[0], &ru[0]);
+  ay.horizon_bounds(k, &l[1], &u[1], &rl[1], &ru[1]);
+  for (Eigen::Index j = 0; j < l[0].size(); ++j) {
+    t.rows.push_back({double(j + 1), (k + j + 1) * dt, l[0](j), u[0](j), rl[0](j), ru[0](j), l[1](j), u[1](j), rl[1](j), ru[1](j)});
+  }
+  return t;
+}
+
+}  // namespace tubempc
