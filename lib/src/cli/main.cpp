@@ -562,10 +562,10 @@ int main(int argc, char** argv) {
     if (c.name == "sweep") return cmd_sweep(c);
     if (c.name == "merge") return cmd_merge(c);
     if (c.name == "simulate-log") return cmd_simulate_log(c);
+  } catch (const IoError& e) {  // an output that could not be written (an Error: caught first)
+    return fail(e.what(), 1);
   } catch (const tubempc::Error& e) {  // bad input, refused limits, unreadable input files
     return fail(e.what(), 2);
-  } catch (const IoError& e) {  // an output that could not be written
-    return fail(e.what(), 1);
   } catch (const std::bad_alloc&) {
     return fail("out of memory (the estimates let this through: please report the input)", 1);
   } catch (const std::exception& e) {

@@ -69,4 +69,11 @@ class ResourceLimitError : public Error {
   using Error::Error;
 };
 
+// An output that could not be written (a full disk, a read-only folder): not the input's fault,
+// so the CLI exits 1 for it (2 for every other Error). Catch it before Error.
+class IoError : public Error {
+ public:
+  using Error::Error;
+};
+
 }  // namespace tubempc

@@ -12,11 +12,6 @@
 
 namespace tubempc {
 
-class IoError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
 // An input file that cannot be read, is not a regular file or is larger than the limit: bad
 // input (the CLI exits 2), unlike IoError (an output that could not be written, exit 1).
 class InputFileError : public Error {
