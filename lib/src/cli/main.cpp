@@ -323,6 +323,12 @@ int cmd_walk_qps(const cli::Command& c) {
   return 0;
 }
 
+int cmd_reproduce(const cli::Command& c) {
+  reproduce(c.out_dir, c.section, !c.no_figures);
+  std::cout << "wrote " << (fs::path(c.out_dir) / "report.md").string() << "\n";
+  return 0;
+}
+
 int cmd_margins(const cli::Command& c) {
   if (!is_gait(c)) throw ScenarioError("margins: " + c.scenario + " is not a gait scenario (kind: gait)");
   check_threads(c.threads);
@@ -545,23 +551,16 @@ int main(int argc, char** argv) {
   } catch (const cli::ArgumentError& e) {
     return fail(e.message + " (tubempc --help)", 2);
   }
+  // The subcommands: a name -> handler table (the parser has checked the name).
+  using Handler = int (*)(const cli::Command&);
+  static const std::pair<const char*, Handler> kHandlers[] = {
+      {"sets", cmd_sets},       {"run", cmd_run},         {"reproduce", cmd_reproduce},
+      {"qp-solve", cmd_qp_solve}, {"walk-qps", cmd_walk_qps}, {"standard-plans", cmd_standard_plans},
+      {"margins", cmd_margins}, {"fit", cmd_fit},         {"compare", cmd_compare},
+      {"sweep", cmd_sweep},     {"merge", cmd_merge},     {"simulate-log", cmd_simulate_log}};
   try {
-    if (c.name == "sets") return cmd_sets(c);
-    if (c.name == "run") return cmd_run(c);
-    if (c.name == "reproduce") {
-      reproduce(c.out_dir, c.section, !c.no_figures);
-      std::cout << "wrote " << (fs::path(c.out_dir) / "report.md").string() << "\n";
-      return 0;
-    }
-    if (c.name == "qp-solve") return cmd_qp_solve(c);
-    if (c.name == "walk-qps") return cmd_walk_qps(c);
-    if (c.name == "standard-plans") return cmd_standard_plans(c);
-    if (c.name == "margins") return cmd_margins(c);
-    if (c.name == "fit") return cmd_fit(c);
-    if (c.name == "compare") return cmd_compare(c);
-    if (c.name == "sweep") return cmd_sweep(c);
-    if (c.name == "merge") return cmd_merge(c);
-    if (c.name == "simulate-log") return cmd_simulate_log(c);
+    for (const auto& [name, handler] : kHandlers)
+      if (c.name == name) return handler(c);
   } catch (const IoError& e) {  // an output that could not be written (an Error: caught first)
     return fail(e.what(), 1);
   } catch (const tubempc::Error& e) {  // bad input, refused limits, unreadable input files
