@@ -34,6 +34,7 @@
 #include "tubempc/mpc/is_mpc.hpp"
 #include "tubempc/qp/dense_qp_solver.hpp"
 #include "tubempc/report/compare.hpp"
+#include "tubempc/report/gait_sets.hpp"
 #include "tubempc/report/margins.hpp"
 #include "tubempc/report/reproduce.hpp"
 #include "tubempc/report/sweep.hpp"
@@ -85,43 +86,7 @@ GaitScenario gait_scenario_of(const cli::Command& c) {
 }
 
 int cmd_gait_sets(const cli::Command& c) {
-  const GaitScenario s = gait_scenario_of(c);
-  const SampledPlan sp = sample_plan(s.plan, s.delta, s.horizon);
-  if (c.sample >= sp.samples) {
-    throw InvalidValueError("--sample " + std::to_string(c.sample) + ": the plan has samples 0.." + std::to_string(sp.samples - 1));
-  }
-  std::optional<GaitExperiment> g;
-  std::string empty;
-  try {
-    g.emplace(build_gait_experiment(s));
-  } catch (const DegenerateSetError& e) {
-    empty = e.what();
-    GaitScenario n = s;
-    n.formulation = default_formulations().at(s.formulation).nominal;
-    if (n.formulation.empty()) throw;
-    g.emplace(build_gait_experiment(n));  // the bounds before the restriction
-  }
-  std::ostringstream os;
-  os << horizon_bounds_table(*g->x, *g->y, int(c.sample), s.delta).to_string();
-  os << "# plan " << s.plan_source << ": " << s.plan.num_steps() << " steps, " << sp.samples << " samples of "
-     << format_double(s.delta) << " s, horizon " << s.horizon << "; omega = " << format_double(s.omega()) << "; formulation "
-     << s.formulation << " (" << default_formulations().at(s.formulation).label << ")\n";
-  for (int a = 0; a < 2; ++a) {
-    os << "# " << (a == 0 ? "x" : "y") << ": W = [" << format_double(g->tube_disturbance[a].lower) << ", "
-       << format_double(g->tube_disturbance[a].upper) << "], " << g->axis(a).describe_restriction(int(c.sample));
-    if (g->formulation->exact_check && empty.empty())
-      os << "\n#   " << g->formulation->exact_check(g->axis(a), g->tube_disturbance[a]);
-    os << "\n";
-  }
-  if (g->omega_bound) {
-    const OmegaUncertaintyBound& b = *g->omega_bound;
-    os << "# omega error " << format_double(b.relative_error) << ": max |x_c - x_z| = " << format_double(b.max_com_zmp_distance)
-       << " m, wbar = " << format_double(b.wbar_exact) << " (first order " << format_double(b.wbar_first_order)
-       << "), h*/h - 1 = " << format_double(b.height_relative_exact[0]) << " / " << format_double(b.height_relative_exact[1])
-       << " (first order +-" << format_double(b.height_relative_first_order) << ")\n";
-  }
-  if (!empty.empty()) os << "# restriction empty: " << empty << " (the columns restricted_* are the unrestricted ones)\n";
-  std::cout << os.str();
+  std::cout << gait_sets_report(gait_scenario_of(c), c.sample);
   return 0;
 }
 

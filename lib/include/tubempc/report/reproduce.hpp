@@ -8,23 +8,12 @@
 #include <string>
 #include <vector>
 
+#include "tubempc/report/report_builder.hpp"
+
 namespace tubempc {
 
-class OutputDirectory;
 class FormulationRegistry;
 
-struct ReportBuilder {
-  OutputDirectory* output = nullptr;  // the staging folder of the command's outputs
-  std::string markdown;             // report.md body, appended by each section
-  std::vector<std::string> files;   // written files, relative to dir
-  bool figures = true;              // false: CSV and gnuplot scripts only (no gnuplot run)
-  const FormulationRegistry* formulations = nullptr;  // the section "formulations" runs each (null: the built-in ones)
-  // Writes `content` into the output folder and records it.
-  void write(const std::string& name, const std::string& content);
-  // Writes script `name`.gp and runs gnuplot on it (no shell) to make `name`.svg and
-  // `name`.pdf. Throws IoError with gnuplot's first message line if it fails.
-  void plot(const std::string& name, const std::string& gnuplot_body);
-};
 
 struct ReproductionSection {
   std::string id;     // "section2"

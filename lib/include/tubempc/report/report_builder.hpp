@@ -1,0 +1,26 @@
+// What a report section writes into: the command's staging folder (OutputDirectory), the
+// Markdown body, the list of files written, and whether gnuplot runs.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace tubempc {
+
+class OutputDirectory;
+class FormulationRegistry;
+
+struct ReportBuilder {
+  OutputDirectory* output = nullptr;  // the staging folder of the command's outputs
+  std::string markdown;             // report.md body, appended by each section
+  std::vector<std::string> files;   // written files, relative to dir
+  bool figures = true;              // false: CSV and gnuplot scripts only (no gnuplot run)
+  const FormulationRegistry* formulations = nullptr;  // the section "formulations" runs each (null: the built-in ones)
+  // Writes `content` into the output folder and records it.
+  void write(const std::string& name, const std::string& content);
+  // Writes script `name`.gp and runs gnuplot on it (no shell) to make `name`.svg and
+  // `name`.pdf. Throws IoError with gnuplot's first message line if it fails.
+  void plot(const std::string& name, const std::string& gnuplot_body);
+};
+
+}  // namespace tubempc

@@ -1,0 +1,102 @@
+// Shared pieces of the reproduction sections (reproduce_parts.hpp).
+#include "reproduce_parts.hpp"
+
+#include <cmath>
+#include <functional>
+#include <sstream>
+
+#include "tubempc/common/errors.hpp"
+#include "tubempc/embedded_scenarios.hpp"
+#include "tubempc/exact/certificates.hpp"
+#include "tubempc/formulations/is_mpc_certificate.hpp"
+#include "tubempc/experiment/amplitude_search.hpp"
+#include "tubempc/experiment/gait_experiment.hpp"
+#include "tubempc/gait/balance.hpp"
+#include "tubempc/report/compare.hpp"
+#include "tubempc/io/files.hpp"
+#include "tubempc/io/gait_scenario.hpp"
+#include "tubempc/io/process.hpp"
+#include "tubempc/io/scenario.hpp"
+#include "tubempc/sets/reachable_sets.hpp"
+#include "tubempc/sim/closed_loop.hpp"
+
+namespace tubempc::reproduce_detail {
+
+std::string fmt(double v, int prec) {
+  std::ostringstream os;
+  os.precision(prec);
+  os << v;
+  return os.str();
+}
+
+std::string matrix_text(const Eigen::MatrixXd& m) {
+  std::ostringstream os;
+  os << "[";
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    for (Eigen::Index j = 0; j < m.cols(); ++j) os << (j ? " " : "") << fmt(m(i, j));
+    if (i + 1 < m.rows()) os << "; ";
+  }
+  os << "]";
+  return os.str();
+}
+
+// The scenario with its formulation's nominal counterpart (the registry's `nominal`).
+GaitScenario nominal_of(const GaitScenario& s) {
+  GaitScenario t = s;
+  const Formulation& f = default_formulations().at(s.formulation);
+  if (!f.nominal.empty()) t.formulation = f.nominal;
+  return t;
+}
+
+// Section 3: the LQR tube gait. One run (its balance: is_balanced, DESIGN §7).
+GaitSummary gait_run(const GaitScenario& s, bool restriction, double wbar, double omega_scale) {
+  GaitScenario t = restriction ? s : nominal_of(s);
+  for (auto& a : t.axis) {
+    a.lower = -wbar;
+    a.upper = wbar;
+  }
+  t.plant_omega_scale = omega_scale;
+  GaitExperiment g = build_gait_experiment(t);
+  return g.run().summary;
+}
+
+// The largest wbar in (0, hi] for which `ok` holds: the one amplitude search of margins
+// (experiment/amplitude_search.hpp: doubling from 0.02, bisection to a relative 2.5e-4, then a
+// grid of 10 below). Returns the amplitude and the first grid point that fails (or -1).
+std::pair<double, double> largest_passing(const std::function<bool(double)>& ok, double hi) {
+  AmplitudeSearchOptions o;
+  o.start = 0.02;
+  o.cap = hi;
+  o.relative_precision = 2.5e-4;
+  o.grid_points = 10;
+  const AmplitudeSearchResult r = largest_passing_amplitude(ok, o);
+  return {r.amplitude, r.grid_failure};
+}
+
+std::string gait_plots(const std::string& title, const std::string& a, const std::string& b, const std::string& la,
+                       const std::string& lb) {
+  // Two panels, x and y: the ZMP box as a band, CoM and ZMP of both runs.
+  std::ostringstream gp;
+  gp << "set multiplot layout 2,1 title '" << title << "'\nset xlabel 't [s]'\nset key outside right top\n";
+  for (int axis = 0; axis < 2; ++axis) {
+    const int com = axis ? 5 : 2, zmp = axis ? 7 : 4, lo = axis ? 14 : 12, hi = axis ? 15 : 13;
+    const char* n = axis ? "y" : "x";
+    gp << "set ylabel '" << n << " [m]'\n"
+       << "plot '" << a << "' skip 1 using 1:" << lo << ":" << hi << " with filledcurves lc rgb '#d8e8d8' title 'ZMP box (" << n
+       << ")', \\\n     '' skip 1 using 1:" << com << " with lines lw 2 lc rgb '#1f77b4' title 'CoM " << la
+       << "', \\\n     '' skip 1 using 1:" << zmp << " with lines lw 1.5 lc rgb '#2ca02c' title 'ZMP " << la
+       << "', \\\n     '" << b << "' skip 1 using 1:" << com << " with lines lw 2 dt 2 lc rgb '#d62728' title 'CoM " << lb
+       << "', \\\n     '' skip 1 using 1:" << zmp << " with lines lw 1.5 dt 2 lc rgb '#ff7f0e' title 'ZMP " << lb << "'\n";
+  }
+  gp << "unset multiplot\n";
+  return gp.str();
+}
+
+std::string summary_row(const std::string& label, const GaitSummary& m) {
+  return "| " + label + " | " + std::to_string(m.steps) + " | " + std::to_string(m.polygon_violations) + " | " +
+         fmt(m.min_polygon_margin, 4) + " | " + fmt(m.max_dcm_error, 4) + " | " +
+         std::to_string(m.infeasible_steps[0] + m.infeasible_steps[1]) + " | " + (is_balanced(m) ? "yes" : "**no**") + " | " +
+         fmt(m.solve_median_us, 3) + " |\n";
+}
+
+}  // namespace tubempc::reproduce_detail

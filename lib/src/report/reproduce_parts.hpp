@@ -1,0 +1,35 @@
+// The pieces the sections of `tubempc reproduce` share (private to lib/src/report).
+#pragma once
+
+#include <Eigen/Core>
+#include <functional>
+#include <string>
+#include <utility>
+
+#include "tubempc/gait/gait_loop.hpp"
+#include "tubempc/io/gait_scenario.hpp"
+#include "tubempc/report/report_builder.hpp"
+
+namespace tubempc::reproduce_detail {
+
+std::string fmt(double v, int prec = 6);
+std::string matrix_text(const Eigen::MatrixXd& m);
+// The scenario with its formulation's nominal counterpart (the registry's `nominal`).
+GaitScenario nominal_of(const GaitScenario& s);
+// One run of the scenario with |w| <= wbar on both axes (nominal: restriction false).
+GaitSummary gait_run(const GaitScenario& s, bool restriction, double wbar, double omega_scale = 1.0);
+// The largest passing amplitude in (0, hi] and the first grid point below it that fails (-1: none).
+std::pair<double, double> largest_passing(const std::function<bool(double)>& ok, double hi);
+std::string gait_plots(const std::string& title, const std::string& a, const std::string& b, const std::string& la,
+                       const std::string& lb);
+std::string summary_row(const std::string& label, const GaitSummary& m);
+
+// The sections, one file each (section2.cpp, section3.cpp, section4.cpp, section_formulations.cpp,
+// section_departures.cpp).
+void section2(ReportBuilder& rb);
+void section3(ReportBuilder& rb);
+void section4(ReportBuilder& rb);
+void formulations(ReportBuilder& rb);
+void departures(ReportBuilder& rb);
+
+}  // namespace tubempc::reproduce_detail

@@ -1,0 +1,135 @@
+// `tubempc reproduce`, paper Section 4: IS-MPC with the hold rule (Figures 7-8).
+#include "reproduce_parts.hpp"
+
+#include <cmath>
+#include <functional>
+#include <sstream>
+
+#include "tubempc/common/errors.hpp"
+#include "tubempc/embedded_scenarios.hpp"
+#include "tubempc/exact/certificates.hpp"
+#include "tubempc/formulations/is_mpc_certificate.hpp"
+#include "tubempc/experiment/amplitude_search.hpp"
+#include "tubempc/experiment/gait_experiment.hpp"
+#include "tubempc/gait/balance.hpp"
+#include "tubempc/report/compare.hpp"
+#include "tubempc/io/files.hpp"
+#include "tubempc/io/gait_scenario.hpp"
+#include "tubempc/io/process.hpp"
+#include "tubempc/io/scenario.hpp"
+#include "tubempc/sets/reachable_sets.hpp"
+#include "tubempc/sim/closed_loop.hpp"
+
+namespace tubempc::reproduce_detail {
+
+void section4(ReportBuilder& rb) {
+  const GaitScenario s = parse_gait_scenario(embedded::kSection4Scenario);
+  std::string& md = rb.markdown;
+  const double wbar = s.axis[1].upper;
+  GaitExperiment restricted = build_gait_experiment(s);
+  GaitExperiment nominal = build_gait_experiment(nominal_of(s));
+  // The paper's restricted IS-MPC itself, for its hold and the exact certificate.
+  IsMpcGaitOptions io = s.is_mpc;
+  io.horizon = s.horizon;
+  io.restriction = true;
+  const IsMpcAxis rx(restricted.plan, 0, s.omega(), restricted.tube_disturbance[0], io);
+  const IsMpcAxis ry(restricted.plan, 1, s.omega(), restricted.tube_disturbance[1], io);
+  const IsMpcRestriction& rest = *ry.qp().restriction();
+  md += "## Section 4: IS-MPC restricted by the open-loop reachable sets, with the hold rule\n\n"
+        "Scenario `datasets/scenarios/section4_is_mpc.yaml` (embedded): plan `" + s.plan_source + "`, h = " +
+        fmt(s.com_height) + " m, delta = " + fmt(s.delta) + " s, N = " + std::to_string(s.horizon) + ", Psi = " +
+        fmt(s.is_mpc.input_weight) + ", beta = " + fmt(s.is_mpc.zmp_tracking_weight) +
+        ", anticipative tail; D = [0; 1; 1] in continuous time (eq. 18), |w| <= " + fmt(wbar) +
+        ". R_n = (+)_{i<n} A^i D W with the open-loop A. Hold rule: per sample k, h(k) is the largest h such that every "
+        "step n of the horizon keeps a non-empty box Y(k+n) (-) C R_{min(n,h)}; the steps beyond h keep the restriction of "
+        "step h (applied to their own box, which moves with the footsteps). The plant starts on the nominal reference.\n\n";
+  // h in closed form and checked exactly.
+  const double a_y = 0.5 * (s.plan.sole.half_width * 2);
+  md += "The ZMP row of the open-loop A is [0 0 1] and the z-entry of D_d = int e^{A tau} dtau [0;1;1] is delta, so "
+        "h_{R_n}(C') = n delta wbar: a box of half-width a keeps non-empty restricted sets exactly for n <= floor(a / "
+        "(delta wbar)). Here: lateral a = " + fmt(a_y) + " m gives h = " + std::to_string(rest.min_hold()) +
+        " (closed form " + std::to_string(int(std::floor(a_y / (s.delta * wbar) + 1e-9))) + "), sagittal a = " +
+        fmt(s.plan.sole.half_length) + " m gives h = " + std::to_string(rx.qp().restriction()->min_hold()) +
+        ". The paper's 30 therefore needs a = 0.04 m at delta = 0.01 (any h_CoM), or, with HRP-4's a = 0.065 m, delta in (" +
+        fmt(0.065 / (31 * wbar), 4) + ", " + fmt(0.065 / (30 * wbar), 4) + "] s.\n\n";
+  for (int axis = 0; axis < 2; ++axis) {
+    const RestrictionHorizonReport c = certify_is_mpc_horizon((axis ? ry : rx).qp(), restricted.tube_disturbance[axis].D,
+                                                              -wbar, wbar);
+    md += std::string("- exact (CGAL) on the ") + (axis ? "lateral" : "sagittal") + " axis, tightest box (sample " +
+          std::to_string(c.sample) + ", width " + fmt(c.width, 4) + " m): Y_" + std::to_string(c.h) + " non-empty, Y_" +
+          std::to_string(c.h + 1) + " empty: **" + (c.certificate.holds() ? "proved" : "NOT proved") + "** (" +
+          c.certificate.what + ")\n";
+  }
+  md += "\n";
+  // Figure 7: the restricted sets along the horizon at t = 1 s, with the hold.
+  const int k7 = int(std::lround(1.0 / s.delta));
+  rb.write("fig7_restricted_sets.csv", horizon_bounds_table(*restricted.x, *restricted.y, k7, s.delta).to_string());
+  {
+    std::ostringstream gp;
+    gp << "set multiplot layout 2,1 title 'Figure 7: IS-MPC ZMP bounds along the horizon at t = 1 s, restricted by C R_{n} "
+          "and held beyond h'\nset xlabel 'predicted time t + n delta [s]'\n";
+    for (int axis = 0; axis < 2; ++axis) {
+      const int c = axis ? 7 : 3;
+      const int h = (axis ? ry : rx).qp().restriction()->hold[size_t(k7)];
+      gp << "set ylabel 'ZMP " << (axis ? "y" : "x") << " [m]'\nset arrow 1 from " << (k7 + h) * s.delta
+         << ", graph 0 to " << (k7 + h) * s.delta << ", graph 1 nohead dt 3 lc rgb 'gray'\nset label 1 'h = " << h
+         << "' at " << (k7 + h) * s.delta << ", graph 0.92 offset 0.5,0\n"
+         << "plot 'fig7_restricted_sets.csv' skip 1 using 2:" << c << ":" << c + 1
+         << " with filledcurves lc rgb '#d8e8d8' title 'box', \\\n     '' skip 1 using 2:" << c + 2
+         << " with lines lw 2 lc rgb '#d62728' title 'restricted lower', \\\n     '' skip 1 using 2:" << c + 3
+         << " with lines lw 2 lc rgb '#1f77b4' title 'restricted upper'\nunset arrow 1\nunset label 1\n";
+    }
+    gp << "unset multiplot\n";
+    rb.plot("fig7_restricted_sets", gp.str());
+  }
+  md += "![Figure 7](fig7_restricted_sets.svg)\n\n";
+  // Figure 8: nominal vs restricted IS-MPC under the constant push.
+  const GaitRunResult rn = nominal.run();
+  const GaitRunResult rr = restricted.run();
+  rb.write("fig8_nominal.csv", rn.to_csv().to_string());
+  rb.write("fig8_restricted.csv", rr.to_csv().to_string());
+  rb.plot("fig8_is_mpc_disturbance",
+          gait_plots("Figure 8: nominal and restricted IS-MPC under the eq. 18 push (|w| = 0.133, constant)",
+                     "fig8_nominal.csv", "fig8_restricted.csv", "nominal", "restricted"));
+  md += "| run | samples | ZMP outside the true polygon | min polygon margin [m] | max DCM error [m] | infeasible QPs | "
+        "balanced | QP median [us] |\n|---|---|---|---|---|---|---|---|\n";
+  md += summary_row("nominal IS-MPC, eq. 18 push 0.133", rn.summary);
+  md += summary_row("restricted IS-MPC (hold), eq. 18 push 0.133", rr.summary);
+  md += "\n![Figure 8](fig8_is_mpc_disturbance.svg)\n\n";
+  // Every generator, and the hold rule down to h = 1 (lateral half-width (h + 1/2) delta wbar).
+  md += "Every generator (both axes), and the lateral box shrunk until h = 1 (a = (h + 1/2) delta wbar; sagittal "
+        "unchanged). Cells: yes = balanced (DESIGN §7: the whole plan with the ZMP inside the true polygon at every sample, "
+        "no infeasible QP, and the DCM of the plant's omega* within twice the sole's half-size on each axis); the "
+        "infeasible QPs in brackets:\n\n| lateral h | a [m] |";
+  const std::vector<std::pair<DisturbanceKind, int>> gens = {{DisturbanceKind::kConstantVertex, 1},
+                                                             {DisturbanceKind::kConstantVertex, 0},
+                                                             {DisturbanceKind::kAlternatingVertices, 0},
+                                                             {DisturbanceKind::kRandom, 0},
+                                                             {DisturbanceKind::kAdversarial, 0}};
+  for (const auto& [kind, v] : gens) md += std::string(" ") + to_string(kind) + (kind == DisturbanceKind::kConstantVertex ? (v ? " +" : " -") : "") + " |";
+  md += "\n|---|---|---|---|---|---|---|\n";
+  CsvTable hold_table;
+  hold_table.header = {"h", "half_width", "generator", "vertex", "balanced", "infeasible", "min_polygon_margin", "max_dcm_error"};
+  for (int h : {30, 10, 4, 2, 1}) {
+    GaitScenario t = s;
+    t.plan.sole.half_width = (h + 0.5) * s.delta * wbar;
+    md += "| " + std::to_string(h) + " | " + fmt(t.plan.sole.half_width, 4) + " |";
+    for (const auto& [kind, v] : gens) {
+      for (auto& a : t.axis) {
+        a.generator.kind = kind;
+        a.generator.vertex = v;
+      }
+      GaitExperiment g = build_gait_experiment(t);
+      const GaitSummary m = g.run().summary;
+      const int inf = m.infeasible_steps[0] + m.infeasible_steps[1];
+      md += std::string(" ") + (is_balanced(m) ? "yes" : "**no**") + " (" + std::to_string(inf) + ") |";
+      hold_table.rows.push_back({double(h), t.plan.sole.half_width, double(int(kind)), double(v), double(is_balanced(m)), double(inf),
+                                 m.min_polygon_margin, m.max_dcm_error});
+    }
+    md += "\n";
+  }
+  rb.write("section4_hold_rule.csv", hold_table.to_string());
+  md += "\n(`section4_hold_rule.csv`: generator 1 constant, 2 alternating, 3 random, 4 adversarial.)\n\n";
+}
+
+}  // namespace tubempc::reproduce_detail
