@@ -417,19 +417,9 @@ int cmd_compare(const cli::Command& c) {
     if (::isatty(2)) std::cerr << "\rcompare: " << reports.size() << "/" << runs.size() << " plans" << std::flush;
   }
   if (::isatty(2)) std::cerr << "\n";
-  std::ostringstream head;
-  head << "# tubempc compare " << c.scenario << (c.plans_dir.empty() ? std::string() : " --plans " + c.plans_dir) << "\n\n"
-       << "Formulations: every registered one (the table after the results names each one's source); the scenario's "
-          "disturbance, delta = " << format_double(base.delta) << " s, N = " << base.horizon
-       << ". Balanced (DESIGN §7): the whole plan with the true ZMP in the true polygon, no infeasible QP and the DCM of "
-          "the plant's omega* within twice the sole's half-size on each axis. "
-          "Conservatism: the mean width of the restricted ZMP bounds over the horizon (every 10th sample), and the area of "
-          "initial sagittal (x_c, xdot_c) on a 41 x 41 grid (+-0.3 m, +-1.5 m/s around the reference) whose first QP is "
-          "feasible (the LQR tube's QP is feasible from every state: u = xdot_z always meets the ZMP rows).\n\n";
-  if (!skipped.empty()) head << "Plans refused:\n" << skipped << "\n";
-  if (!height_notes.empty()) head << "CoM height (the scenario's model.com_height when stated, else each plan's own):\n" << height_notes << "\n";
-  head << "![minimum polygon margin](compare_margin.svg)\n\n![restricted lateral width](compare_width.svg)\n\n";
-  std::string md = comparison_markdown(reports, head.str());
+  const std::string head = comparison_preamble("tubempc compare " + c.scenario + (c.plans_dir.empty() ? std::string() : " --plans " + c.plans_dir),
+                                                base, skipped, height_notes, o);
+  std::string md = comparison_markdown(reports, head);
   if (!bench_table.empty()) md += "\n" + bench_table;
   out.write("compare.md", md);
   out.write("compare.tex", comparison_latex(reports));

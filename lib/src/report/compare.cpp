@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "tubempc/common/errors.hpp"
+#include "tubempc/io/files.hpp"
 #include "tubempc/gait/balance.hpp"
 #include "tubempc/report/reproduce.hpp"
 
@@ -108,6 +109,26 @@ ComparisonReport compare_formulations(const GaitScenario& base, const CompareOpt
     rep.rows.push_back(row);
   }
   return rep;
+}
+
+std::string comparison_preamble(const std::string& command, const GaitScenario& base, const std::string& refused,
+                                const std::string& height_notes, const CompareOptions& o) {
+  std::ostringstream head;
+  head << "# " << command << "\n\n"
+       << "Formulations: every registered one (the table after the results names each one's source); the scenario's "
+          "disturbance, delta = " << format_double(base.delta) << " s, N = " << base.horizon
+       << ". Balanced (DESIGN §7): the whole plan with the true ZMP in the true polygon, no infeasible QP and the DCM of "
+          "the plant's omega* within twice the sole's half-size on each axis. "
+          "Conservatism: the mean width of the restricted ZMP bounds over the horizon (every 10th sample; against the "
+          "box's own width, the nominal rows, it is what a restriction gives up: a reachable-set restriction grows with "
+          "the disturbance bound, a fixed one such as the shrinking box does not), and the area of initial sagittal "
+          "(x_c, xdot_c) on a " << o.feasible_grid << " x " << o.feasible_grid << " grid (+-" << o.grid_position << " m, +-"
+       << o.grid_velocity << " m/s around the reference) whose first QP is feasible (the LQR tube's QP is feasible from "
+          "every state: u = xdot_z always meets the ZMP rows).\n\n";
+  if (!refused.empty()) head << "Plans refused:\n" << refused << "\n";
+  if (!height_notes.empty()) head << "CoM height (the scenario's model.com_height when stated, else each plan's own):\n" << height_notes << "\n";
+  head << "![minimum polygon margin](compare_margin.svg)\n\n![restricted lateral width](compare_width.svg)\n\n";
+  return head.str();
 }
 
 std::string ComparisonReport::to_markdown() const { return comparison_markdown({*this}, ""); }

@@ -45,6 +45,11 @@ ComparisonReport compare_formulations(const GaitScenario& scenario, const Compar
 // The Markdown "balanced" cell of a run: "yes" exactly when is_balanced (gait/balance.hpp).
 std::string comparison_balanced_cell(const GaitSummary& run);
 
+// The Markdown preamble of compare.md: the command, what the columns mean (balance, conservatism),
+// the plans refused and the CoM-height notes (either may be empty), and the two figures.
+std::string comparison_preamble(const std::string& command, const GaitScenario& base, const std::string& refused_plans,
+                                const std::string& height_notes, const CompareOptions& options);
+
 // Several plans: one Markdown document and one LaTeX table with a block per plan.
 std::string comparison_markdown(const std::vector<ComparisonReport>& reports, const std::string& header);
 std::string comparison_latex(const std::vector<ComparisonReport>& reports);
