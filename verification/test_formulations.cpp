@@ -17,6 +17,7 @@
 
 #include "tubempc/common/errors.hpp"
 #include "tubempc/embedded_scenarios.hpp"
+#include "tubempc/experiment/amplitude_search.hpp"
 #include "tubempc/experiment/gait_experiment.hpp"
 #include "tubempc/gait/balance.hpp"
 #include "tubempc/report/compare.hpp"
@@ -276,4 +277,35 @@ TEST(TrackingIsMpc, TheRestrictionIsWhatKeepsTheSectionFourWalkBalanced) {
   EXPECT_FALSE(is_balanced(nominal)) << nominal.to_json();
   EXPECT_GT(nominal.polygon_violations, 0);
   EXPECT_TRUE(is_balanced(restricted)) << restricted.to_json();
+}
+
+// The options structs say what is wrong, by name (Options::IsValid).
+TEST(Options, BadValuesAreRefusedByName) {
+  std::string why;
+  IsMpcGaitOptions io;
+  io.input_weight = 0;
+  EXPECT_FALSE(io.IsValid(&why));
+  EXPECT_NE(why.find("input_weight"), std::string::npos) << why;
+  const SampledPlan sp = sample_plan(straight_plan(3, 0.2), 0.04, 25);
+  io.horizon = 25;
+  try {
+    IsMpcAxis axis(sp, 0, 3.5, io, std::nullopt);
+    FAIL() << "Psi = 0 was accepted";
+  } catch (const InvalidValueError& e) {
+    EXPECT_NE(std::string(e.what()).find("input_weight (Psi) = 0"), std::string::npos) << e.what();
+  }
+  CompareOptions co;
+  co.feasible_grid = 1;
+  EXPECT_FALSE(co.IsValid(&why));
+  EXPECT_NE(why.find("feasible_grid = 1"), std::string::npos) << why;
+  EXPECT_THROW(compare_formulations(short_walk(), co), InvalidValueError);
+  SweepOptions so;
+  so.shard = 2;
+  so.shards = 2;
+  EXPECT_FALSE(so.IsValid(&why));
+  EXPECT_NE(why.find("--shard 2/2"), std::string::npos) << why;
+  AmplitudeSearchOptions ao;
+  ao.relative_precision = 0;
+  EXPECT_FALSE(ao.IsValid(&why));
+  EXPECT_NE(why.find("relative_precision"), std::string::npos) << why;
 }

@@ -18,6 +18,18 @@ ZmpSchedule axis_schedule(const SampledPlan& plan, int axis) {
   return s;
 }
 
+bool IsMpcGaitOptions::IsValid(std::string* why) const {
+  auto fail = [&](const std::string& m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (horizon < 1) return fail("horizon = " + std::to_string(horizon) + " must be >= 1");
+  if (!(input_weight > 0) || !std::isfinite(input_weight)) return fail("input_weight (Psi) = " + std::to_string(input_weight) + " must be positive");
+  if (!(zmp_tracking_weight >= 0) || !std::isfinite(zmp_tracking_weight))
+    return fail("zmp_tracking_weight (beta) = " + std::to_string(zmp_tracking_weight) + " must be finite and >= 0");
+  return true;
+}
+
 namespace {
 std::optional<IsMpcRestriction> reachable_restriction(const SampledPlan& plan, int axis, double omega, const AxisDisturbance& d,
                                                       const IsMpcGaitOptions& options) {
@@ -34,6 +46,8 @@ IsMpcAxis::IsMpcAxis(const SampledPlan& plan, int axis, double omega, const Axis
 IsMpcAxis::IsMpcAxis(const SampledPlan& plan, int axis, double omega, const IsMpcGaitOptions& options,
                      std::optional<IsMpcRestriction> r)
     : omega_(omega) {
+  std::string why;
+  if (!options.IsValid(&why)) throw InvalidValueError("IsMpcGaitOptions: " + why);
   IsMpcOptions o;
   o.omega = omega;
   o.delta = plan.dt;

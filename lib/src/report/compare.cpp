@@ -43,10 +43,23 @@ std::string direction_of(const GaitScenario& s) {
 
 }  // namespace
 
+bool CompareOptions::IsValid(std::string* why) const {
+  auto fail = [&](const std::string& m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (feasible_grid < 2 || feasible_grid > 1000) return fail("feasible_grid = " + std::to_string(feasible_grid) + " must lie in 2..1000");
+  if (!(grid_position > 0) || !std::isfinite(grid_position)) return fail("grid_position = " + format_double(grid_position) + " must be positive");
+  if (!(grid_velocity > 0) || !std::isfinite(grid_velocity)) return fail("grid_velocity = " + format_double(grid_velocity) + " must be positive");
+  if (margins) return margin_options.IsValid(why);
+  return true;
+}
+
 std::string comparison_balanced_cell(const GaitSummary& m) { return is_balanced(m) ? "yes" : "**no**"; }
 
 ComparisonReport compare_formulations(const GaitScenario& base, const CompareOptions& o, const FormulationRegistry& registry) {
-  if (o.feasible_grid < 2) throw InvalidValueError("CompareOptions: feasible_grid must be >= 2");
+  std::string why;
+  if (!o.IsValid(&why)) throw InvalidValueError("CompareOptions: " + why);
   ComparisonReport rep;
   rep.plan = base.plan.name;
   for (const Formulation& f : registry.all()) {

@@ -228,6 +228,18 @@ std::size_t SweepGrid::size() const {
          omega_error.size() * wbar.size();
 }
 
+bool SweepOptions::IsValid(std::string* why) const {
+  auto fail = [&](const std::string& m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (shards < 1 || shard < 0 || shard >= shards)
+    return fail("--shard " + std::to_string(shard) + "/" + std::to_string(shards) + ": need 0 <= i < n");
+  if (threads < 0) return fail("--threads = " + std::to_string(threads) + " must be >= 0 (0: the machine's cores)");
+  if (!(max_work > 0)) return fail("--max-work = " + format_double(max_work) + " must be positive");
+  return true;
+}
+
 SweepGrid parse_sweep_grid(const std::string& text, const fs::path& base_dir, const FormulationRegistry& registry) {
   const YAML::Node root = load_one_document(text, "sweep grid");
   if (!root || !root.IsMap()) throw ScenarioError("sweep grid: expected a mapping at the top level");
@@ -372,9 +384,8 @@ double SweepGrid::estimated_work() const {
 }
 
 SweepRun run_sweep(const SweepGrid& g, const fs::path& dir, const SweepOptions& o) {
-  if (o.shards < 1 || o.shard < 0 || o.shard >= o.shards) {
-    throw InvalidValueError("--shard " + std::to_string(o.shard) + "/" + std::to_string(o.shards) + ": need 0 <= i < n");
-  }
+  std::string why;
+  if (!o.IsValid(&why)) throw InvalidValueError(why);
   const double work = g.estimated_work() / double(o.shards);
   if (work > o.max_work) {
     std::ostringstream os;

@@ -17,6 +17,7 @@ struct IsMpcGaitOptions {
   double zmp_tracking_weight = 0.0;  // beta (0: the paper's cost)
   IsMpcTail tail = IsMpcTail::kAnticipative;
   bool restriction = true;
+  bool IsValid(std::string* why) const;
 };
 
 // The axis's ZMP schedule (box and centre) of a sampled plan.

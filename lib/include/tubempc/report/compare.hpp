@@ -18,6 +18,7 @@ struct CompareOptions {
   MarginOptions margin_options;
   int feasible_grid = 41;    // points per side of the (x_c, xdot_c) grid
   double grid_position = 0.3, grid_velocity = 1.5;  // half-sizes of the grid (m, m/s)
+  bool IsValid(std::string* why) const;
 };
 
 struct ComparisonRow {

@@ -60,6 +60,7 @@ struct SweepOptions {
   int threads = 0;        // 0: the machine's cores
   bool progress = false;  // a progress line on standard error
   double max_work = 3.6e10; // refuse a shard whose estimated_work() / shards exceeds this (about 1 h)
+  bool IsValid(std::string* why) const;
 };
 
 struct SweepRun {
