@@ -35,6 +35,8 @@
 #include "tubempc/qp/dense_qp_solver.hpp"
 #include "tubempc/report/compare.hpp"
 #include "tubempc/report/gait_sets.hpp"
+#include "tubempc/report/lti_sets.hpp"
+#include "tubempc/report/walk_qps.hpp"
 #include "tubempc/report/margins.hpp"
 #include "tubempc/report/reproduce.hpp"
 #include "tubempc/report/sweep.hpp"
@@ -134,52 +136,7 @@ int cmd_gait_run(const cli::Command& c) {
 
 int cmd_sets(const cli::Command& c) {
   if (is_gait(c)) return cmd_gait_sets(c);
-  const Scenario s = load(c);
-  RestrictedConstraintMpc mpc = scenario_mpc(s, true, false);
-  const RestrictedBounds& y = mpc.output_bounds();
-  const RestrictedBounds& u = mpc.input_bounds();
-  CsvTable t;
-  t.header.push_back("n");
-  for (Eigen::Index i = 0; i < y.lower.cols(); ++i) {
-    t.header.push_back("y" + std::to_string(i) + "_lower");
-    t.header.push_back("y" + std::to_string(i) + "_upper");
-  }
-  for (Eigen::Index i = 0; i < u.lower.cols(); ++i) {
-    t.header.push_back("u" + std::to_string(i) + "_lower");
-    t.header.push_back("u" + std::to_string(i) + "_upper");
-  }
-  for (int n = 0; n <= s.mpc.horizon; ++n) {
-    std::vector<double> r{double(n)};
-    for (Eigen::Index i = 0; i < y.lower.cols(); ++i) {
-      r.push_back(y.lower(n, i));
-      r.push_back(y.upper(n, i));
-    }
-    for (Eigen::Index i = 0; i < u.lower.cols(); ++i) {
-      r.push_back(u.lower(n, i));
-      r.push_back(u.upper(n, i));
-    }
-    t.rows.push_back(r);
-  }
-  const LqrSolution& l = mpc.lqr();
-  const RinfApproximation F = approximate_minimal_rpi(l.Phi, s.system.D(), s.disturbance, {s.rinf_epsilon});
-  std::ostringstream os;
-  os << t.to_string();
-  os << "# rinf: s = " << F.s << ", alpha = " << format_double(F.alpha) << ", epsilon = " << format_double(F.epsilon)
-     << ", eta = " << format_double(F.eta) << ", rho(Phi) = " << format_double(l.spectral_radius) << "\n";
-  auto limit = [&](const char* name, Eigen::Index i, double lo, double hi) {
-    os << "# limit " << name << i << ": ";
-    if (lo > hi) os << "empty (lower " << format_double(lo) << " > upper " << format_double(hi) << ")\n";
-    else os << "[" << format_double(lo) << ", " << format_double(hi) << "]\n";
-  };
-  for (Eigen::Index i = 0; i < s.system.output_dim() && !s.output.empty(); ++i) {
-    const Eigen::VectorXd a = s.system.C().row(i).transpose();
-    limit("y", i, s.output.lower(i) + F.set.support(-a), s.output.upper(i) - F.set.support(a));
-  }
-  for (Eigen::Index i = 0; i < s.system.input_dim() && !s.input.empty(); ++i) {
-    const Eigen::VectorXd a = l.F.row(i).transpose();
-    limit("u", i, s.input.lower(i) + F.set.support(-a), s.input.upper(i) - F.set.support(a));
-  }
-  std::cout << os.str();
+  std::cout << lti_sets_report(load(c));
   return 0;
 }
 
@@ -256,35 +213,17 @@ int cmd_qp_solve(const cli::Command& c) {
 
 int cmd_walk_qps(const cli::Command& c) {
   OutputDirectory out(c.out_dir, "-o");
-  const FootstepPlan plan = straight_walk();
-  const Eigen::Index K = static_cast<Eigen::Index>(std::ceil(plan.duration() / c.delta)) + 1;
-  IsMpcOptions o;
-  o.omega = lip_omega(9.81, c.com_height);
-  o.delta = c.delta;
+  WalkQpsOptions o;
   o.horizon = c.horizon;
-  o.input_weight = 10.0;
+  o.delta = c.delta;
   o.zmp_tracking_weight = c.beta;
+  o.com_height = c.com_height;
   o.tail = c.tail == "truncated" ? IsMpcTail::kTruncated : c.tail == "periodic" ? IsMpcTail::kPeriodic : IsMpcTail::kAnticipative;
-  // Each dense QP file holds about (N^2 + 3 N) numbers of ~25 bytes.
-  const double N = c.horizon;
-  check_memory_estimate("--horizon " + std::to_string(c.horizon) + " --delta " + format_double(c.delta) + " (" +
-                            std::to_string(K) + " QP files on disk)",
-                        double(K) * (N * N + 3 * N) * 25.0, std::uint64_t(c.max_memory_mb) * kMiB);
-  const IsMpcQp qp(o, sample_zmp_bounds(plan, c.delta, K));
-  const IsMpcWalk walk = simulate_is_mpc_nominal(qp, Eigen::Vector3d::Zero(), K - 1);
-  CsvTable t;
-  t.header = {"k", "x_c", "xdot_c", "x_z", "status", "iterations", "solve_time_us", "cost"};
-  for (Eigen::Index k = 0; k + 1 < static_cast<Eigen::Index>(walk.states.size()); ++k) {
-    const Eigen::Vector3d& x = walk.states[size_t(k)];
-    out.write("qp_" + std::to_string(k) + ".json", qp_to_json(qp.dense(x, k)));
-    const auto& st = walk.steps[size_t(k)];
-    t.rows.push_back({double(k), x(0), x(1), x(2), double(static_cast<int>(st.status)), double(st.iterations),
-                      st.solve_time * 1e6, st.cost});
-  }
-  out.write("walk.csv", t.to_string());
+  o.max_memory_bytes = std::uint64_t(c.max_memory_mb) * kMiB;
+  const WalkQpsSummary w = write_walk_qps(o, out);
   out.commit();
-  std::cout << "wrote " << walk.steps.size() << " IS-MPC QPs and walk.csv to " << out.target().string() << " ("
-            << walk.infeasible << " infeasible, " << walk.fallbacks << " answered by the dense fallback)\n";
+  std::cout << "wrote " << w.qps << " IS-MPC QPs and walk.csv to " << out.target().string() << " (" << w.infeasible
+            << " infeasible, " << w.fallbacks << " answered by the dense fallback)\n";
   return 0;
 }
 
