@@ -16,6 +16,8 @@
 #include <unistd.h>
 
 #include "tubempc/common/errors.hpp"
+#include "tubempc/fit/gait_log.hpp"
+#include "tubempc/qp/random_qp.hpp"
 #include "tubempc/embedded_scenarios.hpp"
 #include "tubempc/experiment/amplitude_search.hpp"
 #include "tubempc/experiment/gait_experiment.hpp"
@@ -308,4 +310,17 @@ TEST(Options, BadValuesAreRefusedByName) {
   ao.relative_precision = 0;
   EXPECT_FALSE(ao.IsValid(&why));
   EXPECT_NE(why.find("relative_precision"), std::string::npos) << why;
+  DisturbanceOptions d;
+  d.vertex = -1;
+  EXPECT_FALSE(d.IsValid(&why));
+  EXPECT_THROW(DisturbanceGenerator(Box(Eigen::VectorXd::Constant(1, -1.0), Eigen::VectorXd::Constant(1, 1.0)), d), InvalidValueError);
+  GaitLogOptions lo;
+  lo.gap_factor = 1.0;
+  EXPECT_FALSE(lo.IsValid(&why));
+  EXPECT_NE(why.find("gap_factor"), std::string::npos) << why;
+  EXPECT_THROW(parse_gait_log("t,com_x,com_y,zmp_x,zmp_y\n", lo), InvalidValueError);
+  RandomQpOptions ro;
+  ro.min_variables = 20;
+  EXPECT_FALSE(ro.IsValid(&why));
+  EXPECT_THROW(random_qp(1, ro), InvalidValueError);
 }

@@ -1,5 +1,7 @@
 #include "tubempc/exact/qp_oracle.hpp"
 
+#include "tubempc/common/errors.hpp"
+
 #include <CGAL/Gmpq.h>
 #include <CGAL/QP_functions.h>
 #include <CGAL/QP_models.h>
@@ -78,6 +80,8 @@ bool is_positive_semidefinite_exact(const Eigen::MatrixXd& H, std::string* why) 
 }
 
 ExactQpSolution solve_qp_exact(const QpProblem& qp, const ExactQpOptions& options) {
+  std::string why;
+  if (!options.IsValid(&why)) throw InvalidValueError("ExactQpOptions: " + why);
   qp.Validate();
   ExactQpSolution out;
   if (!is_positive_semidefinite_exact(qp.H, &out.message)) {

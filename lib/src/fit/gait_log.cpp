@@ -82,6 +82,8 @@ GaitLogColumns GaitLogColumns::parse_mapping(const std::string& mapping) {
 }
 
 GaitLog parse_gait_log(const std::string& text, const GaitLogOptions& o) {
+  std::string why;
+  if (!o.IsValid(&why)) throw InvalidValueError("GaitLogOptions: " + why);
   std::stringstream in(text);
   std::string line;
   size_t lineno = 0;

@@ -1,5 +1,7 @@
 #include "tubempc/qp/random_qp.hpp"
 
+#include "tubempc/common/errors.hpp"
+
 #include <cmath>
 #include <random>
 #include <sstream>
@@ -7,6 +9,8 @@
 namespace tubempc {
 
 RandomQp random_qp(std::uint32_t seed, const RandomQpOptions& o) {
+  std::string why;
+  if (!o.IsValid(&why)) throw InvalidValueError("RandomQpOptions: " + why);
   std::mt19937 rng(seed);
   auto uni = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
   auto q64 = [&](double lo, double hi) { return std::round(uni(lo, hi) * 64.0) / 64.0; };

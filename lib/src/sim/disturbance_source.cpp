@@ -26,7 +26,10 @@ DisturbanceKind parse_disturbance_kind(const std::string& s) {
 }
 
 DisturbanceGenerator::DisturbanceGenerator(const Box& W, DisturbanceOptions options)
-    : W_(W), options_(options), rng_(options.seed) {}
+    : W_(W), options_(options), rng_(options.seed) {
+  std::string why;
+  if (!options.IsValid(&why)) throw InvalidValueError("DisturbanceOptions: " + why);
+}
 
 Eigen::VectorXd DisturbanceGenerator::vertex(int index) const {
   Eigen::VectorXd v(W_.dimension());

@@ -18,6 +18,11 @@ namespace tubempc {
 
 struct ExactQpOptions {
   double zero_row_tolerance = 0.0;  // 0: exact; the dense solver's rule is 1e-10
+  bool IsValid(std::string* why) const {
+    if (zero_row_tolerance >= 0 && zero_row_tolerance < 1) return true;
+    if (why) *why = "zero_row_tolerance must lie in [0, 1)";
+    return false;
+  }
 };
 
 struct ExactQpSolution {

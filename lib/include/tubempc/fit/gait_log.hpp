@@ -38,6 +38,17 @@ struct GaitLogOptions {
   GaitLogColumns columns;
   double gap_factor = 5.0;
   Eigen::Index min_samples = 10;
+  bool IsValid(std::string* why) const {
+    if (!(gap_factor > 1)) {
+      if (why) *why = "gap_factor must be > 1 (an interval above gap_factor x the median is a gap)";
+      return false;
+    }
+    if (min_samples < 3) {
+      if (why) *why = "min_samples must be >= 3";
+      return false;
+    }
+    return true;
+  }
 };
 
 GaitLog parse_gait_log(const std::string& csv_text, const GaitLogOptions& options = {});

@@ -14,6 +14,17 @@ struct RandomQpOptions {
   bool allow_degenerate_rows = true;   // duplicate rows, l = u rows, redundant equalities
   double infeasible_probability = 0.15;
   double diagonal_H_probability = 0.3;
+  bool IsValid(std::string* why) const {
+    auto fail = [&](const std::string& m) {
+      if (why) *why = m;
+      return false;
+    };
+    if (min_variables < 1 || max_variables < min_variables)
+      return fail("need 1 <= min_variables <= max_variables (" + std::to_string(min_variables) + ", " + std::to_string(max_variables) + ")");
+    if (!(infeasible_probability >= 0 && infeasible_probability <= 1)) return fail("infeasible_probability must lie in [0, 1]");
+    if (!(diagonal_H_probability >= 0 && diagonal_H_probability <= 1)) return fail("diagonal_H_probability must lie in [0, 1]");
+    return true;
+  }
 };
 
 struct RandomQp {

@@ -31,6 +31,11 @@ struct DisturbanceOptions {
   DisturbanceKind kind = DisturbanceKind::kRandom;
   std::uint32_t seed = 1;
   int vertex = 0;  // bit i selects the upper bound of w_i
+  bool IsValid(std::string* why) const {
+    if (vertex >= 0) return true;
+    if (why) *why = "vertex = " + std::to_string(vertex) + " must be >= 0 (bit i selects the upper bound of w_i)";
+    return false;
+  }
 };
 
 class DisturbanceGenerator {
