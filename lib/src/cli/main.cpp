@@ -81,8 +81,7 @@ GaitScenario gait_scenario_of(const cli::Command& c) {
   GaitScenario s = load_gait_scenario(c.scenario, c.max_input_mb * kMiB);
   if (!c.formulation.empty()) s.formulation = default_formulations().at(c.formulation, "--formulation").key;
   if (c.nominal) {
-    const Formulation& f = default_formulations().at(s.formulation);
-    if (!f.nominal.empty()) s.formulation = f.nominal;
+    s.formulation = default_formulations().nominal_of(s.formulation);
   }
   return s;
 }

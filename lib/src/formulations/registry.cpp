@@ -43,6 +43,11 @@ const Formulation& FormulationRegistry::at(const std::string& key, const std::st
   throw ScenarioError(field + ": '" + key + "' is not one of " + keys());
 }
 
+const std::string& FormulationRegistry::nominal_of(const std::string& key) const {
+  const Formulation& f = at(key);
+  return f.nominal.empty() ? f.key : f.nominal;
+}
+
 int FormulationRegistry::index_of(const std::string& key) const {
   for (size_t i = 0; i < entries_.size(); ++i)
     if (entries_[i].key == key) return int(i);

@@ -287,7 +287,6 @@ IsMpcController::Step IsMpcController::step(const Eigen::Vector3d& x, Eigen::Ind
     if (d.status == QpStatus::kOptimal) plan_.accept(d.x);
   }
   if (out.status == QpStatus::kOptimal) {
-    plan_.mark_accepted();
     out.input = plan_.first();
     out.cost = qp_.cost(plan_.plan(), x, k);
   } else {

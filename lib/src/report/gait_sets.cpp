@@ -21,8 +21,8 @@ std::string gait_sets_report(const GaitScenario& s, long sample, const Formulati
   } catch (const DegenerateSetError& e) {
     empty = e.what();
     GaitScenario n = s;
-    n.formulation = registry.at(s.formulation).nominal;
-    if (n.formulation.empty()) throw;
+    n.formulation = registry.nominal_of(s.formulation);
+    if (n.formulation == s.formulation) throw;  // no nominal counterpart to show
     g.emplace(build_gait_experiment(n, registry));  // the bounds before the restriction
   }
   std::ostringstream os;

@@ -43,8 +43,7 @@ std::string matrix_text(const Eigen::MatrixXd& m) {
 // The scenario with its formulation's nominal counterpart (the registry's `nominal`).
 GaitScenario nominal_of(const GaitScenario& s) {
   GaitScenario t = s;
-  const Formulation& f = default_formulations().at(s.formulation);
-  if (!f.nominal.empty()) t.formulation = f.nominal;
+  t.formulation = default_formulations().nominal_of(s.formulation);
   return t;
 }
 

@@ -58,6 +58,9 @@ class FormulationRegistry {
   const Formulation* find(const std::string& key) const;
   // Throws ScenarioError "<field>: 'KEY' is not one of k1, k2, ...".
   const Formulation& at(const std::string& key, const std::string& field = "formulation") const;
+  // The key of `key`'s nominal counterpart (Formulation::nominal), or `key` itself when it has
+  // none. Throws as at().
+  const std::string& nominal_of(const std::string& key) const;
   // The position of `key` (its code in numeric CSV columns), -1 when absent.
   int index_of(const std::string& key) const;
   std::string keys(const std::string& separator = ", ") const;

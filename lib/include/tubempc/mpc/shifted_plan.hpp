@@ -22,11 +22,9 @@ class ShiftedPlan {
   void accept(const Eigen::VectorXd& plan) {
     if (plan.size() != plan_.size()) throw InvalidValueError("ShiftedPlan::accept: a plan of another length");
     plan_ = plan;
-    has_plan_ = true;
   }
-  // Write a new optimal plan in place (then call mark_accepted).
+  // Write a new optimal plan in place.
   Eigen::VectorXd& values() { return plan_; }
-  void mark_accepted() { has_plan_ = true; }
   // The fallback: shift by one step, zeros entering at the end.
   void shift() {
     const Eigen::Index n = plan_.size();
@@ -36,12 +34,10 @@ class ShiftedPlan {
   const Eigen::VectorXd& plan() const { return plan_; }
   double first() const { return plan_(0); }
   Eigen::VectorXd::ConstSegmentReturnType first_block() const { return plan_.head(block_); }
-  bool has_plan() const { return has_plan_; }
 
  private:
   Eigen::Index block_;
   Eigen::VectorXd plan_;
-  bool has_plan_ = false;
 };
 
 }  // namespace tubempc
