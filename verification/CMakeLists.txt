@@ -47,6 +47,7 @@ add_test(NAME package_consumer
 set_tests_properties(package_consumer PROPERTIES LABELS "ci;unit" TIMEOUT 600)
 
 tubempc_test(test_qp LIBS tubempc::exact)
+tubempc_test(test_qp_claims LIBS tubempc::exact)
 
 # The core sources rebuilt with EIGEN_RUNTIME_NO_MALLOC (and assertions on) for the allocation
 # tests of the QP solvers and the closed-loop MPC steps.

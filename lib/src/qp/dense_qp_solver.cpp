@@ -32,6 +32,10 @@ bool QpSettings::IsValid(std::string* why) const {
     if (why) *why = "max_iterations = " + std::to_string(max_iterations) + " must be >= 0";
     return false;
   }
+  if (!(infeasibility_radius > 0)) {
+    if (why) *why = "infeasibility_radius = " + std::to_string(infeasibility_radius) + " must be > 0";
+    return false;
+  }
   if (!(optimality_tolerance > 0) || !(min_rcond >= 0) || max_variables < 1) {
     if (why) *why = "optimality_tolerance must be > 0, min_rcond >= 0 and max_variables >= 1";
     return false;
@@ -394,7 +398,7 @@ const QpResult& DenseQpSolver::iterate(const std::vector<ActiveConstraint>* warm
         }
         zz = zvec_.squaredNorm();
       }
-      const bool dependent = q >= n || !(zz > dtol * dtol * gpp);
+      bool dependent = q >= n || !(zz > dtol * dtol * gpp);
       const double s = sp * val_(rp) - bound(p);  // < 0: violated
       double t1 = kInf;
       int block = -1;
@@ -408,32 +412,44 @@ const QpResult& DenseQpSolver::iterate(const std::vector<ActiveConstraint>* warm
           }
         }
       }
-      const double t2 = dependent ? kInf : -s / zz;
       if (dependent && is_equality && std::abs(s) <= ftol * violation_scale(p)) {
         return true;  // redundant: consistent with the active set, nothing to add
       }
-      if (t1 == kInf && t2 == kInf) {
+      if (dependent && t1 == kInf) {
         // Dependent and no multiplier can decrease: n_p = sum_j r_j n_j with r_j <= 0 on the
         // inequalities (Farkas). Checked in the original rows before it is believed: the
-        // combination must reproduce n_p and give b_p - sum_j r_j b_j > 0.
+        // combination reproduces n_p up to a residual rho_vec, and b_p - sum_j r_j b_j = gap > 0
+        // then excludes every x with |x|_inf < gap / |rho_vec|_1.
         tmp_.head(n) = sp * C_.row(rp).transpose();
-        double gap = bound(p), scale = tmp_.head(n).cwiseAbs().maxCoeff();
+        double gap = bound(p);
         for (Eigen::Index j = 0; j < q; ++j) {
           const int a = active_[size_t(j)];
           tmp_.head(n).noalias() -= (rvec_(j) * sign_of(a)) * C_.row(row_of(a)).transpose();
           gap -= rvec_(j) * bound(a);
-          scale = std::max(scale, std::abs(rvec_(j)) * C_.row(row_of(a)).cwiseAbs().maxCoeff());
         }
-        const double residual = tmp_.head(n).cwiseAbs().maxCoeff();
-        infeasibility_certified = residual <= 1e-9 * std::max(1.0, scale) && gap > ftol * violation_scale(p);
-        if (!infeasibility_certified) {
-          char buf[160];
-          std::snprintf(buf, sizeof buf, "infeasibility certificate fails: combination residual %.3g, bound gap %.3g",
-                        residual, gap);
+        const double residual = tmp_.head(n).lpNorm<1>();
+        const double radius = residual > 0 ? gap / residual : kInf;
+        infeasibility_certified = gap > ftol * violation_scale(p) && radius >= settings_.infeasibility_radius;
+        if (infeasibility_certified) {
+          char buf[200];
+          std::snprintf(buf, sizeof buf,
+                        "infeasible: a checked combination of %d rows excludes every x with |x|_inf < %.3g (bound gap %.3g)",
+                        int(q) + 1, radius, gap);
           result_.message = buf;
+          return false;
         }
-        return false;
+        if (q >= n || !(zz > 0) || !std::isfinite(zz)) {
+          char buf[200];
+          std::snprintf(buf, sizeof buf,
+                        "infeasibility not proven: the combination's residual %.3g and bound gap %.3g exclude only "
+                        "|x|_inf < %.3g, below infeasibility_radius %.3g",
+                        residual, gap, radius, settings_.infeasibility_radius);
+          result_.message = buf;
+          return false;
+        }
+        dependent = false;  // not dependent after all: a (long) primal step adds the row
       }
+      const double t2 = dependent ? kInf : -s / zz;
       if (t2 == kInf) {
         // Dual step only: shift multipliers, then drop the blocking constraint.
         for (Eigen::Index j = 0; j < q; ++j) u_(j) -= t1 * rvec_(j);

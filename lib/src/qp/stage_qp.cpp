@@ -28,6 +28,8 @@ bool StageQpOptions::IsValid(std::string* why) const {
     return fail("primal_tolerance = " + std::to_string(primal_tolerance) + " must be positive and finite");
   if (!(dual_tolerance > 0) || !std::isfinite(dual_tolerance))
     return fail("dual_tolerance = " + std::to_string(dual_tolerance) + " must be positive and finite");
+  if (!(infeasibility_radius > 0))
+    return fail("infeasibility_radius = " + std::to_string(infeasibility_radius) + " must be > 0");
   if (!(dependency_tolerance > 0) || !(dependency_tolerance < 1))
     return fail("dependency_tolerance = " + std::to_string(dependency_tolerance) + " must lie in (0, 1)");
   if (max_iterations < 0) return fail("max_iterations = " + std::to_string(max_iterations) + " must be >= 0");
@@ -401,30 +403,38 @@ const QpResult& StageQpSolver::solve(const Eigen::VectorXd& e0, const Eigen::Vec
         }
         const double viol = psign > 0 ? values_(p) - upper(p) : lower(p) - values_(p);
         // With N m rows in the working set every gradient lies in its span (z is rounding).
-        const bool dependent = na >= nv_ || zz <= options_.dependency_tolerance * std::max(ap2, 1e-300);
+        bool dependent = na >= nv_ || zz <= options_.dependency_tolerance * std::max(ap2, 1e-300);
         if (dependent && block < 0) {
           // Farkas: y = (1 at p, -r_i >= 0 on the working set), y' A = z ~ 0, y' b = -viol +
-          // sum r_i slack_i + z' v < 0: no c satisfies these rows.
+          // sum r_i slack_i + z' v < 0. Every feasible v satisfies z'v >= -y'b + z'v_now..., so
+          // the combination excludes exactly the v with |v| < -y'b / |z| (Cauchy-Schwarz): a
+          // certificate when that radius reaches infeasibility_radius.
           double yb = -viol + z_.dot(v_);
-          double ynorm = 1.0;
           for (int i = 0; i < na; ++i) {
             const int r = act_row_[size_t(i)];
             const double slack = act_sign_[size_t(i)] > 0 ? upper(r) - values_(r) : values_(r) - lower(r);
             yb -= rvec_(i) * slack;
-            ynorm += std::abs(rvec_(i));
           }
-          std::ostringstream os;
-          os << "StageQpSolver: row " << p << (psign > 0 ? " upper" : " lower") << " (stage " << p_.row_stage[size_t(p)]
-             << ") is violated by " << viol << " and is a nonnegative combination of the working set's rows: ";
-          if (std::isfinite(yb) && yb < -tol && std::sqrt(zz) <= 1e-6 * ynorm * std::max(1.0, std::sqrt(ap2))) {
-            os << "Farkas combination checked (y'b = " << yb << ", |y'A| = " << std::sqrt(zz) << ")";
-            res.status = QpStatus::kInfeasible;
-          } else {
-            os << "Farkas combination not confirmed (y'b = " << yb << ", |y'A| = " << std::sqrt(zz) << ")";
-            res.status = QpStatus::kInaccurate;
+          const double znorm = std::sqrt(zz);
+          const double radius = znorm > 0 ? -yb / znorm : kInf;
+          const bool certified = std::isfinite(yb) && yb < -tol && radius >= options_.infeasibility_radius;
+          if (certified || na >= nv_ || !(zz > 0) || !std::isfinite(zz)) {
+            std::ostringstream os;
+            os << "StageQpSolver: row " << p << (psign > 0 ? " upper" : " lower") << " (stage " << p_.row_stage[size_t(p)]
+               << ") is violated by " << viol << " and is a nonnegative combination of the working set's rows: ";
+            if (certified) {
+              os << "Farkas combination checked (y'b = " << yb << ", |y'A| = " << znorm
+                 << "): no c with |L'c| < " << radius << " is feasible";
+              res.status = QpStatus::kInfeasible;
+            } else {
+              os << "Farkas combination not confirmed (y'b = " << yb << ", |y'A| = " << znorm << ": it excludes only |L'c| < "
+                 << radius << ", below infeasibility_radius " << options_.infeasibility_radius << ")";
+              res.status = QpStatus::kInaccurate;
+            }
+            res.message = os.str();
+            goto done;
           }
-          res.message = os.str();
-          goto done;
+          dependent = false;  // not dependent after all: a (long) primal step adds the row
         }
         const double t2 = dependent ? kInf : viol / zz;
         const bool full = t2 <= t1;

@@ -71,6 +71,7 @@ std::string TridiagonalQpResult::BriefReport() const {
   os << "tridiagonal QP " << to_string(status) << ": objective " << objective << ", " << iterations
      << " iterations, primal residual " << primal_residual << ", dual residual " << dual_residual
      << ", solve " << solve_time * 1e6 << " us";
+  if (!message.empty()) os << " (" << message << ")";
   return os.str();
 }
 
@@ -377,6 +378,27 @@ const TridiagonalQpResult& TridiagonalQpSolver::solve(const TridiagonalQp& qp, c
   r.primal_residual = primal;
   r.dual_residual = dual;
   r.objective = qp.objective(r.z);
+  r.message.clear();
+  if (r.status == QpStatus::kOptimal) {
+    // The KKT gate: the iteration stopped because the sets repeat; OPTIMAL only if the point
+    // it stopped at meets the bounds and the equality, and the free variables' gradient
+    // vanishes, each relative to its own scale.
+    double gscale = 1.0, bscale = 1.0;
+    for (Eigen::Index k = 0; k < n; ++k) {
+      gscale = std::max({gscale, std::abs(f_(k)), std::abs(D(k) * z_(k))});
+      if (std::isfinite(lo_(k))) bscale = std::max(bscale, std::abs(lo_(k)));
+      if (std::isfinite(hi_(k))) bscale = std::max(bscale, std::abs(hi_(k)));
+    }
+    if (qp.has_equality) bscale = std::max(bscale, std::abs(rhs_));
+    const double tol = settings_.optimality_tolerance;
+    if (!(primal <= tol * bscale) || !(dual <= tol * gscale)) {
+      r.status = QpStatus::kInaccurate;
+      std::ostringstream os;
+      os << "TridiagonalQpSolver: KKT check failed (primal " << primal << " at scale " << bscale << ", stationarity "
+         << dual << " at scale " << gscale << ", optimality_tolerance " << tol << ")";
+      r.message = os.str();
+    }
+  }
   r.solve_time = std::chrono::duration<double>(Clock::now() - t0).count();
   qp_ = nullptr;
   return r;

@@ -17,7 +17,12 @@
 // * |m| (recomputed from M when the Gram matrix's cancellation makes it uncertain); the problem
 // is reported infeasible when a violated row is dependent on the active set and no multiplier
 // can decrease (t1 = t2 = inf in the paper's notation), after the Farkas combination was checked
-// in the original rows: a certificate of primal infeasibility.
+// in the original rows: a certificate of primal infeasibility. A combination of rounded rows
+// reproduces the violated row's normal only up to a residual r (|r|_1 > 0), and then proves
+// only that no x with |x|_inf < gap / |r|_1 is feasible (gap: the combination's bound gap). It
+// is accepted when that radius is at least `infeasibility_radius` (the message states it);
+// otherwise the row is not dependent after all and is added by a primal step when the working
+// set has room (the KKT check then decides), else the status is INACCURATE.
 //
 // Nothing is reported OPTIMAL unchecked: at the end x is formed afresh from the multipliers and
 // the KKT conditions are evaluated on the original data (primal violation relative to
@@ -47,6 +52,8 @@ struct QpSettings {
   int max_iterations = 0;  // 0: 10 (n + me + mi) + 50
   double optimality_tolerance = 1e-8;
   double min_rcond = 1e-12;
+  // INFEASIBLE means: no x with |x|_inf below this radius satisfies the rows (see above).
+  double infeasibility_radius = 1e6;
   int max_variables = 1500;
   std::uint64_t max_memory_bytes = kDefaultMaxMemoryBytes;
   bool IsValid(std::string* why) const;

@@ -10,7 +10,7 @@
 // O(|A| N m), downdated by Givens rotations). An iteration costs O(N n (n + m) + rows (n + m) +
 // |A| N m); the condensed N m x N m Hessian and the rows x N m constraint matrix never exist.
 // OPTIMAL only after the KKT conditions were re-evaluated from scratch (a fresh simulation of
-// the returned c); INFEASIBLE only with a checked Farkas combination.
+// the returned c); INFEASIBLE only with a checked Farkas combination (see infeasibility_radius).
 #pragma once
 
 #include <Eigen/Core>
@@ -36,6 +36,11 @@ struct StageQpOptions {
   double primal_tolerance = 1e-9;     // absolute, in the rows' units (deviation coordinates)
   double dual_tolerance = 1e-9;       // stationarity, relative to max(1, |H c|, |L| sum |z_i| |a_i|)
   double dependency_tolerance = 1e-12;  // |z|^2 <= this |a_p|^2: a_p lies in the working set's span
+  // INFEASIBLE means: no c with |L'c| below this radius (2 Psi = L L' per stage) satisfies the
+  // rows. A combination of rounded rows leaves a residual z and excludes only |L'c| < -y'b / |z|;
+  // below this radius the row is added by a primal step instead (or INACCURATE when the
+  // working set is full).
+  double infeasibility_radius = 1e6;
   int max_iterations = 0;             // 0: 10 (rows + N m) + 50
   // Single input (m = 1): when the last solution was a vertex (N active rows, one fixing each
   // c_k), try the previous working set shifted by one stage first: c from one forward pass,

@@ -6,8 +6,9 @@
 // Solved by a primal-dual active-set method (Hintermüller, Ito, Kunisch 2003, SIAM J. Optim.
 // 13): each iteration fixes the bounded variables, solves the free tridiagonal blocks with the
 // equality by two Thomas sweeps (O(n)), and updates the sets by z - g / diag(H) against the
-// bounds. It stops when the sets repeat (then the KKT conditions are checked and hold up to
-// rounding) or after max_iterations (status kMaxIterations: use the dense solver instead).
+// bounds. It stops when the sets repeat (then the KKT conditions are checked: OPTIMAL only if
+// they hold to Settings::optimality_tolerance, else INACCURATE) or after max_iterations
+// (status kMaxIterations: use the dense solver instead).
 //
 // Robustness (so that a warm start never fails where a cold start succeeds):
 //  - infeasibility is decided first and exactly for this structure: a'z = b with box bounds
@@ -56,6 +57,7 @@ struct TridiagonalQpResult {
   double solve_time = 0.0;
   int cold_restarts = 0;             // warm starts abandoned for a cold start
   int repairs = 0;                   // bounds released so the equality keeps a free variable
+  std::string message;               // why the status is not kOptimal (empty otherwise)
   std::string BriefReport() const;
 };
 
@@ -64,6 +66,10 @@ class TridiagonalQpSolver {
   struct Settings {
     int max_iterations = 0;          // 0: 2 n + 20
     double feasibility_tolerance = 1e-10;
+    // OPTIMAL only if the final point's primal residual (bounds, equality) and the free
+    // variables' gradient are within this tolerance relative to max(1, |bounds|, |b|) and
+    // max(1, |f|, |diag(H) z|); otherwise INACCURATE with the residuals in `message`.
+    double optimality_tolerance = 1e-9;
     // Up to this n the reciprocal pivots of every block are kept in a table of n (n + 1) / 2
     // (filled on demand, reset when H changes): a solve then divides only where it meets a new block.
     Eigen::Index max_pivot_table_size = 512;
