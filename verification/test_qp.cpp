@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
+#include <Eigen/LU>
 #include <Eigen/SVD>
 #include <algorithm>
 #include <random>
@@ -221,13 +222,72 @@ TEST(Qp, NumericallySingularHIsRefusedNotAnsweredWrong) {
   DenseQpSolver solver;
   solver.setup(qp);
   const QpResult& r = solver.solve();
-  EXPECT_EQ(r.status, QpStatus::kIllConditioned) << r.BriefReport();
-  EXPECT_NE(r.message.find("min_rcond"), std::string::npos) << r.message;
+  // 1e-16 is within rounding of 0 for |H| = 1: semidefinite with a one-dimensional null space.
+  EXPECT_EQ(r.status, QpStatus::kSingularHessian) << r.BriefReport();
+  EXPECT_NE(r.message.find("null-space dimension 1 of 2"), std::string::npos) << r.message;
   // The oracle gets the true optimum (-1, 2), objective -1.5.
   const ExactQpSolution ex = solve_qp_exact(qp);
   ASSERT_EQ(ex.status, QpStatus::kOptimal);
   EXPECT_NEAR(ex.x(0), -1.0, 1e-12);
   EXPECT_NEAR(ex.x(1), 2.0, 1e-12);
+  // Positive definite, but with a reciprocal condition below min_rcond: ILL_CONDITIONED.
+  qp.H(1, 1) = 1e-13;
+  solver.setup(qp);
+  const QpResult& r2 = solver.solve();
+  EXPECT_EQ(r2.status, QpStatus::kIllConditioned) << r2.BriefReport();
+  EXPECT_NE(r2.message.find("min_rcond"), std::string::npos) << r2.message;
+}
+
+// A convex QP with a singular H, shaped like a multiple-shooting MPC (the quadruped benchmark
+// of issue 18: states carry no cost, so H = P'P has a null space; dynamics as equalities):
+// SINGULAR_HESSIAN with the null-space dimension, not NOT_CONVEX. The oracle solves it, and an
+// indefinite H is still NOT_CONVEX with its negative eigenvalue.
+TEST(Qp, SingularSemidefiniteHIsNamedWithItsNullSpace) {
+  std::mt19937 rng(1807);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::uniform_int_distribution<int> small(-3, 3);
+  const int n = 36, rank = 20, me = 10, mi = 36;
+  // Integer P: H = P'P is exact in double, hence exactly semidefinite for the oracle too.
+  const Eigen::MatrixXd P = Eigen::MatrixXd::NullaryExpr(rank, n, [&] { return double(small(rng)); });
+  QpProblem qp;
+  qp.H = P.transpose() * P;
+  ASSERT_EQ(Eigen::FullPivLU<Eigen::MatrixXd>(qp.H).rank(), rank);
+  qp.f = Eigen::VectorXd::NullaryExpr(n, [&] { return g(rng); });
+  qp.E = Eigen::MatrixXd::NullaryExpr(me, n, [&] { return g(rng); });
+  qp.e = Eigen::VectorXd::Zero(me);
+  qp.A = Eigen::MatrixXd::Identity(mi, n);  // a box bounds the null space
+  qp.l = Eigen::VectorXd::Constant(mi, -1.0);
+  qp.u = Eigen::VectorXd::Constant(mi, 1.0);
+  DenseQpSolver solver;
+  solver.setup(qp);
+  const QpResult& r = solver.solve();
+  EXPECT_EQ(r.status, QpStatus::kSingularHessian) << r.BriefReport();
+  EXPECT_NE(r.message.find("null-space dimension 16 of 36"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("solve_qp_exact"), std::string::npos) << r.message;
+  EXPECT_EQ(solve_qp_exact(qp).status, QpStatus::kOptimal);
+  qp.H(0, 0) -= 1e-3 * qp.H.norm();  // a negative direction
+  solver.setup(qp);
+  EXPECT_EQ(solver.solve().status, QpStatus::kNotConvex) << solver.solve().message;
+}
+
+// The oracle estimates its work and refuses beyond ExactQpOptions::max_work, naming the option.
+TEST(QpOracle, RefusesWorkBeyondItsLimitNamingTheOption) {
+  RandomQpOptions o;
+  o.min_variables = o.max_variables = 40;
+  o.infeasible_probability = 0.0;
+  const QpProblem qp = random_qp(3, o).problem;
+  const double work = exact_qp_work(qp);
+  EXPECT_GT(work, 40.0);
+  ExactQpOptions small;
+  small.max_work = work - 1;
+  try {
+    solve_qp_exact(qp, small);
+    ADD_FAILURE() << "no refusal";
+  } catch (const ResourceLimitError& e) {
+    EXPECT_NE(std::string(e.what()).find("ExactQpOptions::max_work"), std::string::npos) << e.what();
+  }
+  small.max_work = work;
+  EXPECT_NO_THROW(solve_qp_exact(qp, small));
 }
 
 TEST(Qp, OptimalIsReportedOnlyAfterTheKktCheck) {

@@ -79,10 +79,29 @@ bool is_positive_semidefinite_exact(const Eigen::MatrixXd& H, std::string* why) 
   return true;
 }
 
+double exact_qp_work(const QpProblem& qp) {
+  double sides = double(qp.num_equalities());
+  for (Eigen::Index k = 0; k < qp.num_inequalities(); ++k) {
+    sides += std::isfinite(qp.l(k)) ? 1.0 : 0.0;
+    sides += std::isfinite(qp.u(k)) ? 1.0 : 0.0;
+  }
+  return double(qp.num_variables()) * std::max(1.0, sides);
+}
+
+double exact_qp_predicted_seconds(double work) { return 7e-8 * work * work; }
+
 ExactQpSolution solve_qp_exact(const QpProblem& qp, const ExactQpOptions& options) {
   std::string why;
   if (!options.IsValid(&why)) throw InvalidValueError("ExactQpOptions: " + why);
   qp.Validate();
+  if (const double work = exact_qp_work(qp); work > options.max_work) {
+    std::ostringstream os;
+    os << "solve_qp_exact: " << qp.num_variables() << " variables x " << work / double(std::max<Eigen::Index>(1, qp.num_variables()))
+       << " constraint rows = work " << work << " > ExactQpOptions::max_work = " << options.max_work
+       << " (predicted about " << format_double(exact_qp_predicted_seconds(work))
+       << " s of exact arithmetic); raise max_work to run it anyway";
+    throw ResourceLimitError(os.str());
+  }
   ExactQpSolution out;
   if (!is_positive_semidefinite_exact(qp.H, &out.message)) {
     out.status = QpStatus::kNotConvex;

@@ -1,6 +1,7 @@
 #include "tubempc/qp/dense_qp_solver.hpp"
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -22,6 +23,34 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 }  // namespace
+
+QpStatus classify_hessian(const Eigen::MatrixXd& H, std::string* why) {
+  const Eigen::Index n = H.rows();
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(H, Eigen::EigenvaluesOnly);
+  const Eigen::VectorXd& lambda = eig.eigenvalues();  // ascending
+  const double lmax = n > 0 ? lambda.cwiseAbs().maxCoeff() : 0.0;
+  // Rounding of a symmetric eigensolver: |error| <~ n eps |H|_2.
+  const double zero = 64.0 * double(std::max<Eigen::Index>(n, 1)) * std::numeric_limits<double>::epsilon() * lmax;
+  std::ostringstream os;
+  if (n > 0 && lambda(0) < -zero) {
+    os << "H is not positive semidefinite: eigenvalue " << lambda(0) << " < 0 (|H|_2 = " << lmax << ")";
+    if (why) *why = os.str();
+    return QpStatus::kNotConvex;
+  }
+  Eigen::Index null_dim = 0;
+  while (null_dim < n && lambda(null_dim) <= zero) ++null_dim;
+  if (null_dim > 0) {
+    os << "H is positive semidefinite and singular: null-space dimension " << null_dim << " of " << n
+       << " (eigenvalues <= " << zero << ", |H|_2 = " << lmax
+       << "); the problem is convex but not strictly: solve it with the exact oracle (solve_qp_exact), "
+          "or regularise H + eps I";
+    if (why) *why = os.str();
+    return QpStatus::kSingularHessian;
+  }
+  os << "H is positive definite but numerically singular: smallest eigenvalue " << lambda(0) << ", largest " << lmax;
+  if (why) *why = os.str();
+  return QpStatus::kIllConditioned;
+}
 
 bool QpSettings::IsValid(std::string* why) const {
   if (!(feasibility_tolerance > 0) || !(dependency_tolerance > 0)) {
@@ -74,17 +103,14 @@ void DenseQpSolver::setup(const QpProblem& problem) {
   convex_ = llt.info() == Eigen::Success;
   factor_status_ = QpStatus::kNotRun;
   factor_message_.clear();
-  if (!convex_) {
-    factor_status_ = QpStatus::kNotConvex;
-    factor_message_ = "H is not positive definite (Cholesky failed)";
-  } else {
-    // Numerically singular H: the Cholesky factor exists but x = -H^{-1} f means nothing.
-    const double rcond = llt.rcond();
-    if (!(rcond >= settings_.min_rcond)) {
-      convex_ = false;
-      factor_status_ = QpStatus::kIllConditioned;
+  const double rcond = convex_ ? llt.rcond() : 0.0;
+  if (!convex_ || !(rcond >= settings_.min_rcond)) {
+    // No usable Cholesky factor: the eigenvalues say why (O(n^3), as the factorisation).
+    convex_ = false;
+    factor_status_ = classify_hessian(problem_.H, &factor_message_);
+    if (factor_status_ == QpStatus::kIllConditioned) {
       std::ostringstream os;
-      os << "H is numerically singular: reciprocal condition estimate " << rcond << " < min_rcond = " << settings_.min_rcond;
+      os << factor_message_ << "; reciprocal condition estimate " << rcond << " < min_rcond = " << settings_.min_rcond;
       factor_message_ = os.str();
     }
   }

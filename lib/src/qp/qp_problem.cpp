@@ -70,6 +70,7 @@ const char* to_string(QpStatus s) {
     case QpStatus::kInaccurate: return "INACCURATE";
     case QpStatus::kIllConditioned: return "ILL_CONDITIONED";
     case QpStatus::kUnbounded: return "UNBOUNDED";
+    case QpStatus::kSingularHessian: return "SINGULAR_HESSIAN";
   }
   return "?";
 }

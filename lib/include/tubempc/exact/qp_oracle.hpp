@@ -18,12 +18,26 @@ namespace tubempc {
 
 struct ExactQpOptions {
   double zero_row_tolerance = 0.0;  // 0: exact; the dense solver's rule is 1e-10
+  // The work estimate is n (me + one-sided inequality rows). CGAL's exact simplex grew like its
+  // square here (random QPs: n m = 3640 took 0.9 s, 15760 took 19 s; about 7e-8 (n m)^2 s),
+  // so the default refuses (ResourceLimitError) what would take more than about a minute.
+  double max_work = 30000;
   bool IsValid(std::string* why) const {
-    if (zero_row_tolerance >= 0 && zero_row_tolerance < 1) return true;
-    if (why) *why = "zero_row_tolerance must lie in [0, 1)";
-    return false;
+    if (!(zero_row_tolerance >= 0 && zero_row_tolerance < 1)) {
+      if (why) *why = "zero_row_tolerance must lie in [0, 1)";
+      return false;
+    }
+    if (!(max_work > 0)) {
+      if (why) *why = "max_work must be > 0";
+      return false;
+    }
+    return true;
   }
 };
+
+// The oracle's work estimate n (me + finite inequality sides) and the seconds it predicts.
+double exact_qp_work(const QpProblem& qp);
+double exact_qp_predicted_seconds(double work);
 
 struct ExactQpSolution {
   QpStatus status = QpStatus::kNotRun;  // kOptimal, kInfeasible, kUnbounded or kNotConvex
@@ -38,7 +52,8 @@ struct ExactQpSolution {
 // On false, `why` names the evidence (a negative pivot, or a zero pivot with a non-zero row).
 bool is_positive_semidefinite_exact(const Eigen::MatrixXd& H, std::string* why = nullptr);
 
-// Throws like QpProblem::Validate. Slow for large problems (exact arithmetic): meant for tests.
+// Throws like QpProblem::Validate, and ResourceLimitError (naming the estimate, the predicted
+// time and ExactQpOptions::max_work) when exact_qp_work exceeds max_work. Meant for tests.
 ExactQpSolution solve_qp_exact(const QpProblem& qp, const ExactQpOptions& options = {});
 
 }  // namespace tubempc

@@ -30,8 +30,10 @@
 // max(1, |f|_inf, |Hx|_inf), multiplier signs, active rows at their bounds), each against
 // `optimality_tolerance`. On a failure the solver refactorises from the final working set and
 // resumes once; if the check still fails the status is INACCURATE with the failing residual in
-// `message`. H is refused as numerically singular (status ILL_CONDITIONED) when the reciprocal
-// 1-norm condition estimate of its Cholesky factorisation is below `min_rcond`. setup() costs
+// `message`. When H has no Cholesky factor, or the reciprocal 1-norm condition estimate of it
+// is below `min_rcond`, its eigenvalues classify it (classify_hessian): NOT_CONVEX (a negative
+// eigenvalue), SINGULAR_HESSIAN (positive semidefinite with a null space, its dimension in
+// the message) or ILL_CONDITIONED (positive definite, too badly conditioned). setup() costs
 // O(n^2 rows + n rows^2) and the workspace O(n^2 + n rows + rows^2) memory: setup() refuses
 // (ResourceLimitError) more than `max_variables` variables or an estimated memory above
 // `max_memory_bytes`.
@@ -58,6 +60,10 @@ struct QpSettings {
   std::uint64_t max_memory_bytes = kDefaultMaxMemoryBytes;
   bool IsValid(std::string* why) const;
 };
+
+// NOT_CONVEX, SINGULAR_HESSIAN or ILL_CONDITIONED for a symmetric H, by its eigenvalues (an
+// eigenvalue within 64 n eps |H|_2 of 0 counts as 0); `why` states the evidence.
+QpStatus classify_hessian(const Eigen::MatrixXd& H, std::string* why);
 
 class DenseQpSolver {
  public:

@@ -33,8 +33,15 @@ struct QpProblem {
 // kInaccurate: the solver stopped at a point that fails that check even after one recovery
 // (refactorisation from the working set); kIllConditioned: H is numerically singular (the
 // reciprocal condition estimate of its Cholesky factor is below QpSettings::min_rcond);
-// kUnbounded: the objective has no lower bound (only for H positive semidefinite, exact oracle).
-enum class QpStatus { kNotRun, kOptimal, kInfeasible, kMaxIterations, kNotConvex, kInaccurate, kIllConditioned, kUnbounded };
+// kUnbounded: the objective has no lower bound (only for H positive semidefinite, exact oracle);
+// kSingularHessian: H is positive semidefinite but singular (its null-space dimension is in
+// the message): the problem is convex, not strictly, and a method that needs H positive
+// definite cannot answer it (use the exact oracle, or regularise H + eps I);
+// kNotConvex: H has a negative eigenvalue.
+enum class QpStatus {
+  kNotRun, kOptimal, kInfeasible, kMaxIterations, kNotConvex, kInaccurate, kIllConditioned, kUnbounded,
+  kSingularHessian
+};
 const char* to_string(QpStatus s);
 
 // A constraint in the working set: an equality row, or the lower/upper side of row `index`.
