@@ -175,6 +175,8 @@ printf '{"context": {}, "benchmarks": [], "benchmarks": []}' > "$work/dup_bench.
 one_line_error "--bench JSON with a duplicate key" 2 "duplicate key" "$bin" compare "$src/datasets/scenarios/section3_lqr_tube.yaml" -o "$work/c" --bench "$work/dup_bench.json"
 python3 -c "print('[' * 70000 + ']' * 70000)" > "$work/deep.json"
 one_line_error "a QP nested 70 000 levels deep" 2 "nested deeper" "$bin" qp-solve "$work/deep.json"
+"$bin" walk-qps -o "$work/wq" --horizon 200 > /dev/null
+one_line_error "the exact oracle refuses a QP beyond its work limit" 2 "--exact-max-work" "$bin" qp-solve "$work/wq/qp_0.json" --solver exact
 python3 -c "print('{\"format\": ' + '[' * 30000 + ']' * 30000 + '}')" > "$work/deep2.json"
 "$bin" qp-solve "$work/deep2.json" > /dev/null 2> "$work/err.txt"
 check "error lines stay short (30 000 levels: $(wc -c < $work/err.txt) bytes)" "[ \$(wc -c < $work/err.txt) -le 1100 ]"

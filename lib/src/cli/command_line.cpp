@@ -61,6 +61,9 @@ Command parse_command_line(const std::vector<std::string>& args, std::string* he
   auto* qps = app.add_subcommand("qp-solve", "re-solve a QP file (format: datasets/README.md)");
   qps->add_option("file", c.qp_file, "QP JSON file")->required()->check(nonempty);
   qps->add_option("--solver", c.solver, "dense (Goldfarb-Idnani) or exact (CGAL rationals)")->check(CLI::IsMember({"dense", "exact"}));
+  qps->add_option("--exact-max-work", c.exact_max_work,
+                  "exact solver: refuse above this work estimate n*(rows) (default 30000, about a minute)")
+      ->check(CLI::PositiveNumber);
   limits(qps);
 
   auto* walkq = app.add_subcommand("walk-qps", "dump the receding-horizon IS-MPC QPs along the straight walk (the QP benchmark's problems)");

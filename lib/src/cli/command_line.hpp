@@ -29,6 +29,7 @@ struct Command {
   std::string shard;
   std::vector<std::string> merge_dirs;
   double max_work = 3.6e10;
+  double exact_max_work = 30000;  // qp-solve --solver exact: ExactQpOptions::max_work
   unsigned seed = 1;  // sets on a gait scenario: the sample whose horizon is printed
   int horizon = 100;
   double delta = 0.01, beta = 100.0, com_height = 0.8;

@@ -189,7 +189,9 @@ int cmd_qp_solve(const cli::Command& c) {
   const QpProblem qp = qp_from_json(text);
   Eigen::IOFormat fmt(Eigen::FullPrecision, Eigen::DontAlignCols, ", ", ", ", "", "", "[", "]");
   if (c.solver == "exact") {
-    const ExactQpSolution ex = solve_qp_exact(qp);
+    ExactQpOptions exact;
+    exact.max_work = c.exact_max_work;
+    const ExactQpSolution ex = solve_qp_exact(qp, exact);
     std::cout << "status: " << to_string(ex.status) << "\nobjective: " << format_double(ex.objective)
               << "\nobjective_exact: " << ex.objective_exact << "\n";
     if (!ex.message.empty()) std::cout << "message: " << ex.message << "\n";

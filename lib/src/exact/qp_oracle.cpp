@@ -7,6 +7,7 @@
 #include <CGAL/QP_models.h>
 
 #include <cmath>
+#include <iomanip>
 #include <limits>
 #include <sstream>
 #include <vector>
@@ -98,8 +99,8 @@ ExactQpSolution solve_qp_exact(const QpProblem& qp, const ExactQpOptions& option
     std::ostringstream os;
     os << "solve_qp_exact: " << qp.num_variables() << " variables x " << work / double(std::max<Eigen::Index>(1, qp.num_variables()))
        << " constraint rows = work " << work << " > ExactQpOptions::max_work = " << options.max_work
-       << " (predicted about " << format_double(exact_qp_predicted_seconds(work))
-       << " s of exact arithmetic); raise max_work to run it anyway";
+       << " (predicted about " << std::setprecision(2) << exact_qp_predicted_seconds(work)
+       << " s of exact arithmetic); raise it (tubempc qp-solve --exact-max-work) to run it anyway";
     throw ResourceLimitError(os.str());
   }
   ExactQpSolution out;
