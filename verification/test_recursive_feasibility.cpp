@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <optional>
 #include <random>
@@ -183,8 +185,12 @@ RC_GTEST_PROP(RecursiveFeasibility, HoldsOnTheHardGenerator, (std::uint32_t seed
     o.max_terminal_index = 80;
     built.emplace(sys, lqr, Bounds{c.y_lower, c.y_upper}, Bounds{c.u_lower, c.u_upper}, Bounds{c.x_lower, c.x_upper}, c.W, o,
                   target);
-  } catch (const Error& e) {
-    RC_DISCARD(std::string("outside the method's preconditions: ") + e.what());
+  } catch (const DegenerateSetError& e) {  // only the expected refusals: any other error fails
+    RC_DISCARD(std::string("the tightened sets are empty: ") + e.what());
+  } catch (const ConvergenceError& e) {
+    RC_DISCARD(std::string("no LQR within tolerance for this draw: ") + e.what());
+  } catch (const NotStabilizableError& e) {
+    RC_DISCARD(std::string("not stabilisable: ") + e.what());
   }
   RestrictedConstraintMpc& mpc = *built;
   const Bounds Y{c.y_lower, c.y_upper}, U{c.u_lower, c.u_upper}, X{c.x_lower, c.x_upper};
@@ -240,4 +246,164 @@ RC_GTEST_PROP(RecursiveFeasibility, HoldsOnTheHardGenerator, (std::uint32_t seed
       x = c.A * x + c.B * u + c.D * gen.next(k, lti_badness(sys, x, u, Y, X));
     }
   }
+}
+
+// Recursive feasibility with teeth (issue 18 item 4). On the hard generator W's radius is
+// 0.002-0.022 against bounds of +-20..60: a tightening of ~0.1 %, which no controller can fail.
+// Here W is scaled (about the origin, so the tightening scales with it) until the largest
+// tightening of a constrained row at the horizon is a drawn 5-20 % of that row's width, and the
+// induction itself is checked: from many sampled feasible states (random directions, random
+// depths up to the region's boundary), the closed-loop step under every vertex of W lands in a
+// state where the QP is feasible again and y, x hold. Only the expected refusals are discarded
+// (DegenerateSetError: the tightened sets are empty; ConvergenceError / NotStabilizableError:
+// no LQR for the draw), and their rate is asserted. The same search with the restriction off
+// must find failures, or the test could not fail.
+namespace {
+
+struct TubeCase {
+  verify::RandomMpcCase c;
+  double target_fraction = 0.0, achieved_fraction = 0.0;
+};
+
+// Largest tightening / width over the rows of one restricted-bounds table at step N.
+double tightening_fraction(const RestrictedBounds& rb, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) {
+  double worst = 0.0;
+  const Eigen::Index N = rb.lower.rows() - 1;
+  for (Eigen::Index r = 0; r < lo.size(); ++r) {
+    if (!std::isfinite(lo(r)) || !std::isfinite(hi(r))) continue;
+    const double shrink = (rb.lower(N, r) - lo(r)) + (hi(r) - rb.upper(N, r));
+    worst = std::max(worst, shrink / (hi(r) - lo(r)));
+  }
+  return worst;
+}
+
+double mpc_tightening_fraction(const RestrictedConstraintMpc& mpc, const verify::RandomMpcCase& c) {
+  return std::max({tightening_fraction(mpc.output_bounds(), c.y_lower, c.y_upper),
+                   tightening_fraction(mpc.input_bounds(), c.u_lower, c.u_upper),
+                   tightening_fraction(mpc.state_bounds(), c.x_lower, c.x_upper)});
+}
+
+RestrictedConstraintMpc build_hard(const verify::RandomMpcCase& c, const Box& W, bool restriction) {
+  const LtiSystem sys(c.A, c.B, c.C, c.D, TimeDomain::kDiscrete, 1.0);
+  const LqrSolution lqr = solve_lqr(c.A, c.B, c.Q, c.R);
+  std::optional<Equilibrium> target;
+  if (c.with_target) target = equilibrium_for_output(sys, c.target_output);
+  RestrictedMpcOptions o;
+  o.horizon = std::min(c.horizon, 5);
+  o.terminal_constraint = true;
+  o.max_terminal_index = 80;
+  o.restriction = restriction;
+  return RestrictedConstraintMpc(sys, lqr, Bounds{c.y_lower, c.y_upper}, Bounds{c.u_lower, c.u_upper},
+                                 Bounds{c.x_lower, c.x_upper}, W, o, target);
+}
+
+struct InductionOutcome {
+  int states = 0, steps = 0;
+  std::string failure;  // empty: every step from every sampled state stayed feasible
+};
+
+// From `samples` feasible states, one step under each vertex of W.
+InductionOutcome check_induction(RestrictedConstraintMpc& mpc, const verify::RandomMpcCase& c, const Box& W,
+                                 std::uint32_t seed, int samples) {
+  const LtiSystem& sys = mpc.system();
+  const Bounds Y{c.y_lower, c.y_upper}, X{c.x_lower, c.x_upper}, U{c.u_lower, c.u_upper};
+  const Eigen::Index n = c.A.rows();
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> nd;
+  std::uniform_real_distribution<double> depth(0.0, 1.0);
+  const Eigen::VectorXd origin = mpc.target().state;
+  auto feasible_at = [&](const Eigen::VectorXd& x) {
+    const MpcSolution& sol = mpc.solve(x, false);
+    return sol.status == MpcStatus::kOptimal && sol.current_margin >= 0.0;
+  };
+  const DisturbanceGenerator vertices(W, {DisturbanceKind::kZero, 0, 0});
+  const int nv = 1 << W.dimension();
+  InductionOutcome out;
+  for (int s = 0; s < samples; ++s) {
+    Eigen::VectorXd dir(n);
+    for (Eigen::Index i = 0; i < n; ++i) dir(i) = nd(rng);
+    dir.normalize();
+    if (!feasible_at(origin)) return out;
+    double lo = 0.0, hi = 200.0;
+    for (int i = 0; i < 30; ++i) (feasible_at(origin + dir * (0.5 * (lo + hi))) ? lo : hi) = 0.5 * (lo + hi);
+    // A third of the states at 0.999 of the boundary, the others at a random depth.
+    const double f = s % 3 == 0 ? 0.999 : depth(rng);
+    const Eigen::VectorXd x = origin + dir * (f * lo);
+    const MpcSolution sol = mpc.solve(x, false);
+    if (sol.status != MpcStatus::kOptimal || sol.current_margin < 0.0) continue;  // not a feasible state
+    ++out.states;
+    if (bounds_margin(U, sol.input) < -1e-9) {
+      out.failure = "u outside U at a feasible state";
+      return out;
+    }
+    for (int v = 0; v < nv; ++v) {
+      const Eigen::VectorXd xn = c.A * x + c.B * sol.input + c.D * vertices.vertex(v);
+      ++out.steps;
+      const MpcSolution& next = mpc.solve(xn, false);
+      std::string err;
+      if (next.status != MpcStatus::kOptimal) err = std::string("QP ") + to_string(next.status);
+      else if (bounds_margin(Y, c.C * xn) < -1e-9) err = "y outside Y";
+      else if (bounds_margin(X, xn) < -1e-9) err = "x outside X";
+      if (!err.empty()) {
+        out.failure = "sample " + std::to_string(s) + " (depth " + std::to_string(f) + "), vertex " + std::to_string(v) + ": " + err;
+        return out;
+      }
+    }
+  }
+  (void)sys;
+  return out;
+}
+
+std::uint32_t induction_base_seed() {
+  if (const char* s = std::getenv("TUBEMPC_NIGHTLY_SEED")) return std::uint32_t(std::strtoul(s, nullptr, 10));
+  return 18004;
+}
+
+}  // namespace
+
+TEST(RecursiveFeasibility, InductionHoldsOnTheHardGeneratorWithATubeOf5To20Percent) {
+  const std::uint32_t base = induction_base_seed();
+  const int cases = std::getenv("TUBEMPC_NIGHTLY_SEED") ? 1000 : 100;
+  std::printf("induction base seed %u (replay: TUBEMPC_NIGHTLY_SEED=%u)\n", base, base);
+  int discarded = 0, checked = 0, nominal_failures = 0, nominal_checked = 0, states = 0;
+  std::uniform_real_distribution<double> fraction(0.05, 0.20);
+  for (int k = 0; k < cases; ++k) {
+    const std::uint32_t seed = base + std::uint32_t(k) * 7919u;
+    const verify::RandomMpcCase c = verify::random_mpc_case(seed);
+    std::mt19937 rng(seed);
+    const double target = fraction(rng);
+    std::optional<RestrictedConstraintMpc> tube;
+    Box W = c.W;
+    try {
+      const RestrictedConstraintMpc probe = build_hard(c, c.W, true);
+      const double t0 = mpc_tightening_fraction(probe, c);
+      ASSERT_GT(t0, 0.0) << c;
+      const double s = target / t0;
+      W = Box(c.W.lower() * s, c.W.upper() * s);
+      tube.emplace(build_hard(c, W, true));
+      EXPECT_NEAR(mpc_tightening_fraction(*tube, c), target, 1e-6 * target) << c;
+    } catch (const DegenerateSetError&) {
+      ++discarded;
+      continue;
+    } catch (const ConvergenceError&) {
+      ++discarded;
+      continue;
+    } catch (const NotStabilizableError&) {
+      ++discarded;
+      continue;
+    }
+    ++checked;
+    const InductionOutcome r = check_induction(*tube, c, W, seed, 12);
+    EXPECT_TRUE(r.failure.empty()) << "seed " << seed << ", tube of " << target << ": " << r.failure << "\n" << c;
+    EXPECT_GE(r.states, 6) << "seed " << seed << ": too few feasible sampled states";
+    states += r.states;
+    RestrictedConstraintMpc nominal = build_hard(c, W, false);
+    const InductionOutcome rn = check_induction(nominal, c, W, seed, 12);
+    ++nominal_checked;
+    nominal_failures += !rn.failure.empty();
+  }
+  std::printf("induction: %d cases checked (%d sampled feasible states), %d discarded; without restriction %d of %d fail\n",
+              checked, states, discarded, nominal_failures, nominal_checked);
+  EXPECT_LT(discarded, cases / 10 + (cases % 10 != 0)) << "discard rate above 10 %";
+  EXPECT_GE(nominal_failures, std::max(1, nominal_checked / 4)) << "the nominal MPC survives: the check has no teeth";
 }
