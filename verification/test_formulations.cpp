@@ -10,7 +10,10 @@
 //   its nominal version does not.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <optional>
 #include <filesystem>
 #include <fstream>
 #include <unistd.h>
@@ -21,6 +24,7 @@
 #include "tubempc/embedded_scenarios.hpp"
 #include "tubempc/experiment/amplitude_search.hpp"
 #include "tubempc/experiment/gait_experiment.hpp"
+#include "tubempc/experiment/push.hpp"
 #include "tubempc/gait/balance.hpp"
 #include "tubempc/report/compare.hpp"
 #include "tubempc/report/margins.hpp"
@@ -323,4 +327,104 @@ TEST(Options, BadValuesAreRefusedByName) {
   ro.min_variables = 20;
   EXPECT_FALSE(ro.IsValid(&why));
   EXPECT_THROW(random_qp(1, ro), InvalidValueError);
+}
+
+namespace tubempc {
+namespace {
+
+// Signed distance of p to a convex polygon, computed here from its edges (not by
+// ConvexPolygon::signed_distance): inside, the least distance to an edge line; outside, minus
+// the distance to the nearest point of the boundary (edge segments).
+double independent_signed_distance(const std::vector<Eigen::Vector2d>& v, const Eigen::Vector2d& p) {
+  bool inside = true;
+  double least_line = INFINITY, least_segment = INFINITY;
+  for (size_t i = 0; i < v.size(); ++i) {
+    const Eigen::Vector2d a = v[i], b = v[(i + 1) % v.size()];
+    const Eigen::Vector2d e = b - a;
+    const double cross = e.x() * (p - a).y() - e.y() * (p - a).x();  // > 0: left of the CCW edge
+    if (cross < 0) inside = false;
+    least_line = std::min(least_line, cross / e.norm());
+    const double t = std::clamp((p - a).dot(e) / e.squaredNorm(), 0.0, 1.0);
+    least_segment = std::min(least_segment, (p - (a + t * e)).norm());
+  }
+  return inside ? least_line : -least_segment;
+}
+
+}  // namespace
+}  // namespace tubempc
+
+// Every number of a run's summary equals a recount from its log, and the log's margins and
+// DCM errors equal an independent recomputation from the logged states (issue 18 item 3). The
+// runs: every registered formulation under an eq. 18 push at amplitudes around its own
+// polygon margin, so that the set includes clean runs, runs that leave the polygon by far
+// less than a millimetre, slightly, and runs that fall.
+TEST(Summary, EveryNumberEqualsARecountFromTheLog) {
+  using namespace tubempc;
+  const FormulationRegistry& reg = default_formulations();
+  int runs = 0, tiny_violations = 0, clean = 0, falls = 0, not_optimal = 0;
+  for (const Formulation& f : reg.all()) {
+    const std::string& key = f.key;
+    for (double wbar = 0.0; wbar < 6.0; wbar = wbar == 0.0 ? 0.02 : wbar * 1.12) {
+      GaitScenario s = with_push(short_walk(), "eq18", "adversarial", wbar);
+      s.formulation = key;
+      std::optional<GaitExperiment> g;
+      try {
+        g.emplace(build_gait_experiment(s));
+      } catch (const DegenerateSetError&) {
+        continue;  // the restriction empties at this amplitude (tested elsewhere)
+      }
+      const GaitRunResult r = g->run();
+      const GaitSummary& m = r.summary;
+      const std::string what = key + " at wbar " + std::to_string(wbar);
+      const double om = g->plant.omega;
+      int violations = 0, infeasible[2] = {0, 0}, first_dcm = -1;
+      double min_margin = INFINITY, max_dcm[2] = {0, 0};
+      for (size_t k = 0; k < r.log.size(); ++k) {
+        const GaitStepLog& L = r.log[k];
+        const Eigen::Vector2d zmp(L.x[0](2), L.x[1](2));
+        const double margin = independent_signed_distance(g->plan.polygon(int(k)).vertices, zmp);
+        ASSERT_NEAR(L.polygon_margin, margin, 1e-12) << what << " sample " << k;
+        EXPECT_EQ(L.polygon_margin < -1e-9, margin < -1e-9) << what << " sample " << k;
+        min_margin = std::min(min_margin, L.polygon_margin);
+        violations += L.polygon_margin < -1e-9;
+        for (int a = 0; a < 2; ++a) {
+          infeasible[a] += L.status[a] != QpStatus::kOptimal;
+          const double e = std::abs((L.x[a](0) + L.x[a](1) / om) - (L.x_ref[a](0) + L.x_ref[a](1) / om));
+          ASSERT_NEAR(L.dcm_error[a], e, 1e-12) << what << " sample " << k;
+          max_dcm[a] = std::max(max_dcm[a], e);
+          if (first_dcm < 0 && e > g->plant.dcm_limit[a]) first_dcm = int(k);
+        }
+      }
+      EXPECT_EQ(m.steps, int(r.log.size())) << what;
+      EXPECT_EQ(m.planned_steps, g->plan.samples) << what;
+      EXPECT_EQ(m.polygon_violations, violations) << what;
+      EXPECT_EQ(m.min_polygon_margin, min_margin) << what;
+      EXPECT_EQ(m.infeasible_steps[0], infeasible[0]) << what;
+      EXPECT_EQ(m.infeasible_steps[1], infeasible[1]) << what;
+      EXPECT_EQ(m.max_dcm_error_axis[0], max_dcm[0]) << what;
+      EXPECT_EQ(m.max_dcm_error_axis[1], max_dcm[1]) << what;
+      EXPECT_EQ(m.max_dcm_error, std::max(max_dcm[0], max_dcm[1])) << what;
+      EXPECT_EQ(m.first_dcm_violation, first_dcm) << what;
+      const bool fell = std::max(max_dcm[0], max_dcm[1]) > g->plant.fall_distance;
+      EXPECT_EQ(m.fallen_at >= 0, fell) << what;
+      if (fell) {
+        EXPECT_EQ(m.fallen_at, int(r.log.size()) - 1) << what << ": the run stops at the fall";
+      }
+      // Balance, recounted: the whole plan walked, ZMP inside, every QP optimal, DCM within limits.
+      const bool balanced = !fell && int(r.log.size()) == g->plan.samples && violations == 0 && infeasible[0] == 0 &&
+                            infeasible[1] == 0 && first_dcm < 0;
+      EXPECT_EQ(is_balanced(m), balanced) << what << ": " << balance_failure(m);
+      ++runs;
+      clean += balanced;
+      falls += fell;
+      not_optimal += infeasible[0] + infeasible[1] > 0;
+      tiny_violations += min_margin < -1e-9 && min_margin > -1e-3;
+    }
+  }
+  std::printf("recounted %d runs: %d balanced, %d with a violation under 1 mm, %d with a non-optimal QP, %d fell\n", runs,
+              clean, tiny_violations, not_optimal, falls);
+  EXPECT_GE(runs, 200);
+  EXPECT_GE(clean, 5);
+  EXPECT_GE(tiny_violations, 1);
+  EXPECT_GE(falls, 3);
 }
