@@ -3,7 +3,12 @@
 // criterion holds, a little above it (the bisection's bracket) it does not.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "gait_plants.hpp"
+#include "tubempc/experiment/gait_experiment.hpp"
+#include "tubempc/experiment/push.hpp"
+#include "tubempc/gait/balance.hpp"
 #include "tubempc/report/compare.hpp"
 #include "tubempc/report/margins.hpp"
 
@@ -69,6 +74,58 @@ TEST(Margins, EveryCellIsComputedAndTheLqrMarginsHoldIndependently) {
     ++checked;
   }
   EXPECT_EQ(checked, 2);
+  // Every cell, every formulation: an independent closed loop (the cell's scenario rebuilt here,
+  // balance by is_balanced) at 0.98 x the margin passes, and one at the smallest amplitude the
+  // search saw fail fails. Cells whose grid check found a failure below the margin (the
+  // criterion is not monotonic there) are counted, not asserted at 0.98 x.
+  auto balanced_at = [&](const MarginCell& c, double w, std::uint32_t seed) {
+    GaitScenario r = s;
+    r.formulation = c.formulation;
+    if (c.direction == "omega+" || c.direction == "omega-") {
+      r.plant_omega_scale = c.direction == "omega+" ? 1 + w : 1 - w;
+      for (auto& a : r.axis) a = GaitAxisDisturbance{};
+      r.tube_omega_error = w;
+    } else {
+      r = with_push(r, c.direction, c.generator, w, seed);
+    }
+    try {
+      return is_balanced(build_gait_experiment(r).run().summary);
+    } catch (const DegenerateSetError&) {
+      return false;
+    }
+  };
+  int below = 0, above = 0, non_monotonic = 0;
+  for (const MarginCell& c : t.cells) {
+    const int seeds = c.generator == "random" ? o.random_seeds : 1;
+    auto all_seeds = [&](double w) {
+      for (int seed = 1; seed <= seeds; ++seed)
+        if (!balanced_at(c, w, std::uint32_t(seed))) return false;
+      return true;
+    };
+    const std::string what = c.formulation + " " + c.direction + " " + c.generator;
+    if (c.margin > 0 && c.grid_failure < 0) {
+      EXPECT_TRUE(all_seeds(0.98 * c.margin)) << what << ": fails at 0.98 x its margin " << c.margin;
+      ++below;
+    }
+    non_monotonic += c.grid_failure >= 0;
+    if (c.failing_amplitude > 0) {
+      EXPECT_GT(c.failing_amplitude, c.margin) << what;
+      EXPECT_FALSE(all_seeds(c.failing_amplitude)) << what << ": passes at its failing amplitude " << c.failing_amplitude;
+      ++above;
+    } else {
+      EXPECT_TRUE(c.unbounded) << what << ": no failing amplitude but bounded";
+    }
+  }
+  std::printf("margins re-checked: %d cells at 0.98 x margin, %d at their failing amplitude, %d non-monotonic\n", below,
+              above, non_monotonic);
+  EXPECT_GE(below, 90);
+  EXPECT_GE(above, 100);
+  // One thread and two give the same table, byte for byte (the wall time aside).
+  MarginOptions one = o;
+  one.threads = 1;
+  const MarginTable t1 = robustness_margins(s, one);
+  EXPECT_EQ(t1.to_markdown(), t.to_markdown());
+  EXPECT_EQ(t1.to_csv().rows, t.to_csv().rows);
   // Output formats carry every cell.
   EXPECT_EQ(t.to_csv().rows.size(), t.cells.size());
   EXPECT_NE(t.to_json().find("\"restricted IS-MPC\""), std::string::npos);

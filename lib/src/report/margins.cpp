@@ -94,6 +94,7 @@ MarginCell compute_cell(const GaitScenario& base, const Formulation& f, const st
   c.margin = r.amplitude;
   c.unbounded = r.unbounded;
   c.grid_failure = r.grid_failure;
+  c.failing_amplitude = r.first_failure;
   return c;
 }
 

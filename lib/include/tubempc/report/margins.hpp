@@ -35,6 +35,7 @@ struct MarginCell {
   double margin = 0.0;              // largest passing amplitude found (0: fails at the start)
   bool unbounded = false;           // passed at max_amplitude
   double grid_failure = -1.0;       // the first grid point below `margin` that fails (-1: none)
+  double failing_amplitude = -1.0;  // the smallest amplitude the search saw fail (-1: none)
   int runs = 0;                     // closed loops simulated
   std::string first_failure;        // why the first failing amplitude failed
 };
