@@ -72,6 +72,26 @@ sc="$src/datasets/scenarios/section2_3.yaml"
 grid="$src/reports/sweep/example_grid.yaml"
 "$bin" sweep "$grid" -o "$work/sw_all" --threads 2 > /dev/null; rc=$?
 check "sweep exits 0" "[ $rc -eq 0 ] && [ -s $work/sw_all/sweep.csv ]"
+# One sweep cell equals a direct `run` of the same scenario written out by hand (issue 18 item 3):
+# turning_12, nominal MPC, eq. 19, constant upper vertex, wbar 0.3 (a run that falls).
+sed -e 's/formulation: lqr-tube/formulation: nominal-mpc/' -e 's/standard: straight_10/standard: turning_12/' \
+  -e 's/-0.12, upper: 0.12/-0.3, upper: 0.3/g' -e '/^restriction:/d' "$src/datasets/scenarios/section3_lqr_tube.yaml" > "$work/cell_direct.yaml"
+printf 'kind: sweep\nscenario: %s\ngrid:\n  plan: [turning_12]\n  formulation: [nominal-mpc]\n  direction: [eq19]\n  generator: [constant+]\n  wbar: [0.3]\n  omega_error: [0.0]\n' \
+  "$src/datasets/scenarios/section3_lqr_tube.yaml" > "$work/cell_grid.yaml"
+"$bin" sweep "$work/cell_grid.yaml" -o "$work/cell_sw" > /dev/null && "$bin" run "$work/cell_direct.yaml" -o "$work/cell_run" > /dev/null
+cat > "$work/cell_compare.py" <<'PY'
+import csv, json, sys
+row = next(csv.DictReader(l for l in open(sys.argv[1]) if not l.startswith('#')))
+m = json.load(open(sys.argv[2]))
+pairs = [('balanced', int(m['balanced'])), ('polygon_violations', m['polygon_violations']),
+         ('min_polygon_margin', m['min_polygon_margin']), ('max_dcm_error', m['max_dcm_error']),
+         ('infeasible_qps', sum(m['infeasible_steps'])), ('samples', m['steps']), ('fallen_at', m['fallen_at'])]
+bad = [(k, row[k], v) for k, v in pairs if float(row[k]) != float(v)]
+if bad or m['fallen_at'] <= 0:
+    print('differ:', bad, 'fallen_at', m['fallen_at'])
+    sys.exit(1)
+PY
+check "one sweep cell equals a direct run (every summary field)" "python3 $work/cell_compare.py $work/cell_sw/sweep.csv $work/cell_run/summary.json"
 "$bin" sweep "$grid" -o "$work/sw_0" --shard 0/3 > /dev/null && "$bin" sweep "$grid" -o "$work/sw_1" --shard 1/3 > /dev/null &&
   "$bin" sweep "$grid" -o "$work/sw_2" --shard 2/3 > /dev/null && "$bin" merge "$work/sw_0" "$work/sw_1" "$work/sw_2" -o "$work/sw_m" > /dev/null
 check "three shards merged equal the unsharded table" "cmp -s $work/sw_all/sweep.csv $work/sw_m/sweep.csv"
