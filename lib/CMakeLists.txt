@@ -127,6 +127,20 @@ target_compile_definitions(tubempc_report PRIVATE TUBEMPC_VERSION="${PROJECT_VER
 target_link_libraries(tubempc_report PUBLIC tubempc_experiment tubempc_io tubempc_exact Threads::Threads
                       PRIVATE yaml-cpp $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:tubempc_warnings>)
 
+# tubempc::robot: the multibody humanoid plant in MuJoCo (the only target that sees MuJoCo);
+# built when Debian's libmujoco-dev is installed (.ci/setup installs it).
+find_package(mujoco QUIET)
+if(mujoco_FOUND)
+  add_library(tubempc_robot src/robot/humanoid.cpp src/robot/humanoid_gait.cpp)
+  add_library(tubempc::robot ALIAS tubempc_robot)
+  set_target_properties(tubempc_robot PROPERTIES EXPORT_NAME robot OUTPUT_NAME tubempc_robot POSITION_INDEPENDENT_CODE ON)
+  target_link_libraries(tubempc_robot PUBLIC tubempc_core PRIVATE mujoco::mujoco $<BUILD_INTERFACE:tubempc_warnings>)
+  set(TUBEMPC_HAVE_ROBOT ON PARENT_SCOPE)
+  set(TUBEMPC_HAVE_ROBOT ON)
+else()
+  message(STATUS "MuJoCo not found (Debian: libmujoco-dev): tubempc::robot and the robot tests are skipped")
+endif()
+
 # tubempc::fit: identification with Ceres (the only target that sees Ceres).
 find_package(Ceres 2.1 REQUIRED)
 add_library(tubempc_fit src/fit/lip_fit.cpp)

@@ -1,0 +1,90 @@
+// A multibody humanoid in MuJoCo (JVRC-1, datasets/robots/jvrc1) as a gait plant, with the
+// whole-body controller that makes it follow a CoM and two foot trajectories:
+//   tasks (damped least squares on the reference configuration q_ref, each step):
+//     min_dq  sum_i w_i |J_i dq - e_i|^2 + lambda |dq|^2,
+//     e_com = c* - c(q_ref) (mj_jacSubtreeCom), e_foot = [p* - p; log(R* R')] (mj_jacBody) per foot,
+//     e_pelvis = log(R_pelvis* R_pelvis') (roll = pitch = 0, yaw the feet's mean), e_posture =
+//     q_half_sitting - q (low weight), q_ref <- q_ref (+) dq (mj_integratePos);
+//   joint PD at the model's 1 ms step: tau = Kp (q_ref - q) - Kd qdot (the model's simulation gains).
+// Measured, never predicted: the CoM position and velocity of the whole body (the pelvis
+// subtree's centre of mass and mj_subtreeVel's linear momentum / mass) and the ZMP from the
+// contact forces with the floor (sum of f_z p / sum of f_z over the contacts).
+// MuJoCo stays inside this module (lib/src/robot/): the header exposes only Eigen types.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+
+namespace tubempc {
+
+struct HumanoidOptions {
+  std::string model;          // MJCF scene (the robot plus a floor)
+  std::string pd_gains;       // "Kp Kd" per actuator, in actuator order
+  double ik_damping = 1e-4;   // lambda
+  double com_weight = 10.0, foot_weight = 10.0, pelvis_weight = 1.0, posture_weight = 1e-3;
+  double upper_body_weight = 10.0;  // posture of the waist, neck and arms (held at half-sitting)
+  // The leg joints' servo: the model's simulation gains (5000 N m/rad, 30 N m s/rad on a hip)
+  // give a whole-body sway mode near 1.8 Hz with a damping ratio of 0.03, which no CoM
+  // trajectory survives; a stiff servo (a position-controlled robot like HRP-4) with the
+  // damping as MuJoCo joint damping (implicit, stable at the 1 ms step).
+  double leg_stiffness = 100000.0;  // N m / rad
+  double leg_damping = 600.0;       // N m s / rad
+  bool IsValid(std::string* why) const;
+};
+
+struct FootPose {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // the sole centre on the floor plane (z: height above it)
+  double yaw = 0.0;
+};
+
+struct HumanoidTargets {
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();
+  FootPose left, right;
+};
+
+struct HumanoidMeasurement {
+  double t = 0.0;
+  Eigen::Vector3d com = Eigen::Vector3d::Zero(), com_velocity = Eigen::Vector3d::Zero();
+  Eigen::Vector2d zmp = Eigen::Vector2d::Zero();
+  double normal_force = 0.0;  // sum of the contact normal forces with the floor [N]
+  double foot_force[2] = {0.0, 0.0};  // of the left and the right foot [N]
+  Eigen::Vector3d foot_position[2];   // sole centres of the simulated robot (left, right)
+  bool zmp_valid = false;     // false: no contact force (the ZMP is undefined)
+};
+
+class Humanoid {
+ public:
+  // Throws IoError naming the file for a model or gain file that does not load.
+  explicit Humanoid(const HumanoidOptions& options);
+  ~Humanoid();
+  Humanoid(const Humanoid&) = delete;
+  Humanoid& operator=(const Humanoid&) = delete;
+
+  double mass() const;
+  double timestep() const;
+  double gravity() const;
+  // The sole of a foot in its ankle frame: centre offset (x forward, y left) and half-sizes.
+  Eigen::Vector2d sole_offset() const;
+  Eigen::Vector2d sole_half_size() const;
+  // The CoM height of the half-sitting posture with both feet flat.
+  double half_sitting_com_height() const;
+
+  // Half-sitting with the feet at the two poses and the CoM over `com` (IK on the reference),
+  // the simulated state set to it (at rest, soles on the floor), then `settle` seconds of PD.
+  void reset(const FootPose& left, const FootPose& right, const Eigen::Vector3d& com, double settle);
+  // One simulation step: IK towards the targets on the reference, then PD on the joints.
+  void step(const HumanoidTargets& targets);
+  // An external force [N] on the pelvis for the next steps (zero to remove it).
+  void set_pelvis_force(const Eigen::Vector3d& force);
+  HumanoidMeasurement measure() const;
+  // The reference configuration's CoM (what the IK achieved) and the pelvis height of the simulated robot.
+  Eigen::Vector3d reference_com() const;
+  double pelvis_height() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace tubempc

@@ -1,0 +1,57 @@
+// The gait closed loop on the multibody humanoid (robot/humanoid.hpp) instead of the LIP:
+//   every sample k (the MPC's delta): measure the robot (CoM position and velocity of the whole
+//   body, ZMP from the contact forces); the controller's state estimate is the commanded LIP
+//   x_cmd = (c, cdot, p) corrected towards the measured CoM and velocity,
+//     x_cmd <- x_cmd + kappa (x_meas - x_cmd) on (c, cdot),  kappa = command_correction,
+//   the axis controllers step on that estimate and return the ZMP velocity u_a;
+//   within the sample, at the model's 1 ms step: x_cmd+ = A(omega_model, 1 ms) x_cmd + B u, the
+//   CoM target is (c_x, c_y, com_height), the feet follow the plan (swing: lift-off, apex
+//   `swing_height`, touch-down with zero velocity), and the whole-body controller tracks them.
+// Measured on JVRC-1 (straight_10, the Section 3 scenario, no injected disturbance): with the
+// LQR MPCs the robot walks the whole plan for kappa <= 0.01 and falls for kappa >= 0.02 (the
+// joint servo's lag turns the measurement feedback into a destabilising loop); fed the raw
+// measurement (kMeasured) or re-anchored every sample (kappa = 1) it falls within 1.2 s. The
+// IS-MPC variants fall at every kappa >= 0.005 tried (docs/ROBOT.md has the table).
+// The log and summary are those of the LIP loop (gait_loop.hpp), of the MEASURED state: the ZMP
+// margin is the contact forces' ZMP against the plan's polygon, the DCM error uses the robot's
+// omega* = sqrt(g / com_height), and the run stops when the robot has fallen (pelvis below
+// `fall_pelvis_height`, or the DCM error beyond `fall_distance`).
+#pragma once
+
+#include <string>
+
+#include "tubempc/gait/gait_loop.hpp"
+#include "tubempc/gait/plane_plan.hpp"
+#include "tubempc/robot/humanoid.hpp"
+
+namespace tubempc {
+
+// The state the MPC steps on: the estimate above (kEstimated), or the raw measurement (CoM,
+// CoM velocity and the contact forces' ZMP: kMeasured).
+enum class HumanoidMpcState { kEstimated, kMeasured };
+
+struct HumanoidWalkOptions {
+  HumanoidMpcState mpc_state = HumanoidMpcState::kEstimated;
+  double com_height = 0.80;        // the CoM height the robot walks at [m]
+  double swing_height = 0.05;      // apex of the swing foot [m]
+  // Per sample, the commanded CoM and velocity move this fraction of the way to the measured
+  // ones (0: the commanded LIP runs open loop; 1: restarted from the measurement every sample).
+  double command_correction = 0.005;
+  double contact_force = 50.0;     // N: a foot bearing more is in contact
+  bool anchor_stance = false;      // a loaded flat foot's IK target is its measured position
+  double settle = 0.5;             // s of standing before the first sample
+  double fall_pelvis_height = 0.5; // m
+  double dcm_limit[2] = {0.0, 0.0};
+  double fall_distance = 1.0;
+  bool IsValid(std::string* why) const;
+};
+
+// The foot poses of the plan at time t (sole centres; z the swing height).
+void plan_feet_at(const PlanePlan& plan, double t, double swing_height, FootPose* left, FootPose* right);
+
+// Runs the plan on the robot; `sampled` is sample_plan(plan, delta, N) of the controllers.
+GaitRunResult simulate_gait_on_humanoid(const PlanePlan& plan, const SampledPlan& sampled, GaitAxisController& ax,
+                                        GaitAxisController& ay, double model_omega, Humanoid& robot,
+                                        const HumanoidWalkOptions& options);
+
+}  // namespace tubempc

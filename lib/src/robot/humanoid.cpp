@@ -1,0 +1,306 @@
+#include "tubempc/robot/humanoid.hpp"
+
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Geometry>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include "tubempc/common/errors.hpp"
+
+namespace tubempc {
+
+bool HumanoidOptions::IsValid(std::string* why) const {
+  auto fail = [&](const std::string& m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (model.empty()) return fail("model: the MJCF scene path is empty");
+  if (pd_gains.empty()) return fail("pd_gains: the gain file path is empty");
+  if (!(ik_damping > 0)) return fail("ik_damping = " + std::to_string(ik_damping) + " must be > 0");
+  if (!(com_weight > 0) || !(foot_weight > 0) || !(pelvis_weight >= 0) || !(posture_weight >= 0))
+    return fail("task weights: com and foot must be > 0, pelvis and posture >= 0");
+  return true;
+}
+
+namespace {
+
+using Mat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+Eigen::Matrix3d rot_z(double yaw) { return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix(); }
+
+// log(R_target R') as a rotation vector (world frame).
+Eigen::Vector3d rotation_error(const Eigen::Matrix3d& target, const Eigen::Matrix3d& current) {
+  const Eigen::AngleAxisd aa(target * current.transpose());
+  return aa.angle() * aa.axis();
+}
+
+Eigen::Matrix3d body_rotation(const mjData* d, int b) {
+  Eigen::Matrix3d R;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) R(i, j) = d->xmat[9 * b + 3 * i + j];
+  return R;
+}
+
+}  // namespace
+
+struct Humanoid::Impl {
+  HumanoidOptions o;
+  mjModel* m = nullptr;
+  mjData* d = nullptr;  // the simulated robot
+  mjData* r = nullptr;  // the reference configuration (kinematics only)
+  std::vector<double> kp, kd, q_half;
+  std::vector<int> act_qpos, act_dof;
+  std::vector<char> leg_joint;  // per actuator: a hip, knee or ankle joint
+  std::vector<double> gain_p;   // the proportional gains in use (legs: HumanoidOptions::leg_stiffness)
+  int pelvis = -1, foot[2] = {-1, -1};  // 0: left, 1: right
+  int floor_geom = -1;
+  Eigen::Vector2d sole_offset = Eigen::Vector2d::Zero(), sole_half = Eigen::Vector2d::Zero();
+  double ankle_height = 0.0, half_sitting_com = 0.0, total_mass = 0.0;
+  Eigen::Vector3d pelvis_force = Eigen::Vector3d::Zero();
+  // Workspace (sized once).
+  Mat jac_p, jac_r;
+  Eigen::MatrixXd normal;
+  Eigen::VectorXd rhs, dq;
+
+  ~Impl() {
+    if (r) mj_deleteData(r);
+    if (d) mj_deleteData(d);
+    if (m) mj_deleteModel(m);
+  }
+
+  int body(const char* name) {
+    const int id = mj_name2id(m, mjOBJ_BODY, name);
+    if (id < 0) throw IoError(std::string("humanoid model ") + o.model + ": no body named " + name);
+    return id;
+  }
+
+  // The sole of the left ankle's collision mesh in the ankle frame.
+  void measure_sole() {
+    const int b = foot[0];
+    double lo[3] = {1e9, 1e9, 1e9}, hi[3] = {-1e9, -1e9, -1e9};
+    int found = 0;
+    for (int g = 0; g < m->ngeom; ++g) {
+      if (m->geom_bodyid[g] != b || m->geom_contype[g] == 0 || m->geom_type[g] != mjGEOM_MESH) continue;
+      const int mesh = m->geom_dataid[g];
+      double gm[9];
+      mju_quat2Mat(gm, m->geom_quat + 4 * g);
+      for (int v = 0; v < m->mesh_vertnum[mesh]; ++v) {
+        const float* p = m->mesh_vert + 3 * (m->mesh_vertadr[mesh] + v);
+        for (int k = 0; k < 3; ++k) {
+          const double x = gm[3 * k] * p[0] + gm[3 * k + 1] * p[1] + gm[3 * k + 2] * p[2] + m->geom_pos[3 * g + k];
+          lo[k] = std::min(lo[k], x);
+          hi[k] = std::max(hi[k], x);
+        }
+      }
+      ++found;
+    }
+    if (found == 0) throw IoError("humanoid model " + o.model + ": the left ankle has no collision mesh (the sole)");
+    sole_offset = Eigen::Vector2d(0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]));
+    sole_half = Eigen::Vector2d(0.5 * (hi[0] - lo[0]), 0.5 * (hi[1] - lo[1]));
+    ankle_height = -lo[2];
+  }
+
+  // Where the ankle body must be for the sole centre at `pose`.
+  Eigen::Vector3d ankle_target(const FootPose& pose) const {
+    return pose.position + rot_z(pose.yaw) * Eigen::Vector3d(-sole_offset.x(), -sole_offset.y(), ankle_height);
+  }
+
+  // One damped least-squares step of every task on the reference configuration.
+  void ik_step(const HumanoidTargets& t) {
+    const int nv = m->nv;
+    mj_kinematics(m, r);
+    mj_comPos(m, r);
+    normal.setZero();
+    rhs.setZero();
+    auto add = [&](const Mat& J, const Eigen::Vector3d& e, double w) {
+      normal.noalias() += w * J.transpose() * J;
+      rhs.noalias() += w * J.transpose() * e;
+    };
+    mj_jacSubtreeCom(m, r, jac_p.data(), pelvis);
+    add(jac_p, t.com - Eigen::Map<const Eigen::Vector3d>(r->subtree_com + 3 * pelvis), o.com_weight);
+    const FootPose* poses[2] = {&t.left, &t.right};
+    double yaw_sum = 0.0;
+    for (int f = 0; f < 2; ++f) {
+      const int b = foot[f];
+      mj_jacBody(m, r, jac_p.data(), jac_r.data(), b);
+      add(jac_p, ankle_target(*poses[f]) - Eigen::Map<const Eigen::Vector3d>(r->xpos + 3 * b), o.foot_weight);
+      add(jac_r, rotation_error(rot_z(poses[f]->yaw), body_rotation(r, b)), o.foot_weight);
+      yaw_sum += poses[f]->yaw;
+    }
+    mj_jacBody(m, r, jac_p.data(), jac_r.data(), pelvis);
+    add(jac_r, rotation_error(rot_z(0.5 * yaw_sum), body_rotation(r, pelvis)), o.pelvis_weight);
+    for (size_t i = 0; i < act_dof.size(); ++i) {
+      const int v = act_dof[i];
+      // The upper body (waist, neck, arms, hands) holds its posture firmly: its motion would
+      // move the CoM with angular momentum; the legs move the CoM.
+      const double w = leg_joint[i] ? o.posture_weight : o.upper_body_weight;
+      normal(v, v) += w;
+      rhs(v) += w * (q_half[size_t(act_qpos[i])] - r->qpos[act_qpos[i]]);
+    }
+    normal.diagonal().array() += o.ik_damping;
+    dq = normal.ldlt().solve(rhs);
+    mj_integratePos(m, r->qpos, dq.data(), 1.0);
+    (void)nv;
+  }
+
+  void pd_and_step() {
+    for (size_t i = 0; i < act_qpos.size(); ++i) {
+      const int qa = act_qpos[i], va = act_dof[i];
+      // The legs' damping is the model's joint damping (integrated implicitly by MuJoCo, stable
+      // at gains an explicit -Kd qdot would not be); the other joints use the model's gains.
+      d->ctrl[i] = gain_p[i] * (r->qpos[qa] - d->qpos[qa]) - (leg_joint[i] ? 0.0 : kd[i] * d->qvel[va]);
+    }
+    for (int k = 0; k < 3; ++k) d->xfrc_applied[6 * pelvis + k] = pelvis_force(k);
+    mj_step(m, d);
+  }
+};
+
+Humanoid::Humanoid(const HumanoidOptions& options) : impl_(std::make_unique<Impl>()) {
+  std::string why;
+  if (!options.IsValid(&why)) throw InvalidValueError("HumanoidOptions: " + why);
+  Impl& I = *impl_;
+  I.o = options;
+  char err[1000] = "";
+  I.m = mj_loadXML(options.model.c_str(), nullptr, err, sizeof err);
+  if (!I.m) throw IoError("humanoid model " + options.model + " does not load: " + err);
+  I.d = mj_makeData(I.m);
+  I.r = mj_makeData(I.m);
+  std::ifstream gains(options.pd_gains);
+  if (!gains) throw IoError("humanoid PD gains " + options.pd_gains + ": cannot be read");
+  I.kp.resize(size_t(I.m->nu));
+  I.kd.resize(size_t(I.m->nu));
+  for (int i = 0; i < I.m->nu; ++i) {
+    if (!(gains >> I.kp[size_t(i)] >> I.kd[size_t(i)]))
+      throw IoError("humanoid PD gains " + options.pd_gains + ": line " + std::to_string(i + 1) + " of " +
+                    std::to_string(I.m->nu) + " (one 'Kp Kd' per actuator) is missing or not two numbers");
+    const int j = I.m->actuator_trnid[2 * i];
+    I.act_qpos.push_back(I.m->jnt_qposadr[j]);
+    I.act_dof.push_back(I.m->jnt_dofadr[j]);
+    const std::string name = mj_id2name(I.m, mjOBJ_JOINT, j) ? mj_id2name(I.m, mjOBJ_JOINT, j) : "";
+    I.leg_joint.push_back(name.find("HIP") != std::string::npos || name.find("KNEE") != std::string::npos ||
+                          name.find("ANKLE") != std::string::npos);
+  }
+  I.gain_p = I.kp;
+  for (size_t i = 0; i < I.kp.size(); ++i) {
+    if (!I.leg_joint[i]) continue;
+    I.gain_p[i] = options.leg_stiffness;
+    I.m->dof_damping[I.act_dof[i]] = options.leg_damping;
+  }
+  I.pelvis = I.body("PELVIS_S");
+  I.foot[0] = I.body("L_ANKLE_P_S");
+  I.foot[1] = I.body("R_ANKLE_P_S");
+  I.floor_geom = mj_name2id(I.m, mjOBJ_GEOM, "floor");
+  for (int b = 0; b < I.m->nbody; ++b) I.total_mass += I.m->body_mass[b];
+  I.measure_sole();
+  // Half-sitting (the model's README): hip pitch -0.38, knee 0.72, ankle pitch -0.33 rad.
+  I.q_half.assign(I.m->qpos0, I.m->qpos0 + I.m->nq);
+  auto set = [&](const char* joint, double v) {
+    const int id = mj_name2id(I.m, mjOBJ_JOINT, joint);
+    if (id < 0) throw IoError(std::string("humanoid model ") + options.model + ": no joint named " + joint);
+    I.q_half[size_t(I.m->jnt_qposadr[id])] = v;
+  };
+  for (const std::string side : {"R_", "L_"}) {
+    set((side + "HIP_P").c_str(), -0.38);
+    set((side + "KNEE").c_str(), 0.72);
+    set((side + "ANKLE_P").c_str(), -0.33);
+    set((side + "ELBOW_P").c_str(), -0.52);
+  }
+  set("R_SHOULDER_R", -0.17);
+  set("L_SHOULDER_R", 0.17);
+  const int nv = I.m->nv;
+  I.jac_p.resize(3, nv);
+  I.jac_r.resize(3, nv);
+  I.normal.resize(nv, nv);
+  I.rhs.resize(nv);
+  I.dq.resize(nv);
+  // The half-sitting CoM height with the soles on the floor.
+  for (int i = 0; i < I.m->nq; ++i) I.r->qpos[i] = I.q_half[size_t(i)];
+  mj_kinematics(I.m, I.r);
+  mj_comPos(I.m, I.r);
+  const double sole_z = I.r->xpos[3 * I.foot[0] + 2] - I.ankle_height;
+  I.half_sitting_com = I.r->subtree_com[3 * I.pelvis + 2] - sole_z;
+}
+
+Humanoid::~Humanoid() = default;
+
+double Humanoid::mass() const { return impl_->total_mass; }
+double Humanoid::timestep() const { return impl_->m->opt.timestep; }
+double Humanoid::gravity() const { return -impl_->m->opt.gravity[2]; }
+Eigen::Vector2d Humanoid::sole_offset() const { return impl_->sole_offset; }
+Eigen::Vector2d Humanoid::sole_half_size() const { return impl_->sole_half; }
+double Humanoid::half_sitting_com_height() const { return impl_->half_sitting_com; }
+
+void Humanoid::reset(const FootPose& left, const FootPose& right, const Eigen::Vector3d& com, double settle) {
+  Impl& I = *impl_;
+  mj_resetData(I.m, I.d);
+  mj_resetData(I.m, I.r);
+  for (int i = 0; i < I.m->nq; ++i) I.r->qpos[i] = I.q_half[size_t(i)];
+  // Start the base above the feet's midpoint, facing their mean yaw.
+  I.r->qpos[0] = 0.5 * (left.position.x() + right.position.x());
+  I.r->qpos[1] = 0.5 * (left.position.y() + right.position.y());
+  I.r->qpos[2] = com.z();
+  const Eigen::Quaterniond q(rot_z(0.5 * (left.yaw + right.yaw)));
+  I.r->qpos[3] = q.w(), I.r->qpos[4] = q.x(), I.r->qpos[5] = q.y(), I.r->qpos[6] = q.z();
+  HumanoidTargets t{com, left, right};
+  for (int it = 0; it < 200; ++it) I.ik_step(t);
+  for (int i = 0; i < I.m->nq; ++i) I.d->qpos[i] = I.r->qpos[i];
+  mj_forward(I.m, I.d);
+  I.pelvis_force.setZero();
+  const int steps = int(std::lround(settle / I.m->opt.timestep));
+  for (int k = 0; k < steps; ++k) step(t);
+}
+
+void Humanoid::step(const HumanoidTargets& targets) {
+  impl_->ik_step(targets);
+  impl_->pd_and_step();
+}
+
+void Humanoid::set_pelvis_force(const Eigen::Vector3d& force) { impl_->pelvis_force = force; }
+
+HumanoidMeasurement Humanoid::measure() const {
+  const Impl& I = *impl_;
+  mjData* d = I.d;
+  mj_kinematics(I.m, d);
+  mj_comPos(I.m, d);
+  mj_comVel(I.m, d);
+  mj_subtreeVel(I.m, d);
+  HumanoidMeasurement out;
+  out.t = d->time;
+  out.com = Eigen::Map<const Eigen::Vector3d>(d->subtree_com + 3 * I.pelvis);
+  out.com_velocity = Eigen::Map<const Eigen::Vector3d>(d->subtree_linvel + 3 * I.pelvis);
+  double fz = 0.0, px = 0.0, py = 0.0;
+  for (int c = 0; c < d->ncon; ++c) {
+    const mjContact& con = d->contact[c];
+    if (I.floor_geom >= 0 && con.geom1 != I.floor_geom && con.geom2 != I.floor_geom) continue;
+    mjtNum f[6];
+    mj_contactForce(I.m, d, c, f);
+    const double fn = std::abs(f[0] * con.frame[2]);  // the normal force's vertical part (flat floor)
+    fz += fn;
+    const int other = con.geom1 == I.floor_geom ? con.geom2 : con.geom1;
+    for (int f = 0; f < 2; ++f)
+      if (I.m->geom_bodyid[other] == I.foot[f]) out.foot_force[f] += fn;
+    px += fn * con.pos[0];
+    py += fn * con.pos[1];
+  }
+  out.normal_force = fz;
+  for (int f = 0; f < 2; ++f) {
+    const Eigen::Matrix3d R = body_rotation(d, I.foot[f]);
+    out.foot_position[f] = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * I.foot[f]) +
+                           R * Eigen::Vector3d(I.sole_offset.x(), I.sole_offset.y(), -I.ankle_height);
+  }
+  out.zmp_valid = fz > 1e-6;
+  if (out.zmp_valid) out.zmp = Eigen::Vector2d(px / fz, py / fz);
+  return out;
+}
+
+Eigen::Vector3d Humanoid::reference_com() const {
+  return Eigen::Map<const Eigen::Vector3d>(impl_->r->subtree_com + 3 * impl_->pelvis);
+}
+
+double Humanoid::pelvis_height() const { return impl_->d->xpos[3 * impl_->pelvis + 2]; }
+
+}  // namespace tubempc

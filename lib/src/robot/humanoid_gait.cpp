@@ -1,0 +1,171 @@
+#include "tubempc/robot/humanoid_gait.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "tubempc/common/errors.hpp"
+#include "tubempc/model/lti_system.hpp"
+
+namespace tubempc {
+
+bool HumanoidWalkOptions::IsValid(std::string* why) const {
+  auto fail = [&](const std::string& m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (!(com_height > 0.3 && com_height < 1.2)) return fail("com_height = " + std::to_string(com_height) + " must lie in (0.3, 1.2) m");
+  if (!(swing_height >= 0 && swing_height < 0.3)) return fail("swing_height = " + std::to_string(swing_height) + " must lie in [0, 0.3) m");
+  if (!(settle >= 0)) return fail("settle must be >= 0");
+  if (!(command_correction >= 0 && command_correction <= 1))
+    return fail("command_correction = " + std::to_string(command_correction) + " must lie in [0, 1]");
+  if (!(fall_pelvis_height > 0)) return fail("fall_pelvis_height must be > 0");
+  return true;
+}
+
+namespace {
+
+FootPose contact_pose(const Contact& c) { return FootPose{Eigen::Vector3d(c.x, c.y, 0.0), c.yaw}; }
+
+double smooth(double s) { return s * s * s * (10 - 15 * s + 6 * s * s); }  // zero velocity and acceleration at 0, 1
+
+double angle_between(double a, double b, double s) {
+  double d = std::remainder(b - a, 2 * M_PI);
+  return a + s * d;
+}
+
+}  // namespace
+
+void plan_feet_at(const PlanePlan& plan, double t, double swing_height, FootPose* left, FootPose* right) {
+  // The initial stance: contacts 0 and 1; each landing replaces that foot's pose.
+  FootPose pose[2];
+  bool seen[2] = {false, false};
+  for (int i = 0; i < 2 && i < int(plan.contacts.size()); ++i) {
+    const int f = plan.contacts[size_t(i)].foot == Foot::kLeft ? 0 : 1;
+    pose[f] = contact_pose(plan.contacts[size_t(i)]);
+    seen[f] = true;
+  }
+  if (!seen[0] || !seen[1]) throw InvalidValueError("plan_feet_at: the plan's first two contacts are not one left and one right foot");
+  for (const PlanePhase& ph : plan.phases()) {
+    if (ph.kind != PlanePhase::Kind::kSingleSupport || ph.swing_to < 0) continue;
+    const Contact& to = plan.contacts[size_t(ph.swing_to)];
+    const int f = to.foot == Foot::kLeft ? 0 : 1;
+    if (t >= ph.t_start + ph.duration) {
+      pose[f] = contact_pose(to);
+      continue;
+    }
+    if (t > ph.t_start) {
+      const double s = (t - ph.t_start) / ph.duration;
+      const FootPose from = pose[f], goal = contact_pose(to);
+      const double h = smooth(s);
+      pose[f].position = from.position + h * (goal.position - from.position);
+      pose[f].position.z() = swing_height * 16.0 * s * s * (1 - s) * (1 - s);
+      pose[f].yaw = angle_between(from.yaw, goal.yaw, h);
+    }
+    break;
+  }
+  *left = pose[0];
+  *right = pose[1];
+}
+
+GaitRunResult simulate_gait_on_humanoid(const PlanePlan& plan, const SampledPlan& sp, GaitAxisController& ax,
+                                        GaitAxisController& ay, double model_omega, Humanoid& robot,
+                                        const HumanoidWalkOptions& o) {
+  std::string why;
+  if (!o.IsValid(&why)) throw InvalidValueError("HumanoidWalkOptions: " + why);
+  const auto t0 = std::chrono::steady_clock::now();
+  GaitAxisController* axes[2] = {&ax, &ay};
+  const double dt = robot.timestep();
+  const int ticks = int(std::lround(sp.dt / dt));
+  if (ticks < 1 || std::abs(ticks * dt - sp.dt) > 1e-9)
+    throw InvalidValueError("simulate_gait_on_humanoid: sampling.delta = " + std::to_string(sp.dt) +
+                            " is not a multiple of the robot's time step " + std::to_string(dt));
+  const LtiSystem lip = lip_discrete_closed_form(model_omega, dt, Eigen::Vector3d::Zero());
+  const Eigen::Matrix3d A = lip.A();
+  const Eigen::Vector3d B = lip.B();
+  const double om = std::sqrt(robot.gravity() / o.com_height);  // the robot's own omega*
+  FootPose left, right;
+  plan_feet_at(plan, 0.0, o.swing_height, &left, &right);
+  const Eigen::Vector3d start(ax.reference_states()(0, 0), ay.reference_states()(0, 0), o.com_height);
+  robot.reset(left, right, start, o.settle);
+  GaitRunResult out;
+  out.log.reserve(size_t(sp.samples));
+  GaitSummary& sum = out.summary;
+  sum.min_polygon_margin = INFINITY;
+  std::vector<double> times;
+  Eigen::Vector3d cmd[2];
+  for (int k = 0; k < sp.samples; ++k) {
+    const HumanoidMeasurement meas = robot.measure();
+    GaitStepLog L;
+    L.t = k * sp.dt;
+    Eigen::Vector3d x[2];
+    for (int a = 0; a < 2; ++a) {
+      // Logged and judged: the measured CoM, CoM velocity and ZMP.
+      x[a] = Eigen::Vector3d(meas.com(a), meas.com_velocity(a), meas.zmp_valid ? meas.zmp(a) : meas.com(a));
+      // The commanded LIP (the controller's own state, integrated with the MPC's inputs) is
+      // corrected towards the measured CoM and velocity by `command_correction` per sample: a
+      // state observer. The MPC steps on that estimate (kEstimated) or on the raw measurement.
+      if (k == 0) cmd[a] = x[a];
+      else cmd[a].head<2>() += o.command_correction * (x[a].head<2>() - cmd[a].head<2>());
+      Eigen::Vector3d seen = cmd[a];
+      if (o.mpc_state == HumanoidMpcState::kMeasured) seen = x[a];
+      GaitAxisController& ctl = *axes[a];
+      L.x[a] = x[a];
+      L.x_ref[a] = ctl.reference_states().row(k).transpose();
+      L.box_lower[a] = sp.box_lower(k, a);
+      L.box_upper[a] = sp.box_upper(k, a);
+      L.dcm_error[a] = std::abs((x[a](0) + x[a](1) / om) - (L.x_ref[a](0) + L.x_ref[a](1) / om));
+      const AxisStepResult& r = ctl.step(k, seen);
+      L.u[a] = r.input;
+      L.status[a] = r.status;
+      L.iterations[a] = r.iterations;
+      L.solve_us[a] = r.solve_time * 1e6;
+      times.push_back(L.solve_us[a]);
+      if (r.status != QpStatus::kOptimal) ++sum.infeasible_steps[a];
+    }
+    L.polygon_margin = sp.polygon(k).signed_distance(Eigen::Vector2d(x[0](2), x[1](2)));
+    sum.min_polygon_margin = std::min(sum.min_polygon_margin, L.polygon_margin);
+    if (L.polygon_margin < -1e-9) ++sum.polygon_violations;
+    const double dcm = std::max(L.dcm_error[0], L.dcm_error[1]);
+    sum.max_dcm_error = std::max(sum.max_dcm_error, dcm);
+    for (int a = 0; a < 2; ++a) {
+      sum.max_dcm_error_axis[a] = std::max(sum.max_dcm_error_axis[a], L.dcm_error[a]);
+      if (o.dcm_limit[a] > 0 && L.dcm_error[a] > o.dcm_limit[a] && sum.first_dcm_violation < 0) sum.first_dcm_violation = k;
+    }
+    out.log.push_back(L);
+    if ((o.fall_distance > 0 && dcm > o.fall_distance) || robot.pelvis_height() < o.fall_pelvis_height) {
+      sum.fallen_at = k;
+      break;
+    }
+    // One sample of the whole-body controller at 1 ms.
+    for (int i = 0; i < ticks; ++i) {
+      for (int a = 0; a < 2; ++a) cmd[a] = A * cmd[a] + B * L.u[a];
+      HumanoidTargets tg;
+      tg.com = Eigen::Vector3d(cmd[0](0), cmd[1](0), o.com_height);
+      plan_feet_at(plan, k * sp.dt + (i + 1) * dt, o.swing_height, &tg.left, &tg.right);
+      // A foot on the floor (planned flat and loaded) is where it is, not where the plan put it:
+      // the IK's reference lives in the frame of the real stance (a landing 5 cm short of the
+      // plan would otherwise offset the whole reference configuration from the robot).
+      const HumanoidMeasurement now = o.anchor_stance ? robot.measure() : HumanoidMeasurement{};
+      FootPose* feet[2] = {&tg.left, &tg.right};
+      for (int f = 0; f < 2; ++f) {
+        if (o.anchor_stance && feet[f]->position.z() <= 1e-9 && now.foot_force[f] > o.contact_force) {
+          feet[f]->position.head<2>() = now.foot_position[f].head<2>();
+        }
+      }
+      robot.step(tg);
+    }
+  }
+  sum.steps = int(out.log.size());
+  sum.planned_steps = sp.samples;
+  std::sort(times.begin(), times.end());
+  if (!times.empty()) {
+    sum.solve_median_us = times[times.size() / 2];
+    sum.solve_p90_us = times[std::min(times.size() - 1, size_t(0.9 * double(times.size())))];
+  }
+  sum.loop_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+}  // namespace tubempc

@@ -1,0 +1,126 @@
+// The multibody humanoid plant (JVRC-1 in MuJoCo, datasets/robots/jvrc1): the facts its README
+// states, checked on the model as committed; the whole-body controller following a plan's
+// nominal CoM open loop; and the MPC closed loop on the measured robot.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "tubempc/experiment/gait_experiment.hpp"
+#include "tubempc/gait/balance.hpp"
+#include "tubempc/io/gait_scenario.hpp"
+#include "tubempc/robot/humanoid_gait.hpp"
+
+using namespace tubempc;
+
+namespace {
+
+HumanoidOptions jvrc1() {
+  HumanoidOptions o;
+  o.model = std::string(TUBEMPC_SOURCE_DIR) + "/datasets/robots/jvrc1/xml/scene.xml";
+  o.pd_gains = std::string(TUBEMPC_SOURCE_DIR) + "/datasets/robots/jvrc1/pdgains/PDgains_sim.dat";
+  return o;
+}
+
+// The Section 3 scenario on straight_10 with the robot's own sole, no injected disturbance.
+GaitScenario robot_scenario(const Humanoid& robot, const std::string& formulation) {
+  GaitScenario s = load_gait_scenario(std::string(TUBEMPC_SOURCE_DIR) + "/datasets/scenarios/section3_lqr_tube.yaml");
+  s.formulation = formulation;
+  s.plan.sole.half_length = robot.sole_half_size().x();
+  s.plan.sole.half_width = robot.sole_half_size().y();
+  for (auto& a : s.axis) a = GaitAxisDisturbance{};
+  return s;
+}
+
+}  // namespace
+
+TEST(Humanoid, TheModelStandsAtItsStatedFigures) {
+  Humanoid robot(jvrc1());
+  EXPECT_NEAR(robot.mass(), 62.4, 0.05);  // README: 62.4 kg
+  EXPECT_DOUBLE_EQ(robot.timestep(), 0.001);
+  // The sole, from the ankle's collision mesh: 0.252 m x 0.100 m, centred 31 mm ahead of the ankle.
+  EXPECT_NEAR(robot.sole_half_size().x(), 0.126, 0.001);
+  EXPECT_NEAR(robot.sole_half_size().y(), 0.050, 0.001);
+  EXPECT_NEAR(robot.sole_offset().x(), 0.031, 0.001);
+  // README: the half-sitting CoM at 0.863 m (measured standing, with the joints' sag).
+  EXPECT_NEAR(robot.half_sitting_com_height(), 0.863, 0.003);
+  const FootPose left{Eigen::Vector3d(0, 0.09, 0), 0.0}, right{Eigen::Vector3d(0, -0.09, 0), 0.0};
+  robot.reset(left, right, Eigen::Vector3d(0, 0, 0.80), 0.5);
+  double force = 0.0, worst_height = 0.0, worst_zmp = 0.0;
+  int samples = 0;
+  for (int k = 0; k < 5000; ++k) {
+    robot.step(HumanoidTargets{Eigen::Vector3d(0, 0, 0.80), left, right});
+    if (k >= 1000 && k % 10 == 0) {
+      const HumanoidMeasurement m = robot.measure();
+      force += m.normal_force;
+      ++samples;
+      worst_height = std::max(worst_height, std::abs(m.com.z() - 0.80));
+      ASSERT_TRUE(m.zmp_valid);
+      worst_zmp = std::max(worst_zmp, m.zmp.cwiseAbs().maxCoeff());
+    }
+  }
+  const double mg = robot.mass() * robot.gravity();
+  EXPECT_NEAR(force / samples, mg, 0.015 * mg);  // README: the normal forces sum to m g within 1.5 %
+  EXPECT_LE(worst_height, 0.005);
+  EXPECT_LE(worst_zmp, 0.05);  // near the CoM's ground projection (the origin)
+}
+
+// The whole-body controller on its own: the plan's nominal CoM (the reference of the LQR
+// formulations) and the plan's feet, open loop. JVRC-1 walks straight_10 to its end.
+TEST(Humanoid, TheWholeBodyControllerWalksTheNominalPlanOpenLoop) {
+  Humanoid robot(jvrc1());
+  const GaitScenario s = robot_scenario(robot, "lqr-tube");
+  GaitExperiment g = build_gait_experiment(s);
+  const Eigen::MatrixXd& rx = g.x->reference_states();
+  const Eigen::MatrixXd& ry = g.y->reference_states();
+  FootPose left, right;
+  plan_feet_at(s.plan, 0.0, 0.05, &left, &right);
+  robot.reset(left, right, Eigen::Vector3d(rx(0, 0), ry(0, 0), s.com_height), 0.5);
+  const int ticks = int(std::lround(g.plan.dt / robot.timestep()));
+  double worst = 0.0;
+  for (int k = 0; k < g.plan.samples; ++k) {
+    for (int i = 0; i < ticks; ++i) {
+      const double f = double(i + 1) / ticks;
+      HumanoidTargets t;
+      t.com = Eigen::Vector3d((1 - f) * rx(k, 0) + f * rx(k + 1, 0), (1 - f) * ry(k, 0) + f * ry(k + 1, 0), s.com_height);
+      plan_feet_at(s.plan, k * g.plan.dt + (i + 1) * robot.timestep(), 0.05, &t.left, &t.right);
+      robot.step(t);
+    }
+    ASSERT_GT(robot.pelvis_height(), 0.6) << "fell at sample " << k;
+    const HumanoidMeasurement m = robot.measure();
+    worst = std::max(worst, std::hypot(m.com.x() - rx(k + 1, 0), m.com.y() - ry(k + 1, 0)));
+  }
+  std::printf("open loop on straight_10: the CoM stays within %.3f m of the nominal CoM\n", worst);
+  EXPECT_LE(worst, 0.08);
+}
+
+// The MPC on the measured robot: the LQR formulations walk straight_10 to its end under the
+// state estimate of humanoid_gait.hpp; fed the raw measurement, the same controller falls.
+TEST(Humanoid, TheLqrMpcWalksTheRobotOnItsEstimateAndFallsOnTheRawMeasurement) {
+  Humanoid robot(jvrc1());
+  const GaitScenario s = robot_scenario(robot, "lqr-tube");
+  HumanoidWalkOptions w;
+  w.com_height = s.com_height;
+  w.dcm_limit[0] = 2 * s.plan.sole.half_length;
+  w.dcm_limit[1] = 2 * s.plan.sole.half_width;
+  GaitExperiment g = build_gait_experiment(s);
+  const GaitRunResult r = simulate_gait_on_humanoid(s.plan, g.plan, *g.x, *g.y, s.omega(), robot, w);
+  const GaitSummary& m = r.summary;
+  std::printf("lqr-tube on JVRC-1, straight_10: %d of %d samples, min ZMP margin %.4f m, %d outside, max DCM error %.3f / %.3f m\n",
+              m.steps, m.planned_steps, m.min_polygon_margin, m.polygon_violations, m.max_dcm_error_axis[0],
+              m.max_dcm_error_axis[1]);
+  EXPECT_EQ(m.fallen_at, -1) << balance_failure(m);
+  EXPECT_EQ(m.steps, m.planned_steps);
+  EXPECT_EQ(m.infeasible_steps[0] + m.infeasible_steps[1], 0);
+  EXPECT_EQ(m.first_dcm_violation, -1) << balance_failure(m);
+  // Not balanced by the LIP's definition all the same: the measured ZMP leaves the plan's
+  // polygon (by up to 0.15 m, 158 samples), because the feet land where the servo put them, not
+  // where the plan did. Recorded, so that a change is seen.
+  EXPECT_GT(m.polygon_violations, 0);
+  HumanoidWalkOptions raw = w;
+  raw.mpc_state = HumanoidMpcState::kMeasured;
+  GaitExperiment g2 = build_gait_experiment(s);
+  const GaitSummary m2 = simulate_gait_on_humanoid(s.plan, g2.plan, *g2.x, *g2.y, s.omega(), robot, raw).summary;
+  EXPECT_GE(m2.fallen_at, 0) << "the raw measurement no longer destabilises the loop: update humanoid_gait.hpp";
+  EXPECT_LT(m2.steps, 200);
+}
