@@ -92,6 +92,20 @@ set_target_properties(tubempc_formulations PROPERTIES EXPORT_NAME formulations O
   POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(tubempc_formulations PUBLIC tubempc_core PRIVATE tubempc_exact $<BUILD_INTERFACE:tubempc_warnings>)
 
+# tubempc::robot: the multibody humanoid plant in MuJoCo (the only target that sees MuJoCo);
+# built when Debian's libmujoco-dev is installed (.ci/setup installs it).
+find_package(mujoco QUIET)
+if(mujoco_FOUND)
+  add_library(tubempc_robot src/robot/humanoid.cpp src/robot/humanoid_gait.cpp)
+  add_library(tubempc::robot ALIAS tubempc_robot)
+  set_target_properties(tubempc_robot PROPERTIES EXPORT_NAME robot OUTPUT_NAME tubempc_robot POSITION_INDEPENDENT_CODE ON)
+  target_link_libraries(tubempc_robot PUBLIC tubempc_core PRIVATE mujoco::mujoco $<BUILD_INTERFACE:tubempc_warnings>)
+  set(TUBEMPC_HAVE_ROBOT ON PARENT_SCOPE)
+  set(TUBEMPC_HAVE_ROBOT ON)
+else()
+  message(STATUS "MuJoCo not found (Debian: libmujoco-dev): tubempc::robot and the robot tests are skipped")
+endif()
+
 # tubempc::experiment - scenario -> experiment (formulation, plant, disturbance), the pushes.
 add_library(tubempc_experiment
   src/experiment/gait_experiment.cpp
@@ -103,6 +117,10 @@ add_library(tubempc::experiment ALIAS tubempc_experiment)
 set_target_properties(tubempc_experiment PROPERTIES EXPORT_NAME experiment OUTPUT_NAME tubempc_experiment
   POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(tubempc_experiment PUBLIC tubempc_io tubempc_formulations PRIVATE $<BUILD_INTERFACE:tubempc_warnings>)
+if(TARGET tubempc_robot)
+  target_link_libraries(tubempc_experiment PUBLIC tubempc_robot)
+  target_compile_definitions(tubempc_experiment PRIVATE TUBEMPC_HAVE_ROBOT=1)
+endif()
 
 # The embedded default scenarios (the README's main job needs no file).
 file(READ ${PROJECT_SOURCE_DIR}/datasets/scenarios/section2_3.yaml SECTION23_YAML)
@@ -126,20 +144,6 @@ target_include_directories(tubempc_report PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/ge
 target_compile_definitions(tubempc_report PRIVATE TUBEMPC_VERSION="${PROJECT_VERSION}")
 target_link_libraries(tubempc_report PUBLIC tubempc_experiment tubempc_io tubempc_exact Threads::Threads
                       PRIVATE yaml-cpp $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:tubempc_warnings>)
-
-# tubempc::robot: the multibody humanoid plant in MuJoCo (the only target that sees MuJoCo);
-# built when Debian's libmujoco-dev is installed (.ci/setup installs it).
-find_package(mujoco QUIET)
-if(mujoco_FOUND)
-  add_library(tubempc_robot src/robot/humanoid.cpp src/robot/humanoid_gait.cpp)
-  add_library(tubempc::robot ALIAS tubempc_robot)
-  set_target_properties(tubempc_robot PROPERTIES EXPORT_NAME robot OUTPUT_NAME tubempc_robot POSITION_INDEPENDENT_CODE ON)
-  target_link_libraries(tubempc_robot PUBLIC tubempc_core PRIVATE mujoco::mujoco $<BUILD_INTERFACE:tubempc_warnings>)
-  set(TUBEMPC_HAVE_ROBOT ON PARENT_SCOPE)
-  set(TUBEMPC_HAVE_ROBOT ON)
-else()
-  message(STATUS "MuJoCo not found (Debian: libmujoco-dev): tubempc::robot and the robot tests are skipped")
-endif()
 
 # tubempc::fit: identification with Ceres (the only target that sees Ceres).
 find_package(Ceres 2.1 REQUIRED)

@@ -1,14 +1,40 @@
 #include "tubempc/experiment/gait_experiment.hpp"
 
+#include "tubempc/common/errors.hpp"
+
 #include "tubempc/gait/balance.hpp"
 
 namespace tubempc {
 
-GaitRunResult GaitExperiment::run() { return simulate_gait(plan, *x, *y, plant); }
+GaitRunResult GaitExperiment::run() {
+  if (robot) {
+#ifdef TUBEMPC_HAVE_ROBOT
+    return simulate_gait_on_humanoid(plane_plan, plan, *x, *y, model_omega, *robot, walk);
+#endif
+  }
+  return simulate_gait(plan, *x, *y, plant);
+}
 
-GaitExperiment build_gait_experiment(const GaitScenario& s, const FormulationRegistry& registry) {
+GaitExperiment build_gait_experiment(const GaitScenario& scenario, const FormulationRegistry& registry) {
   GaitExperiment g;
-  g.formulation = &registry.at(s.formulation);
+  g.formulation = &registry.at(scenario.formulation);
+  GaitScenario s = scenario;
+  if (s.robot) {
+#ifdef TUBEMPC_HAVE_ROBOT
+    HumanoidOptions ho;
+    ho.model = s.robot->model;
+    ho.pd_gains = s.robot->pd_gains;
+    g.robot = std::make_shared<Humanoid>(ho);
+    s.plan.sole.half_length = g.robot->sole_half_size().x();
+    s.plan.sole.half_width = g.robot->sole_half_size().y();
+    g.walk.com_height = s.robot->com_height > 0 ? s.robot->com_height : s.com_height;
+    g.walk.command_correction = s.robot->command_correction;
+#else
+    throw ScenarioError("plant.kind: mujoco: this build of tubempc has no MuJoCo (install libmujoco-dev and configure again)");
+#endif
+  }
+  g.plane_plan = s.plan;
+  g.model_omega = s.omega();
   g.plan = sample_plan(s.plan, s.delta, s.horizon);
   const double omega = s.omega();
   const Eigen::Vector3d D = s.continuous_disturbance ? discretize_lip_disturbance(omega, s.delta, s.D) : s.D;
@@ -39,6 +65,8 @@ GaitExperiment build_gait_experiment(const GaitScenario& s, const FormulationReg
     g.plant.dcm_limit[a] = s.dcm_limit[a] > 0 ? s.dcm_limit[a] : default_dcm_limit(s.plan.sole, a);
   }
   g.plant.fall_distance = s.fall_distance;
+  for (int a = 0; a < 2; ++a) g.walk.dcm_limit[a] = g.plant.dcm_limit[a];
+  g.walk.fall_distance = s.fall_distance;
   return g;
 }
 

@@ -234,10 +234,32 @@ GaitScenario parse_gait_scenario(const std::string& text, const std::filesystem:
     s.axis[1] = axis_disturbance(d["y"], "disturbance.y");
   }
   if (const YAML::Node p = root["plant"]) {
-    only_keys(p, "plant", {"omega_scale", "com_height"});
-    if (p["omega_scale"] && p["com_height"]) fail("plant", "give omega_scale or com_height, not both");
-    if (p["omega_scale"]) s.plant_omega_scale = positive(p["omega_scale"], "plant.omega_scale");
-    if (p["com_height"]) s.plant_omega_scale = std::sqrt(s.com_height / positive(p["com_height"], "plant.com_height"));
+    only_keys(p, "plant", {"kind", "omega_scale", "com_height", "model", "pd_gains", "command_correction"});
+    const std::string kind = p["kind"] ? word(p["kind"], "plant.kind") : "lip";
+    if (kind == "mujoco") {
+      if (p["omega_scale"]) fail("plant.omega_scale", "not a key of plant.kind: mujoco (the robot's omega* is its own)");
+      if (!p["model"]) fail("plant.model", "plant.kind: mujoco needs the MJCF scene (e.g. datasets/robots/jvrc1/xml/scene.xml)");
+      RobotPlantSpec r;
+      const std::filesystem::path model = base / plain_scalar(p["model"], "plant.model", "a file path");
+      r.model = model.lexically_normal().string();
+      r.pd_gains = p["pd_gains"] ? (base / plain_scalar(p["pd_gains"], "plant.pd_gains", "a file path")).lexically_normal().string()
+                                 : (model.parent_path().parent_path() / "pdgains" / "PDgains_sim.dat").lexically_normal().string();
+      if (p["com_height"]) r.com_height = positive(p["com_height"], "plant.com_height");
+      if (p["command_correction"]) {
+        r.command_correction = number(p["command_correction"], "plant.command_correction");
+        if (!(r.command_correction >= 0 && r.command_correction <= 1))
+          fail("plant.command_correction", "expected a fraction in [0, 1], got " + format_double(r.command_correction));
+      }
+      s.robot = r;
+    } else if (kind == "lip") {
+      for (const char* k : {"model", "pd_gains", "command_correction"})
+        if (p[k]) fail(std::string("plant.") + k, "only for plant.kind: mujoco");
+      if (p["omega_scale"] && p["com_height"]) fail("plant", "give omega_scale or com_height, not both");
+      if (p["omega_scale"]) s.plant_omega_scale = positive(p["omega_scale"], "plant.omega_scale");
+      if (p["com_height"]) s.plant_omega_scale = std::sqrt(s.com_height / positive(p["com_height"], "plant.com_height"));
+    } else {
+      fail("plant.kind", "expected lip or mujoco, got '" + kind + "'");
+    }
   }
   if (const YAML::Node t = root["tube"]) {
     only_keys(t, "tube", {"omega_error"});

@@ -6,7 +6,9 @@
 //             nominal one is handed it and ignores it (Formulation::restricted);
 //   x, y      the formulation's axis controllers, from the registry's factory;
 //   plant     the exact LIP with omega* = omega * plant.omega_scale, the scenario's disturbance
-//             and generators, and the balance limits (gait/balance.hpp).
+//             and generators, and the balance limits (gait/balance.hpp); or, for
+//             plant.kind = mujoco, the multibody humanoid (robot/humanoid_gait.hpp), the plan's
+//             sole replaced by the robot's own (the polygon the ZMP is judged against).
 #pragma once
 
 #include <memory>
@@ -16,6 +18,7 @@
 #include "tubempc/gait/gait_loop.hpp"
 #include "tubempc/gait/omega_bound.hpp"
 #include "tubempc/io/gait_scenario.hpp"
+#include "tubempc/robot/humanoid_gait.hpp"
 
 namespace tubempc {
 
@@ -26,12 +29,18 @@ struct GaitExperiment {
   std::optional<OmegaUncertaintyBound> omega_bound;
   std::unique_ptr<GaitAxisController> x, y;
   GaitPlant plant;
+  // plant.kind = mujoco: the robot, the unsampled plan its feet follow, the model's omega.
+  std::shared_ptr<Humanoid> robot;
+  HumanoidWalkOptions walk;
+  PlanePlan plane_plan;
+  double model_omega = 0.0;
   GaitAxisController& axis(int a) const { return a == 0 ? *x : *y; }
-  // Runs the closed loop on the plant (simulate_gait).
+  // Runs the closed loop on the plant (simulate_gait, or simulate_gait_on_humanoid).
   GaitRunResult run();
 };
 
-// Throws ScenarioError naming `formulation` for a key the registry lacks, DegenerateSetError
+// Throws ScenarioError naming `formulation` for a key the registry lacks (and naming plant.kind
+// when the build has no MuJoCo), IoError for a robot model that does not load, DegenerateSetError
 // where the restriction empties, IllConditionedError for a horizon beyond double precision.
 GaitExperiment build_gait_experiment(const GaitScenario& s, const FormulationRegistry& registry = default_formulations());
 

@@ -21,6 +21,16 @@ struct GaitAxisDisturbance {
   DisturbanceOptions generator;  // kind, seed, vertex (bit 0: upper)
 };
 
+// `plant: {kind: mujoco, model: PATH, pd_gains: PATH, com_height: H, command_correction: K}`:
+// the closed loop runs on the multibody humanoid (robot/humanoid_gait.hpp) instead of the LIP.
+// Paths are relative to the scenario's folder; pd_gains defaults to ../pdgains/PDgains_sim.dat
+// beside the model's xml/ folder; com_height (the height the robot walks at) to the model's h.
+struct RobotPlantSpec {
+  std::string model, pd_gains;
+  double com_height = 0.0;           // 0: the model's com_height
+  double command_correction = 0.005;  // HumanoidWalkOptions::command_correction
+};
+
 struct GaitScenario {
   std::string name;
   PlanePlan plan;
@@ -43,6 +53,7 @@ struct GaitScenario {
   std::optional<double> tube_omega_error;  // the tube's W from omega (1 +- e) (DESIGN §5) instead
   double dcm_limit[2] = {0.0, 0.0};  // per axis; 0: default_dcm_limit (gait/balance.hpp)
   double fall_distance = 1.0;
+  std::optional<RobotPlantSpec> robot;  // plant.kind = mujoco
   double omega() const;
 };
 
