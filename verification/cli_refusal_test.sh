@@ -175,6 +175,12 @@ printf '{"context": {}, "benchmarks": [], "benchmarks": []}' > "$work/dup_bench.
 one_line_error "--bench JSON with a duplicate key" 2 "duplicate key" "$bin" compare "$src/datasets/scenarios/section3_lqr_tube.yaml" -o "$work/c" --bench "$work/dup_bench.json"
 python3 -c "print('[' * 70000 + ']' * 70000)" > "$work/deep.json"
 one_line_error "a QP nested 70 000 levels deep" 2 "nested deeper" "$bin" qp-solve "$work/deep.json"
+sed 's|^plant: .*|plant: {kind: robot}|' "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pk.yaml"
+one_line_error "an unknown plant.kind" 2 "plant.kind" "$bin" run "$work/pk.yaml" -o "$work/pk"
+sed 's|^plant: .*|plant: {kind: mujoco}|' "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pm.yaml"
+one_line_error "plant.kind: mujoco without a model" 2 "plant.model" "$bin" run "$work/pm.yaml" -o "$work/pm"
+sed 's|^plant: .*|plant: {kind: mujoco, model: no/such/scene.xml}|' "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pn.yaml"
+one_line_error "a robot model that does not exist" 1 "no/such/scene.xml" "$bin" run "$work/pn.yaml" -o "$work/pn"
 "$bin" walk-qps -o "$work/wq" --horizon 200 > /dev/null
 one_line_error "the exact oracle refuses a QP beyond its work limit" 2 "--exact-max-work" "$bin" qp-solve "$work/wq/qp_0.json" --solver exact
 python3 -c "print('{\"format\": ' + '[' * 30000 + ']' * 30000 + '}')" > "$work/deep2.json"
