@@ -94,14 +94,16 @@ target_link_libraries(tubempc_formulations PUBLIC tubempc_core PRIVATE tubempc_e
 
 # tubempc::robot: the multibody humanoid plant in MuJoCo (the only target that sees MuJoCo);
 # built when Debian's libmujoco-dev is installed (.ci/setup installs it).
-find_package(mujoco QUIET)
-if(mujoco_FOUND)
+# Debian 12's mujocoConfig.cmake names /usr/include/libqhull_r/ (a package of its own) as an
+# include directory of mujoco::mujoco; the header and the library are found directly instead.
+find_path(TUBEMPC_MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
+find_library(TUBEMPC_MUJOCO_LIBRARY mujoco)
+if(TUBEMPC_MUJOCO_INCLUDE_DIR AND TUBEMPC_MUJOCO_LIBRARY)
   add_library(tubempc_robot src/robot/humanoid.cpp src/robot/humanoid_gait.cpp)
   add_library(tubempc::robot ALIAS tubempc_robot)
   set_target_properties(tubempc_robot PROPERTIES EXPORT_NAME robot OUTPUT_NAME tubempc_robot POSITION_INDEPENDENT_CODE ON)
-  target_link_libraries(tubempc_robot PUBLIC tubempc_core PRIVATE mujoco::mujoco $<BUILD_INTERFACE:tubempc_warnings>)
-  set(TUBEMPC_HAVE_ROBOT ON PARENT_SCOPE)
-  set(TUBEMPC_HAVE_ROBOT ON)
+  target_include_directories(tubempc_robot PRIVATE ${TUBEMPC_MUJOCO_INCLUDE_DIR})
+  target_link_libraries(tubempc_robot PUBLIC tubempc_core PRIVATE ${TUBEMPC_MUJOCO_LIBRARY} $<BUILD_INTERFACE:tubempc_warnings>)
 else()
   message(STATUS "MuJoCo not found (Debian: libmujoco-dev): tubempc::robot and the robot tests are skipped")
 endif()
@@ -165,11 +167,15 @@ if(TUBEMPC_BUILD_CLI)
 endif()
 
 include(CMakePackageConfigHelpers)
-foreach(t tubempc_core tubempc_exact tubempc_formulations tubempc_experiment tubempc_io tubempc_report tubempc_fit)
+set(TUBEMPC_LIBRARIES tubempc_core tubempc_exact tubempc_formulations tubempc_experiment tubempc_io tubempc_report tubempc_fit)
+if(TARGET tubempc_robot)
+  list(APPEND TUBEMPC_LIBRARIES tubempc_robot)
+endif()
+foreach(t ${TUBEMPC_LIBRARIES})
   add_dependencies(${t} include_direction)
 endforeach()
 
-install(TARGETS tubempc_core tubempc_exact tubempc_formulations tubempc_experiment tubempc_io tubempc_report tubempc_fit EXPORT tubempcTargets
+install(TARGETS ${TUBEMPC_LIBRARIES} EXPORT tubempcTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/tubempc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
