@@ -9,6 +9,7 @@
 #include "tubempc/experiment/gait_experiment.hpp"
 #include "tubempc/gait/balance.hpp"
 #include "tubempc/io/gait_scenario.hpp"
+#include "tubempc/io/plan.hpp"
 #include "tubempc/robot/humanoid_gait.hpp"
 
 using namespace tubempc;
@@ -117,10 +118,44 @@ TEST(Humanoid, TheLqrMpcWalksTheRobotOnItsEstimateAndFallsOnTheRawMeasurement) {
   // polygon (by up to 0.15 m, 158 samples), because the feet land where the servo put them, not
   // where the plan did. Recorded, so that a change is seen.
   EXPECT_GT(m.polygon_violations, 0);
+  // A rerun (the same robot object, reset) gives the same walk, bit for bit.
+  GaitExperiment again = build_gait_experiment(s);
+  const GaitRunResult r2 = simulate_gait_on_humanoid(s.plan, again.plan, *again.x, *again.y, s.omega(), robot, w);
+  ASSERT_EQ(r2.log.size(), r.log.size());
+  for (size_t k = 0; k < r.log.size(); ++k)
+    for (int a = 0; a < 2; ++a) {
+      ASSERT_EQ(r2.log[k].x[a], r.log[k].x[a]) << "sample " << k << " axis " << a;
+      ASSERT_EQ(r2.log[k].u[a], r.log[k].u[a]) << "sample " << k << " axis " << a;
+    }
   HumanoidWalkOptions raw = w;
   raw.mpc_state = HumanoidMpcState::kMeasured;
   GaitExperiment g2 = build_gait_experiment(s);
   const GaitSummary m2 = simulate_gait_on_humanoid(s.plan, g2.plan, *g2.x, *g2.y, s.omega(), robot, raw).summary;
   EXPECT_GE(m2.fallen_at, 0) << "the raw measurement no longer destabilises the loop: update humanoid_gait.hpp";
   EXPECT_LT(m2.steps, 200);
+}
+
+// Five HRP-4 plans of different kinds under the LQR tube, walked to their end without a fall;
+// the lateral plan falls (docs/ROBOT.md), asserted so that a change is seen.
+TEST(Humanoid, TheLqrTubeWalksHrp4PlansOfEveryKindButLateral) {
+  Humanoid probe(jvrc1());
+  for (const std::string plan : {"forward_25cm_steps", "backward_20cm_steps", "curved_20cm_steps", "ashibumi_fast",
+                                 "walk_forward_100cm", "lateral_left_10cm_steps"}) {
+    GaitScenario s = robot_scenario(probe, "lqr-tube");
+    const GaitScenario on = scenario_on_plan(
+        s, load_plan(std::string(TUBEMPC_SOURCE_DIR) + "/datasets/plans/lwc-hrp4/" + plan + ".yaml"), plan);
+    GaitScenario r = on;
+    r.robot = RobotPlantSpec{jvrc1().model, jvrc1().pd_gains, 0.0, 0.005};
+    GaitExperiment g = build_gait_experiment(r);
+    const GaitSummary m = g.run().summary;
+    std::printf("%s: %d of %d samples, fell at %d, %d outside the plan's polygon, max DCM error %.3f / %.3f m\n", plan.c_str(),
+                m.steps, m.planned_steps, m.fallen_at, m.polygon_violations, m.max_dcm_error_axis[0], m.max_dcm_error_axis[1]);
+    if (plan.rfind("lateral", 0) == 0) {
+      EXPECT_GE(m.fallen_at, 0) << plan << " no longer falls: update docs/ROBOT.md";
+    } else {
+      EXPECT_EQ(m.fallen_at, -1) << plan << ": " << balance_failure(m);
+      EXPECT_EQ(m.steps, m.planned_steps) << plan;
+      EXPECT_EQ(m.infeasible_steps[0] + m.infeasible_steps[1], 0) << plan;
+    }
+  }
 }
