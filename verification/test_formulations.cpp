@@ -26,6 +26,7 @@
 #include "tubempc/experiment/gait_experiment.hpp"
 #include "tubempc/experiment/push.hpp"
 #include "tubempc/gait/balance.hpp"
+#include "tubempc/gait/lip_residual.hpp"
 #include "tubempc/report/compare.hpp"
 #include "tubempc/report/margins.hpp"
 #include "tubempc/report/reproduce.hpp"
@@ -427,4 +428,26 @@ TEST(Summary, EveryNumberEqualsARecountFromTheLog) {
   EXPECT_GE(clean, 5);
   EXPECT_GE(tiny_violations, 1);
   EXPECT_GE(falls, 3);
+}
+
+// On the LIP plant the one-step residual of the log is exactly the injected disturbance,
+// r_k = D w_k (gait/lip_residual.hpp): the measure of "the disturbance the LIP sees" is right
+// where the answer is known.
+TEST(LipResidual, OnTheLipPlantItIsTheInjectedDisturbance) {
+  using namespace tubempc;
+  GaitScenario s = with_push(short_walk(), "eq18", "random", 0.05);
+  s.formulation = "lqr-tube";
+  GaitExperiment g = build_gait_experiment(s);
+  const GaitRunResult r = g.run();
+  const LipResiduals res = lip_residuals(r, g.plant.omega, g.plan.dt);
+  ASSERT_EQ(res.r[0].size(), r.log.size() - 1);
+  double worst = 0.0, largest_w = 0.0;
+  for (size_t k = 0; k + 1 < r.log.size(); ++k)
+    for (int a = 0; a < 2; ++a) {
+      worst = std::max(worst, (res.r[a][k] - g.plant.D * r.log[k].w[a]).cwiseAbs().maxCoeff());
+      largest_w = std::max(largest_w, std::abs(r.log[k].w[a]));
+    }
+  EXPECT_LE(worst, 1e-12);
+  EXPECT_GT(largest_w, 0.03);  // the disturbance is there to be found
+  EXPECT_NEAR(res.stats[0].max_abs(1), (g.plant.D.cwiseAbs() * 0.05)(1), 0.2 * 0.05 * std::abs(g.plant.D(1)));
 }

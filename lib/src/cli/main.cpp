@@ -22,6 +22,7 @@
 #include "tubempc/experiment/synthetic_log.hpp"
 #include "tubempc/fit/gait_log.hpp"
 #include "tubempc/gait/balance.hpp"
+#include "tubempc/gait/lip_residual.hpp"
 #include "tubempc/fit/lip_fit.hpp"
 #include "tubempc/gait/footstep_plan.hpp"
 #include "tubempc/io/files.hpp"
@@ -122,9 +123,21 @@ int cmd_gait_run(const cli::Command& c) {
   }
   out.write("trajectory.csv", r.to_csv().to_string());
   out.write("summary.json", r.summary.to_json());
+  std::optional<LipResiduals> residuals;
+  if (g.robot) {
+    // The disturbance the LIP sees on the robot (gait/lip_residual.hpp).
+    residuals = lip_residuals(r, g.model_omega, g.plan.dt);
+    out.write("lip_residuals.csv", residuals->to_csv().to_string());
+    out.write("lip_residuals.json", residuals->to_json());
+  }
   if (dump) dump->commit();
   out.commit();
   const GaitSummary& m = r.summary;
+  if (residuals) {
+    std::cout << "robot: the LIP's one-step velocity residual, p99 / max: x " << format_double(residuals->stats[0].p99(1)) << " / "
+              << format_double(residuals->stats[0].max_abs(1)) << ", y " << format_double(residuals->stats[1].p99(1)) << " / "
+              << format_double(residuals->stats[1].max_abs(1)) << " m/s per sample (lip_residuals.{csv,json})\n";
+  }
   std::cout << "wrote " << (out.target() / "trajectory.csv").string() << " and " << (out.target() / "summary.json").string()
             << ": " << m.steps << " samples, " << m.polygon_violations << " outside the true polygon (min margin "
             << format_double(m.min_polygon_margin) << " m), max DCM error " << format_double(m.max_dcm_error) << " m, "
