@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <optional>
+#include <sstream>
 #include <filesystem>
 #include <fstream>
 #include <unistd.h>
@@ -27,6 +28,7 @@
 #include "tubempc/experiment/push.hpp"
 #include "tubempc/gait/balance.hpp"
 #include "tubempc/gait/lip_residual.hpp"
+#include "tubempc/io/plan.hpp"
 #include "tubempc/report/compare.hpp"
 #include "tubempc/report/margins.hpp"
 #include "tubempc/report/reproduce.hpp"
@@ -450,4 +452,53 @@ TEST(LipResidual, OnTheLipPlantItIsTheInjectedDisturbance) {
   EXPECT_LE(worst, 1e-12);
   EXPECT_GT(largest_w, 0.03);  // the disturbance is there to be found
   EXPECT_NEAR(res.stats[0].max_abs(1), (g.plant.D.cwiseAbs() * 0.05)(1), 0.2 * 0.05 * std::abs(g.plant.D(1)));
+}
+
+// Every formulation x plan cell of the committed standard-plans comparison equals a direct
+// closed loop built here (the scenario on the plan, the formulation by its registry index):
+// reports/compare/standard_plans/compare.csv is what the code computes, to the last digit.
+TEST(Compare, TheCommittedStandardPlansTableEqualsDirectRuns) {
+  using namespace tubempc;
+  const std::string root = TUBEMPC_SOURCE_DIR;
+  std::ifstream in(root + "/reports/compare/standard_plans/compare.csv");
+  ASSERT_TRUE(in) << "the committed comparison is missing";
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  {
+    std::stringstream ss(line);
+    for (std::string f; std::getline(ss, f, ',');) header.push_back(f);
+  }
+  auto col = [&](const std::string& name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    EXPECT_NE(it, header.end()) << name;
+    return size_t(it - header.begin());
+  };
+  const std::vector<std::string> plans = {"side_step_8", "stop_and_go_10", "straight_10", "turning_12"};  // sorted, as compare reads a folder
+  const GaitScenario base = load_gait_scenario(root + "/datasets/scenarios/section3_lqr_tube.yaml");
+  const FormulationRegistry& reg = default_formulations();
+  int cells = 0;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<double> v;
+    std::stringstream ss(line);
+    for (std::string f; std::getline(ss, f, ',');) v.push_back(std::stod(f));
+    const int p = int(v[col("plan_index")]), f = int(v[col("formulation")]);
+    ASSERT_LT(size_t(p), plans.size());
+    ASSERT_LT(size_t(f), reg.size());
+    GaitScenario s = scenario_on_plan(base, load_plan(root + "/datasets/plans/" + plans[size_t(p)] + ".yaml"), plans[size_t(p)]);
+    s.formulation = reg.all()[size_t(f)].key;
+    const std::string what = plans[size_t(p)] + " x " + s.formulation;
+    ASSERT_EQ(v[col("built")], 1.0) << what;
+    const GaitSummary m = build_gait_experiment(s).run().summary;
+    EXPECT_EQ(v[col("balanced")], is_balanced(m) ? 1.0 : 0.0) << what;
+    EXPECT_EQ(v[col("polygon_violations")], double(m.polygon_violations)) << what;
+    EXPECT_EQ(v[col("min_polygon_margin")], m.min_polygon_margin) << what;
+    EXPECT_EQ(v[col("max_dcm_error")], m.max_dcm_error) << what;
+    EXPECT_EQ(v[col("max_dcm_error_x")], m.max_dcm_error_axis[0]) << what;
+    EXPECT_EQ(v[col("max_dcm_error_y")], m.max_dcm_error_axis[1]) << what;
+    EXPECT_EQ(v[col("infeasible")], double(m.infeasible_steps[0] + m.infeasible_steps[1])) << what;
+    ++cells;
+  }
+  EXPECT_EQ(cells, int(plans.size() * reg.size()));
 }
