@@ -317,3 +317,44 @@ TEST(LipFit, FromALogToATubeThatHoldsOnTheTruePlant) {
   }
   std::filesystem::remove_all(dir);
 }
+
+// Issue 18 item 6: omega's error is checked against a tolerance derived from the noise, not a
+// fixed 10 %. Over 60 seeded logs per noise level (positions sigma_p, velocities 10 sigma_p):
+// the fits are unbiased (|mean - omega*| within 4 standard errors), every fit lies within 5
+// empirical spreads of omega*, the spread grows with the noise (x 4 noise: x 2.5 .. 6), and the
+// reported sigma never understates the spread. Finding (left open): it overstates it about four
+// times (spread / reported sigma = 0.23 at 0.5 mm, 0.24 at 2 mm): the interval is conservative,
+// which is why the coverage tests pass at ~100 %, not at the stated 95 %.
+TEST(LipFit, OmegaErrorScalesWithTheNoiseAndItsSigmaIsConservative) {
+  const double h = 0.72, omega = std::sqrt(9.81 / h);
+  const int logs = 60;
+  std::vector<double> spread;
+  for (double sp : {0.0005, 0.002}) {
+    LogNoise n;
+    n.position_sigma = sp;
+    n.velocity_sigma = 10 * sp;
+    std::vector<double> fits;
+    double sigma = 0.0;
+    for (int seed = 1; seed <= logs; ++seed) {
+      n.seed = std::uint32_t(1000 + seed);
+      const LipFitResult r = fit_lip(make_gait_log(walk(h), n));
+      ASSERT_EQ(r.status, LipFitResult::Status::kConverged) << r.message;
+      fits.push_back(r.omega);
+      sigma += r.omega_sigma;
+    }
+    double mean = 0.0, var = 0.0;
+    for (double f : fits) mean += f / logs;
+    for (double f : fits) var += (f - mean) * (f - mean) / (logs - 1);
+    const double sd = std::sqrt(var);
+    sigma /= logs;
+    std::cout << "noise " << sp << " m: omega mean " << mean << " (true " << omega << "), spread " << sd << ", reported sigma "
+              << sigma << " (spread / sigma " << sd / sigma << ")\n";
+    EXPECT_LE(std::abs(mean - omega), 4 * sd / std::sqrt(double(logs))) << "noise " << sp;
+    for (double f : fits) EXPECT_LE(std::abs(f - omega), 5 * sd) << "noise " << sp;
+    EXPECT_LE(sd / sigma, 1.4) << "noise " << sp << ": the reported sigma understates the spread";
+    EXPECT_GE(sd / sigma, 0.15) << "noise " << sp << ": the reported sigma is even more conservative than recorded";
+    spread.push_back(sd);
+  }
+  EXPECT_GE(spread[1] / spread[0], 2.5);
+  EXPECT_LE(spread[1] / spread[0], 6.0);
+}
