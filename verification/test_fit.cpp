@@ -322,7 +322,7 @@ TEST(LipFit, FromALogToATubeThatHoldsOnTheTruePlant) {
 // fixed 10 %. Over 60 seeded logs per noise level (positions sigma_p, velocities 10 sigma_p):
 // the fits are unbiased (|mean - omega*| within 4 standard errors), every fit lies within 5
 // empirical spreads of omega*, the spread grows with the noise (x 4 noise: x 2.5 .. 6), and the
-// reported sigma never understates the spread. Finding (left open): it overstates it about four
+// reported sigma is as conservative as recorded. Finding (left open): it overstates it about four
 // times (spread / reported sigma = 0.23 at 0.5 mm, 0.24 at 2 mm): the interval is conservative,
 // which is why the coverage tests pass at ~100 %, not at the stated 95 %.
 TEST(LipFit, OmegaErrorScalesWithTheNoiseAndItsSigmaIsConservative) {
@@ -351,7 +351,9 @@ TEST(LipFit, OmegaErrorScalesWithTheNoiseAndItsSigmaIsConservative) {
               << sigma << " (spread / sigma " << sd / sigma << ")\n";
     EXPECT_LE(std::abs(mean - omega), 4 * sd / std::sqrt(double(logs))) << "noise " << sp;
     for (double f : fits) EXPECT_LE(std::abs(f - omega), 5 * sd) << "noise " << sp;
-    EXPECT_LE(sd / sigma, 1.4) << "noise " << sp << ": the reported sigma understates the spread";
+    // The recorded finding, within +-50 %: a change either way (an understating sigma, or a fix
+    // that makes it honest, ratio ~1) turns this red and must update the comment above.
+    EXPECT_LE(sd / sigma, 0.35) << "noise " << sp << ": the reported sigma's conservatism changed";
     EXPECT_GE(sd / sigma, 0.15) << "noise " << sp << ": the reported sigma is even more conservative than recorded";
     spread.push_back(sd);
   }
