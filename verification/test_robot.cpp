@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "tubempc/experiment/gait_experiment.hpp"
 #include "tubempc/gait/balance.hpp"
@@ -105,8 +106,24 @@ TEST(Humanoid, TheLqrMpcWalksTheRobotOnItsEstimateAndFallsOnTheRawMeasurement) {
   w.dcm_limit[0] = 2 * s.plan.sole.half_length;
   w.dcm_limit[1] = 2 * s.plan.sole.half_width;
   GaitExperiment g = build_gait_experiment(s);
-  const GaitRunResult r = simulate_gait_on_humanoid(s.plan, g.plan, *g.x, *g.y, s.omega(), robot, w);
+  std::vector<FootLanding> landings;
+  const GaitRunResult r = simulate_gait_on_humanoid(s.plan, g.plan, *g.x, *g.y, s.omega(), robot, w, &landings);
   const GaitSummary& m = r.summary;
+  double worst_position = 0.0, worst_yaw = 0.0, mean_position = 0.0;
+  for (const FootLanding& l : landings) {
+    worst_position = std::max(worst_position, l.position_error);
+    worst_yaw = std::max(worst_yaw, l.yaw_error);
+    mean_position += l.position_error / double(landings.size());
+  }
+  std::printf("landings: %zu, position error mean %.4f max %.4f m, yaw error max %.4f rad\n", landings.size(), mean_position,
+              worst_position, worst_yaw);
+  EXPECT_EQ(landings.size(), s.plan.contacts.size() - 2);  // every step of the plan landed
+  // The 1 cm / 2 degrees is not met (finding, docs/ROBOT.md): the swing foot lags its
+  // trajectory through the leg servo's damping and lands 2.6 cm (mean) to 4.3 cm from the plan.
+  // Recorded both ways, so that a change is seen.
+  EXPECT_LE(worst_position, 0.06);
+  EXPECT_GT(worst_position, 0.01) << "the feet now land within 1 cm: update docs/ROBOT.md and this test";
+  EXPECT_LE(worst_yaw, 0.07);
   std::printf("lqr-tube on JVRC-1, straight_10: %d of %d samples, min ZMP margin %.4f m, %d outside, max DCM error %.3f / %.3f m\n",
               m.steps, m.planned_steps, m.min_polygon_margin, m.polygon_violations, m.max_dcm_error_axis[0],
               m.max_dcm_error_axis[1]);

@@ -55,6 +55,7 @@ struct Humanoid::Impl {
   std::vector<double> kp, kd, q_half;
   std::vector<int> act_qpos, act_dof;
   std::vector<char> leg_joint;  // per actuator: a hip, knee or ankle joint
+  std::vector<int> leg_side;    // per actuator: 0 left leg, 1 right leg, -1 not a leg
   std::vector<double> gain_p;   // the proportional gains in use (legs: HumanoidOptions::leg_stiffness)
   int pelvis = -1, foot[2] = {-1, -1};  // 0: left, 1: right
   int floor_geom = -1;
@@ -183,6 +184,7 @@ Humanoid::Humanoid(const HumanoidOptions& options) : impl_(std::make_unique<Impl
     const std::string name = mj_id2name(I.m, mjOBJ_JOINT, j) ? mj_id2name(I.m, mjOBJ_JOINT, j) : "";
     I.leg_joint.push_back(name.find("HIP") != std::string::npos || name.find("KNEE") != std::string::npos ||
                           name.find("ANKLE") != std::string::npos);
+    I.leg_side.push_back(!I.leg_joint.back() ? -1 : name.rfind("L_", 0) == 0 ? 0 : 1);
   }
   I.gain_p = I.kp;
   for (size_t i = 0; i < I.kp.size(); ++i) {
@@ -255,6 +257,12 @@ void Humanoid::reset(const FootPose& left, const FootPose& right, const Eigen::V
 }
 
 void Humanoid::step(const HumanoidTargets& targets) {
+  Impl& I = *impl_;
+  // A leg whose foot is in the air (target above the floor) gets the swing damping.
+  const bool swinging[2] = {targets.left.position.z() > 1e-9, targets.right.position.z() > 1e-9};
+  for (size_t i = 0; i < I.leg_side.size(); ++i)
+    if (I.leg_side[i] >= 0)
+      I.m->dof_damping[I.act_dof[i]] = swinging[I.leg_side[i]] ? I.o.swing_leg_damping : I.o.leg_damping;
   impl_->ik_step(targets);
   impl_->pd_and_step();
 }
@@ -291,6 +299,7 @@ HumanoidMeasurement Humanoid::measure() const {
     const Eigen::Matrix3d R = body_rotation(d, I.foot[f]);
     out.foot_position[f] = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * I.foot[f]) +
                            R * Eigen::Vector3d(I.sole_offset.x(), I.sole_offset.y(), -I.ankle_height);
+    out.foot_yaw[f] = std::atan2(R(1, 0), R(0, 0));
   }
   out.zmp_valid = fz > 1e-6;
   if (out.zmp_valid) out.zmp = Eigen::Vector2d(px / fz, py / fz);

@@ -71,7 +71,7 @@ void plan_feet_at(const PlanePlan& plan, double t, double swing_height, FootPose
 
 GaitRunResult simulate_gait_on_humanoid(const PlanePlan& plan, const SampledPlan& sp, GaitAxisController& ax,
                                         GaitAxisController& ay, double model_omega, Humanoid& robot,
-                                        const HumanoidWalkOptions& o) {
+                                        const HumanoidWalkOptions& o, std::vector<FootLanding>* landings) {
   std::string why;
   if (!o.IsValid(&why)) throw InvalidValueError("HumanoidWalkOptions: " + why);
   const auto t0 = std::chrono::steady_clock::now();
@@ -95,6 +95,11 @@ GaitRunResult simulate_gait_on_humanoid(const PlanePlan& plan, const SampledPlan
   sum.min_polygon_margin = INFINITY;
   std::vector<double> times;
   Eigen::Vector3d cmd[2];
+  std::vector<std::pair<double, int>> landing_times;  // (end of the swing, contact index)
+  for (const PlanePhase& ph : plan.phases())
+    if (ph.kind == PlanePhase::Kind::kSingleSupport && ph.swing_to >= 0) landing_times.push_back({ph.t_start + ph.duration, ph.swing_to});
+  size_t next_landing = 0;
+  if (landings) landings->clear();
   for (int k = 0; k < sp.samples; ++k) {
     const HumanoidMeasurement meas = robot.measure();
     GaitStepLog L;
@@ -144,17 +149,21 @@ GaitRunResult simulate_gait_on_humanoid(const PlanePlan& plan, const SampledPlan
       HumanoidTargets tg;
       tg.com = Eigen::Vector3d(cmd[0](0), cmd[1](0), o.com_height);
       plan_feet_at(plan, k * sp.dt + (i + 1) * dt, o.swing_height, &tg.left, &tg.right);
-      // A foot on the floor (planned flat and loaded) is where it is, not where the plan put it:
-      // the IK's reference lives in the frame of the real stance (a landing 5 cm short of the
-      // plan would otherwise offset the whole reference configuration from the robot).
-      const HumanoidMeasurement now = o.anchor_stance ? robot.measure() : HumanoidMeasurement{};
-      FootPose* feet[2] = {&tg.left, &tg.right};
-      for (int f = 0; f < 2; ++f) {
-        if (o.anchor_stance && feet[f]->position.z() <= 1e-9 && now.foot_force[f] > o.contact_force) {
-          feet[f]->position.head<2>() = now.foot_position[f].head<2>();
-        }
-      }
       robot.step(tg);
+      // Each touchdown, 50 ms after the swing ended: where the foot is against where it was planned.
+      const double t_now = k * sp.dt + (i + 1) * dt;
+      while (landings && next_landing < landing_times.size() && t_now >= landing_times[next_landing].first + 0.05) {
+        const Contact& c = plan.contacts[size_t(landing_times[next_landing].second)];
+        const HumanoidMeasurement now = robot.measure();
+        const int f = c.foot == Foot::kLeft ? 0 : 1;
+        FootLanding l;
+        l.contact = landing_times[next_landing].second;
+        l.t = landing_times[next_landing].first;
+        l.position_error = (now.foot_position[f].head<2>() - Eigen::Vector2d(c.x, c.y)).norm();
+        l.yaw_error = std::abs(std::remainder(now.foot_yaw[f] - c.yaw, 2 * M_PI));
+        landings->push_back(l);
+        ++next_landing;
+      }
     }
   }
   sum.steps = int(out.log.size());

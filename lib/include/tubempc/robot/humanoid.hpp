@@ -30,6 +30,7 @@ struct HumanoidOptions {
   // damping as MuJoCo joint damping (implicit, stable at the 1 ms step).
   double leg_stiffness = 100000.0;  // N m / rad
   double leg_damping = 600.0;       // N m s / rad
+  double swing_leg_damping = 600.0; // N m s / rad, the leg of a foot in the air
   bool IsValid(std::string* why) const;
 };
 
@@ -50,6 +51,7 @@ struct HumanoidMeasurement {
   double normal_force = 0.0;  // sum of the contact normal forces with the floor [N]
   double foot_force[2] = {0.0, 0.0};  // of the left and the right foot [N]
   Eigen::Vector3d foot_position[2];   // sole centres of the simulated robot (left, right)
+  double foot_yaw[2] = {0.0, 0.0};    // [rad]
   bool zmp_valid = false;     // false: no contact force (the ZMP is undefined)
 };
 

@@ -19,6 +19,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "tubempc/gait/gait_loop.hpp"
 #include "tubempc/gait/plane_plan.hpp"
@@ -37,8 +38,6 @@ struct HumanoidWalkOptions {
   // Per sample, the commanded CoM and velocity move this fraction of the way to the measured
   // ones (0: the commanded LIP runs open loop; 1: restarted from the measurement every sample).
   double command_correction = 0.005;
-  double contact_force = 50.0;     // N: a foot bearing more is in contact
-  bool anchor_stance = false;      // a loaded flat foot's IK target is its measured position
   double settle = 0.5;             // s of standing before the first sample
   double fall_pelvis_height = 0.5; // m
   double dcm_limit[2] = {0.0, 0.0};
@@ -49,9 +48,18 @@ struct HumanoidWalkOptions {
 // The foot poses of the plan at time t (sole centres; z the swing height).
 void plan_feet_at(const PlanePlan& plan, double t, double swing_height, FootPose* left, FootPose* right);
 
+// Where a swing foot landed (measured 50 ms after its swing ended) against its planned contact.
+struct FootLanding {
+  int contact = 0;                       // the plan's contact index
+  double t = 0.0;                        // the planned touchdown [s]
+  double position_error = 0.0;           // |sole centre - planned (x, y)| [m]
+  double yaw_error = 0.0;                // [rad]
+};
+
 // Runs the plan on the robot; `sampled` is sample_plan(plan, delta, N) of the controllers.
+// `landings` (optional) receives every touchdown the walk reached.
 GaitRunResult simulate_gait_on_humanoid(const PlanePlan& plan, const SampledPlan& sampled, GaitAxisController& ax,
                                         GaitAxisController& ay, double model_omega, Humanoid& robot,
-                                        const HumanoidWalkOptions& options);
+                                        const HumanoidWalkOptions& options, std::vector<FootLanding>* landings = nullptr);
 
 }  // namespace tubempc
