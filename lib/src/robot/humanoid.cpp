@@ -289,8 +289,10 @@ HumanoidMeasurement Humanoid::measure() const {
     const double fn = std::abs(f[0] * con.frame[2]);  // the normal force's vertical part (flat floor)
     fz += fn;
     const int other = con.geom1 == I.floor_geom ? con.geom2 : con.geom1;
+    bool foot = false;
     for (int f = 0; f < 2; ++f)
-      if (I.m->geom_bodyid[other] == I.foot[f]) out.foot_force[f] += fn;
+      if (I.m->geom_bodyid[other] == I.foot[f]) out.foot_force[f] += fn, foot = true;
+    if (!foot) out.other_floor_contact = true;
     px += fn * con.pos[0];
     py += fn * con.pos[1];
   }

@@ -139,7 +139,8 @@ GaitRunResult simulate_gait_on_humanoid(const PlanePlan& plan, const SampledPlan
       if (o.dcm_limit[a] > 0 && L.dcm_error[a] > o.dcm_limit[a] && sum.first_dcm_violation < 0) sum.first_dcm_violation = k;
     }
     out.log.push_back(L);
-    if ((o.fall_distance > 0 && dcm > o.fall_distance) || robot.pelvis_height() < o.fall_pelvis_height) {
+    // Fallen: the DCM beyond the fall distance, the pelvis low, or a body but the feet on the floor.
+    if ((o.fall_distance > 0 && dcm > o.fall_distance) || robot.pelvis_height() < o.fall_pelvis_height || meas.other_floor_contact) {
       sum.fallen_at = k;
       break;
     }

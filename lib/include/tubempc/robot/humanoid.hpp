@@ -52,6 +52,7 @@ struct HumanoidMeasurement {
   double foot_force[2] = {0.0, 0.0};  // of the left and the right foot [N]
   Eigen::Vector3d foot_position[2];   // sole centres of the simulated robot (left, right)
   double foot_yaw[2] = {0.0, 0.0};    // [rad]
+  bool other_floor_contact = false;   // a body other than the feet touches the floor
   bool zmp_valid = false;     // false: no contact force (the ZMP is undefined)
 };
 

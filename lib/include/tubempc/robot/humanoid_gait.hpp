@@ -15,7 +15,8 @@
 // The log and summary are those of the LIP loop (gait_loop.hpp), of the MEASURED state: the ZMP
 // margin is the contact forces' ZMP against the plan's polygon, the DCM error uses the robot's
 // omega* = sqrt(g / com_height), and the run stops when the robot has fallen (pelvis below
-// `fall_pelvis_height`, or the DCM error beyond `fall_distance`).
+// `fall_pelvis_height`, the DCM error beyond `fall_distance`, or a body but the feet touching
+// the floor).
 #pragma once
 
 #include <string>
