@@ -136,7 +136,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_
              ${PROJECT_SOURCE_DIR}/datasets/scenarios/section4_is_mpc.yaml)
 
 find_package(Threads REQUIRED)
-add_library(tubempc_report src/report/reproduce.cpp src/report/report_builder.cpp src/report/reproduce_common.cpp
+add_library(tubempc_report src/report/reproduce.cpp src/report/report_builder.cpp src/report/robot_filmstrip.cpp src/report/reproduce_common.cpp
   src/report/section2.cpp src/report/section3.cpp src/report/section4.cpp src/report/section_formulations.cpp
   src/report/section_departures.cpp src/report/gait_sets.cpp
   src/report/lti_sets.cpp src/report/walk_qps.cpp src/report/margins.cpp src/report/compare.cpp src/report/feasibility.cpp src/report/sweep.cpp

@@ -23,6 +23,8 @@
 #include "tubempc/fit/gait_log.hpp"
 #include "tubempc/gait/balance.hpp"
 #include "tubempc/gait/lip_residual.hpp"
+#include "tubempc/report/report_builder.hpp"
+#include "tubempc/report/robot_filmstrip.hpp"
 #include "tubempc/fit/lip_fit.hpp"
 #include "tubempc/gait/footstep_plan.hpp"
 #include "tubempc/io/files.hpp"
@@ -129,6 +131,16 @@ int cmd_gait_run(const cli::Command& c) {
     residuals = lip_residuals(r, g.model_omega, g.plan.dt);
     out.write("lip_residuals.csv", residuals->to_csv().to_string());
     out.write("lip_residuals.json", residuals->to_json());
+    std::ostringstream landings;
+    landings << "contact,t,position_error,yaw_error\n";
+    for (const FootLanding& l : g.landings)
+      landings << l.contact << "," << format_double(l.t) << "," << format_double(l.position_error) << "," << format_double(l.yaw_error) << "\n";
+    out.write("landings.csv", landings.str());
+    if (!g.film.empty()) {
+      ReportBuilder rb;
+      rb.output = &out;
+      write_robot_filmstrip(rb, "filmstrip", g.film, g.robot->sole_half_size(), s.name.empty() ? "robot walk" : s.name);
+    }
   }
   if (dump) dump->commit();
   out.commit();

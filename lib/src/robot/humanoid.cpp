@@ -315,3 +315,20 @@ Eigen::Vector3d Humanoid::reference_com() const {
 double Humanoid::pelvis_height() const { return impl_->d->xpos[3 * impl_->pelvis + 2]; }
 
 }  // namespace tubempc
+
+namespace tubempc {
+
+std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> Humanoid::link_segments() const {
+  const Impl& I = *impl_;
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> out;
+  for (int b = 1; b < I.m->nbody; ++b) {
+    const int parent = I.m->body_parentid[b];
+    if (parent <= 0) continue;
+    const Eigen::Vector3d p = Eigen::Map<const Eigen::Vector3d>(I.d->xpos + 3 * parent);
+    const Eigen::Vector3d q = Eigen::Map<const Eigen::Vector3d>(I.d->xpos + 3 * b);
+    if ((q - p).norm() > 1e-6) out.emplace_back(p, q);
+  }
+  return out;
+}
+
+}  // namespace tubempc

@@ -21,6 +21,7 @@ bool HumanoidWalkOptions::IsValid(std::string* why) const {
   if (!(command_correction >= 0 && command_correction <= 1))
     return fail("command_correction = " + std::to_string(command_correction) + " must lie in [0, 1]");
   if (!(fall_pelvis_height > 0)) return fail("fall_pelvis_height must be > 0");
+  if (!(film_period > 0)) return fail("film_period = " + std::to_string(film_period) + " must be > 0");
   return true;
 }
 
@@ -71,7 +72,8 @@ void plan_feet_at(const PlanePlan& plan, double t, double swing_height, FootPose
 
 GaitRunResult simulate_gait_on_humanoid(const PlanePlan& plan, const SampledPlan& sp, GaitAxisController& ax,
                                         GaitAxisController& ay, double model_omega, Humanoid& robot,
-                                        const HumanoidWalkOptions& o, std::vector<FootLanding>* landings) {
+                                        const HumanoidWalkOptions& o, std::vector<FootLanding>* landings,
+                                        std::vector<HumanoidFrame>* film) {
   std::string why;
   if (!o.IsValid(&why)) throw InvalidValueError("HumanoidWalkOptions: " + why);
   const auto t0 = std::chrono::steady_clock::now();
@@ -100,6 +102,8 @@ GaitRunResult simulate_gait_on_humanoid(const PlanePlan& plan, const SampledPlan
     if (ph.kind == PlanePhase::Kind::kSingleSupport && ph.swing_to >= 0) landing_times.push_back({ph.t_start + ph.duration, ph.swing_to});
   size_t next_landing = 0;
   if (landings) landings->clear();
+  if (film) film->clear();
+  double next_frame = 0.0;
   for (int k = 0; k < sp.samples; ++k) {
     const HumanoidMeasurement meas = robot.measure();
     GaitStepLog L;
@@ -139,6 +143,20 @@ GaitRunResult simulate_gait_on_humanoid(const PlanePlan& plan, const SampledPlan
       if (o.dcm_limit[a] > 0 && L.dcm_error[a] > o.dcm_limit[a] && sum.first_dcm_violation < 0) sum.first_dcm_violation = k;
     }
     out.log.push_back(L);
+    if (film && L.t >= next_frame - 1e-9) {
+      HumanoidFrame fr;
+      fr.t = L.t;
+      fr.links = robot.link_segments();
+      for (int f = 0; f < 2; ++f) {
+        fr.sole_center[f] = meas.foot_position[f];
+        fr.sole_yaw[f] = meas.foot_yaw[f];
+        fr.loaded[f] = meas.foot_force[f] > 20.0;
+      }
+      fr.com = meas.com;
+      fr.zmp = meas.zmp;
+      film->push_back(fr);
+      next_frame += o.film_period;
+    }
     // Fallen: the DCM beyond the fall distance, the pelvis low, or a body but the feet on the floor.
     if ((o.fall_distance > 0 && dcm > o.fall_distance) || robot.pelvis_height() < o.fall_pelvis_height || meas.other_floor_contact) {
       sum.fallen_at = k;

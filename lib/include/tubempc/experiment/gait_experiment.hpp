@@ -34,6 +34,8 @@ struct GaitExperiment {
   HumanoidWalkOptions walk;
   PlanePlan plane_plan;
   double model_omega = 0.0;
+  std::vector<FootLanding> landings;  // filled by run() on the robot
+  std::vector<HumanoidFrame> film;    // likewise, one frame per walk.film_period
   GaitAxisController& axis(int a) const { return a == 0 ? *x : *y; }
   // Runs the closed loop on the plant (simulate_gait, or simulate_gait_on_humanoid).
   GaitRunResult run();

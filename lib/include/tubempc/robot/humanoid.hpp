@@ -15,6 +15,8 @@
 #include <Eigen/Core>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace tubempc {
 
@@ -84,6 +86,8 @@ class Humanoid {
   // The reference configuration's CoM (what the IK achieved) and the pelvis height of the simulated robot.
   Eigen::Vector3d reference_com() const;
   double pelvis_height() const;
+  // The links as segments from each body's parent frame to its own (the filmstrip's drawing).
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> link_segments() const;
 
  private:
   struct Impl;

@@ -43,6 +43,7 @@ struct HumanoidWalkOptions {
   double fall_pelvis_height = 0.5; // m
   double dcm_limit[2] = {0.0, 0.0};
   double fall_distance = 1.0;
+  double film_period = 0.5;        // s between the frames of `film` (when one is asked for)
   bool IsValid(std::string* why) const;
 };
 
@@ -57,10 +58,23 @@ struct FootLanding {
   double yaw_error = 0.0;                // [rad]
 };
 
+// Snapshots of the walk for a filmstrip: the links, both soles (measured poses) and whether
+// each bears load, the CoM and the measured ZMP.
+struct HumanoidFrame {
+  double t = 0.0;
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> links;
+  Eigen::Vector3d sole_center[2];
+  double sole_yaw[2] = {0.0, 0.0};
+  bool loaded[2] = {false, false};
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();
+  Eigen::Vector2d zmp = Eigen::Vector2d::Zero();
+};
+
 // Runs the plan on the robot; `sampled` is sample_plan(plan, delta, N) of the controllers.
 // `landings` (optional) receives every touchdown the walk reached.
 GaitRunResult simulate_gait_on_humanoid(const PlanePlan& plan, const SampledPlan& sampled, GaitAxisController& ax,
                                         GaitAxisController& ay, double model_omega, Humanoid& robot,
-                                        const HumanoidWalkOptions& options, std::vector<FootLanding>* landings = nullptr);
+                                        const HumanoidWalkOptions& options, std::vector<FootLanding>* landings = nullptr,
+                                        std::vector<HumanoidFrame>* film = nullptr);
 
 }  // namespace tubempc

@@ -1,0 +1,20 @@
+// A filmstrip of a robot walk (robot/humanoid_gait.hpp): every frame's links as line segments
+// from the body frames, in a side view (x, z) and a top view (x, y) with the soles (loaded ones
+// drawn solid), the CoM's ground projection and the measured ZMP. Written as CSV plus a gnuplot
+// script, drawn to SVG and PDF through ReportBuilder::plot (no OpenGL).
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "tubempc/report/report_builder.hpp"
+#include "tubempc/robot/humanoid_gait.hpp"
+
+namespace tubempc {
+
+// Writes `name`_links.csv, `name`_soles.csv, `name`_points.csv and the figures `name`_side, `name`_top.
+void write_robot_filmstrip(ReportBuilder& rb, const std::string& name, const std::vector<HumanoidFrame>& frames,
+                           const Eigen::Vector2d& sole_half_size, const std::string& title);
+
+}  // namespace tubempc
