@@ -72,6 +72,14 @@ sc="$src/datasets/scenarios/section2_3.yaml"
 grid="$src/reports/sweep/example_grid.yaml"
 "$bin" sweep "$grid" -o "$work/sw_all" --threads 2 > /dev/null; rc=$?
 check "sweep exits 0" "[ $rc -eq 0 ] && [ -s $work/sw_all/sweep.csv ]"
+# A robot scenario (JVRC-1 in MuJoCo): the LIP outputs plus the robot's, when MuJoCo is built in.
+if "$bin" run "$src/datasets/scenarios/jvrc1_straight_10.yaml" -o "$work/robot" > "$work/robot.txt" 2>&1; then
+  check "run on the robot writes the trajectory, the LIP residuals, the landings and the filmstrip" \
+    "[ -s $work/robot/trajectory.csv ] && [ -s $work/robot/lip_residuals.json ] && [ \$(grep -c . $work/robot/landings.csv) -eq 11 ] && [ -s $work/robot/filmstrip_side.svg ] && [ -s $work/robot/filmstrip_top.pdf ]"
+  check "the robot walks straight_10 to its end under the LQR tube" "grep -q '^wrote .*: 911 samples' $work/robot.txt && ! grep -q 'fell at' $work/robot.txt"
+else
+  check "without MuJoCo the robot scenario is refused naming plant.kind" "grep -q 'plant.kind: mujoco' $work/robot.txt"
+fi
 # One sweep cell equals a direct `run` of the same scenario written out by hand (issue 18 item 3):
 # turning_12, nominal MPC, eq. 19, constant upper vertex, wbar 0.3 (a run that falls).
 sed -e 's/formulation: lqr-tube/formulation: nominal-mpc/' -e 's/standard: straight_10/standard: turning_12/' \
