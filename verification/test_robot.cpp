@@ -119,7 +119,7 @@ TEST(Humanoid, TheLqrMpcWalksTheRobotOnItsEstimateAndFallsOnTheRawMeasurement) {
               worst_position, worst_yaw);
   EXPECT_EQ(landings.size(), s.plan.contacts.size() - 2);  // every step of the plan landed
   // The 1 cm / 2 degrees is not met (finding, docs/ROBOT.md): the swing foot lags its
-  // trajectory through the leg servo's damping and lands 2.6 cm (mean) to 4.3 cm from the plan.
+  // trajectory through the leg servo's damping and lands 2.6 cm (mean) to 4.1 cm from the plan.
   // Recorded both ways, so that a change is seen.
   EXPECT_LE(worst_position, 0.06);
   EXPECT_GT(worst_position, 0.01) << "the feet now land within 1 cm: update docs/ROBOT.md and this test";
@@ -132,7 +132,7 @@ TEST(Humanoid, TheLqrMpcWalksTheRobotOnItsEstimateAndFallsOnTheRawMeasurement) {
   EXPECT_EQ(m.infeasible_steps[0] + m.infeasible_steps[1], 0);
   EXPECT_EQ(m.first_dcm_violation, -1) << balance_failure(m);
   // Not balanced by the LIP's definition all the same: the measured ZMP leaves the plan's
-  // polygon (by up to 0.15 m, 158 samples), because the feet land where the servo put them, not
+  // polygon (by up to 0.086 m, 108 samples), because the feet land where the servo put them, not
   // where the plan did. Recorded, so that a change is seen.
   EXPECT_GT(m.polygon_violations, 0);
   // A rerun (the same robot object, reset) gives the same walk, bit for bit.
@@ -173,6 +173,29 @@ TEST(Humanoid, TheLqrTubeWalksHrp4PlansOfEveryKindButLateral) {
       EXPECT_EQ(m.fallen_at, -1) << plan << ": " << balance_failure(m);
       EXPECT_EQ(m.steps, m.planned_steps) << plan;
       EXPECT_EQ(m.infeasible_steps[0] + m.infeasible_steps[1], 0) << plan;
+    }
+  }
+}
+
+// A restricted IS-MPC on the robot: with the ZMP-tracking cost it walks straight_10 without an
+// infeasible QP; with the paper's cost it falls (as on the LIP, reports/compare/standard_plans).
+TEST(Humanoid, TheRestrictedTrackingIsMpcWalksTheRobotAndThePaperCostFalls) {
+  Humanoid probe(jvrc1());
+  for (const std::string key : {"restricted-tracking-is-mpc", "restricted-is-mpc"}) {
+    GaitScenario s = robot_scenario(probe, key);
+    s.robot = RobotPlantSpec{jvrc1().model, jvrc1().pd_gains, 0.0, 0.005};
+    GaitExperiment g = build_gait_experiment(s);
+    const GaitSummary m = g.run().summary;
+    std::printf("%s on JVRC-1, straight_10: %d of %d samples, fell at %d, %d infeasible QPs\n", key.c_str(), m.steps,
+                m.planned_steps, m.fallen_at, m.infeasible_steps[0] + m.infeasible_steps[1]);
+    if (key == "restricted-tracking-is-mpc") {
+      EXPECT_EQ(m.fallen_at, -1) << balance_failure(m);
+      EXPECT_EQ(m.steps, m.planned_steps);
+      EXPECT_EQ(m.infeasible_steps[0] + m.infeasible_steps[1], 0);
+      EXPECT_EQ(m.first_dcm_violation, -1) << balance_failure(m);
+    } else {
+      EXPECT_GE(m.fallen_at, 0) << key << " no longer falls on the robot: update docs/ROBOT.md";
+      EXPECT_GT(m.infeasible_steps[0] + m.infeasible_steps[1], 0);
     }
   }
 }

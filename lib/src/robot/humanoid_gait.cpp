@@ -115,7 +115,9 @@ GaitRunResult simulate_gait_on_humanoid(const PlanePlan& plan, const SampledPlan
       // The commanded LIP (the controller's own state, integrated with the MPC's inputs) is
       // corrected towards the measured CoM and velocity by `command_correction` per sample: a
       // state observer. The MPC steps on that estimate (kEstimated) or on the raw measurement.
-      if (k == 0) cmd[a] = x[a];
+      // It starts on the reference (the LIP loop's start, e_0 = 0): the robot stands at the
+      // reference's CoM, and the estimate learns its true velocity from the measurement.
+      if (k == 0) cmd[a] = axes[a]->reference_states().row(0).transpose();
       else cmd[a].head<2>() += o.command_correction * (x[a].head<2>() - cmd[a].head<2>());
       Eigen::Vector3d seen = cmd[a];
       if (o.mpc_state == HumanoidMpcState::kMeasured) seen = x[a];

@@ -8,10 +8,11 @@
 //   CoM target is (c_x, c_y, com_height), the feet follow the plan (swing: lift-off, apex
 //   `swing_height`, touch-down with zero velocity), and the whole-body controller tracks them.
 // Measured on JVRC-1 (straight_10, the Section 3 scenario, no injected disturbance): with the
-// LQR MPCs the robot walks the whole plan for kappa <= 0.01 and falls for kappa >= 0.02 (the
-// joint servo's lag turns the measurement feedback into a destabilising loop); fed the raw
-// measurement (kMeasured) or re-anchored every sample (kappa = 1) it falls within 1.2 s. The
-// IS-MPC variants fall at every kappa >= 0.005 tried (docs/ROBOT.md has the table).
+// LQR MPCs and the tracking IS-MPC the robot walks the whole plan for kappa <= 0.01; the LQR
+// tube falls for kappa >= 0.02 (the joint servo's lag turns the measurement feedback into a
+// destabilising loop), and fed the raw measurement (kMeasured) or re-anchored every sample
+// (kappa = 1) it falls within 2 s. The IS-MPC with the paper's cost falls, as on the LIP
+// (docs/ROBOT.md has the tables).
 // The log and summary are those of the LIP loop (gait_loop.hpp), of the MEASURED state: the ZMP
 // margin is the contact forces' ZMP against the plan's polygon, the DCM error uses the robot's
 // omega* = sqrt(g / com_height), and the run stops when the robot has fallen (pelvis below
