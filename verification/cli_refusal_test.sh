@@ -181,6 +181,18 @@ sed 's|^plant: .*|plant: {kind: mujoco}|' "$src/datasets/scenarios/jvrc1_straigh
 one_line_error "plant.kind: mujoco without a model" 2 "plant.model" "$bin" run "$work/pm.yaml" -o "$work/pm"
 sed 's|^plant: .*|plant: {kind: mujoco, model: no/such/scene.xml}|' "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pn.yaml"
 one_line_error "a robot model that does not exist" 1 "no/such/scene.xml" "$bin" run "$work/pn.yaml" -o "$work/pn"
+# A robot model without the named feet (the left ankle body renamed).
+mkdir -p "$work/robot_nofeet/xml" && ln -sfn "$src/datasets/robots/jvrc1/meshes" "$work/robot_nofeet/meshes"
+sed 's/"L_ANKLE_P_S"/"L_FOOT_X"/' "$src/datasets/robots/jvrc1/xml/jvrc1.xml" > "$work/robot_nofeet/xml/jvrc1.xml"
+cp "$src/datasets/robots/jvrc1/xml/scene.xml" "$work/robot_nofeet/xml/scene.xml"
+sed "s|^plant: .*|plant: {kind: mujoco, model: $work/robot_nofeet/xml/scene.xml, pd_gains: $src/datasets/robots/jvrc1/pdgains/PDgains_sim.dat}|" \
+  "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pf.yaml"
+if "$bin" run "$work/pf.yaml" -o "$work/pf_probe" 2>&1 | grep -q "has no MuJoCo"; then
+  echo "skipped: the robot model cases (this build has no MuJoCo)"
+else
+  one_line_error "a robot model without the named feet" 1 "no body named L_ANKLE_P_S" "$bin" run "$work/pf.yaml" -o "$work/pf"
+  check "a refused robot run writes nothing" "[ ! -e $work/pf ] && [ ! -e $work/pf_probe ]"
+fi
 "$bin" walk-qps -o "$work/wq" --horizon 200 > /dev/null
 one_line_error "the exact oracle refuses a QP beyond its work limit" 2 "--exact-max-work" "$bin" qp-solve "$work/wq/qp_0.json" --solver exact
 python3 -c "print('{\"format\": ' + '[' * 30000 + ']' * 30000 + '}')" > "$work/deep2.json"
