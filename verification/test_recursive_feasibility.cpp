@@ -165,6 +165,23 @@ TEST(RecursiveFeasibility, WithoutRestrictionACounterexampleIsFound) {
   std::cout << "counterexamples without restriction: " << found << "/20, e.g. " << example << "\n";
 }
 
+namespace {
+// The restricted (or nominal) MPC of a hard-generator case with disturbance set W.
+RestrictedConstraintMpc build_hard(const verify::RandomMpcCase& c, const Box& W, bool restriction) {
+  const LtiSystem sys(c.A, c.B, c.C, c.D, TimeDomain::kDiscrete, 1.0);
+  const LqrSolution lqr = solve_lqr(c.A, c.B, c.Q, c.R);
+  std::optional<Equilibrium> target;
+  if (c.with_target) target = equilibrium_for_output(sys, c.target_output);
+  RestrictedMpcOptions o;
+  o.horizon = std::min(c.horizon, 5);
+  o.terminal_constraint = true;
+  o.max_terminal_index = 80;
+  o.restriction = restriction;
+  return RestrictedConstraintMpc(sys, lqr, Bounds{c.y_lower, c.y_upper}, Bounds{c.u_lower, c.u_upper},
+                                 Bounds{c.x_lower, c.x_upper}, W, o, target);
+}
+}  // namespace
+
 // The same guarantee on the hard generator: n up to 6, several inputs and outputs, rank-deficient
 // D, off-centre W, output + input + state constraints at once, the terminal tail on (and a
 // target when drawn). Every vertex sequence of length 2 and 60 adversarial / alternating steps
@@ -173,18 +190,9 @@ TEST(RecursiveFeasibility, WithoutRestrictionACounterexampleIsFound) {
 RC_GTEST_PROP(RecursiveFeasibility, HoldsOnTheHardGenerator, (std::uint32_t seed)) {
   const verify::RandomMpcCase c = verify::random_mpc_case(seed);
   RC_LOG() << c;
-  const LtiSystem sys(c.A, c.B, c.C, c.D, TimeDomain::kDiscrete, 1.0);
   std::optional<RestrictedConstraintMpc> built;
   try {
-    const LqrSolution lqr = solve_lqr(c.A, c.B, c.Q, c.R);
-    std::optional<Equilibrium> target;
-    if (c.with_target) target = equilibrium_for_output(sys, c.target_output);
-    RestrictedMpcOptions o;
-    o.horizon = std::min(c.horizon, 5);
-    o.terminal_constraint = true;
-    o.max_terminal_index = 80;
-    built.emplace(sys, lqr, Bounds{c.y_lower, c.y_upper}, Bounds{c.u_lower, c.u_upper}, Bounds{c.x_lower, c.x_upper}, c.W, o,
-                  target);
+    built.emplace(build_hard(c, c.W, true));
   } catch (const DegenerateSetError& e) {  // only the expected refusals: any other error fails
     RC_DISCARD(std::string("the tightened sets are empty: ") + e.what());
   } catch (const ConvergenceError& e) {
@@ -193,6 +201,7 @@ RC_GTEST_PROP(RecursiveFeasibility, HoldsOnTheHardGenerator, (std::uint32_t seed
     RC_DISCARD(std::string("not stabilisable: ") + e.what());
   }
   RestrictedConstraintMpc& mpc = *built;
+  const LtiSystem& sys = mpc.system();
   const Bounds Y{c.y_lower, c.y_upper}, U{c.u_lower, c.u_upper}, X{c.x_lower, c.x_upper};
   const Eigen::Index n = c.A.rows();
   std::mt19937 rng(seed);
@@ -283,19 +292,6 @@ double mpc_tightening_fraction(const RestrictedConstraintMpc& mpc, const verify:
                    tightening_fraction(mpc.state_bounds(), c.x_lower, c.x_upper)});
 }
 
-RestrictedConstraintMpc build_hard(const verify::RandomMpcCase& c, const Box& W, bool restriction) {
-  const LtiSystem sys(c.A, c.B, c.C, c.D, TimeDomain::kDiscrete, 1.0);
-  const LqrSolution lqr = solve_lqr(c.A, c.B, c.Q, c.R);
-  std::optional<Equilibrium> target;
-  if (c.with_target) target = equilibrium_for_output(sys, c.target_output);
-  RestrictedMpcOptions o;
-  o.horizon = std::min(c.horizon, 5);
-  o.terminal_constraint = true;
-  o.max_terminal_index = 80;
-  o.restriction = restriction;
-  return RestrictedConstraintMpc(sys, lqr, Bounds{c.y_lower, c.y_upper}, Bounds{c.u_lower, c.u_upper},
-                                 Bounds{c.x_lower, c.x_upper}, W, o, target);
-}
 
 struct InductionOutcome {
   int states = 0, steps = 0;
@@ -305,7 +301,6 @@ struct InductionOutcome {
 // From `samples` feasible states, one step under each vertex of W.
 InductionOutcome check_induction(RestrictedConstraintMpc& mpc, const verify::RandomMpcCase& c, const Box& W,
                                  std::uint32_t seed, int samples) {
-  const LtiSystem& sys = mpc.system();
   const Bounds Y{c.y_lower, c.y_upper}, X{c.x_lower, c.x_upper}, U{c.u_lower, c.u_upper};
   const Eigen::Index n = c.A.rows();
   std::mt19937 rng(seed);
@@ -350,7 +345,6 @@ InductionOutcome check_induction(RestrictedConstraintMpc& mpc, const verify::Ran
       }
     }
   }
-  (void)sys;
   return out;
 }
 

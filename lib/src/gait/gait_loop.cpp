@@ -59,6 +59,30 @@ CsvTable GaitRunResult::to_csv() const {
   return t;
 }
 
+double gait_dcm_error(const Eigen::Vector3d& x, const Eigen::Vector3d& x_ref, double omega) {
+  return std::abs((x(0) + x(1) / omega) - (x_ref(0) + x_ref(1) / omega));
+}
+
+double account_gait_sample(const SampledPlan& plan, int k, const double dcm_limit[2], GaitStepLog* L, GaitSummary* sum) {
+  L->polygon_margin = plan.polygon(k).signed_distance(Eigen::Vector2d(L->x[0](2), L->x[1](2)));
+  sum->min_polygon_margin = std::min(sum->min_polygon_margin, L->polygon_margin);
+  if (L->polygon_margin < -1e-9) ++sum->polygon_violations;
+  const double dcm = std::max(L->dcm_error[0], L->dcm_error[1]);
+  sum->max_dcm_error = std::max(sum->max_dcm_error, dcm);
+  for (int a = 0; a < 2; ++a) {
+    sum->max_dcm_error_axis[a] = std::max(sum->max_dcm_error_axis[a], L->dcm_error[a]);
+    if (dcm_limit[a] > 0 && L->dcm_error[a] > dcm_limit[a] && sum->first_dcm_violation < 0) sum->first_dcm_violation = k;
+  }
+  return dcm;
+}
+
+void close_gait_summary(int steps, int planned_steps, std::vector<double> solve_us, GaitSummary* sum) {
+  sum->steps = steps;
+  sum->planned_steps = planned_steps;
+  sum->solve_median_us = percentile(solve_us, 0.5);
+  sum->solve_p90_us = percentile(std::move(solve_us), 0.9);
+}
+
 GaitRunResult simulate_gait(const SampledPlan& plan, GaitAxisController& ax, GaitAxisController& ay, const GaitPlant& plant) {
   if (!(plant.omega > 0)) throw InvalidValueError("GaitPlant: omega = " + std::to_string(plant.omega) + " must be positive");
   const auto t0 = Clock::now();
@@ -89,7 +113,7 @@ GaitRunResult simulate_gait(const SampledPlan& plan, GaitAxisController& ax, Gai
       L.x_ref[a] = ctl.reference_states().row(k).transpose();
       L.box_lower[a] = plan.box_lower(k, a);
       L.box_upper[a] = plan.box_upper(k, a);
-      L.dcm_error[a] = std::abs((x[a](0) + x[a](1) / om) - (L.x_ref[a](0) + L.x_ref[a](1) / om));
+      L.dcm_error[a] = gait_dcm_error(x[a], L.x_ref[a], om);
       const AxisStepResult& r = ctl.step(k, x[a]);
       L.u[a] = r.input;
       L.status[a] = r.status;
@@ -108,15 +132,7 @@ GaitRunResult simulate_gait(const SampledPlan& plan, GaitAxisController& ax, Gai
       })(0);
       L.w[a] = w;
     }
-    L.polygon_margin = plan.polygon(k).signed_distance(Eigen::Vector2d(x[0](2), x[1](2)));
-    sum.min_polygon_margin = std::min(sum.min_polygon_margin, L.polygon_margin);
-    if (L.polygon_margin < -1e-9) ++sum.polygon_violations;
-    const double dcm = std::max(L.dcm_error[0], L.dcm_error[1]);
-    sum.max_dcm_error = std::max(sum.max_dcm_error, dcm);
-    for (int a = 0; a < 2; ++a) {
-      sum.max_dcm_error_axis[a] = std::max(sum.max_dcm_error_axis[a], L.dcm_error[a]);
-      if (plant.dcm_limit[a] > 0 && L.dcm_error[a] > plant.dcm_limit[a] && sum.first_dcm_violation < 0) sum.first_dcm_violation = k;
-    }
+    const double dcm = account_gait_sample(plan, k, plant.dcm_limit, &L, &sum);
     if (plant.fall_distance > 0 && dcm > plant.fall_distance) {
       sum.fallen_at = k;
       out.log.resize(size_t(k) + 1);
@@ -124,10 +140,7 @@ GaitRunResult simulate_gait(const SampledPlan& plan, GaitAxisController& ax, Gai
     }
     for (int a = 0; a < 2; ++a) x[a] = A * x[a] + B * L.u[a] + plant.D * L.w[a];
   }
-  sum.steps = int(out.log.size());
-  sum.planned_steps = plan.samples;
-  sum.solve_median_us = percentile(times, 0.5);
-  sum.solve_p90_us = percentile(times, 0.9);
+  close_gait_summary(int(out.log.size()), plan.samples, std::move(times), &sum);
   sum.loop_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   return out;
 }

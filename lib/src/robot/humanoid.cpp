@@ -66,6 +66,7 @@ struct Humanoid::Impl {
   Mat jac_p, jac_r;
   Eigen::MatrixXd normal;
   Eigen::VectorXd rhs, dq;
+  Eigen::LDLT<Eigen::MatrixXd> ldlt;
 
   ~Impl() {
     if (r) mj_deleteData(r);
@@ -112,7 +113,6 @@ struct Humanoid::Impl {
 
   // One damped least-squares step of every task on the reference configuration.
   void ik_step(const HumanoidTargets& t) {
-    const int nv = m->nv;
     mj_kinematics(m, r);
     mj_comPos(m, r);
     normal.setZero();
@@ -143,9 +143,9 @@ struct Humanoid::Impl {
       rhs(v) += w * (q_half[size_t(act_qpos[i])] - r->qpos[act_qpos[i]]);
     }
     normal.diagonal().array() += o.ik_damping;
-    dq = normal.ldlt().solve(rhs);
+    ldlt.compute(normal);  // the factorisation's storage is the member's (no allocation per step)
+    dq = ldlt.solve(rhs);
     mj_integratePos(m, r->qpos, dq.data(), 1.0);
-    (void)nv;
   }
 
   void pd_and_step() {
@@ -219,6 +219,7 @@ Humanoid::Humanoid(const HumanoidOptions& options) : impl_(std::make_unique<Impl
   I.normal.resize(nv, nv);
   I.rhs.resize(nv);
   I.dq.resize(nv);
+  I.ldlt = Eigen::LDLT<Eigen::MatrixXd>(nv);
   // The half-sitting CoM height with the soles on the floor.
   for (int i = 0; i < I.m->nq; ++i) I.r->qpos[i] = I.q_half[size_t(i)];
   mj_kinematics(I.m, I.r);

@@ -126,7 +126,7 @@ GaitRunResult simulate_gait_on_humanoid(const PlanePlan& plan, const SampledPlan
       L.x_ref[a] = ctl.reference_states().row(k).transpose();
       L.box_lower[a] = sp.box_lower(k, a);
       L.box_upper[a] = sp.box_upper(k, a);
-      L.dcm_error[a] = std::abs((x[a](0) + x[a](1) / om) - (L.x_ref[a](0) + L.x_ref[a](1) / om));
+      L.dcm_error[a] = gait_dcm_error(x[a], L.x_ref[a], om);
       const AxisStepResult& r = ctl.step(k, seen);
       L.u[a] = r.input;
       L.status[a] = r.status;
@@ -135,15 +135,7 @@ GaitRunResult simulate_gait_on_humanoid(const PlanePlan& plan, const SampledPlan
       times.push_back(L.solve_us[a]);
       if (r.status != QpStatus::kOptimal) ++sum.infeasible_steps[a];
     }
-    L.polygon_margin = sp.polygon(k).signed_distance(Eigen::Vector2d(x[0](2), x[1](2)));
-    sum.min_polygon_margin = std::min(sum.min_polygon_margin, L.polygon_margin);
-    if (L.polygon_margin < -1e-9) ++sum.polygon_violations;
-    const double dcm = std::max(L.dcm_error[0], L.dcm_error[1]);
-    sum.max_dcm_error = std::max(sum.max_dcm_error, dcm);
-    for (int a = 0; a < 2; ++a) {
-      sum.max_dcm_error_axis[a] = std::max(sum.max_dcm_error_axis[a], L.dcm_error[a]);
-      if (o.dcm_limit[a] > 0 && L.dcm_error[a] > o.dcm_limit[a] && sum.first_dcm_violation < 0) sum.first_dcm_violation = k;
-    }
+    const double dcm = account_gait_sample(sp, k, o.dcm_limit, &L, &sum);
     out.log.push_back(L);
     if (film && L.t >= next_frame - 1e-9) {
       HumanoidFrame fr;
@@ -166,13 +158,13 @@ GaitRunResult simulate_gait_on_humanoid(const PlanePlan& plan, const SampledPlan
     }
     // One sample of the whole-body controller at 1 ms.
     for (int i = 0; i < ticks; ++i) {
+      const double t_now = k * sp.dt + (i + 1) * dt;
       for (int a = 0; a < 2; ++a) cmd[a] = A * cmd[a] + B * L.u[a];
       HumanoidTargets tg;
       tg.com = Eigen::Vector3d(cmd[0](0), cmd[1](0), o.com_height);
-      plan_feet_at(plan, k * sp.dt + (i + 1) * dt, o.swing_height, &tg.left, &tg.right);
+      plan_feet_at(plan, t_now, o.swing_height, &tg.left, &tg.right);
       robot.step(tg);
       // Each touchdown, 50 ms after the swing ended: where the foot is against where it was planned.
-      const double t_now = k * sp.dt + (i + 1) * dt;
       while (landings && next_landing < landing_times.size() && t_now >= landing_times[next_landing].first + 0.05) {
         const Contact& c = plan.contacts[size_t(landing_times[next_landing].second)];
         const HumanoidMeasurement now = robot.measure();
@@ -187,13 +179,7 @@ GaitRunResult simulate_gait_on_humanoid(const PlanePlan& plan, const SampledPlan
       }
     }
   }
-  sum.steps = int(out.log.size());
-  sum.planned_steps = sp.samples;
-  std::sort(times.begin(), times.end());
-  if (!times.empty()) {
-    sum.solve_median_us = times[times.size() / 2];
-    sum.solve_p90_us = times[std::min(times.size() - 1, size_t(0.9 * double(times.size())))];
-  }
+  close_gait_summary(int(out.log.size()), sp.samples, std::move(times), &sum);
   sum.loop_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return out;
 }

@@ -69,6 +69,16 @@ struct GaitRunResult {
 // Whether the robot balanced is is_balanced(summary) (balance.hpp), the one definition every tool uses.
 GaitRunResult simulate_gait(const SampledPlan& plan, GaitAxisController& ax, GaitAxisController& ay, const GaitPlant& plant);
 
+// The per-sample judgement every plant's loop shares (this LIP loop and robot/humanoid_gait):
+//   gait_dcm_error: |x_u - x_u,ref| with x_u = x_c + xdot_c / omega* (the plant's omega*);
+//   account_gait_sample: with L's states filled, its true-polygon margin, and the summary's
+//     violations, minimum margin, DCM maxima and first DCM violation (dcm_limit per axis, 0: no
+//     check); returns the larger axis DCM error (what the fall check reads);
+//   close_gait_summary: steps, planned steps and the solve-time median / p90 of `solve_us`.
+double gait_dcm_error(const Eigen::Vector3d& x, const Eigen::Vector3d& x_ref, double omega);
+double account_gait_sample(const SampledPlan& plan, int k, const double dcm_limit[2], GaitStepLog* L, GaitSummary* sum);
+void close_gait_summary(int steps, int planned_steps, std::vector<double> solve_us, GaitSummary* sum);
+
 // The ZMP bounds along the horizon at sample k on both axes, before and after the restriction:
 // columns j, t, x_lower, x_upper, x_restricted_lower, x_restricted_upper, then the same for y.
 CsvTable horizon_bounds_table(const GaitAxisController& ax, const GaitAxisController& ay, int k, double dt);
