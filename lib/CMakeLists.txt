@@ -26,6 +26,7 @@ set(TUBEMPC_CORE_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/qp/tridiagonal_qp.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/gait/footstep_plan.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/gait/plane_plan.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/gait/push_timing.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/gait/support_polygon.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/gait/lip_reference.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/gait/sampled_plan.cpp
@@ -155,6 +156,14 @@ add_library(tubempc::fit ALIAS tubempc_fit)
 set_target_properties(tubempc_fit PROPERTIES EXPORT_NAME fit OUTPUT_NAME tubempc_fit POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(tubempc_fit PUBLIC tubempc_core PRIVATE Ceres::ceres $<BUILD_INTERFACE:tubempc_warnings>)
 
+# tubempc::robot_studies: the tubes on the multibody humanoid (push margins, CoM-height
+# mismatch, log -> fit -> tube, `tubempc robot-report`); needs the reports and the fit.
+add_library(tubempc_robot_studies src/report/robot_pushes.cpp src/report/robot_studies.cpp)
+add_library(tubempc::robot_studies ALIAS tubempc_robot_studies)
+set_target_properties(tubempc_robot_studies PROPERTIES EXPORT_NAME robot_studies OUTPUT_NAME tubempc_robot_studies POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(tubempc_robot_studies PUBLIC tubempc_report tubempc_fit
+                      PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:tubempc_warnings>)
+
 if(TUBEMPC_BUILD_CLI)
   find_package(CLI11 REQUIRED)
   # The argument parser alone (also driven by the command-line fuzz target).
@@ -162,13 +171,13 @@ if(TUBEMPC_BUILD_CLI)
   target_include_directories(tubempc_cli_parse PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/cli)
   target_link_libraries(tubempc_cli_parse PUBLIC CLI11::CLI11 PRIVATE tubempc_warnings)
   add_executable(tubempc src/cli/main.cpp)
-  target_link_libraries(tubempc PRIVATE tubempc_cli_parse tubempc_report tubempc_fit tubempc_io tubempc_exact tubempc_warnings)
+  target_link_libraries(tubempc PRIVATE tubempc_cli_parse tubempc_robot_studies tubempc_report tubempc_fit tubempc_io tubempc_exact tubempc_warnings)
   set_target_properties(tubempc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
   install(TARGETS tubempc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 
 include(CMakePackageConfigHelpers)
-set(TUBEMPC_LIBRARIES tubempc_core tubempc_exact tubempc_formulations tubempc_experiment tubempc_io tubempc_report tubempc_fit)
+set(TUBEMPC_LIBRARIES tubempc_core tubempc_exact tubempc_formulations tubempc_experiment tubempc_io tubempc_report tubempc_fit tubempc_robot_studies)
 if(TARGET tubempc_robot)
   list(APPEND TUBEMPC_LIBRARIES tubempc_robot)
 endif()

@@ -9,10 +9,18 @@ namespace tubempc {
 GaitRunResult GaitExperiment::run() {
   if (robot) {
 #ifdef TUBEMPC_HAVE_ROBOT
-    return simulate_gait_on_humanoid(plane_plan, plan, *x, *y, model_omega, *robot, walk, &landings, &film);
+    return simulate_gait_on_humanoid(plane_plan, plan, *x, *y, model_omega, *robot, walk, &landings, &film, &robot_stats);
 #endif
   }
   return simulate_gait(plan, *x, *y, plant);
+}
+
+bool robot_plant_available() {
+#ifdef TUBEMPC_HAVE_ROBOT
+  return true;
+#else
+  return false;
+#endif
 }
 
 GaitExperiment build_gait_experiment(const GaitScenario& scenario, const FormulationRegistry& registry) {
@@ -25,10 +33,23 @@ GaitExperiment build_gait_experiment(const GaitScenario& scenario, const Formula
     ho.model = s.robot->model;
     ho.pd_gains = s.robot->pd_gains;
     g.robot = std::make_shared<Humanoid>(ho);
+    g.robot_mass = g.robot->mass();
     s.plan.sole.half_length = g.robot->sole_half_size().x();
     s.plan.sole.half_width = g.robot->sole_half_size().y();
     g.walk.com_height = s.robot->com_height > 0 ? s.robot->com_height : s.com_height;
     g.walk.command_correction = s.robot->command_correction;
+    if (s.robot->push) {
+      const RobotPushSpec& p = *s.robot->push;
+      PelvisPush push;
+      push.duration = p.duration;
+      try {
+        push.t_start = push_time(s.plan, parse_push_phase(p.phase, "plant.push.phase"), p.step);
+      } catch (const InvalidValueError& e) {
+        throw ScenarioError(std::string("plant.push.step: ") + e.what());
+      }
+      push.impulse = p.impulse * robot_push_unit(p.direction, "plant.push.direction");
+      g.walk.pushes = {push};
+    }
 #else
     throw ScenarioError("plant.kind: mujoco: this build of tubempc has no MuJoCo (install libmujoco-dev and configure again)");
 #endif

@@ -7,10 +7,12 @@
 #include <sstream>
 
 #include "tubempc/common/errors.hpp"
+#include "tubempc/gait/push_timing.hpp"
 #include "tubempc/io/plan.hpp"
 #include "tubempc/io/yaml_strict.hpp"
 
 namespace tubempc {
+
 
 namespace {
 
@@ -102,7 +104,7 @@ PlanePlan plan_source(const YAML::Node& n, const std::filesystem::path& base, st
 GaitAxisDisturbance axis_disturbance(const YAML::Node& n, const std::string& path) {
   GaitAxisDisturbance d;
   if (!n) return d;
-  only_keys(n, path, {"lower", "upper", "generator", "vertex", "seed"});
+  only_keys(n, path, {"lower", "upper", "generator", "vertex", "seed", "pulse_start", "pulse_samples"});
   d.lower = n["lower"] ? number(n["lower"], path + ".lower") : 0.0;
   d.upper = n["upper"] ? number(n["upper"], path + ".upper") : 0.0;
   if (!std::isfinite(d.lower) || !std::isfinite(d.upper) || d.lower > d.upper) {
@@ -118,6 +120,12 @@ GaitAxisDisturbance axis_disturbance(const YAML::Node& n, const std::string& pat
   }
   if (n["vertex"]) d.generator.vertex = int(integer(n["vertex"], path + ".vertex", 0, 1));
   if (n["seed"]) d.generator.seed = std::uint32_t(integer(n["seed"], path + ".seed", 0, 4294967295L));
+  for (const char* k : {"pulse_start", "pulse_samples"})
+    if (n[k] && d.generator.kind != DisturbanceKind::kPulse) fail(path + "." + k, "only for generator: pulse");
+  if (n["pulse_start"]) d.generator.pulse_start = int(integer(n["pulse_start"], path + ".pulse_start", 0, 10000000));
+  if (n["pulse_samples"]) d.generator.pulse_samples = int(integer(n["pulse_samples"], path + ".pulse_samples", 0, 10000000));
+  if (d.generator.kind == DisturbanceKind::kPulse && !(d.lower <= 0 && d.upper >= 0))
+    fail(path, "generator: pulse needs W to contain 0 (it is 0 outside the pulse), got [" + format_double(d.lower) + ", " + format_double(d.upper) + "]");
   return d;
 }
 
@@ -234,7 +242,7 @@ GaitScenario parse_gait_scenario(const std::string& text, const std::filesystem:
     s.axis[1] = axis_disturbance(d["y"], "disturbance.y");
   }
   if (const YAML::Node p = root["plant"]) {
-    only_keys(p, "plant", {"kind", "omega_scale", "com_height", "model", "pd_gains", "command_correction"});
+    only_keys(p, "plant", {"kind", "omega_scale", "com_height", "model", "pd_gains", "command_correction", "push"});
     const std::string kind = p["kind"] ? word(p["kind"], "plant.kind") : "lip";
     if (kind == "mujoco") {
       if (p["omega_scale"]) fail("plant.omega_scale", "not a key of plant.kind: mujoco (the robot's omega* is its own)");
@@ -250,9 +258,31 @@ GaitScenario parse_gait_scenario(const std::string& text, const std::filesystem:
         if (!(r.command_correction >= 0 && r.command_correction <= 1))
           fail("plant.command_correction", "expected a fraction in [0, 1], got " + format_double(r.command_correction));
       }
+      if (const YAML::Node q = p["push"]) {
+        only_keys(q, "plant.push", {"direction", "phase", "step", "duration", "impulse"});
+        RobotPushSpec push;
+        if (q["direction"]) push.direction = word(q["direction"], "plant.push.direction");
+        if (q["phase"]) push.phase = word(q["phase"], "plant.push.phase");
+        try {
+          robot_push_unit(push.direction, "plant.push.direction");
+          parse_push_phase(push.phase, "plant.push.phase");
+        } catch (const InvalidValueError& e) {
+          throw ScenarioError(e.what());
+        }
+        if (q["step"]) push.step = int(integer(q["step"], "plant.push.step", 1, 1000));
+        if (q["duration"]) {
+          push.duration = positive(q["duration"], "plant.push.duration");
+          if (push.duration > 10) fail("plant.push.duration", "expected at most 10 s, got " + format_double(push.duration));
+        }
+        if (q["impulse"]) {
+          push.impulse = number(q["impulse"], "plant.push.impulse");
+          if (!(push.impulse >= 0 && push.impulse < 1e4)) fail("plant.push.impulse", "expected N s in [0, 1e4), got " + format_double(push.impulse));
+        }
+        r.push = push;
+      }
       s.robot = r;
     } else if (kind == "lip") {
-      for (const char* k : {"model", "pd_gains", "command_correction"})
+      for (const char* k : {"model", "pd_gains", "command_correction", "push"})
         if (p[k]) fail(std::string("plant.") + k, "only for plant.kind: mujoco");
       if (p["omega_scale"] && p["com_height"]) fail("plant", "give omega_scale or com_height, not both");
       if (p["omega_scale"]) s.plant_omega_scale = positive(p["omega_scale"], "plant.omega_scale");

@@ -215,7 +215,7 @@ void write_scenario(std::ostream& os, const GaitScenario& s) {
      << " continuous " << s.continuous_disturbance << "\n";
   for (const auto& a : s.axis)
     os << "axis " << a.lower << " " << a.upper << " " << int(a.generator.kind) << " " << a.generator.seed << " "
-       << a.generator.vertex << "\n";
+       << a.generator.vertex << " " << a.generator.pulse_start << " " << a.generator.pulse_samples << "\n";
   os << "plant " << s.plant_omega_scale << " tube_omega_error " << (s.tube_omega_error ? *s.tube_omega_error : -1.0)
      << " dcm " << s.dcm_limit[0] << " " << s.dcm_limit[1] << " fall " << s.fall_distance << "\nplan " << s.plan_source << "\n"
      << plan_to_yaml(s.plan) << "\n";

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "tubempc/common/errors.hpp"
+#include "tubempc/gait/support_polygon.hpp"
 #include "tubempc/model/lti_system.hpp"
 
 namespace tubempc {
@@ -22,6 +23,13 @@ bool HumanoidWalkOptions::IsValid(std::string* why) const {
     return fail("command_correction = " + std::to_string(command_correction) + " must lie in [0, 1]");
   if (!(fall_pelvis_height > 0)) return fail("fall_pelvis_height must be > 0");
   if (!(film_period > 0)) return fail("film_period = " + std::to_string(film_period) + " must be > 0");
+  for (size_t i = 0; i < pushes.size(); ++i) {
+    const PelvisPush& p = pushes[i];
+    const std::string n = "pushes[" + std::to_string(i) + "]";
+    if (!(p.t_start >= 0) || !std::isfinite(p.t_start)) return fail(n + ".t_start = " + std::to_string(p.t_start) + " must be >= 0");
+    if (!(p.duration > 0 && p.duration <= 10)) return fail(n + ".duration = " + std::to_string(p.duration) + " must lie in (0, 10] s");
+    if (!p.impulse.allFinite()) return fail(n + ".impulse must be finite");
+  }
   return true;
 }
 
@@ -73,7 +81,7 @@ void plan_feet_at(const PlanePlan& plan, double t, double swing_height, FootPose
 GaitRunResult simulate_gait_on_humanoid(const PlanePlan& plan, const SampledPlan& sp, GaitAxisController& ax,
                                         GaitAxisController& ay, double model_omega, Humanoid& robot,
                                         const HumanoidWalkOptions& o, std::vector<FootLanding>* landings,
-                                        std::vector<HumanoidFrame>* film) {
+                                        std::vector<HumanoidFrame>* film, HumanoidWalkStats* stats) {
   std::string why;
   if (!o.IsValid(&why)) throw InvalidValueError("HumanoidWalkOptions: " + why);
   const auto t0 = std::chrono::steady_clock::now();
@@ -104,6 +112,13 @@ GaitRunResult simulate_gait_on_humanoid(const PlanePlan& plan, const SampledPlan
   if (landings) landings->clear();
   if (film) film->clear();
   double next_frame = 0.0;
+  HumanoidWalkStats st;
+  st.min_planned_polygon_margin = INFINITY;
+  Sole sole;
+  sole.half_length = robot.sole_half_size().x();
+  sole.half_width = robot.sole_half_size().y();
+  std::vector<Eigen::Vector2d> corners;
+  corners.reserve(8);
   for (int k = 0; k < sp.samples; ++k) {
     const HumanoidMeasurement meas = robot.measure();
     GaitStepLog L;
@@ -135,7 +150,20 @@ GaitRunResult simulate_gait_on_humanoid(const PlanePlan& plan, const SampledPlan
       times.push_back(L.solve_us[a]);
       if (r.status != QpStatus::kOptimal) ++sum.infeasible_steps[a];
     }
-    const double dcm = account_gait_sample(sp, k, o.dcm_limit, &L, &sum);
+    // The true polygon: the soles of the feet in contact, where they are.
+    corners.clear();
+    for (int f = 0; f < 2; ++f) {
+      if (!(meas.foot_force[f] > 0)) continue;
+      const Contact c{f == 0 ? Foot::kLeft : Foot::kRight, meas.foot_position[f].x(), meas.foot_position[f].y(), 0.0, meas.foot_yaw[f]};
+      for (const Eigen::Vector2d& v : sole_polygon(c, sole).vertices) corners.push_back(v);
+    }
+    const Eigen::Vector2d zmp(x[0](2), x[1](2));
+    const double planned = sp.polygon(k).signed_distance(zmp);
+    st.min_planned_polygon_margin = std::min(st.min_planned_polygon_margin, planned);
+    if (planned < -1e-9) ++st.planned_polygon_violations;
+    // No foot in contact (or no ZMP): nothing holds the robot; judged as a polygon violation of 1 m.
+    const double margin = corners.empty() || !meas.zmp_valid ? -1.0 : convex_hull(corners).signed_distance(zmp);
+    const double dcm = account_gait_sample(margin, k, o.dcm_limit, &L, &sum);
     out.log.push_back(L);
     if (film && L.t >= next_frame - 1e-9) {
       HumanoidFrame fr;
@@ -158,7 +186,14 @@ GaitRunResult simulate_gait_on_humanoid(const PlanePlan& plan, const SampledPlan
     }
     // One sample of the whole-body controller at 1 ms.
     for (int i = 0; i < ticks; ++i) {
+      const double t_tick = k * sp.dt + i * dt;  // the time this step starts
       const double t_now = k * sp.dt + (i + 1) * dt;
+      if (!o.pushes.empty()) {
+        Eigen::Vector3d force = Eigen::Vector3d::Zero();
+        for (const PelvisPush& p : o.pushes)
+          if (t_tick >= p.t_start - 1e-9 && t_tick < p.t_start + p.duration - 1e-9) force.head<2>() += p.impulse / p.duration;
+        robot.set_pelvis_force(force);
+      }
       for (int a = 0; a < 2; ++a) cmd[a] = A * cmd[a] + B * L.u[a];
       HumanoidTargets tg;
       tg.com = Eigen::Vector3d(cmd[0](0), cmd[1](0), o.com_height);
@@ -179,6 +214,8 @@ GaitRunResult simulate_gait_on_humanoid(const PlanePlan& plan, const SampledPlan
       }
     }
   }
+  if (!o.pushes.empty()) robot.set_pelvis_force(Eigen::Vector3d::Zero());
+  if (stats) *stats = st;
   close_gait_summary(int(out.log.size()), sp.samples, std::move(times), &sum);
   sum.loop_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return out;

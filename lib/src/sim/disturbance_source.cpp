@@ -13,16 +13,17 @@ const char* to_string(DisturbanceKind k) {
     case DisturbanceKind::kAlternatingVertices: return "alternating";
     case DisturbanceKind::kRandom: return "random";
     case DisturbanceKind::kAdversarial: return "adversarial";
+    case DisturbanceKind::kPulse: return "pulse";
   }
   return "?";
 }
 
 DisturbanceKind parse_disturbance_kind(const std::string& s) {
   for (DisturbanceKind k : {DisturbanceKind::kZero, DisturbanceKind::kConstantVertex, DisturbanceKind::kAlternatingVertices,
-                            DisturbanceKind::kRandom, DisturbanceKind::kAdversarial}) {
+                            DisturbanceKind::kRandom, DisturbanceKind::kAdversarial, DisturbanceKind::kPulse}) {
     if (s == to_string(k)) return k;
   }
-  throw InvalidValueError("disturbance '" + s + "' is not one of zero, constant, alternating, random, adversarial");
+  throw InvalidValueError("disturbance '" + s + "' is not one of zero, constant, alternating, random, adversarial, pulse");
 }
 
 DisturbanceGenerator::DisturbanceGenerator(const Box& W, DisturbanceOptions options)
@@ -46,6 +47,9 @@ Eigen::VectorXd DisturbanceGenerator::next(int k, const std::function<double(con
       return vertex(options_.vertex);
     case DisturbanceKind::kAlternatingVertices:
       return vertex(k % 2 == 0 ? options_.vertex : ~options_.vertex);
+    case DisturbanceKind::kPulse:
+      if (k >= options_.pulse_start && k - options_.pulse_start < options_.pulse_samples) return vertex(options_.vertex);
+      return Eigen::VectorXd::Zero(p);
     case DisturbanceKind::kRandom: {
       Eigen::VectorXd w(p);
       for (Eigen::Index i = 0; i < p; ++i) w(i) = std::uniform_real_distribution<double>(W_.lower()(i), W_.upper()(i))(rng_);

@@ -34,12 +34,17 @@ struct GaitExperiment {
   HumanoidWalkOptions walk;
   PlanePlan plane_plan;
   double model_omega = 0.0;
+  double robot_mass = 0.0;            // kg
   std::vector<FootLanding> landings;  // filled by run() on the robot
   std::vector<HumanoidFrame> film;    // likewise, one frame per walk.film_period
+  HumanoidWalkStats robot_stats;      // likewise
   GaitAxisController& axis(int a) const { return a == 0 ? *x : *y; }
   // Runs the closed loop on the plant (simulate_gait, or simulate_gait_on_humanoid).
   GaitRunResult run();
 };
+
+// Whether this build has the robot plant (MuJoCo).
+bool robot_plant_available();
 
 // Throws ScenarioError naming `formulation` for a key the registry lacks (and naming plant.kind
 // when the build has no MuJoCo), IoError for a robot model that does not load, DegenerateSetError

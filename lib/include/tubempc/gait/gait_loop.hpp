@@ -77,6 +77,9 @@ GaitRunResult simulate_gait(const SampledPlan& plan, GaitAxisController& ax, Gai
 //   close_gait_summary: steps, planned steps and the solve-time median / p90 of `solve_us`.
 double gait_dcm_error(const Eigen::Vector3d& x, const Eigen::Vector3d& x_ref, double omega);
 double account_gait_sample(const SampledPlan& plan, int k, const double dcm_limit[2], GaitStepLog* L, GaitSummary* sum);
+// The same with the true polygon's signed margin of the ZMP given (a plant whose polygon is
+// not the plan's: the robot's feet where they are).
+double account_gait_sample(double polygon_margin, int k, const double dcm_limit[2], GaitStepLog* L, GaitSummary* sum);
 void close_gait_summary(int steps, int planned_steps, std::vector<double> solve_us, GaitSummary* sum);
 
 // The ZMP bounds along the horizon at sample k on both axes, before and after the restriction:

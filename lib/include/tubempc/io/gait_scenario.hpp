@@ -25,10 +25,22 @@ struct GaitAxisDisturbance {
 // the closed loop runs on the multibody humanoid (robot/humanoid_gait.hpp) instead of the LIP.
 // Paths are relative to the scenario's folder; pd_gains defaults to ../pdgains/PDgains_sim.dat
 // beside the model's xml/ folder; com_height (the height the robot walks at) to the model's h.
+// `plant.push: {direction: forward | backward | left | right, phase: mid-single-support |
+// start-double-support, step: S, duration: T, impulse: I}`: a force I / T [N] on the pelvis for
+// T s from the middle of single support S (counted from 1) or the start of the double support
+// after it (robot/humanoid_gait.hpp, PelvisPush).
+struct RobotPushSpec {
+  std::string direction = "forward", phase = "mid-single-support";
+  int step = 3;
+  double duration = 0.1;  // s
+  double impulse = 0.0;   // N s
+};
+
 struct RobotPlantSpec {
   std::string model, pd_gains;
   double com_height = 0.0;           // 0: the model's com_height
   double command_correction = 0.005;  // HumanoidWalkOptions::command_correction
+  std::optional<RobotPushSpec> push;
 };
 
 struct GaitScenario {

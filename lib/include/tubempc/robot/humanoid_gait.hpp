@@ -14,7 +14,10 @@
 // (kappa = 1) it falls within 2 s. The IS-MPC with the paper's cost falls, as on the LIP
 // (docs/ROBOT.md has the tables).
 // The log and summary are those of the LIP loop (gait_loop.hpp), of the MEASURED state: the ZMP
-// margin is the contact forces' ZMP against the plan's polygon, the DCM error uses the robot's
+// margin is the contact forces' ZMP against the TRUE support polygon (the convex hull of the
+// soles of the feet in contact, at their measured poses: a foot that lands 3 cm off its plan
+// moves the polygon with it; HumanoidWalkStats has the margin against the plan's polygon
+// too), the DCM error uses the robot's
 // omega* = sqrt(g / com_height), and the run stops when the robot has fallen (pelvis below
 // `fall_pelvis_height`, the DCM error beyond `fall_distance`, or a body but the feet touching
 // the floor).
@@ -25,6 +28,7 @@
 
 #include "tubempc/gait/gait_loop.hpp"
 #include "tubempc/gait/plane_plan.hpp"
+#include "tubempc/gait/push_timing.hpp"
 #include "tubempc/robot/humanoid.hpp"
 
 namespace tubempc {
@@ -32,6 +36,13 @@ namespace tubempc {
 // The state the MPC steps on: the estimate above (kEstimated), or the raw measurement (CoM,
 // CoM velocity and the contact forces' ZMP: kMeasured).
 enum class HumanoidMpcState { kEstimated, kMeasured };
+
+// A push on the pelvis (MuJoCo's applied body force, through its centre of mass): the constant
+// force impulse / duration [N] over [t_start, t_start + duration) s of the walk.
+struct PelvisPush {
+  double t_start = 0.0, duration = 0.1;
+  Eigen::Vector2d impulse = Eigen::Vector2d::Zero();  // [N s], x and y
+};
 
 struct HumanoidWalkOptions {
   HumanoidMpcState mpc_state = HumanoidMpcState::kEstimated;
@@ -45,6 +56,7 @@ struct HumanoidWalkOptions {
   double dcm_limit[2] = {0.0, 0.0};
   double fall_distance = 1.0;
   double film_period = 0.5;        // s between the frames of `film` (when one is asked for)
+  std::vector<PelvisPush> pushes;
   bool IsValid(std::string* why) const;
 };
 
@@ -71,11 +83,18 @@ struct HumanoidFrame {
   Eigen::Vector2d zmp = Eigen::Vector2d::Zero();
 };
 
+// What the robot-only judgement adds to the summary: the measured ZMP against the PLAN's
+// polygon (where the feet should be), beside the summary's true polygon (where they are).
+struct HumanoidWalkStats {
+  int planned_polygon_violations = 0;
+  double min_planned_polygon_margin = 0.0;
+};
+
 // Runs the plan on the robot; `sampled` is sample_plan(plan, delta, N) of the controllers.
 // `landings` (optional) receives every touchdown the walk reached.
 GaitRunResult simulate_gait_on_humanoid(const PlanePlan& plan, const SampledPlan& sampled, GaitAxisController& ax,
                                         GaitAxisController& ay, double model_omega, Humanoid& robot,
                                         const HumanoidWalkOptions& options, std::vector<FootLanding>* landings = nullptr,
-                                        std::vector<HumanoidFrame>* film = nullptr);
+                                        std::vector<HumanoidFrame>* film = nullptr, HumanoidWalkStats* stats = nullptr);
 
 }  // namespace tubempc

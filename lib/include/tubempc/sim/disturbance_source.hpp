@@ -4,6 +4,9 @@
 //   constant      the vertex `vertex` of W at every step (bit i selects upper_i);
 //   alternating   period 2 samples: the vertex `vertex` at even k, the opposite vertex at odd k
 //                 (a sign flip every sample for a centred W);
+//   pulse         the vertex `vertex` for pulse_start <= k < pulse_start + pulse_samples, 0
+//                 before and after (a push of a given duration: the LIP's counterpart of a
+//                 force on the robot's pelvis; W must contain 0);
 //   random        uniform in W, from std::mt19937(seed), one draw per component and step;
 //   adversarial   the vertex that maximises the loop's one-step-ahead `badness` (ties: the lowest
 //                 vertex index); the loop states what is bad (the LTI loop: the smallest margin
@@ -21,8 +24,8 @@
 
 namespace tubempc {
 
-enum class DisturbanceKind { kZero, kConstantVertex, kAlternatingVertices, kRandom, kAdversarial };
-// The one name table: "zero", "constant", "alternating", "random", "adversarial".
+enum class DisturbanceKind { kZero, kConstantVertex, kAlternatingVertices, kRandom, kAdversarial, kPulse };
+// The one name table: "zero", "constant", "alternating", "random", "adversarial", "pulse".
 const char* to_string(DisturbanceKind k);
 // Throws InvalidValueError listing the names.
 DisturbanceKind parse_disturbance_kind(const std::string& s);
@@ -31,7 +34,12 @@ struct DisturbanceOptions {
   DisturbanceKind kind = DisturbanceKind::kRandom;
   std::uint32_t seed = 1;
   int vertex = 0;  // bit i selects the upper bound of w_i
+  int pulse_start = 0, pulse_samples = 0;  // kPulse: the samples the vertex acts
   bool IsValid(std::string* why) const {
+    if (pulse_start < 0 || pulse_samples < 0) {
+      if (why) *why = "pulse_start = " + std::to_string(pulse_start) + " and pulse_samples = " + std::to_string(pulse_samples) + " must be >= 0";
+      return false;
+    }
     if (vertex >= 0) return true;
     if (why) *why = "vertex = " + std::to_string(vertex) + " must be >= 0 (bit i selects the upper bound of w_i)";
     return false;

@@ -1,0 +1,312 @@
+#include "tubempc/report/robot_pushes.hpp"
+
+#include "parallel.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "tubempc/common/errors.hpp"
+#include "tubempc/experiment/amplitude_search.hpp"
+#include "tubempc/gait/balance.hpp"
+#include "tubempc/gait/push_timing.hpp"
+#include "tubempc/model/lti_system.hpp"
+
+namespace tubempc {
+
+bool RobotPushOptions::IsValid(std::string* why) const {
+  auto fail = [&](const std::string& m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (step < 1) return fail("step = " + std::to_string(step) + " must be >= 1 (single supports are counted from 1)");
+  if (!(duration > 0 && duration <= 10)) return fail("duration = " + format_double(duration) + " must lie in (0, 10] s");
+  if (!(start > 0) || !(max_impulse > start) || !std::isfinite(max_impulse))
+    return fail("need 0 < start < max_impulse (start " + format_double(start) + ", max_impulse " + format_double(max_impulse) + ")");
+  if (!(relative_precision > 0 && relative_precision < 1))
+    return fail("relative_precision = " + format_double(relative_precision) + " must lie in (0, 1)");
+  if (grid_points < 0) return fail("grid_points = " + std::to_string(grid_points) + " must be >= 0");
+  if (threads < 0) return fail("threads = " + std::to_string(threads) + " must be >= 0 (0: the machine's cores)");
+  return true;
+}
+
+namespace {
+
+void require_robot(const GaitScenario& s) {
+  if (!s.robot) throw ScenarioError("plant.kind: robot push margins need a scenario on the robot (plant.kind: mujoco)");
+}
+
+void check(const RobotPushOptions& o) {
+  std::string why;
+  if (!o.IsValid(&why)) throw InvalidValueError("robot pushes: " + why);
+}
+
+bool judged(GaitExperiment& g, std::string* why, GaitSummary* summary) {
+  const GaitSummary m = g.run().summary;
+  if (summary) *summary = m;
+  const std::string f = balance_failure(m);
+  if (why) *why = f;
+  return f.empty();
+}
+
+}  // namespace
+
+RobotBody robot_body(const GaitScenario& s, const FormulationRegistry& registry) {
+  require_robot(s);
+  const GaitExperiment g = build_gait_experiment(s, registry);
+  return RobotBody{g.robot_mass, g.plane_plan.sole};
+}
+
+bool robot_push_run_passes(const GaitScenario& base, const std::string& direction, const std::string& phase, double impulse,
+                           const RobotPushOptions& o, std::string* why, const FormulationRegistry& registry, GaitSummary* summary) {
+  require_robot(base);
+  check(o);
+  GaitScenario s = base;
+  if (impulse > 0) s.robot->push = RobotPushSpec{direction, phase, o.step, o.duration, impulse};
+  else s.robot->push.reset();
+  try {
+    GaitExperiment g = build_gait_experiment(s, registry);
+    return judged(g, why, summary);
+  } catch (const DegenerateSetError& e) {
+    if (why) *why = std::string("restriction empty: ") + e.what();
+  } catch (const IllConditionedError& e) {
+    if (why) *why = std::string("ill-conditioned: ") + e.what();
+  }
+  return false;
+}
+
+bool lip_push_run_passes(const GaitScenario& base, const std::string& direction, const std::string& phase, double impulse,
+                         const RobotBody& body, const RobotPushOptions& o, std::string* why, const FormulationRegistry& registry,
+                         GaitSummary* summary) {
+  check(o);
+  if (!(body.mass > 0)) throw InvalidValueError("lip_push_run_passes: robot mass = " + format_double(body.mass) + " must be positive");
+  GaitScenario s = base;
+  s.robot.reset();
+  s.plan.sole = body.sole;
+  const Eigen::Vector2d unit = robot_push_unit(direction, "direction");
+  double t0 = 0.0;
+  try {
+    t0 = push_time(s.plan, parse_push_phase(phase, "phase"), o.step);
+  } catch (const InvalidValueError& e) {
+    throw ScenarioError(std::string("push step: ") + e.what());
+  }
+  try {
+    GaitExperiment g = build_gait_experiment(s, registry);
+    // The plant: the pulse w = I / (m T) on xdot_c (continuous), on the push's axis only.
+    g.plant.D = discretize_lip_disturbance(g.plant.omega, s.delta, Eigen::Vector3d(0, 1, 0));
+    const double w = impulse / (body.mass * o.duration);
+    const int first = int(std::lround(t0 / s.delta)), samples = int(std::lround(o.duration / s.delta));
+    for (int a = 0; a < 2; ++a) {
+      const double wa = w * unit(a);
+      g.plant.w_lower[a] = std::min(0.0, wa);
+      g.plant.w_upper[a] = std::max(0.0, wa);
+      DisturbanceOptions d;
+      d.kind = wa == 0.0 ? DisturbanceKind::kZero : DisturbanceKind::kPulse;
+      d.vertex = wa > 0 ? 1 : 0;
+      d.pulse_start = first;
+      d.pulse_samples = samples;
+      g.plant.disturbance[a] = d;
+    }
+    return judged(g, why, summary);
+  } catch (const DegenerateSetError& e) {
+    if (why) *why = std::string("restriction empty: ") + e.what();
+  } catch (const IllConditionedError& e) {
+    if (why) *why = std::string("ill-conditioned: ") + e.what();
+  }
+  return false;
+}
+
+RobotPushCell robot_push_cell(const GaitScenario& s, const std::string& direction, const std::string& phase,
+                              const RobotPushOptions& o, const FormulationRegistry& registry) {
+  require_robot(s);
+  check(o);
+  RobotPushCell c;
+  c.formulation = s.formulation;
+  c.label = registry.at(s.formulation).label;
+  c.plan = s.plan.name;
+  c.direction = direction;
+  c.phase = phase;
+  robot_push_unit(direction, "direction");
+  try {
+    c.push_time = push_time(s.plan, parse_push_phase(phase, "phase"), o.step);
+  } catch (const InvalidValueError& e) {
+    throw ScenarioError(std::string("push step: ") + e.what());
+  }
+  AmplitudeSearchOptions search;
+  search.start = o.start;
+  search.cap = o.max_impulse;
+  search.relative_precision = o.relative_precision;
+  search.grid_points = o.grid_points;
+  ++c.runs;
+  c.walks_unpushed = robot_push_run_passes(s, direction, phase, 0.0, o, &c.unpushed_failure, registry);
+  if (c.walks_unpushed) {
+    auto ok = [&](double impulse) {
+      std::string why;
+      ++c.runs;
+      const bool pass = robot_push_run_passes(s, direction, phase, impulse, o, &why, registry);
+      if (!pass && (c.failing_impulse < 0 || impulse < c.failing_impulse)) {
+        c.failing_impulse = impulse;
+        c.first_failure = "at " + format_double(impulse) + " N s: " + why;
+      }
+      return pass;
+    };
+    const AmplitudeSearchResult r = largest_passing_amplitude(ok, search);
+    c.margin = r.amplitude;
+    c.unbounded = r.unbounded;
+    c.grid_failure = r.grid_failure;
+  }
+  if (o.lip_counterpart) {
+    const RobotBody body = robot_body(s, registry);
+    std::string why;
+    ++c.lip_runs;
+    if (lip_push_run_passes(s, direction, phase, 0.0, body, o, &why, registry)) {
+      auto ok = [&](double impulse) {
+        ++c.lip_runs;
+        return lip_push_run_passes(s, direction, phase, impulse, body, o, &why, registry);
+      };
+      const AmplitudeSearchResult r = largest_passing_amplitude(ok, search);
+      c.lip_margin = r.amplitude;
+      c.lip_unbounded = r.unbounded;
+      c.lip_failing_impulse = r.first_failure;
+    } else {
+      c.lip_margin = 0.0;
+    }
+  }
+  return c;
+}
+
+RobotPushTable robot_push_margins(const GaitScenario& s, const std::vector<std::string>& formulations,
+                                  const std::vector<std::pair<std::string, PlanePlan>>& plans,
+                                  const std::vector<std::string>& directions, const std::vector<std::string>& phases,
+                                  const RobotPushOptions& o, const FormulationRegistry& registry) {
+  require_robot(s);
+  check(o);
+  for (const std::string& f : formulations) registry.at(f, "formulation");
+  for (const std::string& d : directions) robot_push_unit(d, "direction");
+  for (const std::string& p : phases) parse_push_phase(p, "phase");
+  const auto t0 = std::chrono::steady_clock::now();
+  struct Job {
+    GaitScenario scenario;
+    std::string direction, phase;
+  };
+  std::vector<Job> jobs;
+  for (const std::string& f : formulations)
+    for (const auto& [name, plan] : plans) {
+      GaitScenario on = scenario_on_plan(s, plan, name);
+      on.plan.name = name;
+      on.formulation = f;
+      for (const std::string& d : directions)
+        for (const std::string& p : phases) jobs.push_back({on, d, p});
+    }
+  RobotPushTable table;
+  table.options = o;
+  table.robot_mass = robot_body(s, registry).mass;
+  table.cells.resize(jobs.size());
+  table.threads = report_detail::worker_threads(o.threads, jobs.size());
+  const std::exception_ptr error = report_detail::parallel_for(
+      jobs.size(), table.threads,
+      [&](size_t i) { table.cells[i] = robot_push_cell(jobs[i].scenario, jobs[i].direction, jobs[i].phase, o, registry); },
+      [&](size_t d) {
+        if (!o.progress) return;
+        std::fprintf(stderr, "\rrobot pushes: %zu/%zu cells", d, jobs.size());
+        if (d == jobs.size()) std::fprintf(stderr, "\n");
+        std::fflush(stderr);
+      });
+  if (error) std::rethrow_exception(error);
+  table.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return table;
+}
+
+namespace {
+
+std::string impulse_text(double v, bool unbounded) {
+  if (v < 0) return "-";
+  std::ostringstream os;
+  os.precision(3);
+  os << (unbounded ? ">= " : "") << v;
+  return os.str();
+}
+
+}  // namespace
+
+std::string RobotPushTable::to_markdown() const {
+  std::ostringstream os;
+  os << "| formulation | plan | push | phase | t [s] | robot margin [N s] | grid check below | LIP margin [N s] | robot runs | first failure on the robot |\n"
+        "|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const RobotPushCell& c : cells) {
+    os << "| " << c.label << " | " << c.plan << " | " << c.direction << " | " << c.phase << " | " << format_double(c.push_time) << " | ";
+    if (!c.walks_unpushed) os << "falls unpushed";
+    else os << impulse_text(c.margin, c.unbounded);
+    os << " | " << (!c.walks_unpushed ? std::string("-") : c.grid_failure < 0 ? std::string("passes") : "fails at " + format_double(c.grid_failure))
+       << " | " << impulse_text(c.lip_margin, c.lip_unbounded) << " | " << c.runs << " | "
+       << (c.walks_unpushed ? c.first_failure : c.unpushed_failure) << " |\n";
+  }
+  return os.str();
+}
+
+std::string RobotPushTable::to_latex() const {
+  std::ostringstream os;
+  os << "\\begin{tabular}{llllrrr}\n\\toprule\nformulation & plan & push & phase & $t$ [s] & robot [N\\,s] & LIP [N\\,s] \\\\\n\\midrule\n";
+  auto tex = [](std::string t) {
+    std::string o;
+    for (char ch : t) {
+      if (ch == '_' || ch == '&' || ch == '%' || ch == '#') o += '\\';
+      o += ch;
+    }
+    return o;
+  };
+  for (const RobotPushCell& c : cells) {
+    os << tex(c.label) << " & " << tex(c.plan) << " & " << c.direction << " & " << c.phase << " & " << format_double(c.push_time) << " & "
+       << (c.walks_unpushed ? tex(impulse_text(c.margin, c.unbounded)) : std::string("falls")) << " & "
+       << tex(impulse_text(c.lip_margin, c.lip_unbounded)) << " \\\\\n";
+  }
+  os << "\\bottomrule\n\\end{tabular}\n";
+  return os.str();
+}
+
+CsvTable RobotPushTable::to_csv() const {
+  CsvTable t;
+  t.header = {"cell", "push_time", "walks_unpushed", "margin", "unbounded", "grid_failure", "failing_impulse", "runs",
+              "lip_margin", "lip_unbounded", "lip_failing_impulse", "lip_runs"};
+  for (size_t i = 0; i < cells.size(); ++i) {
+    const RobotPushCell& c = cells[i];
+    t.rows.push_back({double(i), c.push_time, double(c.walks_unpushed), c.margin, double(c.unbounded), c.grid_failure,
+                      c.failing_impulse, double(c.runs), c.lip_margin, double(c.lip_unbounded), c.lip_failing_impulse,
+                      double(c.lip_runs)});
+  }
+  return t;
+}
+
+std::string RobotPushTable::to_json() const {
+  nlohmann::ordered_json j;
+  j["robot_mass"] = robot_mass;
+  j["step"] = options.step;
+  j["duration"] = options.duration;
+  j["relative_precision"] = options.relative_precision;
+  j["seconds"] = seconds;
+  j["threads"] = threads;
+  for (const RobotPushCell& c : cells) {
+    nlohmann::ordered_json e;
+    e["formulation"] = c.formulation;
+    e["plan"] = c.plan;
+    e["direction"] = c.direction;
+    e["phase"] = c.phase;
+    e["push_time"] = c.push_time;
+    e["walks_unpushed"] = c.walks_unpushed;
+    e["margin"] = c.margin;
+    e["unbounded"] = c.unbounded;
+    e["grid_failure"] = c.grid_failure < 0 ? nlohmann::json(nullptr) : nlohmann::json(c.grid_failure);
+    e["failing_impulse"] = c.failing_impulse < 0 ? nlohmann::json(nullptr) : nlohmann::json(c.failing_impulse);
+    e["first_failure"] = c.walks_unpushed ? c.first_failure : c.unpushed_failure;
+    e["runs"] = c.runs;
+    e["lip_margin"] = c.lip_margin;
+    e["lip_unbounded"] = c.lip_unbounded;
+    e["lip_runs"] = c.lip_runs;
+    j["cells"].push_back(e);
+  }
+  return j.dump(2) + "\n";
+}
+
+}  // namespace tubempc

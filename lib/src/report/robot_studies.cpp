@@ -1,0 +1,233 @@
+#include "tubempc/report/robot_studies.hpp"
+
+#include "parallel.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "tubempc/common/errors.hpp"
+#include "tubempc/gait/balance.hpp"
+
+namespace tubempc {
+
+namespace {
+
+void require_robot(const GaitScenario& s, const char* what) {
+  if (!s.robot) throw ScenarioError(std::string("plant.kind: ") + what + " needs a scenario on the robot (plant.kind: mujoco)");
+}
+
+double robot_height_of(const GaitScenario& s) { return s.robot->com_height > 0 ? s.robot->com_height : s.com_height; }
+
+// One walk: balanced, or why not (an empty restriction included).
+bool walk(const GaitScenario& s, const FormulationRegistry& registry, std::string* why, int* fallen_at, bool* built) {
+  if (built) *built = false;
+  try {
+    GaitExperiment g = build_gait_experiment(s, registry);
+    if (built) *built = true;
+    const GaitSummary m = g.run().summary;
+    if (fallen_at) *fallen_at = m.fallen_at;
+    *why = balance_failure(m);
+    return why->empty();
+  } catch (const DegenerateSetError& e) {
+    *why = std::string("restriction empty: ") + e.what();
+  } catch (const IllConditionedError& e) {
+    *why = std::string("ill-conditioned: ") + e.what();
+  }
+  return false;
+}
+
+std::string tex(const std::string& t) {
+  std::string o;
+  for (char ch : t) {
+    if (ch == '_' || ch == '&' || ch == '%' || ch == '#') o += '\\';
+    o += ch;
+  }
+  return o;
+}
+
+std::string fixed(double v, int digits) {
+  std::ostringstream os;
+  os.setf(std::ios::fixed);
+  os.precision(digits);
+  os << v;
+  return os.str();
+}
+
+}  // namespace
+
+RobotHeightTable robot_height_mismatch(const GaitScenario& base, const std::vector<std::string>& formulations,
+                                       const std::vector<double>& errors, int threads, const FormulationRegistry& registry) {
+  require_robot(base, "the height study");
+  for (double e : errors)
+    if (!(e > -0.5 && e < 0.5)) throw InvalidValueError("height error = " + format_double(e) + " must lie in (-0.5, 0.5)");
+  const auto t0 = std::chrono::steady_clock::now();
+  RobotHeightTable t;
+  t.robot_height = robot_height_of(base);
+  for (const std::string& f : formulations)
+    for (double e : errors) {
+      RobotHeightCell c;
+      const Formulation& fm = registry.at(f, "formulation");
+      c.formulation = f;
+      c.label = fm.label;
+      c.restricted = fm.restricted;
+      c.height_error = e;
+      c.model_height = t.robot_height * (1 + e);
+      c.omega_error = std::sqrt(1 + e) - 1;
+      t.cells.push_back(c);
+    }
+  const std::exception_ptr error = report_detail::parallel_for(
+      t.cells.size(), report_detail::worker_threads(threads, t.cells.size()),
+      [&](size_t i) {
+        RobotHeightCell& c = t.cells[i];
+        GaitScenario s = base;
+        s.formulation = c.formulation;
+        s.com_height = c.model_height;
+        s.com_height_from_plan = false;
+        s.robot->com_height = t.robot_height;
+        c.walks = walk(s, registry, &c.failure, &c.fallen_at, nullptr);
+        if (c.restricted) {
+          s.tube_omega_error = std::abs(c.omega_error);
+          c.bound_wbar = omega_uncertainty_bound(sample_plan(s.plan, s.delta, s.horizon), s.omega(), std::abs(c.omega_error)).wbar_exact;
+          c.bound_walks = walk(s, registry, &c.bound_failure, nullptr, &c.bound_built);
+        }
+      },
+      [](size_t) {});
+  if (error) std::rethrow_exception(error);
+  t.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return t;
+}
+
+std::string RobotHeightTable::to_markdown() const {
+  std::ostringstream os;
+  os << "| formulation | e = h / h* - 1 | model h [m] | eps = omega* / omega - 1 | walks (error unknown) | with the §5 tube: w̄ [m/s²] | with the §5 tube |\n"
+        "|---|---|---|---|---|---|---|\n";
+  for (const RobotHeightCell& c : cells) {
+    os << "| " << c.label << " | " << fixed(c.height_error, 2) << " | " << fixed(c.model_height, 3) << " | " << fixed(c.omega_error, 4)
+       << " | " << (c.walks ? "walks" : "no: " + c.failure) << " | ";
+    if (!c.restricted) os << "- | - |\n";
+    else os << fixed(c.bound_wbar, 3) << " | " << (!c.bound_built ? "restriction empty" : c.bound_walks ? "walks" : "no: " + c.bound_failure) << " |\n";
+  }
+  return os.str();
+}
+
+std::string RobotHeightTable::to_latex() const {
+  std::ostringstream os;
+  os << "\\begin{tabular}{lrrrll}\n\\toprule\nformulation & $e$ & $h$ [m] & $\\epsilon$ & error unknown & \\S5 tube \\\\\n\\midrule\n";
+  for (const RobotHeightCell& c : cells) {
+    os << tex(c.label) << " & " << fixed(c.height_error, 2) << " & " << fixed(c.model_height, 3) << " & " << fixed(c.omega_error, 4) << " & "
+       << (c.walks ? "walks" : c.fallen_at >= 0 ? "falls" : "unbalanced") << " & "
+       << (!c.restricted ? "--" : !c.bound_built ? "empty" : c.bound_walks ? "walks" : "no") << " \\\\\n";
+  }
+  os << "\\bottomrule\n\\end{tabular}\n";
+  return os.str();
+}
+
+CsvTable RobotHeightTable::to_csv() const {
+  CsvTable t;
+  t.header = {"cell", "height_error", "model_height", "omega_error", "walks", "fallen_at", "restricted", "bound_wbar", "bound_built", "bound_walks"};
+  for (size_t i = 0; i < cells.size(); ++i) {
+    const RobotHeightCell& c = cells[i];
+    t.rows.push_back({double(i), c.height_error, c.model_height, c.omega_error, double(c.walks), double(c.fallen_at), double(c.restricted),
+                      c.bound_wbar, double(c.bound_built), double(c.bound_walks)});
+  }
+  return t;
+}
+
+GaitLog gait_log_of_run(const GaitRunResult& run) {
+  const Eigen::Index n = Eigen::Index(run.log.size());
+  GaitLog l;
+  l.t.resize(n);
+  l.com.resize(n, 2);
+  l.zmp.resize(n, 2);
+  l.com_velocity.resize(n, 2);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const GaitStepLog& s = run.log[size_t(k)];
+    l.t(k) = s.t;
+    for (int a = 0; a < 2; ++a) {
+      l.com(k, a) = s.x[a](0);
+      l.com_velocity(k, a) = s.x[a](1);
+      l.zmp(k, a) = s.x[a](2);
+    }
+  }
+  l.median_interval = n > 1 ? (l.t(n - 1) - l.t(0)) / double(n - 1) : 0.0;
+  return l;
+}
+
+RobotFitStudy robot_fit_study(const GaitScenario& base, const std::string& fit_formulation, const std::vector<std::string>& formulations,
+                              const std::vector<std::pair<std::string, PlanePlan>>& held_out, int threads,
+                              const FormulationRegistry& registry) {
+  require_robot(base, "the fit study");
+  RobotFitStudy st;
+  st.fit_plan = base.plan.name;
+  st.fit_formulation = fit_formulation;
+  st.robot_height = robot_height_of(base);
+  st.robot_omega = std::sqrt(base.gravity / st.robot_height);
+  GaitScenario s = base;
+  s.formulation = fit_formulation;
+  GaitExperiment g = build_gait_experiment(s, registry);
+  const GaitRunResult run = g.run();
+  if (!is_balanced(run.summary))
+    throw InvalidValueError("robot_fit_study: the walk to fit does not balance: " + balance_failure(run.summary));
+  st.residuals = lip_residuals(run, s.omega(), s.delta);
+  // Through the log's text, as `tubempc fit` reads it.
+  st.log = parse_gait_log(gait_log_of_run(run).to_csv());
+  LipFitOptions fo;
+  fo.gravity = base.gravity;
+  st.fit = fit_lip(st.log, fo);
+  st.fragment = st.fit.to_yaml("robot walk " + fit_formulation + " on " + st.fit_plan);
+  if (st.fit.status != LipFitResult::Status::kConverged) return st;
+  // The fitted tube: model h, omega error and W on xdot_c (continuous), as the fragment states.
+  GaitScenario fitted = base;
+  fitted.com_height = st.fit.com_height;
+  fitted.com_height_from_plan = false;
+  fitted.robot->com_height = st.robot_height;
+  fitted.tube_omega_error = st.fit.omega_relative_error;
+  fitted.D = Eigen::Vector3d(0, 1, 0);
+  fitted.continuous_disturbance = true;
+  for (int a = 0; a < 2; ++a) fitted.axis[a] = GaitAxisDisturbance{-st.fit.w_max(a), st.fit.w_max(a), {}};
+  for (const std::string& f : formulations) {
+    if (!registry.at(f, "formulation").restricted) continue;
+    for (const auto& [name, plan] : held_out) st.walks.push_back(RobotFitWalk{name, f, false, false, ""});
+  }
+  const std::exception_ptr error = report_detail::parallel_for(
+      st.walks.size(), report_detail::worker_threads(threads, st.walks.size()),
+      [&](size_t i) {
+        RobotFitWalk& w = st.walks[i];
+        PlanePlan plan;
+        for (const auto& [name, p] : held_out)
+          if (name == w.plan) plan = p;
+        GaitScenario on = scenario_on_plan(fitted, plan, w.plan);
+        on.com_height = st.fit.com_height;
+        on.com_height_from_plan = false;
+        on.formulation = w.formulation;
+        w.walks = walk(on, registry, &w.why, nullptr, &w.built);
+      },
+      [](size_t) {});
+  if (error) std::rethrow_exception(error);
+  return st;
+}
+
+std::string RobotFitStudy::to_markdown() const {
+  std::ostringstream os;
+  os << "Fitted: the " << fit_formulation << " walk of " << fit_plan << " (" << log.size() << " samples of the measured CoM, CoM velocity and ZMP).\n\n"
+     << "| quantity | fit | the robot |\n|---|---|---|\n"
+     << "| omega [1/s] | " << fixed(fit.omega, 4) << " [" << fixed(fit.omega_lower, 4) << ", " << fixed(fit.omega_upper, 4) << "] | "
+     << fixed(robot_omega, 4) << " (h* = " << fixed(robot_height, 3) << " m) |\n"
+     << "| h [m] | " << fixed(fit.com_height, 4) << " | " << fixed(robot_height, 3) << " |\n"
+     << "| ZMP offset x / y [m] | " << fixed(fit.zmp_offset(0), 4) << " / " << fixed(fit.zmp_offset(1), 4) << " | - |\n"
+     << "| push bound w̄ x / y [m/s²] (max over " << fit.push_window << "-interval windows) | " << fixed(fit.w_max(0), 3) << " / "
+     << fixed(fit.w_max(1), 3) << " | residual / δ: p99 " << fixed(residuals.stats[0].p99(1) / residuals.delta, 3) << " / "
+     << fixed(residuals.stats[1].p99(1) / residuals.delta, 3) << ", max " << fixed(residuals.stats[0].max_abs(1) / residuals.delta, 3)
+     << " / " << fixed(residuals.stats[1].max_abs(1) / residuals.delta, 3) << " |\n"
+     << "| status | " << (fit.status == LipFitResult::Status::kConverged ? std::string("converged") : "not converged: " + fit.message) << " | |\n\n";
+  if (!walks.empty()) {
+    os << "The fitted tube on plans the fit did not see:\n\n| formulation | plan | tube | walks |\n|---|---|---|---|\n";
+    for (const RobotFitWalk& w : walks)
+      os << "| " << w.formulation << " | " << w.plan << " | " << (w.built ? "built" : "restriction empty") << " | "
+         << (w.walks ? std::string("walks") : "no: " + w.why) << " |\n";
+  }
+  return os.str();
+}
+
+}  // namespace tubempc
