@@ -1,6 +1,6 @@
 # JVRC-1 in MuJoCo as the plant (robot/humanoid_gait.hpp): the Section 3 LQR tube on the
-# standard 10-step straight walk, no injected disturbance (the robot's own disturbance: the
-# swing leg, the upper body, the servo's tracking error). The robot walks with its CoM at
+# standard 10-step straight walk (the robot's own disturbance: the swing leg, the upper body,
+# the servo's tracking error). The robot walks with its CoM at
 # 0.80 m, the model's h; the plan's sole is replaced by JVRC-1's (0.252 m x 0.100 m).
 name: jvrc1-straight-10
 kind: gait
@@ -9,4 +9,11 @@ sampling: {delta: 0.01, horizon: 100}
 plan: {standard: straight_10}
 formulation: lqr-tube
 lqr: {state_weight: 1, input_weight: 0.01, psi: 10}
+# The tube of the restricted formulations: the paper's Section 3 bound (eq. 19). The robot does
+# not draw it (its disturbance is its own: tubempc run writes the LIP's residuals).
+disturbance:
+  D: [0, 0.01, 0]
+  time: discrete
+  x: {lower: -0.12, upper: 0.12}
+  y: {lower: -0.12, upper: 0.12}
 plant: {kind: mujoco, model: ../robots/jvrc1/xml/scene.xml, com_height: 0.8, command_correction: 0.005}

@@ -83,6 +83,15 @@ Command parse_command_line(const std::vector<std::string>& args, std::string* he
   marg->add_option("--precision", c.precision, "relative precision of the bisection (default 0.01)")->check(CLI::Range(1e-6, 0.5));
   limits(marg);
 
+  auto* rrep = app.add_subcommand("robot-report", "the tubes on the multibody humanoid (pushes, CoM-height mismatch, log -> fit -> tube): DIR/report.md and its tables");
+  rrep->add_option("scenario", c.scenario, "gait scenario YAML on the robot (plant.kind: mujoco)")->required()->check(nonempty);
+  rrep->add_option("-o,--output", c.out_dir, "output folder")->required()->check(nonempty);
+  rrep->add_option("--threads", c.threads, "worker threads (default: the machine's cores)")->check(CLI::Range(1, 1024));
+  rrep->add_option("--plans-dir", c.plans_hrp4, "the HRP-4 plans (default: ../plans/lwc-hrp4 beside the scenario's folder)")->check(nonempty);
+  rrep->add_flag("--quick", c.quick, "a small report (two formulations, one plan, push and phase, three heights: about a minute)");
+  rrep->add_flag("--no-figures", c.no_figures, "CSV, Markdown and gnuplot scripts only (no gnuplot run)");
+  limits(rrep);
+
   auto* fit = app.add_subcommand("fit", "identify omega and the disturbance bound from a log (Ceres); writes a bounds.yaml fragment");
   fit->add_option("log", c.log_file, "log CSV (format: datasets/README.md)")->required()->check(nonempty);
   fit->add_option("-o,--output", c.out_dir, "the bounds YAML fragment to write")->required()->check(nonempty);
@@ -137,7 +146,7 @@ Command parse_command_line(const std::vector<std::string>& args, std::string* he
     app.parse(reversed);
   } catch (const CLI::CallForHelp&) {
     std::string text = app.help();
-    for (CLI::App* sub : {sets, run, rep, qps, walkq, marg, fit, slog, cmp, swp, mrg, plans}) {
+    for (CLI::App* sub : {sets, run, rep, qps, walkq, marg, rrep, fit, slog, cmp, swp, mrg, plans}) {
       if (sub->parsed()) text = sub->help();
     }
     if (help_out) *help_out = text;
@@ -146,7 +155,7 @@ Command parse_command_line(const std::vector<std::string>& args, std::string* he
   } catch (const CLI::ParseError& e) {
     throw ArgumentError{one_line(e.what())};
   }
-  for (CLI::App* sub : {sets, run, rep, qps, walkq, marg, fit, slog, cmp, swp, mrg, plans}) {
+  for (CLI::App* sub : {sets, run, rep, qps, walkq, marg, rrep, fit, slog, cmp, swp, mrg, plans}) {
     if (sub->parsed()) c.name = sub->get_name();
   }
   return c;

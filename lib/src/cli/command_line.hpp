@@ -11,7 +11,8 @@ namespace tubempc::cli {
 struct Command {
   std::string name;  // sets | run | reproduce | qp-solve | walk-qps; empty: help was printed
   std::string scenario, out_dir, disturbance, dump_dir, qp_file, solver = "dense", section, tail = "anticipative";
-  bool nominal = false, terminal = false, no_figures = false;
+  bool nominal = false, terminal = false, no_figures = false, quick = false;
+  std::string plans_hrp4;  // robot-report --plans-dir
   std::string formulation;  // run / sets on a gait scenario: a registry key instead of the scenario's
   long steps = -1;  // -1: the scenario's
   long sample = 0;

@@ -25,6 +25,8 @@
 #include "tubempc/gait/lip_residual.hpp"
 #include "tubempc/report/report_builder.hpp"
 #include "tubempc/report/robot_filmstrip.hpp"
+#include "tubempc/report/robot_report.hpp"
+#include "tubempc/report/robot_studies.hpp"
 #include "tubempc/fit/lip_fit.hpp"
 #include "tubempc/gait/footstep_plan.hpp"
 #include "tubempc/io/files.hpp"
@@ -136,6 +138,8 @@ int cmd_gait_run(const cli::Command& c) {
     for (const FootLanding& l : g.landings)
       landings << l.contact << "," << format_double(l.t) << "," << format_double(l.position_error) << "," << format_double(l.yaw_error) << "\n";
     out.write("landings.csv", landings.str());
+    // The measured CoM, CoM velocity and ZMP in the log format `tubempc fit` reads.
+    out.write("robot_log.csv", gait_log_of_run(r).to_csv());
     if (!g.film.empty()) {
       ReportBuilder rb;
       rb.output = &out;
@@ -281,6 +285,20 @@ int cmd_margins(const cli::Command& c) {
   out.commit();
   std::cout << md << "(" << t.cells.size() << " cells in " << format_double(t.seconds) << " s on " << t.threads
             << " threads; wrote " << (out.target() / "margins.md").string() << ", .csv, .json)\n";
+  return 0;
+}
+
+int cmd_robot_report(const cli::Command& c) {
+  if (!is_gait(c)) throw ScenarioError("robot-report: " + c.scenario + " is not a gait scenario (kind: gait)");
+  check_threads(c.threads);
+  const GaitScenario s = load_gait_scenario(c.scenario, c.max_input_mb * kMiB);
+  RobotReportOptions o = c.quick ? RobotReportOptions::Quick() : RobotReportOptions();
+  o.plans_dir = c.plans_hrp4.empty() ? fs::path(c.scenario).parent_path() / ".." / "plans" / "lwc-hrp4" : fs::path(c.plans_hrp4);
+  o.threads = c.threads;
+  o.figures = !c.no_figures;
+  o.progress = ::isatty(2) != 0;
+  write_robot_report(s, c.out_dir, o);
+  std::cout << "wrote " << (fs::path(c.out_dir) / "report.md").string() << "\n";
   return 0;
 }
 
@@ -477,7 +495,8 @@ int main(int argc, char** argv) {
       {"sets", cmd_sets},       {"run", cmd_run},         {"reproduce", cmd_reproduce},
       {"qp-solve", cmd_qp_solve}, {"walk-qps", cmd_walk_qps}, {"standard-plans", cmd_standard_plans},
       {"margins", cmd_margins}, {"fit", cmd_fit},         {"compare", cmd_compare},
-      {"sweep", cmd_sweep},     {"merge", cmd_merge},     {"simulate-log", cmd_simulate_log}};
+      {"sweep", cmd_sweep},     {"merge", cmd_merge},     {"simulate-log", cmd_simulate_log},
+      {"robot-report", cmd_robot_report}};
   try {
     for (const auto& [name, handler] : kHandlers)
       if (c.name == name) return handler(c);

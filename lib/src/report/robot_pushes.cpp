@@ -53,6 +53,18 @@ bool judged(GaitExperiment& g, std::string* why, GaitSummary* summary) {
 
 }  // namespace
 
+namespace {
+
+std::string impulse_text(double v, bool unbounded) {
+  if (v < 0) return "-";
+  std::ostringstream os;
+  os.precision(3);
+  os << (unbounded ? ">= " : "") << v;
+  return os.str();
+}
+
+}  // namespace
+
 RobotBody robot_body(const GaitScenario& s, const FormulationRegistry& registry) {
   require_robot(s);
   const GaitExperiment g = build_gait_experiment(s, registry);
@@ -148,7 +160,7 @@ RobotPushCell robot_push_cell(const GaitScenario& s, const std::string& directio
       const bool pass = robot_push_run_passes(s, direction, phase, impulse, o, &why, registry);
       if (!pass && (c.failing_impulse < 0 || impulse < c.failing_impulse)) {
         c.failing_impulse = impulse;
-        c.first_failure = "at " + format_double(impulse) + " N s: " + why;
+        c.first_failure = "at " + impulse_text(impulse, false) + " N s: " + why;
       }
       return pass;
     };
@@ -219,24 +231,13 @@ RobotPushTable robot_push_margins(const GaitScenario& s, const std::vector<std::
   return table;
 }
 
-namespace {
-
-std::string impulse_text(double v, bool unbounded) {
-  if (v < 0) return "-";
-  std::ostringstream os;
-  os.precision(3);
-  os << (unbounded ? ">= " : "") << v;
-  return os.str();
-}
-
-}  // namespace
 
 std::string RobotPushTable::to_markdown() const {
   std::ostringstream os;
   os << "| formulation | plan | push | phase | t [s] | robot margin [N s] | grid check below | LIP margin [N s] | robot runs | first failure on the robot |\n"
         "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const RobotPushCell& c : cells) {
-    os << "| " << c.label << " | " << c.plan << " | " << c.direction << " | " << c.phase << " | " << format_double(c.push_time) << " | ";
+    os << "| " << c.label << " | " << c.plan << " | " << c.direction << " | " << c.phase << " | " << impulse_text(c.push_time, false) << " | ";
     if (!c.walks_unpushed) os << "falls unpushed";
     else os << impulse_text(c.margin, c.unbounded);
     os << " | " << (!c.walks_unpushed ? std::string("-") : c.grid_failure < 0 ? std::string("passes") : "fails at " + format_double(c.grid_failure))
@@ -258,7 +259,7 @@ std::string RobotPushTable::to_latex() const {
     return o;
   };
   for (const RobotPushCell& c : cells) {
-    os << tex(c.label) << " & " << tex(c.plan) << " & " << c.direction << " & " << c.phase << " & " << format_double(c.push_time) << " & "
+    os << tex(c.label) << " & " << tex(c.plan) << " & " << c.direction << " & " << c.phase << " & " << impulse_text(c.push_time, false) << " & "
        << (c.walks_unpushed ? tex(impulse_text(c.margin, c.unbounded)) : std::string("falls")) << " & "
        << tex(impulse_text(c.lip_margin, c.lip_unbounded)) << " \\\\\n";
   }

@@ -188,7 +188,8 @@ RobotFitStudy robot_fit_study(const GaitScenario& base, const std::string& fit_f
   for (int a = 0; a < 2; ++a) fitted.axis[a] = GaitAxisDisturbance{-st.fit.w_max(a), st.fit.w_max(a), {}};
   for (const std::string& f : formulations) {
     if (!registry.at(f, "formulation").restricted) continue;
-    for (const auto& [name, plan] : held_out) st.walks.push_back(RobotFitWalk{name, f, false, false, ""});
+    for (bool fitted_height : {true, false})
+      for (const auto& [name, plan] : held_out) st.walks.push_back(RobotFitWalk{name, f, fitted_height, false, false, ""});
   }
   const std::exception_ptr error = report_detail::parallel_for(
       st.walks.size(), report_detail::worker_threads(threads, st.walks.size()),
@@ -198,7 +199,7 @@ RobotFitStudy robot_fit_study(const GaitScenario& base, const std::string& fit_f
         for (const auto& [name, p] : held_out)
           if (name == w.plan) plan = p;
         GaitScenario on = scenario_on_plan(fitted, plan, w.plan);
-        on.com_height = st.fit.com_height;
+        on.com_height = w.fitted_height ? st.fit.com_height : st.robot_height;
         on.com_height_from_plan = false;
         on.formulation = w.formulation;
         w.walks = walk(on, registry, &w.why, nullptr, &w.built);
@@ -222,9 +223,11 @@ std::string RobotFitStudy::to_markdown() const {
      << " / " << fixed(residuals.stats[1].max_abs(1) / residuals.delta, 3) << " |\n"
      << "| status | " << (fit.status == LipFitResult::Status::kConverged ? std::string("converged") : "not converged: " + fit.message) << " | |\n\n";
   if (!walks.empty()) {
-    os << "The fitted tube on plans the fit did not see:\n\n| formulation | plan | tube | walks |\n|---|---|---|---|\n";
+    os << "The fitted tube on plans the fit did not see, with the model's h the fitted one (the fragment as written) and the robot's own:\n\n"
+          "| formulation | plan | model h [m] | tube | walks |\n|---|---|---|---|---|\n";
     for (const RobotFitWalk& w : walks)
-      os << "| " << w.formulation << " | " << w.plan << " | " << (w.built ? "built" : "restriction empty") << " | "
+      os << "| " << w.formulation << " | " << w.plan << " | " << fixed(w.fitted_height ? fit.com_height : robot_height, 3) << " | "
+         << (w.built ? "built" : "restriction empty") << " | "
          << (w.walks ? std::string("walks") : "no: " + w.why) << " |\n";
   }
   return os.str();

@@ -60,6 +60,9 @@ GaitLog gait_log_of_run(const GaitRunResult& run);
 
 struct RobotFitWalk {
   std::string plan, formulation;
+  // The tube of the fit as written (model h = the fitted h), or the fitted W and omega error on
+  // the robot's own h (the fitted bound alone, the height's misfit taken out).
+  bool fitted_height = true;
   bool built = false;  // false: the fitted tube's restriction is empty (why says where)
   bool walks = false;
   std::string why;
