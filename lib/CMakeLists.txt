@@ -140,7 +140,7 @@ find_package(Threads REQUIRED)
 add_library(tubempc_report src/report/reproduce.cpp src/report/report_builder.cpp src/report/robot_filmstrip.cpp src/report/reproduce_common.cpp
   src/report/section2.cpp src/report/section3.cpp src/report/section4.cpp src/report/section_formulations.cpp
   src/report/section_departures.cpp src/report/gait_sets.cpp
-  src/report/lti_sets.cpp src/report/walk_qps.cpp src/report/margins.cpp src/report/compare.cpp src/report/feasibility.cpp src/report/sweep.cpp
+  src/report/lti_sets.cpp src/report/walk_qps.cpp src/report/margins.cpp src/report/robot_pushes.cpp src/report/compare.cpp src/report/feasibility.cpp src/report/sweep.cpp
   src/report/parallel.cpp)
 add_library(tubempc::report ALIAS tubempc_report)
 set_target_properties(tubempc_report PROPERTIES EXPORT_NAME report OUTPUT_NAME tubempc_report POSITION_INDEPENDENT_CODE ON)
@@ -158,7 +158,7 @@ target_link_libraries(tubempc_fit PUBLIC tubempc_core PRIVATE Ceres::ceres $<BUI
 
 # tubempc::robot_studies: the tubes on the multibody humanoid (push margins, CoM-height
 # mismatch, log -> fit -> tube, `tubempc robot-report`); needs the reports and the fit.
-add_library(tubempc_robot_studies src/report/robot_pushes.cpp src/report/robot_studies.cpp src/report/robot_report.cpp)
+add_library(tubempc_robot_studies src/report/robot_studies.cpp src/report/robot_report.cpp)
 add_library(tubempc::robot_studies ALIAS tubempc_robot_studies)
 set_target_properties(tubempc_robot_studies PROPERTIES EXPORT_NAME robot_studies OUTPUT_NAME tubempc_robot_studies POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(tubempc_robot_studies PUBLIC tubempc_report tubempc_fit

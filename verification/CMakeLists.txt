@@ -99,6 +99,11 @@ if(TUBEMPC_BUILD_CLI)
   set_tests_properties(cli PROPERTIES LABELS "ci;reproduction")
   add_test(NAME paper_regression COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paper_regression.sh $<TARGET_FILE:tubempc> ${PROJECT_SOURCE_DIR})
   set_tests_properties(paper_regression PROPERTIES LABELS "ci;reproduction")
+  if(TARGET tubempc_robot)
+    # reports/robot regenerated (about 10 minutes on 2 cores: nightly).
+    add_test(NAME robot_regression.nightly COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paper_regression.sh $<TARGET_FILE:tubempc> ${PROJECT_SOURCE_DIR} robot)
+    set_tests_properties(robot_regression.nightly PROPERTIES LABELS "nightly" TIMEOUT 3600)
+  endif()
   add_test(NAME cli_refusal COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_refusal_test.sh $<TARGET_FILE:tubempc> ${PROJECT_SOURCE_DIR}
            ${CMAKE_CURRENT_BINARY_DIR}/cli_refusal_work)
   set_tests_properties(cli_refusal PROPERTIES LABELS "ci;reproduction" TIMEOUT 600)

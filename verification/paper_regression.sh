@@ -6,16 +6,25 @@
 # exactly; the columns of solve times (solve_*: solve_us_x, solve_time, solve_median_us, by header name) vary from run to
 # run and are skipped. report.md is compared line by line: its text exactly and every number in
 # it to a relative 1e-9 (Markdown table columns whose header names a solve time are skipped).
-# usage: paper_regression.sh TUBEMPC_BINARY SOURCE_DIR
+# usage: paper_regression.sh TUBEMPC_BINARY SOURCE_DIR [paper | robot]
+#   paper (default): reports/paper from `tubempc reproduce`;
+#   robot: reports/robot from `tubempc robot-report datasets/scenarios/jvrc1_straight_10.yaml`.
 set -uo pipefail
-bin=$1 src=$2
+bin=$1 src=$2 report=${3:-paper}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-"$bin" reproduce --no-figures -o "$work/paper" > /dev/null || { echo "FAIL: reproduce"; exit 1; }
+case "$report" in
+  paper) "$bin" reproduce --no-figures -o "$work/paper" > /dev/null || { echo "FAIL: reproduce"; exit 1; }
+         min_csv=10 ;;
+  robot) "$bin" robot-report "$src/datasets/scenarios/jvrc1_straight_10.yaml" --no-figures -o "$work/robot" > /dev/null ||
+           { echo "FAIL: robot-report"; exit 1; }
+         min_csv=2 ;;
+  *) echo "usage: paper_regression.sh BINARY SOURCE_DIR [paper | robot]"; exit 2 ;;
+esac
 status=0 count=0
-for ref in "$src"/reports/paper/*.csv; do
+for ref in "$src"/reports/$report/*.csv; do
   name=$(basename "$ref")
-  new="$work/paper/$name"
+  new="$work/$report/$name"
   if [ ! -f "$new" ]; then echo "FAIL: $name is no longer written"; status=1; continue; fi
   if ! awk -F, -v name="$name" '
     NR == FNR { a[FNR] = $0; n = FNR; next }
@@ -36,7 +45,7 @@ for ref in "$src"/reports/paper/*.csv; do
   fi
   count=$((count + 1))
 done
-[ "$count" -gt 10 ] || { echo "FAIL: only $count CSV files in reports/paper"; status=1; }
+[ "$count" -gt "$min_csv" ] || { echo "FAIL: only $count CSV files in reports/$report"; status=1; }
 # report.md: the text exactly, the numbers to a relative 1e-9; in a Markdown table the cells of
 # a column whose header names a time ([us], [ms], solve) are skipped, by name.
 if ! awk '
@@ -70,8 +79,8 @@ if ! awk '
       if (!same(ca[j], cb[j])) { print "FAIL: report.md line " FNR " cell " j ": \"" ca[j] "\" -> \"" cb[j] "\""; bad = 1; exit }
     }
   }
-  END { if (!bad && FNR != n) { print "FAIL: report.md: " n " lines, now " FNR; bad = 1 } exit bad }' "$src/reports/paper/report.md" "$work/paper/report.md"; then
+  END { if (!bad && FNR != n) { print "FAIL: report.md: " n " lines, now " FNR; bad = 1 } exit bad }' "$src/reports/$report/report.md" "$work/$report/report.md"; then
   status=1
 fi
-[ $status -eq 0 ] && echo "reports/paper: $count CSV files and report.md regenerate with the same numbers"
+[ $status -eq 0 ] && echo "reports/$report: $count CSV files and report.md regenerate with the same numbers"
 exit $status

@@ -107,7 +107,8 @@ TEST(Humanoid, TheLqrMpcWalksTheRobotOnItsEstimateAndFallsOnTheRawMeasurement) {
   w.dcm_limit[1] = 2 * s.plan.sole.half_width;
   GaitExperiment g = build_gait_experiment(s);
   std::vector<FootLanding> landings;
-  const GaitRunResult r = simulate_gait_on_humanoid(s.plan, g.plan, *g.x, *g.y, s.omega(), robot, w, &landings);
+  HumanoidWalkStats stats;
+  const GaitRunResult r = simulate_gait_on_humanoid(s.plan, g.plan, *g.x, *g.y, s.omega(), robot, w, &landings, nullptr, &stats);
   const GaitSummary& m = r.summary;
   double worst_position = 0.0, worst_yaw = 0.0, mean_position = 0.0;
   for (const FootLanding& l : landings) {
@@ -131,10 +132,17 @@ TEST(Humanoid, TheLqrMpcWalksTheRobotOnItsEstimateAndFallsOnTheRawMeasurement) {
   EXPECT_EQ(m.steps, m.planned_steps);
   EXPECT_EQ(m.infeasible_steps[0] + m.infeasible_steps[1], 0);
   EXPECT_EQ(m.first_dcm_violation, -1) << balance_failure(m);
-  // Not balanced by the LIP's definition all the same: the measured ZMP leaves the plan's
-  // polygon (by up to 0.086 m, 108 samples), because the feet land where the servo put them, not
-  // where the plan did. Recorded, so that a change is seen.
-  EXPECT_GT(m.polygon_violations, 0);
+  // Balanced by the one definition, judged against the true polygon (the soles in contact,
+  // where they are): the measured ZMP stays in it at every sample. Against the PLAN's polygon it
+  // leaves (by up to 0.086 m, 108 samples), because the feet land where the servo put them, not
+  // where the plan did: judged against the plan, no walk would balance. Recorded both ways.
+  EXPECT_TRUE(is_balanced(m)) << balance_failure(m);
+  EXPECT_EQ(m.polygon_violations, 0);
+  EXPECT_GT(m.min_polygon_margin, 0.0);
+  std::printf("against the plan's polygon: %d samples outside, min margin %.4f m\n", stats.planned_polygon_violations,
+              stats.min_planned_polygon_margin);
+  EXPECT_GT(stats.planned_polygon_violations, 0);
+  EXPECT_LT(stats.min_planned_polygon_margin, -0.02);
   // A rerun (the same robot object, reset) gives the same walk, bit for bit.
   GaitExperiment again = build_gait_experiment(s);
   const GaitRunResult r2 = simulate_gait_on_humanoid(s.plan, again.plan, *again.x, *again.y, s.omega(), robot, w);

@@ -1,11 +1,25 @@
-// Push margins on the multibody humanoid (report/robot_pushes.hpp).
+// The tubes on the multibody humanoid (report/robot_pushes.hpp, report/robot_studies.hpp): the
+// push margin found by the search against independent closed loops well below and well above it,
+// the LIP counterpart's pulse, the fit of a robot log against an independent regression and the
+// robot's true omega, and the fitted tube on a plan the fit did not see.
 #include <gtest/gtest.h>
 
-#include <chrono>
-#include <cstdio>
+#include <unistd.h>
 
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "tubempc/experiment/gait_experiment.hpp"
+#include "tubempc/gait/balance.hpp"
 #include "tubempc/io/gait_scenario.hpp"
+#include "tubempc/gait/push_timing.hpp"
+#include "tubempc/io/plan.hpp"
 #include "tubempc/report/robot_pushes.hpp"
+#include "tubempc/report/robot_studies.hpp"
+#include "tubempc/report/sweep.hpp"
+#include "tubempc/io/files.hpp"
 
 using namespace tubempc;
 
@@ -17,21 +31,175 @@ GaitScenario jvrc1_scenario(const std::string& formulation) {
   return s;
 }
 
+// An independent closed loop: the scenario with its push, built and run as `tubempc run` does.
+GaitSummary pushed_walk(GaitScenario s, const std::string& direction, double impulse) {
+  s.robot->push = RobotPushSpec{direction, "mid-single-support", 4, 0.1, impulse};
+  GaitExperiment g = build_gait_experiment(s);
+  return g.run().summary;
+}
+
 }  // namespace
 
-TEST(RobotPushes, Explore) {
-  for (std::string f : {"lqr-tube", "nominal-mpc", "tracking-is-mpc", "restricted-tracking-is-mpc"}) {
-    GaitScenario s = jvrc1_scenario(f);
+// For each formulation that walks the robot: the search's margin, then a push of half of it is
+// survived and one of twice it is not, in closed loops the search did not run.
+TEST(RobotPushes, APushWellBelowTheMarginIsSurvivedAndOneWellAboveIsNot) {
+  for (const std::string f : {"lqr-tube", "tracking-is-mpc", "restricted-tracking-is-mpc"}) {
+    const GaitScenario s = jvrc1_scenario(f);
     RobotPushOptions o;
-    for (std::string d : {"forward", "left"})
-      for (std::string p : {"mid-single-support", "start-double-support"}) {
-        auto t0 = std::chrono::steady_clock::now();
-        RobotPushCell c = robot_push_cell(s, d, p, o);
-        double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        std::printf("%s %s %s t=%.2f: walks %d margin %.3f grid %.3f fail %.3f runs %d | lip %.3f (unb %d) runs %d  %.1fs  %s\n",
-                    f.c_str(), d.c_str(), p.c_str(), c.push_time, c.walks_unpushed, c.margin, c.grid_failure, c.failing_impulse,
-                    c.runs, c.lip_margin, c.lip_unbounded, c.lip_runs, sec, c.first_failure.substr(0, 150).c_str());
-        std::fflush(stdout);
-      }
+    o.relative_precision = 0.1;
+    o.lip_counterpart = false;
+    const RobotPushCell c = robot_push_cell(s, "forward", "mid-single-support", o);
+    std::printf("%s: margin %.3f N s (first failure %.3f N s, %d runs)\n", f.c_str(), c.margin, c.failing_impulse, c.runs);
+    ASSERT_TRUE(c.walks_unpushed) << f << ": " << c.unpushed_failure;
+    ASSERT_FALSE(c.unbounded) << f << ": no push up to " << o.max_impulse << " N s fells the robot";
+    ASSERT_GT(c.margin, 0.0) << f;
+    const GaitSummary below = pushed_walk(s, "forward", 0.5 * c.margin);
+    EXPECT_TRUE(is_balanced(below)) << f << " at " << 0.5 * c.margin << " N s: " << balance_failure(below);
+    const GaitSummary above = pushed_walk(s, "forward", 2.0 * c.margin);
+    EXPECT_FALSE(is_balanced(above)) << f << " survives " << 2.0 * c.margin << " N s";
+  }
+}
+
+// The LIP counterpart: the pulse w = I / (m T) acts on exactly the push's samples: the pushed and
+// the unpushed LIP runs agree up to the push's first sample and differ from the next; and over the
+// pulse the CoM velocity's deviation e_v between them obeys the LIP, e_v' = omega^2 (e_c - e_z) + w,
+// so e_v(t0 + T) = I / m + the integral of omega^2 (e_c - e_z), the integral summed from the logs
+// (trapezoid: the rule's error is second order in delta).
+TEST(RobotPushes, TheLipPulseActsOnThePushsSamplesWithTheImpulseOverTheMass) {
+  const GaitScenario s = jvrc1_scenario("lqr-tube");
+  const RobotBody body = robot_body(s);
+  EXPECT_NEAR(body.mass, 62.4, 0.05);
+  RobotPushOptions o;
+  const double impulse = 10.0;
+  GaitExperiment g0 = lip_push_experiment(s, "forward", "mid-single-support", 0.0, body, o);
+  GaitExperiment g1 = lip_push_experiment(s, "forward", "mid-single-support", impulse, body, o);
+  const GaitRunResult r0 = g0.run(), r1 = g1.run();
+  const int first = int(std::lround(push_time(s.plan, PushPhase::kMidSingleSupport, 4) / s.delta));
+  const int samples = int(std::lround(o.duration / s.delta));
+  ASSERT_GT(int(r1.log.size()), first + samples + 1);
+  for (int k = 0; k <= first; ++k) ASSERT_EQ(r0.log[size_t(k)].x[0], r1.log[size_t(k)].x[0]) << "sample " << k;
+  EXPECT_NE(r0.log[size_t(first + 1)].x[0](1), r1.log[size_t(first + 1)].x[0](1));
+  const double om2 = g1.plant.omega * g1.plant.omega;
+  double integral = 0.0;
+  auto e = [&](int k) {
+    const Eigen::Vector3d d = r1.log[size_t(k)].x[0] - r0.log[size_t(k)].x[0];
+    return om2 * (d(0) - d(2));
+  };
+  for (int k = first; k < first + samples; ++k) integral += 0.5 * (e(k) + e(k + 1)) * s.delta;
+  const double ev = r1.log[size_t(first + samples)].x[0](1) - r0.log[size_t(first + samples)].x[0](1);
+  std::printf("e_v after the pulse %.6f m/s, I / m %.6f, integral %.6f\n", ev, impulse / body.mass, integral);
+  EXPECT_NEAR(ev, impulse / body.mass + integral, 0.01 * impulse / body.mass);
+  // The y axis is not pushed.
+  for (size_t k = 0; k < r1.log.size() && k < r0.log.size(); ++k) ASSERT_EQ(r0.log[k].x[1], r1.log[k].x[1]) << "sample " << k;
+}
+
+// A robot log fitted (DESIGN §6): the fitted omega against an independent estimate from the same
+// log (least squares of the CoM acceleration, central differences of the logged velocity, on
+// x_c - x_z, both axes pooled) and against the robot's own sqrt(g / h*). Finding: the
+// multibody robot's effective omega is 10-15 % below sqrt(g / h*) (the LIP ignores the angular
+// momentum of the swing leg and the upper body, and the servo's lag), so the tolerance pinned
+// against the robot's omega is that finding, not the fit's precision.
+TEST(RobotFit, TheFittedOmegaOfARobotLogMatchesAnIndependentRegressionAndSitsBelowTheRobotsOmega) {
+  const GaitScenario s = jvrc1_scenario("lqr-tube");
+  const RobotFitStudy st = robot_fit_study(s, "lqr-tube", {}, {});
+  ASSERT_EQ(st.fit.status, LipFitResult::Status::kConverged) << st.fit.message;
+  const GaitLog& l = st.log;
+  double sxy = 0, sxx = 0, mx = 0, my = 0;
+  int n = 0;
+  std::vector<std::pair<double, double>> xy;
+  for (int a = 0; a < 2; ++a)
+    for (Eigen::Index k = 1; k + 1 < l.size(); ++k) {
+      const double acc = (l.com_velocity(k + 1, a) - l.com_velocity(k - 1, a)) / (l.t(k + 1) - l.t(k - 1));
+      xy.push_back({l.com(k, a) - l.zmp(k, a), acc});
+    }
+  for (auto [x, y] : xy) mx += x, my += y, ++n;
+  mx /= n;
+  my /= n;
+  for (auto [x, y] : xy) sxy += (x - mx) * (y - my), sxx += (x - mx) * (x - mx);
+  const double omega_regression = std::sqrt(sxy / sxx);
+  std::printf("fit omega %.4f [%.4f, %.4f], regression %.4f, the robot's sqrt(g/h*) %.4f; w_max %.3f / %.3f m/s^2\n", st.fit.omega,
+              st.fit.omega_lower, st.fit.omega_upper, omega_regression, st.robot_omega, st.fit.w_max(0), st.fit.w_max(1));
+  EXPECT_NEAR(st.fit.omega, omega_regression, 0.05 * omega_regression);
+  EXPECT_GT(st.fit.omega, 0.80 * st.robot_omega);
+  EXPECT_LT(st.fit.omega, 0.95 * st.robot_omega) << "the robot's effective omega is now close to sqrt(g / h*): update docs/ROBOT.md";
+  // The fitted push bound covers the log's own one-step residuals in the bulk (p90), not their
+  // tails: the residual is the LIP's misfit at the MODEL's omega, the bound the fit's at its own.
+  for (int a = 0; a < 2; ++a) EXPECT_GT(st.fit.w_max(a), st.residuals.stats[a].p90(1) / st.residuals.delta) << "axis " << a;
+}
+
+// The fitted tube on a plan the fit did not see: the restricted tracking IS-MPC walks it on the
+// robot's own h with the fitted W and omega error; with the fitted h as the model's (the
+// fragment as written) it falls; the LQR tube's restriction is empty for the fitted W. Finding:
+// the nominal tracking IS-MPC walks the same plan too, at the same heights (identical runs): on the
+// robot no case was found where the fitted tube walks and the nominal does not.
+TEST(RobotFit, TheFittedTubeWalksAHeldOutPlanAtTheRobotsHeight) {
+  const GaitScenario s = jvrc1_scenario("lqr-tube");
+  PlanePlan plan = load_plan(std::string(TUBEMPC_SOURCE_DIR) + "/datasets/plans/lwc-hrp4/forward_25cm_steps.yaml");
+  const RobotFitStudy st = robot_fit_study(s, "lqr-tube", {"lqr-tube", "restricted-tracking-is-mpc", "tracking-is-mpc"},
+                                           {{"forward_25cm_steps", plan}});
+  ASSERT_EQ(st.walks.size(), 6u);  // three formulations at two heights
+  for (const RobotFitWalk& w : st.walks) {
+    std::printf("%s, h %s: built %d walks %d %s\n", w.formulation.c_str(), w.fitted_height ? "fitted" : "robot's", w.built, w.walks,
+                w.why.substr(0, 160).c_str());
+    if (w.formulation == "tracking-is-mpc") {
+      continue;  // the comparison, printed: the nominal ignores the tube
+    } else if (w.formulation == "lqr-tube") {
+      EXPECT_FALSE(w.built) << "the LQR tube's restriction is no longer empty for the fitted W: update docs/ROBOT.md";
+    } else if (w.fitted_height) {
+      EXPECT_FALSE(w.walks) << "the fitted height no longer fells the robot: update docs/ROBOT.md";
+    } else {
+      EXPECT_TRUE(w.built);
+      EXPECT_TRUE(w.walks) << w.why;
+    }
+  }
+}
+
+// The push-margin table as a sweep grid (measure: robot-push-margin): run as two shards and
+// merged, every cell's row holds the numbers robot_push_cell gives for that cell directly.
+TEST(RobotPushes, TheShardedSweepGridEqualsTheDirectCells) {
+  const std::string text =
+      "kind: sweep\nscenario: jvrc1_straight_10.yaml\nmeasure: robot-push-margin\n"
+      "push: {precision: 0.2, lip_counterpart: false}\n"
+      "grid:\n  formulation: [lqr-tube, nominal-is-mpc]\n  push_direction: [forward]\n  push_phase: [mid-single-support]\n";
+  const SweepGrid g = parse_sweep_grid(text, std::string(TUBEMPC_SOURCE_DIR) + "/datasets/scenarios");
+  ASSERT_EQ(g.size(), 2u);
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("tubempc_push_sweep_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  for (int shard = 0; shard < 2; ++shard) {
+    SweepOptions o;
+    o.shard = shard;
+    o.shards = 2;
+    o.threads = 1;
+    const SweepRun r = run_sweep(g, dir / ("shard" + std::to_string(shard)), o);
+    EXPECT_EQ(r.cells_run, 1u);
+  }
+  merge_sweeps({dir / "shard0", dir / "shard1"}, dir / "merged");
+  const std::string table = read_file(dir / "merged" / "sweep.csv", 1 << 20);
+  std::filesystem::remove_all(dir);
+  std::printf("%s", table.c_str());
+  std::vector<std::string> lines;
+  std::string line;
+  for (char ch : table) {
+    if (ch == '\n') {
+      lines.push_back(line);
+      line.clear();
+    } else {
+      line += ch;
+    }
+  }
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_EQ(lines[0].rfind("index,plan,formulation,push_direction,push_phase,", 0), 0u);
+  RobotPushOptions o;
+  o.relative_precision = 0.2;
+  o.lip_counterpart = false;
+  for (size_t i = 0; i < 2; ++i) {
+    GaitScenario s = jvrc1_scenario(i == 0 ? "lqr-tube" : "nominal-is-mpc");
+    const RobotPushCell c = robot_push_cell(s, "forward", "mid-single-support", o);
+    std::ostringstream want;
+    want.precision(17);
+    want << int(c.walks_unpushed) << "," << c.margin << "," << int(c.unbounded) << "," << c.grid_failure << "," << c.failing_impulse << ","
+         << c.runs << "," << c.lip_margin << "," << int(c.lip_unbounded) << "," << c.lip_runs;
+    const std::string& row = lines[i + 1];
+    EXPECT_EQ(row.substr(row.size() - want.str().size()), want.str()) << "cell " << i << ": " << row;
   }
 }

@@ -297,8 +297,9 @@ int cmd_robot_report(const cli::Command& c) {
   o.threads = c.threads;
   o.figures = !c.no_figures;
   o.progress = ::isatty(2) != 0;
-  write_robot_report(s, c.out_dir, o);
-  std::cout << "wrote " << (fs::path(c.out_dir) / "report.md").string() << "\n";
+  const RobotReportTimes t = write_robot_report(s, c.out_dir, o);
+  std::cout << "wrote " << (fs::path(c.out_dir) / "report.md").string() << ": the push-margin table's " << t.push_cells << " cells in "
+            << format_double(t.push_seconds) << " s on " << t.threads << " threads, the whole report in " << format_double(t.seconds) << " s\n";
   return 0;
 }
 

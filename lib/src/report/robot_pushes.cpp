@@ -89,11 +89,10 @@ bool robot_push_run_passes(const GaitScenario& base, const std::string& directio
   return false;
 }
 
-bool lip_push_run_passes(const GaitScenario& base, const std::string& direction, const std::string& phase, double impulse,
-                         const RobotBody& body, const RobotPushOptions& o, std::string* why, const FormulationRegistry& registry,
-                         GaitSummary* summary) {
+GaitExperiment lip_push_experiment(const GaitScenario& base, const std::string& direction, const std::string& phase, double impulse,
+                                   const RobotBody& body, const RobotPushOptions& o, const FormulationRegistry& registry) {
   check(o);
-  if (!(body.mass > 0)) throw InvalidValueError("lip_push_run_passes: robot mass = " + format_double(body.mass) + " must be positive");
+  if (!(body.mass > 0)) throw InvalidValueError("lip_push_experiment: robot mass = " + format_double(body.mass) + " must be positive");
   GaitScenario s = base;
   s.robot.reset();
   s.plan.sole = body.sole;
@@ -104,23 +103,30 @@ bool lip_push_run_passes(const GaitScenario& base, const std::string& direction,
   } catch (const InvalidValueError& e) {
     throw ScenarioError(std::string("push step: ") + e.what());
   }
+  GaitExperiment g = build_gait_experiment(s, registry);
+  // The plant: the pulse w = I / (m T) on xdot_c (continuous), on the push's axis only.
+  g.plant.D = discretize_lip_disturbance(g.plant.omega, s.delta, Eigen::Vector3d(0, 1, 0));
+  const double w = impulse / (body.mass * o.duration);
+  const int first = int(std::lround(t0 / s.delta)), samples = int(std::lround(o.duration / s.delta));
+  for (int a = 0; a < 2; ++a) {
+    const double wa = w * unit(a);
+    g.plant.w_lower[a] = std::min(0.0, wa);
+    g.plant.w_upper[a] = std::max(0.0, wa);
+    DisturbanceOptions d;
+    d.kind = wa == 0.0 ? DisturbanceKind::kZero : DisturbanceKind::kPulse;
+    d.vertex = wa > 0 ? 1 : 0;
+    d.pulse_start = first;
+    d.pulse_samples = samples;
+    g.plant.disturbance[a] = d;
+  }
+  return g;
+}
+
+bool lip_push_run_passes(const GaitScenario& base, const std::string& direction, const std::string& phase, double impulse,
+                         const RobotBody& body, const RobotPushOptions& o, std::string* why, const FormulationRegistry& registry,
+                         GaitSummary* summary) {
   try {
-    GaitExperiment g = build_gait_experiment(s, registry);
-    // The plant: the pulse w = I / (m T) on xdot_c (continuous), on the push's axis only.
-    g.plant.D = discretize_lip_disturbance(g.plant.omega, s.delta, Eigen::Vector3d(0, 1, 0));
-    const double w = impulse / (body.mass * o.duration);
-    const int first = int(std::lround(t0 / s.delta)), samples = int(std::lround(o.duration / s.delta));
-    for (int a = 0; a < 2; ++a) {
-      const double wa = w * unit(a);
-      g.plant.w_lower[a] = std::min(0.0, wa);
-      g.plant.w_upper[a] = std::max(0.0, wa);
-      DisturbanceOptions d;
-      d.kind = wa == 0.0 ? DisturbanceKind::kZero : DisturbanceKind::kPulse;
-      d.vertex = wa > 0 ? 1 : 0;
-      d.pulse_start = first;
-      d.pulse_samples = samples;
-      g.plant.disturbance[a] = d;
-    }
+    GaitExperiment g = lip_push_experiment(base, direction, phase, impulse, body, o, registry);
     return judged(g, why, summary);
   } catch (const DegenerateSetError& e) {
     if (why) *why = std::string("restriction empty: ") + e.what();

@@ -1,10 +1,12 @@
 #include "tubempc/report/robot_report.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <sstream>
 
 #include "tubempc/common/errors.hpp"
 #include "tubempc/experiment/gait_experiment.hpp"
+#include "tubempc/gait/push_timing.hpp"
 #include "tubempc/gait/balance.hpp"
 #include "tubempc/io/files.hpp"
 #include "tubempc/io/plan.hpp"
@@ -84,12 +86,16 @@ void film_push(ReportBuilder& rb, const GaitScenario& s, const RobotPushCell& c,
   std::ostringstream title;
   title << c.label << ", " << c.plan << ": " << num(impulse) << " N s " << c.direction << " at " << num(c.push_time)
         << " s (" << (is_balanced(r.summary) ? "recovered" : "fell at " + num(r.summary.fallen_at * s.delta) + " s") << ")";
-  write_robot_filmstrip(rb, name, g.film, Eigen::Vector2d(g.plane_plan.sole.half_length, g.plane_plan.sole.half_width), title.str());
+  const FilmstripPush arrow{c.push_time, robot_push_unit(c.direction)};
+  write_robot_filmstrip(rb, name, g.film, Eigen::Vector2d(g.plane_plan.sole.half_length, g.plane_plan.sole.half_width), title.str(),
+                        &arrow);
 }
 
 }  // namespace
 
-void write_robot_report(const GaitScenario& scenario, const std::filesystem::path& out_dir, const RobotReportOptions& o) {
+RobotReportTimes write_robot_report(const GaitScenario& scenario, const std::filesystem::path& out_dir, const RobotReportOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  RobotReportTimes times;
   if (!scenario.robot) throw ScenarioError("plant.kind: robot-report needs a scenario on the robot (plant.kind: mujoco)");
   OutputDirectory out(out_dir, "-o");
   ReportBuilder rb;
@@ -119,6 +125,9 @@ void write_robot_report(const GaitScenario& scenario, const std::filesystem::pat
   po.threads = o.threads;
   po.progress = o.progress;
   const RobotPushTable pushes = robot_push_margins(scenario, formulations, push_plans, o.directions, o.phases, po);
+  times.push_cells = int(pushes.cells.size());
+  times.push_seconds = pushes.seconds;
+  times.threads = pushes.threads;
   rb.write("pushes.md", pushes.to_markdown());
   rb.write("pushes.tex", pushes.to_latex());
   rb.write("pushes.csv", "# cells in the order of pushes.md\n" + pushes.to_csv().to_string());
@@ -135,8 +144,7 @@ void write_robot_report(const GaitScenario& scenario, const std::filesystem::pat
      << pushes.to_markdown() << "\n"
      << "**Does the LIP's ranking hold on the robot?** Over the pairs of formulations in the same column (plan, push, phase): "
      << rk.concordant << " pairs ordered the same way, " << rk.discordant << " the other way, " << rk.tied
-     << " tied within the search's precision on either plant. (" << pushes.cells.size() << " cells in "
-     << num(std::round(pushes.seconds)) << " s on " << pushes.threads << " threads.)\n\n";
+     << " tied within the search's precision on either plant.\n\n";
   // Filmstrips of the first cell that has a margin and a failure.
   for (const RobotPushCell& c : pushes.cells) {
     if (!c.walks_unpushed || c.margin <= 0 || c.failing_impulse <= 0 || !rb.figures) continue;
@@ -173,6 +181,8 @@ void write_robot_report(const GaitScenario& scenario, const std::filesystem::pat
         " fragment above.\n";
   rb.write("report.md", md.str());
   out.commit();
+  times.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return times;
 }
 
 }  // namespace tubempc

@@ -187,7 +187,6 @@ RobotFitStudy robot_fit_study(const GaitScenario& base, const std::string& fit_f
   fitted.continuous_disturbance = true;
   for (int a = 0; a < 2; ++a) fitted.axis[a] = GaitAxisDisturbance{-st.fit.w_max(a), st.fit.w_max(a), {}};
   for (const std::string& f : formulations) {
-    if (!registry.at(f, "formulation").restricted) continue;
     for (bool fitted_height : {true, false})
       for (const auto& [name, plan] : held_out) st.walks.push_back(RobotFitWalk{name, f, fitted_height, false, false, ""});
   }

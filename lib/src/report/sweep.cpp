@@ -20,6 +20,7 @@
 #include "tubempc/common/errors.hpp"
 #include "tubempc/experiment/push.hpp"
 #include "tubempc/gait/balance.hpp"
+#include "tubempc/gait/push_timing.hpp"
 #include "tubempc/io/plan.hpp"
 
 namespace tubempc {
@@ -47,7 +48,7 @@ std::vector<T> list(const YAML::Node& n, const std::string& path, F&& one) {
 }
 
 struct Cell {
-  size_t plan, formulation, direction, generator, horizon, delta, omega_error, wbar;
+  size_t plan, formulation, direction, generator, horizon, delta, omega_error, wbar, push_direction, push_phase;
 };
 
 Cell cell_at(const SweepGrid& g, size_t index) {
@@ -58,6 +59,8 @@ Cell cell_at(const SweepGrid& g, size_t index) {
     i /= n;
     return v;
   };
+  c.push_phase = take(g.push_phase.size());
+  c.push_direction = take(g.push_direction.size());
   c.wbar = take(g.wbar.size());
   c.omega_error = take(g.omega_error.size());
   c.delta = take(g.delta.size());
@@ -74,11 +77,37 @@ const char* kHeader =
     "min_polygon_margin,max_dcm_error,infeasible_qps,samples,fallen_at";
 constexpr int kKeyFields = 9, kResultFields = 8;
 
+const char* kPushHeader =
+    "index,plan,formulation,push_direction,push_phase,horizon,delta,walks_unpushed,margin,unbounded,grid_failure,"
+    "failing_impulse,runs,lip_margin,lip_unbounded,lip_runs";
+
+// The shape of a row: its key fields, result fields, the numeric key fields and the 0/1 field.
+struct RowLayout {
+  const char* header;
+  int key_fields, result_fields;
+  std::vector<int> numeric_keys;
+  int flag;  // the field that is 0 or 1 (built / walks_unpushed)
+  const char* flag_name;
+};
+
+const RowLayout& layout(SweepMeasure m) {
+  static const RowLayout run{kHeader, kKeyFields, kResultFields, {5, 6, 7, 8}, 9, "built"};
+  static const RowLayout push{kPushHeader, 7, 9, {5, 6}, 7, "walks_unpushed"};
+  return m == SweepMeasure::kRun ? run : push;
+}
+
+const char* measure_name(SweepMeasure m) { return m == SweepMeasure::kRun ? "run" : "robot-push-margin"; }
+
 // The cell's key: its index and grid coordinates, the first nine fields of its row.
 std::string cell_key(const SweepGrid& g, size_t index) {
   const Cell c = cell_at(g, index);
   std::ostringstream os;
   os.precision(17);
+  if (g.measure == SweepMeasure::kRobotPushMargin) {
+    os << index << "," << g.plan_names[c.plan] << "," << g.formulation[c.formulation] << "," << g.push_direction[c.push_direction]
+       << "," << g.push_phase[c.push_phase] << "," << g.horizon[c.horizon] << "," << g.delta[c.delta] << ",";
+    return os.str();
+  }
   os << index << "," << g.plan_names[c.plan] << "," << g.formulation[c.formulation] << ","
      << g.direction[c.direction] << "," << g.generator[c.generator] << "," << g.wbar[c.wbar] << ","
      << g.omega_error[c.omega_error] << "," << g.horizon[c.horizon] << "," << g.delta[c.delta] << ",";
@@ -93,6 +122,10 @@ GaitScenario cell_scenario(const SweepGrid& g, size_t index) {
   s.lqr.horizon = s.horizon;
   s.is_mpc.horizon = s.horizon;
   s.delta = g.delta[c.delta];
+  if (g.measure == SweepMeasure::kRobotPushMargin) {
+    s.plan.name = g.plan_names[c.plan] == "(scenario)" ? g.base.plan.name : g.plan_names[c.plan];
+    return s;
+  }
   s = with_push(s, g.direction[c.direction], g.generator[c.generator], g.wbar[c.wbar], 1);
   s.plant_omega_scale = 1.0 + g.omega_error[c.omega_error];
   return s;
@@ -115,6 +148,16 @@ std::string run_cell(const SweepGrid& g, size_t index) {
   std::ostringstream os;
   os.precision(17);
   os << cell_key(g, index);
+  if (g.measure == SweepMeasure::kRobotPushMargin) {
+    const Cell at = cell_at(g, index);
+    RobotPushOptions o = g.push;
+    o.threads = 1;
+    o.progress = false;
+    const RobotPushCell c = robot_push_cell(s, g.push_direction[at.push_direction], g.push_phase[at.push_phase], o, *g.registry);
+    os << int(c.walks_unpushed) << "," << c.margin << "," << int(c.unbounded) << "," << c.grid_failure << "," << c.failing_impulse
+       << "," << c.runs << "," << c.lip_margin << "," << int(c.lip_unbounded) << "," << c.lip_runs << "\n";
+    return os.str();
+  }
   try {
     GaitExperiment e = build_gait_experiment(s, *g.registry);
     os << sweep_result_fields(e.run().summary);
@@ -148,7 +191,8 @@ bool is_number(const std::string& f) {
 // (another grid, another index, a truncated or corrupt row). `key` (may be empty) is the
 // expected key; merge, which has no grid, checks the index and the shape only.
 std::string checked_row(const std::string& content, const std::string& identity, size_t index, const std::string& key,
-                        std::string* why) {
+                        std::string* why, SweepMeasure measure) {
+  const RowLayout& L = layout(measure);
   std::string scratch;
   if (!why) why = &scratch;
   const std::string head = "# tubempc sweep cell " + std::to_string(index) + " grid " + identity + "\n";
@@ -172,8 +216,8 @@ std::string checked_row(const std::string& content, const std::string& identity,
     }
   }
   fields.push_back(cur);
-  if (fields.size() != size_t(kKeyFields + kResultFields)) {
-    *why = "the row has " + std::to_string(fields.size()) + " fields, not " + std::to_string(kKeyFields + kResultFields);
+  if (fields.size() != size_t(L.key_fields + L.result_fields)) {
+    *why = "the row has " + std::to_string(fields.size()) + " fields, not " + std::to_string(L.key_fields + L.result_fields);
     return "";
   }
   if (fields[0] != std::to_string(index)) {
@@ -184,18 +228,18 @@ std::string checked_row(const std::string& content, const std::string& identity,
     *why = "the row's grid coordinates are not this cell's";
     return "";
   }
-  for (int i : {5, 6, 7, 8})
+  for (int i : L.numeric_keys)
     if (!is_number(fields[size_t(i)])) {
       *why = "field " + std::to_string(i + 1) + " is not a number";
       return "";
     }
-  for (int i = kKeyFields; i < kKeyFields + kResultFields; ++i)
+  for (int i = L.key_fields; i < L.key_fields + L.result_fields; ++i)
     if (!is_number(fields[size_t(i)])) {
       *why = "field " + std::to_string(i + 1) + " is not a number";
       return "";
     }
-  if (fields[9] != "0" && fields[9] != "1") {
-    *why = "field 10 (built) is neither 0 nor 1";
+  if (fields[size_t(L.flag)] != "0" && fields[size_t(L.flag)] != "1") {
+    *why = "field " + std::to_string(L.flag + 1) + " (" + L.flag_name + ") is neither 0 nor 1";
     return "";
   }
   return row;
@@ -216,6 +260,9 @@ void write_scenario(std::ostream& os, const GaitScenario& s) {
   for (const auto& a : s.axis)
     os << "axis " << a.lower << " " << a.upper << " " << int(a.generator.kind) << " " << a.generator.seed << " "
        << a.generator.vertex << " " << a.generator.pulse_start << " " << a.generator.pulse_samples << "\n";
+  if (s.robot)
+    os << "robot " << s.robot->model << " " << s.robot->pd_gains << " " << s.robot->com_height << " " << s.robot->command_correction
+       << "\n";
   os << "plant " << s.plant_omega_scale << " tube_omega_error " << (s.tube_omega_error ? *s.tube_omega_error : -1.0)
      << " dcm " << s.dcm_limit[0] << " " << s.dcm_limit[1] << " fall " << s.fall_distance << "\nplan " << s.plan_source << "\n"
      << plan_to_yaml(s.plan) << "\n";
@@ -225,7 +272,7 @@ void write_scenario(std::ostream& os, const GaitScenario& s) {
 
 std::size_t SweepGrid::size() const {
   return plans.size() * formulation.size() * direction.size() * generator.size() * horizon.size() * delta.size() *
-         omega_error.size() * wbar.size();
+         omega_error.size() * wbar.size() * push_direction.size() * push_phase.size();
 }
 
 bool SweepOptions::IsValid(std::string* why) const {
@@ -243,7 +290,7 @@ bool SweepOptions::IsValid(std::string* why) const {
 SweepGrid parse_sweep_grid(const std::string& text, const fs::path& base_dir, const FormulationRegistry& registry) {
   const YAML::Node root = load_one_document(text, "sweep grid");
   if (!root || !root.IsMap()) throw ScenarioError("sweep grid: expected a mapping at the top level");
-  only_keys(root, "", {"kind", "scenario", "grid"});
+  only_keys(root, "", {"kind", "scenario", "grid", "measure", "push"});
   if (!root["kind"] || word(root["kind"], "kind") != "sweep") fail("kind", "expected 'sweep'");
   if (!root["scenario"] || !root["scenario"].IsScalar()) fail("scenario", "expected the base gait scenario's file");
   SweepGrid g;
@@ -257,8 +304,49 @@ SweepGrid parse_sweep_grid(const std::string& text, const fs::path& base_dir, co
   }
   g.plan_names = {"(scenario)"};
   g.plans = {g.base.plan};
+  if (root["measure"]) {
+    const std::string m = word(root["measure"], "measure");
+    if (m == "robot-push-margin") g.measure = SweepMeasure::kRobotPushMargin;
+    else if (m != "run") fail("measure", "expected run or robot-push-margin, got '" + m + "'");
+  }
+  const bool push = g.measure == SweepMeasure::kRobotPushMargin;
+  if (push && !g.base.robot) fail("measure", "robot-push-margin needs a base scenario on the robot (plant.kind: mujoco)");
+  if (const YAML::Node p = root["push"]) {
+    if (!push) fail("push", "only for measure: robot-push-margin");
+    only_keys(p, "push", {"step", "duration", "precision", "max_impulse", "lip_counterpart"});
+    if (p["step"]) g.push.step = int(integer(p["step"], "push.step", 1, 1000));
+    if (p["duration"]) g.push.duration = number(p["duration"], "push.duration");
+    if (p["precision"]) g.push.relative_precision = number(p["precision"], "push.precision");
+    if (p["max_impulse"]) g.push.max_impulse = number(p["max_impulse"], "push.max_impulse");
+    if (p["lip_counterpart"]) g.push.lip_counterpart = boolean(p["lip_counterpart"], "push.lip_counterpart");
+    std::string why;
+    if (!g.push.IsValid(&why)) fail("push", why);
+  }
   if (const YAML::Node gr = root["grid"]) {
-    only_keys(gr, "grid", {"wbar", "omega_error", "horizon", "delta", "formulation", "plan", "direction", "generator"});
+    only_keys(gr, "grid", {"wbar", "omega_error", "horizon", "delta", "formulation", "plan", "direction", "generator",
+                           "push_direction", "push_phase"});
+    for (const char* k : {"wbar", "omega_error", "direction", "generator"})
+      if (push && gr[k]) fail(std::string("grid.") + k, "not a key of measure: robot-push-margin (the push is the disturbance)");
+    for (const char* k : {"push_direction", "push_phase"})
+      if (!push && gr[k]) fail(std::string("grid.") + k, "only for measure: robot-push-margin");
+    if (gr["push_direction"]) g.push_direction = list<std::string>(gr["push_direction"], "grid.push_direction", [](const YAML::Node& n, const std::string& p) {
+      const std::string d = word(n, p);
+      try {
+        robot_push_unit(d, p);
+      } catch (const InvalidValueError& e) {
+        throw ScenarioError(e.what());
+      }
+      return d;
+    });
+    if (gr["push_phase"]) g.push_phase = list<std::string>(gr["push_phase"], "grid.push_phase", [](const YAML::Node& n, const std::string& p) {
+      const std::string d = word(n, p);
+      try {
+        parse_push_phase(d, p);
+      } catch (const InvalidValueError& e) {
+        throw ScenarioError(e.what());
+      }
+      return d;
+    });
     if (gr["wbar"]) g.wbar = list<double>(gr["wbar"], "grid.wbar", [](const YAML::Node& n, const std::string& p) {
       const double v = number(n, p);
       if (!(v >= 0) || !std::isfinite(v)) fail(p, "expected a finite number >= 0");
@@ -368,8 +456,9 @@ SweepGrid load_sweep_grid(const fs::path& path, const FormulationRegistry& regis
   return parse_sweep_grid(text, path.parent_path().empty() ? fs::path(".") : path.parent_path(), registry);
 }
 
-std::string check_sweep_cell(const std::string& content, const std::string& identity, std::size_t index, std::string* why) {
-  return checked_row(content, identity, index, "", why);
+std::string check_sweep_cell(const std::string& content, const std::string& identity, std::size_t index, std::string* why,
+                             SweepMeasure measure) {
+  return checked_row(content, identity, index, "", why, measure);
 }
 
 double SweepGrid::estimated_work() const {
@@ -377,9 +466,11 @@ double SweepGrid::estimated_work() const {
   double work = 0.0;
   const double cells_per_plan_delta_horizon = double(formulation.size() * direction.size() * generator.size() *
                                                      omega_error.size() * wbar.size());
+  // A robot push-margin cell: about 15 closed loops on the robot, each some 10 times a LIP loop's cost.
+  const double factor = measure == SweepMeasure::kRobotPushMargin ? 150.0 * double(push_direction.size() * push_phase.size()) : 1.0;
   for (const PlanePlan& p : plans)
     for (double d : delta)
-      for (int n : horizon) work += cells_per_plan_delta_horizon * std::ceil(p.duration() / d) * double(n + 1);
+      for (int n : horizon) work += factor * cells_per_plan_delta_horizon * std::ceil(p.duration() / d) * double(n + 1);
   return work;
 }
 
@@ -398,7 +489,9 @@ SweepRun run_sweep(const SweepGrid& g, const fs::path& dir, const SweepOptions& 
   fs::create_directories(dir / "cells");
   // The grid's identity: a folder of another grid (or of an edited scenario) is refused, not mixed.
   const fs::path id = dir / "grid.id";
-  const std::string want = g.identity + " " + std::to_string(g.size()) + "\n";  // the identity and cell count
+  // The identity and cell count (and the measure, when it is not a closed loop per cell).
+  const std::string want = g.identity + " " + std::to_string(g.size()) +
+                           (g.measure == SweepMeasure::kRun ? std::string() : std::string(" ") + measure_name(g.measure)) + "\n";
   if (fs::exists(id)) {
     const std::string have = read_all(id);
     if (have != want) {
@@ -425,7 +518,7 @@ SweepRun run_sweep(const SweepGrid& g, const fs::path& dir, const SweepOptions& 
     } catch (const InputFileError& e) {
       why = e.what();
     }
-    if (why.empty() && !checked_row(content, g.identity, i, cell_key(g, i), &why).empty()) {
+    if (why.empty() && !checked_row(content, g.identity, i, cell_key(g, i), &why, g.measure).empty()) {
       ++run.cells_skipped;
     } else {
       run.redone.push_back(f.string() + ": " + why);
@@ -450,10 +543,10 @@ SweepRun run_sweep(const SweepGrid& g, const fs::path& dir, const SweepOptions& 
       });
   if (error) std::rethrow_exception(error);
   run.cells_run = todo.size();
-  std::string table = std::string(kHeader) + "\n";
+  std::string table = std::string(layout(g.measure).header) + "\n";
   for (size_t i : mine) {
     std::string why;
-    const std::string row = checked_row(read_all(cell_file(dir, i)), g.identity, i, cell_key(g, i), &why);
+    const std::string row = checked_row(read_all(cell_file(dir, i)), g.identity, i, cell_key(g, i), &why, g.measure);
     if (row.empty()) throw InvalidValueError("sweep: " + cell_file(dir, i).string() + ": " + why + " (changed during the run)");
     table += row;
   }
@@ -470,6 +563,7 @@ void merge_sweeps(const std::vector<fs::path>& dirs, const fs::path& out) {
     return !t.empty() && std::all_of(t.begin(), t.end(), [](char ch) { return std::isdigit(static_cast<unsigned char>(ch)); });
   };
   std::string id, identity;  // grid.id as read, and its IDENTITY part
+  SweepMeasure measure = SweepMeasure::kRun;
   size_t count = 0;          // its CELLS part
   std::map<size_t, std::pair<std::string, fs::path>> rows;  // index -> (row, folder)
   std::set<fs::path> seen;
@@ -480,14 +574,19 @@ void merge_sweeps(const std::vector<fs::path>& dirs, const fs::path& out) {
     if (!fs::exists(d / "grid.id")) throw InvalidValueError("merge: " + d.string() + " is not a sweep folder (no grid.id)");
     const std::string this_id = read_all(d / "grid.id");
     const size_t space = this_id.find(' ');
-    if (space == std::string::npos || this_id.back() != '\n' || !all_digits(this_id.substr(space + 1, this_id.size() - space - 2)) ||
-        this_id.size() - space - 2 > 18) {
-      throw InvalidValueError("merge: " + (d / "grid.id").string() + " is not 'IDENTITY CELLS'");
+    const std::string push_suffix = std::string(" ") + measure_name(SweepMeasure::kRobotPushMargin) + "\n";
+    const bool push = this_id.size() > push_suffix.size() &&
+                      this_id.compare(this_id.size() - push_suffix.size(), push_suffix.size(), push_suffix) == 0;
+    const size_t end = push ? this_id.size() - push_suffix.size() : this_id.size() - 1;  // the CELLS part ends here
+    if (space == std::string::npos || space >= end || this_id.back() != '\n' || !all_digits(this_id.substr(space + 1, end - space - 1)) ||
+        end - space - 1 > 18) {
+      throw InvalidValueError("merge: " + (d / "grid.id").string() + " is not 'IDENTITY CELLS' or 'IDENTITY CELLS robot-push-margin'");
     }
     if (id.empty()) {
       id = this_id;
       identity = id.substr(0, space);
-      count = std::stoul(id.substr(space + 1));
+      count = std::stoul(id.substr(space + 1, end - space - 1));
+      measure = push ? SweepMeasure::kRobotPushMargin : SweepMeasure::kRun;
     }
     if (this_id != id) throw InvalidValueError("merge: " + d.string() + " holds another grid's cells (or an edited scenario's)");
     if (!fs::is_directory(d / "cells")) throw InvalidValueError("merge: " + d.string() + " has no cells folder");
@@ -507,7 +606,7 @@ void merge_sweeps(const std::vector<fs::path>& dirs, const fs::path& out) {
       } catch (const InputFileError& err) {
         why = err.what();
       }
-      const std::string row = why.empty() ? checked_row(content, identity, index, "", &why) : "";
+      const std::string row = why.empty() ? checked_row(content, identity, index, "", &why, measure) : "";
       if (row.empty()) throw InvalidValueError("merge: " + e.path().string() + ": " + why + " (resume that sweep to redo it)");
       auto [it, inserted] = rows.emplace(index, std::make_pair(row, d));
       if (!inserted) {
@@ -526,7 +625,7 @@ void merge_sweeps(const std::vector<fs::path>& dirs, const fs::path& out) {
     }
   }
   if (nmiss) throw InvalidValueError("merge: " + std::to_string(nmiss) + " cells missing (" + missing + (nmiss > 10 ? ", ..." : "") + ")");
-  std::string table = std::string(kHeader) + "\n";
+  std::string table = std::string(layout(measure).header) + "\n";
   for (const auto& [i, row] : rows) table += row.first;
   fs::create_directories(out);
   write_file_atomic(out / "sweep.csv", table);

@@ -13,8 +13,14 @@
 
 namespace tubempc {
 
+// A push drawn as an arrow at the CoM of the frame nearest its start.
+struct FilmstripPush {
+  double t = 0.0;
+  Eigen::Vector2d direction = Eigen::Vector2d::UnitX();
+};
+
 // Writes `name`_links.csv, `name`_soles.csv, `name`_points.csv and the figures `name`_side, `name`_top.
 void write_robot_filmstrip(ReportBuilder& rb, const std::string& name, const std::vector<HumanoidFrame>& frames,
-                           const Eigen::Vector2d& sole_half_size, const std::string& title);
+                           const Eigen::Vector2d& sole_half_size, const std::string& title, const FilmstripPush* push = nullptr);
 
 }  // namespace tubempc

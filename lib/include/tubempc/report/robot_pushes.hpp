@@ -74,7 +74,11 @@ RobotBody robot_body(const GaitScenario& robot_scenario, const FormulationRegist
 bool robot_push_run_passes(const GaitScenario& robot_scenario, const std::string& direction, const std::string& phase,
                            double impulse, const RobotPushOptions& options, std::string* why,
                            const FormulationRegistry& registry = default_formulations(), GaitSummary* summary = nullptr);
-// The LIP counterpart of that run (see above).
+// The LIP counterpart of that run (see above): the experiment, its plant's disturbance set to the pulse.
+GaitExperiment lip_push_experiment(const GaitScenario& robot_scenario, const std::string& direction, const std::string& phase,
+                                   double impulse, const RobotBody& body, const RobotPushOptions& options,
+                                   const FormulationRegistry& registry = default_formulations());
+// Whether it balances.
 bool lip_push_run_passes(const GaitScenario& robot_scenario, const std::string& direction, const std::string& phase,
                          double impulse, const RobotBody& body, const RobotPushOptions& options, std::string* why,
                          const FormulationRegistry& registry = default_formulations(), GaitSummary* summary = nullptr);

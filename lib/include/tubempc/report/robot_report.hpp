@@ -36,8 +36,13 @@ struct RobotReportOptions {
   static RobotReportOptions Quick();
 };
 
+struct RobotReportTimes {
+  int push_cells = 0, threads = 1;
+  double push_seconds = 0.0, seconds = 0.0;  // the push-margin table's and the whole report's wall time
+};
+
 // Writes the report into `out` (staged, swapped in on success). ScenarioError for a scenario not
-// on the robot or a plan that does not load.
-void write_robot_report(const GaitScenario& scenario, const std::filesystem::path& out, const RobotReportOptions& options);
+// on the robot or a plan that does not load. The times are not in the report (it is regression-checked).
+RobotReportTimes write_robot_report(const GaitScenario& scenario, const std::filesystem::path& out, const RobotReportOptions& options);
 
 }  // namespace tubempc

@@ -79,8 +79,9 @@ struct RobotFitStudy {
   std::string to_markdown() const;
 };
 
-// Fits the walk of `fit_formulation` on the scenario's plan, then walks every restricted
-// formulation of `formulations` with the fitted tube on each held-out plan (name, plan).
+// Fits the walk of `fit_formulation` on the scenario's plan, then walks every formulation of
+// `formulations` with the fitted tube (a nominal one ignores it: the comparison) on each
+// held-out plan (name, plan), at the fitted and at the robot's own h.
 RobotFitStudy robot_fit_study(const GaitScenario& robot_scenario, const std::string& fit_formulation,
                               const std::vector<std::string>& formulations,
                               const std::vector<std::pair<std::string, PlanePlan>>& held_out, int threads = 0,

@@ -23,11 +23,23 @@
 
 #include "tubempc/io/gait_scenario.hpp"
 #include "tubempc/report/margins.hpp"
+#include "tubempc/report/robot_pushes.hpp"
 
 namespace tubempc {
 
+// `measure: robot-push-margin` (a base scenario on the robot, plant.kind: mujoco): each cell is the
+// push-margin search of report/robot_pushes.hpp (robot_push_cell) for a plan x formulation x
+// push_direction x push_phase (grid keys; `push: {step, duration, precision}` the options), the
+// table's columns index, plan, formulation, push_direction, push_phase, horizon, delta,
+// walks_unpushed, margin, unbounded, grid_failure, failing_impulse, runs, lip_margin,
+// lip_unbounded, lip_runs; grid.id then reads "IDENTITY CELLS robot-push-margin".
+enum class SweepMeasure { kRun, kRobotPushMargin };
+
 struct SweepGrid {
   GaitScenario base;
+  SweepMeasure measure = SweepMeasure::kRun;
+  std::vector<std::string> push_direction{"forward"}, push_phase{"mid-single-support"};
+  RobotPushOptions push;  // measure: robot-push-margin (threads: 1 per cell, the sweep's pool runs the cells)
   std::vector<double> wbar{0.12}, omega_error{0.0}, delta{0.01};
   std::vector<int> horizon{100};
   std::vector<std::string> formulation{"lqr-tube"};  // registry keys
@@ -75,9 +87,10 @@ struct SweepRun {
 SweepRun run_sweep(const SweepGrid& grid, const std::filesystem::path& dir, const SweepOptions& options);
 
 // The row of a cell file when it is cell `index` of the grid `identity` (header, index, 17
-// fields, numbers where numbers belong), else "" with *why saying what is wrong (also the fuzz
+// fields (16 for measure: robot-push-margin), numbers where numbers belong), else "" with *why saying what is wrong (also the fuzz
 // target's entry point).
-std::string check_sweep_cell(const std::string& content, const std::string& identity, std::size_t index, std::string* why);
+std::string check_sweep_cell(const std::string& content, const std::string& identity, std::size_t index, std::string* why,
+                             SweepMeasure measure = SweepMeasure::kRun);
 
 // Joins the cell files of the folders (every cell exactly once, the same grid) into out/sweep.csv.
 // Throws InvalidValueError naming missing or duplicated cells, or a different grid.
