@@ -193,6 +193,30 @@ else
   one_line_error "a robot model without the named feet" 1 "no body named L_ANKLE_P_S" "$bin" run "$work/pf.yaml" -o "$work/pf"
   check "a refused robot run writes nothing" "[ ! -e $work/pf ] && [ ! -e $work/pf_probe ]"
 fi
+# Pushes on the robot and the robot report (issue 20).
+robot_model="$src/datasets/robots/jvrc1/xml/scene.xml"
+sed "s|^plant: .*|plant: {kind: mujoco, model: $robot_model, push: {direction: up, impulse: 5}}|" "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pu.yaml"
+one_line_error "a push direction that is not one" 2 "plant.push.direction" "$bin" run "$work/pu.yaml" -o "$work/pu"
+sed "s|^plant: .*|plant: {kind: mujoco, model: $robot_model, push: {step: 99, impulse: 5}}|" "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/ps.yaml"
+if "$bin" run "$work/ps.yaml" -o "$work/ps_probe" 2>&1 | grep -q "has no MuJoCo"; then
+  echo "skipped: the robot push step case (this build has no MuJoCo)"
+else
+  one_line_error "a push step the plan lacks" 2 "plant.push.step" "$bin" run "$work/ps.yaml" -o "$work/ps"
+  check "a refused pushed run writes nothing" "[ ! -e $work/ps ]"
+fi
+sed "s|^plant: .*|plant: {kind: lip, push: {impulse: 5}}|" "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pl.yaml"
+one_line_error "a push on the LIP plant" 2 "plant.push" "$bin" run "$work/pl.yaml" -o "$work/pl"
+one_line_error "robot-report on a LIP scenario" 2 "plant.kind" "$bin" robot-report "$src/datasets/scenarios/section3_lqr_tube.yaml" -o "$work/rr"
+check "a refused robot report writes nothing" "[ ! -e $work/rr ]"
+printf 'kind: sweep\nscenario: %s\nmeasure: robot-push-margin\n' "$src/datasets/scenarios/section3_lqr_tube.yaml" > "$work/pg1.yaml"
+one_line_error "a push-margin sweep on a LIP scenario" 2 "measure" "$bin" sweep "$work/pg1.yaml" -o "$work/pg1"
+printf 'kind: sweep\nscenario: %s\ngrid:\n  push_direction: [left]\n' "$src/datasets/scenarios/section3_lqr_tube.yaml" > "$work/pg2.yaml"
+one_line_error "grid.push_direction without the push measure" 2 "grid.push_direction" "$bin" sweep "$work/pg2.yaml" -o "$work/pg2"
+printf 'kind: sweep\nscenario: %s\nmeasure: robot-push-margin\ngrid:\n  wbar: [0.1]\n' "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pg3.yaml"
+one_line_error "grid.wbar in a push-margin sweep" 2 "grid.wbar" "$bin" sweep "$work/pg3.yaml" -o "$work/pg3"
+sed 's|^  x: {lower: -0.12, upper: 0.12, generator: constant, vertex: 1}|  x: {lower: 0.1, upper: 0.12, generator: pulse, pulse_start: 5, pulse_samples: 10}|' \
+  "$src/datasets/scenarios/section3_lqr_tube.yaml" > "$work/pulse.yaml"
+one_line_error "a pulse whose W does not contain 0" 2 "disturbance.x" "$bin" run "$work/pulse.yaml" -o "$work/pulse"
 "$bin" walk-qps -o "$work/wq" --horizon 200 > /dev/null
 one_line_error "the exact oracle refuses a QP beyond its work limit" 2 "--exact-max-work" "$bin" qp-solve "$work/wq/qp_0.json" --solver exact
 python3 -c "print('{\"format\": ' + '[' * 30000 + ']' * 30000 + '}')" > "$work/deep2.json"
