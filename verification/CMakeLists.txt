@@ -99,6 +99,14 @@ if(TUBEMPC_BUILD_CLI)
   set_tests_properties(cli PROPERTIES LABELS "ci;reproduction")
   add_test(NAME paper_regression COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paper_regression.sh $<TARGET_FILE:tubempc> ${PROJECT_SOURCE_DIR})
   set_tests_properties(paper_regression PROPERTIES LABELS "ci;reproduction")
+  # A sweep sharded by GNU parallel (ci) and by a single-node Slurm started by the test (nightly),
+  # merged and compared byte for byte with the unsharded run; exit 77: skipped, with the reason.
+  add_test(NAME sweep_scheduler_parallel COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_scheduler_test.sh parallel $<TARGET_FILE:tubempc>
+           ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sweep_parallel_work)
+  set_tests_properties(sweep_scheduler_parallel PROPERTIES LABELS "ci;reproduction" SKIP_RETURN_CODE 77 TIMEOUT 600)
+  add_test(NAME sweep_scheduler_slurm.nightly COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_scheduler_test.sh slurm $<TARGET_FILE:tubempc>
+           ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sweep_slurm_work)
+  set_tests_properties(sweep_scheduler_slurm.nightly PROPERTIES LABELS "nightly" SKIP_RETURN_CODE 77 TIMEOUT 1200)
   if(TARGET tubempc_robot)
     # reports/robot regenerated (about 10 minutes on 2 cores: nightly).
     add_test(NAME robot_regression.nightly COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paper_regression.sh $<TARGET_FILE:tubempc> ${PROJECT_SOURCE_DIR} robot)

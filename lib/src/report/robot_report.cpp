@@ -147,7 +147,7 @@ RobotReportTimes write_robot_report(const GaitScenario& scenario, const std::fil
      << " tied within the search's precision on either plant.\n\n";
   // Filmstrips of the first cell that has a margin and a failure.
   for (const RobotPushCell& c : pushes.cells) {
-    if (!c.walks_unpushed || c.margin <= 0 || c.failing_impulse <= 0 || !rb.figures) continue;
+    if (!c.walks_unpushed || c.margin <= 0 || c.failing_impulse <= 0) continue;
     GaitScenario on = scenario;
     for (const auto& [name, plan] : push_plans)
       if (name == c.plan) on = scenario_on_plan(scenario, plan, name);
