@@ -140,7 +140,7 @@ find_package(Threads REQUIRED)
 add_library(tubempc_report src/report/reproduce.cpp src/report/report_builder.cpp src/report/robot_filmstrip.cpp src/report/reproduce_common.cpp
   src/report/section2.cpp src/report/section3.cpp src/report/section4.cpp src/report/section_formulations.cpp
   src/report/section_departures.cpp src/report/gait_sets.cpp
-  src/report/lti_sets.cpp src/report/walk_qps.cpp src/report/margins.cpp src/report/robot_pushes.cpp src/report/compare.cpp src/report/feasibility.cpp src/report/sweep.cpp
+  src/report/lti_sets.cpp src/report/walk_qps.cpp src/report/margins.cpp src/report/claim_map.cpp src/report/robot_pushes.cpp src/report/compare.cpp src/report/feasibility.cpp src/report/sweep.cpp
   src/report/parallel.cpp)
 add_library(tubempc::report ALIAS tubempc_report)
 set_target_properties(tubempc_report PROPERTIES EXPORT_NAME report OUTPUT_NAME tubempc_report POSITION_INDEPENDENT_CODE ON)

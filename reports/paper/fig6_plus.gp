@@ -4,21 +4,26 @@ set output 'fig6_plus.svg'
 set datafile separator ','
 set grid
 set key outside right top
-set multiplot layout 2,1 title 'Figure 6: omega* = 1.1 omega, nominal and tube (W from the omega bound)'
+set multiplot layout 2,1 title 'Figure 6: omega* = 1.1 omega, nominal and tube (W from the omega bound)' noenhanced
 set xlabel 't [s]'
 set key outside right top
+set xrange [0:9.0999999999999996]
 set ylabel 'x [m]'
 plot 'fig6_plus_nominal.csv' skip 1 using 1:12:13 with filledcurves lc rgb '#d8e8d8' title 'ZMP box (x)', \
      '' skip 1 using 1:2 with lines lw 2 lc rgb '#1f77b4' title 'CoM nominal', \
      '' skip 1 using 1:4 with lines lw 1.5 lc rgb '#2ca02c' title 'ZMP nominal', \
      'fig6_plus_tube.csv' skip 1 using 1:2 with lines lw 2 dt 2 lc rgb '#d62728' title 'CoM tube', \
-     '' skip 1 using 1:4 with lines lw 1.5 dt 2 lc rgb '#ff7f0e' title 'ZMP tube'
+     '' skip 1 using 1:4 with lines lw 1.5 dt 2 lc rgb '#ff7f0e' title 'ZMP tube', \
+     'fig6_plus_nominal.csv' skip 1 using 1:($12 + 0.040279484859591978) with lines lw 1 dt 3 lc rgb '#555555' title 'box tightened by 0.0403 m', \
+     '' skip 1 using 1:($13 - 0.040279484859591978) with lines lw 1 dt 3 lc rgb '#555555' notitle
 set ylabel 'y [m]'
 plot 'fig6_plus_nominal.csv' skip 1 using 1:14:15 with filledcurves lc rgb '#d8e8d8' title 'ZMP box (y)', \
      '' skip 1 using 1:5 with lines lw 2 lc rgb '#1f77b4' title 'CoM nominal', \
      '' skip 1 using 1:7 with lines lw 1.5 lc rgb '#2ca02c' title 'ZMP nominal', \
      'fig6_plus_tube.csv' skip 1 using 1:5 with lines lw 2 dt 2 lc rgb '#d62728' title 'CoM tube', \
-     '' skip 1 using 1:7 with lines lw 1.5 dt 2 lc rgb '#ff7f0e' title 'ZMP tube'
+     '' skip 1 using 1:7 with lines lw 1.5 dt 2 lc rgb '#ff7f0e' title 'ZMP tube', \
+     'fig6_plus_nominal.csv' skip 1 using 1:($14 + 0.040279484859591978) with lines lw 1 dt 3 lc rgb '#555555' title 'box tightened by 0.0403 m', \
+     '' skip 1 using 1:($15 - 0.040279484859591978) with lines lw 1 dt 3 lc rgb '#555555' notitle
 unset multiplot
 
 unset output
@@ -28,21 +33,26 @@ set output 'fig6_plus.pdf'
 set datafile separator ','
 set grid
 set key outside right top
-set multiplot layout 2,1 title 'Figure 6: omega* = 1.1 omega, nominal and tube (W from the omega bound)'
+set multiplot layout 2,1 title 'Figure 6: omega* = 1.1 omega, nominal and tube (W from the omega bound)' noenhanced
 set xlabel 't [s]'
 set key outside right top
+set xrange [0:9.0999999999999996]
 set ylabel 'x [m]'
 plot 'fig6_plus_nominal.csv' skip 1 using 1:12:13 with filledcurves lc rgb '#d8e8d8' title 'ZMP box (x)', \
      '' skip 1 using 1:2 with lines lw 2 lc rgb '#1f77b4' title 'CoM nominal', \
      '' skip 1 using 1:4 with lines lw 1.5 lc rgb '#2ca02c' title 'ZMP nominal', \
      'fig6_plus_tube.csv' skip 1 using 1:2 with lines lw 2 dt 2 lc rgb '#d62728' title 'CoM tube', \
-     '' skip 1 using 1:4 with lines lw 1.5 dt 2 lc rgb '#ff7f0e' title 'ZMP tube'
+     '' skip 1 using 1:4 with lines lw 1.5 dt 2 lc rgb '#ff7f0e' title 'ZMP tube', \
+     'fig6_plus_nominal.csv' skip 1 using 1:($12 + 0.040279484859591978) with lines lw 1 dt 3 lc rgb '#555555' title 'box tightened by 0.0403 m', \
+     '' skip 1 using 1:($13 - 0.040279484859591978) with lines lw 1 dt 3 lc rgb '#555555' notitle
 set ylabel 'y [m]'
 plot 'fig6_plus_nominal.csv' skip 1 using 1:14:15 with filledcurves lc rgb '#d8e8d8' title 'ZMP box (y)', \
      '' skip 1 using 1:5 with lines lw 2 lc rgb '#1f77b4' title 'CoM nominal', \
      '' skip 1 using 1:7 with lines lw 1.5 lc rgb '#2ca02c' title 'ZMP nominal', \
      'fig6_plus_tube.csv' skip 1 using 1:5 with lines lw 2 dt 2 lc rgb '#d62728' title 'CoM tube', \
-     '' skip 1 using 1:7 with lines lw 1.5 dt 2 lc rgb '#ff7f0e' title 'ZMP tube'
+     '' skip 1 using 1:7 with lines lw 1.5 dt 2 lc rgb '#ff7f0e' title 'ZMP tube', \
+     'fig6_plus_nominal.csv' skip 1 using 1:($14 + 0.040279484859591978) with lines lw 1 dt 3 lc rgb '#555555' title 'box tightened by 0.0403 m', \
+     '' skip 1 using 1:($15 - 0.040279484859591978) with lines lw 1 dt 3 lc rgb '#555555' notitle
 unset multiplot
 
 unset output

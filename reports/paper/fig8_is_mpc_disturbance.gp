@@ -4,9 +4,10 @@ set output 'fig8_is_mpc_disturbance.svg'
 set datafile separator ','
 set grid
 set key outside right top
-set multiplot layout 2,1 title 'Figure 8: nominal and restricted IS-MPC under the eq. 18 push (|w| = 0.133, constant)'
+set multiplot layout 2,1 title 'Figure 8: nominal and restricted IS-MPC under the eq. 18 push (|w| = 0.133, constant)' noenhanced
 set xlabel 't [s]'
 set key outside right top
+set xrange [0:9.0999999999999996]
 set ylabel 'x [m]'
 plot 'fig8_nominal.csv' skip 1 using 1:12:13 with filledcurves lc rgb '#d8e8d8' title 'ZMP box (x)', \
      '' skip 1 using 1:2 with lines lw 2 lc rgb '#1f77b4' title 'CoM nominal', \
@@ -28,9 +29,10 @@ set output 'fig8_is_mpc_disturbance.pdf'
 set datafile separator ','
 set grid
 set key outside right top
-set multiplot layout 2,1 title 'Figure 8: nominal and restricted IS-MPC under the eq. 18 push (|w| = 0.133, constant)'
+set multiplot layout 2,1 title 'Figure 8: nominal and restricted IS-MPC under the eq. 18 push (|w| = 0.133, constant)' noenhanced
 set xlabel 't [s]'
 set key outside right top
+set xrange [0:9.0999999999999996]
 set ylabel 'x [m]'
 plot 'fig8_nominal.csv' skip 1 using 1:12:13 with filledcurves lc rgb '#d8e8d8' title 'ZMP box (x)', \
      '' skip 1 using 1:2 with lines lw 2 lc rgb '#1f77b4' title 'CoM nominal', \

@@ -12,6 +12,7 @@
 #include "tubempc/experiment/amplitude_search.hpp"
 #include "tubempc/experiment/gait_experiment.hpp"
 #include "tubempc/gait/balance.hpp"
+#include "tubempc/report/claim_map.hpp"
 #include "tubempc/report/compare.hpp"
 #include "tubempc/io/files.hpp"
 #include "tubempc/io/gait_scenario.hpp"
@@ -73,10 +74,11 @@ std::pair<double, double> largest_passing(const std::function<bool(double)>& ok,
 }
 
 std::string gait_plots(const std::string& title, const std::string& a, const std::string& b, const std::string& la,
-                       const std::string& lb) {
+                       const std::string& lb, double t_end, const double* tightening) {
   // Two panels, x and y: the ZMP box as a band, CoM and ZMP of both runs.
   std::ostringstream gp;
-  gp << "set multiplot layout 2,1 title '" << title << "'\nset xlabel 't [s]'\nset key outside right top\n";
+  gp << "set multiplot layout 2,1 title '" << title << "' noenhanced\nset xlabel 't [s]'\nset key outside right top\n"
+     << "set xrange [0:" << format_double(t_end) << "]\n";
   for (int axis = 0; axis < 2; ++axis) {
     const int com = axis ? 5 : 2, zmp = axis ? 7 : 4, lo = axis ? 14 : 12, hi = axis ? 15 : 13;
     const char* n = axis ? "y" : "x";
@@ -85,7 +87,13 @@ std::string gait_plots(const std::string& title, const std::string& a, const std
        << ")', \\\n     '' skip 1 using 1:" << com << " with lines lw 2 lc rgb '#1f77b4' title 'CoM " << la
        << "', \\\n     '' skip 1 using 1:" << zmp << " with lines lw 1.5 lc rgb '#2ca02c' title 'ZMP " << la
        << "', \\\n     '" << b << "' skip 1 using 1:" << com << " with lines lw 2 dt 2 lc rgb '#d62728' title 'CoM " << lb
-       << "', \\\n     '' skip 1 using 1:" << zmp << " with lines lw 1.5 dt 2 lc rgb '#ff7f0e' title 'ZMP " << lb << "'\n";
+       << "', \\\n     '' skip 1 using 1:" << zmp << " with lines lw 1.5 dt 2 lc rgb '#ff7f0e' title 'ZMP " << lb << "'";
+    if (tightening && tightening[axis] > 0) {
+      const std::string t = format_double(tightening[axis]);
+      gp << ", \\\n     '" << a << "' skip 1 using 1:($" << lo << " + " << t << ") with lines lw 1 dt 3 lc rgb '#555555' title 'box tightened by "
+         << fmt(tightening[axis], 3) << " m', \\\n     '' skip 1 using 1:($" << hi << " - " << t << ") with lines lw 1 dt 3 lc rgb '#555555' notitle";
+    }
+    gp << "\n";
   }
   gp << "unset multiplot\n";
   return gp.str();
@@ -96,6 +104,25 @@ std::string summary_row(const std::string& label, const GaitSummary& m) {
          fmt(m.min_polygon_margin, 4) + " | " + fmt(m.max_dcm_error, 4) + " | " +
          std::to_string(m.infeasible_steps[0] + m.infeasible_steps[1]) + " | " + (is_balanced(m) ? "yes" : "**no**") + " | " +
          fmt(m.solve_median_us, 3) + " |\n";
+}
+
+void claim_map_section(ReportBuilder& rb, const GaitScenario& s, const std::string& name, const std::string& claim,
+                       const std::string& direction, const std::string& generator) {
+  const FormulationRegistry& registry = rb.formulations ? *rb.formulations : default_formulations();
+  // The amplitudes from a tenth of the paper's to 16 times it; the half-widths from a 4 cm wide
+  // sole to the HRP-4's 13 cm.
+  const std::vector<double> wbar{0.03, 0.06, 0.12, 0.25, 0.5, 1.0, 2.0};
+  const std::vector<double> half{0.02, 0.035, 0.05, 0.065};
+  const ClaimMap map = claim_map(s, direction, generator, wbar, half, 0, registry);
+  rb.write(name + ".csv", "# restricted, nominal: registry codes (" + registry.keys() + " = 0, 1, ...); class: 0 both hold, "
+                          "1 only the restricted, 2 only the nominal, 3 neither; margins in m (-1: not built)\n" +
+                              map.to_csv(registry).to_string());
+  rb.plot(name, map.gnuplot(name + ".csv", claim + " (" + direction + ", " + generator + ")", registry));
+  rb.markdown += "**Claim map: " + claim + "** under the " + direction + " push (" + generator + "), on this scenario's plan and"
+                 " weights, every restricted formulation of the registry against its nominal counterpart, over the amplitude"
+                 " and the sole's half-width (`" + name + ".csv` has each cell's class, and the deciding quantity: the nominal"
+                 " run's minimum polygon margin beside the restricted one's).\n\n" + map.summary(registry) + "\n![" + claim + "](" +
+                 name + ".svg)\n\n";
 }
 
 }  // namespace tubempc::reproduce_detail

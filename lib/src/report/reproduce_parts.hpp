@@ -20,9 +20,16 @@ GaitScenario nominal_of(const GaitScenario& s);
 GaitSummary gait_run(const GaitScenario& s, bool restriction, double wbar, double omega_scale = 1.0);
 // The largest passing amplitude in (0, hi] and the first grid point below it that fails (-1: none).
 std::pair<double, double> largest_passing(const std::function<bool(double)>& ok, double hi);
+// The two-panel gait figure (x, y): the ZMP box as a band, CoM and ZMP of runs a and b; the time
+// axis ends at t_end (the data's last sample); with `tightening` (per axis, > 0) the box shrunk
+// by it on each side, the restricted bound at the horizon's end (the tube's own constraint).
 std::string gait_plots(const std::string& title, const std::string& a, const std::string& b, const std::string& la,
-                       const std::string& lb);
+                       const std::string& lb, double t_end, const double* tightening = nullptr);
 std::string summary_row(const std::string& label, const GaitSummary& m);
+// A claim map (report/claim_map.hpp) of the scenario under (direction, generator): `name`.csv, the
+// heat-map figure `name`, and its Markdown (the figure and one sentence per formulation pair).
+void claim_map_section(ReportBuilder& rb, const GaitScenario& s, const std::string& name, const std::string& claim,
+                       const std::string& direction, const std::string& generator);
 
 // The sections, one file each (section2.cpp, section3.cpp, section4.cpp, section_formulations.cpp,
 // section_departures.cpp).

@@ -68,6 +68,8 @@ void section3(ReportBuilder& rb) {
         " m on each side (rho(Phi) = " + fmt(paper_tube.lqr().spectral_radius, 5) + ").\n\n![Figure 4](fig4_horizon_bounds.svg)\n\n";
 
   // Figure 5: nominal vs tube under the constant eq.-19 push.
+  // The tightening at n = N (the same on both axes: the same W and error dynamics).
+  const double fig5_tightening[2] = {paper_tube.tightening_upper()(s.horizon), paper_tube.tightening_upper()(s.horizon)};
   GaitExperiment nominal = build_gait_experiment(nominal_of(s));
   const GaitRunResult rn = nominal.run();
   const GaitRunResult rt = tube.run();
@@ -75,7 +77,7 @@ void section3(ReportBuilder& rb) {
   rb.write("fig5_tube.csv", rt.to_csv().to_string());
   rb.plot("fig5_gait_disturbance",
           gait_plots("Figure 5: nominal and tube MPC under the eq. 19 push (|w| = 0.12, constant)", "fig5_nominal.csv",
-                     "fig5_tube.csv", "nominal", "tube"));
+                     "fig5_tube.csv", "nominal", "tube", (tube.plan.samples - 1) * s.delta, fig5_tightening));
   // The plane view: soles and the ZMP/CoM paths of the tube run.
   {
     std::ostringstream soles;
@@ -159,6 +161,7 @@ void section3(ReportBuilder& rb) {
         " m per side at n = N.\n\n| run | samples | ZMP outside | min margin [m] | max DCM error [m] | infeasible | balanced | "
         "QP median [us] |\n|---|---|---|---|---|---|---|---|\n";
   const char* names[2] = {"fig6_minus", "fig6_plus"};
+  const double fig6_tightening[2] = {paper_tube_o.tightening_upper()(so.horizon), paper_tube_o.tightening_upper()(so.horizon)};
   for (int sign = 0; sign < 2; ++sign) {
     const double scale = sign == 0 ? 0.9 : 1.1;
     for (int restricted = 0; restricted < 2; ++restricted) {
@@ -172,9 +175,12 @@ void section3(ReportBuilder& rb) {
     rb.plot(names[sign], gait_plots(std::string("Figure 6: omega* = ") + (sign == 0 ? "0.9" : "1.1") +
                                         " omega, nominal and tube (W from the omega bound)",
                                     std::string(names[sign]) + "_nominal.csv", std::string(names[sign]) + "_tube.csv",
-                                    "nominal", "tube"));
+                                    "nominal", "tube", (tube_o.plan.samples - 1) * so.delta, fig6_tightening));
   }
   md += "\n![Figure 6, 0.9 omega](fig6_minus.svg)\n\n![Figure 6, 1.1 omega](fig6_plus.svg)\n\n";
+  md += "### Where the claim of Section 2.3 and Figure 5 holds\n\n";
+  claim_map_section(rb, s, "claim_map_fig5_eq19", "Figure 5: the tube balances where the nominal does not", "eq19", "constant+");
+  claim_map_section(rb, s, "claim_map_fig5_eq18", "Figure 5: the tube balances where the nominal does not", "eq18", "constant+");
 }
 
 }  // namespace tubempc::reproduce_detail

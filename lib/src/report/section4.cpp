@@ -90,7 +90,7 @@ void section4(ReportBuilder& rb) {
   rb.write("fig8_restricted.csv", rr.to_csv().to_string());
   rb.plot("fig8_is_mpc_disturbance",
           gait_plots("Figure 8: nominal and restricted IS-MPC under the eq. 18 push (|w| = 0.133, constant)",
-                     "fig8_nominal.csv", "fig8_restricted.csv", "nominal", "restricted"));
+                     "fig8_nominal.csv", "fig8_restricted.csv", "nominal", "restricted", (restricted.plan.samples - 1) * restricted.plan.dt));
   md += "| run | samples | ZMP outside the true polygon | min polygon margin [m] | max DCM error [m] | infeasible QPs | "
         "balanced | QP median [us] |\n|---|---|---|---|---|---|---|---|\n";
   md += summary_row("nominal IS-MPC, eq. 18 push 0.133", rn.summary);
@@ -130,6 +130,9 @@ void section4(ReportBuilder& rb) {
   }
   rb.write("section4_hold_rule.csv", hold_table.to_string());
   md += "\n(`section4_hold_rule.csv`: generator 1 constant, 2 alternating, 3 random, 4 adversarial.)\n\n";
+  md += "### Where the claim of Figure 8 holds\n\n";
+  claim_map_section(rb, s, "claim_map_fig8_eq18_adversarial", "Figure 8: the restricted IS-MPC balances where the nominal does not",
+                    "eq18", "adversarial");
 }
 
 }  // namespace tubempc::reproduce_detail

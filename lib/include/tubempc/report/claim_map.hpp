@@ -1,0 +1,55 @@
+// Where a paper claim holds: "under a bounded disturbance the restricted controller keeps
+// balance where its nominal counterpart loses it" (Section 2.3, Figures 5, 6 and 8), mapped over
+// the disturbance amplitude wbar and the sole's half-width (the lateral polygon) for every
+// restricted formulation of the registry against its nominal counterpart (Formulation::nominal),
+// under one disturbance model (experiment/push.hpp: direction eq17 | eq18 | eq19, a generator).
+// Each cell is classified
+//   both       both balanced (gait/balance.hpp)
+//   restricted only the restricted one (the claim's case)
+//   nominal    only the nominal one (e.g. where the restriction empties: no restricted controller)
+//   neither    neither
+// and carries the quantity that decides it: the nominal run's minimum polygon margin against
+// the restricted controller's tightening at the horizon's end h_{R_N} (the restriction acts
+// only where the nominal's ZMP comes closer to the polygon than the tightening).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "tubempc/experiment/gait_experiment.hpp"
+#include "tubempc/io/files.hpp"
+
+namespace tubempc {
+
+enum class ClaimClass { kBoth = 0, kRestrictedOnly = 1, kNominalOnly = 2, kNeither = 3 };
+const char* to_string(ClaimClass c);
+
+struct ClaimCell {
+  std::string restricted, nominal;  // registry keys
+  double wbar = 0.0, half_width = 0.0;
+  bool restricted_built = false;    // false: the restriction is empty
+  bool restricted_balanced = false, nominal_balanced = false;
+  double nominal_min_margin = 0.0;  // m
+  double restricted_min_margin = 0.0;
+  ClaimClass cls = ClaimClass::kNeither;
+};
+
+struct ClaimMap {
+  std::string direction, generator;
+  std::vector<double> wbar, half_width;
+  std::vector<std::pair<std::string, std::string>> pairs;  // (restricted, nominal)
+  std::vector<ClaimCell> cells;  // pair-major, then half_width, then wbar
+  CsvTable to_csv(const FormulationRegistry& registry) const;
+  // One sentence per pair: where the claim holds (counts and ranges) and the deciding quantity.
+  std::string summary(const FormulationRegistry& registry) const;
+  // A gnuplot body: one panel per pair, cells coloured by class.
+  std::string gnuplot(const std::string& csv_name, const std::string& title, const FormulationRegistry& registry) const;
+};
+
+// The map on the scenario's plan and parameters (its disturbance replaced by the push; the sole's
+// half-width replaced per cell). `threads` 0: the machine's cores.
+ClaimMap claim_map(const GaitScenario& base, const std::string& direction, const std::string& generator,
+                   const std::vector<double>& wbar, const std::vector<double>& half_width, int threads = 0,
+                   const FormulationRegistry& registry = default_formulations());
+
+}  // namespace tubempc

@@ -1,0 +1,169 @@
+#include "tubempc/report/claim_map.hpp"
+
+#include "parallel.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include "tubempc/common/errors.hpp"
+#include "tubempc/experiment/push.hpp"
+#include "tubempc/gait/balance.hpp"
+
+namespace tubempc {
+
+const char* to_string(ClaimClass c) {
+  switch (c) {
+    case ClaimClass::kBoth: return "both hold";
+    case ClaimClass::kRestrictedOnly: return "only the restricted holds";
+    case ClaimClass::kNominalOnly: return "only the nominal holds";
+    case ClaimClass::kNeither: return "neither holds";
+  }
+  return "?";
+}
+
+namespace {
+
+// One run: balanced, the minimum polygon margin; false `built` when the restriction is empty.
+bool run_one(const GaitScenario& s, const FormulationRegistry& registry, double* margin, bool* built) {
+  *built = false;
+  try {
+    GaitExperiment g = build_gait_experiment(s, registry);
+    *built = true;
+    const GaitSummary m = g.run().summary;
+    *margin = m.min_polygon_margin;
+    return is_balanced(m);
+  } catch (const DegenerateSetError&) {
+  } catch (const IllConditionedError&) {
+  }
+  *margin = -INFINITY;
+  return false;
+}
+
+std::string num(double v) {
+  std::ostringstream os;
+  os << std::setprecision(3) << v;
+  return os.str();
+}
+
+}  // namespace
+
+ClaimMap claim_map(const GaitScenario& base, const std::string& direction, const std::string& generator,
+                   const std::vector<double>& wbar, const std::vector<double>& half_width, int threads,
+                   const FormulationRegistry& registry) {
+  push_direction(direction, "claim_map: direction");
+  push_generator(generator, "claim_map: generator");
+  if (wbar.empty() || half_width.empty()) throw InvalidValueError("claim_map: empty wbar or half_width list");
+  for (double h : half_width)
+    if (!(h > 0)) throw InvalidValueError("claim_map: half_width = " + format_double(h) + " must be positive");
+  ClaimMap map;
+  map.direction = direction;
+  map.generator = generator;
+  map.wbar = wbar;
+  map.half_width = half_width;
+  for (const Formulation& f : registry.all())
+    if (f.restricted && !f.nominal.empty()) map.pairs.push_back({f.key, f.nominal});
+  for (const auto& [r, n] : map.pairs)
+    for (double h : half_width)
+      for (double w : wbar) {
+        ClaimCell c;
+        c.restricted = r;
+        c.nominal = n;
+        c.wbar = w;
+        c.half_width = h;
+        map.cells.push_back(c);
+      }
+  const std::exception_ptr error = report_detail::parallel_for(
+      map.cells.size(), report_detail::worker_threads(threads, map.cells.size()),
+      [&](size_t i) {
+        ClaimCell& c = map.cells[i];
+        GaitScenario s = with_push(base, direction, generator, c.wbar, 1);
+        s.plan.sole.half_width = c.half_width;
+        s.formulation = c.restricted;
+        c.restricted_balanced = run_one(s, registry, &c.restricted_min_margin, &c.restricted_built);
+        s.formulation = c.nominal;
+        bool built = false;
+        c.nominal_balanced = run_one(s, registry, &c.nominal_min_margin, &built);
+        c.cls = c.restricted_balanced ? (c.nominal_balanced ? ClaimClass::kBoth : ClaimClass::kRestrictedOnly)
+                                      : (c.nominal_balanced ? ClaimClass::kNominalOnly : ClaimClass::kNeither);
+      },
+      [](size_t) {});
+  if (error) std::rethrow_exception(error);
+  return map;
+}
+
+CsvTable ClaimMap::to_csv(const FormulationRegistry& registry) const {
+  CsvTable t;
+  t.header = {"restricted", "nominal", "wbar", "half_width", "restricted_built", "restricted_balanced", "nominal_balanced",
+              "class", "nominal_min_margin", "restricted_min_margin", "pair", "wbar_index", "half_width_index"};
+  for (size_t i = 0; i < cells.size(); ++i) {
+    const ClaimCell& c = cells[i];
+    const size_t per = wbar.size() * half_width.size();
+    t.rows.push_back({double(registry.index_of(c.restricted)), double(registry.index_of(c.nominal)), c.wbar, c.half_width,
+                      double(c.restricted_built), double(c.restricted_balanced), double(c.nominal_balanced), double(int(c.cls)),
+                      std::isfinite(c.nominal_min_margin) ? c.nominal_min_margin : -1.0,
+                      std::isfinite(c.restricted_min_margin) ? c.restricted_min_margin : -1.0, double(i / per),
+                      double(i % wbar.size()), double((i % per) / wbar.size())});
+  }
+  return t;
+}
+
+std::string ClaimMap::summary(const FormulationRegistry& registry) const {
+  std::ostringstream os;
+  for (const auto& [r, n] : pairs) {
+    int count[4] = {0, 0, 0, 0}, empty = 0, total = 0;
+    double wlo = INFINITY, whi = -INFINITY, hlo = INFINITY, hhi = -INFINITY;
+    int only_r_nominal_outside = 0;
+    for (const ClaimCell& c : cells) {
+      if (c.restricted != r) continue;
+      ++total;
+      ++count[int(c.cls)];
+      if (!c.restricted_built) ++empty;
+      if (c.cls == ClaimClass::kRestrictedOnly) {
+        wlo = std::min(wlo, c.wbar);
+        whi = std::max(whi, c.wbar);
+        hlo = std::min(hlo, c.half_width);
+        hhi = std::max(hhi, c.half_width);
+        if (c.nominal_min_margin < -1e-9) ++only_r_nominal_outside;
+      }
+    }
+    os << "- **" << registry.at(r).label << " vs " << registry.at(n).label << "** (" << direction << ", " << generator << "): ";
+    if (count[1] == 0) {
+      os << "the claim holds in no cell of " << total << " (both hold in " << count[0] << ", only the nominal in " << count[2]
+         << ", neither in " << count[3] << "; the restriction is empty in " << empty << ").";
+    } else {
+      os << "the claim holds (only the restricted balances) in " << count[1] << " of " << total << " cells, for wbar "
+         << num(wlo) << "–" << num(whi) << " and half-widths " << num(hlo) << "–" << num(hhi) << " m; in " << only_r_nominal_outside
+         << " of them the nominal's ZMP left the polygon. Both hold in " << count[0] << ", only the nominal in " << count[2]
+         << ", neither in " << count[3] << " (the restriction empty in " << empty << ").";
+    }
+    os << "\n";
+  }
+  return os.str();
+}
+
+std::string ClaimMap::gnuplot(const std::string& csv, const std::string& title, const FormulationRegistry& registry) const {
+  std::ostringstream gp;
+  const int panels = int(pairs.size());
+  gp << "set multiplot layout " << (panels + 1) / 2 << ",2 title \"" << title
+     << "\\nlight blue: both hold, green: only the restricted, orange: only the nominal, red: neither\" noenhanced\n"
+     << "set datafile separator ','\nset cbrange [-0.5:3.5]\nunset colorbox\n"
+     << "set palette defined (0 '#9ecae1', 1 '#31a354', 2 '#fdae6b', 3 '#de2d26')\n"
+     << "set xlabel 'wbar'\nset ylabel 'sole half-width [m]'\nset key off\n"
+     << "set xrange [-0.5:" << wbar.size() - 0.5 << "]\nset yrange [-0.5:" << half_width.size() - 0.5 << "]\n";
+  gp << "set xtics (";
+  for (size_t i = 0; i < wbar.size(); ++i) gp << (i ? ", " : "") << "'" << num(wbar[i]) << "' " << i;
+  gp << ")\nset ytics (";
+  for (size_t i = 0; i < half_width.size(); ++i) gp << (i ? ", " : "") << "'" << num(half_width[i]) << "' " << i;
+  gp << ")\n";
+  for (int p = 0; p < panels; ++p) {
+    gp << "set title '" << registry.at(pairs[size_t(p)].first).label << " vs " << registry.at(pairs[size_t(p)].second).label
+       << "' noenhanced\n"
+       << "plot '" << csv << "' skip 1 using ($11 == " << p << " ? $12 : 1/0):13:8 with points pt 5 ps 5 lc palette\n";
+  }
+  gp << "unset multiplot\n";
+  return gp.str();
+}
+
+}  // namespace tubempc

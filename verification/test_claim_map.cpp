@@ -1,0 +1,57 @@
+// The claim maps of `tubempc reproduce` (report/claim_map.hpp): every cell's class equals the
+// verdicts of two closed loops built and run here directly (the restricted formulation and its
+// nominal counterpart on the scenario with the push and the sole of that cell), and the map
+// distinguishes: on the Section 4 scenario under the eq. 18 push the restricted IS-MPC balances
+// where the nominal does not, and the LQR tube's restriction empties on a narrow sole.
+#include <gtest/gtest.h>
+
+#include "tubempc/experiment/push.hpp"
+#include "tubempc/gait/balance.hpp"
+#include "tubempc/io/gait_scenario.hpp"
+#include "tubempc/report/claim_map.hpp"
+
+using namespace tubempc;
+
+namespace {
+
+GaitScenario section4() { return load_gait_scenario(std::string(TUBEMPC_SOURCE_DIR) + "/datasets/scenarios/section4_is_mpc.yaml"); }
+
+// -1: the restriction is empty; else whether the run balances.
+int direct(const GaitScenario& base, const std::string& key, double wbar, double half_width) {
+  GaitScenario s = with_push(base, "eq18", "constant+", wbar, 1);
+  s.plan.sole.half_width = half_width;
+  s.formulation = key;
+  try {
+    GaitExperiment g = build_gait_experiment(s);
+    return is_balanced(g.run().summary) ? 1 : 0;
+  } catch (const DegenerateSetError&) {
+    return -1;
+  }
+}
+
+}  // namespace
+
+TEST(ClaimMap, EveryCellIsTheVerdictOfTwoDirectRunsAndTheMapDiscriminates) {
+  const GaitScenario s = section4();
+  // wbar 0.25 is where the verdict turns with the sole (on a 2 cm half-width both fail, on 6.5 cm not).
+  const ClaimMap map = claim_map(s, "eq18", "constant+", {0.25, 2.0}, {0.02, 0.065}, 0);
+  ASSERT_EQ(map.cells.size(), map.pairs.size() * 4);
+  int restricted_only = 0, empty = 0;
+  for (const ClaimCell& c : map.cells) {
+    const int r = direct(s, c.restricted, c.wbar, c.half_width), n = direct(s, c.nominal, c.wbar, c.half_width);
+    ASSERT_NE(n, -1) << c.nominal << " has no restriction to empty";
+    EXPECT_EQ(c.restricted_built, r != -1) << c.restricted << " wbar " << c.wbar << " half-width " << c.half_width;
+    EXPECT_EQ(c.restricted_balanced, r == 1) << c.restricted << " wbar " << c.wbar << " half-width " << c.half_width;
+    EXPECT_EQ(c.nominal_balanced, n == 1) << c.nominal << " wbar " << c.wbar << " half-width " << c.half_width;
+    const ClaimClass want = r == 1 ? (n == 1 ? ClaimClass::kBoth : ClaimClass::kRestrictedOnly)
+                                   : (n == 1 ? ClaimClass::kNominalOnly : ClaimClass::kNeither);
+    EXPECT_EQ(c.cls, want) << c.restricted << " wbar " << c.wbar << " half-width " << c.half_width;
+    if (c.cls == ClaimClass::kRestrictedOnly) ++restricted_only;
+    if (!c.restricted_built) ++empty;
+  }
+  // The map can tell: some cell has the restricted formulation alone balanced, some has none.
+  EXPECT_GT(restricted_only, 0);
+  EXPECT_GT(empty, 0);
+  const std::string text = map.summary(default_formulations());
+  EXPECT_NE(text.find("the claim holds (only the restricted balances)"), std::string::npos) << text;
+}
