@@ -7,6 +7,10 @@
 
 #include "tubempc/experiment/push.hpp"
 #include "tubempc/gait/balance.hpp"
+#include "tubempc/io/files.hpp"
+#include "tubempc/common/errors.hpp"
+
+#include <cstdio>
 #include "tubempc/io/gait_scenario.hpp"
 #include "tubempc/report/claim_map.hpp"
 
@@ -54,4 +58,32 @@ TEST(ClaimMap, EveryCellIsTheVerdictOfTwoDirectRunsAndTheMapDiscriminates) {
   EXPECT_GT(empty, 0);
   const std::string text = map.summary(default_formulations());
   EXPECT_NE(text.find("the claim holds (only the restricted balances)"), std::string::npos) << text;
+}
+
+// simulation.start: rest puts the CoM and the ZMP at rest on the first box's centre; from there the
+// restricted IS-MPC of Section 4 (the hold at h = 30) meets infeasible QPs even without a
+// disturbance, while from the reference it does not (the independent prototype, reproduced).
+TEST(ClaimMap, FromRestTheHeldIsMpcIsInfeasibleWithoutADisturbance) {
+  std::string text = read_file(std::string(TUBEMPC_SOURCE_DIR) + "/datasets/scenarios/section4_is_mpc.yaml", 1 << 20);
+  for (const bool rest : {false, true}) {
+    GaitScenario s = parse_gait_scenario(text + (rest ? "simulation: {start: rest}\n" : ""),
+                                         std::string(TUBEMPC_SOURCE_DIR) + "/datasets/scenarios");
+    EXPECT_EQ(s.start_at_rest, rest);
+    for (auto& a : s.axis) a.generator.kind = DisturbanceKind::kZero;
+    GaitExperiment g = build_gait_experiment(s);
+    const GaitRunResult r = g.run();
+    for (int a = 0; a < 2; ++a) {
+      const double centre = 0.5 * (g.plan.box_lower(0, a) + g.plan.box_upper(0, a));
+      if (rest) {
+        EXPECT_EQ(r.log[0].x[a], Eigen::Vector3d(centre, 0.0, centre)) << "axis " << a;
+      } else {
+        EXPECT_EQ(r.log[0].x[a], g.axis(a).reference_states().row(0).transpose()) << "axis " << a;
+      }
+    }
+    const int infeasible = r.summary.infeasible_steps[0] + r.summary.infeasible_steps[1];
+    std::printf("start %s: %d infeasible QPs, balanced %d\n", rest ? "rest" : "reference", infeasible, int(is_balanced(r.summary)));
+    if (rest) EXPECT_GT(infeasible, 0);
+    else EXPECT_EQ(infeasible, 0);
+  }
+  EXPECT_THROW(parse_gait_scenario(text + "simulation: {start: standing}\n", "."), ScenarioError);
 }

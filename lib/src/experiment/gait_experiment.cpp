@@ -27,6 +27,8 @@ GaitExperiment build_gait_experiment(const GaitScenario& scenario, const Formula
   GaitExperiment g;
   g.formulation = &registry.at(scenario.formulation);
   GaitScenario s = scenario;
+  if (s.robot && s.start_at_rest)
+    throw ScenarioError("simulation.start: rest is for the LIP plant (the robot starts standing on the reference's CoM)");
   if (s.robot) {
 #ifdef TUBEMPC_HAVE_ROBOT
     HumanoidOptions ho;
@@ -86,6 +88,7 @@ GaitExperiment build_gait_experiment(const GaitScenario& scenario, const Formula
     g.plant.dcm_limit[a] = s.dcm_limit[a] > 0 ? s.dcm_limit[a] : default_dcm_limit(s.plan.sole, a);
   }
   g.plant.fall_distance = s.fall_distance;
+  g.plant.start_at_rest = s.start_at_rest;
   for (int a = 0; a < 2; ++a) g.walk.dcm_limit[a] = g.plant.dcm_limit[a];
   g.walk.fall_distance = s.fall_distance;
   return g;

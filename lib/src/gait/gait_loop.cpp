@@ -104,7 +104,13 @@ GaitRunResult simulate_gait(const SampledPlan& plan, GaitAxisController& ax, Gai
   std::vector<double> times;
   times.reserve(size_t(2 * plan.samples));
   Eigen::Vector3d x[2];
-  for (int a = 0; a < 2; ++a) x[a] = axes[a]->reference_states().row(0).transpose();
+  for (int a = 0; a < 2; ++a) {
+    x[a] = axes[a]->reference_states().row(0).transpose();
+    if (plant.start_at_rest) {
+      const double centre = 0.5 * (plan.box_lower(0, a) + plan.box_upper(0, a));
+      x[a] = Eigen::Vector3d(centre, 0.0, centre);
+    }
+  }
   GaitSummary& sum = out.summary;
   sum.min_polygon_margin = kInf;
   const double om = plant.omega;  // the true divergent component: the plant's omega* (DESIGN §7)

@@ -300,7 +300,12 @@ GaitScenario parse_gait_scenario(const std::string& text, const std::filesystem:
     }
   }
   if (const YAML::Node m = root["simulation"]) {
-    only_keys(m, "simulation", {"dcm_limit", "fall_distance"});
+    only_keys(m, "simulation", {"dcm_limit", "fall_distance", "start"});
+    if (m["start"]) {
+      const std::string st = word(m["start"], "simulation.start");
+      if (st != "reference" && st != "rest") fail("simulation.start", "expected reference or rest, got '" + st + "'");
+      s.start_at_rest = st == "rest";
+    }
     if (const YAML::Node d = m["dcm_limit"]) {
       // One limit for both axes, or [x, y].
       if (d.IsSequence()) {

@@ -130,6 +130,71 @@ void section4(ReportBuilder& rb) {
   }
   rb.write("section4_hold_rule.csv", hold_table.to_string());
   md += "\n(`section4_hold_rule.csv`: generator 1 constant, 2 alternating, 3 random, 4 adversarial.)\n\n";
+  // The hold rule's h without the sole's confound: h from shrinking the sole (above) and from
+  // enlarging W on the fixed box, with the three ways of failing apart, and the start from rest.
+  {
+    const double a0 = s.plan.sole.half_width;
+    const double om2 = s.omega() * s.omega();
+    md += "**The h sweep without the sole's confound.** Above, a small h comes from shrinking the sole, a = (h + 1/2) delta wbar: "
+          "under a constant push a sole narrower than the capture bound wbar / omega^2 (" + fmt(wbar / om2 * 1000, 3) +
+          " mm here) cannot hold the robot whatever the controller. Below, h comes two ways: *sole* shrinks the lateral "
+          "half-width at wbar = " + fmt(wbar) + "; *W* enlarges wbar on the fixed box (a = " + fmt(a0) +
+          " m), wbar = a / ((h + 1/2) delta), the paper's reading (\"disturbances that result in an empty set\"). Per generator: "
+          "samples with the ZMP outside the polygon / infeasible QPs / the sample it fell at (- : it did not), and whether it "
+          "balanced; from the reference (the paper's start) and from rest (the CoM and ZMP at rest on the first box's centre).\n\n"
+          "| way | h | a [m] | wbar | wbar / omega^2 [m] | start | constant+ | alternating | adversarial |\n|---|---|---|---|---|---|---|---|---|\n";
+    CsvTable ct;
+    ct.header = {"way", "h", "half_width", "wbar", "capture_bound", "start_at_rest", "generator", "built", "zmp_outside",
+                 "infeasible", "fallen_at", "dcm_violation", "balanced"};
+    const std::vector<std::pair<DisturbanceKind, int>> three = {
+        {DisturbanceKind::kConstantVertex, 1}, {DisturbanceKind::kAlternatingVertices, 0}, {DisturbanceKind::kAdversarial, 0}};
+    for (int way = 0; way < 2; ++way)
+      for (int h : {30, 10, 4, 2, 1})
+        for (int rest = 0; rest < 2; ++rest) {
+          GaitScenario t = s;
+          const double w = way == 0 ? wbar : a0 / ((h + 0.5) * s.delta);
+          t.plan.sole.half_width = way == 0 ? (h + 0.5) * s.delta * wbar : a0;
+          for (auto& ax : t.axis) {
+            ax.lower = -w;
+            ax.upper = w;
+          }
+          t.start_at_rest = rest == 1;
+          md += std::string("| ") + (way == 0 ? "sole" : "W") + " | " + std::to_string(h) + " | " + fmt(t.plan.sole.half_width, 4) +
+                " | " + fmt(w, 4) + " | " + fmt(w / om2, 4) + " | " + (rest ? "rest" : "reference") + " |";
+          for (const auto& [kind, v] : three) {
+            for (auto& ax : t.axis) {
+              ax.generator.kind = kind;
+              ax.generator.vertex = v;
+            }
+            bool built = true;
+            GaitSummary m;
+            try {
+              GaitExperiment g = build_gait_experiment(t);
+              m = g.run().summary;
+            } catch (const DegenerateSetError&) {
+              built = false;
+            }
+            const int inf = m.infeasible_steps[0] + m.infeasible_steps[1];
+            if (!built) md += " restriction empty |";
+            else
+              md += " " + std::to_string(m.polygon_violations) + " / " + std::to_string(inf) + " / " +
+                    (m.fallen_at >= 0 ? std::to_string(m.fallen_at) : std::string("-")) + (is_balanced(m) ? " yes" : " **no**") + " |";
+            ct.rows.push_back({double(way), double(h), t.plan.sole.half_width, w, w / om2, double(rest), double(int(kind)), double(built),
+                               double(m.polygon_violations), double(inf), double(m.fallen_at), double(m.first_dcm_violation),
+                               double(built && is_balanced(m))});
+          }
+          md += "\n";
+        }
+    rb.write("section4_h_sweep.csv", "# way: 0 the sole shrunk, 1 W enlarged on the fixed box; generator: 1 constant, 2 alternating, "
+                                     "4 adversarial; fallen_at, dcm_violation: sample, -1 none\n" + ct.to_string());
+    const double hc = 1.0 / (om2 * s.delta) - 0.5;
+    md += "\n(`section4_h_sweep.csv`.) Both ways give the same condition for the capture bound to exceed the half-width: "
+          "wbar / omega^2 > a with a = (h + 1/2) delta wbar (sole) or wbar = a / ((h + 1/2) delta) (W) is (h + 1/2) omega^2 delta < 1, "
+          "i.e. h < " + fmt(hc, 3) + " here: below it no controller holds a constant push, whichever way h was made small, so the "
+          "hold rule is judged there only by the non-constant generators. From rest every case fails with infeasible QPs from the "
+          "first samples (the reference's CoM already moves towards the first support foot; the hold's sets are built around it): "
+          "the paper's Figure 8 is a start on the reference.\n\n";
+  }
   md += "### Where the claim of Figure 8 holds\n\n";
   claim_map_section(rb, s, "claim_map_fig8_eq18_adversarial", "Figure 8: the restricted IS-MPC balances where the nominal does not",
                     "eq18", "adversarial");

@@ -264,7 +264,7 @@ void write_scenario(std::ostream& os, const GaitScenario& s) {
     os << "robot " << s.robot->model << " " << s.robot->pd_gains << " " << s.robot->com_height << " " << s.robot->command_correction
        << "\n";
   os << "plant " << s.plant_omega_scale << " tube_omega_error " << (s.tube_omega_error ? *s.tube_omega_error : -1.0)
-     << " dcm " << s.dcm_limit[0] << " " << s.dcm_limit[1] << " fall " << s.fall_distance << "\nplan " << s.plan_source << "\n"
+     << " dcm " << s.dcm_limit[0] << " " << s.dcm_limit[1] << " fall " << s.fall_distance << " rest " << s.start_at_rest << "\nplan " << s.plan_source << "\n"
      << plan_to_yaml(s.plan) << "\n";
 }
 

@@ -26,6 +26,9 @@ struct GaitPlant {
   double dcm_limit[2] = {0.0, 0.0};
   // The run stops once the DCM error exceeds this (the robot has fallen; 0: never stop).
   double fall_distance = 1.0;
+  // The start: on the reference (e_0 = 0, the default) or at rest, the CoM and the ZMP at the
+  // first box's centre with zero velocity (a robot standing still when the plan begins).
+  bool start_at_rest = false;
 };
 
 struct GaitStepLog {

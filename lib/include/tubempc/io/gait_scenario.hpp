@@ -65,6 +65,7 @@ struct GaitScenario {
   std::optional<double> tube_omega_error;  // the tube's W from omega (1 +- e) (DESIGN §5) instead
   double dcm_limit[2] = {0.0, 0.0};  // per axis; 0: default_dcm_limit (gait/balance.hpp)
   double fall_distance = 1.0;
+  bool start_at_rest = false;      // simulation.start: reference (default) | rest (GaitPlant)
   std::optional<RobotPlantSpec> robot;  // plant.kind = mujoco
   double omega() const;
 };
