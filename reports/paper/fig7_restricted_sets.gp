@@ -4,11 +4,12 @@ set output 'fig7_restricted_sets.svg'
 set datafile separator ','
 set grid
 set key outside right top
-set multiplot layout 2,1 title 'Figure 7: IS-MPC ZMP bounds along the horizon at t = 1 s, restricted by C R_{n} and held beyond h'
+set multiplot layout 3,1 title 'Figure 7: IS-MPC ZMP bounds along the horizon at t = 1 s, restricted by C R_{n} and held beyond h'
 set xlabel 'predicted time t + n delta [s]'
+set key outside right top
 set ylabel 'ZMP x [m]'
 set arrow 1 from 1.84, graph 0 to 1.84, graph 1 nohead dt 3 lc rgb 'gray'
-set label 1 'h = 84' at 1.84, graph 0.92 offset 0.5,0
+set label 1 'h = 84' at 1.84, graph 0.1 right offset -0.5,0 front
 plot 'fig7_restricted_sets.csv' skip 1 using 2:3:4 with filledcurves lc rgb '#d8e8d8' title 'box', \
      '' skip 1 using 2:5 with lines lw 2 lc rgb '#d62728' title 'restricted lower', \
      '' skip 1 using 2:6 with lines lw 2 lc rgb '#1f77b4' title 'restricted upper'
@@ -16,12 +17,18 @@ unset arrow 1
 unset label 1
 set ylabel 'ZMP y [m]'
 set arrow 1 from 1.3, graph 0 to 1.3, graph 1 nohead dt 3 lc rgb 'gray'
-set label 1 'h = 30' at 1.3, graph 0.92 offset 0.5,0
+set label 1 'h = 30' at 1.3, graph 0.1 right offset -0.5,0 front
 plot 'fig7_restricted_sets.csv' skip 1 using 2:7:8 with filledcurves lc rgb '#d8e8d8' title 'box', \
      '' skip 1 using 2:9 with lines lw 2 lc rgb '#d62728' title 'restricted lower', \
      '' skip 1 using 2:10 with lines lw 2 lc rgb '#1f77b4' title 'restricted upper'
 unset arrow 1
 unset label 1
+set ylabel 'width [mm] (log scale)'
+set logscale y
+set title 'lateral restricted set: upper - lower (the held window)'
+plot 'fig7_restricted_sets.csv' skip 1 using 2:(($10 - $9) * 1000) with lines lw 2 lc rgb '#9467bd' title 'y width'
+unset title
+unset logscale y
 unset multiplot
 
 unset output
@@ -31,11 +38,12 @@ set output 'fig7_restricted_sets.pdf'
 set datafile separator ','
 set grid
 set key outside right top
-set multiplot layout 2,1 title 'Figure 7: IS-MPC ZMP bounds along the horizon at t = 1 s, restricted by C R_{n} and held beyond h'
+set multiplot layout 3,1 title 'Figure 7: IS-MPC ZMP bounds along the horizon at t = 1 s, restricted by C R_{n} and held beyond h'
 set xlabel 'predicted time t + n delta [s]'
+set key outside right top
 set ylabel 'ZMP x [m]'
 set arrow 1 from 1.84, graph 0 to 1.84, graph 1 nohead dt 3 lc rgb 'gray'
-set label 1 'h = 84' at 1.84, graph 0.92 offset 0.5,0
+set label 1 'h = 84' at 1.84, graph 0.1 right offset -0.5,0 front
 plot 'fig7_restricted_sets.csv' skip 1 using 2:3:4 with filledcurves lc rgb '#d8e8d8' title 'box', \
      '' skip 1 using 2:5 with lines lw 2 lc rgb '#d62728' title 'restricted lower', \
      '' skip 1 using 2:6 with lines lw 2 lc rgb '#1f77b4' title 'restricted upper'
@@ -43,12 +51,18 @@ unset arrow 1
 unset label 1
 set ylabel 'ZMP y [m]'
 set arrow 1 from 1.3, graph 0 to 1.3, graph 1 nohead dt 3 lc rgb 'gray'
-set label 1 'h = 30' at 1.3, graph 0.92 offset 0.5,0
+set label 1 'h = 30' at 1.3, graph 0.1 right offset -0.5,0 front
 plot 'fig7_restricted_sets.csv' skip 1 using 2:7:8 with filledcurves lc rgb '#d8e8d8' title 'box', \
      '' skip 1 using 2:9 with lines lw 2 lc rgb '#d62728' title 'restricted lower', \
      '' skip 1 using 2:10 with lines lw 2 lc rgb '#1f77b4' title 'restricted upper'
 unset arrow 1
 unset label 1
+set ylabel 'width [mm] (log scale)'
+set logscale y
+set title 'lateral restricted set: upper - lower (the held window)'
+plot 'fig7_restricted_sets.csv' skip 1 using 2:(($10 - $9) * 1000) with lines lw 2 lc rgb '#9467bd' title 'y width'
+unset title
+unset logscale y
 unset multiplot
 
 unset output

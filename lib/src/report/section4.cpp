@@ -1,6 +1,8 @@
 // `tubempc reproduce`, paper Section 4: IS-MPC with the hold rule (Figures 7-8).
 #include "reproduce_parts.hpp"
 
+#include "tubempc/gait/support_polygon.hpp"
+
 #include <cmath>
 #include <functional>
 #include <sstream>
@@ -66,20 +68,23 @@ void section4(ReportBuilder& rb) {
   rb.write("fig7_restricted_sets.csv", horizon_bounds_table(*restricted.x, *restricted.y, k7, s.delta).to_string());
   {
     std::ostringstream gp;
-    gp << "set multiplot layout 2,1 title 'Figure 7: IS-MPC ZMP bounds along the horizon at t = 1 s, restricted by C R_{n} "
-          "and held beyond h'\nset xlabel 'predicted time t + n delta [s]'\n";
+    gp << "set multiplot layout 3,1 title 'Figure 7: IS-MPC ZMP bounds along the horizon at t = 1 s, restricted by C R_{n} "
+          "and held beyond h'\nset xlabel 'predicted time t + n delta [s]'\nset key outside right top\n";
     for (int axis = 0; axis < 2; ++axis) {
       const int c = axis ? 7 : 3;
       const int h = (axis ? ry : rx).qp().restriction()->hold[size_t(k7)];
       gp << "set ylabel 'ZMP " << (axis ? "y" : "x") << " [m]'\nset arrow 1 from " << (k7 + h) * s.delta
          << ", graph 0 to " << (k7 + h) * s.delta << ", graph 1 nohead dt 3 lc rgb 'gray'\nset label 1 'h = " << h
-         << "' at " << (k7 + h) * s.delta << ", graph 0.92 offset 0.5,0\n"
+         << "' at " << (k7 + h) * s.delta << ", graph 0.1 right offset -0.5,0 front\n"
          << "plot 'fig7_restricted_sets.csv' skip 1 using 2:" << c << ":" << c + 1
          << " with filledcurves lc rgb '#d8e8d8' title 'box', \\\n     '' skip 1 using 2:" << c + 2
          << " with lines lw 2 lc rgb '#d62728' title 'restricted lower', \\\n     '' skip 1 using 2:" << c + 3
          << " with lines lw 2 lc rgb '#1f77b4' title 'restricted upper'\nunset arrow 1\nunset label 1\n";
     }
-    gp << "unset multiplot\n";
+    // The held lateral window is a fraction of a millimetre wide: its width on its own scale.
+    gp << "set ylabel 'width [mm] (log scale)'\nset logscale y\nset title 'lateral restricted set: upper - lower (the held window)'\n"
+       << "plot 'fig7_restricted_sets.csv' skip 1 using 2:(($10 - $9) * 1000) with lines lw 2 lc rgb '#9467bd' title 'y width'\n"
+       << "unset title\nunset logscale y\nunset multiplot\n";
     rb.plot("fig7_restricted_sets", gp.str());
   }
   md += "![Figure 7](fig7_restricted_sets.svg)\n\n";
@@ -95,7 +100,27 @@ void section4(ReportBuilder& rb) {
         "balanced | QP median [us] |\n|---|---|---|---|---|---|---|---|\n";
   md += summary_row("nominal IS-MPC, eq. 18 push 0.133", rn.summary);
   md += summary_row("restricted IS-MPC (hold), eq. 18 push 0.133", rr.summary);
-  md += "\n![Figure 8](fig8_is_mpc_disturbance.svg)\n\n";
+  {
+    std::ostringstream soles;
+    soles << "x,y\n";
+    for (const Contact& c : s.plan.contacts) {
+      const ConvexPolygon p = sole_polygon(c, s.plan.sole);
+      for (size_t i = 0; i <= p.vertices.size(); ++i) {
+        const Eigen::Vector2d& v = p.vertices[i % p.vertices.size()];
+        soles << format_double(v(0)) << "," << format_double(v(1)) << "\n";
+      }
+      soles << "\n";
+    }
+    rb.write("fig8_soles.csv", soles.str());
+    rb.plot("fig8_plane",
+            "set title 'Figure 8 (plane): soles, ZMP and CoM of the nominal and the restricted IS-MPC under the eq. 18 push'\n"
+            "set xlabel 'x [m]'\nset ylabel 'y [m]'\nset size ratio -1\nset key outside right top\n"
+            "plot 'fig8_soles.csv' skip 1 using 1:2 with lines lw 1.5 lc rgb 'black' title 'soles', \\\n"
+            "     'fig8_nominal.csv' skip 1 using 4:7 with lines lw 1.5 lc rgb '#ff7f0e' title 'ZMP (nominal)', \\\n"
+            "     'fig8_restricted.csv' skip 1 using 4:7 with lines lw 1.5 lc rgb '#2ca02c' title 'ZMP (restricted)', \\\n"
+            "     '' skip 1 using 2:5 with lines lw 2 lc rgb '#1f77b4' title 'CoM (restricted)'\n");
+  }
+  md += "\n![Figure 8](fig8_is_mpc_disturbance.svg)\n\n![Figure 8, plane](fig8_plane.svg)\n\n";
   // Every generator, and the hold rule down to h = 1 (lateral half-width (h + 1/2) delta wbar).
   md += "Every generator (both axes), and the lateral box shrunk until h = 1 (a = (h + 1/2) delta wbar; sagittal "
         "unchanged). Cells: yes = balanced (DESIGN §7: the whole plan with the ZMP inside the true polygon at every sample, "
