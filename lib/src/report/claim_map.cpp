@@ -52,8 +52,11 @@ std::string num(double v) {
 ClaimMap claim_map(const GaitScenario& base, const std::string& direction, const std::string& generator,
                    const std::vector<double>& wbar, const std::vector<double>& half_width, int threads,
                    const FormulationRegistry& registry) {
-  push_direction(direction, "claim_map: direction");
-  push_generator(generator, "claim_map: generator");
+  const bool omega = direction == "omega+" || direction == "omega-";
+  if (!omega) {
+    push_direction(direction, "claim_map: direction (or omega+, omega-)");
+    push_generator(generator, "claim_map: generator");
+  }
   if (wbar.empty() || half_width.empty()) throw InvalidValueError("claim_map: empty wbar or half_width list");
   for (double h : half_width)
     if (!(h > 0)) throw InvalidValueError("claim_map: half_width = " + format_double(h) + " must be positive");
@@ -78,7 +81,15 @@ ClaimMap claim_map(const GaitScenario& base, const std::string& direction, const
       map.cells.size(), report_detail::worker_threads(threads, map.cells.size()),
       [&](size_t i) {
         ClaimCell& c = map.cells[i];
-        GaitScenario s = with_push(base, direction, generator, c.wbar, 1);
+        GaitScenario s = base;
+        if (omega) {
+          // The plant's omega* = omega (1 +- e), the tube from the omega bound for e (DESIGN §5).
+          s.plant_omega_scale = direction == "omega+" ? 1 + c.wbar : 1 - c.wbar;
+          for (auto& a : s.axis) a = GaitAxisDisturbance{};
+          s.tube_omega_error = c.wbar;
+        } else {
+          s = with_push(base, direction, generator, c.wbar, 1);
+        }
         s.plan.sole.half_width = c.half_width;
         s.formulation = c.restricted;
         c.restricted_balanced = run_one(s, registry, &c.restricted_min_margin, &c.restricted_built);
@@ -133,7 +144,7 @@ std::string ClaimMap::summary(const FormulationRegistry& registry) const {
       os << "the claim holds in no cell of " << total << " (both hold in " << count[0] << ", only the nominal in " << count[2]
          << ", neither in " << count[3] << "; the restriction is empty in " << empty << ").";
     } else {
-      os << "the claim holds (only the restricted balances) in " << count[1] << " of " << total << " cells, for wbar "
+      os << "the claim holds (only the restricted balances) in " << count[1] << " of " << total << " cells, for amplitudes "
          << num(wlo) << "–" << num(whi) << " and half-widths " << num(hlo) << "–" << num(hhi) << " m; in " << only_r_nominal_outside
          << " of them the nominal's ZMP left the polygon. Both hold in " << count[0] << ", only the nominal in " << count[2]
          << ", neither in " << count[3] << " (the restriction empty in " << empty << ").";
@@ -150,7 +161,7 @@ std::string ClaimMap::gnuplot(const std::string& csv, const std::string& title, 
      << "\\nlight blue: both hold, green: only the restricted, orange: only the nominal, red: neither\" noenhanced\n"
      << "set datafile separator ','\nset cbrange [-0.5:3.5]\nunset colorbox\n"
      << "set palette defined (0 '#9ecae1', 1 '#31a354', 2 '#fdae6b', 3 '#de2d26')\n"
-     << "set xlabel 'wbar'\nset ylabel 'sole half-width [m]'\nset key off\n"
+     << "set xlabel '" << (direction == "omega+" || direction == "omega-" ? "relative omega error e" : "wbar") << "'\nset ylabel 'sole half-width [m]'\nset key off\n"
      << "set xrange [-0.5:" << wbar.size() - 0.5 << "]\nset yrange [-0.5:" << half_width.size() - 0.5 << "]\n";
   gp << "set xtics (";
   for (size_t i = 0; i < wbar.size(); ++i) gp << (i ? ", " : "") << "'" << num(wbar[i]) << "' " << i;

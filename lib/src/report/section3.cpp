@@ -181,6 +181,9 @@ void section3(ReportBuilder& rb) {
   md += "### Where the claim of Section 2.3 and Figure 5 holds\n\n";
   claim_map_section(rb, s, "claim_map_fig5_eq19", "Figure 5: the tube balances where the nominal does not", "eq19", "constant+");
   claim_map_section(rb, s, "claim_map_fig5_eq18", "Figure 5: the tube balances where the nominal does not", "eq18", "constant+");
+  md += "### Where the claim of Figure 6 holds\n\n";
+  claim_map_section(rb, so, "claim_map_fig6_omega_minus", "Figure 6: the omega tube balances where the nominal does not", "omega-", "zero");
+  claim_map_section(rb, so, "claim_map_fig6_omega_plus", "Figure 6: the omega tube balances where the nominal does not", "omega+", "zero");
 }
 
 }  // namespace tubempc::reproduce_detail

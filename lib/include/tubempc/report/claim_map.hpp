@@ -2,7 +2,9 @@
 // balance where its nominal counterpart loses it" (Section 2.3, Figures 5, 6 and 8), mapped over
 // the disturbance amplitude wbar and the sole's half-width (the lateral polygon) for every
 // restricted formulation of the registry against its nominal counterpart (Formulation::nominal),
-// under one disturbance model (experiment/push.hpp: direction eq17 | eq18 | eq19, a generator).
+// under one disturbance model (experiment/push.hpp: direction eq17 | eq18 | eq19, a generator),
+// or, for direction omega+ | omega-, the relative omega error e as the amplitude: the plant's
+// omega* = omega (1 +- e), no push, the tube from the DESIGN §5 bound for e (Figure 6).
 // Each cell is classified
 //   both       both balanced (gait/balance.hpp)
 //   restricted only the restricted one (the claim's case)
