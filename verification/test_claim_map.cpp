@@ -38,18 +38,18 @@ int direct(const GaitScenario& base, const std::string& key, double wbar, double
 TEST(ClaimMap, EveryCellIsTheVerdictOfTwoDirectRunsAndTheMapDiscriminates) {
   const GaitScenario s = section4();
   // wbar 0.25 is where the verdict turns with the sole (on a 2 cm half-width both fail, on 6.5 cm not).
-  const ClaimMap map = claim_map(s, "eq18", "constant+", {0.25, 2.0}, {0.02, 0.065}, 0);
+  const ClaimMap map = claim_map(s, "eq18", "constant+", {0.25, 2.0}, ClaimParameter{"half_width", {0.02, 0.065}}, 0);
   ASSERT_EQ(map.cells.size(), map.pairs.size() * 4);
   int restricted_only = 0, empty = 0;
   for (const ClaimCell& c : map.cells) {
-    const int r = direct(s, c.restricted, c.wbar, c.half_width), n = direct(s, c.nominal, c.wbar, c.half_width);
+    const int r = direct(s, c.restricted, c.wbar, c.value), n = direct(s, c.nominal, c.wbar, c.value);
     ASSERT_NE(n, -1) << c.nominal << " has no restriction to empty";
-    EXPECT_EQ(c.restricted_built, r != -1) << c.restricted << " wbar " << c.wbar << " half-width " << c.half_width;
-    EXPECT_EQ(c.restricted_balanced, r == 1) << c.restricted << " wbar " << c.wbar << " half-width " << c.half_width;
-    EXPECT_EQ(c.nominal_balanced, n == 1) << c.nominal << " wbar " << c.wbar << " half-width " << c.half_width;
+    EXPECT_EQ(c.restricted_built, r != -1) << c.restricted << " wbar " << c.wbar << " half-width " << c.value;
+    EXPECT_EQ(c.restricted_balanced, r == 1) << c.restricted << " wbar " << c.wbar << " half-width " << c.value;
+    EXPECT_EQ(c.nominal_balanced, n == 1) << c.nominal << " wbar " << c.wbar << " half-width " << c.value;
     const ClaimClass want = r == 1 ? (n == 1 ? ClaimClass::kBoth : ClaimClass::kRestrictedOnly)
                                    : (n == 1 ? ClaimClass::kNominalOnly : ClaimClass::kNeither);
-    EXPECT_EQ(c.cls, want) << c.restricted << " wbar " << c.wbar << " half-width " << c.half_width;
+    EXPECT_EQ(c.cls, want) << c.restricted << " wbar " << c.wbar << " half-width " << c.value;
     if (c.cls == ClaimClass::kRestrictedOnly) ++restricted_only;
     if (!c.restricted_built) ++empty;
   }
@@ -86,4 +86,25 @@ TEST(ClaimMap, FromRestTheHeldIsMpcIsInfeasibleWithoutADisturbance) {
     else EXPECT_EQ(infeasible, 0);
   }
   EXPECT_THROW(parse_gait_scenario(text + "simulation: {start: standing}\n", "."), ScenarioError);
+}
+
+// Each second axis of a map sets what it names, and refuses values it cannot take.
+TEST(ClaimMap, EachParameterSetsItsFieldAndRefusesBadValues) {
+  GaitScenario s = section4();
+  ClaimParameter{"half_width", {}}.apply(0.03, &s);
+  EXPECT_EQ(s.plan.sole.half_width, 0.03);
+  ClaimParameter{"horizon", {}}.apply(40, &s);
+  EXPECT_EQ(s.horizon, 40);
+  EXPECT_EQ(s.lqr.horizon, 40);
+  EXPECT_EQ(s.is_mpc.horizon, 40);
+  ClaimParameter{"input_weight", {}}.apply(0.5, &s);
+  EXPECT_EQ(s.lqr.input_weight, 0.5);
+  ClaimParameter{"tracking_weight", {}}.apply(7.0, &s);
+  EXPECT_EQ(s.is_mpc.zmp_tracking_weight, 7.0);
+  ClaimParameter{"start", {}}.apply(1.0, &s);
+  EXPECT_TRUE(s.start_at_rest);
+  EXPECT_THROW(ClaimParameter({"horizon", {}}).apply(2.5, &s), InvalidValueError);
+  EXPECT_THROW(ClaimParameter({"start", {}}).apply(0.5, &s), InvalidValueError);
+  EXPECT_THROW(ClaimParameter({"delta", {}}).apply(0.01, &s), InvalidValueError);
+  EXPECT_THROW(claim_map(s, "eq18", "constant+", {0.1}, ClaimParameter{"half_width", {-1.0}}), InvalidValueError);
 }

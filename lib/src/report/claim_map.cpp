@@ -49,32 +49,64 @@ std::string num(double v) {
 
 }  // namespace
 
+std::string ClaimParameter::label() const {
+  if (name == "half_width") return "sole half-width [m]";
+  if (name == "horizon") return "horizon N";
+  if (name == "input_weight") return "LQR input weight R";
+  if (name == "tracking_weight") return "ZMP tracking weight beta";
+  if (name == "start") return "start (0: reference, 1: rest)";
+  return name;
+}
+
+void ClaimParameter::apply(double v, GaitScenario* s) const {
+  if (name == "half_width") {
+    if (!(v > 0)) throw InvalidValueError("claim map half_width = " + format_double(v) + " must be positive");
+    s->plan.sole.half_width = v;
+  } else if (name == "horizon") {
+    if (!(v >= 1 && v <= 5000 && v == std::floor(v))) throw InvalidValueError("claim map horizon = " + format_double(v) + " must be an integer in [1, 5000]");
+    s->horizon = s->lqr.horizon = s->is_mpc.horizon = int(v);
+  } else if (name == "input_weight") {
+    if (!(v > 0)) throw InvalidValueError("claim map input_weight = " + format_double(v) + " must be positive");
+    s->lqr.input_weight = v;
+  } else if (name == "tracking_weight") {
+    if (!(v >= 0)) throw InvalidValueError("claim map tracking_weight = " + format_double(v) + " must be >= 0");
+    s->is_mpc.zmp_tracking_weight = v;
+  } else if (name == "start") {
+    if (v != 0.0 && v != 1.0) throw InvalidValueError("claim map start = " + format_double(v) + " must be 0 (reference) or 1 (rest)");
+    s->start_at_rest = v == 1.0;
+  } else {
+    throw InvalidValueError("claim map parameter '" + name + "' is not one of half_width, horizon, input_weight, tracking_weight, start");
+  }
+}
+
 ClaimMap claim_map(const GaitScenario& base, const std::string& direction, const std::string& generator,
-                   const std::vector<double>& wbar, const std::vector<double>& half_width, int threads,
+                   const std::vector<double>& wbar, const ClaimParameter& parameter, int threads,
                    const FormulationRegistry& registry) {
   const bool omega = direction == "omega+" || direction == "omega-";
   if (!omega) {
     push_direction(direction, "claim_map: direction (or omega+, omega-)");
     push_generator(generator, "claim_map: generator");
   }
-  if (wbar.empty() || half_width.empty()) throw InvalidValueError("claim_map: empty wbar or half_width list");
-  for (double h : half_width)
-    if (!(h > 0)) throw InvalidValueError("claim_map: half_width = " + format_double(h) + " must be positive");
+  if (wbar.empty() || parameter.values.empty()) throw InvalidValueError("claim_map: empty wbar or " + parameter.name + " list");
+  {
+    GaitScenario probe = base;
+    for (double v : parameter.values) parameter.apply(v, &probe);  // refused before any run
+  }
   ClaimMap map;
   map.direction = direction;
   map.generator = generator;
   map.wbar = wbar;
-  map.half_width = half_width;
+  map.parameter = parameter;
   for (const Formulation& f : registry.all())
     if (f.restricted && !f.nominal.empty()) map.pairs.push_back({f.key, f.nominal});
   for (const auto& [r, n] : map.pairs)
-    for (double h : half_width)
+    for (double h : parameter.values)
       for (double w : wbar) {
         ClaimCell c;
         c.restricted = r;
         c.nominal = n;
         c.wbar = w;
-        c.half_width = h;
+        c.value = h;
         map.cells.push_back(c);
       }
   const std::exception_ptr error = report_detail::parallel_for(
@@ -90,7 +122,7 @@ ClaimMap claim_map(const GaitScenario& base, const std::string& direction, const
         } else {
           s = with_push(base, direction, generator, c.wbar, 1);
         }
-        s.plan.sole.half_width = c.half_width;
+        parameter.apply(c.value, &s);
         s.formulation = c.restricted;
         c.restricted_balanced = run_one(s, registry, &c.restricted_min_margin, &c.restricted_built);
         s.formulation = c.nominal;
@@ -106,12 +138,12 @@ ClaimMap claim_map(const GaitScenario& base, const std::string& direction, const
 
 CsvTable ClaimMap::to_csv(const FormulationRegistry& registry) const {
   CsvTable t;
-  t.header = {"restricted", "nominal", "wbar", "half_width", "restricted_built", "restricted_balanced", "nominal_balanced",
-              "class", "nominal_min_margin", "restricted_min_margin", "pair", "wbar_index", "half_width_index"};
+  t.header = {"restricted", "nominal", "wbar", parameter.name, "restricted_built", "restricted_balanced", "nominal_balanced",
+              "class", "nominal_min_margin", "restricted_min_margin", "pair", "wbar_index", parameter.name + "_index"};
   for (size_t i = 0; i < cells.size(); ++i) {
     const ClaimCell& c = cells[i];
-    const size_t per = wbar.size() * half_width.size();
-    t.rows.push_back({double(registry.index_of(c.restricted)), double(registry.index_of(c.nominal)), c.wbar, c.half_width,
+    const size_t per = wbar.size() * parameter.values.size();
+    t.rows.push_back({double(registry.index_of(c.restricted)), double(registry.index_of(c.nominal)), c.wbar, c.value,
                       double(c.restricted_built), double(c.restricted_balanced), double(c.nominal_balanced), double(int(c.cls)),
                       std::isfinite(c.nominal_min_margin) ? c.nominal_min_margin : -1.0,
                       std::isfinite(c.restricted_min_margin) ? c.restricted_min_margin : -1.0, double(i / per),
@@ -134,8 +166,8 @@ std::string ClaimMap::summary(const FormulationRegistry& registry) const {
       if (c.cls == ClaimClass::kRestrictedOnly) {
         wlo = std::min(wlo, c.wbar);
         whi = std::max(whi, c.wbar);
-        hlo = std::min(hlo, c.half_width);
-        hhi = std::max(hhi, c.half_width);
+        hlo = std::min(hlo, c.value);
+        hhi = std::max(hhi, c.value);
         if (c.nominal_min_margin < -1e-9) ++only_r_nominal_outside;
       }
     }
@@ -145,7 +177,7 @@ std::string ClaimMap::summary(const FormulationRegistry& registry) const {
          << ", neither in " << count[3] << "; the restriction is empty in " << empty << ").";
     } else {
       os << "the claim holds (only the restricted balances) in " << count[1] << " of " << total << " cells, for amplitudes "
-         << num(wlo) << "–" << num(whi) << " and half-widths " << num(hlo) << "–" << num(hhi) << " m; in " << only_r_nominal_outside
+         << num(wlo) << "–" << num(whi) << " and " << parameter.label() << " " << num(hlo) << "–" << num(hhi) << "; in " << only_r_nominal_outside
          << " of them the nominal's ZMP left the polygon. Both hold in " << count[0] << ", only the nominal in " << count[2]
          << ", neither in " << count[3] << " (the restriction empty in " << empty << ").";
     }
@@ -161,12 +193,12 @@ std::string ClaimMap::gnuplot(const std::string& csv, const std::string& title, 
      << "\\nlight blue: both hold, green: only the restricted, orange: only the nominal, red: neither\" noenhanced\n"
      << "set datafile separator ','\nset cbrange [-0.5:3.5]\nunset colorbox\n"
      << "set palette defined (0 '#9ecae1', 1 '#31a354', 2 '#fdae6b', 3 '#de2d26')\n"
-     << "set xlabel '" << (direction == "omega+" || direction == "omega-" ? "relative omega error e" : "wbar") << "'\nset ylabel 'sole half-width [m]'\nset key off\n"
-     << "set xrange [-0.5:" << wbar.size() - 0.5 << "]\nset yrange [-0.5:" << half_width.size() - 0.5 << "]\n";
+     << "set xlabel '" << (direction == "omega+" || direction == "omega-" ? "relative omega error e" : "wbar") << "'\nset ylabel '" << parameter.label() << "'\nset key off\n"
+     << "set xrange [-0.5:" << wbar.size() - 0.5 << "]\nset yrange [-0.5:" << parameter.values.size() - 0.5 << "]\n";
   gp << "set xtics (";
   for (size_t i = 0; i < wbar.size(); ++i) gp << (i ? ", " : "") << "'" << num(wbar[i]) << "' " << i;
   gp << ")\nset ytics (";
-  for (size_t i = 0; i < half_width.size(); ++i) gp << (i ? ", " : "") << "'" << num(half_width[i]) << "' " << i;
+  for (size_t i = 0; i < parameter.values.size(); ++i) gp << (i ? ", " : "") << "'" << num(parameter.values[i]) << "' " << i;
   gp << ")\n";
   for (int p = 0; p < panels; ++p) {
     gp << "set title '" << registry.at(pairs[size_t(p)].first).label << " vs " << registry.at(pairs[size_t(p)].second).label

@@ -107,22 +107,20 @@ std::string summary_row(const std::string& label, const GaitSummary& m) {
 }
 
 void claim_map_section(ReportBuilder& rb, const GaitScenario& s, const std::string& name, const std::string& claim,
-                       const std::string& direction, const std::string& generator) {
+                       const std::string& direction, const std::string& generator, const ClaimParameter& parameter) {
   const FormulationRegistry& registry = rb.formulations ? *rb.formulations : default_formulations();
-  // The amplitudes from a tenth of the paper's to 16 times it; the half-widths from a 4 cm wide
-  // sole to the HRP-4's 13 cm.
+  // The amplitudes from a quarter of the paper's to 16 times it.
   const bool omega = direction == "omega+" || direction == "omega-";
   const std::vector<double> wbar = omega ? std::vector<double>{0.02, 0.05, 0.1, 0.15, 0.2, 0.3, 0.4}
                                          : std::vector<double>{0.03, 0.06, 0.12, 0.25, 0.5, 1.0, 2.0};
-  const std::vector<double> half{0.02, 0.035, 0.05, 0.065};
-  const ClaimMap map = claim_map(s, direction, generator, wbar, half, 0, registry);
+  const ClaimMap map = claim_map(s, direction, generator, wbar, parameter, 0, registry);
   rb.write(name + ".csv", "# restricted, nominal: registry codes (" + registry.keys() + " = 0, 1, ...); class: 0 both hold, "
                           "1 only the restricted, 2 only the nominal, 3 neither; margins in m (-1: not built)\n" +
                               map.to_csv(registry).to_string());
   rb.plot(name, map.gnuplot(name + ".csv", claim + " (" + direction + ", " + generator + ")", registry));
   rb.markdown += "**Claim map: " + claim + "** under " + (omega ? "the omega error " + direction + " (the amplitude is e: omega* = omega (1 " + (direction == "omega+" ? "+" : "-") + " e), the tube from the §5 bound for e)" : "the " + direction + " push (" + generator + ")") + ", on this scenario's plan and"
                  " weights, every restricted formulation of the registry against its nominal counterpart, over the amplitude"
-                 " and the sole's half-width (`" + name + ".csv` has each cell's class, and the deciding quantity: the nominal"
+                 " and the " + parameter.label() + " (`" + name + ".csv` has each cell's class, and the deciding quantity: the nominal"
                  " run's minimum polygon margin beside the restricted one's).\n\n" + map.summary(registry) + "\n![" + claim + "](" +
                  name + ".svg)\n\n";
 }

@@ -1,6 +1,8 @@
 // The pieces the sections of `tubempc reproduce` share (private to lib/src/report).
 #pragma once
 
+#include "tubempc/report/claim_map.hpp"
+
 #include <Eigen/Core>
 #include <functional>
 #include <string>
@@ -29,7 +31,7 @@ std::string summary_row(const std::string& label, const GaitSummary& m);
 // A claim map (report/claim_map.hpp) of the scenario under (direction, generator): `name`.csv, the
 // heat-map figure `name`, and its Markdown (the figure and one sentence per formulation pair).
 void claim_map_section(ReportBuilder& rb, const GaitScenario& s, const std::string& name, const std::string& claim,
-                       const std::string& direction, const std::string& generator);
+                       const std::string& direction, const std::string& generator, const ClaimParameter& parameter);
 
 // The sections, one file each (section2.cpp, section3.cpp, section4.cpp, section_formulations.cpp,
 // section_departures.cpp).

@@ -178,12 +178,20 @@ void section3(ReportBuilder& rb) {
                                     "nominal", "tube", (tube_o.plan.samples - 1) * so.delta, fig6_tightening));
   }
   md += "\n![Figure 6, 0.9 omega](fig6_minus.svg)\n\n![Figure 6, 1.1 omega](fig6_plus.svg)\n\n";
+  // The half-widths from a 4 cm wide sole to the HRP-4's 13 cm; N and R around the scenario's.
+  const ClaimParameter half{"half_width", {0.02, 0.035, 0.05, 0.065}};
+  const ClaimParameter horizon{"horizon", {20, 50, 100, 200}};
+  const ClaimParameter input_weight{"input_weight", {0.0001, 0.01, 1.0, 100.0}};
+  const std::string claim5 = "Figure 5: the tube balances where the nominal does not";
   md += "### Where the claim of Section 2.3 and Figure 5 holds\n\n";
-  claim_map_section(rb, s, "claim_map_fig5_eq19", "Figure 5: the tube balances where the nominal does not", "eq19", "constant+");
-  claim_map_section(rb, s, "claim_map_fig5_eq18", "Figure 5: the tube balances where the nominal does not", "eq18", "constant+");
+  claim_map_section(rb, s, "claim_map_fig5_eq19", claim5, "eq19", "constant+", half);
+  claim_map_section(rb, s, "claim_map_fig5_eq18", claim5, "eq18", "constant+", half);
+  claim_map_section(rb, s, "claim_map_fig5_eq18_horizon", claim5, "eq18", "constant+", horizon);
+  claim_map_section(rb, s, "claim_map_fig5_eq18_input_weight", claim5, "eq18", "constant+", input_weight);
   md += "### Where the claim of Figure 6 holds\n\n";
-  claim_map_section(rb, so, "claim_map_fig6_omega_minus", "Figure 6: the omega tube balances where the nominal does not", "omega-", "zero");
-  claim_map_section(rb, so, "claim_map_fig6_omega_plus", "Figure 6: the omega tube balances where the nominal does not", "omega+", "zero");
+  const std::string claim6 = "Figure 6: the omega tube balances where the nominal does not";
+  claim_map_section(rb, so, "claim_map_fig6_omega_minus", claim6, "omega-", "zero", half);
+  claim_map_section(rb, so, "claim_map_fig6_omega_plus", claim6, "omega+", "zero", half);
 }
 
 }  // namespace tubempc::reproduce_detail

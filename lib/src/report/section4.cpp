@@ -221,8 +221,12 @@ void section4(ReportBuilder& rb) {
           "the paper's Figure 8 is a start on the reference.\n\n";
   }
   md += "### Where the claim of Figure 8 holds\n\n";
-  claim_map_section(rb, s, "claim_map_fig8_eq18_adversarial", "Figure 8: the restricted IS-MPC balances where the nominal does not",
-                    "eq18", "adversarial");
+  const std::string claim8 = "Figure 8: the restricted IS-MPC balances where the nominal does not";
+  claim_map_section(rb, s, "claim_map_fig8_eq18_adversarial", claim8, "eq18", "adversarial",
+                    ClaimParameter{"half_width", {0.02, 0.035, 0.05, 0.065}});
+  claim_map_section(rb, s, "claim_map_fig8_eq18_tracking_weight", claim8, "eq18", "constant+",
+                    ClaimParameter{"tracking_weight", {0.0, 1.0, 100.0, 10000.0}});
+  claim_map_section(rb, s, "claim_map_fig8_eq18_start", claim8, "eq18", "constant+", ClaimParameter{"start", {0.0, 1.0}});
 }
 
 }  // namespace tubempc::reproduce_detail
