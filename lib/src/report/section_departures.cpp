@@ -48,7 +48,14 @@ void departures(ReportBuilder& rb) {
       "- **Balance** is judged by the DESIGN §7 criterion (one function for every table, `is_balanced`): the whole plan "
       "run, the true ZMP in the true polygon, no infeasible QP, and on each axis the true divergent component x_u = x_c "
       "+ xdot_c / omega* (the plant's omega*) within twice the sole's half-size on that axis of the reference's (with "
-      "u = xdot_z the ZMP alone never shows a fall).\n\n";
+      "u = xdot_z the ZMP alone never shows a fall).\n"
+      "- **The disturbance generators** (sim/disturbance_source.hpp), on W = [-wbar, wbar] per axis: *constant* the upper "
+      "(+) or lower (-) vertex at every sample; *alternating* the vertices in turn, a sign flip **every sample** (period "
+      "2 delta = 20 ms: for a pendulum of omega = 3.5 1/s it nearly cancels over each pair of samples, the CoM velocity "
+      "only jittering by wbar delta, so it is close to no disturbance, and tables where it passes say little); *random* "
+      "uniform on W (seeded); *adversarial* the vertex that drives the divergent component furthest from the reference's "
+      "one step ahead (plus the ZMP's excess over the next box); *pulse* a vertex for a stated window of samples, 0 "
+      "otherwise (the LIP's counterpart of a push on the robot).\n\n";
 }
 
 }  // namespace tubempc::reproduce_detail
