@@ -12,6 +12,7 @@
 #include "tubempc/experiment/amplitude_search.hpp"
 #include "tubempc/experiment/gait_experiment.hpp"
 #include "tubempc/gait/balance.hpp"
+#include "tubempc/gait/support_polygon.hpp"
 #include "tubempc/report/claim_map.hpp"
 #include "tubempc/report/compare.hpp"
 #include "tubempc/io/files.hpp"
@@ -123,6 +124,20 @@ void claim_map_section(ReportBuilder& rb, const GaitScenario& s, const std::stri
                  " and the " + parameter.label() + " (`" + name + ".csv` has each cell's class, and the deciding quantity: the nominal"
                  " run's minimum polygon margin beside the restricted one's).\n\n" + map.summary(registry) + "\n![" + claim + "](" +
                  name + ".svg)\n\n";
+}
+
+std::string soles_csv(const PlanePlan& plan) {
+  std::ostringstream soles;
+  soles << "x,y\n";
+  for (const Contact& c : plan.contacts) {
+    const ConvexPolygon p = sole_polygon(c, plan.sole);
+    for (size_t i = 0; i <= p.vertices.size(); ++i) {
+      const Eigen::Vector2d& v = p.vertices[i % p.vertices.size()];
+      soles << format_double(v(0)) << "," << format_double(v(1)) << "\n";
+    }
+    soles << "\n";
+  }
+  return soles.str();
 }
 
 }  // namespace tubempc::reproduce_detail

@@ -28,6 +28,8 @@ std::pair<double, double> largest_passing(const std::function<bool(double)>& ok,
 std::string gait_plots(const std::string& title, const std::string& a, const std::string& b, const std::string& la,
                        const std::string& lb, double t_end, const double* tightening = nullptr);
 std::string summary_row(const std::string& label, const GaitSummary& m);
+// Every contact's sole as a closed polygon (x,y; blocks separated by blank lines): the plane views.
+std::string soles_csv(const PlanePlan& plan);
 // A claim map (report/claim_map.hpp) of the scenario under (direction, generator): `name`.csv, the
 // heat-map figure `name`, and its Markdown (the figure and one sentence per formulation pair).
 void claim_map_section(ReportBuilder& rb, const GaitScenario& s, const std::string& name, const std::string& claim,

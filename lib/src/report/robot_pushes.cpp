@@ -3,6 +3,7 @@
 #include "parallel.hpp"
 
 #include <chrono>
+#include <functional>
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -43,12 +44,22 @@ void check(const RobotPushOptions& o) {
   if (!o.IsValid(&why)) throw InvalidValueError("robot pushes: " + why);
 }
 
-bool judged(GaitExperiment& g, std::string* why, GaitSummary* summary) {
-  const GaitSummary m = g.run().summary;
-  if (summary) *summary = m;
-  const std::string f = balance_failure(m);
-  if (why) *why = f;
-  return f.empty();
+// Builds the experiment (`make`) and runs it: balanced, or why not (an empty restriction and a
+// horizon beyond double precision are failures of the cell, named, not errors).
+bool judged(const std::function<GaitExperiment()>& make, std::string* why, GaitSummary* summary) {
+  try {
+    GaitExperiment g = make();
+    const GaitSummary m = g.run().summary;
+    if (summary) *summary = m;
+    const std::string f = balance_failure(m);
+    if (why) *why = f;
+    return f.empty();
+  } catch (const DegenerateSetError& e) {
+    if (why) *why = std::string("restriction empty: ") + e.what();
+  } catch (const IllConditionedError& e) {
+    if (why) *why = std::string("ill-conditioned: ") + e.what();
+  }
+  return false;
 }
 
 }  // namespace
@@ -78,15 +89,7 @@ bool robot_push_run_passes(const GaitScenario& base, const std::string& directio
   GaitScenario s = base;
   if (impulse > 0) s.robot->push = RobotPushSpec{direction, phase, o.step, o.duration, impulse};
   else s.robot->push.reset();
-  try {
-    GaitExperiment g = build_gait_experiment(s, registry);
-    return judged(g, why, summary);
-  } catch (const DegenerateSetError& e) {
-    if (why) *why = std::string("restriction empty: ") + e.what();
-  } catch (const IllConditionedError& e) {
-    if (why) *why = std::string("ill-conditioned: ") + e.what();
-  }
-  return false;
+  return judged([&] { return build_gait_experiment(s, registry); }, why, summary);
 }
 
 GaitExperiment lip_push_experiment(const GaitScenario& base, const std::string& direction, const std::string& phase, double impulse,
@@ -125,15 +128,7 @@ GaitExperiment lip_push_experiment(const GaitScenario& base, const std::string& 
 bool lip_push_run_passes(const GaitScenario& base, const std::string& direction, const std::string& phase, double impulse,
                          const RobotBody& body, const RobotPushOptions& o, std::string* why, const FormulationRegistry& registry,
                          GaitSummary* summary) {
-  try {
-    GaitExperiment g = lip_push_experiment(base, direction, phase, impulse, body, o, registry);
-    return judged(g, why, summary);
-  } catch (const DegenerateSetError& e) {
-    if (why) *why = std::string("restriction empty: ") + e.what();
-  } catch (const IllConditionedError& e) {
-    if (why) *why = std::string("ill-conditioned: ") + e.what();
-  }
-  return false;
+  return judged([&] { return lip_push_experiment(base, direction, phase, impulse, body, o, registry); }, why, summary);
 }
 
 RobotPushCell robot_push_cell(const GaitScenario& s, const std::string& direction, const std::string& phase,

@@ -80,17 +80,7 @@ void section3(ReportBuilder& rb) {
                      "fig5_tube.csv", "nominal", "tube", (tube.plan.samples - 1) * s.delta, fig5_tightening));
   // The plane view: soles and the ZMP/CoM paths of the tube run.
   {
-    std::ostringstream soles;
-    soles << "x,y\n";
-    for (const Contact& c : s.plan.contacts) {
-      const ConvexPolygon p = sole_polygon(c, s.plan.sole);
-      for (size_t i = 0; i <= p.vertices.size(); ++i) {
-        const Eigen::Vector2d& v = p.vertices[i % p.vertices.size()];
-        soles << format_double(v(0)) << "," << format_double(v(1)) << "\n";
-      }
-      soles << "\n";
-    }
-    rb.write("fig5_soles.csv", soles.str());
+    rb.write("fig5_soles.csv", soles_csv(s.plan));
     rb.plot("fig5_plane",
             "set title 'Figure 5 (plane): soles, ZMP and CoM of the tube MPC under the eq. 19 push'\n"
             "set xlabel 'x [m]'\nset ylabel 'y [m]'\nset size ratio -1\n"

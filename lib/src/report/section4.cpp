@@ -101,17 +101,7 @@ void section4(ReportBuilder& rb) {
   md += summary_row("nominal IS-MPC, eq. 18 push 0.133", rn.summary);
   md += summary_row("restricted IS-MPC (hold), eq. 18 push 0.133", rr.summary);
   {
-    std::ostringstream soles;
-    soles << "x,y\n";
-    for (const Contact& c : s.plan.contacts) {
-      const ConvexPolygon p = sole_polygon(c, s.plan.sole);
-      for (size_t i = 0; i <= p.vertices.size(); ++i) {
-        const Eigen::Vector2d& v = p.vertices[i % p.vertices.size()];
-        soles << format_double(v(0)) << "," << format_double(v(1)) << "\n";
-      }
-      soles << "\n";
-    }
-    rb.write("fig8_soles.csv", soles.str());
+    rb.write("fig8_soles.csv", soles_csv(s.plan));
     rb.plot("fig8_plane",
             "set title 'Figure 8 (plane): soles, ZMP and CoM of the nominal and the restricted IS-MPC under the eq. 18 push'\n"
             "set xlabel 'x [m]'\nset ylabel 'y [m]'\nset size ratio -1\nset key outside right top\n"
