@@ -4,6 +4,9 @@
 // the true plant, checked against the true support polygon.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <random>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -156,18 +159,20 @@ TEST(LipFit, RobustLossHoldsWithOutliersWherePlainLeastSquaresDoesNot) {
 
 // The closed loop of the LQR tube on straight_10 under a push on xdot_c (D = [0; 1; 0],
 // continuous) of amplitude 0.3 m/s^2 drawn by `kind` (the plant of `tubempc simulate-log`).
-GaitRunResult pushed_walk(DisturbanceKind kind, int vertex) {
+GaitRunResult pushed_walk(DisturbanceKind kind, int vertex, double wbar = 0.3, std::uint32_t seed = 1,
+                          const std::string& formulation = "lqr-tube") {
   GaitScenario s;
+  s.formulation = formulation;
   s.plan = standard_plans()[0];
   s.com_height = 0.8;
   s.D = Eigen::Vector3d(0, 1, 0);
   s.continuous_disturbance = true;
   for (int a = 0; a < 2; ++a) {
-    s.axis[a].lower = -0.3;
-    s.axis[a].upper = 0.3;
+    s.axis[a].lower = -wbar;
+    s.axis[a].upper = wbar;
     s.axis[a].generator.kind = kind;
     s.axis[a].generator.vertex = vertex;
-    s.axis[a].generator.seed = std::uint32_t(a + 1);
+    s.axis[a].generator.seed = seed * 2 + std::uint32_t(a) - 1;  // seed 1: x seed 1, y seed 2
   }
   GaitExperiment g = build_gait_experiment(s);
   return simulate_gait(g.plan, *g.x, *g.y, g.plant);
@@ -219,6 +224,56 @@ TEST(LipFit, TheFittedPushBoundCoversTheInjectedPush) {
       }
     }
   }
+}
+
+// Coverage over many logs with a known bound: each log a walk under a push drawn at random (the
+// generator among constant+, constant-, random and adversarial, the amplitude in [0.05, 0.5] m/s^2,
+// the generator's seed), logged with the default noise of simulate-log (1 mm, 0.01 m/s) and its
+// velocity; the fragment's bound (the default window) must cover the largest push injected on
+// each axis. 24 logs on fixed seeds in CI, 200 on the night's seed (TUBEMPC_NIGHTLY_SEED).
+TEST(LipFit, TheFittedPushBoundCoversTheInjectedPushOverManyLogs) {
+  const char* night = std::getenv("TUBEMPC_NIGHTLY_SEED");
+  const std::uint32_t base = night ? std::uint32_t(std::strtoul(night, nullptr, 10)) : 18006u;
+  const int logs = night ? 200 : 24;
+  std::printf("coverage base seed %u, %d logs (replay: TUBEMPC_NIGHTLY_SEED=%u)\n", base, logs, base);
+  std::mt19937 rng(base);
+  const DisturbanceKind kinds[4] = {DisturbanceKind::kConstantVertex, DisturbanceKind::kConstantVertex,
+                                    DisturbanceKind::kRandom, DisturbanceKind::kAdversarial};
+  int covered = 0, fitted = 0;
+  double worst_ratio = INFINITY;
+  for (int i = 0; i < logs; ++i) {
+    const int which = int(rng() % 4);
+    const double wbar = std::uniform_real_distribution<double>(0.05, 0.5)(rng);
+    const std::uint32_t seed = rng() % 100000 + 1;
+    // The nominal MPC walks under any of these amplitudes (the tube's restriction empties near 0.48).
+    const GaitRunResult run = pushed_walk(kinds[which], which == 0 ? 1 : 0, wbar, seed, "nominal-mpc");
+    Eigen::Vector2d injected = Eigen::Vector2d::Zero();
+    for (const GaitStepLog& l : run.log)
+      for (int a = 0; a < 2; ++a) injected(a) = std::max(injected(a), std::abs(l.w[a]));
+    // Noise-free (the bound must cover and be tight: within 15 %, the omega interval's widening)
+    // and with the default noise (it must cover; the noise only adds to it).
+    for (const bool noisy : {false, true}) {
+      LogNoise noise;
+      noise.seed = seed;
+      if (!noisy) noise.position_sigma = noise.velocity_sigma = 0.0;
+      const LipFitResult r = fit_lip(make_gait_log(run, noise));
+      ASSERT_EQ(r.status, LipFitResult::Status::kConverged) << "log " << i << "\n" << r.BriefReport();
+      ++fitted;
+      bool ok = true;
+      for (int a = 0; a < 2; ++a) {
+        ok = ok && r.w_max(a) >= injected(a) * (1 - 1e-6);
+        if (!noisy) {
+          worst_ratio = std::min(worst_ratio, r.w_max(a) / injected(a));
+          EXPECT_LE(r.w_max(a), 1.15 * injected(a)) << "log " << i << " axis " << a << ": a loose bound";
+        }
+      }
+      if (!ok) std::printf("  log %d (generator %d, wbar %.3f, %s): bound %s vs injected %s\n", i, which, wbar, noisy ? "noisy" : "noise-free",
+                           format_double(r.w_max.minCoeff()).c_str(), format_double(injected.maxCoeff()).c_str());
+      covered += ok;
+    }
+  }
+  std::printf("covered %d of %d fits; noise-free, the smallest bound / injected ratio %.4f\n", covered, fitted, worst_ratio);
+  EXPECT_EQ(covered, fitted);
 }
 
 TEST(LipFit, ANoisyLogStillCoversTheInjectedPushByDefault) {
