@@ -75,7 +75,7 @@ scenario: base.yaml
 grid:
   formulation: [nominal-mpc, lqr-tube, nominal-is-mpc, restricted-is-mpc]
   direction: [eq17, eq18, eq19]
-  generator: [constant+, constant-, alternating, random, adversarial]
+  generator: [constant+, constant-, flip, random, adversarial]
   wbar: [$(seq -s, 0.001 0.001 1.0 | sed 's/,$//')]
   horizon: [100, 200, 300, 400, 500]
 GRID

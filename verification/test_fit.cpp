@@ -179,7 +179,7 @@ GaitRunResult pushed_walk(DisturbanceKind kind, int vertex, double wbar = 0.3, s
 }
 
 TEST(LipFit, TheFittedPushBoundCoversTheInjectedPush) {
-  // Constant (both signs), alternating, random and adversarial pushes of 0.3 m/s^2, noise-free
+  // Constant (both signs), flip (every sample), random and adversarial pushes of 0.3 m/s^2, noise-free
   // logs: the fragment's bound (the default, shortest window) covers the largest injected push
   // on both axes and is tight (within 15 % of 0.3: it holds over the whole omega interval); without velocity only pushes steady over two
   // samples are covered (constant, adversarial). A constant push is what the ZMP offset absorbs (0.3 / omega^2 =
@@ -192,7 +192,7 @@ TEST(LipFit, TheFittedPushBoundCoversTheInjectedPush) {
   };
   const Case cases[] = {{"constant+", DisturbanceKind::kConstantVertex, 1, true},
                         {"constant-", DisturbanceKind::kConstantVertex, 0, true},
-                        {"alternating", DisturbanceKind::kAlternatingVertices, 1, false},
+                        {"flip", DisturbanceKind::kFlip, 1, false},
                         {"random", DisturbanceKind::kRandom, 0, false},
                         {"adversarial", DisturbanceKind::kAdversarial, 0, true}};
   LogNoise none;
@@ -213,13 +213,13 @@ TEST(LipFit, TheFittedPushBoundCoversTheInjectedPush) {
       if (!vel && !c.position_only_visible) {
         // A finding, not a pass: without velocity the shortest window (2 intervals) averages two
         // samples' pushes, so a push that changes every sample is seen smaller (random) or not at
-        // all (alternating: O(delta^3) per pair of samples).
+        // all (flip: O(delta^3) per pair of samples).
         std::cout << "  position only cannot cover it: " << r.w_max.transpose() << " vs injected " << injected.transpose() << "\n";
         continue;
       }
       for (int a = 0; a < 2; ++a) {
         EXPECT_GE(r.w_max(a), injected(a) * (1 - 1e-6)) << c.name << " axis " << a << "\n" << r.BriefReport();
-        // Tight: the estimates at both ends of the omega interval widen it (alternating: 10 %).
+        // Tight: the estimates at both ends of the omega interval widen it (flip: 10 %).
         EXPECT_LE(r.w_max(a), 0.3 * 1.15) << c.name << " axis " << a << "\n" << r.BriefReport();
       }
     }

@@ -138,7 +138,7 @@ TEST(IsMpcRestriction, ExactCertificateOfH) {
 TEST(IsMpcGait, Section42RestrictedKeepsThePolygonUnderEveryGeneratorNominalDoesNot) {
   const SampledPlan sp = section4_plan(0.04);
   const std::vector<std::pair<DisturbanceKind, int>> gens = {
-      {DisturbanceKind::kConstantVertex, 1}, {DisturbanceKind::kConstantVertex, 0}, {DisturbanceKind::kAlternatingVertices, 0},
+      {DisturbanceKind::kConstantVertex, 1}, {DisturbanceKind::kConstantVertex, 0}, {DisturbanceKind::kFlip, 0},
       {DisturbanceKind::kRandom, 0},         {DisturbanceKind::kAdversarial, 0}};
   for (const auto& [kind, v] : gens) {
     const GaitSummary r = run_is_mpc(sp, 0.133, true, kind, v);

@@ -151,7 +151,7 @@ TEST(GaitTube, ReferenceIsAnExactTrajectoryOfTheModel) {
 TEST(GaitTube, KeepsTheZmpInTheTruePolygonOnEveryPlanGeneratorAndVertex) {
   const std::vector<std::pair<DisturbanceKind, std::pair<int, int>>> generators = {
       {DisturbanceKind::kConstantVertex, {0, 0}}, {DisturbanceKind::kConstantVertex, {1, 1}},
-      {DisturbanceKind::kConstantVertex, {0, 1}}, {DisturbanceKind::kAlternatingVertices, {0, 1}},
+      {DisturbanceKind::kConstantVertex, {0, 1}}, {DisturbanceKind::kFlip, {0, 1}},
       {DisturbanceKind::kRandom, {0, 0}},         {DisturbanceKind::kAdversarial, {0, 0}}};
   int runs = 0;
   double worst_margin = 1.0;

@@ -66,7 +66,7 @@ TEST(Reproduction, Figure1NominalMpcViolatesTheOutputConstraint) {
 TEST(Reproduction, Figure2RestrictedMpcNeverViolatesUnderEveryGenerator) {
   const Scenario s = section23();
   int cases = 0;
-  for (DisturbanceKind kind : {DisturbanceKind::kZero, DisturbanceKind::kConstantVertex, DisturbanceKind::kAlternatingVertices,
+  for (DisturbanceKind kind : {DisturbanceKind::kZero, DisturbanceKind::kConstantVertex, DisturbanceKind::kFlip,
                                DisturbanceKind::kRandom, DisturbanceKind::kAdversarial}) {
     for (int v = 0; v < 4; ++v) {
       for (std::uint32_t seed : {1u, 2u, 3u}) {
@@ -162,4 +162,30 @@ TEST(ClosedLoop, StateConstraintsAreCountedOnTheTrueSystem) {
   const ClosedLoopResult r2 = simulate_closed_loop(free, s.x0, 20, gen2);
   EXPECT_EQ(r2.summary.state_violations, 0);
   EXPECT_TRUE(std::isinf(r2.summary.worst_state_margin));
+}
+
+// The generators by name and by value: flip changes sign every sample, square every half period
+// (from the vertex given), and the old name 'alternating' is refused with the way out.
+TEST(Disturbance, FlipAndSquareAreWhatTheyAreNamedAndAlternatingIsRefused) {
+  const Box W(Eigen::VectorXd::Constant(1, -0.5), Eigen::VectorXd::Constant(1, 0.5));
+  DisturbanceOptions flip{DisturbanceKind::kFlip, 1, 1};
+  DisturbanceOptions square{DisturbanceKind::kSquare, 1, 1};
+  square.square_period = 6;
+  DisturbanceGenerator f(W, flip), q(W, square);
+  const auto none = [](const Eigen::VectorXd&) { return 0.0; };
+  const double want_square[12] = {0.5, 0.5, 0.5, -0.5, -0.5, -0.5, 0.5, 0.5, 0.5, -0.5, -0.5, -0.5};
+  for (int k = 0; k < 12; ++k) {
+    EXPECT_EQ(f.next(k, none)(0), k % 2 == 0 ? 0.5 : -0.5) << "flip, sample " << k;
+    EXPECT_EQ(q.next(k, none)(0), want_square[k]) << "square, sample " << k;
+  }
+  EXPECT_EQ(parse_disturbance_kind("flip"), DisturbanceKind::kFlip);
+  EXPECT_EQ(parse_disturbance_kind("square"), DisturbanceKind::kSquare);
+  try {
+    parse_disturbance_kind("alternating");
+    ADD_FAILURE() << "'alternating' was accepted";
+  } catch (const InvalidValueError& e) {
+    EXPECT_NE(std::string(e.what()).find("now 'flip'"), std::string::npos) << e.what();
+  }
+  square.square_period = 5;
+  EXPECT_THROW(DisturbanceGenerator(W, square), InvalidValueError);
 }

@@ -139,7 +139,7 @@ RC_GTEST_PROP(RecursiveFeasibility, RestrictedMpcStaysFeasibleUnderEveryVertexSe
   const Outcome ex = exhaustive(mpc, c, x0, 4);
   RC_LOG() << ex.what;
   RC_ASSERT(ex.ok);
-  for (DisturbanceKind kind : {DisturbanceKind::kAdversarial, DisturbanceKind::kRandom, DisturbanceKind::kAlternatingVertices}) {
+  for (DisturbanceKind kind : {DisturbanceKind::kAdversarial, DisturbanceKind::kRandom, DisturbanceKind::kFlip}) {
     const Outcome r = long_run(mpc, c, x0, kind, 100);
     RC_LOG() << r.what;
     RC_ASSERT(r.ok);
@@ -245,7 +245,7 @@ RC_GTEST_PROP(RecursiveFeasibility, HoldsOnTheHardGenerator, (std::uint32_t seed
   const std::string ex = search(x0, 2, "");
   RC_LOG() << ex;
   RC_ASSERT(ex.empty());
-  for (DisturbanceKind kind : {DisturbanceKind::kAdversarial, DisturbanceKind::kAlternatingVertices}) {
+  for (DisturbanceKind kind : {DisturbanceKind::kAdversarial, DisturbanceKind::kFlip}) {
     DisturbanceGenerator gen(c.W, {kind, 7, 0});
     Eigen::VectorXd x = x0, u;
     for (int k = 0; k < 60; ++k) {

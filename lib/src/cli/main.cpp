@@ -279,7 +279,7 @@ int cmd_margins(const cli::Command& c) {
   std::string codes;
   for (size_t i = 0; i < t.formulations.size(); ++i) codes += (i ? ", " : "") + std::to_string(i) + " " + t.formulations[i];
   out.write("margins.csv", "# formulation: " + codes + "; direction: 17, 18, 19 "
-                           "(paper eqs.), 1 omega+, -1 omega-; generator: 1 constant+, 2 constant-, 3 alternating, 4 random, "
+                           "(paper eqs.), 1 omega+, -1 omega-; generator: 1 constant+, 2 constant-, 3 flip, 4 random, "
                            "5 adversarial, 0 zero\n" + t.to_csv().to_string());
   out.write("margins.json", t.to_json());
   out.commit();

@@ -14,7 +14,7 @@ const std::vector<PushDirection>& push_directions() {
 const std::vector<PushGenerator>& push_generators() {
   static const std::vector<PushGenerator> g{{"constant+", DisturbanceKind::kConstantVertex, 1},
                                             {"constant-", DisturbanceKind::kConstantVertex, 0},
-                                            {"alternating", DisturbanceKind::kAlternatingVertices, 0},
+                                            {"flip", DisturbanceKind::kFlip, 0},
                                             {"random", DisturbanceKind::kRandom, 0},
                                             {"adversarial", DisturbanceKind::kAdversarial, 0}};
   return g;

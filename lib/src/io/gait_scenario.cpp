@@ -104,7 +104,7 @@ PlanePlan plan_source(const YAML::Node& n, const std::filesystem::path& base, st
 GaitAxisDisturbance axis_disturbance(const YAML::Node& n, const std::string& path) {
   GaitAxisDisturbance d;
   if (!n) return d;
-  only_keys(n, path, {"lower", "upper", "generator", "vertex", "seed", "pulse_start", "pulse_samples"});
+  only_keys(n, path, {"lower", "upper", "generator", "vertex", "seed", "pulse_start", "pulse_samples", "square_period"});
   d.lower = n["lower"] ? number(n["lower"], path + ".lower") : 0.0;
   d.upper = n["upper"] ? number(n["upper"], path + ".upper") : 0.0;
   if (!std::isfinite(d.lower) || !std::isfinite(d.upper) || d.lower > d.upper) {
@@ -124,6 +124,12 @@ GaitAxisDisturbance axis_disturbance(const YAML::Node& n, const std::string& pat
     if (n[k] && d.generator.kind != DisturbanceKind::kPulse) fail(path + "." + k, "only for generator: pulse");
   if (n["pulse_start"]) d.generator.pulse_start = int(integer(n["pulse_start"], path + ".pulse_start", 0, 10000000));
   if (n["pulse_samples"]) d.generator.pulse_samples = int(integer(n["pulse_samples"], path + ".pulse_samples", 0, 10000000));
+  if (n["square_period"]) {
+    if (d.generator.kind != DisturbanceKind::kSquare) fail(path + ".square_period", "only for generator: square");
+    d.generator.square_period = int(integer(n["square_period"], path + ".square_period", 2, 10000000));
+    if (d.generator.square_period % 2 != 0)
+      fail(path + ".square_period", "expected an even number of samples, got " + std::to_string(d.generator.square_period));
+  }
   if (d.generator.kind == DisturbanceKind::kPulse && !(d.lower <= 0 && d.upper >= 0))
     fail(path, "generator: pulse needs W to contain 0 (it is 0 outside the pulse), got [" + format_double(d.lower) + ", " + format_double(d.upper) + "]");
   return d;

@@ -70,7 +70,7 @@ void section2(ReportBuilder& rb) {
   gens.header = {"generator", "vertex", "nominal_output_violations", "restricted_output_violations",
                  "restricted_input_violations", "restricted_infeasible", "restricted_worst_output_margin"};
   int gi = 0;
-  for (DisturbanceKind kind : {DisturbanceKind::kZero, DisturbanceKind::kConstantVertex, DisturbanceKind::kAlternatingVertices,
+  for (DisturbanceKind kind : {DisturbanceKind::kZero, DisturbanceKind::kConstantVertex, DisturbanceKind::kFlip,
                                DisturbanceKind::kRandom, DisturbanceKind::kAdversarial}) {
     ClosedLoopSummary sm[2];
     for (int restricted = 0; restricted < 2; ++restricted) {
@@ -86,7 +86,7 @@ void section2(ReportBuilder& rb) {
                          double(sm[1].input_violations), double(sm[1].infeasible_steps), sm[1].worst_output_margin});
   }
   rb.write("section2_generators.csv", gens.to_string());
-  md += "\n(generator index in `section2_generators.csv`: 0 zero, 1 constant vertex, 2 alternating, 3 random, 4 adversarial)\n\n";
+  md += "\n(generator index in `section2_generators.csv`: 0 zero, 1 constant vertex, 2 flip (a sign flip every sample), 3 random, 4 adversarial)\n\n";
 
   // Figure 3: restricted output bounds against n for several LQR weightings, and their limits.
   struct Weighting {

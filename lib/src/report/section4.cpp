@@ -118,11 +118,12 @@ void section4(ReportBuilder& rb) {
         "infeasible QPs in brackets:\n\n| lateral h | a [m] |";
   const std::vector<std::pair<DisturbanceKind, int>> gens = {{DisturbanceKind::kConstantVertex, 1},
                                                              {DisturbanceKind::kConstantVertex, 0},
-                                                             {DisturbanceKind::kAlternatingVertices, 0},
+                                                             {DisturbanceKind::kFlip, 0},
+                                                             {DisturbanceKind::kSquare, 1},
                                                              {DisturbanceKind::kRandom, 0},
                                                              {DisturbanceKind::kAdversarial, 0}};
   for (const auto& [kind, v] : gens) md += std::string(" ") + to_string(kind) + (kind == DisturbanceKind::kConstantVertex ? (v ? " +" : " -") : "") + " |";
-  md += "\n|---|---|---|---|---|---|---|\n";
+  md += "\n|---|---|---|---|---|---|---|---|\n";
   CsvTable hold_table;
   hold_table.header = {"h", "half_width", "generator", "vertex", "balanced", "infeasible", "min_polygon_margin", "max_dcm_error"};
   for (int h : {30, 10, 4, 2, 1}) {
@@ -144,7 +145,8 @@ void section4(ReportBuilder& rb) {
     md += "\n";
   }
   rb.write("section4_hold_rule.csv", hold_table.to_string());
-  md += "\n(`section4_hold_rule.csv`: generator 1 constant, 2 alternating, 3 random, 4 adversarial.)\n\n";
+  md += "\n(`section4_hold_rule.csv`: generator 1 constant, 2 flip, 3 random, 4 adversarial, 6 square of period " +
+        std::to_string(DisturbanceOptions{}.square_period) + " samples, two steps.)\n\n";
   // The hold rule's h without the sole's confound: h from shrinking the sole (above) and from
   // enlarging W on the fixed box, with the three ways of failing apart, and the start from rest.
   {
@@ -157,12 +159,13 @@ void section4(ReportBuilder& rb) {
           " m), wbar = a / ((h + 1/2) delta), the paper's reading (\"disturbances that result in an empty set\"). Per generator: "
           "samples with the ZMP outside the polygon / infeasible QPs / the sample it fell at (- : it did not), and whether it "
           "balanced; from the reference (the paper's start) and from rest (the CoM and ZMP at rest on the first box's centre).\n\n"
-          "| way | h | a [m] | wbar | wbar / omega^2 [m] | start | constant+ | alternating | adversarial |\n|---|---|---|---|---|---|---|---|---|\n";
+          "| way | h | a [m] | wbar | wbar / omega^2 [m] | start | constant+ | flip | square | adversarial |\n|---|---|---|---|---|---|---|---|---|---|\n";
     CsvTable ct;
     ct.header = {"way", "h", "half_width", "wbar", "capture_bound", "start_at_rest", "generator", "built", "zmp_outside",
                  "infeasible", "fallen_at", "dcm_violation", "balanced"};
     const std::vector<std::pair<DisturbanceKind, int>> three = {
-        {DisturbanceKind::kConstantVertex, 1}, {DisturbanceKind::kAlternatingVertices, 0}, {DisturbanceKind::kAdversarial, 0}};
+        {DisturbanceKind::kConstantVertex, 1}, {DisturbanceKind::kFlip, 0}, {DisturbanceKind::kSquare, 1},
+        {DisturbanceKind::kAdversarial, 0}};
     for (int way = 0; way < 2; ++way)
       for (int h : {30, 10, 4, 2, 1})
         for (int rest = 0; rest < 2; ++rest) {
@@ -200,7 +203,7 @@ void section4(ReportBuilder& rb) {
           }
           md += "\n";
         }
-    rb.write("section4_h_sweep.csv", "# way: 0 the sole shrunk, 1 W enlarged on the fixed box; generator: 1 constant, 2 alternating, "
+    rb.write("section4_h_sweep.csv", "# way: 0 the sole shrunk, 1 W enlarged on the fixed box; generator: 1 constant, 2 flip, 6 square, "
                                      "4 adversarial; fallen_at, dcm_violation: sample, -1 none\n" + ct.to_string());
     const double hc = 1.0 / (om2 * s.delta) - 0.5;
     md += "\n(`section4_h_sweep.csv`.) Both ways give the same condition for the capture bound to exceed the half-width: "

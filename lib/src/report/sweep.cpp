@@ -259,7 +259,7 @@ void write_scenario(std::ostream& os, const GaitScenario& s) {
      << " continuous " << s.continuous_disturbance << "\n";
   for (const auto& a : s.axis)
     os << "axis " << a.lower << " " << a.upper << " " << int(a.generator.kind) << " " << a.generator.seed << " "
-       << a.generator.vertex << " " << a.generator.pulse_start << " " << a.generator.pulse_samples << "\n";
+       << a.generator.vertex << " " << a.generator.pulse_start << " " << a.generator.pulse_samples << " " << a.generator.square_period << "\n";
   if (s.robot)
     os << "robot " << s.robot->model << " " << s.robot->pd_gains << " " << s.robot->com_height << " " << s.robot->command_correction
        << "\n";

@@ -10,20 +10,25 @@ const char* to_string(DisturbanceKind k) {
   switch (k) {
     case DisturbanceKind::kZero: return "zero";
     case DisturbanceKind::kConstantVertex: return "constant";
-    case DisturbanceKind::kAlternatingVertices: return "alternating";
+    case DisturbanceKind::kFlip: return "flip";
     case DisturbanceKind::kRandom: return "random";
     case DisturbanceKind::kAdversarial: return "adversarial";
     case DisturbanceKind::kPulse: return "pulse";
+    case DisturbanceKind::kSquare: return "square";
   }
   return "?";
 }
 
 DisturbanceKind parse_disturbance_kind(const std::string& s) {
-  for (DisturbanceKind k : {DisturbanceKind::kZero, DisturbanceKind::kConstantVertex, DisturbanceKind::kAlternatingVertices,
-                            DisturbanceKind::kRandom, DisturbanceKind::kAdversarial, DisturbanceKind::kPulse}) {
+  for (DisturbanceKind k : {DisturbanceKind::kZero, DisturbanceKind::kConstantVertex, DisturbanceKind::kFlip,
+                            DisturbanceKind::kRandom, DisturbanceKind::kAdversarial, DisturbanceKind::kPulse,
+                            DisturbanceKind::kSquare}) {
     if (s == to_string(k)) return k;
   }
-  throw InvalidValueError("disturbance '" + s + "' is not one of zero, constant, alternating, random, adversarial, pulse");
+  if (s == "alternating")
+    throw InvalidValueError("disturbance 'alternating' is no longer a name: it was a sign flip every sample, now 'flip'; "
+                            "'square' alternates with a period (square_period, default two steps)");
+  throw InvalidValueError("disturbance '" + s + "' is not one of zero, constant, flip, random, adversarial, pulse, square");
 }
 
 DisturbanceGenerator::DisturbanceGenerator(const Box& W, DisturbanceOptions options)
@@ -45,8 +50,10 @@ Eigen::VectorXd DisturbanceGenerator::next(int k, const std::function<double(con
       return Eigen::VectorXd::Zero(p);
     case DisturbanceKind::kConstantVertex:
       return vertex(options_.vertex);
-    case DisturbanceKind::kAlternatingVertices:
+    case DisturbanceKind::kFlip:
       return vertex(k % 2 == 0 ? options_.vertex : ~options_.vertex);
+    case DisturbanceKind::kSquare:
+      return vertex(k % options_.square_period < options_.square_period / 2 ? options_.vertex : ~options_.vertex);
     case DisturbanceKind::kPulse:
       if (k >= options_.pulse_start && k - options_.pulse_start < options_.pulse_samples) return vertex(options_.vertex);
       return Eigen::VectorXd::Zero(p);

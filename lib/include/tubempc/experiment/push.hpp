@@ -4,7 +4,8 @@
 //   eq19  D = [0; 0.01; 0] in discrete time (eq. 19, the paper's Section 3 setting),
 // a generator on W = [-wbar, wbar] (both axes)
 //   constant+ / constant-   the upper / lower vertex at every sample,
-//   alternating             the vertices in turn, period 2 samples (w_k = +wbar for odd k),
+//   flip                    the vertices in turn, a sign flip every sample (w_k = +wbar for odd k;
+//                           sim/disturbance_source.hpp says why it is close to no disturbance),
 //   random                  uniform on W (x: seed s, y: seed 1000 + s),
 //   adversarial             the vertex that drives the DCM furthest from the reference's (one step ahead),
 // and the amplitude wbar.
@@ -32,7 +33,7 @@ struct PushGenerator {
 };
 const std::vector<PushGenerator>& push_generators();
 
-// "eq17, eq18, eq19" and "constant+, constant-, alternating, random, adversarial".
+// "eq17, eq18, eq19" and "constant+, constant-, flip, random, adversarial".
 std::string push_direction_names();
 std::string push_generator_names();
 // Throws InvalidValueError naming `field` and the value for an unknown name.

@@ -31,7 +31,7 @@ struct MarginCell {
   std::string formulation;          // the registry key
   std::string label;                // the registry label
   std::string direction;            // "eq17", "eq18", "eq19", "omega+", "omega-"
-  std::string generator;            // constant, alternating, random, adversarial (zero for omega)
+  std::string generator;            // constant+, constant-, flip, random, adversarial (zero for omega)
   double margin = 0.0;              // largest passing amplitude found (0: fails at the start)
   bool unbounded = false;           // passed at max_amplitude
   double grid_failure = -1.0;       // the first grid point below `margin` that fails (-1: none)

@@ -47,7 +47,7 @@ struct SweepGrid {
   std::vector<std::string> plan_names;   // "(scenario)" for the base's plan, or standard names / files
   std::vector<PlanePlan> plans;
   std::vector<std::string> direction{"eq19"};   // eq17 | eq18 | eq19
-  std::vector<std::string> generator{"random"};  // constant+ | constant- | alternating | random | adversarial
+  std::vector<std::string> generator{"random"};  // constant+ | constant- | flip | random | adversarial
   std::string identity;                    // see above: shards of different grids are not merged
   std::vector<std::string> notes;          // plans whose own CoM height is not the one used
   std::size_t size() const;

@@ -2,8 +2,15 @@
 // loop (the LTI loop of sim/closed_loop.hpp and the gait loop, one source per axis):
 //   zero          w_k = 0;
 //   constant      the vertex `vertex` of W at every step (bit i selects upper_i);
-//   alternating   period 2 samples: the vertex `vertex` at even k, the opposite vertex at odd k
-//                 (a sign flip every sample for a centred W);
+//   flip          the vertex `vertex` at even k, the opposite vertex at odd k: a sign flip every
+//                 sample for a centred W (period 2 samples; for a pendulum of omega = 3.5 1/s
+//                 sampled at 10 ms nearly no disturbance: each pair of samples cancels). It was
+//                 called "alternating", a name that promised more; that name is refused now;
+//   square        a square wave: the vertex `vertex` for the first half of each period of
+//                 `square_period` samples, the opposite vertex for the second half. The default
+//                 period, 200 samples (2 s at 10 ms), is two steps of the standard plans: the
+//                 lateral sway's own period, so each half pushes the CoM outward over the foot it
+//                 swings towards (the resonant, hence the telling, alternation for a gait);
 //   pulse         the vertex `vertex` for pulse_start <= k < pulse_start + pulse_samples, 0
 //                 before and after (a push of a given duration: the LIP's counterpart of a
 //                 force on the robot's pelvis; W must contain 0);
@@ -24,8 +31,8 @@
 
 namespace tubempc {
 
-enum class DisturbanceKind { kZero, kConstantVertex, kAlternatingVertices, kRandom, kAdversarial, kPulse };
-// The one name table: "zero", "constant", "alternating", "random", "adversarial", "pulse".
+enum class DisturbanceKind { kZero, kConstantVertex, kFlip, kRandom, kAdversarial, kPulse, kSquare };
+// The one name table: "zero", "constant", "flip", "random", "adversarial", "pulse", "square".
 const char* to_string(DisturbanceKind k);
 // Throws InvalidValueError listing the names.
 DisturbanceKind parse_disturbance_kind(const std::string& s);
@@ -35,7 +42,12 @@ struct DisturbanceOptions {
   std::uint32_t seed = 1;
   int vertex = 0;  // bit i selects the upper bound of w_i
   int pulse_start = 0, pulse_samples = 0;  // kPulse: the samples the vertex acts
+  int square_period = 200;                 // kSquare: samples per period (even, >= 2)
   bool IsValid(std::string* why) const {
+    if (square_period < 2 || square_period % 2 != 0) {
+      if (why) *why = "square_period = " + std::to_string(square_period) + " must be an even number of samples >= 2";
+      return false;
+    }
     if (pulse_start < 0 || pulse_samples < 0) {
       if (why) *why = "pulse_start = " + std::to_string(pulse_start) + " and pulse_samples = " + std::to_string(pulse_samples) + " must be >= 0";
       return false;
