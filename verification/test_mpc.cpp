@@ -189,3 +189,25 @@ TEST(Disturbance, FlipAndSquareAreWhatTheyAreNamedAndAlternatingIsRefused) {
   square.square_period = 5;
   EXPECT_THROW(DisturbanceGenerator(W, square), InvalidValueError);
 }
+
+// Two cells of the Section 2.3 claim map of `reproduce`, by direct closed loops: under the
+// adversary at the paper's |w| <= 0.2 (N = 20) the restricted MPC keeps Y and U and the nominal
+// one violates Y; at three times that W the restriction is empty (the map's "only the nominal").
+TEST(Reproduction, Section23ClaimHoldsUnderTheAdversaryAndTheRestrictionEmptiesAtThreeTimesW) {
+  Scenario s = section23();
+  s.mpc.horizon = 20;
+  for (int restricted = 0; restricted < 2; ++restricted) {
+    RestrictedConstraintMpc mpc = scenario_mpc(s, restricted == 1);
+    DisturbanceGenerator gen(s.disturbance, {DisturbanceKind::kAdversarial, 1, 3});
+    const ClosedLoopSummary m = simulate_closed_loop(mpc, s.x0, 200, gen).summary;
+    if (restricted) {
+      EXPECT_EQ(m.output_violations + m.input_violations + m.infeasible_steps, 0);
+    } else {
+      EXPECT_GT(m.output_violations, 0);
+    }
+  }
+  Scenario big = s;
+  big.disturbance = Box(s.disturbance.lower() * 3.0, s.disturbance.upper() * 3.0);
+  EXPECT_THROW(scenario_mpc(big, true), DegenerateSetError);
+  EXPECT_NO_THROW(scenario_mpc(big, false));
+}

@@ -22,6 +22,88 @@
 
 namespace tubempc::reproduce_detail {
 
+namespace {
+
+// Where Section 2.3's claim holds ("the restricted MPC keeps the original constraints under every
+// admissible disturbance, where the nominal one violates them"): over W scaled by f (the paper's
+// |w| <= 0.2 at f = 1) and the horizon N, 200 steps from x0 under the constant upper vertex and
+// under the adversary; a controller holds when it has no output or input violation and no
+// infeasible QP (an empty restriction: it does not exist, it does not hold).
+void section2_claim_map(ReportBuilder& rb, const Scenario& base) {
+  const std::vector<double> scale{0.25, 0.5, 1.0, 1.5, 2.0, 3.0};
+  const std::vector<int> horizon{5, 10, 20, 40};
+  const std::pair<DisturbanceKind, const char*> kinds[2] = {{DisturbanceKind::kConstantVertex, "constant+"},
+                                                            {DisturbanceKind::kAdversarial, "adversarial"}};
+  CsvTable t;
+  t.header = {"generator", "scale", "horizon", "restricted_built", "restricted_holds", "nominal_holds", "class",
+              "nominal_output_violations", "restricted_output_violations", "scale_index", "horizon_index"};
+  std::string& md = rb.markdown;
+  md += "### Where the claim of Section 2.3 holds\n\n"
+        "**Claim map:** the restricted MPC keeps Y and U (no violation, no infeasible QP, 200 steps from x0) where the "
+        "nominal one does not, over W scaled by f (f = 1: the paper's |w| <= 0.2) and the horizon N, under the constant "
+        "upper vertex and under the adversary (`section2_claim_map.csv`; class 0 both hold, 1 only the restricted, 2 only "
+        "the nominal, 3 neither).\n\n";
+  for (int g = 0; g < 2; ++g) {
+    int count[4] = {0, 0, 0, 0}, empty = 0;
+    double flo = INFINITY, fhi = -INFINITY;
+    for (size_t j = 0; j < horizon.size(); ++j)
+      for (size_t i = 0; i < scale.size(); ++i) {
+        Scenario sc = base;
+        sc.disturbance = Box(base.disturbance.lower() * scale[i], base.disturbance.upper() * scale[i]);
+        sc.mpc.horizon = horizon[j];
+        bool holds[2] = {false, false}, built = true;
+        int out[2] = {0, 0};
+        for (int restricted = 0; restricted < 2; ++restricted) {
+          try {
+            RestrictedConstraintMpc mpc = scenario_mpc(sc, restricted == 1);
+            DisturbanceGenerator gen(sc.disturbance, {kinds[g].first, 1, 3});
+            const ClosedLoopSummary sm = simulate_closed_loop(mpc, sc.x0, 200, gen).summary;
+            out[restricted] = sm.output_violations;
+            holds[restricted] = sm.output_violations == 0 && sm.input_violations == 0 && sm.infeasible_steps == 0;
+          } catch (const DegenerateSetError&) {
+            if (restricted == 1) built = false;
+          }
+        }
+        const int cls = holds[1] ? (holds[0] ? 0 : 1) : (holds[0] ? 2 : 3);
+        ++count[cls];
+        if (!built) ++empty;
+        if (cls == 1) flo = std::min(flo, scale[i]), fhi = std::max(fhi, scale[i]);
+        t.rows.push_back({double(g), scale[i], double(horizon[j]), double(built), double(holds[1]), double(holds[0]), double(cls),
+                          double(out[0]), double(out[1]), double(i), double(j)});
+      }
+    md += std::string("- **restricted vs nominal MPC** (") + kinds[g].second + "): ";
+    if (count[1] == 0)
+      md += "the claim holds in no cell of " + std::to_string(scale.size() * horizon.size()) + " (both hold in " +
+            std::to_string(count[0]) + ", only the nominal in " + std::to_string(count[2]) + ", neither in " +
+            std::to_string(count[3]) + "; the restriction is empty in " + std::to_string(empty) + ").\n";
+    else
+      md += "the claim holds in " + std::to_string(count[1]) + " of " + std::to_string(scale.size() * horizon.size()) +
+            " cells, for f " + fmt(flo, 3) + "–" + fmt(fhi, 3) + "; both hold in " + std::to_string(count[0]) +
+            ", only the nominal in " + std::to_string(count[2]) + ", neither in " + std::to_string(count[3]) +
+            " (the restriction empty in " + std::to_string(empty) + ").\n";
+  }
+  rb.write("section2_claim_map.csv", t.to_string());
+  std::ostringstream gp;
+  gp << "set multiplot layout 1,2 title \"Section 2.3: the restricted MPC keeps Y and U where the nominal does not\\n"
+        "light blue: both hold, green: only the restricted, orange: only the nominal, red: neither\" noenhanced\n"
+     << "set datafile separator ','\nset cbrange [-0.5:3.5]\nunset colorbox\nset key off\n"
+     << "set palette defined (0 '#9ecae1', 1 '#31a354', 2 '#fdae6b', 3 '#de2d26')\n"
+     << "set xlabel 'W scale f (f = 1: |w| <= 0.2)'\nset ylabel 'horizon N'\n"
+     << "set xrange [-0.5:" << scale.size() - 0.5 << "]\nset yrange [-0.5:" << horizon.size() - 0.5 << "]\nset xtics (";
+  for (size_t i = 0; i < scale.size(); ++i) gp << (i ? ", " : "") << "'" << fmt(scale[i], 3) << "' " << i;
+  gp << ")\nset ytics (";
+  for (size_t j = 0; j < horizon.size(); ++j) gp << (j ? ", " : "") << "'" << horizon[j] << "' " << j;
+  gp << ")\n";
+  for (int g = 0; g < 2; ++g)
+    gp << "set title '" << kinds[g].second << "'\nplot 'section2_claim_map.csv' skip 1 using ($1 == " << g
+       << " ? $10 : 1/0):11:7 with points pt 5 ps 5 lc palette\n";
+  gp << "unset multiplot\n";
+  rb.plot("section2_claim_map", gp.str());
+  md += "\n![Section 2.3 claim map](section2_claim_map.svg)\n\n";
+}
+
+}  // namespace
+
 void section2(ReportBuilder& rb) {
   const Scenario s = parse_scenario(embedded::kSection23Scenario);
   const LqrSolution lqr = scenario_feedback(s);
@@ -144,6 +226,7 @@ void section2(ReportBuilder& rb) {
   gp << lim.str();
   rb.plot("fig3_restricted_output_bounds", gp.str());
   md += "\n![Figure 3](fig3_restricted_output_bounds.svg)\n\n";
+  section2_claim_map(rb, s);
 }
 
 }  // namespace tubempc::reproduce_detail
