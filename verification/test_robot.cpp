@@ -170,7 +170,7 @@ TEST(Humanoid, TheLqrTubeWalksHrp4PlansOfEveryKindButLateral) {
     const GaitScenario on = scenario_on_plan(
         s, load_plan(std::string(TUBEMPC_SOURCE_DIR) + "/datasets/plans/lwc-hrp4/" + plan + ".yaml"), plan);
     GaitScenario r = on;
-    r.robot = RobotPlantSpec{jvrc1().model, jvrc1().pd_gains, 0.0, 0.005};
+    r.robot = RobotPlantSpec{jvrc1().model, jvrc1().pd_gains, 0.0, 0.005, std::nullopt};
     GaitExperiment g = build_gait_experiment(r);
     const GaitSummary m = g.run().summary;
     std::printf("%s: %d of %d samples, fell at %d, %d outside the plan's polygon, max DCM error %.3f / %.3f m\n", plan.c_str(),
@@ -191,7 +191,7 @@ TEST(Humanoid, TheRestrictedTrackingIsMpcWalksTheRobotAndThePaperCostFalls) {
   Humanoid probe(jvrc1());
   for (const std::string key : {"restricted-tracking-is-mpc", "restricted-is-mpc"}) {
     GaitScenario s = robot_scenario(probe, key);
-    s.robot = RobotPlantSpec{jvrc1().model, jvrc1().pd_gains, 0.0, 0.005};
+    s.robot = RobotPlantSpec{jvrc1().model, jvrc1().pd_gains, 0.0, 0.005, std::nullopt};
     GaitExperiment g = build_gait_experiment(s);
     const GaitSummary m = g.run().summary;
     std::printf("%s on JVRC-1, straight_10: %d of %d samples, fell at %d, %d infeasible QPs\n", key.c_str(), m.steps,

@@ -15,6 +15,25 @@ GaitRunResult GaitExperiment::run() {
   return simulate_gait(plan, *x, *y, plant);
 }
 
+JudgedRun judge_run(const std::function<GaitExperiment()>& make) {
+  JudgedRun r;
+  try {
+    GaitExperiment g = make();
+    r.built = true;
+    r.summary = g.run().summary;
+    r.failure = balance_failure(r.summary);
+  } catch (const DegenerateSetError& e) {
+    r.failure = std::string("restriction empty: ") + e.what();
+  } catch (const IllConditionedError& e) {
+    r.failure = std::string("ill-conditioned: ") + e.what();
+  }
+  return r;
+}
+
+JudgedRun judge_run(const GaitScenario& s, const FormulationRegistry& registry) {
+  return judge_run([&] { return build_gait_experiment(s, registry); });
+}
+
 bool robot_plant_available() {
 #ifdef TUBEMPC_HAVE_ROBOT
   return true;
@@ -38,7 +57,7 @@ GaitExperiment build_gait_experiment(const GaitScenario& scenario, const Formula
     g.robot_mass = g.robot->mass();
     s.plan.sole.half_length = g.robot->sole_half_size().x();
     s.plan.sole.half_width = g.robot->sole_half_size().y();
-    g.walk.com_height = s.robot->com_height > 0 ? s.robot->com_height : s.com_height;
+    g.walk.com_height = robot_com_height(s);
     g.walk.command_correction = s.robot->command_correction;
     if (s.robot->push) {
       const RobotPushSpec& p = *s.robot->push;

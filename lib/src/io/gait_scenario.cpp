@@ -139,6 +139,8 @@ GaitAxisDisturbance axis_disturbance(const YAML::Node& n, const std::string& pat
 
 double GaitScenario::omega() const { return lip_omega(gravity, com_height); }
 
+double robot_com_height(const GaitScenario& s) { return s.robot && s.robot->com_height > 0 ? s.robot->com_height : s.com_height; }
+
 bool is_gait_scenario_text(const std::string& text) {
   try {
     const YAML::Node root = YAML::Load(text);

@@ -1,10 +1,10 @@
 #include "tubempc/report/claim_map.hpp"
 
 #include "parallel.hpp"
+#include "text_format.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <iomanip>
 #include <sstream>
 
 #include "tubempc/common/errors.hpp"
@@ -27,25 +27,13 @@ namespace {
 
 // One run: balanced, the minimum polygon margin; false `built` when the restriction is empty.
 bool run_one(const GaitScenario& s, const FormulationRegistry& registry, double* margin, bool* built) {
-  *built = false;
-  try {
-    GaitExperiment g = build_gait_experiment(s, registry);
-    *built = true;
-    const GaitSummary m = g.run().summary;
-    *margin = m.min_polygon_margin;
-    return is_balanced(m);
-  } catch (const DegenerateSetError&) {
-  } catch (const IllConditionedError&) {
-  }
-  *margin = -INFINITY;
-  return false;
+  const JudgedRun r = judge_run(s, registry);
+  *built = r.built;
+  *margin = r.built ? r.summary.min_polygon_margin : -INFINITY;
+  return r.balanced();
 }
 
-std::string num(double v) {
-  std::ostringstream os;
-  os << std::setprecision(3) << v;
-  return os.str();
-}
+std::string num(double v) { return report_detail::significant(v, 3); }
 
 }  // namespace
 

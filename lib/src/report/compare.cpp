@@ -1,5 +1,7 @@
 #include "tubempc/report/compare.hpp"
 
+#include "text_format.hpp"
+
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -18,22 +20,8 @@ namespace tubempc {
 
 namespace {
 
-std::string num(double v, int prec = 4) {
-  std::ostringstream os;
-  os.precision(prec);
-  os << v;
-  return os.str();
-}
-
-// Text for a LaTeX cell: its special characters escaped.
-std::string latex_text(const std::string& t) {
-  std::string out;
-  for (char c : t) {
-    if (c == '_' || c == '&' || c == '%' || c == '#' || c == '$' || c == '{' || c == '}') out += '\\';
-    out += c;
-  }
-  return out;
-}
+using report_detail::latex_text;
+using report_detail::significant;
 
 // The scenario's disturbance as a margin direction name (for the margin column).
 std::string direction_of(const GaitScenario& s) {
@@ -164,11 +152,11 @@ std::string comparison_markdown(const std::vector<ComparisonReport>& reports, co
       }
       const GaitSummary& m = w.run;
       os << comparison_balanced_cell(m) << " | "
-         << m.polygon_violations << " | " << num(m.min_polygon_margin) << " | " << num(w.max_com_deviation) << " | "
-         << num(m.max_dcm_error) << " | " << m.infeasible_steps[0] + m.infeasible_steps[1] << " | " << num(m.solve_median_us, 3)
-         << " / " << num(m.solve_p90_us, 3) << " | " << num(w.mean_width[0]) << " / " << num(w.mean_width[1]) << " | "
-         << (w.area_is_grid ? ">= " : "") << num(w.feasible_area) << " |";
-      if (margins) os << " " << num(w.margin) << " |";
+         << m.polygon_violations << " | " << significant(m.min_polygon_margin) << " | " << significant(w.max_com_deviation) << " | "
+         << significant(m.max_dcm_error) << " | " << m.infeasible_steps[0] + m.infeasible_steps[1] << " | " << significant(m.solve_median_us, 3)
+         << " / " << significant(m.solve_p90_us, 3) << " | " << significant(w.mean_width[0]) << " / " << significant(w.mean_width[1]) << " | "
+         << (w.area_is_grid ? ">= " : "") << significant(w.feasible_area) << " |";
+      if (margins) os << " " << significant(w.margin) << " |";
       os << "\n";
     }
   }
@@ -194,9 +182,9 @@ std::string comparison_latex(const std::vector<ComparisonReport>& reports) {
         continue;
       }
       const GaitSummary& m = w.run;
-      os << m.polygon_violations << " & " << num(m.min_polygon_margin) << " & " << num(w.max_com_deviation) << " & "
-         << m.infeasible_steps[0] + m.infeasible_steps[1] << " & " << num(m.solve_median_us, 3) << " & " << num(w.mean_width[0])
-         << " & " << num(w.mean_width[1]) << " \\\\\n";
+      os << m.polygon_violations << " & " << significant(m.min_polygon_margin) << " & " << significant(w.max_com_deviation) << " & "
+         << m.infeasible_steps[0] + m.infeasible_steps[1] << " & " << significant(m.solve_median_us, 3) << " & " << significant(w.mean_width[0])
+         << " & " << significant(w.mean_width[1]) << " \\\\\n";
     }
     if (p + 1 < reports.size()) os << "\\midrule\n";
   }
@@ -245,12 +233,12 @@ std::string benchmark_table_markdown(const std::string& text, const std::string&
     if (!b.is_object() || !b.contains("name")) continue;
     if (b.contains("error_occurred") && b["error_occurred"].is_boolean() && b["error_occurred"].get<bool>()) continue;
     os << "| " << b["name"].get<std::string>() << " | ";
-    if (b.contains("median_us") && b["median_us"].is_number()) os << num(b["median_us"].get<double>(), 4);
+    if (b.contains("median_us") && b["median_us"].is_number()) os << significant(b["median_us"].get<double>(), 4);
     os << " | ";
-    if (b.contains("p90_us") && b["p90_us"].is_number()) os << num(b["p90_us"].get<double>(), 4);
+    if (b.contains("p90_us") && b["p90_us"].is_number()) os << significant(b["p90_us"].get<double>(), 4);
     os << " | ";
     if (b.contains("real_time") && b["real_time"].is_number())
-      os << num(b["real_time"].get<double>(), 4) << " " << (b.contains("time_unit") ? b["time_unit"].get<std::string>() : "");
+      os << significant(b["real_time"].get<double>(), 4) << " " << (b.contains("time_unit") ? b["time_unit"].get<std::string>() : "");
     os << " |\n";
   }
   return os.str() + "\n";

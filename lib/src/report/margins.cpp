@@ -35,15 +35,9 @@ namespace {
 
 // One closed loop of the scenario under `registry`: passes (is_balanced) or the reason it does not.
 bool passes(const GaitScenario& s, const FormulationRegistry& registry, std::string* why) {
-  try {
-    GaitExperiment g = build_gait_experiment(s, registry);
-    return margin_run_passes(g.run().summary, why);
-  } catch (const DegenerateSetError& e) {
-    *why = std::string("restriction empty: ") + e.what();
-  } catch (const IllConditionedError& e) {
-    *why = std::string("ill-conditioned: ") + e.what();
-  }
-  return false;
+  const JudgedRun r = judge_run(s, registry);
+  *why = r.failure;
+  return r.balanced();
 }
 
 // direction: a push direction's name, or "" for the omega margin (sign by omega_sign_plus).

@@ -1,6 +1,7 @@
 #include "tubempc/report/robot_pushes.hpp"
 
 #include "parallel.hpp"
+#include "text_format.hpp"
 
 #include <chrono>
 #include <functional>
@@ -44,22 +45,12 @@ void check(const RobotPushOptions& o) {
   if (!o.IsValid(&why)) throw InvalidValueError("robot pushes: " + why);
 }
 
-// Builds the experiment (`make`) and runs it: balanced, or why not (an empty restriction and a
-// horizon beyond double precision are failures of the cell, named, not errors).
+// judge_run of `make`, its failure into *why and its summary (when it ran) into *summary.
 bool judged(const std::function<GaitExperiment()>& make, std::string* why, GaitSummary* summary) {
-  try {
-    GaitExperiment g = make();
-    const GaitSummary m = g.run().summary;
-    if (summary) *summary = m;
-    const std::string f = balance_failure(m);
-    if (why) *why = f;
-    return f.empty();
-  } catch (const DegenerateSetError& e) {
-    if (why) *why = std::string("restriction empty: ") + e.what();
-  } catch (const IllConditionedError& e) {
-    if (why) *why = std::string("ill-conditioned: ") + e.what();
-  }
-  return false;
+  const JudgedRun r = judge_run(make);
+  if (summary && r.built) *summary = r.summary;
+  if (why) *why = r.failure;
+  return r.balanced();
 }
 
 }  // namespace
@@ -68,10 +59,7 @@ namespace {
 
 std::string impulse_text(double v, bool unbounded) {
   if (v < 0) return "-";
-  std::ostringstream os;
-  os.precision(3);
-  os << (unbounded ? ">= " : "") << v;
-  return os.str();
+  return (unbounded ? ">= " : "") + report_detail::significant(v, 3);
 }
 
 }  // namespace
@@ -132,7 +120,7 @@ bool lip_push_run_passes(const GaitScenario& base, const std::string& direction,
 }
 
 RobotPushCell robot_push_cell(const GaitScenario& s, const std::string& direction, const std::string& phase,
-                              const RobotPushOptions& o, const FormulationRegistry& registry) {
+                              const RobotPushOptions& o, const FormulationRegistry& registry, const RobotBody* known_body) {
   require_robot(s);
   check(o);
   RobotPushCell c;
@@ -171,7 +159,7 @@ RobotPushCell robot_push_cell(const GaitScenario& s, const std::string& directio
     c.grid_failure = r.grid_failure;
   }
   if (o.lip_counterpart) {
-    const RobotBody body = robot_body(s, registry);
+    const RobotBody body = known_body ? *known_body : robot_body(s, registry);
     std::string why;
     ++c.lip_runs;
     if (lip_push_run_passes(s, direction, phase, 0.0, body, o, &why, registry)) {
@@ -215,12 +203,13 @@ RobotPushTable robot_push_margins(const GaitScenario& s, const std::vector<std::
     }
   RobotPushTable table;
   table.options = o;
-  table.robot_mass = robot_body(s, registry).mass;
+  const RobotBody body = robot_body(s, registry);  // the same robot on every plan
+  table.robot_mass = body.mass;
   table.cells.resize(jobs.size());
   table.threads = report_detail::worker_threads(o.threads, jobs.size());
   const std::exception_ptr error = report_detail::parallel_for(
       jobs.size(), table.threads,
-      [&](size_t i) { table.cells[i] = robot_push_cell(jobs[i].scenario, jobs[i].direction, jobs[i].phase, o, registry); },
+      [&](size_t i) { table.cells[i] = robot_push_cell(jobs[i].scenario, jobs[i].direction, jobs[i].phase, o, registry, &body); },
       [&](size_t d) {
         if (!o.progress) return;
         std::fprintf(stderr, "\rrobot pushes: %zu/%zu cells", d, jobs.size());
@@ -251,18 +240,11 @@ std::string RobotPushTable::to_markdown() const {
 std::string RobotPushTable::to_latex() const {
   std::ostringstream os;
   os << "\\begin{tabular}{llllrrr}\n\\toprule\nformulation & plan & push & phase & $t$ [s] & robot [N\\,s] & LIP [N\\,s] \\\\\n\\midrule\n";
-  auto tex = [](std::string t) {
-    std::string o;
-    for (char ch : t) {
-      if (ch == '_' || ch == '&' || ch == '%' || ch == '#') o += '\\';
-      o += ch;
-    }
-    return o;
-  };
+  using report_detail::latex_text;
   for (const RobotPushCell& c : cells) {
-    os << tex(c.label) << " & " << tex(c.plan) << " & " << c.direction << " & " << c.phase << " & " << impulse_text(c.push_time, false) << " & "
-       << (c.walks_unpushed ? tex(impulse_text(c.margin, c.unbounded)) : std::string("falls")) << " & "
-       << tex(impulse_text(c.lip_margin, c.lip_unbounded)) << " \\\\\n";
+    os << latex_text(c.label) << " & " << latex_text(c.plan) << " & " << c.direction << " & " << c.phase << " & " << impulse_text(c.push_time, false) << " & "
+       << (c.walks_unpushed ? latex_text(impulse_text(c.margin, c.unbounded)) : std::string("falls")) << " & "
+       << latex_text(impulse_text(c.lip_margin, c.lip_unbounded)) << " \\\\\n";
   }
   os << "\\bottomrule\n\\end{tabular}\n";
   return os.str();

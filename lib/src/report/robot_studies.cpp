@@ -1,6 +1,7 @@
 #include "tubempc/report/robot_studies.hpp"
 
 #include "parallel.hpp"
+#include "text_format.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -17,33 +18,13 @@ void require_robot(const GaitScenario& s, const char* what) {
   if (!s.robot) throw ScenarioError(std::string("plant.kind: ") + what + " needs a scenario on the robot (plant.kind: mujoco)");
 }
 
-double robot_height_of(const GaitScenario& s) { return s.robot->com_height > 0 ? s.robot->com_height : s.com_height; }
-
 // One walk: balanced, or why not (an empty restriction included).
 bool walk(const GaitScenario& s, const FormulationRegistry& registry, std::string* why, int* fallen_at, bool* built) {
-  if (built) *built = false;
-  try {
-    GaitExperiment g = build_gait_experiment(s, registry);
-    if (built) *built = true;
-    const GaitSummary m = g.run().summary;
-    if (fallen_at) *fallen_at = m.fallen_at;
-    *why = balance_failure(m);
-    return why->empty();
-  } catch (const DegenerateSetError& e) {
-    *why = std::string("restriction empty: ") + e.what();
-  } catch (const IllConditionedError& e) {
-    *why = std::string("ill-conditioned: ") + e.what();
-  }
-  return false;
-}
-
-std::string tex(const std::string& t) {
-  std::string o;
-  for (char ch : t) {
-    if (ch == '_' || ch == '&' || ch == '%' || ch == '#') o += '\\';
-    o += ch;
-  }
-  return o;
+  const JudgedRun r = judge_run(s, registry);
+  if (built) *built = r.built;
+  if (fallen_at && r.built) *fallen_at = r.summary.fallen_at;
+  *why = r.failure;
+  return r.balanced();
 }
 
 std::string fixed(double v, int digits) {
@@ -63,7 +44,7 @@ RobotHeightTable robot_height_mismatch(const GaitScenario& base, const std::vect
     if (!(e > -0.5 && e < 0.5)) throw InvalidValueError("height error = " + format_double(e) + " must lie in (-0.5, 0.5)");
   const auto t0 = std::chrono::steady_clock::now();
   RobotHeightTable t;
-  t.robot_height = robot_height_of(base);
+  t.robot_height = robot_com_height(base);
   for (const std::string& f : formulations)
     for (double e : errors) {
       RobotHeightCell c;
@@ -115,7 +96,7 @@ std::string RobotHeightTable::to_latex() const {
   std::ostringstream os;
   os << "\\begin{tabular}{lrrrll}\n\\toprule\nformulation & $e$ & $h$ [m] & $\\epsilon$ & error unknown & \\S5 tube \\\\\n\\midrule\n";
   for (const RobotHeightCell& c : cells) {
-    os << tex(c.label) << " & " << fixed(c.height_error, 2) << " & " << fixed(c.model_height, 3) << " & " << fixed(c.omega_error, 4) << " & "
+    os << report_detail::latex_text(c.label) << " & " << fixed(c.height_error, 2) << " & " << fixed(c.model_height, 3) << " & " << fixed(c.omega_error, 4) << " & "
        << (c.walks ? "walks" : c.fallen_at >= 0 ? "falls" : "unbalanced") << " & "
        << (!c.restricted ? "--" : !c.bound_built ? "empty" : c.bound_walks ? "walks" : "no") << " \\\\\n";
   }
@@ -161,7 +142,7 @@ RobotFitStudy robot_fit_study(const GaitScenario& base, const std::string& fit_f
   RobotFitStudy st;
   st.fit_plan = base.plan.name;
   st.fit_formulation = fit_formulation;
-  st.robot_height = robot_height_of(base);
+  st.robot_height = robot_com_height(base);
   st.robot_omega = std::sqrt(base.gravity / st.robot_height);
   GaitScenario s = base;
   s.formulation = fit_formulation;

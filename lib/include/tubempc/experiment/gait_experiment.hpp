@@ -11,8 +11,10 @@
 //             sole replaced by the robot's own (the polygon the ZMP is judged against).
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
+#include <string>
 
 #include "tubempc/formulations/formulation.hpp"
 #include "tubempc/gait/gait_loop.hpp"
@@ -42,6 +44,19 @@ struct GaitExperiment {
   // Runs the closed loop on the plant (simulate_gait, or simulate_gait_on_humanoid).
   GaitRunResult run();
 };
+
+// One closed loop judged by the one definition of balance (gait/balance.hpp): `built` false when
+// the experiment could not be built because the restriction is empty or the horizon is beyond
+// double precision (`failure` names it: "restriction empty: ...", "ill-conditioned: ..."), else
+// the run's summary and balance_failure's text ("" when balanced). Other errors propagate.
+struct JudgedRun {
+  bool built = false;
+  GaitSummary summary;
+  std::string failure;
+  bool balanced() const { return built && failure.empty(); }
+};
+JudgedRun judge_run(const std::function<GaitExperiment()>& make);
+JudgedRun judge_run(const GaitScenario& s, const FormulationRegistry& registry = default_formulations());
 
 // Whether this build has the robot plant (MuJoCo).
 bool robot_plant_available();

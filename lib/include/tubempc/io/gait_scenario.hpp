@@ -70,6 +70,10 @@ struct GaitScenario {
   double omega() const;
 };
 
+// The CoM height the robot walks at: plant.com_height when stated, else the model's h (also for a
+// scenario on the LIP plant).
+double robot_com_height(const GaitScenario& s);
+
 // `base_dir` resolves a relative plan.file. Throws ScenarioError naming the key.
 GaitScenario parse_gait_scenario(const std::string& yaml_text, const std::filesystem::path& base_dir = ".");
 GaitScenario load_gait_scenario(const std::filesystem::path& path, std::uintmax_t max_input_bytes = kDefaultMaxInputBytes);

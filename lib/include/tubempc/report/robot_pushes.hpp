@@ -84,9 +84,11 @@ bool lip_push_run_passes(const GaitScenario& robot_scenario, const std::string& 
                          const FormulationRegistry& registry = default_formulations(), GaitSummary* summary = nullptr);
 
 // One cell (the scenario's plan and formulation). ScenarioError for a scenario that is not on the
-// robot or a push step the plan lacks; InvalidValueError for bad options or names.
+// robot or a push step the plan lacks; InvalidValueError for bad options or names. `body`: the
+// robot's (robot_body), loaded here when null.
 RobotPushCell robot_push_cell(const GaitScenario& robot_scenario, const std::string& direction, const std::string& phase,
-                              const RobotPushOptions& options, const FormulationRegistry& registry = default_formulations());
+                              const RobotPushOptions& options, const FormulationRegistry& registry = default_formulations(),
+                              const RobotBody* body = nullptr);
 
 // Every formulation x plan x direction x phase, in that nesting order, over the worker pool.
 // `plans` are (name, plan) pairs put on the scenario with scenario_on_plan.
