@@ -12,6 +12,7 @@ endif()
 option(TUBEMPC_BUILD_TESTS "Build the verification suite" ON)
 option(TUBEMPC_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(TUBEMPC_BUILD_CLI "Build the tubempc command-line program" ON)
+option(TUBEMPC_BUILD_PYTHON "Build the tubempc Python module (pybind11; skipped without the Python headers)" ON)
 option(TUBEMPC_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 
 find_program(CCACHE_PROGRAM ccache)

@@ -22,6 +22,7 @@ set(allowed_formulations common io_core model lqr sets qp mpc sim gait exact)
 set(allowed_experiment common io_core model lqr sets qp mpc sim gait exact fit io formulations robot)
 set(allowed_report common io_core model lqr sets qp mpc sim gait exact fit io formulations robot experiment)
 set(allowed_cli common io_core model lqr sets qp mpc sim gait exact fit io formulations robot experiment report)
+set(allowed_python common io_core model lqr sets qp mpc sim gait exact fit io formulations robot experiment report)
 set(io_core_headers files process text_limits)
 
 function(module_of_header module header out)

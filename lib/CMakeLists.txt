@@ -176,6 +176,10 @@ if(TUBEMPC_BUILD_CLI)
   install(TARGETS tubempc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 
+if(TUBEMPC_BUILD_PYTHON)
+  add_subdirectory(src/python)
+endif()
+
 include(CMakePackageConfigHelpers)
 set(TUBEMPC_LIBRARIES tubempc_core tubempc_exact tubempc_formulations tubempc_experiment tubempc_io tubempc_report tubempc_fit tubempc_robot_studies)
 if(TARGET tubempc_robot)

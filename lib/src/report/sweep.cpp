@@ -114,7 +114,10 @@ std::string cell_key(const SweepGrid& g, size_t index) {
   return os.str();
 }
 
-GaitScenario cell_scenario(const SweepGrid& g, size_t index) {
+}  // namespace
+
+GaitScenario sweep_cell_scenario(const SweepGrid& g, size_t index) {
+  if (index >= g.size()) throw InvalidValueError("sweep cell " + std::to_string(index) + ": the grid has " + std::to_string(g.size()) + " cells");
   const Cell c = cell_at(g, index);
   GaitScenario s = g.plan_names[c.plan] == "(scenario)" ? g.base : scenario_on_plan(g.base, g.plans[c.plan], g.plan_names[c.plan]);
   s.formulation = g.formulation[c.formulation];
@@ -131,8 +134,6 @@ GaitScenario cell_scenario(const SweepGrid& g, size_t index) {
   return s;
 }
 
-}  // namespace
-
 std::string sweep_result_fields(const GaitSummary& m) {
   std::ostringstream os;
   os.precision(17);
@@ -141,10 +142,10 @@ std::string sweep_result_fields(const GaitSummary& m) {
   return os.str();
 }
 
-namespace {
+std::string sweep_header(SweepMeasure measure) { return layout(measure).header; }
 
-std::string run_cell(const SweepGrid& g, size_t index) {
-  const GaitScenario s = cell_scenario(g, index);
+std::string sweep_cell_row(const SweepGrid& g, size_t index) {
+  const GaitScenario s = sweep_cell_scenario(g, index);
   std::ostringstream os;
   os.precision(17);
   os << cell_key(g, index);
@@ -169,6 +170,8 @@ std::string run_cell(const SweepGrid& g, size_t index) {
   os << "\n";
   return os.str();
 }
+
+namespace {
 
 fs::path cell_file(const fs::path& dir, size_t index) { return dir / "cells" / ("cell_" + std::to_string(index) + ".csv"); }
 
@@ -530,7 +533,7 @@ SweepRun run_sweep(const SweepGrid& g, const fs::path& dir, const SweepOptions& 
   const std::exception_ptr error = report_detail::parallel_for(
       todo.size(), run.threads,
       [&](size_t t) {
-        const std::string row = run_cell(g, todo[t]);
+        const std::string row = sweep_cell_row(g, todo[t]);
         write_file_atomic(cell_file(dir, todo[t]), cell_content(g.identity, todo[t], row));  // whole or not at all
       },
       [&](size_t d) {

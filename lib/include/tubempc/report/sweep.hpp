@@ -63,6 +63,15 @@ SweepGrid parse_sweep_grid(const std::string& yaml_text, const std::filesystem::
                            const FormulationRegistry& registry = default_formulations());
 SweepGrid load_sweep_grid(const std::filesystem::path& path, const FormulationRegistry& registry = default_formulations());
 
+// Cell `index` of the grid (cells are numbered with the plan slowest and push_phase fastest):
+// its scenario (the base on the cell's plan, formulation, horizon, delta, push and omega error),
+// and its row of sweep.csv, computed now (what `run_sweep` writes for it; the Python module's
+// sweep cells). InvalidValueError for an index beyond the grid.
+GaitScenario sweep_cell_scenario(const SweepGrid& grid, std::size_t index);
+std::string sweep_cell_row(const SweepGrid& grid, std::size_t index);
+// The header of sweep.csv for the grid's measure.
+std::string sweep_header(SweepMeasure measure);
+
 // A cell's result fields (built = 1): balanced (is_balanced), polygon violations, min margin, max
 // DCM error, infeasible QPs, samples, fallen_at.
 std::string sweep_result_fields(const GaitSummary& m);
