@@ -123,6 +123,23 @@ if(TUBEMPC_BUILD_CLI)
   set_tests_properties(cli_refusal.nightly PROPERTIES LABELS "nightly" TIMEOUT 600)
 endif()
 
+# The Python module (pytest, verification/python): the CLI's numbers bit for bit, the exception
+# types, the arrays, the GIL, the install and the examples. Skipped with a message when the module
+# is not built or the interpreter lacks pytest, numpy or matplotlib.
+if(TARGET tubempc_python AND TUBEMPC_BUILD_CLI)
+  execute_process(COMMAND ${TUBEMPC_PYTHON_EXECUTABLE} -c "import pytest, numpy, matplotlib"
+                  RESULT_VARIABLE tubempc_python_test_deps OUTPUT_QUIET ERROR_QUIET)
+  if(tubempc_python_test_deps EQUAL 0)
+    add_test(NAME python_module COMMAND ${TUBEMPC_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
+             --basetemp=${CMAKE_CURRENT_BINARY_DIR}/python_work ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(python_module PROPERTIES LABELS "ci;reproduction" TIMEOUT 900
+      ENVIRONMENT "PYTHONPATH=${TUBEMPC_PYTHON_DIR};PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg;TUBEMPC_CLI=$<TARGET_FILE:tubempc>;TUBEMPC_SOURCE_DIR=${PROJECT_SOURCE_DIR};TUBEMPC_BINARY_DIR=${PROJECT_BINARY_DIR};TUBEMPC_PYTHON_INSTALL_DIR=${TUBEMPC_PYTHON_INSTALL_DIR};CMAKE_COMMAND=${CMAKE_COMMAND}")
+  else()
+    message(STATUS "${TUBEMPC_PYTHON_EXECUTABLE} lacks pytest, numpy or matplotlib (Debian: python3-pytest python3-numpy "
+                   "python3-matplotlib): the Python module's tests are skipped")
+  endif()
+endif()
+
 # The nightly verdict (verify.sh's verdict.json) on fixtures and on a real GoogleTest XML.
 add_test(NAME verify_verdict COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/verdict_test.sh ${CMAKE_CURRENT_SOURCE_DIR}/verdict.sh
          $<TARGET_FILE:test_io> ${CMAKE_CURRENT_BINARY_DIR}/verdict_work)

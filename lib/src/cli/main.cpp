@@ -216,7 +216,12 @@ int cmd_qp_solve(const cli::Command& c) {
     throw ScenarioError(std::string("QP file ") + e.what());
   }
   const QpProblem qp = qp_from_json(text);
-  Eigen::IOFormat fmt(Eigen::FullPrecision, Eigen::DontAlignCols, ", ", ", ", "", "", "[", "]");
+  // x with 17 significant digits (format_double), which read back as the same doubles.
+  auto vector_text = [](const Eigen::VectorXd& x) {
+    std::string t = "[";
+    for (Eigen::Index i = 0; i < x.size(); ++i) t += (i ? ", " : "") + format_double(x(i));
+    return t + "]";
+  };
   if (c.solver == "exact") {
     ExactQpOptions exact;
     exact.max_work = c.exact_max_work;
@@ -224,7 +229,7 @@ int cmd_qp_solve(const cli::Command& c) {
     std::cout << "status: " << to_string(ex.status) << "\nobjective: " << format_double(ex.objective)
               << "\nobjective_exact: " << ex.objective_exact << "\n";
     if (!ex.message.empty()) std::cout << "message: " << ex.message << "\n";
-    if (ex.status == QpStatus::kOptimal) std::cout << "x: " << ex.x.transpose().format(fmt) << "\n";
+    if (ex.status == QpStatus::kOptimal) std::cout << "x: " << vector_text(ex.x) << "\n";
     return 0;
   }
   QpSettings settings;
@@ -237,7 +242,7 @@ int cmd_qp_solve(const cli::Command& c) {
             << "\ndual_residual: " << format_double(r.dual_residual) << "\nactive: " << r.active_set.size()
             << "\nsolve_time_us: " << r.solve_time * 1e6 << "\n";
   if (!r.message.empty()) std::cout << "message: " << r.message << "\n";
-  if (r.status == QpStatus::kOptimal) std::cout << "x: " << r.x.transpose().format(fmt) << "\n";
+  if (r.status == QpStatus::kOptimal) std::cout << "x: " << vector_text(r.x) << "\n";
   return 0;
 }
 

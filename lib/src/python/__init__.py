@@ -14,14 +14,55 @@ run with ``tubempc.run`` gives the numbers ``tubempc run`` writes, bit for bit.
 Errors are Python exceptions of the library's types (tubempc.ScenarioError, ...), with its messages.
 """
 import json as _json
+import math as _math
+import re as _re
 
 from ._tubempc import *  # noqa: F401,F403
 from ._tubempc import __version__, parse_scenario
+
+# A plain (unquoted) YAML scalar that reads back as the same string: names, keys, paths.
+_PLAIN = _re.compile(r"^[A-Za-z_./][A-Za-z0-9_./+-]*$")
+_NOT_PLAIN = {"true", "false", "yes", "no", "on", "off", "null", "y", "n"}
+
+
+def _yaml(value):
+    """Python values as YAML flow text, which the scenario parser reads exactly as a file: strings
+    plain where YAML keeps them strings (the parser expects names unquoted), numbers with repr
+    (17 significant digits round-trip)."""
+    if isinstance(value, dict):
+        return "{" + ", ".join(f"{_yaml(str(k))}: {_yaml(v)}" for k, v in value.items()) + "}"
+    if isinstance(value, (list, tuple)):
+        return "[" + ", ".join(_yaml(v) for v in value) + "]"
+    if value is None:
+        return "null"
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, int):
+        return str(value)
+    if isinstance(value, float):
+        if _math.isnan(value):
+            return ".nan"
+        if _math.isinf(value):
+            return ".inf" if value > 0 else "-.inf"
+        return repr(value)
+    if hasattr(value, "tolist"):  # NumPy scalars and arrays
+        return _yaml(value.tolist())
+    text = str(value)
+    if _PLAIN.match(text) and text.lower() not in _NOT_PLAIN:
+        return text
+    return _json.dumps(text)
 
 
 def scenario_from_dict(scenario, base_dir="."):
     """A gait scenario from Python dicts and lists: the keys of a scenario file (datasets/README.md),
     e.g. {"kind": "gait", "plan": {"standard": "straight_10"}, "formulation": "lqr-tube", ...}.
-    It is read by the same parser as a file (JSON is YAML), so a bad key raises the same
-    ScenarioError naming the key's path; base_dir resolves relative files."""
-    return parse_scenario(_json.dumps(scenario), str(base_dir))
+    It is read by the same parser as a file, so a bad key raises the same ScenarioError naming the
+    key's path; base_dir resolves relative files. scenario_to_yaml gives the text it parses."""
+    return parse_scenario(scenario_to_yaml(scenario), str(base_dir))
+
+
+def scenario_to_yaml(scenario):
+    """The YAML text of a scenario dict (write it to a file and `tubempc run FILE` reads the same scenario)."""
+    if not isinstance(scenario, dict):
+        raise TypeError(f"scenario: expected a dict, got {type(scenario).__name__}")
+    return _yaml(scenario) + "\n"

@@ -165,7 +165,7 @@ Values are copied: setting a property changes this object only.)")
           py::arg("direction"), py::arg("generator"), py::arg("wbar"), py::arg("seed") = 1,
           R"(The scenario under a push of amplitude wbar, as `margins` and `sweep` apply it:
 direction eq17 (|w| <= wbar on xddot_c), eq18 (on xdot_z) or eq19 (on xdot_c), generator
-constant+, constant-, flip, square, random or adversarial; the tube's W is the push's box.)")
+constant+, constant-, flip, random or adversarial; the tube's W is the push's box.)")
       .def(
           "on_plan", [](const GaitScenario& s, const PlanePlan& p, const std::string& source) { return scenario_on_plan(s, p, source); },
           py::arg("plan"), py::arg("source") = "python",

@@ -92,7 +92,7 @@ void bind_studies(py::module_& m) {
 for which the closed loop stays balanced (the true ZMP in the true polygon at every sample, no
 infeasible QP, the DCM within its limit), by doubling, bisection to `precision` and a grid re-check
 below it. direction eq17 | eq18 | eq19 | omega+ | omega-; generator constant+ | constant- | flip |
-square | random | adversarial (random: every one of `seeds` seeds must pass).)");
+random | adversarial (random: every one of `seeds` seeds must pass).)");
   m.def(
       "margins",
       [](const GaitScenario& s, double precision, int seeds, int threads) {

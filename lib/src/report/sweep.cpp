@@ -173,6 +173,13 @@ std::string sweep_cell_row(const SweepGrid& g, size_t index) {
 
 namespace {
 
+// An output folder that cannot be made (a file in its path, no permission) is an IoError naming it.
+void make_folder(const fs::path& dir, const char* option) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw IoError(std::string(option) + ": cannot create the folder " + dir.string() + ": " + ec.message());
+}
+
 fs::path cell_file(const fs::path& dir, size_t index) { return dir / "cells" / ("cell_" + std::to_string(index) + ".csv"); }
 
 // A cell file: "# tubempc sweep cell INDEX grid IDENTITY" and the cell's row.
@@ -489,7 +496,7 @@ SweepRun run_sweep(const SweepGrid& g, const fs::path& dir, const SweepOptions& 
     throw InvalidValueError(os.str());
   }
   const auto t0 = std::chrono::steady_clock::now();
-  fs::create_directories(dir / "cells");
+  make_folder(dir / "cells", "sweep -o");
   // The grid's identity: a folder of another grid (or of an edited scenario) is refused, not mixed.
   const fs::path id = dir / "grid.id";
   // The identity and cell count (and the measure, when it is not a closed loop per cell).
@@ -630,7 +637,7 @@ void merge_sweeps(const std::vector<fs::path>& dirs, const fs::path& out) {
   if (nmiss) throw InvalidValueError("merge: " + std::to_string(nmiss) + " cells missing (" + missing + (nmiss > 10 ? ", ..." : "") + ")");
   std::string table = std::string(layout(measure).header) + "\n";
   for (const auto& [i, row] : rows) table += row.first;
-  fs::create_directories(out);
+  make_folder(out, "merge -o");
   write_file_atomic(out / "sweep.csv", table);
 }
 

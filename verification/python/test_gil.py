@@ -1,0 +1,45 @@
+"""The long calls release the GIL: while one Python thread is inside a closed-loop computation,
+another keeps running Python. (Not a speed assertion: it compares the longest pause of the main
+thread with the length of the call it overlaps; with the GIL held the main thread would be frozen
+for the whole call. Speed itself is measured by benchmarks/python_threads.py.)"""
+import threading
+import time
+
+from conftest import SCENARIOS
+
+
+def longest_pause_during(call):
+    done = threading.Event()
+    span = {}
+
+    def worker():
+        span["start"] = time.perf_counter()
+        call()
+        span["end"] = time.perf_counter()
+        done.set()
+
+    th = threading.Thread(target=worker)
+    last = time.perf_counter()
+    pauses = []
+    th.start()
+    while not done.is_set():
+        now = time.perf_counter()
+        pauses.append((last, now))
+        last = now
+    th.join()
+    inside = [b - a for a, b in pauses if a >= span["start"] and b <= span["end"]]
+    return span["end"] - span["start"], max(inside, default=0.0), len(inside)
+
+
+def test_a_margin_search_releases_the_gil(tubempc):
+    s = tubempc.load_scenario(SCENARIOS / "section4_is_mpc.yaml")
+    length, pause, iterations = longest_pause_during(
+        lambda: tubempc.margin_cell(s, "restricted-is-mpc", "eq18", "random", precision=0.1, seeds=3, threads=1))
+    assert length > 0.2, "the call is too short to tell"
+    assert iterations > 100 and pause < 0.5 * length, (length, pause, iterations)
+
+
+def test_a_batch_of_runs_releases_the_gil(tubempc):
+    s = tubempc.load_scenario(SCENARIOS / "section4_is_mpc.yaml")
+    length, pause, iterations = longest_pause_during(lambda: [tubempc.run(s) for _ in range(12)])
+    assert length > 0.2 and iterations > 100 and pause < 0.5 * length, (length, pause, iterations)
