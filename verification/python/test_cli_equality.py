@@ -65,12 +65,14 @@ def test_a_scenario_built_from_dicts_runs_as_its_file_does(tubempc, tmp_path):
          "sampling": {"delta": 0.01, "horizon": 60}, "plan": {"standard": "side_step_8"}, "formulation": "lqr-tube",
          "lqr": {"state_weight": 1, "input_weight": 0.01, "psi": 10},
          "disturbance": {"D": [0, 0.01, 0], "time": "discrete",
-                         "x": {"lower": -0.1, "upper": 0.1, "generator": "random", "seed": 7},
+                         "x": {"lower": -0.1234567890123457, "upper": 0.1, "generator": "random", "seed": 7},
                          "y": {"lower": -0.1, "upper": 0.1, "generator": "random", "seed": 8}}}
     path = tmp_path / "from_python.yaml"
     path.write_text(tubempc.scenario_to_yaml(d))
     cli("run", path, "-o", tmp_path / "cli")
-    r = tubempc.run(tubempc.scenario_from_dict(d))
+    s = tubempc.scenario_from_dict(d)
+    assert s.disturbance(0)["lower"] == -0.1234567890123457 and s.horizon == 60 and s.plan.name == "side_step_8"
+    r = tubempc.run(s)
     assert_columns_equal(r.trajectory, read_csv_columns(tmp_path / "cli" / "trajectory.csv"))
     assert r.state.shape == (r.summary["steps"], 2, 3)
 

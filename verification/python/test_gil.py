@@ -27,8 +27,9 @@ def longest_pause_during(call):
         pauses.append((last, now))
         last = now
     th.join()
-    inside = [b - a for a, b in pauses if a >= span["start"] and b <= span["end"]]
-    return span["end"] - span["start"], max(inside, default=0.0), len(inside)
+    # Every pause of the main thread that overlaps the call (one that straddles it counts whole).
+    overlapping = [b - a for a, b in pauses if b > span["start"] and a < span["end"]]
+    return span["end"] - span["start"], max(overlapping, default=0.0), len(overlapping)
 
 
 def test_a_margin_search_releases_the_gil(tubempc):
@@ -41,5 +42,10 @@ def test_a_margin_search_releases_the_gil(tubempc):
 
 def test_a_batch_of_runs_releases_the_gil(tubempc):
     s = tubempc.load_scenario(SCENARIOS / "section4_is_mpc.yaml")
-    length, pause, iterations = longest_pause_during(lambda: [tubempc.run(s) for _ in range(12)])
-    assert length > 0.2 and iterations > 100 and pause < 0.5 * length, (length, pause, iterations)
+    s.horizon = 300  # one closed loop of about 0.1 s
+    start = time.perf_counter()
+    tubempc.run(s)
+    one = time.perf_counter() - start
+    length, pause, iterations = longest_pause_during(lambda: [tubempc.run(s) for _ in range(4)])
+    # With the GIL held the main thread would stop for a whole run at a time.
+    assert one > 0.05 and iterations > 100 and pause < 0.5 * one, (one, length, pause, iterations)
