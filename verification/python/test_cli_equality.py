@@ -129,10 +129,7 @@ def test_margin_cells_equal_cli_margins(tubempc, tmp_path):
     for key in [("lqr-tube", "eq19", "constant+"), ("restricted-is-mpc", "eq18", "adversarial"),
                 ("nominal-mpc", "eq17", "random"), ("tracking-is-mpc", "omega-", "zero")]:
         py = tubempc.margin_cell(s, *key, precision=0.2, seeds=1, threads=1)
-        c = table[key]
-        assert py["margin"] == c["margin"] and py["unbounded"] == c["unbounded"] and py["runs"] == c["runs"], key
-        assert py["first_failure"] == c["first_failure"]
-        assert (py["grid_failure"] if py["grid_failure"] >= 0 else None) == c["grid_failure"]
+        assert_json_equal(py, table[key])
 
 
 def test_compare_equals_cli_compare(tubempc, tmp_path):

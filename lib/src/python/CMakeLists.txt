@@ -19,7 +19,8 @@ if(NOT pybind11_FOUND)
   return()
 endif()
 
-pybind11_add_module(tubempc_python MODULE
+# NO_EXTRAS: no link-time optimisation (the library it links is not LTO-compiled; LTO only lengthened the link).
+pybind11_add_module(tubempc_python MODULE NO_EXTRAS
   module.cpp
   conversions.cpp
   errors.cpp

@@ -23,19 +23,10 @@ MarginOptions margin_options(double precision, int seeds, int threads) {
   return o;
 }
 
-py::dict cell_dict(const MarginCell& c) {
-  py::dict d;
-  d["formulation"] = c.formulation;
-  d["label"] = c.label;
-  d["direction"] = c.direction;
-  d["generator"] = c.generator;
-  d["margin"] = c.margin;
-  d["unbounded"] = c.unbounded;
-  d["grid_failure"] = c.grid_failure;
-  d["failing_amplitude"] = c.failing_amplitude;
-  d["runs"] = c.runs;
-  d["first_failure"] = c.first_failure;
-  return d;
+// The cells as margins.json has them (one text for the CLI and Python; -1 is null).
+py::object cells_of(const MarginTable& t) {
+  const py::object table = json_value(t.to_json());
+  return table["cells"];
 }
 
 py::object summary_dict(const GaitSummary& s) { return json_value(s.to_json()); }
@@ -84,7 +75,10 @@ void bind_studies(py::module_& m) {
           py::gil_scoped_release release;
           c = margin_cell(s, formulation, direction, generator, o);
         }
-        return cell_dict(c);
+        MarginTable one;
+        one.cells.push_back(c);
+        const py::object cells = cells_of(one);
+        return py::object(cells[py::int_(0)]);
       },
       py::arg("scenario"), py::arg("formulation"), py::arg("direction"), py::arg("generator"), py::arg("precision") = 0.01,
       py::arg("seeds") = 20, py::arg("threads") = 0,
@@ -103,9 +97,7 @@ random | adversarial (random: every one of `seeds` seeds must pass).)");
           t = robustness_margins(s, o);
         }
         py::dict d;
-        py::list cells;
-        for (const MarginCell& c : t.cells) cells.append(cell_dict(c));
-        d["cells"] = cells;
+        d["cells"] = cells_of(t);
         d["markdown"] = t.to_markdown();
         d["csv"] = t.to_csv().to_string();
         d["seconds"] = t.seconds;

@@ -190,6 +190,7 @@ std::string MarginTable::to_json() const {
     e["margin"] = c.margin;
     e["unbounded"] = c.unbounded;
     e["grid_failure"] = c.grid_failure < 0 ? nlohmann::json(nullptr) : nlohmann::json(c.grid_failure);
+    e["failing_amplitude"] = c.failing_amplitude < 0 ? nlohmann::json(nullptr) : nlohmann::json(c.failing_amplitude);
     e["runs"] = c.runs;
     e["first_failure"] = c.first_failure;
     j["cells"].push_back(e);
