@@ -3,6 +3,7 @@
 // nominal CoM open loop; and the MPC closed loop on the measured robot.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -158,6 +159,56 @@ TEST(Humanoid, TheLqrMpcWalksTheRobotOnItsEstimateAndFallsOnTheRawMeasurement) {
   const GaitSummary m2 = simulate_gait_on_humanoid(s.plan, g2.plan, *g2.x, *g2.y, s.omega(), robot, raw).summary;
   EXPECT_GE(m2.fallen_at, 0) << "the raw measurement no longer destabilises the loop: update humanoid_gait.hpp";
   EXPECT_LT(m2.steps, 200);
+}
+
+// The joint and contact-force log of a walk: one row per logged sample, the 34 actuated joints of
+// the README, and forces that obey Newton's law for the whole body: over the walk the floor's
+// vertical force averages m g (the CoM height is held; its vertical momentum changes by m dvz).
+TEST(Humanoid, TheJointAndContactLogOfAWalkHoldsTheRobotsWeight) {
+  Humanoid robot(jvrc1());
+  const GaitScenario s = robot_scenario(robot, "lqr-tube");
+  HumanoidWalkOptions w;
+  w.com_height = s.com_height;
+  GaitExperiment g = build_gait_experiment(s);
+  HumanoidJointLog joints;
+  const GaitRunResult r = simulate_gait_on_humanoid(s.plan, g.plan, *g.x, *g.y, s.omega(), robot, w, nullptr, nullptr, nullptr, &joints);
+  ASSERT_EQ(r.summary.fallen_at, -1);
+  const Eigen::Index n = Eigen::Index(r.log.size());
+  ASSERT_EQ(joints.joints.size(), 34u);
+  ASSERT_EQ(joints.t.size(), n);
+  ASSERT_EQ(joints.q.rows(), n);
+  ASSERT_EQ(joints.tau.cols(), 34);
+  ASSERT_EQ(joints.contact_force.rows(), n);
+  for (Eigen::Index k = 0; k < n; ++k) ASSERT_EQ(joints.t(k), r.log[size_t(k)].t);
+  // Impulse of the floor's vertical force over the walk against m g T + m (vz_end - vz_start): the
+  // samples are 10 ms apart, so the sum is a rectangle rule over a force that jumps at each impact.
+  double impulse = 0.0;
+  for (Eigen::Index k = 0; k < n; ++k) impulse += (joints.contact_force(k, 2) + joints.contact_force(k, 5)) * s.delta;
+  const double T = double(n) * s.delta;
+  const double weight = robot.mass() * robot.gravity() * T;
+  std::printf("floor impulse %.1f N s over %.2f s against m g T = %.1f N s (%.2f %%)\n", impulse, T, weight, 100 * (impulse / weight - 1));
+  EXPECT_NEAR(impulse / weight, 1.0, 0.02);
+  // A swing foot carries nothing; a support foot in single support carries about the whole weight.
+  int single = 0;
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const double fl = joints.contact_force(k, 2), fr = joints.contact_force(k, 5);
+    if (fl == 0.0 || fr == 0.0) {
+      ++single;
+      EXPECT_GT(fl + fr, 0.5 * robot.mass() * robot.gravity()) << "sample " << k;
+    }
+  }
+  EXPECT_GT(single, n / 3) << "single support is most of a walk";
+  // The knees hold the body: the servo's torque there is far from zero through the walk.
+  for (const char* knee : {"R_KNEE", "L_KNEE"}) {
+    const auto at = std::find(joints.joints.begin(), joints.joints.end(), knee);
+    ASSERT_NE(at, joints.joints.end()) << knee;
+    const Eigen::Index j = at - joints.joints.begin();
+    EXPECT_GT(joints.tau.col(j).cwiseAbs().mean(), 10.0) << knee;
+    // Bent forward, more than at half-sitting (0.72 rad): the robot walks with its CoM at 0.80 m,
+    // below half-sitting's 0.863 m (measured: 1.26 rad on average).
+    EXPECT_GT(joints.q.col(j).mean(), 0.72) << knee;
+    EXPECT_LT(joints.q.col(j).maxCoeff(), 2.0) << knee;
+  }
 }
 
 // Five HRP-4 plans of different kinds under the LQR tube, walked to their end without a fall;

@@ -182,5 +182,17 @@ def test_robot_run_equals_cli_run(tubempc, tmp_path):
     assert_json_equal(r.summary, read_json(tmp_path / "cli" / "summary.json"))
     landings = read_csv_columns(tmp_path / "cli" / "landings.csv")
     assert [l["position_error"] for l in r.landings] == landings["position_error"]
+    joints = read_csv_columns(tmp_path / "cli" / "joints.csv")
+    n = r.summary["steps"]
+    assert r.joint_positions.shape == r.joint_torques.shape == (n, len(r.joint_names)) and len(r.joint_names) == 34
+    for j, name in enumerate(r.joint_names):
+        assert r.joint_positions[:, j].tolist() == joints["q_" + name]
+        assert r.joint_velocities[:, j].tolist() == joints["qdot_" + name]
+        assert r.joint_torques[:, j].tolist() == joints["tau_" + name]
+    forces = read_csv_columns(tmp_path / "cli" / "contact_forces.csv")
+    assert r.contact_forces.shape == (n, 2, 3)
+    for f, foot in enumerate(["left", "right"]):
+        for i, c in enumerate("xyz"):
+            assert r.contact_forces[:, f, i].tolist() == forces[f"{foot}_f{c}"]
     res = r.lip_residuals()
     assert_columns_equal(res["table"], read_csv_columns(tmp_path / "cli" / "lip_residuals.csv"))

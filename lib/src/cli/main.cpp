@@ -138,6 +138,8 @@ int cmd_gait_run(const cli::Command& c) {
     for (const FootLanding& l : g.landings)
       landings << l.contact << "," << format_double(l.t) << "," << format_double(l.position_error) << "," << format_double(l.yaw_error) << "\n";
     out.write("landings.csv", landings.str());
+    out.write("joints.csv", g.joint_log.joints_csv().to_string());
+    out.write("contact_forces.csv", g.joint_log.contact_forces_csv().to_string());
     // The measured CoM, CoM velocity and ZMP in the log format `tubempc fit` reads.
     out.write("robot_log.csv", gait_log_of_run(r).to_csv());
     if (!g.film.empty()) {

@@ -9,7 +9,7 @@ namespace tubempc {
 GaitRunResult GaitExperiment::run() {
   if (robot) {
 #ifdef TUBEMPC_HAVE_ROBOT
-    return simulate_gait_on_humanoid(plane_plan, plan, *x, *y, model_omega, *robot, walk, &landings, &film, &robot_stats);
+    return simulate_gait_on_humanoid(plane_plan, plan, *x, *y, model_omega, *robot, walk, &landings, &film, &robot_stats, &joint_log);
 #endif
   }
   return simulate_gait(plan, *x, *y, plant);

@@ -16,6 +16,7 @@ RunRecord run_experiment(GaitExperiment& g) {
   r.delta = g.plan.dt;
   r.landings = g.landings;
   r.robot_stats = g.robot_stats;
+  r.joints = std::move(g.joint_log);
   const auto& log = r.result.log;
   const Eigen::Index n = Eigen::Index(log.size());
   r.state.resize(n, 6);
@@ -106,6 +107,20 @@ u = xdot_z, the disturbance w, the true-polygon margin of the ZMP and the DCM er
                                return l;
                              },
                              "robot: every touchdown (the plan's contact, planned time, position [m] and yaw [rad] error)")
+      .def_property_readonly("joint_names", [](const RunRecord& r) { return r.joints.joints; },
+                             "robot: the actuated joints, in actuator order (the columns of the joint arrays)")
+      .def_property_readonly("joint_positions", [](py::object self) { return matrix_view(self.cast<const RunRecord&>().joints.q, self); },
+                             "robot: samples x joints [rad] (joints.csv's q_ columns)")
+      .def_property_readonly("joint_velocities", [](py::object self) { return matrix_view(self.cast<const RunRecord&>().joints.qdot, self); },
+                             "robot: samples x joints [rad/s]")
+      .def_property_readonly("joint_torques", [](py::object self) { return matrix_view(self.cast<const RunRecord&>().joints.tau, self); },
+                             "robot: samples x joints, the servo's torque [N m] (actuator plus the legs' joint damping)")
+      .def_property_readonly("contact_forces",
+                             [](py::object self) -> py::object {
+                               const auto& f = self.cast<const RunRecord&>().joints.contact_force;
+                               return view(f.data(), f.rows(), 6, self).attr("reshape")(f.rows(), 2, 3);
+                             },
+                             "robot: samples x 2 x 3, the floor's force on the left and the right foot (world frame, z up) [N]")
       .def(
           "lip_residuals",
           [](const RunRecord& r) {

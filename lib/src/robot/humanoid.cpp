@@ -294,6 +294,12 @@ HumanoidMeasurement Humanoid::measure() const {
     for (int f = 0; f < 2; ++f)
       if (I.m->geom_bodyid[other] == I.foot[f]) out.foot_force[f] += fn, foot = true;
     if (!foot) out.other_floor_contact = true;
+    // The contact frame's rows are the normal and the two tangents; the floor pushes up.
+    Eigen::Vector3d fw = Eigen::Vector3d::Zero();
+    for (int r = 0; r < 3; ++r) fw += f[r] * Eigen::Vector3d(con.frame[3 * r], con.frame[3 * r + 1], con.frame[3 * r + 2]);
+    if (fw.z() < 0) fw = -fw;
+    for (int f = 0; f < 2; ++f)
+      if (I.m->geom_bodyid[other] == I.foot[f]) out.foot_contact_force[f] += fw;
     px += fn * con.pos[0];
     py += fn * con.pos[1];
   }
@@ -318,6 +324,28 @@ double Humanoid::pelvis_height() const { return impl_->d->xpos[3 * impl_->pelvis
 }  // namespace tubempc
 
 namespace tubempc {
+
+int Humanoid::num_actuators() const { return impl_->m->nu; }
+
+std::vector<std::string> Humanoid::actuator_joint_names() const {
+  const Impl& I = *impl_;
+  std::vector<std::string> names;
+  for (int i = 0; i < I.m->nu; ++i) {
+    const char* n = mj_id2name(I.m, mjOBJ_JOINT, I.m->actuator_trnid[2 * i]);
+    names.push_back(n ? n : "joint" + std::to_string(i));
+  }
+  return names;
+}
+
+void Humanoid::joint_state(double* q, double* qdot, double* tau) const {
+  const Impl& I = *impl_;
+  for (size_t i = 0; i < I.act_qpos.size(); ++i) {
+    const int va = I.act_dof[i];
+    q[i] = I.d->qpos[I.act_qpos[i]];
+    qdot[i] = I.d->qvel[va];
+    tau[i] = I.d->actuator_force[i] + (I.leg_joint[i] ? I.d->qfrc_passive[va] : 0.0);
+  }
+}
 
 std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> Humanoid::link_segments() const {
   const Impl& I = *impl_;

@@ -78,10 +78,35 @@ void plan_feet_at(const PlanePlan& plan, double t, double swing_height, FootPose
   *right = pose[1];
 }
 
+CsvTable HumanoidJointLog::joints_csv() const {
+  CsvTable c;
+  c.header.push_back("t");
+  for (const char* prefix : {"q_", "qdot_", "tau_"})
+    for (const std::string& j : joints) c.header.push_back(prefix + j);
+  for (Eigen::Index k = 0; k < t.size(); ++k) {
+    std::vector<double> row{t(k)};
+    for (const Rows* m : {&q, &qdot, &tau})
+      for (Eigen::Index j = 0; j < m->cols(); ++j) row.push_back((*m)(k, j));
+    c.rows.push_back(std::move(row));
+  }
+  return c;
+}
+
+CsvTable HumanoidJointLog::contact_forces_csv() const {
+  CsvTable c;
+  c.header = {"t", "left_fx", "left_fy", "left_fz", "right_fx", "right_fy", "right_fz"};
+  for (Eigen::Index k = 0; k < t.size(); ++k) {
+    std::vector<double> row{t(k)};
+    for (Eigen::Index j = 0; j < 6; ++j) row.push_back(contact_force(k, j));
+    c.rows.push_back(std::move(row));
+  }
+  return c;
+}
+
 GaitRunResult simulate_gait_on_humanoid(const PlanePlan& plan, const SampledPlan& sp, GaitAxisController& ax,
                                         GaitAxisController& ay, double model_omega, Humanoid& robot,
                                         const HumanoidWalkOptions& o, std::vector<FootLanding>* landings,
-                                        std::vector<HumanoidFrame>* film, HumanoidWalkStats* stats) {
+                                        std::vector<HumanoidFrame>* film, HumanoidWalkStats* stats, HumanoidJointLog* joints) {
   std::string why;
   if (!o.IsValid(&why)) throw InvalidValueError("HumanoidWalkOptions: " + why);
   const auto t0 = std::chrono::steady_clock::now();
@@ -104,6 +129,7 @@ GaitRunResult simulate_gait_on_humanoid(const PlanePlan& plan, const SampledPlan
   GaitSummary& sum = out.summary;
   sum.min_polygon_margin = INFINITY;
   std::vector<double> times;
+  times.reserve(2 * size_t(sp.samples));
   Eigen::Vector3d cmd[2];
   std::vector<std::pair<double, int>> landing_times;  // (end of the swing, contact index)
   for (const PlanePhase& ph : plan.phases())
@@ -119,6 +145,15 @@ GaitRunResult simulate_gait_on_humanoid(const PlanePlan& plan, const SampledPlan
   sole.half_width = robot.sole_half_size().y();
   std::vector<Eigen::Vector2d> corners;
   corners.reserve(8);
+  if (joints) {
+    const int nj = robot.num_actuators();
+    joints->joints = robot.actuator_joint_names();
+    joints->t.resize(sp.samples);
+    joints->q.resize(sp.samples, nj);
+    joints->qdot.resize(sp.samples, nj);
+    joints->tau.resize(sp.samples, nj);
+    joints->contact_force.resize(sp.samples, 6);
+  }
   for (int k = 0; k < sp.samples; ++k) {
     const HumanoidMeasurement meas = robot.measure();
     GaitStepLog L;
@@ -165,6 +200,11 @@ GaitRunResult simulate_gait_on_humanoid(const PlanePlan& plan, const SampledPlan
     const double margin = corners.empty() || !meas.zmp_valid ? -1.0 : convex_hull(corners).signed_distance(zmp);
     const double dcm = account_gait_sample(margin, k, o.dcm_limit, &L, &sum);
     out.log.push_back(L);
+    if (joints) {
+      joints->t(k) = L.t;
+      robot.joint_state(joints->q.row(k).data(), joints->qdot.row(k).data(), joints->tau.row(k).data());
+      for (int f = 0; f < 2; ++f) joints->contact_force.block<1, 3>(k, 3 * f) = meas.foot_contact_force[f].transpose();
+    }
     if (film && L.t >= next_frame - 1e-9) {
       HumanoidFrame fr;
       fr.t = L.t;
@@ -216,6 +256,14 @@ GaitRunResult simulate_gait_on_humanoid(const PlanePlan& plan, const SampledPlan
   }
   if (!o.pushes.empty()) robot.set_pelvis_force(Eigen::Vector3d::Zero());
   if (stats) *stats = st;
+  if (joints) {
+    const Eigen::Index n = Eigen::Index(out.log.size());
+    joints->t.conservativeResize(n);
+    joints->q.conservativeResize(n, Eigen::NoChange);
+    joints->qdot.conservativeResize(n, Eigen::NoChange);
+    joints->tau.conservativeResize(n, Eigen::NoChange);
+    joints->contact_force.conservativeResize(n, Eigen::NoChange);
+  }
   close_gait_summary(int(out.log.size()), sp.samples, std::move(times), &sum);
   sum.loop_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return out;

@@ -40,6 +40,7 @@ struct GaitExperiment {
   std::vector<FootLanding> landings;  // filled by run() on the robot
   std::vector<HumanoidFrame> film;    // likewise, one frame per walk.film_period
   HumanoidWalkStats robot_stats;      // likewise
+  HumanoidJointLog joint_log;         // likewise: joints and contact forces per sample
   GaitAxisController& axis(int a) const { return a == 0 ? *x : *y; }
   // Runs the closed loop on the plant (simulate_gait, or simulate_gait_on_humanoid).
   GaitRunResult run();

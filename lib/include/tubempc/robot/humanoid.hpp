@@ -54,6 +54,8 @@ struct HumanoidMeasurement {
   double foot_force[2] = {0.0, 0.0};  // of the left and the right foot [N]
   Eigen::Vector3d foot_position[2];   // sole centres of the simulated robot (left, right)
   double foot_yaw[2] = {0.0, 0.0};    // [rad]
+  // The force of the floor on each foot (the sum over its contacts, world frame, z up) [N].
+  Eigen::Vector3d foot_contact_force[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   bool other_floor_contact = false;   // a body other than the feet touches the floor
   bool zmp_valid = false;     // false: no contact force (the ZMP is undefined)
 };
@@ -86,6 +88,13 @@ class Humanoid {
   // The reference configuration's CoM (what the IK achieved) and the pelvis height of the simulated robot.
   Eigen::Vector3d reference_com() const;
   double pelvis_height() const;
+  // The actuated joints in actuator order, and their state written into caller arrays of
+  // num_actuators() entries (no allocation): q [rad], qdot [rad/s], and the servo's torque in the
+  // last step [N m]: the actuator's, plus for the leg joints the joint damping that is the servo's
+  // D term (HumanoidOptions::leg_damping, integrated implicitly by MuJoCo).
+  int num_actuators() const;
+  std::vector<std::string> actuator_joint_names() const;
+  void joint_state(double* q, double* qdot, double* tau) const;
   // The links as segments from each body's parent frame to its own (the filmstrip's drawing).
   std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> link_segments() const;
 

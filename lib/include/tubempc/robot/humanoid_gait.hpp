@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "tubempc/gait/gait_loop.hpp"
+#include "tubempc/io/files.hpp"
 #include "tubempc/gait/plane_plan.hpp"
 #include "tubempc/gait/push_timing.hpp"
 #include "tubempc/robot/humanoid.hpp"
@@ -85,6 +86,18 @@ struct HumanoidFrame {
 
 // What the robot-only judgement adds to the summary: the measured ZMP against the PLAN's
 // polygon (where the feet should be), beside the summary's true polygon (where they are).
+// The robot's joints and contact forces at each control sample (one row per logged sample):
+// `tubempc run` writes them as joints.csv and contact_forces.csv.
+struct HumanoidJointLog {
+  using Rows = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  std::vector<std::string> joints;  // the actuated joints, in actuator order
+  Eigen::VectorXd t;                // [s]
+  Rows q, qdot, tau;                // samples x joints: [rad], [rad/s], the servo's torque [N m]
+  Rows contact_force;               // samples x 6: the floor's force on the left foot (fx, fy, fz), then the right [N]
+  CsvTable joints_csv() const;          // t, q_<joint>..., qdot_<joint>..., tau_<joint>...
+  CsvTable contact_forces_csv() const;  // t, left_fx, left_fy, left_fz, right_fx, right_fy, right_fz
+};
+
 struct HumanoidWalkStats {
   int planned_polygon_violations = 0;
   double min_planned_polygon_margin = 0.0;
@@ -95,6 +108,7 @@ struct HumanoidWalkStats {
 GaitRunResult simulate_gait_on_humanoid(const PlanePlan& plan, const SampledPlan& sampled, GaitAxisController& ax,
                                         GaitAxisController& ay, double model_omega, Humanoid& robot,
                                         const HumanoidWalkOptions& options, std::vector<FootLanding>* landings = nullptr,
-                                        std::vector<HumanoidFrame>* film = nullptr, HumanoidWalkStats* stats = nullptr);
+                                        std::vector<HumanoidFrame>* film = nullptr, HumanoidWalkStats* stats = nullptr,
+                                        HumanoidJointLog* joints = nullptr);
 
 }  // namespace tubempc
