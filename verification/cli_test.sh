@@ -78,7 +78,7 @@ if "$bin" run "$src/datasets/scenarios/jvrc1_straight_10.yaml" -o "$work/robot" 
     "[ -s $work/robot/trajectory.csv ] && [ -s $work/robot/lip_residuals.json ] && [ \$(grep -c . $work/robot/landings.csv) -eq 11 ] && [ -s $work/robot/filmstrip_side.svg ] && [ -s $work/robot/filmstrip_top.pdf ]"
   check "the robot walks straight_10 to its end under the LQR tube" "grep -q '^wrote .*: 911 samples' $work/robot.txt && ! grep -q 'fell at' $work/robot.txt"
   check "run on the robot writes the joints (34 x q, qdot, tau) and the contact forces of every sample" \
-    "[ \$(head -1 $work/robot/joints.csv | tr ',' '\\n' | grep -c '^tau_') -eq 34 ] && [ \$(grep -c . $work/robot/joints.csv) -eq 912 ] && head -1 $work/robot/contact_forces.csv | grep -q '^t,left_fx,left_fy,left_fz,right_fx,right_fy,right_fz$' && [ \$(grep -c . $work/robot/contact_forces.csv) -eq 912 ]"
+    "[ \$(head -1 $work/robot/joints.csv | tr ',' '\\n' | grep -c '^tau_') -eq 34 ] && [ \$(grep -c . $work/robot/joints.csv) -eq 912 ] && head -1 $work/robot/contact_forces.csv | grep -q '^t,left_fx,left_fy,left_fz,right_fx,right_fy,right_fz$' && [ \$(grep -c . $work/robot/contact_forces.csv) -eq 912 ] && grep -q single_support $work/robot/lip_residuals_by_phase.json && [ -s $work/robot/filmstrip_plan.csv ] && [ -s $work/robot/filmstrip_support.csv ]"
 else
   check "without MuJoCo the robot scenario is refused naming plant.kind" "grep -q 'plant.kind: mujoco' $work/robot.txt"
 fi

@@ -28,6 +28,7 @@
 #include "tubempc/experiment/push.hpp"
 #include "tubempc/gait/balance.hpp"
 #include "tubempc/gait/lip_residual.hpp"
+#include "tubempc/model/lti_system.hpp"
 #include "tubempc/io/plan.hpp"
 #include "tubempc/report/compare.hpp"
 #include "tubempc/report/margins.hpp"
@@ -452,6 +453,46 @@ TEST(LipResidual, OnTheLipPlantItIsTheInjectedDisturbance) {
   EXPECT_LE(worst, 1e-12);
   EXPECT_GT(largest_w, 0.03);  // the disturbance is there to be found
   EXPECT_NEAR(res.stats[0].max_abs(1), (g.plant.D.cwiseAbs() * 0.05)(1), 0.2 * 0.05 * std::abs(g.plant.D(1)));
+}
+
+// The residual per gait phase: a log built here whose states step by the exact LIP plus a known
+// excess e = 0.003 m/s on the CoM velocity in every single-support sample (t_k inside a single
+// support of the plan's state machine), and by nothing in double support: the single-support
+// statistics find e, the double-support ones zero, and the two partition the samples.
+TEST(LipResidual, PerGaitPhaseItFindsAnExcessWhereThePlanIsInSingleSupport) {
+  using namespace tubempc;
+  const PlanePlan plan = straight_plan(4, 0.2);
+  const double delta = 0.01, omega = std::sqrt(9.81 / plan.com_height), e = 0.003;
+  const LtiSystem lip = lip_discrete_closed_form(omega, delta, Eigen::Vector3d::Zero());
+  const int n = int(std::lround(plan.duration() / delta));
+  GaitRunResult run;
+  Eigen::Vector3d x[2] = {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 0.01, 0.02)};
+  int singles = 0;
+  for (int k = 0; k < n; ++k) {
+    GaitStepLog L;
+    L.t = k * delta;
+    bool single = false;
+    for (const PlanePhase& ph : plan.phases())
+      single = single || (ph.kind == PlanePhase::Kind::kSingleSupport && L.t >= ph.t_start - 1e-9 && L.t < ph.t_start + ph.duration - 1e-9);
+    for (int a = 0; a < 2; ++a) {
+      L.x[a] = x[a];
+      L.u[a] = 0.05 * std::sin(0.3 * k + a);
+      x[a] = lip.A() * x[a] + lip.B() * L.u[a] + Eigen::Vector3d(0, single ? e : 0.0, 0);
+    }
+    if (k + 1 < n) singles += single;
+    run.log.push_back(L);
+  }
+  const LipResiduals res = lip_residuals(run, omega, delta);
+  const LipResidualPhases by = lip_residuals_by_phase(res, plan);
+  for (int a = 0; a < 2; ++a) {
+    EXPECT_EQ(by.stats[1][a].samples, singles);
+    EXPECT_EQ(by.stats[0][a].samples + by.stats[1][a].samples, int(res.r[a].size()));
+    EXPECT_NEAR(by.stats[1][a].max_abs(1), e, 1e-12);
+    EXPECT_NEAR(by.stats[1][a].median(1), e, 1e-12);
+    EXPECT_LE(by.stats[0][a].max_abs(1), 1e-12) << "double support has no excess";
+    EXPECT_LE(by.stats[1][a].max_abs(0), 1e-12);
+  }
+  EXPECT_GT(singles, n / 2);
 }
 
 // Every formulation x plan cell of the committed standard-plans comparison equals a direct

@@ -196,3 +196,5 @@ def test_robot_run_equals_cli_run(tubempc, tmp_path):
             assert r.contact_forces[:, f, i].tolist() == forces[f"{foot}_f{c}"]
     res = r.lip_residuals()
     assert_columns_equal(res["table"], read_csv_columns(tmp_path / "cli" / "lip_residuals.csv"))
+    assert res["stats"] == read_json(tmp_path / "cli" / "lip_residuals.json")
+    assert res["by_phase"] == read_json(tmp_path / "cli" / "lip_residuals_by_phase.json")

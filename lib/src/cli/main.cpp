@@ -128,11 +128,14 @@ int cmd_gait_run(const cli::Command& c) {
   out.write("trajectory.csv", r.to_csv().to_string());
   out.write("summary.json", r.summary.to_json());
   std::optional<LipResiduals> residuals;
+  std::optional<LipResidualPhases> by_phase;
   if (g.robot) {
     // The disturbance the LIP sees on the robot (gait/lip_residual.hpp).
     residuals = lip_residuals(r, g.model_omega, g.plan.dt);
     out.write("lip_residuals.csv", residuals->to_csv().to_string());
     out.write("lip_residuals.json", residuals->to_json());
+    by_phase = lip_residuals_by_phase(*residuals, g.plane_plan);
+    out.write("lip_residuals_by_phase.json", by_phase->to_json());
     std::ostringstream landings;
     landings << "contact,t,position_error,yaw_error\n";
     for (const FootLanding& l : g.landings)
@@ -145,7 +148,8 @@ int cmd_gait_run(const cli::Command& c) {
     if (!g.film.empty()) {
       ReportBuilder rb;
       rb.output = &out;
-      write_robot_filmstrip(rb, "filmstrip", g.film, g.robot->sole_half_size(), s.name.empty() ? "robot walk" : s.name);
+      write_robot_filmstrip(rb, "filmstrip", g.film, g.robot->sole_half_size(), s.name.empty() ? "robot walk" : s.name, nullptr,
+                            &g.plane_plan);
     }
   }
   if (dump) dump->commit();
@@ -154,7 +158,10 @@ int cmd_gait_run(const cli::Command& c) {
   if (residuals) {
     std::cout << "robot: the LIP's one-step velocity residual, p99 / max: x " << format_double(residuals->stats[0].p99(1)) << " / "
               << format_double(residuals->stats[0].max_abs(1)) << ", y " << format_double(residuals->stats[1].p99(1)) << " / "
-              << format_double(residuals->stats[1].max_abs(1)) << " m/s per sample (lip_residuals.{csv,json})\n";
+              << format_double(residuals->stats[1].max_abs(1)) << " m/s per sample (lip_residuals.{csv,json}); p99 in single / double support: x "
+              << format_double(by_phase->stats[1][0].p99(1)) << " / " << format_double(by_phase->stats[0][0].p99(1)) << ", y "
+              << format_double(by_phase->stats[1][1].p99(1)) << " / " << format_double(by_phase->stats[0][1].p99(1))
+              << " (lip_residuals_by_phase.json)\n";
   }
   std::cout << "wrote " << (out.target() / "trajectory.csv").string() << " and " << (out.target() / "summary.json").string()
             << ": " << m.steps << " samples, " << m.polygon_violations << " outside the true polygon (min margin "

@@ -20,6 +20,30 @@ double quantile(std::vector<double> v, double q) {
   return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
 }
 
+// The statistics of the residuals r[k] whose phase[k] == kind (all of them without `phase`).
+LipResidualStats stats_of(const std::vector<Eigen::Vector3d>& r, const std::vector<int>* phase, int kind) {
+  LipResidualStats s;
+  for (int i = 0; i < 3; ++i) {
+    std::vector<double> abs_values;
+    abs_values.reserve(r.size());
+    double lo = 0.0, hi = 0.0;
+    for (size_t k = 0; k < r.size(); ++k) {
+      if (phase && (*phase)[k] != kind) continue;
+      abs_values.push_back(std::abs(r[k](i)));
+      lo = std::min(lo, r[k](i));
+      hi = std::max(hi, r[k](i));
+    }
+    s.samples = int(abs_values.size());
+    s.max_abs(i) = abs_values.empty() ? 0.0 : *std::max_element(abs_values.begin(), abs_values.end());
+    s.p99(i) = quantile(abs_values, 0.99);
+    s.p90(i) = quantile(abs_values, 0.90);
+    s.median(i) = quantile(abs_values, 0.5);
+    s.lower(i) = lo;
+    s.upper(i) = hi;
+  }
+  return s;
+}
+
 }  // namespace
 
 LipResiduals lip_residuals(const GaitRunResult& run, double omega, double delta) {
@@ -37,24 +61,7 @@ LipResiduals lip_residuals(const GaitRunResult& run, double omega, double delta)
       const GaitStepLog& L = run.log[k];
       out.r[a].push_back(run.log[k + 1].x[a] - (A * L.x[a] + B * L.u[a]));
     }
-    LipResidualStats& s = out.stats[a];
-    s.samples = int(out.r[a].size());
-    for (int i = 0; i < 3; ++i) {
-      std::vector<double> abs_values;
-      abs_values.reserve(out.r[a].size());
-      double lo = 0.0, hi = 0.0;
-      for (const Eigen::Vector3d& r : out.r[a]) {
-        abs_values.push_back(std::abs(r(i)));
-        lo = std::min(lo, r(i));
-        hi = std::max(hi, r(i));
-      }
-      s.max_abs(i) = abs_values.empty() ? 0.0 : *std::max_element(abs_values.begin(), abs_values.end());
-      s.p99(i) = quantile(abs_values, 0.99);
-      s.p90(i) = quantile(abs_values, 0.90);
-      s.median(i) = quantile(abs_values, 0.5);
-      s.lower(i) = lo;
-      s.upper(i) = hi;
-    }
+    out.stats[a] = stats_of(out.r[a], nullptr, 0);
   }
   return out;
 }
@@ -80,6 +87,47 @@ std::string LipResiduals::to_json() const {
          << ", \"median\": " << s.median(i) << ", \"lower\": " << s.lower(i) << ", \"upper\": " << s.upper(i) << "}";
     }
     os << ", \"push_p99_m_per_s2\": " << s.p99(1) / delta << "}" << (a == 0 ? "," : "") << "\n";
+  }
+  os << "}\n";
+  return os.str();
+}
+
+}  // namespace tubempc
+
+namespace tubempc {
+
+LipResidualPhases lip_residuals_by_phase(const LipResiduals& res, const PlanePlan& plan) {
+  const std::vector<PlanePhase> phases = plan.phases();
+  std::vector<int> kind(res.r[0].size(), 0);
+  size_t p = 0;
+  for (size_t k = 0; k < kind.size(); ++k) {
+    const double t = double(k) * res.delta;
+    while (p + 1 < phases.size() && t >= phases[p].t_start + phases[p].duration - 1e-9) ++p;
+    kind[k] = phases.empty() ? 0 : phases[p].kind == PlanePhase::Kind::kSingleSupport ? 1 : 0;
+  }
+  LipResidualPhases out;
+  for (int ph = 0; ph < 2; ++ph)
+    for (int a = 0; a < 2; ++a) out.stats[ph][a] = stats_of(res.r[a], &kind, ph);
+  return out;
+}
+
+std::string LipResidualPhases::to_json() const {
+  std::ostringstream os;
+  os.precision(6);
+  const char* phase[2] = {"double_support", "single_support"};
+  const char* axis[2] = {"x", "y"};
+  const char* names[3] = {"com", "velocity", "zmp"};
+  os << "{\n";
+  for (int ph = 0; ph < 2; ++ph) {
+    os << "  \"" << phase[ph] << "\": {";
+    for (int a = 0; a < 2; ++a) {
+      const LipResidualStats& s = stats[ph][a];
+      os << (a ? ", " : "") << "\"" << axis[a] << "\": {\"samples\": " << s.samples;
+      for (int i = 0; i < 3; ++i)
+        os << ", \"" << names[i] << "\": {\"max_abs\": " << s.max_abs(i) << ", \"p99\": " << s.p99(i) << ", \"median\": " << s.median(i) << "}";
+      os << "}";
+    }
+    os << "}" << (ph == 0 ? "," : "") << "\n";
   }
   os << "}\n";
   return os.str();

@@ -46,6 +46,7 @@ struct RunRecord {
   double model_omega = 0.0, delta = 0.0;
   std::vector<FootLanding> landings;
   HumanoidWalkStats robot_stats;
+  PlanePlan plan;           // the plan walked (the residuals' phases)
   HumanoidJointLog joints;  // robot: joints and contact forces per sample (empty on the LIP)
   Eigen::Matrix<double, Eigen::Dynamic, 6, Eigen::RowMajor> state, reference;  // per axis (x_c, xdot_c, x_z)
   Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor> input, disturbance, dcm_error, box_lower, box_upper;

@@ -15,6 +15,7 @@ RunRecord run_experiment(GaitExperiment& g) {
   r.model_omega = g.robot ? g.model_omega : g.axis(0).omega();
   r.delta = g.plan.dt;
   r.landings = g.landings;
+  r.plan = g.plane_plan;
   r.robot_stats = g.robot_stats;
   r.joints = std::move(g.joint_log);
   const auto& log = r.result.log;
@@ -125,17 +126,21 @@ u = xdot_z, the disturbance w, the true-polygon margin of the ZMP and the DCM er
           "lip_residuals",
           [](const RunRecord& r) {
             LipResiduals res;
+            LipResidualPhases phases;
             {
               py::gil_scoped_release release;
               res = lip_residuals(r.result, r.model_omega, r.delta);
+              phases = lip_residuals_by_phase(res, r.plan);
             }
             py::dict d;
             d["table"] = columns(res.to_csv());
             d["stats"] = json_value(res.to_json());
+            d["by_phase"] = json_value(phases.to_json());
             return d;
           },
           R"(The one-step residual of the measured state against the model's prediction,
-x_{k+1} - (A x_k + B u_k) per axis (gait/lip_residual.hpp): the w that eqs. 17-19 model.)")
+x_{k+1} - (A x_k + B u_k) per axis (gait/lip_residual.hpp): the w that eqs. 17-19 model;
+by_phase: the statistics in double and in single support.)")
       .def("__repr__", [](const RunRecord& r) {
         const GaitSummary& s = r.result.summary;
         return "<tubempc.Run: " + std::to_string(s.steps) + " samples, " + (is_balanced(s) ? "balanced" : "NOT balanced: " + balance_failure(s)) + ">";

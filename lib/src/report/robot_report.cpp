@@ -84,7 +84,7 @@ void film_push(ReportBuilder& rb, const GaitScenario& s, const RobotPushCell& c,
         << " s (" << (is_balanced(r.summary) ? "recovered" : "fell at " + num(r.summary.fallen_at * s.delta) + " s") << ")";
   const FilmstripPush arrow{c.push_time, robot_push_unit(c.direction)};
   write_robot_filmstrip(rb, name, g.film, Eigen::Vector2d(g.plane_plan.sole.half_length, g.plane_plan.sole.half_width), title.str(),
-                        &arrow);
+                        &arrow, &g.plane_plan);
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "tubempc/gait/gait_loop.hpp"
+#include "tubempc/gait/plane_plan.hpp"
 #include "tubempc/io/files.hpp"
 
 namespace tubempc {
@@ -33,5 +34,14 @@ struct LipResiduals {
 
 // Throws InvalidValueError for omega <= 0 or delta <= 0.
 LipResiduals lip_residuals(const GaitRunResult& run, double omega, double delta);
+
+// The statistics of the residuals per gait phase of the plan's state machine: r_k belongs to the
+// phase at t_k = k delta; stats[0] double support (the initial and final ones included), stats[1]
+// single support, each per axis.
+struct LipResidualPhases {
+  LipResidualStats stats[2][2];  // [phase: 0 double, 1 single][axis]
+  std::string to_json() const;
+};
+LipResidualPhases lip_residuals_by_phase(const LipResiduals& residuals, const PlanePlan& plan);
 
 }  // namespace tubempc
