@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <vector>
 
@@ -15,6 +17,29 @@
 #include "tubempc/robot/humanoid_gait.hpp"
 
 using namespace tubempc;
+
+// Every heap allocation of this program, C and C++ (Eigen's and MuJoCo's go through malloc):
+// glibc lets a program interpose malloc and forward to __libc_malloc.
+extern "C" {
+void* __libc_malloc(std::size_t);
+void* __libc_calloc(std::size_t, std::size_t);
+void* __libc_realloc(void*, std::size_t);
+}
+namespace {
+std::atomic<long> heap_allocations{0};
+}
+extern "C" void* malloc(std::size_t n) {
+  heap_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_malloc(n);
+}
+extern "C" void* calloc(std::size_t n, std::size_t size) {
+  heap_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_calloc(n, size);
+}
+extern "C" void* realloc(void* p, std::size_t n) {
+  heap_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_realloc(p, n);
+}
 
 namespace {
 
@@ -209,6 +234,36 @@ TEST(Humanoid, TheJointAndContactLogOfAWalkHoldsTheRobotsWeight) {
     EXPECT_GT(joints.q.col(j).mean(), 0.72) << knee;
     EXPECT_LT(joints.q.col(j).maxCoeff(), 2.0) << knee;
   }
+}
+
+// The loop does not allocate per sample once set up (issue 19 item 6): the heap allocations of
+// two walks of different lengths differ by less than one per 50 samples (setup grows with the
+// plan only through a few vectors' doublings). Every part of a sample is counted: the MPC
+// steps, the measurement, the judgement, and the 10 whole-body controller and MuJoCo steps.
+TEST(Humanoid, TheClosedLoopDoesNotAllocatePerSample) {
+  Humanoid robot(jvrc1());
+  HumanoidWalkOptions w;
+  auto allocations_of_a_walk = [&](const PlanePlan& plan, int* samples) {
+    GaitScenario s = robot_scenario(robot, "lqr-tube");
+    s = scenario_on_plan(s, plan, "test");
+    s.plan.sole.half_length = robot.sole_half_size().x();
+    s.plan.sole.half_width = robot.sole_half_size().y();
+    w.com_height = s.com_height;
+    GaitExperiment g = build_gait_experiment(s);
+    const long before = heap_allocations.load();
+    const GaitRunResult r = simulate_gait_on_humanoid(s.plan, g.plan, *g.x, *g.y, s.omega(), robot, w);
+    const long count = heap_allocations.load() - before;
+    EXPECT_EQ(r.summary.fallen_at, -1);
+    *samples = int(r.log.size());
+    return count;
+  };
+  int n_short = 0, n_long = 0;
+  const long a_short = allocations_of_a_walk(straight_plan(4, 0.2), &n_short);
+  const long a_long = allocations_of_a_walk(straight_plan(10, 0.2), &n_long);
+  std::printf("heap allocations of a walk: %ld for %d samples, %ld for %d samples (%.3f per extra sample)\n", a_short, n_short, a_long,
+              n_long, double(a_long - a_short) / (n_long - n_short));
+  ASSERT_GT(n_long, n_short + 500);
+  EXPECT_LT(double(a_long - a_short) / (n_long - n_short), 0.02);
 }
 
 // Five HRP-4 plans of different kinds under the LQR tube, walked to their end without a fall;

@@ -4,7 +4,7 @@ set output 'push_failed_top.svg'
 set datafile separator ','
 set grid
 set key outside right top
-set title 'nominal MPC, straight_10: 5.25 N s forward at 3.35 s (fell at 9.05 s): top view, the soles (solid: loaded), CoM and measured ZMP' noenhanced
+set title 'nominal MPC, straight_10: 5.25 N s forward at 3.35 s (fell at 9.05 s): top view' noenhanced
 set arrow 1 from 0.31057,-0.057904 to 0.56057,-0.057904 lw 3 lc rgb 'red' front
 set label 1 'push at 3.35 s' at 0.31057,-0.1179 tc rgb 'red' front noenhanced
 set xrange [-0.2462:2.12]
@@ -12,7 +12,9 @@ set yrange [-1.185:0.6325]
 set size ratio -1
 set xlabel 'x [m]'
 set ylabel 'y [m]'
-plot 'push_failed_soles.csv' using 2:($4 > 0 ? $3 : 1/0) with lines lw 2 lc rgb '#444444' title 'loaded sole', \
+plot 'push_failed_plan.csv' using 2:3 with lines dt 3 lw 1.2 lc rgb '#1f77b4' title 'planned contact', \
+     'push_failed_support.csv' using 2:3 with lines lw 1 lc rgb '#2ca02c' title 'support polygon (loaded soles)', \
+     'push_failed_soles.csv' using 2:($4 > 0 ? $3 : 1/0) with lines lw 2 lc rgb '#444444' title 'loaded sole', \
      'push_failed_soles.csv' using 2:($4 > 0 ? 1/0 : $3) with lines dt 2 lc rgb '#999999' title 'foot in the air', \
      'push_failed_points.csv' every ::1 using 2:3 with points pt 7 ps 0.6 lc rgb 'black' title 'CoM', \
      'push_failed_points.csv' every ::1 using 5:6 with points pt 2 ps 0.8 lc rgb 'red' title 'measured ZMP'
@@ -24,7 +26,7 @@ set output 'push_failed_top.pdf'
 set datafile separator ','
 set grid
 set key outside right top
-set title 'nominal MPC, straight_10: 5.25 N s forward at 3.35 s (fell at 9.05 s): top view, the soles (solid: loaded), CoM and measured ZMP' noenhanced
+set title 'nominal MPC, straight_10: 5.25 N s forward at 3.35 s (fell at 9.05 s): top view' noenhanced
 set arrow 1 from 0.31057,-0.057904 to 0.56057,-0.057904 lw 3 lc rgb 'red' front
 set label 1 'push at 3.35 s' at 0.31057,-0.1179 tc rgb 'red' front noenhanced
 set xrange [-0.2462:2.12]
@@ -32,7 +34,9 @@ set yrange [-1.185:0.6325]
 set size ratio -1
 set xlabel 'x [m]'
 set ylabel 'y [m]'
-plot 'push_failed_soles.csv' using 2:($4 > 0 ? $3 : 1/0) with lines lw 2 lc rgb '#444444' title 'loaded sole', \
+plot 'push_failed_plan.csv' using 2:3 with lines dt 3 lw 1.2 lc rgb '#1f77b4' title 'planned contact', \
+     'push_failed_support.csv' using 2:3 with lines lw 1 lc rgb '#2ca02c' title 'support polygon (loaded soles)', \
+     'push_failed_soles.csv' using 2:($4 > 0 ? $3 : 1/0) with lines lw 2 lc rgb '#444444' title 'loaded sole', \
      'push_failed_soles.csv' using 2:($4 > 0 ? 1/0 : $3) with lines dt 2 lc rgb '#999999' title 'foot in the air', \
      'push_failed_points.csv' every ::1 using 2:3 with points pt 7 ps 0.6 lc rgb 'black' title 'CoM', \
      'push_failed_points.csv' every ::1 using 5:6 with points pt 2 ps 0.8 lc rgb 'red' title 'measured ZMP'

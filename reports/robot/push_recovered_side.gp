@@ -4,7 +4,7 @@ set output 'push_recovered_side.svg'
 set datafile separator ','
 set grid
 set key outside right top
-set title 'nominal MPC, straight_10: 5 N s forward at 3.35 s (recovered): side view, the links every frame (colour: time)' noenhanced
+set title 'nominal MPC, straight_10: 5 N s forward at 3.35 s (recovered): side view (colour: time)' noenhanced
 set arrow 1 from 0.31057,1.1003 to 0.56057,1.1003 lw 3 lc rgb 'red' front
 set label 1 'push at 3.35 s' at 0.31057,1.1603 tc rgb 'red' front noenhanced
 set palette defined (0 '#1f77b4', 1 '#ff7f0e', 2 '#2ca02c')
@@ -24,7 +24,7 @@ set output 'push_recovered_side.pdf'
 set datafile separator ','
 set grid
 set key outside right top
-set title 'nominal MPC, straight_10: 5 N s forward at 3.35 s (recovered): side view, the links every frame (colour: time)' noenhanced
+set title 'nominal MPC, straight_10: 5 N s forward at 3.35 s (recovered): side view (colour: time)' noenhanced
 set arrow 1 from 0.31057,1.1003 to 0.56057,1.1003 lw 3 lc rgb 'red' front
 set label 1 'push at 3.35 s' at 0.31057,1.1603 tc rgb 'red' front noenhanced
 set palette defined (0 '#1f77b4', 1 '#ff7f0e', 2 '#2ca02c')

@@ -31,21 +31,35 @@ double ConvexPolygon::signed_distance(const Eigen::Vector2d& p) const {
   return inside ? boundary : -boundary;
 }
 
-ConvexPolygon sole_polygon(const Contact& c, const Sole& s) {
+void sole_corners(const Contact& c, const Sole& s, Eigen::Vector2d corners[4]) {
   const double cs = std::cos(c.yaw), sn = std::sin(c.yaw);
-  ConvexPolygon poly;
+  int i = 0;
   for (const auto& [u, v] : {std::pair{1.0, -1.0}, std::pair{1.0, 1.0}, std::pair{-1.0, 1.0}, std::pair{-1.0, -1.0}}) {
     const double lx = u * s.half_length, ly = v * s.half_width;
-    poly.vertices.emplace_back(c.x + cs * lx - sn * ly, c.y + sn * lx + cs * ly);
+    corners[i++] = Eigen::Vector2d(c.x + cs * lx - sn * ly, c.y + sn * lx + cs * ly);
   }
+}
+
+ConvexPolygon sole_polygon(const Contact& c, const Sole& s) {
+  ConvexPolygon poly;
+  poly.vertices.resize(4);
+  sole_corners(c, s, poly.vertices.data());
   return poly;
 }
 
 ConvexPolygon convex_hull(std::vector<Eigen::Vector2d> pts) {
+  ConvexPolygon out;
+  convex_hull_into(&pts, &out);
+  return out;
+}
+
+void convex_hull_into(std::vector<Eigen::Vector2d>* points, ConvexPolygon* out) {
+  std::vector<Eigen::Vector2d>& pts = *points;
   std::sort(pts.begin(), pts.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
     return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
   });
-  std::vector<Eigen::Vector2d> h(2 * pts.size());
+  std::vector<Eigen::Vector2d>& h = out->vertices;
+  h.resize(2 * pts.size());
   size_t k = 0;
   for (size_t i = 0; i < pts.size(); ++i) {
     while (k >= 2 && cross(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
@@ -56,7 +70,6 @@ ConvexPolygon convex_hull(std::vector<Eigen::Vector2d> pts) {
     h[k++] = pts[i];
   }
   h.resize(k > 1 ? k - 1 : k);
-  return ConvexPolygon{h};
 }
 
 // Corners (+-hx, +-hy) inside the rectangle of half-sizes (a, b) turned by yaw iff

@@ -100,13 +100,13 @@ void write_robot_filmstrip(ReportBuilder& rb, const std::string& name, const std
     arrow_side = d.x() != 0.0 ? as.str() : std::string();  // a lateral push is not drawn in the side view
     arrow_top = at_.str();
   }
-  side << "set title '" << title << ": side view, the links every frame (colour: time)' noenhanced\n" << arrow_side
+  side << "set title '" << title << ": side view (colour: time)' noenhanced\n" << arrow_side
        << "set palette defined (0 '#1f77b4', 1 '#ff7f0e', 2 '#2ca02c')\nset cblabel 't [s]'\n"
        << "set xrange [" << xmin - pad << ":" << xmax + pad << "]\nset yrange [0:1.9]\nset size ratio -1\n"
        << "set xlabel 'x [m]'\nset ylabel 'z [m]'\n"
        << "plot '" << name << "_links.csv' every ::1 using 2:4:5:7:1 with vectors nohead lw 1.2 lc palette title 'links', \\\n"
        << "     '" << name << "_points.csv' every ::1 using 2:4 with points pt 7 ps 0.6 lc rgb 'black' title 'CoM'\n";
-  top << "set title '" << title << ": top view, the soles (solid: loaded), the support polygon, CoM and measured ZMP' noenhanced\n" << arrow_top
+  top << "set title '" << title << ": top view' noenhanced\n" << arrow_top
       << "set xrange [" << xmin - pad << ":" << xmax + pad << "]\nset yrange [" << ymin - pad << ":" << ymax + pad << "]\n"
       << "set size ratio -1\nset xlabel 'x [m]'\nset ylabel 'y [m]'\n"
       << "plot " << (plan ? "'" + name + "_plan.csv' using 2:3 with lines dt 3 lw 1.2 lc rgb '#1f77b4' title 'planned contact', \\\n     " : std::string())

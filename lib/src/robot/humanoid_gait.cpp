@@ -47,6 +47,11 @@ double angle_between(double a, double b, double s) {
 }  // namespace
 
 void plan_feet_at(const PlanePlan& plan, double t, double swing_height, FootPose* left, FootPose* right) {
+  plan_feet_at(plan, plan.phases(), t, swing_height, left, right);
+}
+
+void plan_feet_at(const PlanePlan& plan, const std::vector<PlanePhase>& phases, double t, double swing_height, FootPose* left,
+                  FootPose* right) {
   // The initial stance: contacts 0 and 1; each landing replaces that foot's pose.
   FootPose pose[2];
   bool seen[2] = {false, false};
@@ -56,7 +61,7 @@ void plan_feet_at(const PlanePlan& plan, double t, double swing_height, FootPose
     seen[f] = true;
   }
   if (!seen[0] || !seen[1]) throw InvalidValueError("plan_feet_at: the plan's first two contacts are not one left and one right foot");
-  for (const PlanePhase& ph : plan.phases()) {
+  for (const PlanePhase& ph : phases) {
     if (ph.kind != PlanePhase::Kind::kSingleSupport || ph.swing_to < 0) continue;
     const Contact& to = plan.contacts[size_t(ph.swing_to)];
     const int f = to.foot == Foot::kLeft ? 0 : 1;
@@ -132,7 +137,8 @@ GaitRunResult simulate_gait_on_humanoid(const PlanePlan& plan, const SampledPlan
   times.reserve(2 * size_t(sp.samples));
   Eigen::Vector3d cmd[2];
   std::vector<std::pair<double, int>> landing_times;  // (end of the swing, contact index)
-  for (const PlanePhase& ph : plan.phases())
+  const std::vector<PlanePhase> phases = plan.phases();  // once: the 1 ms loop reads them
+  for (const PlanePhase& ph : phases)
     if (ph.kind == PlanePhase::Kind::kSingleSupport && ph.swing_to >= 0) landing_times.push_back({ph.t_start + ph.duration, ph.swing_to});
   size_t next_landing = 0;
   if (landings) landings->clear();
@@ -145,6 +151,8 @@ GaitRunResult simulate_gait_on_humanoid(const PlanePlan& plan, const SampledPlan
   sole.half_width = robot.sole_half_size().y();
   std::vector<Eigen::Vector2d> corners;
   corners.reserve(8);
+  ConvexPolygon hull;
+  hull.vertices.reserve(16);
   if (joints) {
     const int nj = robot.num_actuators();
     joints->joints = robot.actuator_joint_names();
@@ -190,14 +198,20 @@ GaitRunResult simulate_gait_on_humanoid(const PlanePlan& plan, const SampledPlan
     for (int f = 0; f < 2; ++f) {
       if (!(meas.foot_force[f] > 0)) continue;
       const Contact c{f == 0 ? Foot::kLeft : Foot::kRight, meas.foot_position[f].x(), meas.foot_position[f].y(), 0.0, meas.foot_yaw[f]};
-      for (const Eigen::Vector2d& v : sole_polygon(c, sole).vertices) corners.push_back(v);
+      Eigen::Vector2d four[4];
+      sole_corners(c, sole, four);
+      corners.insert(corners.end(), four, four + 4);
     }
     const Eigen::Vector2d zmp(x[0](2), x[1](2));
     const double planned = sp.polygon(k).signed_distance(zmp);
     st.min_planned_polygon_margin = std::min(st.min_planned_polygon_margin, planned);
     if (planned < -1e-9) ++st.planned_polygon_violations;
     // No foot in contact (or no ZMP): nothing holds the robot; judged as a polygon violation of 1 m.
-    const double margin = corners.empty() || !meas.zmp_valid ? -1.0 : convex_hull(corners).signed_distance(zmp);
+    double margin = -1.0;
+    if (!corners.empty() && meas.zmp_valid) {
+      convex_hull_into(&corners, &hull);
+      margin = hull.signed_distance(zmp);
+    }
     const double dcm = account_gait_sample(margin, k, o.dcm_limit, &L, &sum);
     out.log.push_back(L);
     if (joints) {
@@ -237,7 +251,7 @@ GaitRunResult simulate_gait_on_humanoid(const PlanePlan& plan, const SampledPlan
       for (int a = 0; a < 2; ++a) cmd[a] = A * cmd[a] + B * L.u[a];
       HumanoidTargets tg;
       tg.com = Eigen::Vector3d(cmd[0](0), cmd[1](0), o.com_height);
-      plan_feet_at(plan, t_now, o.swing_height, &tg.left, &tg.right);
+      plan_feet_at(plan, phases, t_now, o.swing_height, &tg.left, &tg.right);
       robot.step(tg);
       // Each touchdown, 50 ms after the swing ended: where the foot is against where it was planned.
       while (landings && next_landing < landing_times.size() && t_now >= landing_times[next_landing].first + 0.05) {

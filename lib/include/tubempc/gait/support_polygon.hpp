@@ -26,6 +26,11 @@ struct ConvexPolygon {
 ConvexPolygon sole_polygon(const Contact& c, const Sole& s);
 // Convex hull of points (Andrew's monotone chain), counter-clockwise, collinear points dropped.
 ConvexPolygon convex_hull(std::vector<Eigen::Vector2d> points);
+// The same into caller storage, for loops that must not allocate: a sole's four corners
+// (counter-clockwise), and the hull of *points (sorted in place) into *out, which allocates only
+// while out's capacity is below 2 |points|.
+void sole_corners(const Contact& c, const Sole& s, Eigen::Vector2d corners[4]);
+void convex_hull_into(std::vector<Eigen::Vector2d>* points, ConvexPolygon* out);
 
 struct AxisBox {
   Eigen::Vector2d center = Eigen::Vector2d::Zero(), half = Eigen::Vector2d::Zero();

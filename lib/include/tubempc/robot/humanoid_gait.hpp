@@ -63,6 +63,9 @@ struct HumanoidWalkOptions {
 
 // The foot poses of the plan at time t (sole centres; z the swing height).
 void plan_feet_at(const PlanePlan& plan, double t, double swing_height, FootPose* left, FootPose* right);
+// The same with the plan's phases computed once (plan.phases()): no allocation.
+void plan_feet_at(const PlanePlan& plan, const std::vector<PlanePhase>& phases, double t, double swing_height, FootPose* left,
+                  FootPose* right);
 
 // Where a swing foot landed (measured 50 ms after its swing ended) against its planned contact.
 struct FootLanding {
