@@ -19,14 +19,21 @@
 using namespace tubempc;
 
 // Every heap allocation of this program, C and C++ (Eigen's and MuJoCo's go through malloc):
-// glibc lets a program interpose malloc and forward to __libc_malloc.
+// glibc lets a program interpose malloc and forward to __libc_malloc. Not under AddressSanitizer,
+// whose runtime interposes malloc itself (the allocation test is then skipped).
+#if defined(__SANITIZE_ADDRESS__)
+#define TUBEMPC_COUNT_ALLOCATIONS 0
+#else
+#define TUBEMPC_COUNT_ALLOCATIONS 1
+#endif
+namespace {
+std::atomic<long> heap_allocations{0};
+}
+#if TUBEMPC_COUNT_ALLOCATIONS
 extern "C" {
 void* __libc_malloc(std::size_t);
 void* __libc_calloc(std::size_t, std::size_t);
 void* __libc_realloc(void*, std::size_t);
-}
-namespace {
-std::atomic<long> heap_allocations{0};
 }
 extern "C" void* malloc(std::size_t n) {
   heap_allocations.fetch_add(1, std::memory_order_relaxed);
@@ -40,6 +47,7 @@ extern "C" void* realloc(void* p, std::size_t n) {
   heap_allocations.fetch_add(1, std::memory_order_relaxed);
   return __libc_realloc(p, n);
 }
+#endif
 
 namespace {
 
@@ -241,6 +249,7 @@ TEST(Humanoid, TheJointAndContactLogOfAWalkHoldsTheRobotsWeight) {
 // plan only through a few vectors' doublings). Every part of a sample is counted: the MPC
 // steps, the measurement, the judgement, and the 10 whole-body controller and MuJoCo steps.
 TEST(Humanoid, TheClosedLoopDoesNotAllocatePerSample) {
+  if (!TUBEMPC_COUNT_ALLOCATIONS) GTEST_SKIP() << "AddressSanitizer interposes malloc: allocations are not counted";
   Humanoid robot(jvrc1());
   HumanoidWalkOptions w;
   auto allocations_of_a_walk = [&](const PlanePlan& plan, int* samples) {
