@@ -198,3 +198,22 @@ def test_robot_run_equals_cli_run(tubempc, tmp_path):
     assert_columns_equal(res["table"], read_csv_columns(tmp_path / "cli" / "lip_residuals.csv"))
     assert res["stats"] == read_json(tmp_path / "cli" / "lip_residuals.json")
     assert res["by_phase"] == read_json(tmp_path / "cli" / "lip_residuals_by_phase.json")
+
+
+def test_a_plan_built_from_dicts_is_the_file_it_mirrors(tubempc):
+    # datasets/plans/straight_10.yaml written out as Python values: 10 steps of 0.2 m (x = 0.2 (k - 1),
+    # as the generator computed it), the last one closing the stance at 1.8 m.
+    steps = [("right", 0, -0.09), ("left", 0, 0.09)] + [
+        ("right" if k % 2 == 0 else "left", 0.2 * (k - 1) if k < 11 else 1.8, -0.09 if k % 2 == 0 else 0.09) for k in range(2, 12)]
+    d = {"name": "straight_10", "com_height": 0.78, "sole": {"half_length": 0.112, "half_width": 0.065},
+         "timing": {"init_dsp_duration": 0.6, "single_support_duration": 0.7, "double_support_duration": 0.1,
+                    "final_dsp_duration": 0.6},
+         "num_steps": 10, "total_duration": 9.099999999999998,
+         "footsteps": [{"index": i, "foot": f, "x": x, "y": y, "z": 0, "yaw": 0} for i, (f, x, y) in enumerate(steps)]}
+    from_dict = tubempc.plan_from_dict(d)
+    from_file = tubempc.load_plan(SOURCE / "datasets" / "plans" / "straight_10.yaml")
+    assert from_dict.contacts.tobytes() == from_file.contacts.tobytes()
+    assert from_dict.feet == from_file.feet and from_dict.duration == from_file.duration
+    assert from_dict.to_yaml() == from_file.to_yaml()
+    with pytest.raises(tubempc.ScenarioError):
+        tubempc.plan_from_dict({**d, "footsteps": d["footsteps"][:1]})

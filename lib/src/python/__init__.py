@@ -18,7 +18,7 @@ import math as _math
 import re as _re
 
 from ._tubempc import *  # noqa: F401,F403
-from ._tubempc import __version__, parse_scenario
+from ._tubempc import __version__, parse_plan, parse_scenario
 
 # A plain (unquoted) YAML scalar that reads back as the same string: names, keys, paths.
 _PLAIN = _re.compile(r"^[A-Za-z_./][A-Za-z0-9_./+-]*$")
@@ -59,6 +59,16 @@ def scenario_from_dict(scenario, base_dir="."):
     It is read by the same parser as a file, so a bad key raises the same ScenarioError naming the
     key's path; base_dir resolves relative files. scenario_to_yaml gives the text it parses."""
     return parse_scenario(scenario_to_yaml(scenario), str(base_dir))
+
+
+def plan_from_dict(plan):
+    """A footstep plan from Python dicts and lists: the keys of a plan file (datasets/README.md),
+    e.g. {"name": "mine", "com_height": 0.8, "sole": {...}, "timing": {...}, "num_steps": 2,
+    "footsteps": [{"index": 0, "foot": "right", "x": 0, "y": -0.09, "z": 0, "yaw": 0}, ...]}, read
+    by the plan file's parser (ScenarioError names the contact and the field)."""
+    if not isinstance(plan, dict):
+        raise TypeError(f"plan: expected a dict, got {type(plan).__name__}")
+    return parse_plan(_yaml(plan) + "\n")
 
 
 def scenario_to_yaml(scenario):
