@@ -37,7 +37,7 @@ py::array view(const double* data, py::ssize_t rows, py::ssize_t cols, py::handl
 
 namespace tubempc::python {
 
-// One closed loop's record: the library's result, the robot's landings and plan-polygon counts
+// One closed loop's record: the library's result, the robot's landings, joints and contact forces
 // (plant.kind = mujoco), and the per-sample quantities as contiguous row-major arrays that the
 // Python properties view without copying.
 struct RunRecord {
@@ -45,7 +45,6 @@ struct RunRecord {
   bool robot = false;
   double model_omega = 0.0, delta = 0.0;
   std::vector<FootLanding> landings;
-  HumanoidWalkStats robot_stats;
   PlanePlan plan;           // the plan walked (the residuals' phases)
   HumanoidJointLog joints;  // robot: joints and contact forces per sample (empty on the LIP)
   Eigen::Matrix<double, Eigen::Dynamic, 6, Eigen::RowMajor> state, reference;  // per axis (x_c, xdot_c, x_z)
@@ -57,6 +56,11 @@ struct Experiment {
   GaitExperiment g;
   bool ran = false;
 };
+
+// InvalidValueError for a sample k outside the plan; the horizon's ZMP bounds at sample k (the
+// CSV of `tubempc sets`, horizon_bounds_table) after that check.
+void check_sample(const SampledPlan& plan, int k);
+CsvTable horizon_bounds_of(const GaitExperiment& g, int k);
 
 // Runs the experiment (the caller has released the GIL) and fills the record.
 RunRecord run_experiment(GaitExperiment& experiment);

@@ -10,31 +10,22 @@
 
 namespace tubempc::python {
 
-namespace {
-
-template <typename E>
-void register_error(py::module_& m, const char* name, py::handle bases) {
-  py::register_exception<E>(m, name, bases);
-}
-
-}  // namespace
-
 void bind_errors(py::module_& m) {
   // Translators are tried newest first: the base class is registered before its subclasses.
   auto& base = py::register_exception<Error>(m, "Error", PyExc_RuntimeError);
   base.doc() = "Base of every error the tubempc library raises (C++ tubempc::Error).";
   auto with = [&](PyObject* also) { return py::make_tuple(base, py::handle(also)); };
-  register_error<DimensionError>(m, "DimensionError", with(PyExc_ValueError));
-  register_error<InvalidValueError>(m, "InvalidValueError", with(PyExc_ValueError));
-  register_error<ScenarioError>(m, "ScenarioError", with(PyExc_ValueError));
-  register_error<NotStabilizableError>(m, "NotStabilizableError", base);
-  register_error<NotSchurError>(m, "NotSchurError", base);
-  register_error<DegenerateSetError>(m, "DegenerateSetError", base);
-  register_error<IllConditionedError>(m, "IllConditionedError", base);
-  register_error<ConvergenceError>(m, "ConvergenceError", base);
-  register_error<ResourceLimitError>(m, "ResourceLimitError", base);
-  register_error<InputFileError>(m, "InputFileError", with(PyExc_OSError));
-  register_error<IoError>(m, "IoError", with(PyExc_OSError));
+  py::register_exception<DimensionError>(m, "DimensionError", with(PyExc_ValueError));
+  py::register_exception<InvalidValueError>(m, "InvalidValueError", with(PyExc_ValueError));
+  py::register_exception<ScenarioError>(m, "ScenarioError", with(PyExc_ValueError));
+  py::register_exception<NotStabilizableError>(m, "NotStabilizableError", base);
+  py::register_exception<NotSchurError>(m, "NotSchurError", base);
+  py::register_exception<DegenerateSetError>(m, "DegenerateSetError", base);
+  py::register_exception<IllConditionedError>(m, "IllConditionedError", base);
+  py::register_exception<ConvergenceError>(m, "ConvergenceError", base);
+  py::register_exception<ResourceLimitError>(m, "ResourceLimitError", base);
+  py::register_exception<InputFileError>(m, "InputFileError", with(PyExc_OSError));
+  py::register_exception<IoError>(m, "IoError", with(PyExc_OSError));
 }
 
 }  // namespace tubempc::python

@@ -2,7 +2,6 @@
 // fit of omega and the push bound that a scenario's tube includes.
 #include <pybind11/stl/filesystem.h>
 
-#include <sstream>
 
 #include "bindings.hpp"
 #include "tubempc/experiment/synthetic_log.hpp"
@@ -31,8 +30,8 @@ LipFitOptions::Loss loss_of(const std::string& name) {
   throw InvalidValueError("loss: '" + name + "' is not one of cauchy, huber, none");
 }
 
-// Arrays -> the log's CSV text -> parse_gait_log: arrays are checked exactly as a file is
-// (%.17g round-trips every double).
+// Arrays -> the log's CSV text (GaitLog::to_csv) -> parse_gait_log: arrays are checked exactly as a
+// file is (%.17g round-trips every double).
 GaitLog log_of_arrays(const Eigen::VectorXd& t, const Eigen::MatrixXd& com, const Eigen::MatrixXd& zmp,
                       const std::optional<Eigen::MatrixXd>& velocity) {
   const Eigen::Index n = t.size();
@@ -44,15 +43,12 @@ GaitLog log_of_arrays(const Eigen::VectorXd& t, const Eigen::MatrixXd& com, cons
   check(com, "com");
   check(zmp, "zmp");
   if (velocity) check(*velocity, "com_velocity");
-  std::ostringstream os;
-  os << "t,com_x,com_y,zmp_x,zmp_y" << (velocity ? ",com_vx,com_vy" : "") << "\n";
-  for (Eigen::Index k = 0; k < n; ++k) {
-    os << format_double(t(k)) << "," << format_double(com(k, 0)) << "," << format_double(com(k, 1)) << "," << format_double(zmp(k, 0))
-       << "," << format_double(zmp(k, 1));
-    if (velocity) os << "," << format_double((*velocity)(k, 0)) << "," << format_double((*velocity)(k, 1));
-    os << "\n";
-  }
-  return parse_gait_log(os.str());
+  GaitLog log;
+  log.t = t;
+  log.com = com;
+  log.zmp = zmp;
+  if (velocity) log.com_velocity = *velocity;
+  return parse_gait_log(log.to_csv());
 }
 
 }  // namespace

@@ -33,6 +33,21 @@ struct QpSolution {
   std::string message;
 };
 
+// The fields every active-set result reports under the same names (QpResult, TridiagonalQpResult).
+template <typename Result>
+QpSolution reported(const char* solver, const Result& r) {
+  QpSolution out;
+  out.solver = solver;
+  out.status = r.status;
+  out.objective = r.objective;
+  out.iterations = r.iterations;
+  out.primal_residual = r.primal_residual;
+  out.dual_residual = r.dual_residual;
+  out.solve_time = r.solve_time;
+  out.message = r.message;
+  return out;
+}
+
 Eigen::MatrixXd rows_or_empty(const std::optional<Eigen::MatrixXd>& M, Eigen::Index n) {
   return M ? *M : Eigen::MatrixXd(0, n);
 }
@@ -41,18 +56,10 @@ QpSolution solve_dense(const QpProblem& qp) {
   DenseQpSolver s;
   s.setup(qp);
   const QpResult& r = s.solve();
-  QpSolution out;
-  out.solver = "dense";
-  out.status = r.status;
+  QpSolution out = reported("dense", r);
   out.x = r.x;
   out.y = r.y_equality;
   out.z = r.z_inequality;
-  out.objective = r.objective;
-  out.iterations = r.iterations;
-  out.primal_residual = r.primal_residual;
-  out.dual_residual = r.dual_residual;
-  out.solve_time = r.solve_time;
-  out.message = r.message;
   if (r.x.size() == qp.num_variables() && r.y_equality.size() == qp.num_equalities() && r.z_inequality.size() == qp.num_inequalities())
     out.kkt = kkt_residuals(qp, r.x, r.y_equality, r.z_inequality);
   return out;
@@ -81,16 +88,8 @@ QpSolution solve_exact(const QpProblem& qp, double max_work) {
 QpSolution solve_tridiagonal(const TridiagonalQp& qp) {
   TridiagonalQpSolver s;
   const TridiagonalQpResult& r = s.solve(qp);
-  QpSolution out;
-  out.solver = "tridiagonal";
-  out.status = r.status;
+  QpSolution out = reported("tridiagonal", r);
   out.x = r.z;
-  out.objective = r.objective;
-  out.iterations = r.iterations;
-  out.primal_residual = r.primal_residual;
-  out.dual_residual = r.dual_residual;
-  out.solve_time = r.solve_time;
-  out.message = r.message;
   if (r.status == QpStatus::kOptimal) {
     // As the dense form sees it: equality row a (if any) with multiplier mu, then z's bounds as rows.
     const QpProblem dense = qp.to_dense();

@@ -14,9 +14,8 @@ RunRecord run_experiment(GaitExperiment& g) {
   r.robot = bool(g.robot);
   r.model_omega = g.robot ? g.model_omega : g.axis(0).omega();
   r.delta = g.plan.dt;
-  r.landings = g.landings;
+  r.landings = std::move(g.landings);
   r.plan = g.plane_plan;
-  r.robot_stats = g.robot_stats;
   r.joints = std::move(g.joint_log);
   const auto& log = r.result.log;
   const Eigen::Index n = Eigen::Index(log.size());
@@ -48,8 +47,9 @@ RunRecord run_experiment(GaitExperiment& g) {
 
 namespace {
 
-// samples x 2 x 3 (axis, then x_c, xdot_c, x_z) over a row-major samples x 6 matrix.
-py::array axes_view(const Eigen::Matrix<double, Eigen::Dynamic, 6, Eigen::RowMajor>& m, py::handle owner) {
+// samples x 2 x 3 over a row-major samples x 6 matrix: per axis (x_c, xdot_c, x_z), or per foot (fx, fy, fz).
+template <typename M>
+py::array axes_view(const M& m, py::handle owner) {
   return view(m.data(), m.rows(), 6, owner).attr("reshape")(m.rows(), 2, 3);
 }
 
@@ -117,10 +117,7 @@ u = xdot_z, the disturbance w, the true-polygon margin of the ZMP and the DCM er
       .def_property_readonly("joint_torques", [](py::object self) { return matrix_view(self.cast<const RunRecord&>().joints.tau, self); },
                              "robot: samples x joints, the servo's torque [N m] (actuator plus the legs' joint damping)")
       .def_property_readonly("contact_forces",
-                             [](py::object self) -> py::object {
-                               const auto& f = self.cast<const RunRecord&>().joints.contact_force;
-                               return view(f.data(), f.rows(), 6, self).attr("reshape")(f.rows(), 2, 3);
-                             },
+                             [](py::object self) { return axes_view(self.cast<const RunRecord&>().joints.contact_force, self); },
                              "robot: samples x 2 x 3, the floor's force on the left and the right foot (world frame, z up) [N]")
       .def(
           "lip_residuals",

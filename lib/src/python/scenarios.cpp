@@ -24,6 +24,16 @@ void check_axis(int axis) {
 
 }  // namespace
 
+void check_sample(const SampledPlan& plan, int k) {
+  if (k < 0 || k >= plan.samples)
+    throw InvalidValueError("sample: " + std::to_string(k) + " is outside the plan's 0.." + std::to_string(plan.samples - 1));
+}
+
+CsvTable horizon_bounds_of(const GaitExperiment& g, int k) {
+  check_sample(g.plan, k);
+  return horizon_bounds_table(*g.x, *g.y, k, g.plan.dt);
+}
+
 void bind_scenarios(py::module_& m) {
   py::class_<PlanePlan>(m, "Plan", R"(A footstep plan in the plane (DESIGN §3): contacts (foot, x, y, z, yaw), the
 walking controller's timing, the sole and the CoM height. Contacts 0 and 1 are the initial stance;
@@ -190,12 +200,12 @@ constant+, constant-, flip, random or adversarial; the tube's W is the push's bo
 
   py::class_<Experiment>(m, "Experiment", R"(A gait scenario made runnable (build_gait_experiment, the one mapping every tool
 uses): the sampled plan, the formulation's two axis controllers, the tube's W per axis and the plant.)")
-      .def_property_readonly("formulation", [](const Experiment& e) { const GaitExperiment& g = e.g; return g.formulation->key; })
-      .def_property_readonly("samples", [](const Experiment& e) { const GaitExperiment& g = e.g; return g.plan.samples; })
-      .def_property_readonly("horizon", [](const Experiment& e) { const GaitExperiment& g = e.g; return g.plan.horizon; })
-      .def_property_readonly("dt", [](const Experiment& e) { const GaitExperiment& g = e.g; return g.plan.dt; })
-      .def_property_readonly("plant_omega", [](const Experiment& e) { const GaitExperiment& g = e.g; return g.plant.omega; }, "omega* of the LIP plant")
-      .def_property_readonly("is_robot", [](const Experiment& e) { const GaitExperiment& g = e.g; return bool(g.robot); })
+      .def_property_readonly("formulation", [](const Experiment& e) { return e.g.formulation->key; })
+      .def_property_readonly("samples", [](const Experiment& e) { return e.g.plan.samples; })
+      .def_property_readonly("horizon", [](const Experiment& e) { return e.g.plan.horizon; })
+      .def_property_readonly("dt", [](const Experiment& e) { return e.g.plan.dt; })
+      .def_property_readonly("plant_omega", [](const Experiment& e) { return e.g.plant.omega; }, "omega* of the LIP plant")
+      .def_property_readonly("is_robot", [](const Experiment& e) { return bool(e.g.robot); })
       .def_property_readonly("box_lower", [](const Experiment& e) -> const Eigen::MatrixXd& { return e.g.plan.box_lower; },
                              "(samples + N + 1) x 2: the ZMP box's lower corner per padded sample")
       .def_property_readonly("box_upper", [](const Experiment& e) -> const Eigen::MatrixXd& { return e.g.plan.box_upper; })
@@ -244,20 +254,14 @@ uses): the sampled plan, the formulation's two axis controllers, the tube's W pe
           [](const Experiment& e, int axis, int k, const Eigen::Vector3d& x) {
             const GaitExperiment& g = e.g;
             check_axis(axis);
-            if (k < 0 || k >= g.plan.samples)
-              throw InvalidValueError("sample: " + std::to_string(k) + " is outside the plan's 0.." + std::to_string(g.plan.samples - 1));
+            check_sample(g.plan, k);
             return g.axis(axis).condensed_qp(k, x);
           },
           py::arg("axis"), py::arg("sample"), py::arg("state"),
           "The QP that the axis controller solves at sample k from state x (what `run --dump-qp` writes).")
       .def(
           "horizon_bounds",
-          [](const Experiment& e, int k) {
-            const GaitExperiment& g = e.g;
-            if (k < 0 || k >= g.plan.samples)
-              throw InvalidValueError("sample: " + std::to_string(k) + " is outside the plan's 0.." + std::to_string(g.plan.samples - 1));
-            return columns(horizon_bounds_table(*g.x, *g.y, k, g.plan.dt));
-          },
+          [](const Experiment& e, int k) { return columns(horizon_bounds_of(e.g, k)); },
           py::arg("sample") = 0,
           "The ZMP bounds of prediction steps j = 1..N at sample k, before and after the restriction (the CSV of `tubempc sets`).")
       .def(

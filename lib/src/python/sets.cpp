@@ -33,10 +33,7 @@ void bind_sets(py::module_& m) {
         CsvTable t;
         {
           py::gil_scoped_release release;
-          GaitExperiment g = build_gait_experiment(s);
-          if (sample < 0 || sample >= g.plan.samples)
-            throw InvalidValueError("sample: " + std::to_string(sample) + " is outside the plan's 0.." + std::to_string(g.plan.samples - 1));
-          t = horizon_bounds_table(*g.x, *g.y, sample, g.plan.dt);
+          t = horizon_bounds_of(build_gait_experiment(s), sample);
         }
         return columns(t);
       },

@@ -289,17 +289,19 @@ HumanoidMeasurement Humanoid::measure() const {
     mj_contactForce(I.m, d, c, f);
     const double fn = std::abs(f[0] * con.frame[2]);  // the normal force's vertical part (flat floor)
     fz += fn;
-    const int other = con.geom1 == I.floor_geom ? con.geom2 : con.geom1;
-    bool foot = false;
-    for (int f = 0; f < 2; ++f)
-      if (I.m->geom_bodyid[other] == I.foot[f]) out.foot_force[f] += fn, foot = true;
-    if (!foot) out.other_floor_contact = true;
     // The contact frame's rows are the normal and the two tangents; the floor pushes up.
     Eigen::Vector3d fw = Eigen::Vector3d::Zero();
     for (int r = 0; r < 3; ++r) fw += f[r] * Eigen::Vector3d(con.frame[3 * r], con.frame[3 * r + 1], con.frame[3 * r + 2]);
     if (fw.z() < 0) fw = -fw;
-    for (int f = 0; f < 2; ++f)
-      if (I.m->geom_bodyid[other] == I.foot[f]) out.foot_contact_force[f] += fw;
+    const int other = con.geom1 == I.floor_geom ? con.geom2 : con.geom1;
+    bool foot = false;
+    for (int f = 0; f < 2; ++f) {
+      if (I.m->geom_bodyid[other] != I.foot[f]) continue;
+      out.foot_force[f] += fn;
+      out.foot_contact_force[f] += fw;
+      foot = true;
+    }
+    if (!foot) out.other_floor_contact = true;
     px += fn * con.pos[0];
     py += fn * con.pos[1];
   }
