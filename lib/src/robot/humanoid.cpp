@@ -106,6 +106,16 @@ struct Humanoid::Impl {
     ankle_height = -lo[2];
   }
 
+  // The sole centre and yaw of foot f of the simulated robot, from its body frame as last computed.
+  FootPose sole_pose(int f) const {
+    const Eigen::Matrix3d R = body_rotation(d, foot[f]);
+    FootPose p;
+    p.position = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * foot[f]) +
+                 R * Eigen::Vector3d(sole_offset.x(), sole_offset.y(), -ankle_height);
+    p.yaw = std::atan2(R(1, 0), R(0, 0));
+    return p;
+  }
+
   // Where the ankle body must be for the sole centre at `pose`.
   Eigen::Vector3d ankle_target(const FootPose& pose) const {
     return pose.position + rot_z(pose.yaw) * Eigen::Vector3d(-sole_offset.x(), -sole_offset.y(), ankle_height);
@@ -307,10 +317,9 @@ HumanoidMeasurement Humanoid::measure() const {
   }
   out.normal_force = fz;
   for (int f = 0; f < 2; ++f) {
-    const Eigen::Matrix3d R = body_rotation(d, I.foot[f]);
-    out.foot_position[f] = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * I.foot[f]) +
-                           R * Eigen::Vector3d(I.sole_offset.x(), I.sole_offset.y(), -I.ankle_height);
-    out.foot_yaw[f] = std::atan2(R(1, 0), R(0, 0));
+    const FootPose sole = I.sole_pose(f);
+    out.foot_position[f] = sole.position;
+    out.foot_yaw[f] = sole.yaw;
   }
   out.zmp_valid = fz > 1e-6;
   if (out.zmp_valid) out.zmp = Eigen::Vector2d(px / fz, py / fz);
@@ -319,6 +328,11 @@ HumanoidMeasurement Humanoid::measure() const {
 
 Eigen::Vector3d Humanoid::reference_com() const {
   return Eigen::Map<const Eigen::Vector3d>(impl_->r->subtree_com + 3 * impl_->pelvis);
+}
+
+void Humanoid::sole_poses(FootPose* left, FootPose* right) const {
+  *left = impl_->sole_pose(0);
+  *right = impl_->sole_pose(1);
 }
 
 double Humanoid::pelvis_height() const { return impl_->d->xpos[3 * impl_->pelvis + 2]; }

@@ -44,6 +44,21 @@ double angle_between(double a, double b, double s) {
   return a + s * d;
 }
 
+// The feet's yaw anchored to the simulated robot (HumanoidWalkOptions::stance_yaw_from_measurement):
+// a foot on the floor is held at the yaw it measures, and a swing starts from the yaw its foot
+// lifted off with, blending into the plan's (the plan's yaw plus the lift-off offset times the
+// lift-off weight 1 - h(s)), so that it lands at the plan's yaw.
+void anchor_foot_yaw(const Humanoid& robot, const double lift_off_weight[2], HumanoidTargets* tg, double yaw_offset[2]) {
+  FootPose sole[2];
+  robot.sole_poses(&sole[0], &sole[1]);
+  FootPose* target[2] = {&tg->left, &tg->right};
+  for (int f = 0; f < 2; ++f) {
+    const bool on_floor = lift_off_weight[f] < 0;
+    if (on_floor) yaw_offset[f] = std::remainder(sole[f].yaw - target[f]->yaw, 2 * M_PI);
+    target[f]->yaw += (on_floor ? 1.0 : lift_off_weight[f]) * yaw_offset[f];
+  }
+}
+
 }  // namespace
 
 void plan_feet_at(const PlanePlan& plan, double t, double swing_height, FootPose* left, FootPose* right) {
@@ -51,7 +66,8 @@ void plan_feet_at(const PlanePlan& plan, double t, double swing_height, FootPose
 }
 
 void plan_feet_at(const PlanePlan& plan, const std::vector<PlanePhase>& phases, double t, double swing_height, FootPose* left,
-                  FootPose* right) {
+                  FootPose* right, double* lift_off_weight) {
+  if (lift_off_weight) lift_off_weight[0] = lift_off_weight[1] = -1.0;
   // The initial stance: contacts 0 and 1; each landing replaces that foot's pose.
   FootPose pose[2];
   bool seen[2] = {false, false};
@@ -76,6 +92,7 @@ void plan_feet_at(const PlanePlan& plan, const std::vector<PlanePhase>& phases, 
       pose[f].position = from.position + h * (goal.position - from.position);
       pose[f].position.z() = swing_height * 16.0 * s * s * (1 - s) * (1 - s);
       pose[f].yaw = angle_between(from.yaw, goal.yaw, h);
+      if (lift_off_weight) lift_off_weight[f] = 1.0 - h;
     }
     break;
   }
@@ -141,6 +158,7 @@ GaitRunResult simulate_gait_on_humanoid(const PlanePlan& plan, const SampledPlan
   for (const PlanePhase& ph : phases)
     if (ph.kind == PlanePhase::Kind::kSingleSupport && ph.swing_to >= 0) landing_times.push_back({ph.t_start + ph.duration, ph.swing_to});
   size_t next_landing = 0;
+  double lift_off_yaw_offset[2] = {0.0, 0.0};  // per foot: measured - planned yaw, last seen on the floor
   if (landings) landings->clear();
   if (film) film->clear();
   double next_frame = 0.0;
@@ -251,7 +269,9 @@ GaitRunResult simulate_gait_on_humanoid(const PlanePlan& plan, const SampledPlan
       for (int a = 0; a < 2; ++a) cmd[a] = A * cmd[a] + B * L.u[a];
       HumanoidTargets tg;
       tg.com = Eigen::Vector3d(cmd[0](0), cmd[1](0), o.com_height);
-      plan_feet_at(plan, phases, t_now, o.swing_height, &tg.left, &tg.right);
+      double lift_off_weight[2];
+      plan_feet_at(plan, phases, t_now, o.swing_height, &tg.left, &tg.right, lift_off_weight);
+      if (o.stance_yaw_from_measurement) anchor_foot_yaw(robot, lift_off_weight, &tg, lift_off_yaw_offset);
       robot.step(tg);
       // Each touchdown, 50 ms after the swing ended: where the foot is against where it was planned.
       while (landings && next_landing < landing_times.size() && t_now >= landing_times[next_landing].first + 0.05) {

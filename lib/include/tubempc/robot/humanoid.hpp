@@ -85,6 +85,9 @@ class Humanoid {
   // An external force [N] on the pelvis for the next steps (zero to remove it).
   void set_pelvis_force(const Eigen::Vector3d& force);
   HumanoidMeasurement measure() const;
+  // The soles of the simulated robot (centre, height above the floor, yaw) as of the last step's
+  // kinematics (one time step old; no computation, no allocation).
+  void sole_poses(FootPose* left, FootPose* right) const;
   // The reference configuration's CoM (what the IK achieved) and the pelvis height of the simulated robot.
   Eigen::Vector3d reference_com() const;
   double pelvis_height() const;

@@ -58,14 +58,24 @@ struct HumanoidWalkOptions {
   double fall_distance = 1.0;
   double film_period = 0.5;        // s between the frames of `film` (when one is asked for)
   std::vector<PelvisPush> pushes;
+  // The feet's yaw anchored to the robot: a foot on the floor is held at the yaw it measures (not
+  // the plan's), and a swing blends from the yaw its foot lifted off with into the plan's. Off,
+  // the targets are the plan's alone: a loaded foot's yaw creeps on the soft contacts (up to
+  // 0.03 rad per stance on straight_10, toes turning out), the reference's stance foot no longer
+  // matches the real one, and the error accumulates in the landings (4.1 cm after 10 steps).
+  // Anchoring the position as well makes the robot fall (straight_10, sample 149).
+  bool stance_yaw_from_measurement = true;
   bool IsValid(std::string* why) const;
 };
 
 // The foot poses of the plan at time t (sole centres; z the swing height).
 void plan_feet_at(const PlanePlan& plan, double t, double swing_height, FootPose* left, FootPose* right);
-// The same with the plan's phases computed once (plan.phases()): no allocation.
+// The same with the plan's phases computed once (plan.phases()): no allocation. `lift_off_weight`
+// (optional, two entries, left and right) receives per foot 1 - h(s) in a swing at progress s
+// (the weight of the lift-off pose in the swing's blend; 1 at lift-off, 0 at touch-down) and -1
+// for a foot on the floor.
 void plan_feet_at(const PlanePlan& plan, const std::vector<PlanePhase>& phases, double t, double swing_height, FootPose* left,
-                  FootPose* right);
+                  FootPose* right, double* lift_off_weight = nullptr);
 
 // Where a swing foot landed (measured 50 ms after its swing ended) against its planned contact.
 struct FootLanding {
