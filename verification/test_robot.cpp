@@ -51,6 +51,8 @@ extern "C" void* realloc(void* p, std::size_t n) {
 
 namespace {
 
+constexpr double kTwoDegrees = 2.0 * M_PI / 180.0;  // the landing tolerance in yaw [rad]
+
 HumanoidOptions jvrc1() {
   HumanoidOptions o;
   o.model = std::string(TUBEMPC_SOURCE_DIR) + "/datasets/robots/jvrc1/xml/scene.xml";
@@ -153,12 +155,10 @@ TEST(Humanoid, TheLqrMpcWalksTheRobotOnItsEstimateAndFallsOnTheRawMeasurement) {
   std::printf("landings: %zu, position error mean %.4f max %.4f m, yaw error max %.4f rad\n", landings.size(), mean_position,
               worst_position, worst_yaw);
   EXPECT_EQ(landings.size(), s.plan.contacts.size() - 2);  // every step of the plan landed
-  // The 1 cm / 2 degrees is not met (finding, docs/ROBOT.md): the swing foot lags its
-  // trajectory through the leg servo's damping and lands 2.6 cm (mean) to 4.1 cm from the plan.
-  // Recorded both ways, so that a change is seen.
-  EXPECT_LE(worst_position, 0.06);
-  EXPECT_GT(worst_position, 0.01) << "the feet now land within 1 cm: update docs/ROBOT.md and this test";
-  EXPECT_LE(worst_yaw, 0.07);
+  // The 1 cm / 2 degrees: every foot lands within them (measured: 3.0 mm mean, 4.0 mm and
+  // 0.13 degrees at worst).
+  EXPECT_LE(worst_position, 0.01);
+  EXPECT_LE(worst_yaw, kTwoDegrees);
   std::printf("lqr-tube on JVRC-1, straight_10: %d of %d samples, min ZMP margin %.4f m, %d outside, max DCM error %.3f / %.3f m\n",
               m.steps, m.planned_steps, m.min_polygon_margin, m.polygon_violations, m.max_dcm_error_axis[0],
               m.max_dcm_error_axis[1]);
@@ -186,6 +186,17 @@ TEST(Humanoid, TheLqrMpcWalksTheRobotOnItsEstimateAndFallsOnTheRawMeasurement) {
       ASSERT_EQ(r2.log[k].x[a], r.log[k].x[a]) << "sample " << k << " axis " << a;
       ASSERT_EQ(r2.log[k].u[a], r.log[k].u[a]) << "sample " << k << " axis " << a;
     }
+  // The feet's yaw held by the plan alone (not anchored to the robot): the loaded feet's yaw creep
+  // accumulates in the reference, and the landings leave 1 cm (measured: 4.1 cm after 10 steps).
+  HumanoidWalkOptions plan_only = w;
+  plan_only.stance_yaw_from_measurement = false;
+  GaitExperiment g3 = build_gait_experiment(s);
+  std::vector<FootLanding> drifting;
+  simulate_gait_on_humanoid(s.plan, g3.plan, *g3.x, *g3.y, s.omega(), robot, plan_only, &drifting);
+  double worst_drifting = 0.0;
+  for (const FootLanding& l : drifting) worst_drifting = std::max(worst_drifting, l.position_error);
+  std::printf("the feet's yaw from the plan alone: worst landing %.4f m\n", worst_drifting);
+  EXPECT_GT(worst_drifting, 0.02);
   HumanoidWalkOptions raw = w;
   raw.mpc_state = HumanoidMpcState::kMeasured;
   GaitExperiment g2 = build_gait_experiment(s);
@@ -275,9 +286,9 @@ TEST(Humanoid, TheClosedLoopDoesNotAllocatePerSample) {
   EXPECT_LT(double(a_long - a_short) / (n_long - n_short), 0.02);
 }
 
-// Five HRP-4 plans of different kinds under the LQR tube, walked to their end without a fall;
-// the lateral plan falls (docs/ROBOT.md), asserted so that a change is seen.
-TEST(Humanoid, TheLqrTubeWalksHrp4PlansOfEveryKindButLateral) {
+// Six HRP-4 plans of different kinds under the LQR tube, walked to their end without a fall,
+// every foot landing within 1 cm and 2 degrees of its planned contact.
+TEST(Humanoid, TheLqrTubeWalksHrp4PlansOfEveryKindAndTheFeetLandWherePlanned) {
   Humanoid probe(jvrc1());
   for (const std::string plan : {"forward_25cm_steps", "backward_20cm_steps", "curved_20cm_steps", "ashibumi_fast",
                                  "walk_forward_100cm", "lateral_left_10cm_steps"}) {
@@ -288,15 +299,21 @@ TEST(Humanoid, TheLqrTubeWalksHrp4PlansOfEveryKindButLateral) {
     r.robot = RobotPlantSpec{jvrc1().model, jvrc1().pd_gains, 0.0, 0.005, std::nullopt};
     GaitExperiment g = build_gait_experiment(r);
     const GaitSummary m = g.run().summary;
-    std::printf("%s: %d of %d samples, fell at %d, %d outside the plan's polygon, max DCM error %.3f / %.3f m\n", plan.c_str(),
-                m.steps, m.planned_steps, m.fallen_at, m.polygon_violations, m.max_dcm_error_axis[0], m.max_dcm_error_axis[1]);
-    if (plan.rfind("lateral", 0) == 0) {
-      EXPECT_GE(m.fallen_at, 0) << plan << " no longer falls: update docs/ROBOT.md";
-    } else {
-      EXPECT_EQ(m.fallen_at, -1) << plan << ": " << balance_failure(m);
-      EXPECT_EQ(m.steps, m.planned_steps) << plan;
-      EXPECT_EQ(m.infeasible_steps[0] + m.infeasible_steps[1], 0) << plan;
+    double worst_position = 0.0, worst_yaw = 0.0;
+    for (const FootLanding& l : g.landings) {
+      worst_position = std::max(worst_position, l.position_error);
+      worst_yaw = std::max(worst_yaw, l.yaw_error);
     }
+    std::printf("%s: %d of %d samples, fell at %d, %d outside the true polygon, max DCM error %.3f / %.3f m, %zu landings, "
+                "worst %.4f m / %.4f rad\n",
+                plan.c_str(), m.steps, m.planned_steps, m.fallen_at, m.polygon_violations, m.max_dcm_error_axis[0],
+                m.max_dcm_error_axis[1], g.landings.size(), worst_position, worst_yaw);
+    EXPECT_EQ(m.fallen_at, -1) << plan << ": " << balance_failure(m);
+    EXPECT_EQ(m.steps, m.planned_steps) << plan;
+    EXPECT_EQ(m.infeasible_steps[0] + m.infeasible_steps[1], 0) << plan;
+    EXPECT_EQ(g.landings.size(), r.plan.contacts.size() - 2) << plan;
+    EXPECT_LE(worst_position, 0.01) << plan;
+    EXPECT_LE(worst_yaw, kTwoDegrees) << plan;
   }
 }
 
