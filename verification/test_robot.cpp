@@ -76,10 +76,12 @@ TEST(Humanoid, TheModelStandsAtItsStatedFigures) {
   Humanoid robot(jvrc1());
   EXPECT_NEAR(robot.mass(), 62.4, 0.05);  // README: 62.4 kg
   EXPECT_DOUBLE_EQ(robot.timestep(), 0.001);
-  // The sole, from the ankle's collision mesh: 0.252 m x 0.100 m, centred 31 mm ahead of the ankle.
-  EXPECT_NEAR(robot.sole_half_size().x(), 0.126, 0.001);
-  EXPECT_NEAR(robot.sole_half_size().y(), 0.050, 0.001);
-  EXPECT_NEAR(robot.sole_offset().x(), 0.031, 0.001);
+  // The sole, the flat bottom face of the ankle's collision mesh: 0.199 m x 0.084 m, centred 38 mm
+  // ahead of the ankle (the mesh's bounding box, 0.252 m x 0.100 m, includes the chamfered heel
+  // and toe; TheContactForcesZmpReachesTheSolesEdgeAndNoFurther checks the face by physics).
+  EXPECT_NEAR(robot.sole_half_size().x(), 0.0994, 0.0005);
+  EXPECT_NEAR(robot.sole_half_size().y(), 0.042, 0.0005);
+  EXPECT_NEAR(robot.sole_offset().x(), 0.038, 0.0005);
   // README: the half-sitting CoM at 0.863 m (measured standing, with the joints' sag).
   EXPECT_NEAR(robot.half_sitting_com_height(), 0.863, 0.003);
   const FootPose left{Eigen::Vector3d(0, 0.09, 0), 0.0}, right{Eigen::Vector3d(0, -0.09, 0), 0.0};
@@ -101,6 +103,34 @@ TEST(Humanoid, TheModelStandsAtItsStatedFigures) {
   EXPECT_NEAR(force / samples, mg, 0.015 * mg);  // README: the normal forces sum to m g within 1.5 %
   EXPECT_LE(worst_height, 0.005);
   EXPECT_LE(worst_zmp, 0.05);  // near the CoM's ground projection (the origin)
+}
+
+// The sole by physics, independently of the mesh reading: pushed sideways, the standing robot
+// rolls onto the outer edge of its right foot, and the ZMP of the contact forces goes to that
+// edge (foot centre - half_width) and no further. With the mesh's bounding box as the sole
+// (half-width 0.050 m instead of 0.042 m) the ZMP would stop 8 mm short of the edge.
+TEST(Humanoid, TheContactForcesZmpReachesTheSolesEdgeAndNoFurther) {
+  Humanoid robot(jvrc1());
+  const FootPose left{Eigen::Vector3d(0, 0.09, 0), 0.0}, right{Eigen::Vector3d(0, -0.09, 0), 0.0};
+  robot.reset(left, right, Eigen::Vector3d(0, 0, 0.80), 0.5);
+  // The distance of the ZMP inside the right sole's outer edge (the lowest corner: the foot
+  // slides and tilts under the push), and how far the same ZMP is from the bounding box's edge.
+  double closest = INFINITY, closest_box = INFINITY;
+  robot.set_pelvis_force(Eigen::Vector3d(0, -200, 0));  // m g * 0.13 / 0.8 = 100 N holds the ZMP at the edge
+  for (int k = 0; k < 400; ++k) {
+    robot.step(HumanoidTargets{Eigen::Vector3d(0, 0, 0.80), left, right});
+    const HumanoidMeasurement m = robot.measure();
+    if (!m.zmp_valid || m.other_floor_contact) continue;
+    double edge = INFINITY;
+    for (const Eigen::Vector2d& c : m.sole_corners[1]) edge = std::min(edge, c.y());
+    closest = std::min(closest, m.zmp.y() - edge);
+    closest_box = std::min(closest_box, m.zmp.y() - (edge - (0.050 - robot.sole_half_size().y())));
+  }
+  std::printf("pushed sideways: the ZMP comes within %.3g m of the sole's outer edge (%.4f m of the bounding box's)\n", closest,
+              closest_box);
+  EXPECT_GE(closest, -1e-6);   // no further than the edge
+  EXPECT_LE(closest, 0.001);   // and to it (within 1 mm)
+  EXPECT_GT(closest_box, 0.007);  // the bounding box is not the sole: 8 mm short
 }
 
 // The whole-body controller on its own: the plan's nominal CoM (the reference of the LQR

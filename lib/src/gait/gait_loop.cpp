@@ -67,10 +67,11 @@ double account_gait_sample(const SampledPlan& plan, int k, const double dcm_limi
   return account_gait_sample(plan.polygon(k).signed_distance(Eigen::Vector2d(L->x[0](2), L->x[1](2))), k, dcm_limit, L, sum);
 }
 
-double account_gait_sample(double polygon_margin, int k, const double dcm_limit[2], GaitStepLog* L, GaitSummary* sum) {
+double account_gait_sample(double polygon_margin, int k, const double dcm_limit[2], GaitStepLog* L, GaitSummary* sum,
+                           double outside_tolerance) {
   L->polygon_margin = polygon_margin;
   sum->min_polygon_margin = std::min(sum->min_polygon_margin, L->polygon_margin);
-  if (L->polygon_margin < -1e-9) ++sum->polygon_violations;
+  if (L->polygon_margin < -outside_tolerance) ++sum->polygon_violations;
   const double dcm = std::max(L->dcm_error[0], L->dcm_error[1]);
   sum->max_dcm_error = std::max(sum->max_dcm_error, dcm);
   for (int a = 0; a < 2; ++a) {

@@ -43,6 +43,15 @@ bool CompareOptions::IsValid(std::string* why) const {
   return true;
 }
 
+namespace {
+bool on_robot(const std::vector<ComparisonReport>& reports) {
+  for (const ComparisonReport& r : reports)
+    for (const ComparisonRow& w : r.rows)
+      if (w.robot) return true;
+  return false;
+}
+}  // namespace
+
 std::string comparison_balanced_cell(const GaitSummary& m) { return is_balanced(m) ? "yes" : "**no**"; }
 
 ComparisonReport compare_formulations(const GaitScenario& base, const CompareOptions& o, const FormulationRegistry& registry) {
@@ -62,6 +71,16 @@ ComparisonReport compare_formulations(const GaitScenario& base, const CompareOpt
       row.built = true;
       const GaitRunResult r = g.run();
       row.run = r.summary;
+      if (g.robot) {
+        row.robot = true;
+        row.landings = int(g.landings.size());
+        for (const PlanePhase& ph : g.plane_plan.phases())
+          if (ph.kind == PlanePhase::Kind::kSingleSupport && ph.swing_to >= 0) ++row.planned_landings;
+        for (const FootLanding& l : g.landings) {
+          row.worst_landing = std::max(row.worst_landing, l.position_error);
+          row.worst_landing_yaw = std::max(row.worst_landing_yaw, l.yaw_error);
+        }
+      }
       for (const GaitStepLog& L : r.log)
         for (int a = 0; a < 2; ++a) row.max_com_deviation = std::max(row.max_com_deviation, std::abs(L.x[a](0) - L.x_ref[a](0)));
       // Conservatism 1: the restricted ZMP width along the horizon, averaged over every 10th sample.
@@ -139,15 +158,16 @@ std::string comparison_markdown(const std::vector<ComparisonReport>& reports, co
   std::ostringstream os;
   os << header;
   const bool margins = !reports.empty() && !reports[0].rows.empty() && reports[0].rows[0].margin >= 0;
+  const bool robot = on_robot(reports);
   os << "| plan | formulation | balanced | ZMP outside | min polygon margin [m] | max CoM deviation [m] | max DCM error [m] | "
         "infeasible QPs | QP median / p90 [us] | mean restricted width x / y [m] | feasible (x_c, xdot_c) area [m^2/s] |"
-     << (margins ? " margin (constant push) |" : "") << "\n|---|---|---|---|---|---|---|---|---|---|---|" << (margins ? "---|" : "")
-     << "\n";
+     << (margins ? " margin (constant push) |" : "") << (robot ? " fell | feet landed / planned | worst landing [cm / deg] |" : "")
+     << "\n|---|---|---|---|---|---|---|---|---|---|---|" << (margins ? "---|" : "") << (robot ? "---|---|---|" : "") << "\n";
   for (const ComparisonReport& r : reports) {
     for (const ComparisonRow& w : r.rows) {
       os << "| " << r.plan << " | " << w.label << " | ";
       if (!w.built) {
-        os << "not built: restriction empty | | | | | | | | |" << (margins ? " |" : "") << "\n";
+        os << "not built: restriction empty | | | | | | | | |" << (margins ? " |" : "") << (robot ? " | | |" : "") << "\n";
         continue;
       }
       const GaitSummary& m = w.run;
@@ -157,6 +177,12 @@ std::string comparison_markdown(const std::vector<ComparisonReport>& reports, co
          << " / " << significant(m.solve_p90_us, 3) << " | " << significant(w.mean_width[0]) << " / " << significant(w.mean_width[1]) << " | "
          << (w.area_is_grid ? ">= " : "") << significant(w.feasible_area) << " |";
       if (margins) os << " " << significant(w.margin) << " |";
+      if (robot) {
+        os << " " << (m.fallen_at >= 0 ? "at sample " + std::to_string(m.fallen_at) : std::string("no")) << " | " << w.landings << " / "
+           << w.planned_landings << " | ";
+        if (w.landings > 0) os << significant(100 * w.worst_landing, 2) << " / " << significant(w.worst_landing_yaw * 180 / M_PI, 2);
+        os << " |";
+      }
       os << "\n";
     }
   }
@@ -289,6 +315,8 @@ CsvTable comparison_csv(const std::vector<ComparisonReport>& reports) {
   t.header = {"plan_index", "formulation", "built", "balanced", "polygon_violations", "min_polygon_margin", "max_com_deviation",
               "max_dcm_error", "infeasible", "solve_median_us", "solve_p90_us", "mean_width_x", "mean_width_y", "feasible_area",
               "margin", "max_dcm_error_x", "max_dcm_error_y"};
+  const bool robot = on_robot(reports);
+  if (robot) t.header.insert(t.header.end(), {"fallen_at", "landings", "planned_landings", "worst_landing", "worst_landing_yaw"});
   for (size_t p = 0; p < reports.size(); ++p) {
     for (const ComparisonRow& w : reports[p].rows) {
       const GaitSummary& m = w.run;
@@ -297,6 +325,9 @@ CsvTable comparison_csv(const std::vector<ComparisonReport>& reports) {
                         double(m.infeasible_steps[0] + m.infeasible_steps[1]), m.solve_median_us, m.solve_p90_us,
                         w.mean_width[0], w.mean_width[1], w.feasible_area, w.margin, m.max_dcm_error_axis[0],
                         m.max_dcm_error_axis[1]});
+      if (robot)
+        t.rows.back().insert(t.rows.back().end(), {double(m.fallen_at), double(w.landings), double(w.planned_landings), w.worst_landing,
+                                                   w.worst_landing_yaw});
     }
   }
   return t;

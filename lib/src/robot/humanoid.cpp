@@ -62,6 +62,8 @@ struct Humanoid::Impl {
   Eigen::Vector2d sole_offset = Eigen::Vector2d::Zero(), sole_half = Eigen::Vector2d::Zero();
   double ankle_height = 0.0, half_sitting_com = 0.0, total_mass = 0.0;
   Eigen::Vector3d pelvis_force = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d contact_foot_rotation[2];
+  Eigen::Vector3d contact_foot_position[2];
   // Workspace (sized once).
   Mat jac_p, jac_r;
   Eigen::MatrixXd normal;
@@ -80,11 +82,15 @@ struct Humanoid::Impl {
     return id;
   }
 
-  // The sole of the left ankle's collision mesh in the ankle frame.
+  // The sole of the left ankle in the ankle frame: the flat bottom face of its collision mesh,
+  // the vertices within kSoleFaceTolerance of the lowest one. That face is what touches the floor
+  // (MuJoCo's mesh-plane contacts are its vertices), so the ZMP of the contact forces lies in it;
+  // the mesh's bounding box is larger (JVRC-1: 0.252 m x 0.100 m against the face's 0.199 m x
+  // 0.084 m, the heel and toe chamfered) and a ZMP bound on it could not be met.
   void measure_sole() {
+    constexpr double kSoleFaceTolerance = 1e-3;  // m
     const int b = foot[0];
-    double lo[3] = {1e9, 1e9, 1e9}, hi[3] = {-1e9, -1e9, -1e9};
-    int found = 0;
+    std::vector<Eigen::Vector3d> vertices;
     for (int g = 0; g < m->ngeom; ++g) {
       if (m->geom_bodyid[g] != b || m->geom_contype[g] == 0 || m->geom_type[g] != mjGEOM_MESH) continue;
       const int mesh = m->geom_dataid[g];
@@ -92,21 +98,26 @@ struct Humanoid::Impl {
       mju_quat2Mat(gm, m->geom_quat + 4 * g);
       for (int v = 0; v < m->mesh_vertnum[mesh]; ++v) {
         const float* p = m->mesh_vert + 3 * (m->mesh_vertadr[mesh] + v);
-        for (int k = 0; k < 3; ++k) {
-          const double x = gm[3 * k] * p[0] + gm[3 * k + 1] * p[1] + gm[3 * k + 2] * p[2] + m->geom_pos[3 * g + k];
-          lo[k] = std::min(lo[k], x);
-          hi[k] = std::max(hi[k], x);
-        }
+        Eigen::Vector3d x;
+        for (int k = 0; k < 3; ++k) x(k) = gm[3 * k] * p[0] + gm[3 * k + 1] * p[1] + gm[3 * k + 2] * p[2] + m->geom_pos[3 * g + k];
+        vertices.push_back(x);
       }
-      ++found;
     }
-    if (found == 0) throw IoError("humanoid model " + o.model + ": the left ankle has no collision mesh (the sole)");
-    sole_offset = Eigen::Vector2d(0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]));
-    sole_half = Eigen::Vector2d(0.5 * (hi[0] - lo[0]), 0.5 * (hi[1] - lo[1]));
-    ankle_height = -lo[2];
+    if (vertices.empty()) throw IoError("humanoid model " + o.model + ": the left ankle has no collision mesh (the sole)");
+    double bottom = vertices[0].z();
+    for (const Eigen::Vector3d& x : vertices) bottom = std::min(bottom, x.z());
+    Eigen::Vector2d lo(1e9, 1e9), hi(-1e9, -1e9);
+    for (const Eigen::Vector3d& x : vertices) {
+      if (x.z() > bottom + kSoleFaceTolerance) continue;
+      lo = lo.cwiseMin(x.head<2>());
+      hi = hi.cwiseMax(x.head<2>());
+    }
+    sole_offset = 0.5 * (lo + hi);
+    sole_half = 0.5 * (hi - lo);
+    ankle_height = -bottom;
   }
 
-  // The sole centre and yaw of foot f of the simulated robot, from its body frame as last computed.
+  // The sole centre and yaw of foot f of the simulated robot, from its body frame (after mj_kinematics).
   FootPose sole_pose(int f) const {
     const Eigen::Matrix3d R = body_rotation(d, foot[f]);
     FootPose p;
@@ -167,6 +178,16 @@ struct Humanoid::Impl {
     }
     for (int k = 0; k < 3; ++k) d->xfrc_applied[6 * pelvis + k] = pelvis_force(k);
     mj_step(m, d);
+    keep_contact_feet();
+  }
+
+  // The feet's frames of the state the last collision was computed on (mj_step computes the
+  // contacts before it integrates): the sole corners that hold the contacts' points.
+  void keep_contact_feet() {
+    for (int f = 0; f < 2; ++f) {
+      contact_foot_rotation[f] = body_rotation(d, foot[f]);
+      contact_foot_position[f] = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * foot[f]);
+    }
   }
 };
 
@@ -262,6 +283,7 @@ void Humanoid::reset(const FootPose& left, const FootPose& right, const Eigen::V
   for (int it = 0; it < 200; ++it) I.ik_step(t);
   for (int i = 0; i < I.m->nq; ++i) I.d->qpos[i] = I.r->qpos[i];
   mj_forward(I.m, I.d);
+  I.keep_contact_feet();
   I.pelvis_force.setZero();
   const int steps = int(std::lround(settle / I.m->opt.timestep));
   for (int k = 0; k < steps; ++k) step(t);
@@ -320,6 +342,11 @@ HumanoidMeasurement Humanoid::measure() const {
     const FootPose sole = I.sole_pose(f);
     out.foot_position[f] = sole.position;
     out.foot_yaw[f] = sole.yaw;
+    for (int c = 0; c < 4; ++c) {
+      const Eigen::Vector3d local(I.sole_offset.x() + (c == 0 || c == 3 ? 1 : -1) * I.sole_half.x(),
+                                  I.sole_offset.y() + (c < 2 ? 1 : -1) * I.sole_half.y(), -I.ankle_height);
+      out.sole_corners[f][c] = (I.contact_foot_position[f] + I.contact_foot_rotation[f] * local).head<2>();
+    }
   }
   out.zmp_valid = fz > 1e-6;
   if (out.zmp_valid) out.zmp = Eigen::Vector2d(px / fz, py / fz);
@@ -328,11 +355,6 @@ HumanoidMeasurement Humanoid::measure() const {
 
 Eigen::Vector3d Humanoid::reference_com() const {
   return Eigen::Map<const Eigen::Vector3d>(impl_->r->subtree_com + 3 * impl_->pelvis);
-}
-
-void Humanoid::sole_poses(FootPose* left, FootPose* right) const {
-  *left = impl_->sole_pose(0);
-  *right = impl_->sole_pose(1);
 }
 
 double Humanoid::pelvis_height() const { return impl_->d->xpos[3 * impl_->pelvis + 2]; }

@@ -35,6 +35,11 @@ bool HumanoidWalkOptions::IsValid(std::string* why) const {
 
 namespace {
 
+// The measured ZMP outside the hull of the loaded soles' corners, where physics puts it, by at
+// most 1.4e-7 m over the 25 HRP-4 plans (numerical: the contact points against the corners
+// computed from the mesh's vertices); beyond 1e-6 m it counts as outside.
+constexpr double kTruePolygonTolerance = 1e-6;
+
 FootPose contact_pose(const Contact& c) { return FootPose{Eigen::Vector3d(c.x, c.y, 0.0), c.yaw}; }
 
 double smooth(double s) { return s * s * s * (10 - 15 * s + 6 * s * s); }  // zero velocity and acceleration at 0, 1
@@ -45,16 +50,15 @@ double angle_between(double a, double b, double s) {
 }
 
 // The feet's yaw anchored to the simulated robot (HumanoidWalkOptions::stance_yaw_from_measurement):
-// a foot on the floor is held at the yaw it measures, and a swing starts from the yaw its foot
+// a foot on the floor is held at the yaw it measures (at the sample's measurement: the creep is
+// slow, about 4e-4 rad per 10 ms), and a swing starts from the yaw its foot
 // lifted off with, blending into the plan's (the plan's yaw plus the lift-off offset times the
 // lift-off weight 1 - h(s)), so that it lands at the plan's yaw.
-void anchor_foot_yaw(const Humanoid& robot, const double lift_off_weight[2], HumanoidTargets* tg, double yaw_offset[2]) {
-  FootPose sole[2];
-  robot.sole_poses(&sole[0], &sole[1]);
+void anchor_foot_yaw(const double measured_yaw[2], const double lift_off_weight[2], HumanoidTargets* tg, double yaw_offset[2]) {
   FootPose* target[2] = {&tg->left, &tg->right};
   for (int f = 0; f < 2; ++f) {
     const bool on_floor = lift_off_weight[f] < 0;
-    if (on_floor) yaw_offset[f] = std::remainder(sole[f].yaw - target[f]->yaw, 2 * M_PI);
+    if (on_floor) yaw_offset[f] = std::remainder(measured_yaw[f] - target[f]->yaw, 2 * M_PI);
     target[f]->yaw += (on_floor ? 1.0 : lift_off_weight[f]) * yaw_offset[f];
   }
 }
@@ -164,9 +168,6 @@ GaitRunResult simulate_gait_on_humanoid(const PlanePlan& plan, const SampledPlan
   double next_frame = 0.0;
   HumanoidWalkStats st;
   st.min_planned_polygon_margin = INFINITY;
-  Sole sole;
-  sole.half_length = robot.sole_half_size().x();
-  sole.half_width = robot.sole_half_size().y();
   std::vector<Eigen::Vector2d> corners;
   corners.reserve(8);
   ConvexPolygon hull;
@@ -211,14 +212,25 @@ GaitRunResult simulate_gait_on_humanoid(const PlanePlan& plan, const SampledPlan
       times.push_back(L.solve_us[a]);
       if (r.status != QpStatus::kOptimal) ++sum.infeasible_steps[a];
     }
+    // Each touchdown, at the first sample 50 ms or more after its swing ended: where the foot is
+    // against where it was planned (from this sample's measurement: a measurement between samples
+    // would call MuJoCo's kinematics mid-sample, which changes the state in its last bits).
+    while (landings && next_landing < landing_times.size() && L.t >= landing_times[next_landing].first + 0.05 - 1e-9) {
+      const Contact& c = plan.contacts[size_t(landing_times[next_landing].second)];
+      const int f = c.foot == Foot::kLeft ? 0 : 1;
+      FootLanding l;
+      l.contact = landing_times[next_landing].second;
+      l.t = landing_times[next_landing].first;
+      l.position_error = (meas.foot_position[f].head<2>() - Eigen::Vector2d(c.x, c.y)).norm();
+      l.yaw_error = std::abs(std::remainder(meas.foot_yaw[f] - c.yaw, 2 * M_PI));
+      landings->push_back(l);
+      ++next_landing;
+    }
     // The true polygon: the soles of the feet in contact, where they are.
     corners.clear();
     for (int f = 0; f < 2; ++f) {
       if (!(meas.foot_force[f] > 0)) continue;
-      const Contact c{f == 0 ? Foot::kLeft : Foot::kRight, meas.foot_position[f].x(), meas.foot_position[f].y(), 0.0, meas.foot_yaw[f]};
-      Eigen::Vector2d four[4];
-      sole_corners(c, sole, four);
-      corners.insert(corners.end(), four, four + 4);
+      corners.insert(corners.end(), meas.sole_corners[f], meas.sole_corners[f] + 4);
     }
     const Eigen::Vector2d zmp(x[0](2), x[1](2));
     const double planned = sp.polygon(k).signed_distance(zmp);
@@ -230,7 +242,7 @@ GaitRunResult simulate_gait_on_humanoid(const PlanePlan& plan, const SampledPlan
       convex_hull_into(&corners, &hull);
       margin = hull.signed_distance(zmp);
     }
-    const double dcm = account_gait_sample(margin, k, o.dcm_limit, &L, &sum);
+    const double dcm = account_gait_sample(margin, k, o.dcm_limit, &L, &sum, kTruePolygonTolerance);
     out.log.push_back(L);
     if (joints) {
       joints->t(k) = L.t;
@@ -271,21 +283,8 @@ GaitRunResult simulate_gait_on_humanoid(const PlanePlan& plan, const SampledPlan
       tg.com = Eigen::Vector3d(cmd[0](0), cmd[1](0), o.com_height);
       double lift_off_weight[2];
       plan_feet_at(plan, phases, t_now, o.swing_height, &tg.left, &tg.right, lift_off_weight);
-      if (o.stance_yaw_from_measurement) anchor_foot_yaw(robot, lift_off_weight, &tg, lift_off_yaw_offset);
+      if (o.stance_yaw_from_measurement) anchor_foot_yaw(meas.foot_yaw, lift_off_weight, &tg, lift_off_yaw_offset);
       robot.step(tg);
-      // Each touchdown, 50 ms after the swing ended: where the foot is against where it was planned.
-      while (landings && next_landing < landing_times.size() && t_now >= landing_times[next_landing].first + 0.05) {
-        const Contact& c = plan.contacts[size_t(landing_times[next_landing].second)];
-        const HumanoidMeasurement now = robot.measure();
-        const int f = c.foot == Foot::kLeft ? 0 : 1;
-        FootLanding l;
-        l.contact = landing_times[next_landing].second;
-        l.t = landing_times[next_landing].first;
-        l.position_error = (now.foot_position[f].head<2>() - Eigen::Vector2d(c.x, c.y)).norm();
-        l.yaw_error = std::abs(std::remainder(now.foot_yaw[f] - c.yaw, 2 * M_PI));
-        landings->push_back(l);
-        ++next_landing;
-      }
     }
   }
   if (!o.pushes.empty()) robot.set_pelvis_force(Eigen::Vector3d::Zero());

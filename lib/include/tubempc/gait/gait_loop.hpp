@@ -81,8 +81,10 @@ GaitRunResult simulate_gait(const SampledPlan& plan, GaitAxisController& ax, Gai
 double gait_dcm_error(const Eigen::Vector3d& x, const Eigen::Vector3d& x_ref, double omega);
 double account_gait_sample(const SampledPlan& plan, int k, const double dcm_limit[2], GaitStepLog* L, GaitSummary* sum);
 // The same with the true polygon's signed margin of the ZMP given (a plant whose polygon is
-// not the plan's: the robot's feet where they are).
-double account_gait_sample(double polygon_margin, int k, const double dcm_limit[2], GaitStepLog* L, GaitSummary* sum);
+// not the plan's: the robot's feet where they are); a margin below -outside_tolerance counts as
+// outside (the LIP's 1e-9 m; the robot states its own).
+double account_gait_sample(double polygon_margin, int k, const double dcm_limit[2], GaitStepLog* L, GaitSummary* sum,
+                           double outside_tolerance = 1e-9);
 void close_gait_summary(int steps, int planned_steps, std::vector<double> solve_us, GaitSummary* sum);
 
 // The ZMP bounds along the horizon at sample k on both axes, before and after the restriction:

@@ -31,6 +31,11 @@ struct ComparisonRow {
   double feasible_area = 0.0;        // m^2/s: the trapezoidal-rule area of the grid points with a feasible first QP
   bool area_is_grid = false;         // every grid point feasible: the area is at least the grid's
   double margin = -1.0;              // the constant-push margin in the scenario's direction (-1: not run)
+  // On the robot (plant.kind: mujoco): the touchdowns reached against the plan's, and the worst
+  // landing's distance [m] and yaw [rad] from its planned contact (robot/humanoid_gait.hpp).
+  bool robot = false;
+  int landings = 0, planned_landings = 0;
+  double worst_landing = 0.0, worst_landing_yaw = 0.0;
 };
 
 struct ComparisonReport {

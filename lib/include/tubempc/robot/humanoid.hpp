@@ -54,6 +54,11 @@ struct HumanoidMeasurement {
   double foot_force[2] = {0.0, 0.0};  // of the left and the right foot [N]
   Eigen::Vector3d foot_position[2];   // sole centres of the simulated robot (left, right)
   double foot_yaw[2] = {0.0, 0.0};    // [rad]
+  // The sole's four corners of each foot projected on the floor, tilt included, where the foot was
+  // when the contacts (and so the ZMP) were computed: at the start of the last step, 1 ms before
+  // the CoM and the feet's poses above. The contact points are corners of the sole, so the ZMP
+  // lies in the hull of the loaded feet's corners [m].
+  Eigen::Vector2d sole_corners[2][4];
   // The force of the floor on each foot (the sum over its contacts, world frame, z up) [N].
   Eigen::Vector3d foot_contact_force[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   bool other_floor_contact = false;   // a body other than the feet touches the floor
@@ -85,9 +90,6 @@ class Humanoid {
   // An external force [N] on the pelvis for the next steps (zero to remove it).
   void set_pelvis_force(const Eigen::Vector3d& force);
   HumanoidMeasurement measure() const;
-  // The soles of the simulated robot (centre, height above the floor, yaw) as of the last step's
-  // kinematics (one time step old; no computation, no allocation).
-  void sole_poses(FootPose* left, FootPose* right) const;
   // The reference configuration's CoM (what the IK achieved) and the pelvis height of the simulated robot.
   Eigen::Vector3d reference_com() const;
   double pelvis_height() const;

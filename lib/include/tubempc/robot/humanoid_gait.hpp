@@ -77,7 +77,8 @@ void plan_feet_at(const PlanePlan& plan, double t, double swing_height, FootPose
 void plan_feet_at(const PlanePlan& plan, const std::vector<PlanePhase>& phases, double t, double swing_height, FootPose* left,
                   FootPose* right, double* lift_off_weight = nullptr);
 
-// Where a swing foot landed (measured 50 ms after its swing ended) against its planned contact.
+// Where a swing foot landed (measured at the first control sample 50 ms or more after its swing
+// ended) against its planned contact.
 struct FootLanding {
   int contact = 0;                       // the plan's contact index
   double t = 0.0;                        // the planned touchdown [s]
