@@ -6,6 +6,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -20,6 +21,7 @@
 #include "tubempc/report/robot_studies.hpp"
 #include "tubempc/report/sweep.hpp"
 #include "tubempc/io/files.hpp"
+#include "tubempc/model/lti_system.hpp"
 
 using namespace tubempc;
 
@@ -122,9 +124,29 @@ TEST(RobotFit, TheFittedOmegaOfARobotLogMatchesAnIndependentRegressionAndSitsBel
   EXPECT_NEAR(st.fit.omega, omega_regression, 0.05 * omega_regression);
   EXPECT_GT(st.fit.omega, 0.80 * st.robot_omega);
   EXPECT_LT(st.fit.omega, 0.95 * st.robot_omega) << "the robot's effective omega is now close to sqrt(g / h*): update docs/ROBOT.md";
-  // The fitted push bound covers the log's own one-step residuals in the bulk (p90), not their
-  // tails: the residual is the LIP's misfit at the MODEL's omega, the bound the fit's at its own.
-  for (int a = 0; a < 2; ++a) EXPECT_GT(st.fit.w_max(a), st.residuals.stats[a].p90(1) / st.residuals.delta) << "axis " << a;
+  // The fitted push bound against the log's one-step pushes at the FITTED omega, recomputed here
+  // by the closed-form LIP (the ZMP linear between samples; the push w on xdot_c that explains
+  // the velocity residual, w = r_v / D_d(1), the offset folded in as the fragment does): the
+  // bound, from one-interval windows, covers every one of them up to the fit's own estimate
+  // (the window estimate is not this recomputation: 5 % is allowed). It does not cover the
+  // residual at the MODEL's omega (the LIP's misfit there includes the omega error).
+  const LtiSystem lip = lip_discrete_closed_form(st.fit.omega, s.delta, Eigen::Vector3d::Zero());
+  const Eigen::Vector3d Dd = discretize_lip_disturbance(st.fit.omega, s.delta, Eigen::Vector3d(0, 1, 0));
+  for (int a = 0; a < 2; ++a) {
+    std::vector<double> pushes;
+    for (Eigen::Index k = 0; k + 1 < l.size(); ++k) {
+      const Eigen::Vector3d x(l.com(k, a), l.com_velocity(k, a), l.zmp(k, a));
+      const double u = (l.zmp(k + 1, a) - l.zmp(k, a)) / (l.t(k + 1) - l.t(k));
+      const Eigen::Vector3d next = lip.A() * x + lip.B() * u;
+      pushes.push_back(std::abs(l.com_velocity(k + 1, a) - next(1)) / Dd(1));
+    }
+    std::sort(pushes.begin(), pushes.end());
+    const double p90 = pushes[size_t(0.9 * double(pushes.size()))], largest = pushes.back();
+    std::printf("axis %d: w_max %.4f, one-step pushes at the fitted omega p90 %.4f max %.4f, at the model's omega p90 %.4f m/s^2\n", a,
+                st.fit.w_max(a), p90, largest, st.residuals.stats[a].p90(1) / st.residuals.delta);
+    EXPECT_GT(st.fit.w_max(a), p90) << "axis " << a;
+    EXPECT_GT(st.fit.w_max(a), 0.95 * largest) << "axis " << a;
+  }
 }
 
 // The fitted tube on a plan the fit did not see: the restricted tracking IS-MPC walks it on the

@@ -1,7 +1,8 @@
 # JVRC-1 in MuJoCo as the plant (robot/humanoid_gait.hpp): the Section 3 LQR tube on the
 # standard 10-step straight walk (the robot's own disturbance: the swing leg, the upper body,
 # the servo's tracking error). The robot walks with its CoM at
-# 0.80 m, the model's h; the plan's sole is replaced by JVRC-1's (0.252 m x 0.100 m).
+# 0.80 m, the model's h; the plan's sole is replaced by JVRC-1's (the flat bottom face of its
+# ankle's collision mesh: 0.199 m x 0.084 m).
 name: jvrc1-straight-10
 kind: gait
 model: {com_height: 0.8, gravity: 9.81}

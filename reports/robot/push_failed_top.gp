@@ -4,11 +4,11 @@ set output 'push_failed_top.svg'
 set datafile separator ','
 set grid
 set key outside right top
-set title 'nominal MPC, straight_10: 5.25 N s forward at 3.35 s (fell at 9.05 s): top view' noenhanced
-set arrow 1 from 0.31057,-0.057904 to 0.56057,-0.057904 lw 3 lc rgb 'red' front
-set label 1 'push at 3.35 s' at 0.31057,-0.1179 tc rgb 'red' front noenhanced
-set xrange [-0.2462:2.12]
-set yrange [-1.185:0.6325]
+set title 'nominal MPC, straight_10: 4.375 N s forward at 3.35 s (fell at -0.01 s): top view' noenhanced
+set arrow 1 from 0.32768,-0.047163 to 0.57768,-0.047163 lw 3 lc rgb 'red' front
+set label 1 'push at 3.35 s' at 0.32768,-0.10716 tc rgb 'red' front noenhanced
+set xrange [-0.2445:2.126]
+set yrange [-0.6332:0.6474]
 set size ratio -1
 set xlabel 'x [m]'
 set ylabel 'y [m]'
@@ -26,11 +26,11 @@ set output 'push_failed_top.pdf'
 set datafile separator ','
 set grid
 set key outside right top
-set title 'nominal MPC, straight_10: 5.25 N s forward at 3.35 s (fell at 9.05 s): top view' noenhanced
-set arrow 1 from 0.31057,-0.057904 to 0.56057,-0.057904 lw 3 lc rgb 'red' front
-set label 1 'push at 3.35 s' at 0.31057,-0.1179 tc rgb 'red' front noenhanced
-set xrange [-0.2462:2.12]
-set yrange [-1.185:0.6325]
+set title 'nominal MPC, straight_10: 4.375 N s forward at 3.35 s (fell at -0.01 s): top view' noenhanced
+set arrow 1 from 0.32768,-0.047163 to 0.57768,-0.047163 lw 3 lc rgb 'red' front
+set label 1 'push at 3.35 s' at 0.32768,-0.10716 tc rgb 'red' front noenhanced
+set xrange [-0.2445:2.126]
+set yrange [-0.6332:0.6474]
 set size ratio -1
 set xlabel 'x [m]'
 set ylabel 'y [m]'

@@ -7,17 +7,19 @@
 //   within the sample, at the model's 1 ms step: x_cmd+ = A(omega_model, 1 ms) x_cmd + B u, the
 //   CoM target is (c_x, c_y, com_height), the feet follow the plan (swing: lift-off, apex
 //   `swing_height`, touch-down with zero velocity), and the whole-body controller tracks them.
+//   The feet's yaw is anchored to the robot (HumanoidWalkOptions::stance_yaw_from_measurement).
 // Measured on JVRC-1 (straight_10, the Section 3 scenario, no injected disturbance): with the
-// LQR MPCs and the tracking IS-MPC the robot walks the whole plan for kappa <= 0.01; the LQR
-// tube falls for kappa >= 0.02 (the joint servo's lag turns the measurement feedback into a
+// LQR MPCs and the tracking IS-MPC the robot walks the whole plan for kappa <= 0.02; the LQR
+// tube falls for kappa >= 0.05 (the joint servo's lag turns the measurement feedback into a
 // destabilising loop), and fed the raw measurement (kMeasured) or re-anchored every sample
 // (kappa = 1) it falls within 2 s. The IS-MPC with the paper's cost falls, as on the LIP
 // (docs/ROBOT.md has the tables).
 // The log and summary are those of the LIP loop (gait_loop.hpp), of the MEASURED state: the ZMP
 // margin is the contact forces' ZMP against the TRUE support polygon (the convex hull of the
-// soles of the feet in contact, at their measured poses: a foot that lands 3 cm off its plan
-// moves the polygon with it; HumanoidWalkStats has the margin against the plan's polygon
-// too), the DCM error uses the robot's
+// soles of the feet in contact, at their measured poses, tilt included: a foot that lands 1 cm
+// off its plan moves the polygon with it; HumanoidWalkStats has the margin against the plan's
+// polygon too; the ZMP counts as outside beyond 1e-6 m, the contact geometry's numerical
+// noise), the DCM error uses the robot's
 // omega* = sqrt(g / com_height), and the run stops when the robot has fallen (pelvis below
 // `fall_pelvis_height`, the DCM error beyond `fall_distance`, or a body but the feet touching
 // the floor).
