@@ -14,6 +14,7 @@
 #include "tubempc/gait/balance.hpp"
 #include "tubempc/io/gait_scenario.hpp"
 #include "tubempc/io/plan.hpp"
+#include "tubempc/report/compare.hpp"
 #include "tubempc/robot/humanoid_gait.hpp"
 
 using namespace tubempc;
@@ -360,6 +361,39 @@ TEST(Humanoid, TwoFormulationsWalkHrp4PlansOfEveryKindAndTheFeetLandWherePlanned
       }
     }
   }
+}
+
+// `tubempc compare` on the robot reports each walk's fall and landings: the row equals the
+// same walk run directly (its landings' count and worst distance and yaw), and its Markdown
+// and CSV carry them.
+TEST(Humanoid, CompareOnTheRobotReportsTheLandingsOfEachWalk) {
+  Humanoid probe(jvrc1());
+  GaitScenario s = robot_scenario(probe, "lqr-tube");
+  s = scenario_on_plan(s, load_plan(std::string(TUBEMPC_SOURCE_DIR) + "/datasets/plans/lwc-hrp4/warmup.yaml"), "warmup");
+  s.robot = RobotPlantSpec{jvrc1().model, jvrc1().pd_gains, 0.0, 0.005, std::nullopt};
+  FormulationRegistry only;
+  only.add(default_formulations().at("lqr-tube"));
+  CompareOptions co;
+  co.feasible_grid = 2;
+  const ComparisonReport rep = compare_formulations(s, co, only);
+  ASSERT_EQ(rep.rows.size(), 1u);
+  const ComparisonRow& row = rep.rows[0];
+  GaitExperiment g = build_gait_experiment(s, only);
+  const GaitSummary m = g.run().summary;
+  double worst = 0.0, worst_yaw = 0.0;
+  for (const FootLanding& l : g.landings) worst = std::max(worst, l.position_error), worst_yaw = std::max(worst_yaw, l.yaw_error);
+  EXPECT_TRUE(row.robot);
+  EXPECT_EQ(row.run.fallen_at, m.fallen_at);
+  EXPECT_EQ(row.landings, int(g.landings.size()));
+  EXPECT_EQ(row.planned_landings, int(s.plan.contacts.size()) - 2);
+  EXPECT_EQ(row.worst_landing, worst);
+  EXPECT_EQ(row.worst_landing_yaw, worst_yaw);
+  const std::string md = rep.to_markdown();
+  EXPECT_NE(md.find("feet landed / planned"), std::string::npos) << md;
+  EXPECT_NE(md.find(std::to_string(row.landings) + " / " + std::to_string(row.planned_landings)), std::string::npos) << md;
+  const CsvTable csv = comparison_csv({rep});
+  ASSERT_EQ(csv.header.back(), "worst_landing_yaw");
+  EXPECT_EQ(csv.rows[0].back(), worst_yaw);
 }
 
 // A restricted IS-MPC on the robot: with the ZMP-tracking cost it walks straight_10 without an

@@ -228,7 +228,7 @@ std::string RobotPushTable::to_markdown() const {
         "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const RobotPushCell& c : cells) {
     os << "| " << c.label << " | " << c.plan << " | " << c.direction << " | " << c.phase << " | " << impulse_text(c.push_time, false) << " | ";
-    if (!c.walks_unpushed) os << "falls unpushed";
+    if (!c.walks_unpushed) os << "not balanced unpushed";
     else os << impulse_text(c.margin, c.unbounded);
     os << " | " << (!c.walks_unpushed ? std::string("-") : c.grid_failure < 0 ? std::string("passes") : "fails at " + format_double(c.grid_failure))
        << " | " << impulse_text(c.lip_margin, c.lip_unbounded) << " | " << c.runs << " | "
@@ -243,7 +243,7 @@ std::string RobotPushTable::to_latex() const {
   using report_detail::latex_text;
   for (const RobotPushCell& c : cells) {
     os << latex_text(c.label) << " & " << latex_text(c.plan) << " & " << c.direction << " & " << c.phase << " & " << impulse_text(c.push_time, false) << " & "
-       << (c.walks_unpushed ? latex_text(impulse_text(c.margin, c.unbounded)) : std::string("falls")) << " & "
+       << (c.walks_unpushed ? latex_text(impulse_text(c.margin, c.unbounded)) : std::string("not balanced")) << " & "
        << latex_text(impulse_text(c.lip_margin, c.lip_unbounded)) << " \\\\\n";
   }
   os << "\\bottomrule\n\\end{tabular}\n";
