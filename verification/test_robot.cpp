@@ -87,9 +87,10 @@ TEST(Humanoid, TheModelStandsAtItsStatedFigures) {
   EXPECT_NEAR(robot.half_sitting_com_height(), 0.863, 0.003);
   const FootPose left{Eigen::Vector3d(0, 0.09, 0), 0.0}, right{Eigen::Vector3d(0, -0.09, 0), 0.0};
   robot.reset(left, right, Eigen::Vector3d(0, 0, 0.80), 0.5);
+  // It stands for 10 s (the figure), judged over the last 9 s.
   double force = 0.0, worst_height = 0.0, worst_zmp = 0.0;
   int samples = 0;
-  for (int k = 0; k < 5000; ++k) {
+  for (int k = 0; k < 10000; ++k) {
     robot.step(HumanoidTargets{Eigen::Vector3d(0, 0, 0.80), left, right});
     if (k >= 1000 && k % 10 == 0) {
       const HumanoidMeasurement m = robot.measure();
@@ -218,7 +219,7 @@ TEST(Humanoid, TheLqrMpcWalksTheRobotOnItsEstimateAndFallsOnTheRawMeasurement) {
       ASSERT_EQ(r2.log[k].u[a], r.log[k].u[a]) << "sample " << k << " axis " << a;
     }
   // The feet's yaw held by the plan alone (not anchored to the robot): the loaded feet's yaw creep
-  // accumulates in the reference, and the landings leave 1 cm (measured: 4.1 cm after 10 steps).
+  // accumulates in the reference, and the landings leave 1 cm (measured: 4.5 cm after 10 steps).
   HumanoidWalkOptions plan_only = w;
   plan_only.stance_yaw_from_measurement = false;
   GaitExperiment g3 = build_gait_experiment(s);
