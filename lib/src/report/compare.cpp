@@ -144,7 +144,12 @@ std::string comparison_preamble(const std::string& command, const GaitScenario& 
           "the disturbance bound, a fixed one such as the shrinking box does not), and the area of initial sagittal "
           "(x_c, xdot_c) on a " << o.feasible_grid << " x " << o.feasible_grid << " grid (+-" << o.grid_position << " m, +-"
        << o.grid_velocity << " m/s around the reference) whose first QP is feasible (the LQR tube's QP is feasible from "
-          "every state: u = xdot_z always meets the ZMP rows).\n\n";
+          "every state: u = xdot_z always meets the ZMP rows).";
+  if (base.robot)
+    head << " On the robot (plant.kind: mujoco): the sample at which the robot fell, the feet landed against the plan's "
+            "steps, and the worst landing's distance [cm] and yaw [deg] from its planned contact (measured at the first "
+            "control sample 50 ms or more after the touchdown).";
+  head << "\n\n";
   if (!refused.empty()) head << "Plans refused:\n" << refused << "\n";
   if (!height_notes.empty()) head << "CoM height (the scenario's model.com_height when stated, else each plan's own):\n" << height_notes << "\n";
   head << "![minimum polygon margin](compare_margin.svg)\n\n![restricted lateral width](compare_width.svg)\n\n";

@@ -76,7 +76,8 @@ class Humanoid {
   double mass() const;
   double timestep() const;
   double gravity() const;
-  // The sole of a foot in its ankle frame: centre offset (x forward, y left) and half-sizes.
+  // The sole of a foot in its ankle frame (the flat bottom face of its collision mesh, what touches
+  // the floor): centre offset (x forward, y left) and half-sizes.
   Eigen::Vector2d sole_offset() const;
   Eigen::Vector2d sole_half_size() const;
   // The CoM height of the half-sitting posture with both feet flat.
