@@ -71,6 +71,17 @@ GaitScenario robot_scenario(const Humanoid& robot, const std::string& formulatio
   return s;
 }
 
+// JVRC-1 as a scenario's plant (plant.kind: mujoco), the model's h, kappa = 0.005, no push.
+RobotPlantSpec jvrc1_plant() { return RobotPlantSpec{jvrc1().model, jvrc1().pd_gains, 0.0, 0.005, std::nullopt}; }
+
+// robot_scenario on an HRP-4 plan of datasets/plans/lwc-hrp4, with JVRC-1 as the plant.
+GaitScenario robot_scenario_on_hrp4_plan(const Humanoid& robot, const std::string& formulation, const std::string& plan) {
+  GaitScenario s = scenario_on_plan(robot_scenario(robot, formulation),
+                                    load_plan(std::string(TUBEMPC_SOURCE_DIR) + "/datasets/plans/lwc-hrp4/" + plan + ".yaml"), plan);
+  s.robot = jvrc1_plant();
+  return s;
+}
+
 }  // namespace
 
 TEST(Humanoid, TheModelStandsAtItsStatedFigures) {
@@ -329,11 +340,7 @@ TEST(Humanoid, TwoFormulationsWalkHrp4PlansOfEveryKindAndTheFeetLandWherePlanned
   for (const std::string key : {"lqr-tube", "restricted-tracking-is-mpc"}) {
     for (const std::string plan : {"forward_25cm_steps", "backward_20cm_steps", "curved_20cm_steps", "ashibumi_fast",
                                    "walk_forward_100cm", "lateral_left_10cm_steps"}) {
-      GaitScenario s = robot_scenario(probe, key);
-      const GaitScenario on = scenario_on_plan(
-          s, load_plan(std::string(TUBEMPC_SOURCE_DIR) + "/datasets/plans/lwc-hrp4/" + plan + ".yaml"), plan);
-      GaitScenario r = on;
-      r.robot = RobotPlantSpec{jvrc1().model, jvrc1().pd_gains, 0.0, 0.005, std::nullopt};
+      const GaitScenario r = robot_scenario_on_hrp4_plan(probe, key, plan);
       GaitExperiment g = build_gait_experiment(r);
       const GaitSummary m = g.run().summary;
       double worst_position = 0.0, worst_yaw = 0.0;
@@ -369,9 +376,7 @@ TEST(Humanoid, TwoFormulationsWalkHrp4PlansOfEveryKindAndTheFeetLandWherePlanned
 // and CSV carry them.
 TEST(Humanoid, CompareOnTheRobotReportsTheLandingsOfEachWalk) {
   Humanoid probe(jvrc1());
-  GaitScenario s = robot_scenario(probe, "lqr-tube");
-  s = scenario_on_plan(s, load_plan(std::string(TUBEMPC_SOURCE_DIR) + "/datasets/plans/lwc-hrp4/warmup.yaml"), "warmup");
-  s.robot = RobotPlantSpec{jvrc1().model, jvrc1().pd_gains, 0.0, 0.005, std::nullopt};
+  const GaitScenario s = robot_scenario_on_hrp4_plan(probe, "lqr-tube", "warmup");
   FormulationRegistry only;
   only.add(default_formulations().at("lqr-tube"));
   CompareOptions co;
@@ -403,7 +408,7 @@ TEST(Humanoid, TheRestrictedTrackingIsMpcWalksTheRobotAndThePaperCostFalls) {
   Humanoid probe(jvrc1());
   for (const std::string key : {"restricted-tracking-is-mpc", "restricted-is-mpc"}) {
     GaitScenario s = robot_scenario(probe, key);
-    s.robot = RobotPlantSpec{jvrc1().model, jvrc1().pd_gains, 0.0, 0.005, std::nullopt};
+    s.robot = jvrc1_plant();
     GaitExperiment g = build_gait_experiment(s);
     const GaitSummary m = g.run().summary;
     std::printf("%s on JVRC-1, straight_10: %d of %d samples, fell at %d, %d infeasible QPs\n", key.c_str(), m.steps,

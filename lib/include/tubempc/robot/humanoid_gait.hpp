@@ -64,8 +64,8 @@ struct HumanoidWalkOptions {
   // the plan's), and a swing blends from the yaw its foot lifted off with into the plan's. Off,
   // the targets are the plan's alone: a loaded foot's yaw creeps on the soft contacts (up to
   // 0.03 rad per stance on straight_10, toes turning out), the reference's stance foot no longer
-  // matches the real one, and the error accumulates in the landings (4.1 cm after 10 steps).
-  // Anchoring the position as well makes the robot fall (straight_10, sample 149).
+  // matches the real one, and the error accumulates in the landings (4.5 cm after 10 steps on straight_10).
+  // Anchoring the position as well makes the robot fall (near sample 200 on every plan tried).
   bool stance_yaw_from_measurement = true;
   bool IsValid(std::string* why) const;
 };
