@@ -6,7 +6,7 @@ include(GNUInstallDirs)
 # The build refuses an include against the module direction (docs/ARCHITECTURE.md): this target
 # scans lib/ at every build, and every library target depends on it.
 add_custom_target(include_direction ALL
-  COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_include_direction.cmake
+  COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR} -DTABLE=${PROJECT_SOURCE_DIR}/docs/ARCHITECTURE.md -P ${PROJECT_SOURCE_DIR}/cmake/check_include_direction.cmake
   COMMENT "Checking the include direction of lib/ (cmake/check_include_direction.cmake)"
   VERBATIM)
 

@@ -140,6 +140,12 @@ if(TARGET tubempc_python AND TUBEMPC_BUILD_CLI)
   endif()
 endif()
 
+# The include-direction checker against a planted include of each kind (a file name with a digit,
+# a nested folder, <tubempc/...>, a relative ../../include path, another module's private header).
+add_test(NAME include_direction COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/include_direction_test.sh ${CMAKE_COMMAND}
+         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/include_direction_work)
+set_tests_properties(include_direction PROPERTIES LABELS "ci;unit")
+
 # The nightly verdict (verify.sh's verdict.json) on fixtures and on a real GoogleTest XML.
 add_test(NAME verify_verdict COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/verdict_test.sh ${CMAKE_CURRENT_SOURCE_DIR}/verdict.sh
          $<TARGET_FILE:test_io> ${CMAKE_CURRENT_BINARY_DIR}/verdict_work)
