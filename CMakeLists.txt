@@ -14,6 +14,16 @@ option(TUBEMPC_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(TUBEMPC_BUILD_CLI "Build the tubempc command-line program" ON)
 option(TUBEMPC_BUILD_PYTHON "Build the tubempc Python module (pybind11; skipped without the Python headers)" ON)
 option(TUBEMPC_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+# -march=native for every target (off by default, so that an installed library runs on any
+# x86-64): what reports/bench/run.sh measures, as DAQP's NATIVE_OPTIMIZATION does. The benchmark
+# JSON (context "tubempc_build") and reports/bench/machine.txt say which build was measured.
+option(TUBEMPC_NATIVE "Compile with -march=native (not portable; for benchmarks)" OFF)
+if(TUBEMPC_NATIVE)
+  add_compile_options(-march=native)
+  set(TUBEMPC_BUILD_DESCRIPTION "${CMAKE_BUILD_TYPE}, -march=native")
+else()
+  set(TUBEMPC_BUILD_DESCRIPTION "${CMAKE_BUILD_TYPE}, portable (no -march)")
+endif()
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)

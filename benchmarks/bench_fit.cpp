@@ -3,6 +3,8 @@
 // prediction) and position only (multiple shooting, windows of 25).
 #include <benchmark/benchmark.h>
 
+#include "benchmark_main.hpp"
+
 #include <cmath>
 
 #include "tubempc/fit/lip_fit.hpp"
@@ -44,4 +46,4 @@ BENCHMARK(BM_FitLog)->Arg(1)->Arg(0)->ArgNames({"velocity"})->Unit(benchmark::kM
 
 }  // namespace
 
-BENCHMARK_MAIN();
+TUBEMPC_BENCHMARK_MAIN()

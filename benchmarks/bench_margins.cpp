@@ -3,6 +3,8 @@
 // parallel over the machine's cores. One iteration: it is the wall time of the whole table.
 #include <benchmark/benchmark.h>
 
+#include "benchmark_main.hpp"
+
 #include <thread>
 
 #include "tubempc/io/gait_scenario.hpp"
@@ -32,4 +34,4 @@ BENCHMARK(BM_MarginsStraightWalk)->Arg(1)->Arg(2)->ArgNames({"threads"})->Iterat
 
 }  // namespace
 
-BENCHMARK_MAIN();
+TUBEMPC_BENCHMARK_MAIN()

@@ -6,6 +6,8 @@
 //   build/release/benchmarks/bench_qp --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 
+#include "benchmark_main.hpp"
+
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <chrono>
@@ -331,4 +333,4 @@ BENCHMARK(BM_GaitTubeWorstCase)
     ->Unit(benchmark::kMillisecond);
 }  // namespace
 
-BENCHMARK_MAIN();
+TUBEMPC_BENCHMARK_MAIN()

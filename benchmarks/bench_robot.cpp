@@ -4,6 +4,8 @@
 // "realtime_x"). The target: at least 5x real time on one core.
 #include <benchmark/benchmark.h>
 
+#include "benchmark_main.hpp"
+
 #include <string>
 
 #include "tubempc/experiment/gait_experiment.hpp"
@@ -29,4 +31,4 @@ BENCHMARK(BM_Jvrc1WalksStraight10)->Unit(benchmark::kMillisecond)->UseRealTime()
 
 }  // namespace
 
-BENCHMARK_MAIN();
+TUBEMPC_BENCHMARK_MAIN()

@@ -3,6 +3,8 @@
 //   --benchmark_report_aggregates_only=true  (medians are the figures to quote)
 #include <benchmark/benchmark.h>
 
+#include "benchmark_main.hpp"
+
 #include "random_systems.hpp"
 #include "tubempc/exact/certificates.hpp"
 #include "tubempc/lqr/dare.hpp"
@@ -66,4 +68,4 @@ static void BM_ExactCertificateLip(benchmark::State& state) {
 }
 BENCHMARK(BM_ExactCertificateLip)->Unit(benchmark::kMillisecond);
 
-BENCHMARK_MAIN();
+TUBEMPC_BENCHMARK_MAIN()

@@ -21,6 +21,7 @@ set(TUBEMPC_CORE_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/sets/reachable_sets.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/qp/qp_problem.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/qp/dense_qp_solver.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/qp/proximal_qp_solver.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/qp/random_qp.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/qp/stage_qp.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/qp/tridiagonal_qp.cpp
@@ -101,7 +102,7 @@ target_link_libraries(tubempc_formulations PUBLIC tubempc_core PRIVATE tubempc_e
 find_path(TUBEMPC_MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
 find_library(TUBEMPC_MUJOCO_LIBRARY mujoco)
 if(TUBEMPC_MUJOCO_INCLUDE_DIR AND TUBEMPC_MUJOCO_LIBRARY)
-  add_library(tubempc_robot src/robot/humanoid.cpp src/robot/humanoid_gait.cpp)
+  add_library(tubempc_robot src/robot/humanoid.cpp src/robot/humanoid_gait.cpp src/robot/model_fingerprint.cpp)
   add_library(tubempc::robot ALIAS tubempc_robot)
   set_target_properties(tubempc_robot PROPERTIES EXPORT_NAME robot OUTPUT_NAME tubempc_robot POSITION_INDEPENDENT_CODE ON)
   target_include_directories(tubempc_robot PRIVATE ${TUBEMPC_MUJOCO_INCLUDE_DIR})
@@ -116,6 +117,7 @@ add_library(tubempc_experiment
   src/experiment/push.cpp
   src/experiment/synthetic_log.cpp
   src/experiment/amplitude_search.cpp
+  src/experiment/plant_identity.cpp
 )
 add_library(tubempc::experiment ALIAS tubempc_experiment)
 set_target_properties(tubempc_experiment PROPERTIES EXPORT_NAME experiment OUTPUT_NAME tubempc_experiment

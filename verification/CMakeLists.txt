@@ -3,7 +3,8 @@ find_package(rapidcheck REQUIRED)
 
 add_library(tubempc_test_support STATIC
   support/random_systems.cpp
-  support/invariants.cpp)
+  support/invariants.cpp
+  support/random_semidefinite_qp.cpp)
 target_include_directories(tubempc_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(tubempc_test_support PUBLIC tubempc::core GTest::gtest tubempc_warnings)
 
@@ -48,6 +49,7 @@ set_tests_properties(package_consumer PROPERTIES LABELS "ci;unit" TIMEOUT 600)
 
 tubempc_test(test_qp LIBS tubempc::exact)
 tubempc_test(test_qp_claims LIBS tubempc::exact)
+tubempc_test(test_qp_semidefinite LIBS tubempc::exact)
 
 # The core sources rebuilt with EIGEN_RUNTIME_NO_MALLOC (and assertions on) for the allocation
 # tests of the QP solvers and the closed-loop MPC steps.

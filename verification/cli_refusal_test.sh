@@ -124,6 +124,15 @@ for t in . .. / "$work/cwd"; do
   ( cd "$work/cwd/inner" && "$bin" standard-plans -o "$t" > /dev/null 2> "$work/err.txt" ); rc=$?
   check "-o '$t' (holds the working directory) is refused with exit 2" "[ $rc -eq 2 ] && grep -q 'working directory\|filesystem root' $work/err.txt"
 done
+# sweep -o and merge -o take the same check (they used to skip it: `sweep -o /` wrote /cells).
+printf 'kind: sweep\nscenario: %s\ngrid:\n  wbar: [0.1]\n' "$src/datasets/scenarios/section3_lqr_tube.yaml" > "$work/og.yaml"
+"$bin" sweep "$work/og.yaml" -o "$work/og_out" > /dev/null 2>&1
+for t in . .. / "$work/cwd"; do
+  ( cd "$work/cwd/inner" && "$bin" sweep "$work/og.yaml" -o "$t" > /dev/null 2> "$work/err.txt" ); rc=$?
+  check "sweep -o '$t' (holds the working directory) is refused with exit 2" "[ $rc -eq 2 ] && grep -q 'sweep -o.*\(working directory\|filesystem root\)' $work/err.txt && [ ! -e /cells ] && [ ! -e /grid.id ]"
+  ( cd "$work/cwd/inner" && "$bin" merge "$work/og_out" -o "$t" > /dev/null 2> "$work/err.txt" ); rc=$?
+  check "merge -o '$t' (holds the working directory) is refused with exit 2" "[ $rc -eq 2 ] && grep -q 'merge -o.*\(working directory\|filesystem root\)' $work/err.txt && [ ! -e /sweep.csv ]"
+done
 check "the working directory is untouched" "[ -f $work/cwd/inner/mine.txt ] && [ \$(ls -A $work/cwd/inner | wc -l) -eq 1 ]"
 mkdir -p "$work/loop"; ln -s loop_a "$work/loop/loop_b"; ln -s loop_b "$work/loop/loop_a"
 "$bin" standard-plans -o "$work/loop" > /dev/null 2> "$work/err.txt"; rc=$?
@@ -180,7 +189,7 @@ one_line_error "an unknown plant.kind" 2 "plant.kind" "$bin" run "$work/pk.yaml"
 sed 's|^plant: .*|plant: {kind: mujoco}|' "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pm.yaml"
 one_line_error "plant.kind: mujoco without a model" 2 "plant.model" "$bin" run "$work/pm.yaml" -o "$work/pm"
 sed 's|^plant: .*|plant: {kind: mujoco, model: no/such/scene.xml}|' "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pn.yaml"
-one_line_error "a robot model that does not exist" 1 "no/such/scene.xml" "$bin" run "$work/pn.yaml" -o "$work/pn"
+one_line_error "a robot model that does not exist (bad input: exit 2, naming plant.model)" 2 "plant.model: humanoid model no/such/scene.xml" "$bin" run "$work/pn.yaml" -o "$work/pn"
 # A robot model without the named feet (the left ankle body renamed).
 mkdir -p "$work/robot_nofeet/xml" && ln -sfn "$src/datasets/robots/jvrc1/meshes" "$work/robot_nofeet/meshes"
 sed 's/"L_ANKLE_P_S"/"L_FOOT_X"/' "$src/datasets/robots/jvrc1/xml/jvrc1.xml" > "$work/robot_nofeet/xml/jvrc1.xml"
@@ -190,8 +199,17 @@ sed "s|^plant: .*|plant: {kind: mujoco, model: $work/robot_nofeet/xml/scene.xml,
 if "$bin" run "$work/pf.yaml" -o "$work/pf_probe" 2>&1 | grep -q "has no MuJoCo"; then
   echo "skipped: the robot model cases (this build has no MuJoCo)"
 else
-  one_line_error "a robot model without the named feet" 1 "no body named L_ANKLE_P_S" "$bin" run "$work/pf.yaml" -o "$work/pf"
+  one_line_error "a robot model without the named feet (exit 2, naming plant.model)" 2 "plant.model: humanoid model" "$bin" run "$work/pf.yaml" -o "$work/pf"
+  check "... and the body" "grep -q 'no body named L_ANKLE_P_S' $work/err.txt"
   check "a refused robot run writes nothing" "[ ! -e $work/pf ] && [ ! -e $work/pf_probe ]"
+  printf '<mujoco model="broken">\n  <worldbody>\n    <body name="x">\n' > "$work/robot_nofeet/xml/malformed.xml"
+  sed "s|^plant: .*|plant: {kind: mujoco, model: $work/robot_nofeet/xml/malformed.xml, pd_gains: $src/datasets/robots/jvrc1/pdgains/PDgains_sim.dat}|" \
+    "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pmal.yaml"
+  one_line_error "a malformed MJCF (MuJoCo's own text, exit 2)" 2 "plant.model: humanoid model $work/robot_nofeet/xml/malformed.xml does not load: " "$bin" run "$work/pmal.yaml" -o "$work/pmal"
+  sed "s|^plant: .*|plant: {kind: mujoco, model: $src/datasets/robots/jvrc1/xml/scene.xml, pd_gains: $work/no_such_gains.dat}|" \
+    "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pgain.yaml"
+  one_line_error "a PD gain file that does not exist (exit 2)" 2 "plant.pd_gains: humanoid PD gains $work/no_such_gains.dat" "$bin" run "$work/pgain.yaml" -o "$work/pgain"
+  check "the refused runs wrote nothing" "[ ! -e $work/pmal ] && [ ! -e $work/pgain ]"
 fi
 # Pushes on the robot and the robot report (issue 20).
 robot_model="$src/datasets/robots/jvrc1/xml/scene.xml"
@@ -214,6 +232,48 @@ printf 'kind: sweep\nscenario: %s\ngrid:\n  push_direction: [left]\n' "$src/data
 one_line_error "grid.push_direction without the push measure" 2 "grid.push_direction" "$bin" sweep "$work/pg2.yaml" -o "$work/pg2"
 printf 'kind: sweep\nscenario: %s\nmeasure: robot-push-margin\ngrid:\n  wbar: [0.1]\n' "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pg3.yaml"
 one_line_error "grid.wbar in a push-margin sweep" 2 "grid.wbar" "$bin" sweep "$work/pg3.yaml" -o "$work/pg3"
+# Robot grids: keys that would label rows with values never applied are refused (issue 35 item 3).
+for k in omega_error generator; do
+  [ $k = omega_error ] && v='[-0.1, 0.1]' || v='[zero, random]'
+  printf 'kind: sweep\nscenario: %s\ngrid:\n  %s: %s\n' "$src/datasets/scenarios/jvrc1_straight_10.yaml" $k "$v" > "$work/rg_$k.yaml"
+  one_line_error "grid.$k on a robot base scenario" 2 "grid.$k" "$bin" sweep "$work/rg_$k.yaml" -o "$work/rg_$k"
+  check "... writes nothing" "[ ! -e $work/rg_$k ]"
+done
+one_line_error "run --disturbance on a robot scenario" 2 "--disturbance" "$bin" run "$src/datasets/scenarios/jvrc1_straight_10.yaml" -o "$work/rd" --disturbance random
+check "... writes nothing" "[ ! -e $work/rd ]"
+# A resumed robot sweep redoes its cells when any plant input changed: plant.push, the model's
+# files (an included MJCF, the PD gains), and keeps them when the compiled model is the same
+# (a comment). Before, the identity hashed neither the push nor any file's bytes (issue 35 item 1).
+if "$bin" run "$work/pf.yaml" -o "$work/pf_probe2" 2>&1 | grep -q "has no MuJoCo"; then
+  echo "skipped: the robot sweep identity cases (this build has no MuJoCo)"
+else
+  rm -rf "$work/rs_robot" "$work/rs"; cp -r "$src/datasets/robots/jvrc1" "$work/rs_robot"
+  rs_scenario() {  # rs_scenario IMPULSE
+    sed "s|^plant: .*|plant: {kind: mujoco, model: $work/rs_robot/xml/scene.xml, push: {step: 2, duration: 0.1, impulse: $1}}|" \
+      "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/rs_base.yaml"
+  }
+  rs_scenario 1
+  printf 'kind: sweep\nscenario: %s\ngrid:\n  formulation: [nominal-mpc]\n' "$work/rs_base.yaml" > "$work/rs_grid.yaml"
+  rs_resume() {  # rs_resume WHAT EXPECTED_RUN
+    "$bin" sweep "$work/rs_grid.yaml" -o "$work/rs" > "$work/out.txt" 2>&1; local rc=$?
+    check "robot sweep, $1: exit 0 and $2 cell(s) run ($(grep -o '[0-9]* run, [0-9]* already done' $work/out.txt))" \
+      "[ $rc -eq 0 ] && grep -q ': $2 run, ' $work/out.txt"
+  }
+  rs_resume "first run" 1
+  rs_resume "resumed unchanged" 0
+  rs_scenario 30; rs_resume "plant.push.impulse edited" 1
+  sed -i 's|<mujoco model="jvrc1">|<mujoco model="jvrc1"><!-- a comment changes no compiled byte -->|' "$work/rs_robot/xml/jvrc1.xml"
+  rs_resume "a comment in the included MJCF" 0
+  sed -i '0,/mass="/s/mass="\([0-9.]*\)"/mass="\11"/' "$work/rs_robot/xml/jvrc1.xml"
+  rs_resume "a body mass in the included MJCF edited" 1
+  sed -i '1s/^\([0-9.]*\)/\11/' "$work/rs_robot/pdgains/PDgains_sim.dat"
+  rs_resume "the PD gain file edited" 1
+  printf 'kind: sweep\nscenario: %s\ngrid:\n  formulation: [nominal-mpc, lqr-tube]\n' "$work/rs_base.yaml" > "$work/rs_grid2.yaml"
+  "$bin" sweep "$work/rs_grid2.yaml" -o "$work/rs_b" --shard 0/2 > /dev/null 2>&1
+  rs_scenario 1; "$bin" sweep "$work/rs_grid2.yaml" -o "$work/rs_c" --shard 1/2 > /dev/null 2>&1
+  one_line_error "merge of robot shards run with different pushes" 2 "holds another grid's cells" "$bin" merge "$work/rs_b" "$work/rs_c" -o "$work/rs_m"
+  check "... writes nothing" "[ ! -e $work/rs_m ]"
+fi
 sed 's|^  x: {lower: -0.12, upper: 0.12, generator: constant, vertex: 1}|  x: {lower: 0.1, upper: 0.12, generator: pulse, pulse_start: 5, pulse_samples: 10}|' \
   "$src/datasets/scenarios/section3_lqr_tube.yaml" > "$work/pulse.yaml"
 one_line_error "a pulse whose W does not contain 0" 2 "disturbance.x" "$bin" run "$work/pulse.yaml" -o "$work/pulse"

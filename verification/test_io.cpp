@@ -360,3 +360,33 @@ TEST(GaitScenario, BadKeysAndValuesNameThePath) {
     EXPECT_NE(std::string(x.what()).find("prediction step"), std::string::npos) << x.what();
   }
 }
+
+// The one seeding rule (sim/disturbance_source.hpp, axis_seed): a scenario that states no seeds
+// draws its two axes from seeds 1 and 1001, so that `run --disturbance random` on it (which
+// keeps the file's seeds) gives two independent sequences, as with_push and sweeps do.
+TEST(GaitScenario, RandomDrawsOfTheTwoAxesAreIndependent) {
+  const std::string text = replace(replace(kGait, "generator: constant, vertex: 1", "generator: random"),
+                                   "generator: random, seed: 4", "generator: random");
+  const GaitScenario s = parse_gait_scenario(text);
+  EXPECT_EQ(s.axis[0].generator.seed, 1u);
+  EXPECT_EQ(s.axis[1].generator.seed, 1001u);
+  GaitExperiment g = build_gait_experiment(s);
+  const GaitRunResult r = g.run();
+  ASSERT_GT(r.log.size(), 100u);
+  int same = 0;
+  double sxy = 0, sxx = 0, syy = 0;
+  for (const GaitStepLog& l : r.log) {
+    same += l.w[0] == l.w[1];
+    sxy += l.w[0] * l.w[1];
+    sxx += l.w[0] * l.w[0];
+    syy += l.w[1] * l.w[1];
+  }
+  EXPECT_EQ(same, 0) << "the two axes drew the same value at " << same << " of " << r.log.size() << " samples";
+  // Independent uniform draws: |correlation| ~ 1/sqrt(n) (about 0.03 here); 0.15 is 5 sigma.
+  EXPECT_LT(std::abs(sxy / std::sqrt(sxx * syy)), 0.15);
+  // A seed stated for an axis is that axis's own (even when it equals the other's).
+  const GaitScenario t = parse_gait_scenario(replace(text, "generator: random}\n  y:", "generator: random, seed: 9}\n  y:"));
+  EXPECT_EQ(t.axis[0].generator.seed, 9u);
+  EXPECT_EQ(t.axis[1].generator.seed, 1001u);
+  EXPECT_EQ(axis_seed(4294967295u, 1), 999u);  // mod 2^32
+}

@@ -225,3 +225,73 @@ TEST(RobotPushes, TheShardedSweepGridEqualsTheDirectCells) {
     EXPECT_EQ(row.substr(row.size() - want.str().size()), want.str()) << "cell " << i << ": " << row;
   }
 }
+
+// The delivered impulse equals the requested one on the robot (issue 35 item 2): the force of
+// every physics tick (the function the walk applies) integrated over the ticks, for pushes
+// shorter than a tick, starting or ending inside one, and aligned to the ticks. Before, a push
+// acted with its full force on every whole tick that started inside the window: 5 N s over
+// 0.5 ms delivered 10 N s, 10 N s over 1e-9 s nothing.
+TEST(RobotPushes, TheDeliveredImpulseIsTheRequestedOneForAnyDuration) {
+  const double dt = 0.001;
+  struct Case { double t_start, duration, impulse; };
+  for (const Case c : {Case{1.55, 0.1, 10.0}, Case{1.55, 0.0005, 5.0}, Case{1.55, 1e-9, 10.0}, Case{1.5503, 0.1234, 7.0},
+                       Case{1.5503, 0.0004, 3.0}, Case{0.0, 0.0023, 2.0}}) {
+    const std::vector<PelvisPush> pushes{PelvisPush{c.t_start, c.duration, Eigen::Vector2d(c.impulse, -0.5 * c.impulse)}};
+    Eigen::Vector2d delivered = Eigen::Vector2d::Zero();
+    int acting = 0;
+    for (long n = 0; n < 4000; ++n) {
+      const Eigen::Vector2d f = pelvis_push_force(pushes, n, dt);
+      delivered += f * dt;
+      acting += f.x() != 0.0;
+      // Nothing outside the ticks that overlap the window.
+      if (f.x() != 0.0) {
+        EXPECT_GT((n + 1) * dt, c.t_start - 1e-12);
+        EXPECT_LT(n * dt, c.t_start + c.duration + 1e-12);
+      }
+    }
+    EXPECT_NEAR(delivered.x(), c.impulse, 1e-9 * c.impulse) << c.duration << " s from " << c.t_start << " s";
+    EXPECT_NEAR(delivered.y(), -0.5 * c.impulse, 1e-9 * c.impulse);
+    EXPECT_LE(acting, int(std::ceil(c.duration / dt)) + 1);
+  }
+  // A push on the ticks: the same force on each of its ticks (I / T), none beside.
+  const std::vector<PelvisPush> aligned{PelvisPush{1.55, 0.1, Eigen::Vector2d(10.0, 0.0)}};
+  EXPECT_EQ(pelvis_push_force(aligned, 1549, dt).x(), 0.0);
+  EXPECT_EQ(pelvis_push_force(aligned, 1550, dt).x(), 100.0);
+  EXPECT_EQ(pelvis_push_force(aligned, 1649, dt).x(), 100.0);
+  EXPECT_EQ(pelvis_push_force(aligned, 1650, dt).x(), 0.0);
+}
+
+// The LIP counterpart of a push shorter than delta receives the impulse too: the pulse spreads
+// over the samples the window overlaps (one, here), and the CoM velocity's deviation after it is
+// I / m plus the LIP's own term (as in the test above). Before, a 0.5 ms push touched no sample
+// and the LIP column read "unbounded".
+TEST(RobotPushes, TheLipCounterpartOfAPushShorterThanDeltaReceivesTheImpulse) {
+  const GaitScenario s = jvrc1_scenario("lqr-tube");
+  const RobotBody body = robot_body(s);
+  const double t0 = push_time(s.plan, PushPhase::kMidSingleSupport, 4);
+  EXPECT_EQ(lip_pulse_samples(t0, 0.1, s.delta), std::make_pair(int(std::lround(t0 / s.delta)), 10));
+  EXPECT_EQ(lip_pulse_samples(t0, 0.0005, s.delta).second, 1);
+  EXPECT_EQ(lip_pulse_samples(t0 + 0.0095, 0.001, s.delta).second, 2);  // straddles a sample boundary
+  for (const double duration : {0.0005, 1e-9}) {
+    RobotPushOptions o;
+    o.duration = duration;
+    const double impulse = 10.0;
+    GaitExperiment g0 = lip_push_experiment(s, "forward", "mid-single-support", 0.0, body, o);
+    GaitExperiment g1 = lip_push_experiment(s, "forward", "mid-single-support", impulse, body, o);
+    const auto [first, samples] = lip_pulse_samples(t0, duration, s.delta);
+    ASSERT_EQ(samples, 1);
+    // The pulse's integral: w delta m over its samples.
+    EXPECT_NEAR(g1.plant.w_upper[0] * samples * s.delta * body.mass, impulse, 1e-9 * impulse);
+    const GaitRunResult r0 = g0.run(), r1 = g1.run();
+    ASSERT_GT(int(r1.log.size()), first + samples + 1);
+    const double om2 = g1.plant.omega * g1.plant.omega;
+    auto e = [&](int k) {
+      const Eigen::Vector3d d = r1.log[size_t(k)].x[0] - r0.log[size_t(k)].x[0];
+      return om2 * (d(0) - d(2));
+    };
+    double integral = 0.0;
+    for (int k = first; k < first + samples; ++k) integral += 0.5 * (e(k) + e(k + 1)) * s.delta;
+    const double ev = r1.log[size_t(first + samples)].x[0](1) - r0.log[size_t(first + samples)].x[0](1);
+    EXPECT_NEAR(ev, impulse / body.mass + integral, 0.01 * impulse / body.mass) << duration << " s";
+  }
+}

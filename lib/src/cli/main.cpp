@@ -38,6 +38,7 @@
 #include "tubempc/model/lti_system.hpp"
 #include "tubempc/mpc/is_mpc.hpp"
 #include "tubempc/qp/dense_qp_solver.hpp"
+#include "tubempc/qp/proximal_qp_solver.hpp"
 #include "tubempc/report/compare.hpp"
 #include "tubempc/report/gait_sets.hpp"
 #include "tubempc/report/lti_sets.hpp"
@@ -98,6 +99,9 @@ int cmd_gait_sets(const cli::Command& c) {
 
 int cmd_gait_run(const cli::Command& c) {
   GaitScenario s = gait_scenario_of(c);
+  if (!c.disturbance.empty() && s.robot)
+    throw InvalidValueError("--disturbance " + c.disturbance + ": not for a scenario on the robot (plant.kind: mujoco): its "
+                            "disturbance is its own; a push is plant.push");
   if (!c.disturbance.empty())
     for (auto& a : s.axis) a.generator.kind = parse_disturbance_kind(c.disturbance);
   if (c.terminal) throw InvalidValueError("--terminal: the gait's LQR tube has no terminal tail");
@@ -243,15 +247,14 @@ int cmd_qp_solve(const cli::Command& c) {
   }
   QpSettings settings;
   settings.max_memory_bytes = c.max_memory_mb * kMiB;
-  DenseQpSolver s(settings);
-  s.setup(qp);
-  const QpResult& r = s.solve();
+  const QpResult r = solve_dense_qp(qp, settings);
   std::cout << "status: " << to_string(r.status) << "\nobjective: " << format_double(r.objective)
             << "\niterations: " << r.iterations << "\nprimal_residual: " << format_double(r.primal_residual)
             << "\ndual_residual: " << format_double(r.dual_residual) << "\nactive: " << r.active_set.size()
             << "\nsolve_time_us: " << r.solve_time * 1e6 << "\n";
   if (!r.message.empty()) std::cout << "message: " << r.message << "\n";
   if (r.status == QpStatus::kOptimal) std::cout << "x: " << vector_text(r.x) << "\n";
+  if (r.status == QpStatus::kUnbounded) std::cout << "direction: " << vector_text(r.unbounded_direction) << "\n";
   return 0;
 }
 

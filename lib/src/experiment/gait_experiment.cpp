@@ -3,6 +3,7 @@
 #include "tubempc/common/errors.hpp"
 
 #include "tubempc/gait/balance.hpp"
+#include "tubempc/experiment/plant_identity.hpp"
 
 namespace tubempc {
 
@@ -53,7 +54,11 @@ GaitExperiment build_gait_experiment(const GaitScenario& scenario, const Formula
     HumanoidOptions ho;
     ho.model = s.robot->model;
     ho.pd_gains = s.robot->pd_gains;
-    g.robot = std::make_shared<Humanoid>(ho);
+    try {
+      g.robot = std::make_shared<Humanoid>(ho);
+    } catch (const IoError& e) {
+      throw robot_files_error(e);
+    }
     g.robot_mass = g.robot->mass();
     s.plan.sole.half_length = g.robot->sole_half_size().x();
     s.plan.sole.half_width = g.robot->sole_half_size().y();

@@ -57,7 +57,7 @@ GaitScenario with_push(const GaitScenario& base, const std::string& direction, c
     s.axis[a].upper = wbar;
     s.axis[a].generator.kind = g.kind;
     s.axis[a].generator.vertex = g.vertex;
-    s.axis[a].generator.seed = a == 0 ? seed : 1000 + seed;
+    s.axis[a].generator.seed = axis_seed(seed, a);
   }
   return s;
 }

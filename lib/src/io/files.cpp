@@ -146,6 +146,20 @@ void check_output_file(const fs::path& path, const std::string& what, const std:
   if (fs::exists(ds) && ::access(dir.c_str(), W_OK) != 0) throw InvalidValueError(what + ": cannot write into " + dir.string());
 }
 
+void check_output_folder(const fs::path& target, const std::string& what) {
+  if (target.empty()) throw InvalidValueError(what + ": empty output folder");
+  std::error_code ec;
+  const fs::path resolved = fs::weakly_canonical(fs::absolute(target), ec);
+  if (ec) return;  // a path that cannot be resolved fails where it is created, naming it
+  if (resolved == resolved.root_path()) throw InvalidValueError(what + ": '" + target.string() + "' is a filesystem root");
+  std::error_code cec;
+  const fs::path cwd = fs::weakly_canonical(fs::current_path(cec), cec);
+  if (!cec && path_is_within(cwd, resolved)) {
+    throw InvalidValueError(what + ": '" + target.string() + "' contains the working directory " + cwd.string() +
+                            ": name a folder of its own");
+  }
+}
+
 OutputDirectory::OutputDirectory(fs::path target, std::string what) : target_(std::move(target)) {
   if (target_.empty()) throw InvalidValueError(what + ": empty output folder");
   std::error_code ec;
@@ -162,16 +176,7 @@ OutputDirectory::OutputDirectory(fs::path target, std::string what) : target_(st
   }
   // The swap replaces the whole target: never a filesystem root or a folder holding the caller's
   // working directory (-o ., -o .., -o /).
-  const fs::path resolved = fs::weakly_canonical(fs::absolute(target_), ec);
-  if (!ec) {
-    if (resolved == resolved.root_path()) throw InvalidValueError(what + ": '" + target_.string() + "' is a filesystem root");
-    std::error_code cec;
-    const fs::path cwd = fs::weakly_canonical(fs::current_path(cec), cec);
-    if (!cec && path_is_within(cwd, resolved)) {
-      throw InvalidValueError(what + ": '" + target_.string() + "' contains the working directory " + cwd.string() +
-                              " (the output folder is replaced as a whole): name a folder of its own");
-    }
-  }
+  check_output_folder(target_, what);
   const fs::path parent = target_.has_parent_path() ? target_.parent_path() : fs::path(".");
   fs::create_directories(parent, ec);
   if (ec) throw IoError(what + ": cannot create " + parent.string() + ": " + ec.message());

@@ -101,8 +101,9 @@ PlanePlan plan_source(const YAML::Node& n, const std::filesystem::path& base, st
   fail("plan.generator", "'" + g + "' is not one of straight, turning, side_step, stop_and_go");
 }
 
-GaitAxisDisturbance axis_disturbance(const YAML::Node& n, const std::string& path) {
+GaitAxisDisturbance axis_disturbance(const YAML::Node& n, const std::string& path, int axis) {
   GaitAxisDisturbance d;
+  d.generator.seed = axis_seed(1, axis);  // the default seeds: 1 and 1001 (sim/disturbance_source.hpp)
   if (!n) return d;
   only_keys(n, path, {"lower", "upper", "generator", "vertex", "seed", "pulse_start", "pulse_samples", "square_period"});
   d.lower = n["lower"] ? number(n["lower"], path + ".lower") : 0.0;
@@ -180,6 +181,7 @@ GaitScenario parse_gait_scenario(const std::string& text, const std::filesystem:
   }
   if (!root["kind"] || word(root["kind"], "kind") != "gait") fail("kind", "expected 'gait'");
   GaitScenario s;
+  for (int a = 0; a < 2; ++a) s.axis[a].generator.seed = axis_seed(1, a);  // 1 and 1001 unless stated
   if (root["name"]) {
     if (!root["name"].IsScalar()) fail("name", "expected a string");
     s.name = root["name"].Scalar();
@@ -246,8 +248,8 @@ GaitScenario parse_gait_scenario(const std::string& text, const std::filesystem:
       if (t != "discrete" && t != "continuous") fail("disturbance.time", "expected discrete or continuous, got " + t);
       s.continuous_disturbance = t == "continuous";
     }
-    s.axis[0] = axis_disturbance(d["x"], "disturbance.x");
-    s.axis[1] = axis_disturbance(d["y"], "disturbance.y");
+    s.axis[0] = axis_disturbance(d["x"], "disturbance.x", 0);
+    s.axis[1] = axis_disturbance(d["y"], "disturbance.y", 1);
   }
   if (const YAML::Node p = root["plant"]) {
     only_keys(p, "plant", {"kind", "omega_scale", "com_height", "model", "pd_gains", "command_correction", "push"});

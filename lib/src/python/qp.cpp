@@ -7,6 +7,7 @@
 #include "tubempc/exact/qp_oracle.hpp"
 #include "tubempc/io/qp_json.hpp"
 #include "tubempc/qp/dense_qp_solver.hpp"
+#include "tubempc/qp/proximal_qp_solver.hpp"
 #include "tubempc/qp/random_qp.hpp"
 #include "tubempc/qp/tridiagonal_qp.hpp"
 
@@ -24,6 +25,7 @@ struct QpSolution {
   std::string solver;
   QpStatus status = QpStatus::kNotRun;
   Eigen::VectorXd x, y, z;  // primal, equality multipliers, inequality multipliers
+  Eigen::VectorXd unbounded_direction;  // UNBOUNDED (dense): the certified ray
   double objective = 0.0;
   std::string objective_exact;  // the exact oracle only: "p/q"
   int iterations = 0;
@@ -53,13 +55,12 @@ Eigen::MatrixXd rows_or_empty(const std::optional<Eigen::MatrixXd>& M, Eigen::In
 }
 
 QpSolution solve_dense(const QpProblem& qp) {
-  DenseQpSolver s;
-  s.setup(qp);
-  const QpResult& r = s.solve();
+  const QpResult r = solve_dense_qp(qp);
   QpSolution out = reported("dense", r);
   out.x = r.x;
   out.y = r.y_equality;
   out.z = r.z_inequality;
+  out.unbounded_direction = r.unbounded_direction;
   if (r.x.size() == qp.num_variables() && r.y_equality.size() == qp.num_equalities() && r.z_inequality.size() == qp.num_inequalities())
     out.kkt = kkt_residuals(qp, r.x, r.y_equality, r.z_inequality);
   return out;
@@ -193,6 +194,7 @@ and the KKT residuals recomputed here from (x, y, z).)")
                              })
       .def_readonly("solve_time", &QpSolution::solve_time, "[s]")
       .def_readonly("message", &QpSolution::message)
+      .def_readonly("unbounded_direction", &QpSolution::unbounded_direction)
       .def("__repr__", [](const QpSolution& s) { return "<tubempc.QpSolution " + s.solver + ": " + to_string(s.status) + ">"; });
 
   m.def("qp_solvers", []() { return std::vector<std::string>{"dense", "exact", "tridiagonal"}; },

@@ -160,13 +160,18 @@ Values are copied: setting a property changes this object only.)")
       .def(
           "set_generator",
           [](GaitScenario& s, const std::string& kind, std::optional<std::uint32_t> seed) {
-            for (auto& a : s.axis) {
-              a.generator.kind = parse_disturbance_kind(kind);
-              if (seed) a.generator.seed = *seed;
+            if (s.robot)
+              throw InvalidValueError("set_generator: not for a scenario on the robot (plant.kind: mujoco): its disturbance "
+                                      "is its own; a push is plant.push");
+            const DisturbanceKind k = parse_disturbance_kind(kind);
+            for (int a = 0; a < 2; ++a) {
+              s.axis[a].generator.kind = k;
+              if (seed) s.axis[a].generator.seed = axis_seed(*seed, a);
             }
           },
           py::arg("kind"), py::arg("seed") = py::none(),
-          "The disturbance generator on both axes (what `tubempc run --disturbance KIND` sets).")
+          "The disturbance generator on both axes (what `tubempc run --disturbance KIND` sets); a seed gives the x axis "
+          "`seed` and the y axis `seed + 1000` (the one seeding rule, as with_push and the scenario file's defaults).")
       .def(
           "with_push",
           [](const GaitScenario& s, const std::string& direction, const std::string& generator, double wbar, std::uint32_t seed) {

@@ -80,6 +80,14 @@ bool robot_push_run_passes(const GaitScenario& base, const std::string& directio
   return judged([&] { return build_gait_experiment(s, registry); }, why, summary);
 }
 
+std::pair<int, int> lip_pulse_samples(double t0, double duration, double delta) {
+  // Edges within 1e-7 samples of the grid are on it (push times are sums of phase durations).
+  auto snapped = [](double v) { return std::abs(v - std::round(v)) < 1e-7 ? std::round(v) : v; };
+  const int first = int(std::floor(snapped(t0 / delta)));
+  const int last = int(std::ceil(snapped((t0 + duration) / delta)));  // one past the last sample overlapped
+  return {first, std::max(1, last - first)};
+}
+
 GaitExperiment lip_push_experiment(const GaitScenario& base, const std::string& direction, const std::string& phase, double impulse,
                                    const RobotBody& body, const RobotPushOptions& o, const FormulationRegistry& registry) {
   check(o);
@@ -95,10 +103,14 @@ GaitExperiment lip_push_experiment(const GaitScenario& base, const std::string& 
     throw ScenarioError(std::string("push step: ") + e.what());
   }
   GaitExperiment g = build_gait_experiment(s, registry);
-  // The plant: the pulse w = I / (m T) on xdot_c (continuous), on the push's axis only.
+  // The plant: the pulse w = I / (m T') on xdot_c (continuous), on the push's axis only, over the
+  // samples [first, first + samples) that the push's window [t0, t0 + T) overlaps, T' = samples δ
+  // (= T for a window on the sample grid): the LIP receives the impulse I whatever T, also a
+  // push shorter than δ (which touched no sample before).
   g.plant.D = discretize_lip_disturbance(g.plant.omega, s.delta, Eigen::Vector3d(0, 1, 0));
-  const double w = impulse / (body.mass * o.duration);
-  const int first = int(std::lround(t0 / s.delta)), samples = int(std::lround(o.duration / s.delta));
+  const auto [first, samples] = lip_pulse_samples(t0, o.duration, s.delta);
+  const double spread = std::abs(samples * s.delta - o.duration) <= 1e-9 * o.duration ? o.duration : samples * s.delta;
+  const double w = impulse / (body.mass * spread);
   for (int a = 0; a < 2; ++a) {
     const double wa = w * unit(a);
     g.plant.w_lower[a] = std::min(0.0, wa);

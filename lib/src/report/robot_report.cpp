@@ -71,6 +71,13 @@ Ranking ranking(const RobotPushTable& t) {
   return r;
 }
 
+// What a pushed walk did, for a title: never a time for a fall that did not happen (fallen_at -1).
+std::string push_outcome(const GaitSummary& m, double delta) {
+  if (is_balanced(m)) return "recovered";
+  if (m.fallen_at >= 0) return "fell at " + num(m.fallen_at * delta) + " s";
+  return "no fall; not balanced: " + balance_failure(m);
+}
+
 // A walk with a push of `impulse` on the first push cell's setting, filmed.
 void film_push(ReportBuilder& rb, const GaitScenario& s, const RobotPushCell& c, double impulse, double step, double duration,
                const std::string& name) {
@@ -81,7 +88,7 @@ void film_push(ReportBuilder& rb, const GaitScenario& s, const RobotPushCell& c,
   const GaitRunResult r = g.run();
   std::ostringstream title;
   title << c.label << ", " << c.plan << ": " << num(impulse) << " N s " << c.direction << " at " << num(c.push_time)
-        << " s (" << (is_balanced(r.summary) ? "recovered" : "fell at " + num(r.summary.fallen_at * s.delta) + " s") << ")";
+        << " s (" << push_outcome(r.summary, s.delta) << ")";
   const FilmstripPush arrow{c.push_time, robot_push_unit(c.direction)};
   write_robot_filmstrip(rb, name, g.film, Eigen::Vector2d(g.plane_plan.sole.half_length, g.plane_plan.sole.half_width), title.str(),
                         &arrow, &g.plane_plan);

@@ -18,6 +18,8 @@
 
 #include "tubempc/io/yaml_strict.hpp"
 #include "tubempc/common/errors.hpp"
+#include "tubempc/common/fingerprint.hpp"
+#include "tubempc/experiment/plant_identity.hpp"
 #include "tubempc/experiment/push.hpp"
 #include "tubempc/gait/balance.hpp"
 #include "tubempc/gait/push_timing.hpp"
@@ -30,14 +32,6 @@ namespace {
 using namespace yaml_strict;
 namespace fs = std::filesystem;
 
-std::uint64_t fnv1a(const std::string& s) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : s) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  return h;
-}
 
 template <typename T, typename F>
 std::vector<T> list(const YAML::Node& n, const std::string& path, F&& one) {
@@ -270,11 +264,7 @@ void write_scenario(std::ostream& os, const GaitScenario& s) {
   for (const auto& a : s.axis)
     os << "axis " << a.lower << " " << a.upper << " " << int(a.generator.kind) << " " << a.generator.seed << " "
        << a.generator.vertex << " " << a.generator.pulse_start << " " << a.generator.pulse_samples << " " << a.generator.square_period << "\n";
-  if (s.robot)
-    os << "robot " << s.robot->model << " " << s.robot->pd_gains << " " << s.robot->com_height << " " << s.robot->command_correction
-       << "\n";
-  os << "plant " << s.plant_omega_scale << " tube_omega_error " << (s.tube_omega_error ? *s.tube_omega_error : -1.0)
-     << " dcm " << s.dcm_limit[0] << " " << s.dcm_limit[1] << " fall " << s.fall_distance << " rest " << s.start_at_rest << "\nplan " << s.plan_source << "\n"
+  os << plant_identity(s) << "plan " << s.plan_source << "\n"
      << plan_to_yaml(s.plan) << "\n";
 }
 
@@ -339,6 +329,10 @@ SweepGrid parse_sweep_grid(const std::string& text, const fs::path& base_dir, co
       if (push && gr[k]) fail(std::string("grid.") + k, "not a key of measure: robot-push-margin (the push is the disturbance)");
     for (const char* k : {"push_direction", "push_phase"})
       if (!push && gr[k]) fail(std::string("grid.") + k, "only for measure: robot-push-margin");
+    for (const char* k : {"omega_error", "generator"})
+      if (!push && g.base.robot && gr[k])
+        fail(std::string("grid.") + k, "not a key of a grid on the robot (plant.kind: mujoco): the robot's omega* and its "
+                                       "disturbance are its own (grid.wbar and grid.direction set the tube's W)");
     if (gr["push_direction"]) g.push_direction = list<std::string>(gr["push_direction"], "grid.push_direction", [](const YAML::Node& n, const std::string& p) {
       const std::string d = word(n, p);
       try {
@@ -487,6 +481,7 @@ double SweepGrid::estimated_work() const {
 SweepRun run_sweep(const SweepGrid& g, const fs::path& dir, const SweepOptions& o) {
   std::string why;
   if (!o.IsValid(&why)) throw InvalidValueError(why);
+  check_output_folder(dir, "sweep -o");
   const double work = g.estimated_work() / double(o.shards);
   if (work > o.max_work) {
     std::ostringstream os;
@@ -569,6 +564,7 @@ SweepRun run_sweep(const SweepGrid& g, const fs::path& dir, const SweepOptions& 
 
 void merge_sweeps(const std::vector<fs::path>& dirs, const fs::path& out) {
   if (dirs.empty()) throw InvalidValueError("merge: no folders");
+  check_output_folder(out, "merge -o");
   const auto all_digits = [](const std::string& t) {
     return !t.empty() && std::all_of(t.begin(), t.end(), [](char ch) { return std::isdigit(static_cast<unsigned char>(ch)); });
   };

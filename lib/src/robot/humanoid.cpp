@@ -250,7 +250,9 @@ Humanoid::Humanoid(const HumanoidOptions& options) : impl_(std::make_unique<Impl
   I.normal.resize(nv, nv);
   I.rhs.resize(nv);
   I.dq.resize(nv);
-  I.ldlt = Eigen::LDLT<Eigen::MatrixXd>(nv);
+  // Factorised once so that every member of the LDLT is set (an assigned, size-constructed LDLT
+  // copies its uninitialised ComputationInfo) and its storage is allocated for the steps.
+  I.ldlt.compute(Eigen::MatrixXd::Identity(nv, nv));
   // The half-sitting CoM height with the soles on the floor.
   for (int i = 0; i < I.m->nq; ++i) I.r->qpos[i] = I.q_half[size_t(i)];
   mj_kinematics(I.m, I.r);

@@ -33,6 +33,19 @@ bool HumanoidWalkOptions::IsValid(std::string* why) const {
   return true;
 }
 
+Eigen::Vector2d pelvis_push_force(const std::vector<PelvisPush>& pushes, long tick, double dt) {
+  Eigen::Vector2d force = Eigen::Vector2d::Zero();
+  const double n = double(tick);
+  for (const PelvisPush& p : pushes) {
+    // The window in units of ticks, its edges snapped to a boundary within 1e-7 of one.
+    auto snapped = [](double v) { return std::abs(v - std::round(v)) < 1e-7 ? std::round(v) : v; };
+    const double begin = snapped(p.t_start / dt), end = snapped((p.t_start + p.duration) / dt);
+    const double overlap = std::min(n + 1, end) - std::max(n, begin);  // ticks of [n, n+1) in the window
+    if (overlap > 0) force += p.impulse / p.duration * overlap;
+  }
+  return force;
+}
+
 namespace {
 
 // The measured ZMP outside the hull of the loaded soles' corners, where physics puts it, by at
@@ -270,12 +283,10 @@ GaitRunResult simulate_gait_on_humanoid(const PlanePlan& plan, const SampledPlan
     }
     // One sample of the whole-body controller at 1 ms.
     for (int i = 0; i < ticks; ++i) {
-      const double t_tick = k * sp.dt + i * dt;  // the time this step starts
       const double t_now = k * sp.dt + (i + 1) * dt;
       if (!o.pushes.empty()) {
         Eigen::Vector3d force = Eigen::Vector3d::Zero();
-        for (const PelvisPush& p : o.pushes)
-          if (t_tick >= p.t_start - 1e-9 && t_tick < p.t_start + p.duration - 1e-9) force.head<2>() += p.impulse / p.duration;
+        force.head<2>() = pelvis_push_force(o.pushes, long(k) * ticks + i, dt);
         robot.set_pelvis_force(force);
       }
       for (int a = 0; a < 2; ++a) cmd[a] = A * cmd[a] + B * L.u[a];

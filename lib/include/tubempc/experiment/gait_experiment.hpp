@@ -63,7 +63,7 @@ JudgedRun judge_run(const GaitScenario& s, const FormulationRegistry& registry =
 bool robot_plant_available();
 
 // Throws ScenarioError naming `formulation` for a key the registry lacks (and naming plant.kind
-// when the build has no MuJoCo), IoError for a robot model that does not load, DegenerateSetError
+// when the build has no MuJoCo), ScenarioError naming plant.model or plant.pd_gains for robot files that do not load, DegenerateSetError
 // where the restriction empties, IllConditionedError for a horizon beyond double precision.
 GaitExperiment build_gait_experiment(const GaitScenario& s, const FormulationRegistry& registry = default_formulations());
 

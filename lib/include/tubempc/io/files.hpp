@@ -61,6 +61,10 @@ class OutputDirectory {
   bool committed_ = false;
 };
 
+// The check every output folder gets before any work (OutputDirectory, sweep -o, merge -o, the
+// Python module): not empty, not a filesystem root, not the working directory or a folder that
+// holds it (-o ., -o .., -o /). InvalidValueError naming `what` and the path.
+void check_output_folder(const std::filesystem::path& target, const std::string& what);
 // True when `inner` is `outer` or lies inside it (both absolute and normal).
 bool path_is_within(const std::filesystem::path& inner, const std::filesystem::path& outer);
 // Two output targets of one command must be apart (run -o D --dump-qp D): InvalidValueError

@@ -33,7 +33,8 @@ struct QpProblem {
 // kInaccurate: the solver stopped at a point that fails that check even after one recovery
 // (refactorisation from the working set); kIllConditioned: H is numerically singular (the
 // reciprocal condition estimate of its Cholesky factor is below QpSettings::min_rcond);
-// kUnbounded: the objective has no lower bound (only for H positive semidefinite, exact oracle);
+// kUnbounded: the objective has no lower bound (only for H positive semidefinite: the exact oracle,
+// and the dense method's proximal loop with the certified direction);
 // kSingularHessian: H is positive semidefinite but singular (its null-space dimension is in
 // the message): the problem is convex, not strictly, and a method that needs H positive
 // definite cannot answer it (use the exact oracle, or regularise H + eps I);
@@ -62,6 +63,7 @@ struct QpResult {
   double primal_residual = 0.0;  // max violation of E x = e and l <= A x <= u
   double dual_residual = 0.0;    // |Hx + f + E'y + A'z|_inf
   std::vector<ActiveConstraint> active_set;
+  Eigen::VectorXd unbounded_direction;  // kUnbounded (qp/proximal_qp_solver.hpp): a certified ray d, else empty
   double setup_time = 0.0;       // seconds (factorisation, workspace)
   double solve_time = 0.0;       // seconds
   std::string message;           // why the status is not kOptimal (empty otherwise)

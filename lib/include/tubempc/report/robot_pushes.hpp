@@ -13,6 +13,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tubempc/experiment/gait_experiment.hpp"
@@ -68,6 +69,11 @@ struct RobotBody {
 };
 // Loads the scenario's robot (ScenarioError when the scenario is not on the robot).
 RobotBody robot_body(const GaitScenario& robot_scenario, const FormulationRegistry& registry = default_formulations());
+
+// The LIP samples a push's window [t0, t0 + duration) overlaps at the sample time delta:
+// {first, count}, count >= 1 (a push shorter than delta still acts on the sample it falls in);
+// the LIP counterpart spreads the impulse over them, so that it receives the whole impulse.
+std::pair<int, int> lip_pulse_samples(double t0, double duration, double delta);
 
 // One closed loop on the robot with a push of `impulse` N s (0: none) and whether it is balanced
 // (balance_failure's text in *why).

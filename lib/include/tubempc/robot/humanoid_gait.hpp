@@ -47,6 +47,13 @@ struct PelvisPush {
   Eigen::Vector2d impulse = Eigen::Vector2d::Zero();  // [N s], x and y
 };
 
+// The horizontal force on the pelvis over physics tick n, the interval [n dt, (n+1) dt):
+//   F_n = sum_p (I_p / T_p) |[n dt, (n+1) dt) ∩ [t_p, t_p + T_p)| / dt,
+// so that the delivered impulse sum_n F_n dt is I_p for any duration, one shorter than a tick or
+// one that starts or ends inside a tick included. A window edge within 1e-7 dt of a tick boundary
+// is on it, so a push aligned to the ticks gives I_p / T_p on each tick of its window.
+Eigen::Vector2d pelvis_push_force(const std::vector<PelvisPush>& pushes, long tick, double dt);
+
 struct HumanoidWalkOptions {
   HumanoidMpcState mpc_state = HumanoidMpcState::kEstimated;
   double com_height = 0.80;        // the CoM height the robot walks at [m]

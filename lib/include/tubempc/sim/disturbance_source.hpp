@@ -37,6 +37,13 @@ const char* to_string(DisturbanceKind k);
 // Throws InvalidValueError listing the names.
 DisturbanceKind parse_disturbance_kind(const std::string& s);
 
+// The one seeding rule of a gait scenario's two axes, so that their random draws are independent:
+//   seed_x = seed,  seed_y = seed + 1000 (mod 2^32)
+// It gives the seeds of `disturbance.{x,y}.seed` when the file states none (1 and 1001), of
+// with_push(..., seed) (experiment/push.hpp, the margins and sweeps) and of Python's
+// set_generator(kind, seed). A seed stated in the file for an axis is that axis's own.
+inline std::uint32_t axis_seed(std::uint32_t seed, int axis) { return axis == 0 ? seed : seed + 1000u; }
+
 struct DisturbanceOptions {
   DisturbanceKind kind = DisturbanceKind::kRandom;
   std::uint32_t seed = 1;

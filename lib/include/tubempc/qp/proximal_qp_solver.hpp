@@ -1,0 +1,78 @@
+// Convex QPs with a positive semidefinite H (DenseQpSolver's SINGULAR_HESSIAN), by the proximal
+// point method (Rockafellar 1976; the outer loop DAQP uses for semidefinite problems):
+//   x_{k+1} = argmin_x 1/2 x'Hx + f'x + eps/2 |x - x_k|^2   s.t.  E x = e,  l <= A x <= u,
+// each step a strictly convex QP with Hessian H + eps I and linear term f - eps x_k, solved by one
+// DenseQpSolver set up once (H + eps I factorised once; update_vectors per step, warm-started
+// from the previous working set). With the step's multipliers (y, z) the original problem's
+// stationarity residual is
+//   H x_{k+1} + f + E'y + A'z = r_step - eps (x_{k+1} - x_k)        (r_step: the step's own residual),
+// so a fixed point is a KKT point of the original problem; the loop stops once
+// eps |x_{k+1} - x_k|_inf <= 1e-3 optimality_tolerance max(1, |f|_inf, |Hx|_inf) and the original
+// KKT gate holds (a step whose own gate failed narrowly, INACCURATE, is still a step), and x is reported
+// OPTIMAL only after the KKT gate on the original data (kkt_residuals: primal, stationarity,
+// multiplier signs, complementarity, each <= optimality_tolerance); eps is not in that gate.
+// eps = regularization max(1, max_ij |H_ij|). Once a step's working set W repeats the previous
+// one, the original problem's KKT system on W,
+//   [H  C_W'; C_W  0] [x; lambda] = [-f; b_W],
+// is solved directly (complete orthogonal decomposition: the minimum-norm solution where a face
+// of minimisers makes it singular) and taken when it passes the gate at 1e-3 optimality_tolerance:
+// the proximal steps find the active set, the polish removes eps's slow tail and the steps'
+// rounding (a far unconstrained start costs digits in Goldfarb-Idnani).
+// Unbounded below: the steps then settle on a direction d = x_{k+1} - x_k with
+//   H d = 0,  f'd < 0,  E d = 0,  a_i'd >= 0 where l_i is finite,  a_i'd <= 0 where u_i is finite,
+// which certifies that x + t d stays feasible for all t >= 0 while the objective falls as t f'd.
+// A step that did not shrink to half the previous one is tested: projected onto the null space of
+// H, E and the rows it runs along (|a'd| <= 1e-6 |a|; an SVD), which removes the steps' rounding,
+// then each condition is checked on the original data for the projection r / |r|_inf (relative
+// tolerance 1e-9 of the data's scale); the status is then UNBOUNDED, `unbounded_direction` = r.
+#pragma once
+
+#include <string>
+
+#include "tubempc/qp/dense_qp_solver.hpp"
+
+namespace tubempc {
+
+struct ProximalSettings {
+  double regularization = 1e-4;  // eps relative to max(1, |H|_max)
+  int max_outer_iterations = 200;
+  bool IsValid(std::string* why) const;
+};
+
+class ProximalQpSolver {
+ public:
+  explicit ProximalQpSolver(QpSettings settings = {}, ProximalSettings proximal = {});
+  // Copies the problem and sets up the step solver on H + eps I. H must be symmetric positive
+  // semidefinite: a negative eigenvalue gives NOT_CONVEX in every solve's result.
+  void setup(const QpProblem& problem);
+  const QpResult& solve();
+  const QpResult& result() const { return result_; }
+  double eps() const { return eps_; }
+  int outer_iterations() const { return outer_; }
+
+ private:
+  // The cleaned ray of a step, when it certifies unboundedness (see above).
+  bool unbounded_certificate(const Eigen::VectorXd& step, Eigen::VectorXd* ray) const;
+  // The working set's KKT system of the original H solved directly (see above); true and the
+  // result's x, y, z set when it passes the KKT gate at 1e-3 optimality_tolerance.
+  bool polish(const std::vector<ActiveConstraint>& working);
+
+  QpSettings settings_;
+  ProximalSettings proximal_;
+  QpProblem problem_;
+  DenseQpSolver step_;
+  double eps_ = 0.0;
+  int outer_ = 0;
+  QpStatus refused_ = QpStatus::kNotRun;  // kNotConvex when H has a negative eigenvalue
+  std::string refused_message_;
+  Eigen::VectorXd center_, shifted_f_;
+  QpResult result_;
+};
+
+// The dense method's answer to any convex QP: DenseQpSolver (Goldfarb-Idnani) when H is
+// positive definite, the proximal loop above when DenseQpSolver finds H singular and positive
+// semidefinite (SINGULAR_HESSIAN). `tubempc qp-solve` and Python's solve_qp(p, "dense") call it.
+QpResult solve_dense_qp(const QpProblem& problem, const QpSettings& settings = {},
+                        const ProximalSettings& proximal = {});
+
+}  // namespace tubempc

@@ -1,0 +1,264 @@
+#include "tubempc/qp/proximal_qp_solver.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+#include <Eigen/QR>
+#include <Eigen/SVD>
+
+#include "tubempc/common/errors.hpp"
+
+namespace tubempc {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double max_abs(const Eigen::MatrixXd& M) { return M.size() ? M.cwiseAbs().maxCoeff() : 0.0; }
+}  // namespace
+
+bool ProximalSettings::IsValid(std::string* why) const {
+  auto fail = [&](const std::string& m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (!(regularization > 0 && regularization <= 1)) {
+    std::ostringstream os;
+    os << "regularization = " << regularization << " must lie in (0, 1]";
+    return fail(os.str());
+  }
+  if (max_outer_iterations < 1) return fail("max_outer_iterations = " + std::to_string(max_outer_iterations) + " must be >= 1");
+  return true;
+}
+
+ProximalQpSolver::ProximalQpSolver(QpSettings settings, ProximalSettings proximal)
+    : settings_(settings), proximal_(proximal), step_(settings) {
+  std::string why;
+  if (!proximal_.IsValid(&why)) throw InvalidValueError("ProximalSettings: " + why);
+}
+
+void ProximalQpSolver::setup(const QpProblem& problem) {
+  const auto t0 = Clock::now();
+  problem.Validate();
+  problem_ = problem;
+  const Eigen::Index n = problem_.num_variables();
+  if (problem_.E.rows() == 0) problem_.E.resize(0, n);
+  if (problem_.A.rows() == 0) problem_.A.resize(0, n);
+  refused_ = QpStatus::kNotRun;
+  refused_message_.clear();
+  std::string why;
+  if (n > 0 && classify_hessian(problem_.H, &why) == QpStatus::kNotConvex) {
+    refused_ = QpStatus::kNotConvex;
+    refused_message_ = why;
+  }
+  eps_ = proximal_.regularization * std::max(1.0, max_abs(problem_.H));
+  QpProblem regularized = problem_;
+  regularized.H.diagonal().array() += eps_;
+  step_.setup(regularized);
+  center_.setZero(n);
+  shifted_f_.resize(n);
+  result_ = QpResult{};
+  result_.x.setZero(n);
+  result_.y_equality.setZero(problem_.num_equalities());
+  result_.z_inequality.setZero(problem_.num_inequalities());
+  result_.setup_time = seconds_since(t0);
+}
+
+bool ProximalQpSolver::unbounded_certificate(const Eigen::VectorXd& step, Eigen::VectorXd* ray) const {
+  const double size = step.size() ? step.cwiseAbs().maxCoeff() : 0.0;
+  if (!(size > 0) || !std::isfinite(size)) return false;
+  const Eigen::VectorXd d = step / size;
+  const Eigen::Index n = d.size();
+  // Clean the step of the steps' rounding: project it onto the null space of H, E and the rows it
+  // nearly runs along (|a'd| <= 1e-6 |a|), then check the certificate tightly on the result.
+  const double hscale = std::max(1.0, max_abs(problem_.H));
+  std::vector<Eigen::Index> along;
+  for (Eigen::Index i = 0; i < problem_.A.rows(); ++i) {
+    const double an = problem_.A.row(i).cwiseAbs().maxCoeff();
+    if (an > 0 && std::abs(problem_.A.row(i).dot(d)) <= 1e-6 * an) along.push_back(i);
+  }
+  Eigen::MatrixXd M(n + problem_.E.rows() + Eigen::Index(along.size()), n);
+  M.topRows(n) = problem_.H / hscale;
+  for (Eigen::Index i = 0; i < problem_.E.rows(); ++i) M.row(n + i) = problem_.E.row(i) / std::max(1e-300, problem_.E.row(i).cwiseAbs().maxCoeff());
+  for (size_t k = 0; k < along.size(); ++k) {
+    const Eigen::Index i = along[k];
+    M.row(n + problem_.E.rows() + Eigen::Index(k)) = problem_.A.row(i) / problem_.A.row(i).cwiseAbs().maxCoeff();
+  }
+  const Eigen::BDCSVD<Eigen::MatrixXd> svd(M, Eigen::ComputeFullV);
+  const Eigen::VectorXd& sv = svd.singularValues();
+  const double smax = sv.size() ? sv(0) : 0.0;
+  Eigen::Index rank = 0;
+  while (rank < sv.size() && sv(rank) > 1e-10 * std::max(1.0, smax)) ++rank;
+  const Eigen::MatrixXd N = svd.matrixV().rightCols(n - rank);  // the null space of M
+  Eigen::VectorXd r = N * (N.transpose() * d);
+  const double rsize = r.size() ? r.cwiseAbs().maxCoeff() : 0.0;
+  if (!(rsize >= 0.5)) return false;  // the step was not (nearly) a null direction
+  r /= rsize;
+  const double tol = 1e-9;
+  if (!((problem_.H * r).cwiseAbs().maxCoeff() <= tol * hscale)) return false;
+  if (!(problem_.f.dot(r) < -tol * std::max(1.0, problem_.f.cwiseAbs().maxCoeff()))) return false;
+  if (problem_.E.rows() && !((problem_.E * r).cwiseAbs().maxCoeff() <= tol * std::max(1.0, max_abs(problem_.E)))) return false;
+  const double atol = tol * std::max(1.0, max_abs(problem_.A));
+  for (Eigen::Index i = 0; i < problem_.A.rows(); ++i) {
+    const double ar = problem_.A.row(i).dot(r);
+    if (std::isfinite(problem_.l(i)) && ar < -atol) return false;
+    if (std::isfinite(problem_.u(i)) && ar > atol) return false;
+  }
+  *ray = r;
+  return true;
+}
+
+bool ProximalQpSolver::polish(const std::vector<ActiveConstraint>& working) {
+  const Eigen::Index n = problem_.num_variables(), q = Eigen::Index(working.size());
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n + q, n + q);
+  Eigen::VectorXd rhs(n + q);
+  K.topLeftCorner(n, n) = problem_.H;
+  rhs.head(n) = -problem_.f;
+  for (Eigen::Index j = 0; j < q; ++j) {
+    const ActiveConstraint& c = working[size_t(j)];
+    const bool eq = c.kind == ActiveConstraint::Kind::kEquality;
+    const Eigen::RowVectorXd a = eq ? Eigen::RowVectorXd(problem_.E.row(c.index)) : Eigen::RowVectorXd(problem_.A.row(c.index));
+    K.block(n + j, 0, 1, n) = a;
+    K.block(0, n + j, n, 1) = a.transpose();
+    rhs(n + j) = eq ? problem_.e(c.index) : c.kind == ActiveConstraint::Kind::kLower ? problem_.l(c.index) : problem_.u(c.index);
+  }
+  // The working set's KKT system of the original problem, solved exactly when it is singular
+  // (a face of minimisers, dependent rows): the minimum-norm solution.
+  const Eigen::VectorXd sol = Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd>(K).solve(rhs);
+  if (!sol.allFinite() || !((K * sol - rhs).cwiseAbs().maxCoeff() <= 1e-9 * std::max(1.0, rhs.cwiseAbs().maxCoeff()))) return false;
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(problem_.num_equalities()), z = Eigen::VectorXd::Zero(problem_.num_inequalities());
+  for (Eigen::Index j = 0; j < q; ++j) {
+    const ActiveConstraint& c = working[size_t(j)];
+    (c.kind == ActiveConstraint::Kind::kEquality ? y(c.index) : z(c.index)) += sol(n + j);
+  }
+  const Eigen::VectorXd x = sol.head(n);
+  if (!(kkt_residuals(problem_, x, y, z).max() <= 1e-3 * settings_.optimality_tolerance)) return false;
+  result_.x = x;
+  result_.y_equality = y;
+  result_.z_inequality = z;
+  return true;
+}
+
+const QpResult& ProximalQpSolver::solve() {
+  const auto t0 = Clock::now();
+  const double setup_time = result_.setup_time;
+  result_ = QpResult{};
+  result_.setup_time = setup_time;
+  const Eigen::Index n = problem_.num_variables();
+  result_.x.setZero(n);
+  result_.y_equality.setZero(problem_.num_equalities());
+  result_.z_inequality.setZero(problem_.num_inequalities());
+  auto done = [&](QpStatus status, const std::string& message) -> const QpResult& {
+    result_.status = status;
+    result_.message = message;
+    result_.solve_time = seconds_since(t0);
+    return result_;
+  };
+  if (refused_ != QpStatus::kNotRun) {
+    result_.objective = result_.primal_residual = result_.dual_residual = std::numeric_limits<double>::quiet_NaN();
+    return done(refused_, refused_message_);
+  }
+  center_.setZero();
+  std::vector<ActiveConstraint> working;
+  outer_ = 0;
+  int iterations = 0;
+  double last_moved = 0.0;
+  bool polished = false;
+  std::ostringstream why;
+  for (outer_ = 1; outer_ <= proximal_.max_outer_iterations; ++outer_) {
+    shifted_f_ = problem_.f - eps_ * center_;
+    step_.update_vectors(shifted_f_, problem_.e, problem_.l, problem_.u);
+    const QpResult& r = outer_ == 1 ? step_.solve() : step_.solve(working);
+    iterations += r.iterations;
+    result_.iterations = iterations;
+    result_.x = r.x;
+    result_.y_equality = r.y_equality;
+    result_.z_inequality = r.z_inequality;
+    result_.active_set = r.active_set;
+    // A step that missed its own KKT gate narrowly (INACCURATE) is still a step: the next one
+    // starts from it, and only the original problem's gate below decides OPTIMAL.
+    if (r.status != QpStatus::kOptimal && r.status != QpStatus::kInaccurate) {
+      why << "proximal step " << outer_ << " (H + " << eps_ << " I): " << to_string(r.status)
+          << (r.message.empty() ? "" : ": " + r.message);
+      result_.objective = 0.5 * r.x.dot(problem_.H * r.x) + problem_.f.dot(r.x);
+      return done(r.status, why.str());
+    }
+    const Eigen::VectorXd step = r.x - center_;
+    const double moved = step.size() ? step.cwiseAbs().maxCoeff() : 0.0;
+    // A step that does not shrink (a bounded problem's steps shrink geometrically) is tested as a ray.
+    Eigen::VectorXd ray;
+    if (outer_ > 1 && moved >= 0.5 * last_moved && unbounded_certificate(step, &ray)) {
+      result_.unbounded_direction = ray;
+      result_.objective = -std::numeric_limits<double>::infinity();
+      why << "unbounded below along d (|d|_inf = 1, H d = 0, f'd = " << problem_.f.dot(result_.unbounded_direction)
+          << " < 0, E d = 0, d in every row's recession cone), certified after " << outer_ << " proximal steps";
+      return done(QpStatus::kUnbounded, why.str());
+    }
+    // The working set repeated: its KKT system of the original problem, solved directly, is
+    // the optimum when it passes the gate (tightly: it is exact up to rounding).
+    if (outer_ > 1 && r.active_set == working && polish(working)) {
+      polished = true;
+      break;
+    }
+    center_ = r.x;
+    working = r.active_set;
+    last_moved = moved;
+    // Settled: the step's size is below what the original stationarity can tell (eps |d| is its
+    // contribution) and the original KKT gate holds; else one more step from here.
+    const Eigen::VectorXd hx = problem_.H * r.x;
+    const double gscale = std::max({1.0, problem_.f.size() ? problem_.f.cwiseAbs().maxCoeff() : 0.0,
+                                    hx.size() ? hx.cwiseAbs().maxCoeff() : 0.0});
+    if (eps_ * moved <= 1e-3 * settings_.optimality_tolerance * gscale &&
+        kkt_residuals(problem_, r.x, r.y_equality, r.z_inequality).max() <= settings_.optimality_tolerance)
+      break;
+  }
+  // The KKT gate on the original problem (eps not in it).
+  const Eigen::VectorXd& x = result_.x;
+  const KktResiduals kkt = kkt_residuals(problem_, x, result_.y_equality, result_.z_inequality);
+  Eigen::VectorXd g = problem_.H * x + problem_.f;
+  if (problem_.E.rows()) g += problem_.E.transpose() * result_.y_equality;
+  if (problem_.A.rows()) g += problem_.A.transpose() * result_.z_inequality;
+  result_.dual_residual = n ? g.cwiseAbs().maxCoeff() : 0.0;
+  double primal = 0.0;
+  for (Eigen::Index i = 0; i < problem_.E.rows(); ++i) primal = std::max(primal, std::abs(problem_.E.row(i).dot(x) - problem_.e(i)));
+  for (Eigen::Index i = 0; i < problem_.A.rows(); ++i) {
+    const double ax = problem_.A.row(i).dot(x);
+    primal = std::max({primal, problem_.l(i) - ax, ax - problem_.u(i)});
+  }
+  result_.primal_residual = primal;
+  result_.objective = 0.5 * x.dot(problem_.H * x) + problem_.f.dot(x);
+  (void)polished;
+  if (outer_ > proximal_.max_outer_iterations) {
+    why << "the proximal loop did not settle in " << proximal_.max_outer_iterations << " steps (eps " << eps_
+        << "; KKT residual " << kkt.max() << ")";
+    return done(QpStatus::kMaxIterations, why.str());
+  }
+  const double tol = settings_.optimality_tolerance;
+  const char* worst = nullptr;
+  double value = 0.0;
+  if (!(kkt.primal <= tol)) worst = "relative primal violation", value = kkt.primal;
+  else if (!(kkt.stationarity <= tol)) worst = "relative stationarity residual", value = kkt.stationarity;
+  else if (!(kkt.dual_sign <= tol)) worst = "wrong-signed multiplier (relative)", value = kkt.dual_sign;
+  else if (!(kkt.complementarity <= tol)) worst = "complementarity (relative)", value = kkt.complementarity;
+  if (worst != nullptr) {
+    why << "KKT check failed after " << outer_ << " proximal steps: " << worst << " " << value << " > optimality_tolerance " << tol;
+    return done(QpStatus::kInaccurate, why.str());
+  }
+  return done(QpStatus::kOptimal, "");
+}
+
+QpResult solve_dense_qp(const QpProblem& problem, const QpSettings& settings, const ProximalSettings& proximal) {
+  DenseQpSolver dense(settings);
+  dense.setup(problem);
+  const QpResult& r = dense.solve();
+  if (r.status != QpStatus::kSingularHessian) return r;
+  ProximalQpSolver semidefinite(settings, proximal);
+  semidefinite.setup(problem);
+  QpResult out = semidefinite.solve();
+  out.setup_time += r.setup_time + r.solve_time;  // the refused factorisation counts
+  return out;
+}
+
+}  // namespace tubempc

@@ -1,0 +1,29 @@
+#include "tubempc/robot/model_fingerprint.hpp"
+
+#include <mujoco/mujoco.h>
+
+#include <fstream>
+#include <iterator>
+#include <memory>
+#include <vector>
+
+#include "tubempc/common/errors.hpp"
+#include "tubempc/common/fingerprint.hpp"
+
+namespace tubempc {
+
+std::string mujoco_model_fingerprint(const std::string& model, const std::string& pd_gains) {
+  char err[1000] = "";
+  std::unique_ptr<mjModel, void (*)(mjModel*)> m(mj_loadXML(model.c_str(), nullptr, err, sizeof err), mj_deleteModel);
+  if (!m) throw IoError("humanoid model " + model + " does not load: " + err);
+  std::vector<char> bytes(size_t(mj_sizeModel(m.get())));
+  mj_saveModel(m.get(), nullptr, bytes.data(), int(bytes.size()));
+  std::uint64_t h = fnv1a(std::string_view(bytes.data(), bytes.size()));
+  std::ifstream gains(pd_gains, std::ios::binary);
+  if (!gains) throw IoError("humanoid PD gains " + pd_gains + ": cannot be read");
+  const std::string text((std::istreambuf_iterator<char>(gains)), std::istreambuf_iterator<char>());
+  h = fnv1a(text, h);
+  return fingerprint_hex(h);
+}
+
+}  // namespace tubempc

@@ -1,0 +1,193 @@
+// The dense method on convex QPs whose H is only positive semidefinite (issue 37): the proximal
+// loop of qp/proximal_qp_solver.hpp, reached through solve_dense_qp (what `qp-solve` and
+// Python's solve_qp(p, "dense") call). References: the exact oracle (CGAL, rational arithmetic)
+// on small problems, a perturbed strictly convex solve on larger ones, closed forms, and the
+// constructed ray of the unbounded ones checked on the data.
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include <cmath>
+
+#include "random_semidefinite_qp.hpp"
+#include "tubempc/exact/qp_oracle.hpp"
+#include "tubempc/qp/dense_qp_solver.hpp"
+#include "tubempc/qp/proximal_qp_solver.hpp"
+#include "tubempc/qp/random_qp.hpp"
+
+using namespace tubempc;
+using namespace tubempc::verify;
+
+namespace {
+
+double rel_gap(double a, double b) { return std::abs(a - b) / std::max(1.0, std::max(std::abs(a), std::abs(b))); }
+
+double objective(const QpProblem& qp, const Eigen::VectorXd& x) { return 0.5 * x.dot(qp.H * x) + qp.f.dot(x); }
+
+// d certifies unboundedness on the data, checked here independently of the solver's own check.
+bool is_unbounded_ray(const QpProblem& qp, const Eigen::VectorXd& d, std::string* why) {
+  const double tol = 1e-7;
+  const double size = d.cwiseAbs().maxCoeff();
+  if (!(size > 0)) return *why = "empty direction", false;
+  const Eigen::VectorXd u = d / size;
+  if ((qp.H * u).cwiseAbs().maxCoeff() > tol * std::max(1.0, qp.H.cwiseAbs().maxCoeff())) return *why = "H d != 0", false;
+  if (!(qp.f.dot(u) < 0)) return *why = "f'd >= 0", false;
+  if (qp.E.rows() && (qp.E * u).cwiseAbs().maxCoeff() > tol * std::max(1.0, qp.E.cwiseAbs().maxCoeff())) return *why = "E d != 0", false;
+  for (Eigen::Index i = 0; i < qp.A.rows(); ++i) {
+    const double ad = qp.A.row(i).dot(u);
+    if (std::isfinite(qp.l(i)) && ad < -tol * std::max(1.0, qp.A.row(i).cwiseAbs().maxCoeff())) return *why = "row " + std::to_string(i) + " lower", false;
+    if (std::isfinite(qp.u(i)) && ad > tol * std::max(1.0, qp.A.row(i).cwiseAbs().maxCoeff())) return *why = "row " + std::to_string(i) + " upper", false;
+  }
+  return true;
+}
+
+}  // namespace
+
+// Closed form: min 1/2 x1^2 - x1 - x2 s.t. x2 <= 2 (H = diag(1, 0)): x* = (1, 2), f* = -2.5.
+// A regularisation left in H (H + eps I at the end) gives x1 = 1 / (1 + eps) and fails here.
+TEST(SemidefiniteQp, ClosedFormOptimum) {
+  QpProblem qp;
+  qp.H = Eigen::Vector2d(1.0, 0.0).asDiagonal();
+  qp.f = Eigen::Vector2d(-1.0, -1.0);
+  qp.A = Eigen::RowVector2d(0.0, 1.0);
+  qp.l = Eigen::VectorXd::Constant(1, -std::numeric_limits<double>::infinity());
+  qp.u = Eigen::VectorXd::Constant(1, 2.0);
+  DenseQpSolver dense;
+  dense.setup(qp);
+  EXPECT_EQ(dense.solve().status, QpStatus::kSingularHessian);
+  const QpResult r = solve_dense_qp(qp);
+  ASSERT_EQ(r.status, QpStatus::kOptimal) << r.BriefReport();
+  EXPECT_NEAR(r.x(0), 1.0, 1e-12);
+  EXPECT_NEAR(r.x(1), 2.0, 1e-12);
+  EXPECT_NEAR(r.objective, -2.5, 1e-12);
+  EXPECT_NEAR(r.z_inequality(0), 1.0, 1e-10);  // -1 + z = 0 on x2
+  // The LP (H = 0) of the same rows plus x1 <= 3: x* = (3, 2).
+  QpProblem lp = qp;
+  lp.H.setZero();
+  lp.A = Eigen::Matrix2d::Identity();
+  lp.l = Eigen::Vector2d::Constant(-std::numeric_limits<double>::infinity());
+  lp.u = Eigen::Vector2d(3.0, 2.0);
+  const QpResult q = solve_dense_qp(lp);
+  ASSERT_EQ(q.status, QpStatus::kOptimal) << q.BriefReport();
+  EXPECT_NEAR(q.x(0), 3.0, 1e-12);
+  EXPECT_NEAR(q.x(1), 2.0, 1e-12);
+}
+
+// Unbounded: min -x2 + 1/2 x1^2 with x1 in [-1, 1] only: the ray d = (0, 1).
+TEST(SemidefiniteQp, UnboundedBelowIsReportedWithItsDirection) {
+  QpProblem qp;
+  qp.H = Eigen::Vector2d(1.0, 0.0).asDiagonal();
+  qp.f = Eigen::Vector2d(0.3, -1.0);
+  qp.A = Eigen::RowVector2d(1.0, 0.0);
+  qp.l = Eigen::VectorXd::Constant(1, -1.0);
+  qp.u = Eigen::VectorXd::Constant(1, 1.0);
+  const QpResult r = solve_dense_qp(qp);
+  ASSERT_EQ(r.status, QpStatus::kUnbounded) << r.BriefReport();
+  ASSERT_EQ(r.unbounded_direction.size(), 2);
+  EXPECT_NEAR(r.unbounded_direction(0), 0.0, 1e-9);
+  EXPECT_NEAR(r.unbounded_direction(1), 1.0, 1e-9);
+  EXPECT_EQ(solve_qp_exact(qp).status, QpStatus::kUnbounded);
+  // Not convex stays refused.
+  QpProblem bad = qp;
+  bad.H(1, 1) = -1.0;
+  EXPECT_EQ(solve_dense_qp(bad).status, QpStatus::kNotConvex);
+}
+
+// Small random semidefinite QPs (rank 0 .. n - 1, equalities, one- and two-sided rows, a box):
+// OPTIMAL after the KKT gate, with the exact oracle's objective to 1e-9.
+RC_GTEST_PROP(SemidefiniteQp, MatchesTheExactOracleOnSmallProblems, ()) {
+  const std::uint32_t seed = *rc::gen::noShrink(rc::gen::arbitrary<std::uint32_t>());  // a seed: nothing to shrink
+  const SemidefiniteQpCase c = random_semidefinite_qp(seed, 2, 6, false);
+  RC_LOG() << "seed " << seed << ": " << c.description;
+  RC_CLASSIFY(c.rank == 0, "LP");
+  RC_CLASSIFY(c.problem.num_equalities() > 0, "equalities");
+  const QpResult r = solve_dense_qp(c.problem);
+  RC_LOG() << r.BriefReport();
+  const ExactQpSolution ex = solve_qp_exact(c.problem);
+  RC_LOG() << "oracle: " << to_string(ex.status) << " " << ex.message;
+  RC_ASSERT(ex.status == QpStatus::kOptimal);
+  RC_ASSERT(r.status == QpStatus::kOptimal);
+  RC_ASSERT(kkt_residuals(c.problem, r.x, r.y_equality, r.z_inequality).max() <= 1e-8);
+  RC_LOG() << "objectives: dense " << r.objective << ", oracle " << ex.objective << " (" << ex.objective_exact << ")";
+  RC_ASSERT(rel_gap(r.objective, ex.objective) <= 1e-9);
+  RC_ASSERT(rel_gap(objective(c.problem, r.x), ex.objective) <= 1e-9);
+}
+
+// Larger ones (n 15 .. 40): against a strictly convex solve of H + delta I (delta = 1e-2 |H|, well conditioned):
+// its optimum x_d bounds the objective, f(x*) <= f(x_d) and f(x_d) <= f(x*) + delta/2 |x*|^2.
+RC_GTEST_PROP(SemidefiniteQp, MatchesAPerturbedStrictlyConvexSolveOnLargerProblems, ()) {
+  const std::uint32_t seed = *rc::gen::noShrink(rc::gen::arbitrary<std::uint32_t>());  // a seed: nothing to shrink
+  const SemidefiniteQpCase c = random_semidefinite_qp(seed, 15, 40, false);
+  RC_LOG() << "seed " << seed << ": " << c.description;
+  const QpResult r = solve_dense_qp(c.problem);
+  RC_LOG() << r.BriefReport();
+  RC_ASSERT(r.status == QpStatus::kOptimal);
+  RC_ASSERT(kkt_residuals(c.problem, r.x, r.y_equality, r.z_inequality).max() <= 1e-8);
+  QpProblem perturbed = c.problem;
+  const double delta = 1e-2 * std::max(1.0, c.problem.H.cwiseAbs().maxCoeff());
+  perturbed.H.diagonal().array() += delta;
+  DenseQpSolver strict;
+  strict.setup(perturbed);
+  const QpResult& s = strict.solve();
+  RC_LOG() << "perturbed: " << s.BriefReport();
+  RC_ASSERT(s.status == QpStatus::kOptimal);
+  const double fx = objective(c.problem, r.x), fd = objective(c.problem, s.x);
+  const double slack = 1e-9 * std::max(1.0, std::abs(fx));
+  RC_ASSERT(fx <= fd + slack);
+  RC_ASSERT(fd <= fx + 0.5 * delta * r.x.squaredNorm() + slack);
+}
+
+// Unbounded random ones: UNBOUNDED, the direction a certificate on the data (checked here), and
+// the oracle agrees on the small ones.
+RC_GTEST_PROP(SemidefiniteQp, UnboundedProblemsAreReportedWithACertifiedDirection, ()) {
+  const std::uint32_t seed = *rc::gen::noShrink(rc::gen::arbitrary<std::uint32_t>());  // a seed: nothing to shrink
+  const SemidefiniteQpCase c = random_semidefinite_qp(seed, 2, 12, true);
+  RC_LOG() << "seed " << seed << ": " << c.description;
+  std::string why;
+  RC_ASSERT(is_unbounded_ray(c.problem, c.ray, &why));  // the generator's own claim
+  const QpResult r = solve_dense_qp(c.problem);
+  RC_LOG() << r.BriefReport();
+  RC_ASSERT(r.status == QpStatus::kUnbounded);
+  RC_ASSERT(is_unbounded_ray(c.problem, r.unbounded_direction, &why));
+  if (c.problem.num_variables() <= 6) {
+    const ExactQpSolution ex = solve_qp_exact(c.problem);
+    RC_LOG() << "oracle: " << to_string(ex.status) << " " << ex.message;
+    RC_ASSERT(ex.status == QpStatus::kUnbounded);
+  }
+}
+
+// The quadruped's centroidal MPC QP with unweighted contact forces: DenseQpSolver alone refuses
+// it (SINGULAR_HESSIAN); solve_dense_qp answers it, checked against the oracle (2 steps) and the
+// KKT gate (10 steps, 180 variables).
+TEST(SemidefiniteQp, TheCentroidalMpcQpOfAQuadrupedWithUnweightedForcesIsAnswered) {
+  for (const int horizon : {2, 10}) {
+    const QpProblem qp = centroidal_quadruped_qp(horizon);
+    DenseQpSolver dense;
+    dense.setup(qp);
+    EXPECT_EQ(dense.solve().status, QpStatus::kSingularHessian);
+    const QpResult r = solve_dense_qp(qp);
+    ASSERT_EQ(r.status, QpStatus::kOptimal) << horizon << ": " << r.BriefReport();
+    EXPECT_LE(kkt_residuals(qp, r.x, r.y_equality, r.z_inequality).max(), 1e-8);
+    std::printf("horizon %d: %ld variables, objective %.12g, %d iterations\n", horizon, long(qp.num_variables()), r.objective,
+                r.iterations);
+    if (horizon == 2) {
+      const ExactQpSolution ex = solve_qp_exact(qp);
+      ASSERT_EQ(ex.status, QpStatus::kOptimal) << ex.message;
+      EXPECT_LE(rel_gap(r.objective, ex.objective), 1e-9);
+    }
+  }
+}
+
+// Strictly convex problems take DenseQpSolver's path unchanged (the same numbers).
+TEST(SemidefiniteQp, StrictlyConvexProblemsAreSolvedAsBefore) {
+  for (std::uint32_t seed = 1; seed <= 20; ++seed) {
+    RandomQpOptions o;
+    o.infeasible_probability = 0.0;
+    const RandomQp inst = random_qp(seed, o);
+    DenseQpSolver dense;
+    dense.setup(inst.problem);
+    const QpResult& a = dense.solve();
+    const QpResult b = solve_dense_qp(inst.problem);
+    EXPECT_EQ(a.status, b.status);
+    EXPECT_EQ(a.x, b.x) << seed;
+  }
+}
