@@ -20,3 +20,10 @@ if(TARGET tubempc_robot)
   tubempc_benchmark(bench_robot LIBS tubempc::experiment)
   target_compile_definitions(bench_robot PRIVATE TUBEMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# The benchmark JSON says which build it measured (TUBEMPC_NATIVE); a CTest of the ci label.
+if(TUBEMPC_BUILD_TESTS)
+  add_test(NAME benchmark_build_context COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/build_context_test.sh $<TARGET_FILE:bench_qp>
+           ${PROJECT_BINARY_DIR}/CMakeCache.txt ${CMAKE_CURRENT_BINARY_DIR}/build_context_work)
+  set_tests_properties(benchmark_build_context PROPERTIES LABELS "ci;unit")
+endif()

@@ -189,7 +189,7 @@ one_line_error "an unknown plant.kind" 2 "plant.kind" "$bin" run "$work/pk.yaml"
 sed 's|^plant: .*|plant: {kind: mujoco}|' "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pm.yaml"
 one_line_error "plant.kind: mujoco without a model" 2 "plant.model" "$bin" run "$work/pm.yaml" -o "$work/pm"
 sed 's|^plant: .*|plant: {kind: mujoco, model: no/such/scene.xml}|' "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pn.yaml"
-one_line_error "a robot model that does not exist (bad input: exit 2, naming plant.model)" 2 "plant.model: humanoid model no/such/scene.xml" "$bin" run "$work/pn.yaml" -o "$work/pn"
+one_line_error "a robot model that does not exist (bad input: exit 2, naming plant.model)" 2 "plant.model: humanoid model $work/no/such/scene.xml does not load" "$bin" run "$work/pn.yaml" -o "$work/pn"
 # A robot model without the named feet (the left ankle body renamed).
 mkdir -p "$work/robot_nofeet/xml" && ln -sfn "$src/datasets/robots/jvrc1/meshes" "$work/robot_nofeet/meshes"
 sed 's/"L_ANKLE_P_S"/"L_FOOT_X"/' "$src/datasets/robots/jvrc1/xml/jvrc1.xml" > "$work/robot_nofeet/xml/jvrc1.xml"
@@ -259,17 +259,25 @@ else
     check "robot sweep, $1: exit 0 and $2 cell(s) run ($(grep -o '[0-9]* run, [0-9]* already done' $work/out.txt))" \
       "[ $rc -eq 0 ] && grep -q ': $2 run, ' $work/out.txt"
   }
+  rs_refused() {  # rs_refused WHAT: the folder holds another plant's cells: refused, the cells kept
+    "$bin" sweep "$work/rs_grid.yaml" -o "$work/rs" > "$work/out.txt" 2> "$work/err.txt"; local rc=$?
+    check "robot sweep, $1: the resume is refused (exit 2, another grid's cells) and the cell is kept" \
+      "[ $rc -eq 2 ] && grep -q 'holds cells of another grid or scenario' $work/err.txt && [ -f $work/rs/cells/cell_0.csv ]"
+  }
   rs_resume "first run" 1
   rs_resume "resumed unchanged" 0
-  rs_scenario 30; rs_resume "plant.push.impulse edited" 1
+  rs_scenario 30; rs_refused "plant.push.impulse edited"
+  rs_scenario 1; rs_resume "plant.push.impulse restored" 0
+  cp "$work/rs_robot/xml/jvrc1.xml" "$work/rs_jvrc1.xml"
   sed -i 's|<mujoco model="jvrc1">|<mujoco model="jvrc1"><!-- a comment changes no compiled byte -->|' "$work/rs_robot/xml/jvrc1.xml"
   rs_resume "a comment in the included MJCF" 0
   sed -i '0,/mass="/s/mass="\([0-9.]*\)"/mass="\11"/' "$work/rs_robot/xml/jvrc1.xml"
-  rs_resume "a body mass in the included MJCF edited" 1
+  rs_refused "a body mass in the included MJCF edited"
+  cp "$work/rs_jvrc1.xml" "$work/rs_robot/xml/jvrc1.xml"; rs_resume "the MJCF restored" 0
   sed -i '1s/^\([0-9.]*\)/\11/' "$work/rs_robot/pdgains/PDgains_sim.dat"
-  rs_resume "the PD gain file edited" 1
+  rs_refused "the PD gain file edited"
   printf 'kind: sweep\nscenario: %s\ngrid:\n  formulation: [nominal-mpc, lqr-tube]\n' "$work/rs_base.yaml" > "$work/rs_grid2.yaml"
-  "$bin" sweep "$work/rs_grid2.yaml" -o "$work/rs_b" --shard 0/2 > /dev/null 2>&1
+  rs_scenario 30; "$bin" sweep "$work/rs_grid2.yaml" -o "$work/rs_b" --shard 0/2 > /dev/null 2>&1
   rs_scenario 1; "$bin" sweep "$work/rs_grid2.yaml" -o "$work/rs_c" --shard 1/2 > /dev/null 2>&1
   one_line_error "merge of robot shards run with different pushes" 2 "holds another grid's cells" "$bin" merge "$work/rs_b" "$work/rs_c" -o "$work/rs_m"
   check "... writes nothing" "[ ! -e $work/rs_m ]"

@@ -2,12 +2,14 @@
 // states, checked on the model as committed; the whole-body controller following a plan's
 // nominal CoM open loop; and the MPC closed loop on the measured robot.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <cstdio>
+#include <filesystem>
 #include <vector>
 
 #include "tubempc/experiment/gait_experiment.hpp"
@@ -423,4 +425,41 @@ TEST(Humanoid, TheRestrictedTrackingIsMpcWalksTheRobotAndThePaperCostFalls) {
       EXPECT_GT(m.infeasible_steps[0] + m.infeasible_steps[1], 0);
     }
   }
+}
+
+// A diverged simulation is reported as such, with no physical figure from the diverged part
+// (issue 35 item 6): plant.command_correction 1 (the MPC restarted from the raw measurement every
+// sample) drives the robot unstable; before, the run read as an ordinary fall with a CoM velocity
+// of -26 566 m/s and a DCM error of 7 595 m, and MuJoCo wrote MUJOCO_LOG.TXT into the working
+// directory. Now the run stops before the sample where MuJoCo (or the CoM's speed) says it
+// diverged, and its log, its DCM error and its LIP residuals come from the samples before.
+TEST(Humanoid, ADivergedSimulationIsReportedAsSuchWithNoFigureFromItsDivergedPart) {
+  const std::filesystem::path cwd = std::filesystem::current_path();
+  const std::filesystem::path scratch = std::filesystem::temp_directory_path() / ("tubempc_diverge_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(scratch);
+  std::filesystem::current_path(scratch);
+  GaitScenario s = load_gait_scenario(std::string(TUBEMPC_SOURCE_DIR) + "/datasets/scenarios/jvrc1_straight_10.yaml");
+  s.robot->command_correction = 1.0;
+  s.formulation = "lqr-tube";
+  GaitExperiment g = build_gait_experiment(s);
+  const GaitRunResult r = g.run();
+  const GaitSummary& m = r.summary;
+  std::printf("kappa 1: %d samples logged, fallen_at %d, diverged_at %d: %s\n", m.steps, m.fallen_at, m.diverged_at,
+              balance_failure(m).c_str());
+  std::filesystem::current_path(cwd);
+  EXPECT_FALSE(std::filesystem::exists(scratch / "MUJOCO_LOG.TXT")) << "MuJoCo wrote its log into the working directory";
+  std::filesystem::remove_all(scratch);
+  ASSERT_GE(m.diverged_at, 0) << "the kappa = 1 walk no longer diverges: " << balance_failure(m);
+  EXPECT_FALSE(is_balanced(m));
+  EXPECT_NE(balance_failure(m).find("the simulation diverged at t = "), std::string::npos) << balance_failure(m);
+  EXPECT_EQ(m.steps, m.diverged_at);
+  EXPECT_EQ(int(r.log.size()), m.diverged_at);
+  // Every logged sample is physical: the CoM moves below 20 m/s and stays near the plan.
+  for (const GaitStepLog& l : r.log)
+    for (int a = 0; a < 2; ++a) {
+      ASSERT_LE(std::abs(l.x[a](1)), 20.0) << "t = " << l.t;
+      ASSERT_LE(std::abs(l.x[a](0)), 5.0) << "t = " << l.t;
+    }
+  EXPECT_LT(m.max_dcm_error, 5.0);
+  EXPECT_NE(m.to_json().find("\"diverged_at\": " + std::to_string(m.diverged_at)), std::string::npos);
 }

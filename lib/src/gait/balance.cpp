@@ -11,6 +11,7 @@ bool is_balanced(const GaitSummary& s) { return balance_failure(s).empty(); }
 std::string balance_failure(const GaitSummary& s) {
   std::ostringstream os;
   auto clause = [&](const std::string& c) { os << (os.tellp() > 0 ? ", " : "") << c; };
+  if (s.diverged_at >= 0) return s.divergence.empty() ? "the simulation diverged at sample " + std::to_string(s.diverged_at) : s.divergence;
   if (s.fallen_at >= 0) clause("fell at sample " + std::to_string(s.fallen_at));
   else if (s.steps < s.planned_steps) clause("stopped after " + std::to_string(s.steps) + " of " + std::to_string(s.planned_steps) + " samples");
   if (s.polygon_violations > 0) clause(std::to_string(s.polygon_violations) + " samples with the ZMP outside the polygon");

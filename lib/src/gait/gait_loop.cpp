@@ -37,6 +37,8 @@ std::string GaitSummary::to_json() const {
   j["why_not_balanced"] = balance_failure(*this);
   j["first_dcm_violation"] = first_dcm_violation;
   j["fallen_at"] = fallen_at;
+  j["diverged_at"] = diverged_at;
+  j["divergence"] = divergence;
   j["solve_median_us"] = solve_median_us;
   j["solve_p90_us"] = solve_p90_us;
   j["loop_ms"] = loop_ms;

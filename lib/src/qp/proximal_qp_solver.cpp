@@ -66,7 +66,8 @@ void ProximalQpSolver::setup(const QpProblem& problem) {
   result_.setup_time = seconds_since(t0);
 }
 
-bool ProximalQpSolver::unbounded_certificate(const Eigen::VectorXd& step, Eigen::VectorXd* ray) const {
+bool ProximalQpSolver::unbounded_certificate(const Eigen::VectorXd& step, const std::vector<ActiveConstraint>& working,
+                                             Eigen::VectorXd* ray) const {
   const double size = step.size() ? step.cwiseAbs().maxCoeff() : 0.0;
   if (!(size > 0) || !std::isfinite(size)) return false;
   const Eigen::VectorXd d = step / size;
@@ -75,9 +76,12 @@ bool ProximalQpSolver::unbounded_certificate(const Eigen::VectorXd& step, Eigen:
   // nearly runs along (|a'd| <= 1e-6 |a|), then check the certificate tightly on the result.
   const double hscale = std::max(1.0, max_abs(problem_.H));
   std::vector<Eigen::Index> along;
+  std::vector<char> in_working(size_t(problem_.A.rows()), 0);
+  for (const ActiveConstraint& c : working)
+    if (c.kind != ActiveConstraint::Kind::kEquality) in_working[size_t(c.index)] = 1;
   for (Eigen::Index i = 0; i < problem_.A.rows(); ++i) {
     const double an = problem_.A.row(i).cwiseAbs().maxCoeff();
-    if (an > 0 && std::abs(problem_.A.row(i).dot(d)) <= 1e-6 * an) along.push_back(i);
+    if (an > 0 && (in_working[size_t(i)] || std::abs(problem_.A.row(i).dot(d)) <= 1e-6 * an)) along.push_back(i);
   }
   Eigen::MatrixXd M(n + problem_.E.rows() + Eigen::Index(along.size()), n);
   M.topRows(n) = problem_.H / hscale;
@@ -170,7 +174,10 @@ const QpResult& ProximalQpSolver::solve() {
   for (outer_ = 1; outer_ <= proximal_.max_outer_iterations; ++outer_) {
     shifted_f_ = problem_.f - eps_ * center_;
     step_.update_vectors(shifted_f_, problem_.e, problem_.l, problem_.u);
-    const QpResult& r = outer_ == 1 ? step_.solve() : step_.solve(working);
+    // Cold: warm-started from the previous step's working set, DenseQpSolver diverged on a
+    // degenerate vertex (the seeded generator's n 37, 37 active rows, 12 equalities: objective
+    // 3e142); cold steps cost iterations, not answers (a finding noted on issue 37).
+    const QpResult& r = step_.solve();
     iterations += r.iterations;
     result_.iterations = iterations;
     result_.x = r.x;
@@ -189,7 +196,7 @@ const QpResult& ProximalQpSolver::solve() {
     const double moved = step.size() ? step.cwiseAbs().maxCoeff() : 0.0;
     // A step that does not shrink (a bounded problem's steps shrink geometrically) is tested as a ray.
     Eigen::VectorXd ray;
-    if (outer_ > 1 && moved >= 0.5 * last_moved && unbounded_certificate(step, &ray)) {
+    if (outer_ > 1 && moved >= 0.5 * last_moved && unbounded_certificate(step, r.active_set, &ray)) {
       result_.unbounded_direction = ray;
       result_.objective = -std::numeric_limits<double>::infinity();
       why << "unbounded below along d (|d|_inf = 1, H d = 0, f'd = " << problem_.f.dot(result_.unbounded_direction)

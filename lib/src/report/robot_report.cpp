@@ -74,6 +74,7 @@ Ranking ranking(const RobotPushTable& t) {
 // What a pushed walk did, for a title: never a time for a fall that did not happen (fallen_at -1).
 std::string push_outcome(const GaitSummary& m, double delta) {
   if (is_balanced(m)) return "recovered";
+  if (m.diverged_at >= 0) return balance_failure(m);  // "the simulation diverged at t = ..."
   if (m.fallen_at >= 0) return "fell at " + num(m.fallen_at * delta) + " s";
   return "no fall; not balanced: " + balance_failure(m);
 }

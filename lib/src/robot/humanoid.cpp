@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "tubempc/common/errors.hpp"
+#include "mujoco_warnings.hpp"
 
 namespace tubempc {
 
@@ -69,6 +70,7 @@ struct Humanoid::Impl {
   Eigen::MatrixXd normal;
   Eigen::VectorXd rhs, dq;
   Eigen::LDLT<Eigen::MatrixXd> ldlt;
+  std::string divergence;  // "" while the simulation is sound
 
   ~Impl() {
     if (r) mj_deleteData(r);
@@ -177,8 +179,35 @@ struct Humanoid::Impl {
       d->ctrl[i] = gain_p[i] * (r->qpos[qa] - d->qpos[qa]) - (leg_joint[i] ? 0.0 : kd[i] * d->qvel[va]);
     }
     for (int k = 0; k < 3; ++k) d->xfrc_applied[6 * pelvis + k] = pelvis_force(k);
+    const double t = d->time;
     mj_step(m, d);
     keep_contact_feet();
+    if (divergence.empty()) check_divergence(t);
+  }
+
+  // The simulation diverged: MuJoCo found a bad position, velocity or acceleration (it then resets
+  // the state to the model's qpos0, which is no physics either), or a generalised velocity passed
+  // 1000 (m/s or rad/s: a walking humanoid moves its joints below 30 rad/s; MuJoCo's own bound is
+  // 1e10). Kept once, with the time and MuJoCo's text; reset() clears it.
+  void check_divergence(double t) {
+    const int kinds[] = {mjWARN_BADQACC, mjWARN_BADQVEL, mjWARN_BADQPOS};
+    for (int kind : kinds) {
+      if (d->warning[kind].number > 0) {
+        std::ostringstream os;
+        os << "the simulation diverged at t = " << t << " s (MuJoCo: " << mujoco_warnings::last() << ")";
+        divergence = os.str();
+        return;
+      }
+    }
+    for (int i = 0; i < m->nv; ++i) {
+      if (!(std::abs(d->qvel[i]) <= 1e3)) {
+        std::ostringstream os;
+        os << "the simulation diverged at t = " << t << " s (generalised velocity " << i << " = " << d->qvel[i]
+           << ", above 1000)";
+        divergence = os.str();
+        return;
+      }
+    }
   }
 
   // The feet's frames of the state the last collision was computed on (mj_step computes the
@@ -197,6 +226,7 @@ Humanoid::Humanoid(const HumanoidOptions& options) : impl_(std::make_unique<Impl
   Impl& I = *impl_;
   I.o = options;
   char err[1000] = "";
+  mujoco_warnings::install();
   I.m = mj_loadXML(options.model.c_str(), nullptr, err, sizeof err);
   if (!I.m) throw IoError("humanoid model " + options.model + " does not load: " + err);
   I.d = mj_makeData(I.m);
@@ -287,6 +317,8 @@ void Humanoid::reset(const FootPose& left, const FootPose& right, const Eigen::V
   mj_forward(I.m, I.d);
   I.keep_contact_feet();
   I.pelvis_force.setZero();
+  I.divergence.clear();
+  for (int kind = 0; kind < mjNWARNING; ++kind) I.d->warning[kind].number = 0;
   const int steps = int(std::lround(settle / I.m->opt.timestep));
   for (int k = 0; k < steps; ++k) step(t);
 }
@@ -303,6 +335,8 @@ void Humanoid::step(const HumanoidTargets& targets) {
 }
 
 void Humanoid::set_pelvis_force(const Eigen::Vector3d& force) { impl_->pelvis_force = force; }
+
+const std::string& Humanoid::divergence() const { return impl_->divergence; }
 
 HumanoidMeasurement Humanoid::measure() const {
   const Impl& I = *impl_;

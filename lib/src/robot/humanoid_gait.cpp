@@ -1,5 +1,7 @@
 #include "tubempc/robot/humanoid_gait.hpp"
 
+#include <sstream>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -41,7 +43,14 @@ Eigen::Vector2d pelvis_push_force(const std::vector<PelvisPush>& pushes, long ti
     auto snapped = [](double v) { return std::abs(v - std::round(v)) < 1e-7 ? std::round(v) : v; };
     const double begin = snapped(p.t_start / dt), end = snapped((p.t_start + p.duration) / dt);
     const double overlap = std::min(n + 1, end) - std::max(n, begin);  // ticks of [n, n+1) in the window
-    if (overlap > 0) force += p.impulse / p.duration * overlap;
+    if (!(overlap > 0)) continue;
+    if (begin == std::round(begin) && end == std::round(end)) {
+      force += p.impulse / p.duration * overlap;  // on the ticks: I / T per tick
+    } else {
+      // The overlaps telescope to end - begin: dividing by it (not by T / dt, which the edges'
+      // cancellation misses by 1e-13 ticks) makes the delivered sum the impulse to rounding.
+      force += p.impulse / dt * (overlap / (end - begin));
+    }
   }
   return force;
 }
@@ -196,6 +205,22 @@ GaitRunResult simulate_gait_on_humanoid(const PlanePlan& plan, const SampledPlan
   }
   for (int k = 0; k < sp.samples; ++k) {
     const HumanoidMeasurement meas = robot.measure();
+    // A diverged simulation is no walk: the run stops before this sample is logged or judged, so
+    // that no figure (the log, the DCM error, the LIP residuals) comes from the diverged part.
+    // Diverged: MuJoCo's own verdict (robot.divergence()), or a CoM that is not finite or moves
+    // faster than 20 m/s (a falling humanoid reaches some 5 m/s).
+    if (!robot.divergence().empty() || !meas.com.allFinite() || !meas.com_velocity.allFinite() ||
+        !(meas.com_velocity.norm() <= 20.0)) {
+      sum.diverged_at = k;
+      if (!robot.divergence().empty()) {
+        sum.divergence = robot.divergence();
+      } else {
+        std::ostringstream os;
+        os << "the simulation diverged at t = " << k * sp.dt << " s (the CoM's speed passed 20 m/s)";
+        sum.divergence = os.str();
+      }
+      break;
+    }
     GaitStepLog L;
     L.t = k * sp.dt;
     Eigen::Vector3d x[2];

@@ -9,11 +9,13 @@
 
 #include "tubempc/common/errors.hpp"
 #include "tubempc/common/fingerprint.hpp"
+#include "mujoco_warnings.hpp"
 
 namespace tubempc {
 
 std::string mujoco_model_fingerprint(const std::string& model, const std::string& pd_gains) {
   char err[1000] = "";
+  mujoco_warnings::install();
   std::unique_ptr<mjModel, void (*)(mjModel*)> m(mj_loadXML(model.c_str(), nullptr, err, sizeof err), mj_deleteModel);
   if (!m) throw IoError("humanoid model " + model + " does not load: " + err);
   std::vector<char> bytes(size_t(mj_sizeModel(m.get())));

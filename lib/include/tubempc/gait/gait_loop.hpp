@@ -54,6 +54,8 @@ struct GaitSummary {
   int planned_steps = 0;         // the plan's samples (steps < planned_steps: the run stopped)
   int first_dcm_violation = -1;  // sample index, -1: none (either axis above its dcm_limit)
   int fallen_at = -1;            // the sample where the DCM error passed fall_distance (run stopped)
+  int diverged_at = -1;          // the robot: the sample where the simulation diverged (run stopped
+  std::string divergence;        // before it: no figure comes from the diverged part), and why
   double solve_median_us = 0.0, solve_p90_us = 0.0;  // per QP (both axes)
   double loop_ms = 0.0;          // wall time of the whole loop
   std::string to_json() const;

@@ -2,8 +2,8 @@
 // point method (Rockafellar 1976; the outer loop DAQP uses for semidefinite problems):
 //   x_{k+1} = argmin_x 1/2 x'Hx + f'x + eps/2 |x - x_k|^2   s.t.  E x = e,  l <= A x <= u,
 // each step a strictly convex QP with Hessian H + eps I and linear term f - eps x_k, solved by one
-// DenseQpSolver set up once (H + eps I factorised once; update_vectors per step, warm-started
-// from the previous working set). With the step's multipliers (y, z) the original problem's
+// DenseQpSolver set up once (H + eps I factorised once; update_vectors per step, each step cold:
+// see proximal_qp_solver.cpp). With the step's multipliers (y, z) the original problem's
 // stationarity residual is
 //   H x_{k+1} + f + E'y + A'z = r_step - eps (x_{k+1} - x_k)        (r_step: the step's own residual),
 // so a fixed point is a KKT point of the original problem; the loop stops once
@@ -22,12 +22,14 @@
 //   H d = 0,  f'd < 0,  E d = 0,  a_i'd >= 0 where l_i is finite,  a_i'd <= 0 where u_i is finite,
 // which certifies that x + t d stays feasible for all t >= 0 while the objective falls as t f'd.
 // A step that did not shrink to half the previous one is tested: projected onto the null space of
-// H, E and the rows it runs along (|a'd| <= 1e-6 |a|; an SVD), which removes the steps' rounding,
+// H, E and the rows it runs along (the step's working set, and rows with |a'd| <= 1e-6 |a|; an
+// SVD), which removes the steps' rounding and the slow tail of their curved part,
 // then each condition is checked on the original data for the projection r / |r|_inf (relative
 // tolerance 1e-9 of the data's scale); the status is then UNBOUNDED, `unbounded_direction` = r.
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "tubempc/qp/dense_qp_solver.hpp"
 
@@ -52,7 +54,8 @@ class ProximalQpSolver {
 
  private:
   // The cleaned ray of a step, when it certifies unboundedness (see above).
-  bool unbounded_certificate(const Eigen::VectorXd& step, Eigen::VectorXd* ray) const;
+  bool unbounded_certificate(const Eigen::VectorXd& step, const std::vector<ActiveConstraint>& working,
+                             Eigen::VectorXd* ray) const;
   // The working set's KKT system of the original H solved directly (see above); true and the
   // result's x, y, z set when it passes the KKT gate at 1e-3 optimality_tolerance.
   bool polish(const std::vector<ActiveConstraint>& working);
