@@ -210,16 +210,29 @@ else
     "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pgain.yaml"
   one_line_error "a PD gain file that does not exist (exit 2)" 2 "plant.pd_gains: humanoid PD gains $work/no_such_gains.dat" "$bin" run "$work/pgain.yaml" -o "$work/pgain"
   check "the refused runs wrote nothing" "[ ! -e $work/pmal ] && [ ! -e $work/pgain ]"
+  sed "s|^plant: .*|plant: {kind: mujoco, model: $src/datasets/robots/jvrc1/xml/scene.xml, com_height: 0.45}|" \
+    "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/plow.yaml"
+  one_line_error "plant.com_height below the fall height" 2 "plant.com_height: 0.45 m is not above the fall height" "$bin" run "$work/plow.yaml" -o "$work/plow"
+  check "... writes nothing" "[ ! -e $work/plow ]"
 fi
 # Pushes on the robot and the robot report (issue 20).
 robot_model="$src/datasets/robots/jvrc1/xml/scene.xml"
 sed "s|^plant: .*|plant: {kind: mujoco, model: $robot_model, push: {direction: up, impulse: 5}}|" "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pu.yaml"
 one_line_error "a push direction that is not one" 2 "plant.push.direction" "$bin" run "$work/pu.yaml" -o "$work/pu"
+sed "s|^plant: .*|plant: {kind: mujoco, model: $robot_model, push: {direction: left, step: 3}}|" "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pi.yaml"
+one_line_error "a push without an impulse" 2 "plant.push.impulse: a push needs its impulse" "$bin" run "$work/pi.yaml" -o "$work/pi"
+check "... writes nothing" "[ ! -e $work/pi ]"
 sed "s|^plant: .*|plant: {kind: mujoco, model: $robot_model, push: {step: 99, impulse: 5}}|" "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/ps.yaml"
 if "$bin" run "$work/ps.yaml" -o "$work/ps_probe" 2>&1 | grep -q "has no MuJoCo"; then
   echo "skipped: the robot push step case (this build has no MuJoCo)"
 else
   one_line_error "a push step the plan lacks" 2 "plant.push.step" "$bin" run "$work/ps.yaml" -o "$work/ps"
+  # A pushed run says so: summary.json's "push", the filmstrip's title and arrow (issue 35 item 8).
+  sed "s|^plant: .*|plant: {kind: mujoco, model: $robot_model, push: {direction: left, step: 3, impulse: 5}}|" "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pp.yaml"
+  "$bin" run "$work/pp.yaml" -o "$work/pp" > /dev/null 2>&1
+  check "a pushed robot run's summary.json states the push" \
+    "python3 -c 'import json, sys; p = json.load(open(sys.argv[1]))[\"push\"]; sys.exit(0 if p[\"impulse\"] == 5 and p[\"direction\"] == [0, 1] else 1)' $work/pp/summary.json"
+  check "... and its filmstrip's title" "grep -q 'pushed 5 N s' $work/pp/filmstrip.svg"
   check "a refused pushed run writes nothing" "[ ! -e $work/ps ]"
 fi
 sed "s|^plant: .*|plant: {kind: lip, push: {impulse: 5}}|" "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pl.yaml"

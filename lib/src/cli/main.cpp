@@ -130,7 +130,7 @@ int cmd_gait_run(const cli::Command& c) {
     }
   }
   out.write("trajectory.csv", r.to_csv().to_string());
-  out.write("summary.json", r.summary.to_json());
+  out.write("summary.json", run_summary_json(r.summary, g));
   std::optional<LipResiduals> residuals;
   std::optional<LipResidualPhases> by_phase;
   if (g.robot) {
@@ -152,8 +152,14 @@ int cmd_gait_run(const cli::Command& c) {
     if (!g.film.empty()) {
       ReportBuilder rb;
       rb.output = &out;
-      write_robot_filmstrip(rb, "filmstrip", g.film, g.robot->sole_half_size(), s.name.empty() ? "robot walk" : s.name, nullptr,
-                            &g.plane_plan);
+      std::optional<FilmstripPush> arrow;
+      if (!g.walk.pushes.empty()) {
+        const PelvisPush& p = g.walk.pushes.front();
+        arrow = FilmstripPush{p.t_start, p.impulse.normalized()};
+      }
+      const std::string title = (s.name.empty() ? std::string("robot walk") : s.name) +
+                                (arrow ? ", pushed " + format_double(g.walk.pushes.front().impulse.norm()) + " N s" : std::string());
+      write_robot_filmstrip(rb, "filmstrip", g.film, g.robot->sole_half_size(), title, arrow ? &*arrow : nullptr, &g.plane_plan);
     }
   }
   if (dump) dump->commit();

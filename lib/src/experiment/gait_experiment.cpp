@@ -2,6 +2,8 @@
 
 #include "tubempc/common/errors.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include "tubempc/gait/balance.hpp"
 #include "tubempc/experiment/plant_identity.hpp"
 
@@ -35,6 +37,18 @@ JudgedRun judge_run(const GaitScenario& s, const FormulationRegistry& registry) 
   return judge_run([&] { return build_gait_experiment(s, registry); });
 }
 
+std::string run_summary_json(const GaitSummary& summary, const GaitExperiment& g) {
+  if (g.walk.pushes.empty() || !g.robot) return summary.to_json();
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(summary.to_json());
+  nlohmann::ordered_json pushes = nlohmann::ordered_json::array();
+  for (const PelvisPush& p : g.walk.pushes) {
+    const Eigen::Vector2d unit = p.impulse.normalized();
+    pushes.push_back({{"direction", {unit.x(), unit.y()}}, {"impulse", p.impulse.norm()}, {"t_start", p.t_start}, {"duration", p.duration}});
+  }
+  j["push"] = pushes.size() == 1 ? pushes.front() : pushes;
+  return j.dump(2) + "\n";
+}
+
 bool robot_plant_available() {
 #ifdef TUBEMPC_HAVE_ROBOT
   return true;
@@ -63,6 +77,10 @@ GaitExperiment build_gait_experiment(const GaitScenario& scenario, const Formula
     s.plan.sole.half_length = g.robot->sole_half_size().x();
     s.plan.sole.half_width = g.robot->sole_half_size().y();
     g.walk.com_height = robot_com_height(s);
+    if (!(g.walk.com_height > g.walk.fall_pelvis_height)) {
+      throw ScenarioError("plant.com_height: " + format_double(g.walk.com_height) + " m is not above the fall height, the pelvis at " +
+                          format_double(g.walk.fall_pelvis_height) + " m (the robot would count as fallen standing)");
+    }
     g.walk.command_correction = s.robot->command_correction;
     if (s.robot->push) {
       const RobotPushSpec& p = *s.robot->push;

@@ -1,5 +1,7 @@
 #include "tubempc/experiment/push.hpp"
 
+#include <cmath>
+
 #include "tubempc/common/errors.hpp"
 
 namespace tubempc {
@@ -46,6 +48,8 @@ const PushGenerator& push_generator(const std::string& name, const std::string& 
 
 GaitScenario with_push(const GaitScenario& base, const std::string& direction, const std::string& generator, double wbar,
                        std::uint32_t seed) {
+  if (!(std::isfinite(wbar) && wbar >= 0))
+    throw InvalidValueError("wbar: the push amplitude must be finite and >= 0, got " + format_double(wbar));
   const PushDirection& d = push_direction(direction);
   const PushGenerator& g = push_generator(generator);
   GaitScenario s = base;

@@ -284,6 +284,7 @@ GaitScenario parse_gait_scenario(const std::string& text, const std::filesystem:
           push.duration = positive(q["duration"], "plant.push.duration");
           if (push.duration > 10) fail("plant.push.duration", "expected at most 10 s, got " + format_double(push.duration));
         }
+        if (!q["impulse"]) fail("plant.push.impulse", "a push needs its impulse (N s): plant.push without it pushes nothing");
         if (q["impulse"]) {
           push.impulse = number(q["impulse"], "plant.push.impulse");
           if (!(push.impulse >= 0 && push.impulse < 1e4)) fail("plant.push.impulse", "expected N s in [0, 1e4), got " + format_double(push.impulse));

@@ -42,6 +42,7 @@ namespace tubempc::python {
 // Python properties view without copying.
 struct RunRecord {
   GaitRunResult result;
+  std::string summary_json;  // run_summary_json: summary.json as `tubempc run` writes it
   bool robot = false;
   double model_omega = 0.0, delta = 0.0;
   std::vector<FootLanding> landings;

@@ -11,6 +11,7 @@ namespace tubempc::python {
 RunRecord run_experiment(GaitExperiment& g) {
   RunRecord r;
   r.result = g.run();
+  r.summary_json = run_summary_json(r.result.summary, g);
   r.robot = bool(g.robot);
   r.model_omega = g.robot ? g.model_omega : g.axis(0).omega();
   r.delta = g.plan.dt;
@@ -86,7 +87,7 @@ u = xdot_z, the disturbance w, the true-polygon margin of the ZMP and the DCM er
       .def_property_readonly("trajectory", [](const RunRecord& r) { return columns(r.result.to_csv()); },
                              "{column: array}: the columns of `tubempc run`'s trajectory.csv (status codes as numbers)")
       .def("to_csv", [](const RunRecord& r) { return r.result.to_csv().to_string(); }, "trajectory.csv's text")
-      .def_property_readonly("summary", [](const RunRecord& r) { return json_value(r.result.summary.to_json()); },
+      .def_property_readonly("summary", [](const RunRecord& r) { return json_value(r.summary_json); },
                              "summary.json as a dict")
       .def_property_readonly("balanced", [](const RunRecord& r) { return is_balanced(r.result.summary); },
                              "the one definition of balance (gait/balance.hpp): every sample in the true polygon, no "

@@ -11,6 +11,10 @@ namespace tubempc {
 RandomQp random_qp(std::uint32_t seed, const RandomQpOptions& o) {
   std::string why;
   if (!o.IsValid(&why)) throw InvalidValueError("RandomQpOptions: " + why);
+  // Refused before any allocation: the dense solver's limit (QpSettings::max_variables).
+  if (o.max_variables > 1500)
+    throw ResourceLimitError("RandomQpOptions: max_variables = " + std::to_string(o.max_variables) +
+                             " is above 1500, the dense solver's limit (QpSettings::max_variables)");
   std::mt19937 rng(seed);
   auto uni = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
   auto q64 = [&](double lo, double hi) { return std::round(uni(lo, hi) * 64.0) / 64.0; };

@@ -149,6 +149,11 @@ std::string comparison_preamble(const std::string& command, const GaitScenario& 
     head << " On the robot (plant.kind: mujoco): the sample at which the robot fell, the feet landed against the plan's "
             "steps, and the worst landing's distance [cm] and yaw [deg] from its planned contact (measured at the first "
             "control sample 50 ms or more after the touchdown).";
+  if (base.robot && base.robot->push) {
+    const RobotPushSpec& p = *base.robot->push;
+    head << " Every walk is pushed (plant.push): " << p.impulse << " N s " << p.direction << " over " << p.duration
+         << " s on the pelvis, at the " << p.phase << " of step " << p.step << ".";
+  }
   head << "\n\n";
   if (!refused.empty()) head << "Plans refused:\n" << refused << "\n";
   if (!height_notes.empty()) head << "CoM height (the scenario's model.com_height when stated, else each plan's own):\n" << height_notes << "\n";

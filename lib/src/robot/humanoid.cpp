@@ -194,7 +194,7 @@ struct Humanoid::Impl {
     for (int kind : kinds) {
       if (d->warning[kind].number > 0) {
         std::ostringstream os;
-        os << "the simulation diverged at t = " << t << " s (MuJoCo: " << mujoco_warnings::last() << ")";
+        os << "MuJoCo, at its time " << t << " s: " << mujoco_warnings::last();
         divergence = os.str();
         return;
       }
@@ -202,8 +202,7 @@ struct Humanoid::Impl {
     for (int i = 0; i < m->nv; ++i) {
       if (!(std::abs(d->qvel[i]) <= 1e3)) {
         std::ostringstream os;
-        os << "the simulation diverged at t = " << t << " s (generalised velocity " << i << " = " << d->qvel[i]
-           << ", above 1000)";
+        os << "generalised velocity " << i << " passed 1000 at MuJoCo's time " << t << " s";
         divergence = os.str();
         return;
       }

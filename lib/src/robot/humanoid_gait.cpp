@@ -212,13 +212,10 @@ GaitRunResult simulate_gait_on_humanoid(const PlanePlan& plan, const SampledPlan
     if (!robot.divergence().empty() || !meas.com.allFinite() || !meas.com_velocity.allFinite() ||
         !(meas.com_velocity.norm() <= 20.0)) {
       sum.diverged_at = k;
-      if (!robot.divergence().empty()) {
-        sum.divergence = robot.divergence();
-      } else {
-        std::ostringstream os;
-        os << "the simulation diverged at t = " << k * sp.dt << " s (the CoM's speed passed 20 m/s)";
-        sum.divergence = os.str();
-      }
+      std::ostringstream os;
+      os << "the simulation diverged at t = " << k * sp.dt << " s ("
+         << (robot.divergence().empty() ? std::string("the CoM's speed passed 20 m/s") : robot.divergence()) << ")";
+      sum.divergence = os.str();
       break;
     }
     GaitStepLog L;

@@ -8,12 +8,25 @@
 #include <sstream>
 
 #include "tubempc/common/checks.hpp"
+#include "tubempc/common/errors.hpp"
+#include "tubempc/common/resources.hpp"
 #include "tubempc/sets/linear_program.hpp"
 
 namespace tubempc {
 
+namespace {
+// A system has at least one state and one disturbance component (an empty Phi or W used to reach
+// Eigen with 0 x 0 blocks: a crash from Python's minimal_rpi on empty arrays).
+void require_system_size(const Eigen::MatrixXd& Phi, const Box& W) {
+  if (Phi.rows() == 0 || Phi.cols() == 0)
+    throw DimensionError("Phi (" + std::to_string(Phi.rows()) + "x" + std::to_string(Phi.cols()) + "): a system needs at least one state");
+  if (W.dimension() == 0) throw DimensionError("W: the disturbance set needs at least one component");
+}
+}  // namespace
+
 ReachableSetSequence::ReachableSetSequence(Eigen::MatrixXd Phi, Eigen::MatrixXd D, Box W)
     : Phi_(std::move(Phi)), D_(std::move(D)), W_(std::move(W)) {
+  require_system_size(Phi_, W_);
   require_square("Phi", Phi_);
   require_size("D", D_, Phi_.rows(), W_.dimension());
   require_finite("Phi", Phi_);
@@ -101,6 +114,15 @@ RestrictedBounds restricted_bounds(const ReachableSetSequence& reach, const Eige
   require_size("restricted_bounds lower", lower, M.rows(), 1);
   require_size("restricted_bounds upper", upper, M.rows(), 1);
   if (N < 0) throw InvalidValueError("restricted_bounds: N = " + std::to_string(N) + " < 0");
+  require_finite("restricted_bounds M", M);
+  for (Eigen::Index i = 0; i < M.rows(); ++i)
+    if (std::isnan(lower(i)) || std::isnan(upper(i)))
+      throw InvalidValueError("restricted_bounds: row " + std::to_string(i) + " has a NaN bound");
+  // The bounds, two support sequences per row and the generators Phi^n D: refused before any
+  // allocation when they would not fit.
+  check_memory_estimate("restricted_bounds with N = " + std::to_string(N) + " and " + std::to_string(M.rows()) + " rows",
+                        8.0 * (double(N) + 1.0) * (4.0 * double(M.rows()) + double(reach.state_dim()) * double(reach.D().cols())),
+                        kDefaultMaxMemoryBytes);
   RestrictedBounds out;
   out.lower.resize(N + 1, M.rows());
   out.upper.resize(N + 1, M.rows());
@@ -132,6 +154,7 @@ RinfApproximation approximate_minimal_rpi(const Eigen::MatrixXd& Phi, const Eige
                                           const Box& W, const RinfOptions& options) {
   std::string why;
   if (!options.IsValid(&why)) throw InvalidValueError("RinfOptions: " + why);
+  require_system_size(Phi, W);
   require_square("Phi", Phi);
   require_size("D", D, Phi.rows(), W.dimension());
   require_finite("Phi", Phi);

@@ -59,6 +59,11 @@ struct JudgedRun {
 JudgedRun judge_run(const std::function<GaitExperiment()>& make);
 JudgedRun judge_run(const GaitScenario& s, const FormulationRegistry& registry = default_formulations());
 
+// summary.json of a run (`tubempc run`, Python's Run.summary): the summary (GaitSummary::to_json)
+// and, for a pushed robot walk, "push": {direction: [x, y] (unit), impulse [N s], t_start [s],
+// duration [s]}, so that a pushed run says so.
+std::string run_summary_json(const GaitSummary& summary, const GaitExperiment& g);
+
 // Whether this build has the robot plant (MuJoCo).
 bool robot_plant_available();
 

@@ -91,9 +91,9 @@ class Humanoid {
   // An external force [N] on the pelvis for the next steps (zero to remove it).
   void set_pelvis_force(const Eigen::Vector3d& force);
   HumanoidMeasurement measure() const;
-  // "" while the simulation is sound, else "the simulation diverged at t = ... s (...)" with
-  // MuJoCo's warning (a bad qacc, qvel or qpos, after which MuJoCo resets the state) or the
-  // generalised velocity that passed 1000; cleared by reset(). MuJoCo's warnings are kept here,
+  // "" while the simulation is sound, else why it diverged: MuJoCo's warning (a bad qacc, qvel
+  // or qpos, after which MuJoCo resets the state) or the generalised velocity that passed 1000,
+  // with MuJoCo's clock (which counts reset()'s settling); cleared by reset(). MuJoCo's warnings are kept here,
   // never written to MUJOCO_LOG.TXT in the working directory.
   const std::string& divergence() const;
   // The reference configuration's CoM (what the IK achieved) and the pelvis height of the simulated robot.
