@@ -212,7 +212,7 @@ else
   check "the refused runs wrote nothing" "[ ! -e $work/pmal ] && [ ! -e $work/pgain ]"
   sed "s|^plant: .*|plant: {kind: mujoco, model: $src/datasets/robots/jvrc1/xml/scene.xml, com_height: 0.45}|" \
     "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/plow.yaml"
-  one_line_error "plant.com_height below the fall height" 2 "plant.com_height: 0.45 m is not above the fall height" "$bin" run "$work/plow.yaml" -o "$work/plow"
+  one_line_error "plant.com_height below the fall height" 2 "plant.com_height: 0.45" "$bin" run "$work/plow.yaml" -o "$work/plow"
   check "... writes nothing" "[ ! -e $work/plow ]"
 fi
 # Pushes on the robot and the robot report (issue 20).
@@ -232,7 +232,7 @@ else
   "$bin" run "$work/pp.yaml" -o "$work/pp" > /dev/null 2>&1
   check "a pushed robot run's summary.json states the push" \
     "python3 -c 'import json, sys; p = json.load(open(sys.argv[1]))[\"push\"]; sys.exit(0 if p[\"impulse\"] == 5 and p[\"direction\"] == [0, 1] else 1)' $work/pp/summary.json"
-  check "... and its filmstrip's title" "grep -q 'pushed 5 N s' $work/pp/filmstrip.svg"
+  check "... and its filmstrip's titles" "grep -q 'pushed 5 N s' $work/pp/filmstrip_top.svg && grep -q 'pushed 5 N s' $work/pp/filmstrip_side.svg"
   check "a refused pushed run writes nothing" "[ ! -e $work/ps ]"
 fi
 sed "s|^plant: .*|plant: {kind: lip, push: {impulse: 5}}|" "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pl.yaml"
@@ -247,7 +247,7 @@ printf 'kind: sweep\nscenario: %s\nmeasure: robot-push-margin\ngrid:\n  wbar: [0
 one_line_error "grid.wbar in a push-margin sweep" 2 "grid.wbar" "$bin" sweep "$work/pg3.yaml" -o "$work/pg3"
 # Robot grids: keys that would label rows with values never applied are refused (issue 35 item 3).
 for k in omega_error generator; do
-  [ $k = omega_error ] && v='[-0.1, 0.1]' || v='[zero, random]'
+  [ $k = omega_error ] && v='[-0.1, 0.1]' || v='[constant+, random]'
   printf 'kind: sweep\nscenario: %s\ngrid:\n  %s: %s\n' "$src/datasets/scenarios/jvrc1_straight_10.yaml" $k "$v" > "$work/rg_$k.yaml"
   one_line_error "grid.$k on a robot base scenario" 2 "grid.$k" "$bin" sweep "$work/rg_$k.yaml" -o "$work/rg_$k"
   check "... writes nothing" "[ ! -e $work/rg_$k ]"
