@@ -7,6 +7,7 @@
 #include <rapidcheck/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "random_semidefinite_qp.hpp"
 #include "tubempc/exact/qp_oracle.hpp"
@@ -190,4 +191,51 @@ TEST(SemidefiniteQp, StrictlyConvexProblemsAreSolvedAsBefore) {
     EXPECT_EQ(a.status, b.status);
     EXPECT_EQ(a.x, b.x) << seed;
   }
+}
+
+// kkt_residuals, the gate of the proximal loop (and of every solver's report), reports each kind
+// of violation at its true size (issue 34 item 11): points that violate an equality, a lower-only,
+// an upper-only and a two-sided row, a wrong-signed multiplier and a complementarity gap, each
+// against its closed form.
+TEST(KktResiduals, EachViolationIsReportedAtItsTrueSize) {
+  const double inf = std::numeric_limits<double>::infinity();
+  QpProblem qp;
+  qp.H = Eigen::Matrix2d::Identity();
+  qp.f = Eigen::Vector2d::Zero();
+  qp.E = Eigen::RowVector2d(1.0, 0.0);
+  qp.e = Eigen::VectorXd::Constant(1, 0.5);
+  qp.A.resize(3, 2);
+  qp.A << 0, 1,   // x2 >= -1 (lower only)
+      1, 1,       // x1 + x2 <= 2 (upper only)
+      1, -1;      // -3 <= x1 - x2 <= 3
+  qp.l = Eigen::Vector3d(-1.0, -inf, -3.0);
+  qp.u = Eigen::Vector3d(inf, 2.0, 3.0);
+  const Eigen::VectorXd y0 = Eigen::VectorXd::Zero(1), z0 = Eigen::VectorXd::Zero(3);
+  auto at = [&](double x1, double x2) { return Eigen::Vector2d(x1, x2); };
+  // Feasible, stationary only where Hx + f = 0: x = (0.5, 0) with y = -0.5 is; primal 0.
+  EXPECT_NEAR(kkt_residuals(qp, at(0.5, 0.0), Eigen::VectorXd::Constant(1, -0.5), z0).max(), 0.0, 1e-15);
+  // Each primal violation, relative to max(1, |bound|).
+  EXPECT_NEAR(kkt_residuals(qp, at(0.8, 0.0), y0, z0).primal, 0.3, 1e-12);      // equality by 0.3 (|e| = 0.5)
+  EXPECT_NEAR(kkt_residuals(qp, at(0.5, -1.25), y0, z0).primal, 0.25, 1e-12);  // lower by 0.25
+  EXPECT_NEAR(kkt_residuals(qp, at(0.5, 1.9), y0, z0).primal, 0.2, 1e-12);     // upper: 2.4 - 2 = 0.4, over 2
+  {  // two-sided, on each side: relative to max(1, |bound|) = 3
+    QpProblem box;
+    box.H = Eigen::MatrixXd::Identity(1, 1);
+    box.f = Eigen::VectorXd::Zero(1);
+    box.A = Eigen::MatrixXd::Ones(1, 1);
+    box.l = Eigen::VectorXd::Constant(1, -3.0);
+    box.u = Eigen::VectorXd::Constant(1, 3.0);
+    const Eigen::VectorXd none = Eigen::VectorXd::Zero(0), z = Eigen::VectorXd::Zero(1);
+    EXPECT_NEAR(kkt_residuals(box, Eigen::VectorXd::Constant(1, 3.6), none, z).primal, 0.2, 1e-12);
+    EXPECT_NEAR(kkt_residuals(box, Eigen::VectorXd::Constant(1, -3.9), none, z).primal, 0.3, 1e-12);
+  }
+  // Stationarity: |Hx + f + E'y + A'z|_inf / max(1, |f|, |Hx|) at x = (0.5, 0), y = 0: 0.5.
+  EXPECT_NEAR(kkt_residuals(qp, at(0.5, 0.0), y0, z0).stationarity, 0.5, 1e-12);
+  // A multiplier of the side that has no bound: z > 0 on the lower-only row (dual_sign 0.5 / max(1, 0.5)).
+  EXPECT_NEAR(kkt_residuals(qp, at(0.5, 0.0), y0, Eigen::Vector3d(0.5, 0, 0)).dual_sign, 0.5, 1e-12);
+  EXPECT_NEAR(kkt_residuals(qp, at(0.5, 0.0), y0, Eigen::Vector3d(0, -2.0, 0)).dual_sign, 1.0, 1e-12);  // z < 0, no lower bound: 2 / 2
+  // Complementarity: z = -1 at the lower-only row while its slack is 1 (x2 = 0 > -1): 1 * 1 / (1 * 1).
+  EXPECT_NEAR(kkt_residuals(qp, at(0.5, 0.0), y0, Eigen::Vector3d(-1.0, 0, 0)).complementarity, 1.0, 1e-12);
+  // Two-sided: z = 0.5 at the upper side with slack 3 - 0.5 = 2.5: 0.5 * 2.5 / (1 * 3).
+  EXPECT_NEAR(kkt_residuals(qp, at(0.5, 0.0), y0, Eigen::Vector3d(0, 0, 0.5)).complementarity, 0.5 * 2.5 / 3.0, 1e-12);
 }
