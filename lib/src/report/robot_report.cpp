@@ -71,12 +71,16 @@ Ranking ranking(const RobotPushTable& t) {
   return r;
 }
 
-// What a pushed walk did, for a title: never a time for a fall that did not happen (fallen_at -1).
+// What a pushed walk did, short enough for a title: never a time for a fall that did not happen
+// (fallen_at -1), and a walk that did not fall says why it is not balanced.
 std::string push_outcome(const GaitSummary& m, double delta) {
   if (is_balanced(m)) return "recovered";
-  if (m.diverged_at >= 0) return balance_failure(m);  // "the simulation diverged at t = ..."
+  if (m.diverged_at >= 0) return "simulation diverged at " + num(m.diverged_at * delta) + " s";
   if (m.fallen_at >= 0) return "fell at " + num(m.fallen_at * delta) + " s";
-  return "no fall; not balanced: " + balance_failure(m);
+  if (m.first_dcm_violation >= 0)
+    return "no fall, DCM error " + report_detail::significant(m.max_dcm_error, 3) + " m";
+  if (m.polygon_violations > 0) return "no fall, ZMP outside at " + std::to_string(m.polygon_violations) + " samples";
+  return "no fall, " + std::to_string(m.infeasible_steps[0] + m.infeasible_steps[1]) + " infeasible QPs";
 }
 
 // A walk with a push of `impulse` on the first push cell's setting, filmed.

@@ -26,6 +26,10 @@
 // SVD), which removes the steps' rounding and the slow tail of their curved part,
 // then each condition is checked on the original data for the projection r / |r|_inf (relative
 // tolerance 1e-9 of the data's scale); the status is then UNBOUNDED, `unbounded_direction` = r.
+// Known limit (measured on verification/support/random_semidefinite_qp, 30 seeds x 100 draws):
+// about 0.2 % of the bounded n = 15..40 draws and 0.15 % of the unbounded ones end in
+// MAX_ITERATIONS (an honest status, never a wrong OPTIMAL): badly scaled, degenerate vertices
+// (|H|_max ~ 1e5, every variable at a bound) on which the steps' Goldfarb-Idnani loses digits.
 #pragma once
 
 #include <string>
