@@ -146,7 +146,8 @@ std::string comparison_preamble(const std::string& command, const GaitScenario& 
        << o.grid_velocity << " m/s around the reference) whose first QP is feasible (the LQR tube's QP is feasible from "
           "every state: u = xdot_z always meets the ZMP rows).";
   if (base.robot)
-    head << " On the robot (plant.kind: mujoco): the sample at which the robot fell, the feet landed against the plan's "
+    head << " On the robot (plant.kind: mujoco): the sample at which the robot fell (or the simulation diverged: the run "
+            "stops there, docs/ROBOT.md), the feet landed against the plan's "
             "steps, and the worst landing's distance [cm] and yaw [deg] from its planned contact (measured at the first "
             "control sample 50 ms or more after the touchdown).";
   if (base.robot && base.robot->push) {
@@ -188,7 +189,9 @@ std::string comparison_markdown(const std::vector<ComparisonReport>& reports, co
          << (w.area_is_grid ? ">= " : "") << significant(w.feasible_area) << " |";
       if (margins) os << " " << significant(w.margin) << " |";
       if (robot) {
-        os << " " << (m.fallen_at >= 0 ? "at sample " + std::to_string(m.fallen_at) : std::string("no")) << " | " << w.landings << " / "
+        os << " " << (m.diverged_at >= 0   ? "the simulation diverged at sample " + std::to_string(m.diverged_at)
+                      : m.fallen_at >= 0 ? "at sample " + std::to_string(m.fallen_at)
+                                         : std::string("no")) << " | " << w.landings << " / "
            << w.planned_landings << " | ";
         if (w.landings > 0) os << significant(100 * w.worst_landing, 2) << " / " << significant(w.worst_landing_yaw * 180 / M_PI, 2);
         os << " |";
@@ -326,7 +329,7 @@ CsvTable comparison_csv(const std::vector<ComparisonReport>& reports) {
               "max_dcm_error", "infeasible", "solve_median_us", "solve_p90_us", "mean_width_x", "mean_width_y", "feasible_area",
               "margin", "max_dcm_error_x", "max_dcm_error_y"};
   const bool robot = on_robot(reports);
-  if (robot) t.header.insert(t.header.end(), {"fallen_at", "landings", "planned_landings", "worst_landing", "worst_landing_yaw"});
+  if (robot) t.header.insert(t.header.end(), {"fallen_at", "diverged_at", "landings", "planned_landings", "worst_landing", "worst_landing_yaw"});
   for (size_t p = 0; p < reports.size(); ++p) {
     for (const ComparisonRow& w : reports[p].rows) {
       const GaitSummary& m = w.run;
@@ -336,8 +339,8 @@ CsvTable comparison_csv(const std::vector<ComparisonReport>& reports) {
                         w.mean_width[0], w.mean_width[1], w.feasible_area, w.margin, m.max_dcm_error_axis[0],
                         m.max_dcm_error_axis[1]});
       if (robot)
-        t.rows.back().insert(t.rows.back().end(), {double(m.fallen_at), double(w.landings), double(w.planned_landings), w.worst_landing,
-                                                   w.worst_landing_yaw});
+        t.rows.back().insert(t.rows.back().end(), {double(m.fallen_at), double(m.diverged_at), double(w.landings), double(w.planned_landings),
+                                                   w.worst_landing, w.worst_landing_yaw});
     }
   }
   return t;
