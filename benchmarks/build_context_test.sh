@@ -5,7 +5,8 @@
 set -euo pipefail
 bench=$1 cache=$2 work=$3
 mkdir -p "$work"
-first=$("$bench" --benchmark_list_tests | head -1)
+list=$("$bench" --benchmark_list_tests)  # whole (a pipe into head would SIGPIPE it under pipefail)
+first=${list%%$'\n'*}
 "$bench" --benchmark_filter="^${first}$" --benchmark_min_time=0.01 --benchmark_out="$work/context.json" \
   --benchmark_out_format=json > /dev/null
 native=$(grep -E '^TUBEMPC_NATIVE:BOOL=' "$cache" | cut -d= -f2)
