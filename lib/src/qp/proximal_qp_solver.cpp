@@ -169,7 +169,6 @@ const QpResult& ProximalQpSolver::solve() {
   outer_ = 0;
   int iterations = 0;
   double last_moved = 0.0;
-  bool polished = false;
   std::ostringstream why;
   for (outer_ = 1; outer_ <= proximal_.max_outer_iterations; ++outer_) {
     shifted_f_ = problem_.f - eps_ * center_;
@@ -206,7 +205,6 @@ const QpResult& ProximalQpSolver::solve() {
     // The working set repeated: its KKT system of the original problem, solved directly, is
     // the optimum when it passes the gate (tightly: it is exact up to rounding).
     if (outer_ > 1 && r.active_set == working && polish(working)) {
-      polished = true;
       break;
     }
     center_ = r.x;
@@ -236,7 +234,6 @@ const QpResult& ProximalQpSolver::solve() {
   }
   result_.primal_residual = primal;
   result_.objective = 0.5 * x.dot(problem_.H * x) + problem_.f.dot(x);
-  (void)polished;
   if (outer_ > proximal_.max_outer_iterations) {
     why << "the proximal loop did not settle in " << proximal_.max_outer_iterations << " steps (eps " << eps_
         << "; KKT residual " << kkt.max() << ")";
