@@ -107,6 +107,26 @@ TEST(Qp, InfeasibleAndNonConvexAreStatusesNotCrashes) {
   EXPECT_EQ(s.solve().status, QpStatus::kNotConvex);
 }
 
+// A row whose step length overflows: a = 1e-160, so |z|^2 = a'H^{-1}a = 1e-320 (subnormal, not
+// dependent) and the primal step -s/|z|^2 = 1e140/1e-320 is inf with nothing to drop. Dropping
+// "the blocking constraint" -1 overran the working set (ASan: heap-buffer-overflow in
+// drop_from_factor); the answer is a status.
+TEST(Qp, AStepThatOverflowsIsIllConditionedNotAnOverrun) {
+  QpProblem qp;
+  qp.H = Eigen::MatrixXd::Identity(1, 1);
+  qp.f = Eigen::VectorXd::Zero(1);
+  qp.A = Eigen::MatrixXd::Constant(1, 1, 1e-160);
+  qp.l = Eigen::VectorXd::Constant(1, 1e140);
+  qp.u = Eigen::VectorXd::Constant(1, INFINITY);
+  qp.E.resize(0, 1);
+  qp.e.resize(0);
+  DenseQpSolver s;
+  s.setup(qp);
+  const QpResult& r = s.solve();
+  EXPECT_EQ(r.status, QpStatus::kIllConditioned) << r.BriefReport();
+  EXPECT_NE(r.message.find("no finite step"), std::string::npos) << r.message;
+}
+
 TEST(Qp, BadInputIsATypedErrorNamingTheField) {
   QpProblem qp;
   qp.H = Eigen::MatrixXd::Identity(2, 2);

@@ -386,6 +386,7 @@ const QpResult& DenseQpSolver::iterate(const std::vector<ActiveConstraint>* warm
   };
   auto violation_scale = [&](int c) { return std::max(1.0, std::abs(bound(c))); };
   bool infeasibility_certified = false;
+  bool breakdown = false;  // make_active found no finite step: ILL_CONDITIONED
   // The most negative multiplier of an inequality below rounding level (-1: none). A tolerance
   // like -ftol kept constraints with multipliers of -1e-12 and left x off the optimum by as much.
   auto most_negative = [&]() {
@@ -476,6 +477,15 @@ const QpResult& DenseQpSolver::iterate(const std::vector<ActiveConstraint>* warm
         dependent = false;  // not dependent after all: a (long) primal step adds the row
       }
       const double t2 = dependent ? kInf : -s / zz;
+      if (block < 0 && !(t2 < kInf)) {
+        // Neither step is finite (zz underflowed, or s is not a number): no GI step exists.
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "numerical breakdown: no finite step adds row %d (|z|^2 = %.3g, slack %.3g)", p,
+                      zz, s);
+        result_.message = buf;
+        breakdown = true;
+        return false;
+      }
       if (t2 == kInf) {
         // Dual step only: shift multipliers, then drop the blocking constraint.
         for (Eigen::Index j = 0; j < q; ++j) u_(j) -= t1 * rvec_(j);
@@ -506,7 +516,9 @@ const QpResult& DenseQpSolver::iterate(const std::vector<ActiveConstraint>* warm
     eq_sign_[size_t(c)] = 1.0;
     if (val_(c) - problem_.e(c) > 0) eq_sign_[size_t(c)] = -1.0;
     if (!make_active(c, true)) {
-      return done(infeasibility_certified ? QpStatus::kInfeasible : QpStatus::kInaccurate);
+      return done(infeasibility_certified ? QpStatus::kInfeasible
+                  : breakdown             ? QpStatus::kIllConditioned
+                                          : QpStatus::kInaccurate);
     }
     if (iter > max_iter) break;
   }
@@ -569,7 +581,9 @@ const QpResult& DenseQpSolver::iterate(const std::vector<ActiveConstraint>* warm
       }
       if (p < 0) break;
       if (!make_active(p, false)) {
-        return done(infeasibility_certified ? QpStatus::kInfeasible : QpStatus::kInaccurate);
+        return done(infeasibility_certified ? QpStatus::kInfeasible
+                  : breakdown             ? QpStatus::kIllConditioned
+                                          : QpStatus::kInaccurate);
       }
     }
     if (iter > max_iter) return done(QpStatus::kMaxIterations);

@@ -183,9 +183,11 @@ const QpResult& ProximalQpSolver::solve() {
     result_.y_equality = r.y_equality;
     result_.z_inequality = r.z_inequality;
     result_.active_set = r.active_set;
-    // A step that missed its own KKT gate narrowly (INACCURATE) is still a step: the next one
-    // starts from it, and only the original problem's gate below decides OPTIMAL.
-    if (r.status != QpStatus::kOptimal && r.status != QpStatus::kInaccurate) {
+    // A step that missed its own KKT gate (INACCURATE) is still a step: the next one starts from
+    // it, and only the original problem's gate below decides OPTIMAL; a step that is not finite
+    // is not (seed 15 of the unbounded property walked INACCURATE iterates to 1e306, where
+    // DenseQpSolver now stops with ILL_CONDITIONED instead of overrunning its working set).
+    if ((r.status != QpStatus::kOptimal && r.status != QpStatus::kInaccurate) || !r.x.allFinite()) {
       why << "proximal step " << outer_ << " (H + " << eps_ << " I): " << to_string(r.status)
           << (r.message.empty() ? "" : ": " + r.message);
       result_.objective = 0.5 * r.x.dot(problem_.H * r.x) + problem_.f.dot(r.x);
