@@ -187,48 +187,57 @@ one_line_error "a QP nested 70 000 levels deep" 2 "nested deeper" "$bin" qp-solv
 sed 's|^plant: .*|plant: {kind: robot}|' "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pk.yaml"
 one_line_error "an unknown plant.kind" 2 "plant.kind" "$bin" run "$work/pk.yaml" -o "$work/pk"
 sed 's|^plant: .*|plant: {kind: mujoco}|' "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pm.yaml"
-one_line_error "plant.kind: mujoco without a model" 2 "plant.model" "$bin" run "$work/pm.yaml" -o "$work/pm"
-sed 's|^plant: .*|plant: {kind: mujoco, model: no/such/scene.xml}|' "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pn.yaml"
-one_line_error "a robot model that does not exist (bad input: exit 2, naming plant.model)" 2 "plant.model: humanoid model $work/no/such/scene.xml does not load" "$bin" run "$work/pn.yaml" -o "$work/pn"
-# A robot model without the named feet (the left ankle body renamed).
-mkdir -p "$work/robot_nofeet/xml" && ln -sfn "$src/datasets/robots/jvrc1/meshes" "$work/robot_nofeet/meshes"
-sed 's/"L_ANKLE_P_S"/"L_FOOT_X"/' "$src/datasets/robots/jvrc1/xml/jvrc1.xml" > "$work/robot_nofeet/xml/jvrc1.xml"
-cp "$src/datasets/robots/jvrc1/xml/scene.xml" "$work/robot_nofeet/xml/scene.xml"
-sed "s|^plant: .*|plant: {kind: mujoco, model: $work/robot_nofeet/xml/scene.xml, pd_gains: $src/datasets/robots/jvrc1/pdgains/PDgains_sim.dat}|" \
-  "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pf.yaml"
+one_line_error "plant.kind: mujoco without a robot description" 2 "plant.robot" "$bin" run "$work/pm.yaml" -o "$work/pm"
+sed 's|^plant: .*|plant: {kind: mujoco, model: ../robots/jvrc1/xml/scene.xml}|' "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pold.yaml"
+one_line_error "the old plant.model key (replaced by plant.robot)" 2 "plant.model: replaced by plant.robot" "$bin" run "$work/pold.yaml" -o "$work/pold"
+sed 's|^plant: .*|plant: {kind: mujoco, robot: no/such/robot.yaml}|' "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pn.yaml"
+one_line_error "a robot description that does not exist (bad input: exit 2, naming plant.robot)" 2 "plant.robot: robot description $work/no/such/robot.yaml" "$bin" run "$work/pn.yaml" -o "$work/pn"
+# A robot description of a copy of JVRC-1 (rd_robot); each case edits one thing of it.
+rm -rf "$work/rd_robot"; cp -r "$src/datasets/robots/jvrc1" "$work/rd_robot"
+cp "$work/rd_robot/robot.yaml" "$work/rd_robot/robot.orig"
+sed "s|^plant: .*|plant: {kind: mujoco, robot: $work/rd_robot/robot.yaml}|" "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pf.yaml"
+rd_case() {  # rd_case WHAT SED_EXPRESSION EXPECTED_TEXT: one edit of the description, refused naming it
+  sed "$2" "$work/rd_robot/robot.orig" > "$work/rd_robot/robot.yaml"
+  one_line_error "$1 (exit 2, naming plant.robot and the description's key)" 2 "$3" "$bin" run "$work/pf.yaml" -o "$work/pf"
+  check "... writes nothing" "[ ! -e $work/pf ]"
+}
 if "$bin" run "$work/pf.yaml" -o "$work/pf_probe" 2>&1 | grep -q "has no MuJoCo"; then
-  echo "skipped: the robot model cases (this build has no MuJoCo)"
+  echo "skipped: the robot description cases (this build has no MuJoCo)"
 else
-  one_line_error "a robot model without the named feet (exit 2, naming plant.model)" 2 "plant.model: humanoid model" "$bin" run "$work/pf.yaml" -o "$work/pf"
-  check "... and the body" "grep -q 'no body named L_ANKLE_P_S' $work/err.txt"
-  check "a refused robot run writes nothing" "[ ! -e $work/pf ] && [ ! -e $work/pf_probe ]"
-  printf '<mujoco model="broken">\n  <worldbody>\n    <body name="x">\n' > "$work/robot_nofeet/xml/malformed.xml"
-  sed "s|^plant: .*|plant: {kind: mujoco, model: $work/robot_nofeet/xml/malformed.xml, pd_gains: $src/datasets/robots/jvrc1/pdgains/PDgains_sim.dat}|" \
-    "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pmal.yaml"
-  one_line_error "a malformed MJCF (MuJoCo's own text, exit 2)" 2 "plant.model: humanoid model $work/robot_nofeet/xml/malformed.xml does not load: " "$bin" run "$work/pmal.yaml" -o "$work/pmal"
-  sed "s|^plant: .*|plant: {kind: mujoco, model: $src/datasets/robots/jvrc1/xml/scene.xml, pd_gains: $work/no_such_gains.dat}|" \
-    "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pgain.yaml"
-  one_line_error "a PD gain file that does not exist (exit 2)" 2 "plant.pd_gains: humanoid PD gains $work/no_such_gains.dat" "$bin" run "$work/pgain.yaml" -o "$work/pgain"
-  check "the refused runs wrote nothing" "[ ! -e $work/pmal ] && [ ! -e $work/pgain ]"
-  sed "s|^plant: .*|plant: {kind: mujoco, model: $src/datasets/robots/jvrc1/xml/scene.xml, com_height: 0.45}|" \
+  rm -rf "$work/pf_probe"
+  rd_case "a foot body the model does not have" 's/left: L_ANKLE_P_S/left: L_FOOT_X/' \
+    "plant.robot: robot description $work/rd_robot/robot.yaml: feet.left: the model $work/rd_robot/xml/scene.xml has no body named 'L_FOOT_X'"
+  rd_case "a leg joint the model does not have" 's/L_HIP_Y, L_KNEE/L_HIP_Y, L_KNEE_X/' "legs.left[3]: the model $work/rd_robot/xml/scene.xml has no joint named 'L_KNEE_X'"
+  rd_case "a half-sitting joint the model does not have" 's/  R_ELBOW_P: -0.52/  R_ELBOW_X: -0.52/' "half_sitting.R_ELBOW_X: the model"
+  rd_case "a base body the model does not have" 's/^base_body: PELVIS_S/base_body: PELVIS/' "base_body: the model $work/rd_robot/xml/scene.xml has no body named 'PELVIS'"
+  rd_case "an unknown sole kind" 's/sole: mesh_bottom_face/sole: spheres/' "feet.sole: expected mesh_bottom_face or contact_spheres, got 'spheres'"
+  rd_case "contact_spheres on a foot without four spheres" 's/sole: mesh_bottom_face/sole: contact_spheres/' "feet.sole: contact_spheres needs four colliding spheres on body 'L_ANKLE_P_S', it has 0"
+  rd_case "an unknown key" 's/^floor_geom: floor/floor_gem: floor/' "floor_gem: unknown key"
+  rd_case "a missing key" '/^steps_per_sample/d' "steps_per_sample: missing"
+  rd_case "a gain file that does not exist" 's|gains_file: pdgains/PDgains_sim.dat|gains_file: no_such_gains.dat|' "servo.gains_file: $work/rd_robot/no_such_gains.dat cannot be read"
+  rd_case "a control sample that is not the scenario's delta" 's/^steps_per_sample: 10 /steps_per_sample: 20 /' "sampling.delta: 0.01 s is not the control sample of JVRC-1, 20 steps"
+  printf '<mujoco model="broken">\n  <worldbody>\n    <body name="x">\n' > "$work/rd_robot/xml/malformed.xml"
+  rd_case "a malformed MJCF (MuJoCo's own text)" 's|^model: xml/scene.xml |model: xml/malformed.xml |' "model: $work/rd_robot/xml/malformed.xml does not load: "
+  cp "$work/rd_robot/robot.orig" "$work/rd_robot/robot.yaml"
+  sed "s|^plant: .*|plant: {kind: mujoco, robot: $src/datasets/robots/jvrc1/robot.yaml, com_height: 0.45}|" \
     "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/plow.yaml"
   one_line_error "plant.com_height below the fall height" 2 "plant.com_height: 0.45" "$bin" run "$work/plow.yaml" -o "$work/plow"
   check "... writes nothing" "[ ! -e $work/plow ]"
 fi
 # Pushes on the robot and the robot report (issue 20).
-robot_model="$src/datasets/robots/jvrc1/xml/scene.xml"
-sed "s|^plant: .*|plant: {kind: mujoco, model: $robot_model, push: {direction: up, impulse: 5}}|" "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pu.yaml"
+robot_model="$src/datasets/robots/jvrc1/robot.yaml"
+sed "s|^plant: .*|plant: {kind: mujoco, robot: $robot_model, push: {direction: up, impulse: 5}}|" "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pu.yaml"
 one_line_error "a push direction that is not one" 2 "plant.push.direction" "$bin" run "$work/pu.yaml" -o "$work/pu"
-sed "s|^plant: .*|plant: {kind: mujoco, model: $robot_model, push: {direction: left, step: 3}}|" "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pi.yaml"
+sed "s|^plant: .*|plant: {kind: mujoco, robot: $robot_model, push: {direction: left, step: 3}}|" "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pi.yaml"
 one_line_error "a push without an impulse" 2 "plant.push.impulse: a push needs its impulse" "$bin" run "$work/pi.yaml" -o "$work/pi"
 check "... writes nothing" "[ ! -e $work/pi ]"
-sed "s|^plant: .*|plant: {kind: mujoco, model: $robot_model, push: {step: 99, impulse: 5}}|" "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/ps.yaml"
+sed "s|^plant: .*|plant: {kind: mujoco, robot: $robot_model, push: {step: 99, impulse: 5}}|" "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/ps.yaml"
 if "$bin" run "$work/ps.yaml" -o "$work/ps_probe" 2>&1 | grep -q "has no MuJoCo"; then
   echo "skipped: the robot push step case (this build has no MuJoCo)"
 else
   one_line_error "a push step the plan lacks" 2 "plant.push.step" "$bin" run "$work/ps.yaml" -o "$work/ps"
   # A pushed run says so: summary.json's "push", the filmstrip's title and arrow (issue 35 item 8).
-  sed "s|^plant: .*|plant: {kind: mujoco, model: $robot_model, push: {direction: left, step: 3, impulse: 5}}|" "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pp.yaml"
+  sed "s|^plant: .*|plant: {kind: mujoco, robot: $robot_model, push: {direction: left, step: 3, impulse: 5}}|" "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pp.yaml"
   "$bin" run "$work/pp.yaml" -o "$work/pp" > /dev/null 2>&1
   check "a pushed robot run's summary.json states the push" \
     "python3 -c 'import json, sys; p = json.load(open(sys.argv[1]))[\"push\"]; sys.exit(0 if p[\"impulse\"] == 5 and p[\"direction\"] == [0, 1] else 1)' $work/pp/summary.json"
@@ -262,7 +271,7 @@ if "$bin" run "$work/pf.yaml" -o "$work/pf_probe2" 2>&1 | grep -q "has no MuJoCo
 else
   rm -rf "$work/rs_robot" "$work/rs"; cp -r "$src/datasets/robots/jvrc1" "$work/rs_robot"
   rs_scenario() {  # rs_scenario IMPULSE
-    sed "s|^plant: .*|plant: {kind: mujoco, model: $work/rs_robot/xml/scene.xml, push: {step: 2, duration: 0.1, impulse: $1}}|" \
+    sed "s|^plant: .*|plant: {kind: mujoco, robot: $work/rs_robot/robot.yaml, push: {step: 2, duration: 0.1, impulse: $1}}|" \
       "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/rs_base.yaml"
   }
   rs_scenario 1
@@ -289,6 +298,9 @@ else
   cp "$work/rs_jvrc1.xml" "$work/rs_robot/xml/jvrc1.xml"; rs_resume "the MJCF restored" 0
   sed -i '1s/^\([0-9.]*\)/\11/' "$work/rs_robot/pdgains/PDgains_sim.dat"
   rs_refused "the PD gain file edited"
+  cp "$src/datasets/robots/jvrc1/pdgains/PDgains_sim.dat" "$work/rs_robot/pdgains/PDgains_sim.dat"; rs_resume "the PD gains restored" 0
+  sed -i 's/^  swing_leg_damping: 600 /  swing_leg_damping: 500 /' "$work/rs_robot/robot.yaml"
+  rs_refused "the robot description's servo edited"
   printf 'kind: sweep\nscenario: %s\ngrid:\n  formulation: [nominal-mpc, lqr-tube]\n' "$work/rs_base.yaml" > "$work/rs_grid2.yaml"
   rs_scenario 30; "$bin" sweep "$work/rs_grid2.yaml" -o "$work/rs_b" --shard 0/2 > /dev/null 2>&1
   rs_scenario 1; "$bin" sweep "$work/rs_grid2.yaml" -o "$work/rs_c" --shard 1/2 > /dev/null 2>&1

@@ -56,12 +56,14 @@ namespace {
 
 constexpr double kTwoDegrees = 2.0 * M_PI / 180.0;  // the issue's landing tolerance in yaw [rad]
 
-HumanoidOptions jvrc1() {
+std::string robot_file(const std::string& name) { return std::string(TUBEMPC_SOURCE_DIR) + "/datasets/robots/" + name + "/robot.yaml"; }
+
+HumanoidOptions robot_options(const std::string& name) {
   HumanoidOptions o;
-  o.model = std::string(TUBEMPC_SOURCE_DIR) + "/datasets/robots/jvrc1/xml/scene.xml";
-  o.pd_gains = std::string(TUBEMPC_SOURCE_DIR) + "/datasets/robots/jvrc1/pdgains/PDgains_sim.dat";
+  o.robot = load_robot_description(robot_file(name));
   return o;
 }
+HumanoidOptions jvrc1() { return robot_options("jvrc1"); }
 
 // The Section 3 scenario on straight_10 with the robot's own sole, no injected disturbance.
 GaitScenario robot_scenario(const Humanoid& robot, const std::string& formulation) {
@@ -74,7 +76,7 @@ GaitScenario robot_scenario(const Humanoid& robot, const std::string& formulatio
 }
 
 // JVRC-1 as a scenario's plant (plant.kind: mujoco), the model's h, kappa = 0.005, no push.
-RobotPlantSpec jvrc1_plant() { return RobotPlantSpec{jvrc1().model, jvrc1().pd_gains, 0.0, 0.005, std::nullopt}; }
+RobotPlantSpec jvrc1_plant() { return RobotPlantSpec{robot_file("jvrc1"), 0.0, 0.005, std::nullopt}; }
 
 // robot_scenario on an HRP-4 plan of datasets/plans/lwc-hrp4, with JVRC-1 as the plant.
 GaitScenario robot_scenario_on_hrp4_plan(const Humanoid& robot, const std::string& formulation, const std::string& plan) {
@@ -118,6 +120,51 @@ TEST(Humanoid, TheModelStandsAtItsStatedFigures) {
   EXPECT_NEAR(force / samples, mg, 0.015 * mg);  // README: the normal forces sum to m g within 1.5 %
   EXPECT_LE(worst_height, 0.005);
   EXPECT_LE(worst_zmp, 0.05);  // near the CoM's ground projection (the origin)
+}
+
+// The Unitree G1 from its description file alone (datasets/robots/g1/robot.yaml): the model's
+// figures (its README: 35.1 kg, 2 ms step; the sole the quadrilateral of four 5 mm spheres at
+// (-0.05, +-0.025) and (0.12, +-0.03), 0.035 m below the ankle-roll body, so the rectangle
+// centred in it is 0.17 m x 0.05 m, 35 mm ahead), then 10 s standing under the whole-body
+// controller with the CoM at the description's com_height and the contact forces at m g.
+TEST(Humanoid, TheG1StandsTenSecondsFromItsDescriptionAlone) {
+  Humanoid robot(robot_options("g1"));
+  EXPECT_EQ(robot.description().name, "Unitree G1");
+  EXPECT_NEAR(robot.mass(), 35.1, 0.05);
+  EXPECT_DOUBLE_EQ(robot.timestep(), 0.002);
+  EXPECT_EQ(robot.steps_per_sample(), 5);
+  EXPECT_NEAR(robot.sole_half_size().x(), 0.085, 1e-9);
+  EXPECT_NEAR(robot.sole_half_size().y(), 0.025, 1e-9);
+  EXPECT_NEAR(robot.sole_offset().x(), 0.035, 1e-9);
+  EXPECT_NEAR(robot.sole_offset().y(), 0.0, 1e-9);
+  const double h = robot.description().com_height;
+  const FootPose left{Eigen::Vector3d(0, 0.12, 0), 0.0}, right{Eigen::Vector3d(0, -0.12, 0), 0.0};
+  const Eigen::Vector3d com(0.035, 0, h);  // over the soles' centres
+  robot.reset(left, right, com, 0.5);
+  const int steps = int(std::lround(10.0 / robot.timestep()));
+  double force = 0.0, worst_height = 0.0, worst_zmp = 0.0, worst_force = 0.0;
+  int samples = 0;
+  const double mg = robot.mass() * robot.gravity();
+  for (int k = 0; k < steps; ++k) {
+    robot.step(HumanoidTargets{com, left, right});
+    if (k % 5 == 0) {
+      const HumanoidMeasurement m = robot.measure();
+      ASSERT_TRUE(robot.divergence().empty()) << robot.divergence();
+      ASSERT_FALSE(m.other_floor_contact) << "a body but the feet touches the floor at t = " << m.t;
+      ASSERT_TRUE(m.zmp_valid) << "no contact at t = " << m.t;
+      force += m.normal_force;
+      ++samples;
+      worst_force = std::max(worst_force, std::abs(m.normal_force - mg));
+      worst_height = std::max(worst_height, std::abs(m.com.z() - h));
+      worst_zmp = std::max(worst_zmp, (m.zmp - com.head<2>()).cwiseAbs().maxCoeff());
+    }
+  }
+  EXPECT_NEAR(force / samples, mg, 0.02 * mg);  // the issue: forces = m g within 2 %
+  EXPECT_LE(worst_force, 0.1 * mg) << "the largest excursion of the contact forces from m g";
+  EXPECT_LE(worst_height, 0.005) << "the CoM against the description's com_height " << h << " m";
+  EXPECT_LE(worst_zmp, 0.02) << "the ZMP against the CoM's ground projection";
+  std::cout << "G1 standing 10 s: mean force " << force / samples << " N (m g " << mg << " N), worst |f - m g| " << worst_force
+            << " N, worst |CoM z - h| " << worst_height << " m, worst ZMP offset " << worst_zmp << " m\n";
 }
 
 // The sole by physics, independently of the mesh reading: pushed sideways, the standing robot

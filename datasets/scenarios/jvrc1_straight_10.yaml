@@ -17,4 +17,4 @@ disturbance:
   time: discrete
   x: {lower: -0.12, upper: 0.12}
   y: {lower: -0.12, upper: 0.12}
-plant: {kind: mujoco, model: ../robots/jvrc1/xml/scene.xml, com_height: 0.8, command_correction: 0.005}
+plant: {kind: mujoco, robot: ../robots/jvrc1/robot.yaml, com_height: 0.8, command_correction: 0.005}

@@ -66,17 +66,21 @@ GaitExperiment build_gait_experiment(const GaitScenario& scenario, const Formula
   if (s.robot) {
 #ifdef TUBEMPC_HAVE_ROBOT
     HumanoidOptions ho;
-    ho.model = s.robot->model;
-    ho.pd_gains = s.robot->pd_gains;
     try {
+      ho.robot = load_robot_description(s.robot->robot);
       g.robot = std::make_shared<Humanoid>(ho);
     } catch (const IoError& e) {
       throw robot_files_error(e);
     }
+    const double control_sample = g.robot->steps_per_sample() * g.robot->timestep();
+    if (std::abs(control_sample - s.delta) > 1e-9)
+      throw ScenarioError("sampling.delta: " + format_double(s.delta) + " s is not the control sample of " + ho.robot.name + ", " +
+                          std::to_string(g.robot->steps_per_sample()) + " steps (steps_per_sample in " + ho.robot.file + ") of " +
+                          format_double(g.robot->timestep()) + " s");
     g.robot_mass = g.robot->mass();
     s.plan.sole.half_length = g.robot->sole_half_size().x();
     s.plan.sole.half_width = g.robot->sole_half_size().y();
-    g.walk.com_height = robot_com_height(s);
+    g.walk.com_height = s.robot->com_height > 0 ? s.robot->com_height : ho.robot.com_height;
     if (!(g.walk.com_height > g.walk.fall_pelvis_height)) {
       throw ScenarioError("plant.com_height: " + format_double(g.walk.com_height) + " m is not above the fall height, the pelvis at " +
                           format_double(g.walk.fall_pelvis_height) + " m (the robot would count as fallen standing)");

@@ -5,13 +5,31 @@
 #include "tubempc/common/errors.hpp"
 #ifdef TUBEMPC_HAVE_ROBOT
 #include "tubempc/robot/model_fingerprint.hpp"
+#include "tubempc/robot/robot_description.hpp"
 #endif
 
 namespace tubempc {
 
-ScenarioError robot_files_error(const IoError& e) {
-  const std::string what = e.what();
-  return ScenarioError((what.rfind("humanoid PD gains", 0) == 0 ? "plant.pd_gains: " : "plant.model: ") + what);
+namespace {
+[[noreturn]] void no_mujoco() {
+  throw ScenarioError("plant.kind: mujoco: this build of tubempc has no MuJoCo (install libmujoco-dev and configure again)");
+}
+}  // namespace
+
+ScenarioError robot_files_error(const IoError& e) { return ScenarioError(std::string("plant.robot: ") + e.what()); }
+
+double walk_com_height(const GaitScenario& s) {
+  if (!s.robot) return s.com_height;
+  if (s.robot->com_height > 0) return s.robot->com_height;
+#ifdef TUBEMPC_HAVE_ROBOT
+  try {
+    return load_robot_description(s.robot->robot).com_height;
+  } catch (const IoError& e) {
+    throw robot_files_error(e);
+  }
+#else
+  no_mujoco();
+#endif
 }
 
 std::string plant_identity(const GaitScenario& s) {
@@ -22,7 +40,7 @@ std::string plant_identity(const GaitScenario& s) {
      << "\n";
   if (s.robot) {
     const RobotPlantSpec& r = *s.robot;
-    os << "robot " << r.model << " " << r.pd_gains << " " << r.com_height << " " << r.command_correction << "\n";
+    os << "robot " << r.robot << " " << r.com_height << " " << r.command_correction << "\n";
     if (r.push)
       os << "robot push " << r.push->direction << " " << r.push->phase << " " << r.push->step << " " << r.push->duration
          << " " << r.push->impulse << "\n";
@@ -30,12 +48,12 @@ std::string plant_identity(const GaitScenario& s) {
       os << "robot push none\n";
 #ifdef TUBEMPC_HAVE_ROBOT
     try {
-      os << "robot model fingerprint " << mujoco_model_fingerprint(r.model, r.pd_gains) << "\n";
+      os << "robot fingerprint " << mujoco_model_fingerprint(load_robot_description(r.robot)) << "\n";
     } catch (const IoError& e) {
       throw robot_files_error(e);
     }
 #else
-    throw ScenarioError("plant.kind: mujoco: this build of tubempc has no MuJoCo (install libmujoco-dev and configure again)");
+    no_mujoco();
 #endif
   }
   return os.str();

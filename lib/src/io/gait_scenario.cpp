@@ -140,7 +140,6 @@ GaitAxisDisturbance axis_disturbance(const YAML::Node& n, const std::string& pat
 
 double GaitScenario::omega() const { return lip_omega(gravity, com_height); }
 
-double robot_com_height(const GaitScenario& s) { return s.robot && s.robot->com_height > 0 ? s.robot->com_height : s.com_height; }
 
 bool is_gait_scenario_text(const std::string& text) {
   try {
@@ -252,16 +251,16 @@ GaitScenario parse_gait_scenario(const std::string& text, const std::filesystem:
     s.axis[1] = axis_disturbance(d["y"], "disturbance.y", 1);
   }
   if (const YAML::Node p = root["plant"]) {
-    only_keys(p, "plant", {"kind", "omega_scale", "com_height", "model", "pd_gains", "command_correction", "push"});
+    only_keys(p, "plant", {"kind", "omega_scale", "com_height", "robot", "model", "pd_gains", "command_correction", "push"});
     const std::string kind = p["kind"] ? word(p["kind"], "plant.kind") : "lip";
+    for (const char* k : {"model", "pd_gains"})
+      if (p[k])
+        fail(std::string("plant.") + k, "replaced by plant.robot: a robot description (e.g. datasets/robots/jvrc1/robot.yaml) names the model, its bodies, joints and servo");
     if (kind == "mujoco") {
       if (p["omega_scale"]) fail("plant.omega_scale", "not a key of plant.kind: mujoco (the robot's omega* is its own)");
-      if (!p["model"]) fail("plant.model", "plant.kind: mujoco needs the MJCF scene (e.g. datasets/robots/jvrc1/xml/scene.xml)");
+      if (!p["robot"]) fail("plant.robot", "plant.kind: mujoco needs a robot description (e.g. datasets/robots/jvrc1/robot.yaml)");
       RobotPlantSpec r;
-      const std::filesystem::path model = base / plain_scalar(p["model"], "plant.model", "a file path");
-      r.model = model.lexically_normal().string();
-      r.pd_gains = p["pd_gains"] ? (base / plain_scalar(p["pd_gains"], "plant.pd_gains", "a file path")).lexically_normal().string()
-                                 : (model.parent_path().parent_path() / "pdgains" / "PDgains_sim.dat").lexically_normal().string();
+      r.robot = (base / plain_scalar(p["robot"], "plant.robot", "a file path")).lexically_normal().string();
       if (p["com_height"]) r.com_height = positive(p["com_height"], "plant.com_height");
       if (p["command_correction"]) {
         r.command_correction = number(p["command_correction"], "plant.command_correction");
@@ -293,7 +292,7 @@ GaitScenario parse_gait_scenario(const std::string& text, const std::filesystem:
       }
       s.robot = r;
     } else if (kind == "lip") {
-      for (const char* k : {"model", "pd_gains", "command_correction", "push"})
+      for (const char* k : {"robot", "command_correction", "push"})
         if (p[k]) fail(std::string("plant.") + k, "only for plant.kind: mujoco");
       if (p["omega_scale"] && p["com_height"]) fail("plant", "give omega_scale or com_height, not both");
       if (p["omega_scale"]) s.plant_omega_scale = positive(p["omega_scale"], "plant.omega_scale");

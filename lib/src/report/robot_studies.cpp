@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "tubempc/common/errors.hpp"
+#include "tubempc/experiment/plant_identity.hpp"
 #include "tubempc/gait/balance.hpp"
 
 namespace tubempc {
@@ -44,7 +45,7 @@ RobotHeightTable robot_height_mismatch(const GaitScenario& base, const std::vect
     if (!(e > -0.5 && e < 0.5)) throw InvalidValueError("height error = " + format_double(e) + " must lie in (-0.5, 0.5)");
   const auto t0 = std::chrono::steady_clock::now();
   RobotHeightTable t;
-  t.robot_height = robot_com_height(base);
+  t.robot_height = walk_com_height(base);
   for (const std::string& f : formulations)
     for (double e : errors) {
       RobotHeightCell c;
@@ -142,7 +143,7 @@ RobotFitStudy robot_fit_study(const GaitScenario& base, const std::string& fit_f
   RobotFitStudy st;
   st.fit_plan = base.plan.name;
   st.fit_formulation = fit_formulation;
-  st.robot_height = robot_com_height(base);
+  st.robot_height = walk_com_height(base);
   st.robot_omega = std::sqrt(base.gravity / st.robot_height);
   GaitScenario s = base;
   s.formulation = fit_formulation;

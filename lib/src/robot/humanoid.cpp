@@ -19,8 +19,7 @@ bool HumanoidOptions::IsValid(std::string* why) const {
     if (why) *why = m;
     return false;
   };
-  if (model.empty()) return fail("model: the MJCF scene path is empty");
-  if (pd_gains.empty()) return fail("pd_gains: the gain file path is empty");
+  if (robot.model.empty()) return fail("robot.model: the MJCF scene path is empty (load_robot_description gives one)");
   if (!(ik_damping > 0)) return fail("ik_damping = " + std::to_string(ik_damping) + " must be > 0");
   if (!(com_weight > 0) || !(foot_weight > 0) || !(pelvis_weight >= 0) || !(posture_weight >= 0))
     return fail("task weights: com and foot must be > 0, pelvis and posture >= 0");
@@ -57,10 +56,11 @@ struct Humanoid::Impl {
   std::vector<int> act_qpos, act_dof;
   std::vector<char> leg_joint;  // per actuator: a hip, knee or ankle joint
   std::vector<int> leg_side;    // per actuator: 0 left leg, 1 right leg, -1 not a leg
-  std::vector<double> gain_p;   // the proportional gains in use (legs: HumanoidOptions::leg_stiffness)
+  std::vector<double> gain_p;   // the proportional gains in use (legs: the servo's leg_stiffness)
   int pelvis = -1, foot[2] = {-1, -1};  // 0: left, 1: right
   int floor_geom = -1;
   Eigen::Vector2d sole_offset = Eigen::Vector2d::Zero(), sole_half = Eigen::Vector2d::Zero();
+  Eigen::Vector2d sole_points[4];  // the sole's corners in the foot frame (x, y), corner order of sole_corners
   double ankle_height = 0.0, half_sitting_com = 0.0, total_mass = 0.0;
   Eigen::Vector3d pelvis_force = Eigen::Vector3d::Zero();
   Eigen::Matrix3d contact_foot_rotation[2];
@@ -78,23 +78,41 @@ struct Humanoid::Impl {
     if (m) mj_deleteModel(m);
   }
 
-  int body(const char* name) {
-    const int id = mj_name2id(m, mjOBJ_BODY, name);
-    if (id < 0) throw IoError(std::string("humanoid model ") + o.model + ": no body named " + name);
+  const RobotDescription& robot() const { return o.robot; }
+  std::string where(const std::string& key) const { return "robot description " + o.robot.file + ": " + key + ": "; }
+
+  int body(const std::string& name, const std::string& key) {
+    const int id = mj_name2id(m, mjOBJ_BODY, name.c_str());
+    if (id < 0) throw IoError(where(key) + "the model " + o.robot.model + " has no body named '" + name + "'");
+    return id;
+  }
+  int joint(const std::string& name, const std::string& key) {
+    const int id = mj_name2id(m, mjOBJ_JOINT, name.c_str());
+    if (id < 0) throw IoError(where(key) + "the model " + o.robot.model + " has no joint named '" + name + "'");
     return id;
   }
 
-  // The sole of the left ankle in the ankle frame: the flat bottom face of its collision mesh,
-  // the vertices within kSoleFaceTolerance of the lowest one. That face is what touches the floor
-  // (MuJoCo's mesh-plane contacts are its vertices), so the ZMP of the contact forces lies in it;
-  // the mesh's bounding box is larger (JVRC-1: 0.252 m x 0.100 m against the face's 0.199 m x
-  // 0.084 m, the heel and toe chamfered) and a ZMP bound on it could not be met.
+  // The sole of the left foot in its body frame, from the points that touch the floor:
+  // mesh_bottom_face: the vertices of its collision meshes within kSoleFaceTolerance of the lowest
+  // one (MuJoCo's mesh-plane contacts are mesh vertices, so the ZMP of the contact forces lies in
+  // that face; the mesh's bounding box is larger: JVRC-1's 0.252 m x 0.100 m against the face's
+  // 0.199 m x 0.084 m, heel and toe chamfered, and a ZMP bound on it could not be met); the
+  // corners are the face's bounding rectangle.
+  // contact_spheres: the bottoms of its four colliding spheres (centre z - radius), which are the
+  // corners; the rectangle is the largest one centred in their quadrilateral (G1: the heel's
+  // 0.05 m width over the full length, the toe being 0.06 m wide).
   void measure_sole() {
     constexpr double kSoleFaceTolerance = 1e-3;  // m
     const int b = foot[0];
-    std::vector<Eigen::Vector3d> vertices;
+    const bool spheres = robot().sole == SoleSource::kContactSpheres;
+    std::vector<Eigen::Vector3d> points;
     for (int g = 0; g < m->ngeom; ++g) {
-      if (m->geom_bodyid[g] != b || m->geom_contype[g] == 0 || m->geom_type[g] != mjGEOM_MESH) continue;
+      if (m->geom_bodyid[g] != b || m->geom_contype[g] == 0) continue;
+      if (spheres && m->geom_type[g] == mjGEOM_SPHERE) {
+        points.emplace_back(m->geom_pos[3 * g], m->geom_pos[3 * g + 1], m->geom_pos[3 * g + 2] - m->geom_size[3 * g]);
+        continue;
+      }
+      if (spheres || m->geom_type[g] != mjGEOM_MESH) continue;
       const int mesh = m->geom_dataid[g];
       double gm[9];
       mju_quat2Mat(gm, m->geom_quat + 4 * g);
@@ -102,21 +120,39 @@ struct Humanoid::Impl {
         const float* p = m->mesh_vert + 3 * (m->mesh_vertadr[mesh] + v);
         Eigen::Vector3d x;
         for (int k = 0; k < 3; ++k) x(k) = gm[3 * k] * p[0] + gm[3 * k + 1] * p[1] + gm[3 * k + 2] * p[2] + m->geom_pos[3 * g + k];
-        vertices.push_back(x);
+        points.push_back(x);
       }
     }
-    if (vertices.empty()) throw IoError("humanoid model " + o.model + ": the left ankle has no collision mesh (the sole)");
-    double bottom = vertices[0].z();
-    for (const Eigen::Vector3d& x : vertices) bottom = std::min(bottom, x.z());
+    const std::string key = "feet.sole";
+    if (spheres && points.size() != 4)
+      throw IoError(where(key) + "contact_spheres needs four colliding spheres on body '" + robot().foot_body[0] + "', it has " +
+                    std::to_string(points.size()));
+    if (points.empty())
+      throw IoError(where(key) + "mesh_bottom_face: body '" + robot().foot_body[0] + "' has no colliding mesh (the sole)");
+    double bottom = points[0].z();
+    for (const Eigen::Vector3d& x : points) bottom = std::min(bottom, x.z());
     Eigen::Vector2d lo(1e9, 1e9), hi(-1e9, -1e9);
-    for (const Eigen::Vector3d& x : vertices) {
-      if (x.z() > bottom + kSoleFaceTolerance) continue;
+    for (const Eigen::Vector3d& x : points) {
+      if (!spheres && x.z() > bottom + kSoleFaceTolerance) continue;
       lo = lo.cwiseMin(x.head<2>());
       hi = hi.cwiseMax(x.head<2>());
     }
     sole_offset = 0.5 * (lo + hi);
     sole_half = 0.5 * (hi - lo);
     ankle_height = -bottom;
+    for (int c = 0; c < 4; ++c)
+      sole_points[c] = sole_offset + Eigen::Vector2d((c == 0 || c == 3 ? 1 : -1) * sole_half.x(), (c < 2 ? 1 : -1) * sole_half.y());
+    if (spheres) {
+      // Each sphere is the corner of its quadrant; the rectangle's half-width the narrower end's.
+      double half_width = sole_half.y();
+      for (const Eigen::Vector3d& x : points) {
+        const Eigen::Vector2d rel = x.head<2>() - sole_offset;
+        const int c = rel.x() >= 0 ? (rel.y() >= 0 ? 0 : 3) : (rel.y() >= 0 ? 1 : 2);
+        sole_points[c] = x.head<2>();
+        half_width = std::min(half_width, std::abs(rel.y()));
+      }
+      sole_half.y() = half_width;
+    }
   }
 
   // The sole centre and yaw of foot f of the simulated robot, from its body frame (after mj_kinematics).
@@ -224,55 +260,56 @@ Humanoid::Humanoid(const HumanoidOptions& options) : impl_(std::make_unique<Impl
   if (!options.IsValid(&why)) throw InvalidValueError("HumanoidOptions: " + why);
   Impl& I = *impl_;
   I.o = options;
+  const RobotDescription& rd = options.robot;
   char err[1000] = "";
   mujoco_warnings::install();
-  I.m = mj_loadXML(options.model.c_str(), nullptr, err, sizeof err);
-  if (!I.m) throw IoError("humanoid model " + options.model + " does not load: " + err);
+  I.m = mj_loadXML(rd.model.c_str(), nullptr, err, sizeof err);
+  if (!I.m) throw IoError(I.where("model") + rd.model + " does not load: " + err);
   I.d = mj_makeData(I.m);
   I.r = mj_makeData(I.m);
-  std::ifstream gains(options.pd_gains);
-  if (!gains) throw IoError("humanoid PD gains " + options.pd_gains + ": cannot be read");
-  I.kp.resize(size_t(I.m->nu));
-  I.kd.resize(size_t(I.m->nu));
+  I.kp.assign(size_t(I.m->nu), rd.servo.kp);
+  I.kd.assign(size_t(I.m->nu), rd.servo.kd);
+  if (!rd.servo.gains_file.empty()) {
+    std::ifstream gains(rd.servo.gains_file);
+    if (!gains) throw IoError(I.where("servo.gains_file") + rd.servo.gains_file + " cannot be read");
+    for (int i = 0; i < I.m->nu; ++i)
+      if (!(gains >> I.kp[size_t(i)] >> I.kd[size_t(i)]))
+        throw IoError(I.where("servo.gains_file") + rd.servo.gains_file + ": line " + std::to_string(i + 1) + " of " +
+                      std::to_string(I.m->nu) + " (one 'Kp Kd' per actuator) is missing or not two numbers");
+  }
+  // Which actuated joints are a leg's, and whose.
+  std::vector<int> side_of_joint(size_t(I.m->njnt), -1);
+  for (int side = 0; side < 2; ++side)
+    for (size_t k = 0; k < rd.leg_joints[side].size(); ++k)
+      side_of_joint[size_t(I.joint(rd.leg_joints[side][k], (side == 0 ? "legs.left[" : "legs.right[") + std::to_string(k) + "]"))] = side;
   for (int i = 0; i < I.m->nu; ++i) {
-    if (!(gains >> I.kp[size_t(i)] >> I.kd[size_t(i)]))
-      throw IoError("humanoid PD gains " + options.pd_gains + ": line " + std::to_string(i + 1) + " of " +
-                    std::to_string(I.m->nu) + " (one 'Kp Kd' per actuator) is missing or not two numbers");
     const int j = I.m->actuator_trnid[2 * i];
     I.act_qpos.push_back(I.m->jnt_qposadr[j]);
     I.act_dof.push_back(I.m->jnt_dofadr[j]);
-    const std::string name = mj_id2name(I.m, mjOBJ_JOINT, j) ? mj_id2name(I.m, mjOBJ_JOINT, j) : "";
-    I.leg_joint.push_back(name.find("HIP") != std::string::npos || name.find("KNEE") != std::string::npos ||
-                          name.find("ANKLE") != std::string::npos);
-    I.leg_side.push_back(!I.leg_joint.back() ? -1 : name.rfind("L_", 0) == 0 ? 0 : 1);
+    I.leg_side.push_back(side_of_joint[size_t(j)]);
+    I.leg_joint.push_back(I.leg_side.back() >= 0);
   }
+  for (int side = 0; side < 2; ++side)
+    for (const std::string& name : rd.leg_joints[side]) {
+      bool actuated = false;
+      for (int i = 0; i < I.m->nu; ++i) actuated = actuated || I.m->actuator_trnid[2 * i] == mj_name2id(I.m, mjOBJ_JOINT, name.c_str());
+      if (!actuated) throw IoError(I.where(side == 0 ? "legs.left" : "legs.right") + "joint '" + name + "' has no actuator");
+    }
   I.gain_p = I.kp;
   for (size_t i = 0; i < I.kp.size(); ++i) {
     if (!I.leg_joint[i]) continue;
-    I.gain_p[i] = options.leg_stiffness;
-    I.m->dof_damping[I.act_dof[i]] = options.leg_damping;
+    I.gain_p[i] = rd.servo.leg_stiffness;
+    I.m->dof_damping[I.act_dof[i]] = rd.servo.leg_damping;
   }
-  I.pelvis = I.body("PELVIS_S");
-  I.foot[0] = I.body("L_ANKLE_P_S");
-  I.foot[1] = I.body("R_ANKLE_P_S");
-  I.floor_geom = mj_name2id(I.m, mjOBJ_GEOM, "floor");
+  I.pelvis = I.body(rd.base_body, "base_body");
+  I.foot[0] = I.body(rd.foot_body[0], "feet.left");
+  I.foot[1] = I.body(rd.foot_body[1], "feet.right");
+  I.floor_geom = mj_name2id(I.m, mjOBJ_GEOM, rd.floor_geom.c_str());
+  if (I.floor_geom < 0) throw IoError(I.where("floor_geom") + "the model " + rd.model + " has no geom named '" + rd.floor_geom + "'");
   for (int b = 0; b < I.m->nbody; ++b) I.total_mass += I.m->body_mass[b];
   I.measure_sole();
-  // Half-sitting (the model's README): hip pitch -0.38, knee 0.72, ankle pitch -0.33 rad.
   I.q_half.assign(I.m->qpos0, I.m->qpos0 + I.m->nq);
-  auto set = [&](const char* joint, double v) {
-    const int id = mj_name2id(I.m, mjOBJ_JOINT, joint);
-    if (id < 0) throw IoError(std::string("humanoid model ") + options.model + ": no joint named " + joint);
-    I.q_half[size_t(I.m->jnt_qposadr[id])] = v;
-  };
-  for (const std::string side : {"R_", "L_"}) {
-    set((side + "HIP_P").c_str(), -0.38);
-    set((side + "KNEE").c_str(), 0.72);
-    set((side + "ANKLE_P").c_str(), -0.33);
-    set((side + "ELBOW_P").c_str(), -0.52);
-  }
-  set("R_SHOULDER_R", -0.17);
-  set("L_SHOULDER_R", 0.17);
+  for (const auto& [name, angle] : rd.half_sitting) I.q_half[size_t(I.m->jnt_qposadr[I.joint(name, "half_sitting." + name)])] = angle;
   const int nv = I.m->nv;
   I.jac_p.resize(3, nv);
   I.jac_r.resize(3, nv);
@@ -294,6 +331,8 @@ Humanoid::~Humanoid() = default;
 
 double Humanoid::mass() const { return impl_->total_mass; }
 double Humanoid::timestep() const { return impl_->m->opt.timestep; }
+int Humanoid::steps_per_sample() const { return impl_->o.robot.steps_per_sample; }
+const RobotDescription& Humanoid::description() const { return impl_->o.robot; }
 double Humanoid::gravity() const { return -impl_->m->opt.gravity[2]; }
 Eigen::Vector2d Humanoid::sole_offset() const { return impl_->sole_offset; }
 Eigen::Vector2d Humanoid::sole_half_size() const { return impl_->sole_half; }
@@ -328,7 +367,7 @@ void Humanoid::step(const HumanoidTargets& targets) {
   const bool swinging[2] = {targets.left.position.z() > 1e-9, targets.right.position.z() > 1e-9};
   for (size_t i = 0; i < I.leg_side.size(); ++i)
     if (I.leg_side[i] >= 0)
-      I.m->dof_damping[I.act_dof[i]] = swinging[I.leg_side[i]] ? I.o.swing_leg_damping : I.o.leg_damping;
+      I.m->dof_damping[I.act_dof[i]] = swinging[I.leg_side[i]] ? I.o.robot.servo.swing_leg_damping : I.o.robot.servo.leg_damping;
   impl_->ik_step(targets);
   impl_->pd_and_step();
 }
@@ -378,8 +417,7 @@ HumanoidMeasurement Humanoid::measure() const {
     out.foot_position[f] = sole.position;
     out.foot_yaw[f] = sole.yaw;
     for (int c = 0; c < 4; ++c) {
-      const Eigen::Vector3d local(I.sole_offset.x() + (c == 0 || c == 3 ? 1 : -1) * I.sole_half.x(),
-                                  I.sole_offset.y() + (c < 2 ? 1 : -1) * I.sole_half.y(), -I.ankle_height);
+      const Eigen::Vector3d local(I.sole_points[c].x(), I.sole_points[c].y(), -I.ankle_height);
       out.sole_corners[f][c] = (I.contact_foot_position[f] + I.contact_foot_rotation[f] * local).head<2>();
     }
   }

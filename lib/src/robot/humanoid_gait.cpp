@@ -160,10 +160,10 @@ GaitRunResult simulate_gait_on_humanoid(const PlanePlan& plan, const SampledPlan
   const auto t0 = std::chrono::steady_clock::now();
   GaitAxisController* axes[2] = {&ax, &ay};
   const double dt = robot.timestep();
-  const int ticks = int(std::lround(sp.dt / dt));
-  if (ticks < 1 || std::abs(ticks * dt - sp.dt) > 1e-9)
-    throw InvalidValueError("simulate_gait_on_humanoid: sampling.delta = " + std::to_string(sp.dt) +
-                            " is not a multiple of the robot's time step " + std::to_string(dt));
+  const int ticks = robot.steps_per_sample();
+  if (std::abs(ticks * dt - sp.dt) > 1e-9)
+    throw InvalidValueError("simulate_gait_on_humanoid: sampling.delta = " + std::to_string(sp.dt) + " s is not the robot's control sample, " +
+                            std::to_string(ticks) + " steps (steps_per_sample) of " + std::to_string(dt) + " s");
   const LtiSystem lip = lip_discrete_closed_form(model_omega, dt, Eigen::Vector3d::Zero());
   const Eigen::Matrix3d A = lip.A();
   const Eigen::Vector3d B = lip.B();

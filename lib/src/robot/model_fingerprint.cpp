@@ -13,18 +13,22 @@
 
 namespace tubempc {
 
-std::string mujoco_model_fingerprint(const std::string& model, const std::string& pd_gains) {
+std::string mujoco_model_fingerprint(const RobotDescription& robot) {
+  const std::string where = "robot description " + robot.file + ": ";
   char err[1000] = "";
   mujoco_warnings::install();
-  std::unique_ptr<mjModel, void (*)(mjModel*)> m(mj_loadXML(model.c_str(), nullptr, err, sizeof err), mj_deleteModel);
-  if (!m) throw IoError("humanoid model " + model + " does not load: " + err);
+  std::unique_ptr<mjModel, void (*)(mjModel*)> m(mj_loadXML(robot.model.c_str(), nullptr, err, sizeof err), mj_deleteModel);
+  if (!m) throw IoError(where + "model: " + robot.model + " does not load: " + err);
   std::vector<char> bytes(size_t(mj_sizeModel(m.get())));
   mj_saveModel(m.get(), nullptr, bytes.data(), int(bytes.size()));
   std::uint64_t h = fnv1a(std::string_view(bytes.data(), bytes.size()));
-  std::ifstream gains(pd_gains, std::ios::binary);
-  if (!gains) throw IoError("humanoid PD gains " + pd_gains + ": cannot be read");
-  const std::string text((std::istreambuf_iterator<char>(gains)), std::istreambuf_iterator<char>());
-  h = fnv1a(text, h);
+  h = fnv1a(robot.canonical(), h);
+  if (!robot.servo.gains_file.empty()) {
+    std::ifstream gains(robot.servo.gains_file, std::ios::binary);
+    if (!gains) throw IoError(where + "servo.gains_file: " + robot.servo.gains_file + " cannot be read");
+    const std::string text((std::istreambuf_iterator<char>(gains)), std::istreambuf_iterator<char>());
+    h = fnv1a(text, h);
+  }
   return fingerprint_hex(h);
 }
 

@@ -1,11 +1,12 @@
 // The plant's part of a run's identity: every input of the scenario's plant that can change a
 // closed loop, written as text, one field a token, doubles with 17 digits:
 //   LIP    omega_scale, the balance limits, start
-//   robot  model and pd_gains paths, com_height, command_correction, the push (direction, phase,
-//          step, duration, impulse) and the model's fingerprint (robot/model_fingerprint.hpp:
-//          the compiled MJCF with its includes and meshes, and the PD-gain file's bytes)
-// The sweep identity (report/sweep.hpp) writes it, so an edited push or model file makes a resumed
-// sweep redo its cells and a merge refuse shards of another plant.
+//   robot  the description's path, com_height, command_correction, the push (direction, phase,
+//          step, duration, impulse) and the robot's fingerprint (robot/model_fingerprint.hpp:
+//          the compiled MJCF with its includes and meshes, the description's every field and
+//          the servo gain file's bytes)
+// The sweep identity (report/sweep.hpp) writes it, so an edited push, description or model file
+// makes a resumed sweep redo its cells and a merge refuse shards of another plant.
 #pragma once
 
 #include <string>
@@ -14,13 +15,17 @@
 
 namespace tubempc {
 
-// Throws ScenarioError naming plant.model or plant.pd_gains (a model that does not load, with
-// MuJoCo's own text; gains that cannot be read) and naming plant.kind in a build without MuJoCo.
+// Throws ScenarioError naming plant.robot (a description or model that does not load, with the
+// description's key and MuJoCo's own text) and naming plant.kind in a build without MuJoCo.
 std::string plant_identity(const GaitScenario& s);
 
-// A robot's files are the scenario's input: an IoError of loading them (robot/humanoid.hpp,
-// robot/model_fingerprint.hpp) as the ScenarioError naming the key (plant.pd_gains for the gain
-// file, plant.model for everything else the model loads), so that it exits 2 as bad input.
+// A robot's files are the scenario's input: an IoError of loading them (robot/robot_description.hpp,
+// robot/humanoid.hpp, robot/model_fingerprint.hpp) as the ScenarioError naming plant.robot, so that
+// it exits 2 as bad input.
 ScenarioError robot_files_error(const IoError& e);
+
+// The CoM height the robot walks at: plant.com_height when stated, else the robot description's
+// (ScenarioError naming plant.robot when it does not load); the model's h on the LIP plant.
+double walk_com_height(const GaitScenario& s);
 
 }  // namespace tubempc

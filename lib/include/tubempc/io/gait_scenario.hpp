@@ -21,10 +21,10 @@ struct GaitAxisDisturbance {
   DisturbanceOptions generator;  // kind, seed, vertex (bit 0: upper)
 };
 
-// `plant: {kind: mujoco, model: PATH, pd_gains: PATH, com_height: H, command_correction: K}`:
-// the closed loop runs on the multibody humanoid (robot/humanoid_gait.hpp) instead of the LIP.
-// Paths are relative to the scenario's folder; pd_gains defaults to ../pdgains/PDgains_sim.dat
-// beside the model's xml/ folder; com_height (the height the robot walks at) to the model's h.
+// `plant: {kind: mujoco, robot: PATH, com_height: H, command_correction: K}`: the closed loop runs
+// on the multibody humanoid (robot/humanoid_gait.hpp) instead of the LIP; PATH is a robot
+// description (robot/robot_description.hpp, e.g. datasets/robots/g1/robot.yaml), relative to the
+// scenario's folder; com_height (the height the robot walks at) defaults to the description's.
 // `plant.push: {direction: forward | backward | left | right, phase: mid-single-support |
 // start-double-support, step: S, duration: T, impulse: I}`: a force I / T [N] on the pelvis for
 // T s from the middle of single support S (counted from 1) or the start of the double support
@@ -37,8 +37,8 @@ struct RobotPushSpec {
 };
 
 struct RobotPlantSpec {
-  std::string model, pd_gains;
-  double com_height = 0.0;           // 0: the model's com_height
+  std::string robot;                  // the robot description's path
+  double com_height = 0.0;           // 0: the description's com_height
   double command_correction = 0.005;  // HumanoidWalkOptions::command_correction
   std::optional<RobotPushSpec> push;
 };
@@ -70,9 +70,6 @@ struct GaitScenario {
   double omega() const;
 };
 
-// The CoM height the robot walks at: plant.com_height when stated, else the model's h (also for a
-// scenario on the LIP plant).
-double robot_com_height(const GaitScenario& s);
 
 // `base_dir` resolves a relative plan.file. Throws ScenarioError naming the key.
 GaitScenario parse_gait_scenario(const std::string& yaml_text, const std::filesystem::path& base_dir = ".");

@@ -1,11 +1,12 @@
-// A multibody humanoid in MuJoCo (JVRC-1, datasets/robots/jvrc1) as a gait plant, with the
+// A multibody humanoid in MuJoCo, described by a robot description (robot/robot_description.hpp:
+// datasets/robots/jvrc1/robot.yaml, datasets/robots/g1/robot.yaml), as a gait plant, with the
 // whole-body controller that makes it follow a CoM and two foot trajectories:
 //   tasks (damped least squares on the reference configuration q_ref, each step):
 //     min_dq  sum_i w_i |J_i dq - e_i|^2 + lambda |dq|^2,
 //     e_com = c* - c(q_ref) (mj_jacSubtreeCom), e_foot = [p* - p; log(R* R')] (mj_jacBody) per foot,
 //     e_pelvis = log(R_pelvis* R_pelvis') (roll = pitch = 0, yaw the feet's mean), e_posture =
 //     q_half_sitting - q (low weight), q_ref <- q_ref (+) dq (mj_integratePos);
-//   joint PD at the model's 1 ms step: tau = Kp (q_ref - q) - Kd qdot (the model's simulation gains).
+//   joint PD at the model's step: tau = Kp (q_ref - q) - Kd qdot (the description's servo).
 // Measured, never predicted: the CoM position and velocity of the whole body (the pelvis
 // subtree's centre of mass and mj_subtreeVel's linear momentum / mass) and the ZMP from the
 // contact forces with the floor (sum of f_z p / sum of f_z over the contacts).
@@ -18,21 +19,15 @@
 #include <utility>
 #include <vector>
 
+#include "tubempc/robot/robot_description.hpp"
+
 namespace tubempc {
 
 struct HumanoidOptions {
-  std::string model;          // MJCF scene (the robot plus a floor)
-  std::string pd_gains;       // "Kp Kd" per actuator, in actuator order
+  RobotDescription robot;     // the model, its bodies and joints, the posture and the servo
   double ik_damping = 1e-4;   // lambda
   double com_weight = 10.0, foot_weight = 10.0, pelvis_weight = 1.0, posture_weight = 1e-3;
-  double upper_body_weight = 10.0;  // posture of the waist, neck and arms (held at half-sitting)
-  // The leg joints' servo: the model's simulation gains (5000 N m/rad, 30 N m s/rad on a hip)
-  // give a whole-body sway mode near 1.8 Hz with a damping ratio of 0.03, which no CoM
-  // trajectory survives; a stiff servo (a position-controlled robot like HRP-4) with the
-  // damping as MuJoCo joint damping (implicit, stable at the 1 ms step).
-  double leg_stiffness = 100000.0;  // N m / rad
-  double leg_damping = 600.0;       // N m s / rad
-  double swing_leg_damping = 600.0; // N m s / rad, the leg of a foot in the air
+  double upper_body_weight = 10.0;  // posture of the joints that are not the legs' (held at half-sitting)
   bool IsValid(std::string* why) const;
 };
 
@@ -67,7 +62,8 @@ struct HumanoidMeasurement {
 
 class Humanoid {
  public:
-  // Throws IoError naming the file for a model or gain file that does not load.
+  // Throws IoError naming the file for a model or gain file that does not load, and the
+  // description's key for a body or joint the model does not have.
   explicit Humanoid(const HumanoidOptions& options);
   ~Humanoid();
   Humanoid(const Humanoid&) = delete;
@@ -75,9 +71,11 @@ class Humanoid {
 
   double mass() const;
   double timestep() const;
+  int steps_per_sample() const;  // physics steps per control sample (the description's)
+  const RobotDescription& description() const;
   double gravity() const;
-  // The sole of a foot in its ankle frame (the flat bottom face of its collision mesh, what touches
-  // the floor): centre offset (x forward, y left) and half-sizes.
+  // The sole of a foot in its body frame (what touches the floor: the description's feet.sole),
+  // the largest rectangle centred in it: centre offset (x forward, y left) and half-sizes.
   Eigen::Vector2d sole_offset() const;
   Eigen::Vector2d sole_half_size() const;
   // The CoM height of the half-sitting posture with both feet flat.
