@@ -5,7 +5,6 @@
 #include "tubempc/common/errors.hpp"
 #ifdef TUBEMPC_HAVE_ROBOT
 #include "tubempc/robot/model_fingerprint.hpp"
-#include "tubempc/robot/robot_description.hpp"
 #endif
 
 namespace tubempc {
@@ -18,18 +17,22 @@ namespace {
 
 ScenarioError robot_files_error(const IoError& e) { return ScenarioError(std::string("plant.robot: ") + e.what()); }
 
-double walk_com_height(const GaitScenario& s) {
-  if (!s.robot) return s.com_height;
-  if (s.robot->com_height > 0) return s.robot->com_height;
+RobotDescription scenario_robot(const GaitScenario& s) {
+  if (!s.robot) throw ScenarioError("plant.kind: the scenario is on the LIP, not a robot (plant.kind: mujoco)");
 #ifdef TUBEMPC_HAVE_ROBOT
   try {
-    return load_robot_description(s.robot->robot).com_height;
+    return load_robot_description(s.robot->robot);
   } catch (const IoError& e) {
     throw robot_files_error(e);
   }
 #else
   no_mujoco();
 #endif
+}
+
+double walk_com_height(const GaitScenario& s) {
+  if (!s.robot) return s.com_height;
+  return s.robot->com_height > 0 ? s.robot->com_height : scenario_robot(s).com_height;
 }
 
 std::string plant_identity(const GaitScenario& s) {
@@ -48,7 +51,7 @@ std::string plant_identity(const GaitScenario& s) {
       os << "robot push none\n";
 #ifdef TUBEMPC_HAVE_ROBOT
     try {
-      os << "robot fingerprint " << mujoco_model_fingerprint(load_robot_description(r.robot)) << "\n";
+      os << "robot fingerprint " << mujoco_model_fingerprint(scenario_robot(s)) << "\n";
     } catch (const IoError& e) {
       throw robot_files_error(e);
     }

@@ -255,10 +255,10 @@ GaitScenario parse_gait_scenario(const std::string& text, const std::filesystem:
     const std::string kind = p["kind"] ? word(p["kind"], "plant.kind") : "lip";
     for (const char* k : {"model", "pd_gains"})
       if (p[k])
-        fail(std::string("plant.") + k, "replaced by plant.robot: a robot description (e.g. datasets/robots/jvrc1/robot.yaml) names the model, its bodies, joints and servo");
+        fail(std::string("plant.") + k, "replaced by plant.robot: a robot description (datasets/robots/<name>/robot.yaml) names the model, its bodies, joints and servo");
     if (kind == "mujoco") {
       if (p["omega_scale"]) fail("plant.omega_scale", "not a key of plant.kind: mujoco (the robot's omega* is its own)");
-      if (!p["robot"]) fail("plant.robot", "plant.kind: mujoco needs a robot description (e.g. datasets/robots/jvrc1/robot.yaml)");
+      if (!p["robot"]) fail("plant.robot", "plant.kind: mujoco needs a robot description (datasets/robots/<name>/robot.yaml)");
       RobotPlantSpec r;
       r.robot = (base / plain_scalar(p["robot"], "plant.robot", "a file path")).lexically_normal().string();
       if (p["com_height"]) r.com_height = positive(p["com_height"], "plant.com_height");

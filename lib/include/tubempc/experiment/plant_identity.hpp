@@ -12,6 +12,7 @@
 #include <string>
 
 #include "tubempc/io/gait_scenario.hpp"
+#include "tubempc/robot/robot_description.hpp"
 
 namespace tubempc {
 
@@ -27,5 +28,9 @@ ScenarioError robot_files_error(const IoError& e);
 // The CoM height the robot walks at: plant.com_height when stated, else the robot description's
 // (ScenarioError naming plant.robot when it does not load); the model's h on the LIP plant.
 double walk_com_height(const GaitScenario& s);
+
+// The robot description of a scenario on the robot (ScenarioError naming plant.robot when it does
+// not load, or plant.kind when the scenario is on the LIP or the build has no MuJoCo).
+RobotDescription scenario_robot(const GaitScenario& s);
 
 }  // namespace tubempc
