@@ -44,6 +44,14 @@ set(TUBEMPC_CORE_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/io/text_limits.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/sim/closed_loop.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/sim/disturbance_source.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/sim/disturbance_registry.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/sim/disturbances/zero.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/sim/disturbances/constant.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/sim/disturbances/flip.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/sim/disturbances/random.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/sim/disturbances/adversarial.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/sim/disturbances/pulse.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/sim/disturbances/square.cpp
   CACHE INTERNAL "core sources (also rebuilt with EIGEN_RUNTIME_NO_MALLOC by the allocation test)")
 add_library(tubempc_core ${TUBEMPC_CORE_SOURCES})
 add_library(tubempc::core ALIAS tubempc_core)
@@ -171,7 +179,7 @@ if(TUBEMPC_BUILD_CLI)
   # The argument parser alone (also driven by the command-line fuzz target).
   add_library(tubempc_cli_parse STATIC src/cli/command_line.cpp)
   target_include_directories(tubempc_cli_parse PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src/cli)
-  target_link_libraries(tubempc_cli_parse PUBLIC CLI11::CLI11 PRIVATE tubempc_warnings)
+  target_link_libraries(tubempc_cli_parse PUBLIC CLI11::CLI11 tubempc_core PRIVATE tubempc_warnings)
   add_executable(tubempc src/cli/main.cpp)
   target_link_libraries(tubempc PRIVATE tubempc_cli_parse tubempc_robot_studies tubempc_report tubempc_fit tubempc_io tubempc_exact tubempc_warnings)
   set_target_properties(tubempc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

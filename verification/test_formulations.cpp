@@ -34,6 +34,7 @@
 #include "tubempc/report/margins.hpp"
 #include "tubempc/report/reproduce.hpp"
 #include "tubempc/report/sweep.hpp"
+#include "tubempc/sim/disturbance_registry.hpp"
 
 using namespace tubempc;
 namespace fs = std::filesystem;
@@ -170,6 +171,73 @@ TEST(FormulationRegistry, EveryEntryAndAnAddedOneRunThroughCompareMarginsSweepAn
   reproduce(dir / "paper", "formulations", false, &registry);
   const std::string md = slurp(dir / "paper" / "report.md");
   for (const Formulation& f : registry.all()) EXPECT_NE(md.find("| " + f.label + " |"), std::string::npos) << f.key;
+  fs::remove_all(dir);
+}
+
+// A generator added outside the library, in this file (README "Disturbance generators: adding
+// one"): a ramp to the vertex, w_k = vertex * min(1, k / 10). It is then a name like the
+// built-in ones in the YAML (and its error text), run, margins (its push-table row) and sweep.
+const DisturbanceKindSpec& test_ramp_generator() {
+  if (!disturbance_registry().find("test-ramp")) {
+    DisturbanceKindSpec g;
+    g.name = "test-ramp";
+    g.description = "a ramp to the vertex over 10 samples (test)";
+    g.push_rows = {{"test-ramp", 1}};
+    // The return type stated: an Eigen product expression would outlive the vertex it refers to.
+    g.next = [](const DisturbanceDraw& d) -> Eigen::VectorXd { return d.vertex(d.options.vertex) * std::min(1.0, d.k / 10.0); };
+    disturbance_registry().add(g);
+  }
+  return disturbance_registry().at("test-ramp");
+}
+
+TEST(DisturbanceRegistry, AGeneratorAddedInTheTestRunsThroughRunMarginsAndSweep) {
+  const DisturbanceKindSpec& ramp = test_ramp_generator();
+  EXPECT_THROW(disturbance_registry().add(ramp), InvalidValueError);  // the name is taken
+  DisturbanceKindSpec bad;
+  bad.name = "has space";
+  bad.next = ramp.next;
+  EXPECT_THROW(disturbance_registry().add(bad), InvalidValueError);
+  // The YAML takes the name; an unknown one lists it among the valid names.
+  const std::string base = "kind: gait\nplan: {generator: straight, steps: 3, step_length: 0.2}\nsampling: {delta: 0.04, horizon: 25}\n";
+  const GaitScenario s = parse_gait_scenario(base + "disturbance:\n  x: {lower: -0.05, upper: 0.05, generator: test-ramp, vertex: 1}\n"
+                                                    "  y: {lower: -0.05, upper: 0.05, generator: test-ramp, vertex: 0}\n");
+  EXPECT_EQ(s.axis[0].generator.kind.name, "test-ramp");
+  try {
+    parse_gait_scenario(base + "disturbance:\n  x: {lower: -0.05, upper: 0.05, generator: nosuch}\n");
+    ADD_FAILURE() << "an unknown generator was accepted";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("disturbance.x.generator"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("test-ramp"), std::string::npos) << e.what();
+  }
+  // run: the log's w is the ramp, sample by sample (x: the upper vertex, y: the lower).
+  GaitExperiment g = build_gait_experiment(s);
+  const GaitRunResult r = g.run();
+  ASSERT_GT(r.log.size(), 20u);
+  for (size_t k = 0; k < r.log.size(); ++k) {
+    const double ramp_k = std::min(1.0, double(k) / 10.0);
+    ASSERT_DOUBLE_EQ(r.log[k].w[0], 0.05 * ramp_k) << "sample " << k;
+    ASSERT_DOUBLE_EQ(r.log[k].w[1], -0.05 * ramp_k) << "sample " << k;
+  }
+  // margins: its push-table row is a generator name of margin_cell.
+  EXPECT_NE(push_generator_names().find("test-ramp"), std::string::npos) << push_generator_names();
+  MarginOptions mo;
+  mo.relative_precision = 0.2;
+  mo.grid_points = 0;
+  mo.max_amplitude = 0.1;
+  const MarginCell c = margin_cell(s, "lqr-tube", "eq19", "test-ramp", mo);
+  EXPECT_EQ(c.generator, "test-ramp");
+  EXPECT_GT(c.runs, 0);
+  // sweep: a grid naming it.
+  const fs::path dir = temp_dir("ramp_sweep");
+  {
+    std::ofstream(dir / "base.yaml") << base;
+    std::ofstream(dir / "grid.yaml") << "kind: sweep\nscenario: base.yaml\ngrid:\n  formulation: [lqr-tube]\n  generator: [test-ramp, constant+]\n  wbar: [0.05]\n";
+  }
+  SweepOptions so;
+  so.threads = 1;
+  const SweepRun run = run_sweep(load_sweep_grid(dir / "grid.yaml"), dir / "out", so);
+  EXPECT_EQ(run.cells_run, 2u);
+  EXPECT_NE(slurp(dir / "out" / "sweep.csv").find(",test-ramp,"), std::string::npos);
   fs::remove_all(dir);
 }
 

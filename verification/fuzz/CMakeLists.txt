@@ -16,7 +16,9 @@ add_library(fuzz_core STATIC
   ${SRC}/common/checks.cpp ${SRC}/common/resources.cpp ${SRC}/model/lti_system.cpp ${SRC}/lqr/dare.cpp
   ${SRC}/sets/linear_program.cpp ${SRC}/sets/sets.cpp ${SRC}/sets/reachable_sets.cpp ${SRC}/qp/qp_problem.cpp
   ${SRC}/qp/dense_qp_solver.cpp ${SRC}/qp/stage_qp.cpp ${SRC}/mpc/restricted_mpc.cpp ${SRC}/io/files.cpp ${SRC}/io/process.cpp
-  ${SRC}/sim/closed_loop.cpp ${SRC}/sim/disturbance_source.cpp ${SRC}/io/scenario.cpp ${SRC}/io/qp_json.cpp ${SRC}/io/yaml_strict.cpp
+  ${SRC}/sim/closed_loop.cpp ${SRC}/sim/disturbance_source.cpp ${SRC}/sim/disturbance_registry.cpp ${SRC}/sim/disturbances/zero.cpp
+  ${SRC}/sim/disturbances/constant.cpp ${SRC}/sim/disturbances/flip.cpp ${SRC}/sim/disturbances/random.cpp ${SRC}/sim/disturbances/adversarial.cpp
+  ${SRC}/sim/disturbances/pulse.cpp ${SRC}/sim/disturbances/square.cpp ${SRC}/io/scenario.cpp ${SRC}/io/qp_json.cpp ${SRC}/io/yaml_strict.cpp
   ${SRC}/io/plan.cpp ${SRC}/io/gait_scenario.cpp ${SRC}/gait/sampled_plan.cpp ${SRC}/gait/lqr_tube_gait.cpp ${SRC}/gait/gait_loop.cpp ${SRC}/gait/omega_bound.cpp ${SRC}/fit/gait_log.cpp ${SRC}/gait/is_mpc_gait.cpp ${SRC}/mpc/is_mpc.cpp ${SRC}/qp/tridiagonal_qp.cpp ${SRC}/gait/footstep_plan.cpp ${SRC}/gait/plane_plan.cpp ${SRC}/gait/push_timing.cpp ${SRC}/gait/support_polygon.cpp
   ${SRC}/gait/lip_reference.cpp ${SRC}/gait/balance.cpp ${SRC}/io/text_limits.cpp)
 target_include_directories(fuzz_core PUBLIC ${TUBEMPC_SOURCE_DIR}/lib/include)
@@ -28,7 +30,7 @@ foreach(name scenario_fuzzer qp_json_fuzzer)
 endforeach()
 add_executable(cli_fuzzer cli_fuzzer.cpp ${SRC}/cli/command_line.cpp)
 target_include_directories(cli_fuzzer PRIVATE ${SRC}/cli)
-target_link_libraries(cli_fuzzer PRIVATE CLI11::CLI11)
+target_link_libraries(cli_fuzzer PRIVATE CLI11::CLI11 fuzz_core)
 target_link_options(cli_fuzzer PRIVATE -fsanitize=fuzzer,address)
 # The sweep grid parser and the cell-file check (issue 23).
 # The sweep runs cells through the formulation registry, whose restricted IS-MPC has an exact

@@ -2,6 +2,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "tubempc/sim/disturbance_registry.hpp"
+
 namespace tubempc::cli {
 
 namespace {
@@ -44,8 +46,14 @@ Command parse_command_line(const std::vector<std::string>& args, std::string* he
   run->add_flag("--nominal", c.nominal, "no restriction (the formulation's nominal counterpart)");
   run->add_option("--formulation", c.formulation, "gait scenarios: this registered formulation instead of the scenario's (see tubempc --help)")->check(nonempty);
   run->add_flag("--terminal", c.terminal, "impose the terminal tail (Gilbert-Tan)");
-  run->add_option("--disturbance", c.disturbance, "zero | constant | flip (a sign flip every sample) | random | adversarial | square (period: the scenario's square_period, default 200 samples)")
-      ->check(CLI::IsMember({"zero", "constant", "flip", "random", "adversarial", "square"}));
+  // The registered generators (sim/disturbance_registry.hpp); their own keys (pulse_start, ...)
+  // come from the scenario's axes.
+  std::string generators;
+  for (const tubempc::DisturbanceKindSpec& g : tubempc::disturbance_registry().all())
+    generators += (generators.empty() ? "" : " | ") + g.name + " (" + g.description + ")";
+  run->add_option("--disturbance", c.disturbance, "the generator of every axis: " + generators +
+                                                      "; a generator's own keys (pulse_start, square_period, ...) are the scenario's")
+      ->check(CLI::IsMember(tubempc::disturbance_registry().names()));
   run->footer(registered);
   run->add_option("--steps", c.steps, "number of steps, >= 1 (default: the scenario's)")->check(CLI::Range(1L, 1000000000L));
   run->add_option("--max-steps", c.max_steps, "refuse runs longer than this (default 1000000)")->check(CLI::Range(1L, 1000000000L));

@@ -13,12 +13,10 @@ const std::vector<PushDirection>& push_directions() {
   return d;
 }
 
-const std::vector<PushGenerator>& push_generators() {
-  static const std::vector<PushGenerator> g{{"constant+", DisturbanceKind::kConstantVertex, 1},
-                                            {"constant-", DisturbanceKind::kConstantVertex, 0},
-                                            {"flip", DisturbanceKind::kFlip, 0},
-                                            {"random", DisturbanceKind::kRandom, 0},
-                                            {"adversarial", DisturbanceKind::kAdversarial, 0}};
+std::vector<PushGenerator> push_generators() {
+  std::vector<PushGenerator> g;
+  for (const DisturbanceKindSpec& spec : disturbance_registry().all())
+    for (const auto& [name, vertex] : spec.push_rows) g.push_back(PushGenerator{name, DisturbanceKind{spec.name}, vertex});
   return g;
 }
 
@@ -40,7 +38,7 @@ const PushDirection& push_direction(const std::string& name, const std::string& 
   throw InvalidValueError(field + ": '" + name + "' is not one of " + push_direction_names());
 }
 
-const PushGenerator& push_generator(const std::string& name, const std::string& field) {
+PushGenerator push_generator(const std::string& name, const std::string& field) {
   for (const PushGenerator& g : push_generators())
     if (g.name == name) return g;
   throw InvalidValueError(field + ": '" + name + "' is not one of " + push_generator_names());
@@ -51,7 +49,7 @@ GaitScenario with_push(const GaitScenario& base, const std::string& direction, c
   if (!(std::isfinite(wbar) && wbar >= 0))
     throw InvalidValueError("wbar: the push amplitude must be finite and >= 0, got " + format_double(wbar));
   const PushDirection& d = push_direction(direction);
-  const PushGenerator& g = push_generator(generator);
+  const PushGenerator g = push_generator(generator);
   GaitScenario s = base;
   s.D = d.D;
   s.continuous_disturbance = d.continuous;

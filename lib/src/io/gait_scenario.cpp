@@ -1,5 +1,7 @@
 #include "tubempc/io/gait_scenario.hpp"
 
+#include <algorithm>
+
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -121,18 +123,25 @@ GaitAxisDisturbance axis_disturbance(const YAML::Node& n, const std::string& pat
   }
   if (n["vertex"]) d.generator.vertex = int(integer(n["vertex"], path + ".vertex", 0, 1));
   if (n["seed"]) d.generator.seed = std::uint32_t(integer(n["seed"], path + ".seed", 0, 4294967295L));
-  for (const char* k : {"pulse_start", "pulse_samples"})
-    if (n[k] && d.generator.kind != DisturbanceKind::kPulse) fail(path + "." + k, "only for generator: pulse");
+  // A generator's own keys (the registry's DisturbanceKindSpec::keys) only with that generator.
+  const DisturbanceKindSpec& spec = disturbance_registry().at(d.generator.kind.name);
+  for (const char* k : {"pulse_start", "pulse_samples", "square_period"}) {
+    if (!n[k] || std::find(spec.keys.begin(), spec.keys.end(), k) != spec.keys.end()) continue;
+    std::string owners;
+    for (const DisturbanceKindSpec& g : disturbance_registry().all())
+      if (std::find(g.keys.begin(), g.keys.end(), k) != g.keys.end()) owners += (owners.empty() ? "" : " or ") + g.name;
+    fail(path + "." + k, "only for generator: " + owners);
+  }
   if (n["pulse_start"]) d.generator.pulse_start = int(integer(n["pulse_start"], path + ".pulse_start", 0, 10000000));
   if (n["pulse_samples"]) d.generator.pulse_samples = int(integer(n["pulse_samples"], path + ".pulse_samples", 0, 10000000));
   if (n["square_period"]) {
-    if (d.generator.kind != DisturbanceKind::kSquare) fail(path + ".square_period", "only for generator: square");
     d.generator.square_period = int(integer(n["square_period"], path + ".square_period", 2, 10000000));
     if (d.generator.square_period % 2 != 0)
       fail(path + ".square_period", "expected an even number of samples, got " + std::to_string(d.generator.square_period));
   }
-  if (d.generator.kind == DisturbanceKind::kPulse && !(d.lower <= 0 && d.upper >= 0))
-    fail(path, "generator: pulse needs W to contain 0 (it is 0 outside the pulse), got [" + format_double(d.lower) + ", " + format_double(d.upper) + "]");
+  if (spec.needs_zero_in_W && !(d.lower <= 0 && d.upper >= 0))
+    fail(path, "generator: " + spec.name + " needs W to contain 0 (it is 0 at some samples), got [" + format_double(d.lower) + ", " +
+                   format_double(d.upper) + "]");
   return d;
 }
 

@@ -54,7 +54,7 @@ MarginCell compute_cell(const GaitScenario& base, const Formulation& f, const st
   fs.formulation = f.key;
   auto ok = [&](double w) {
     bool all = true;
-    const int seeds = !omega && push_generator(generator).kind == DisturbanceKind::kRandom ? o.random_seeds : 1;
+    const int seeds = !omega && disturbance_registry().at(push_generator(generator).kind.name).seeded ? o.random_seeds : 1;
     for (int seed = 1; seed <= seeds && all; ++seed) {
       GaitScenario s;
       if (omega) {

@@ -139,7 +139,7 @@ void section4(ReportBuilder& rb) {
       const GaitSummary m = g.run().summary;
       const int inf = m.infeasible_steps[0] + m.infeasible_steps[1];
       md += std::string(" ") + (is_balanced(m) ? "yes" : "**no**") + " (" + std::to_string(inf) + ") |";
-      hold_table.rows.push_back({double(h), t.plan.sole.half_width, double(int(kind)), double(v), double(is_balanced(m)), double(inf),
+      hold_table.rows.push_back({double(h), t.plan.sole.half_width, double(disturbance_registry().index_of(kind.name)), double(v), double(is_balanced(m)), double(inf),
                                  m.min_polygon_margin, m.max_dcm_error});
     }
     md += "\n";
@@ -197,7 +197,7 @@ void section4(ReportBuilder& rb) {
             else
               md += " " + std::to_string(m.polygon_violations) + " / " + std::to_string(inf) + " / " +
                     (m.fallen_at >= 0 ? std::to_string(m.fallen_at) : std::string("-")) + (is_balanced(m) ? " yes" : " **no**") + " |";
-            ct.rows.push_back({double(way), double(h), t.plan.sole.half_width, w, w / om2, double(rest), double(int(kind)), double(built),
+            ct.rows.push_back({double(way), double(h), t.plan.sole.half_width, w, w / om2, double(rest), double(disturbance_registry().index_of(kind.name)), double(built),
                                double(m.polygon_violations), double(inf), double(m.fallen_at), double(m.first_dcm_violation),
                                double(built && is_balanced(m))});
           }

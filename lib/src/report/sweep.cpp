@@ -262,7 +262,7 @@ void write_scenario(std::ostream& os, const GaitScenario& s) {
      << "\nD " << s.D.transpose()
      << " continuous " << s.continuous_disturbance << "\n";
   for (const auto& a : s.axis)
-    os << "axis " << a.lower << " " << a.upper << " " << int(a.generator.kind) << " " << a.generator.seed << " "
+    os << "axis " << a.lower << " " << a.upper << " " << a.generator.kind.name << " " << a.generator.seed << " "
        << a.generator.vertex << " " << a.generator.pulse_start << " " << a.generator.pulse_samples << " " << a.generator.square_period << "\n";
   os << plant_identity(s) << "plan " << s.plan_source << "\n"
      << plan_to_yaml(s.plan) << "\n";

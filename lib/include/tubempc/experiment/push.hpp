@@ -2,7 +2,8 @@
 //   eq17  D = [0; 1; 0] in continuous time (a push on xdot_c, paper eq. 17),
 //   eq18  D = [0; 1; 1] in continuous time (eq. 18),
 //   eq19  D = [0; 0.01; 0] in discrete time (eq. 19, the paper's Section 3 setting),
-// a generator on W = [-wbar, wbar] (both axes)
+// a generator on W = [-wbar, wbar] (both axes): the rows the registered generators give
+// (sim/disturbance_registry.hpp, DisturbanceKindSpec::push_rows); the built-ins':
 //   constant+ / constant-   the upper / lower vertex at every sample,
 //   flip                    the vertices in turn, a sign flip every sample (w_k = +wbar for odd k;
 //                           sim/disturbance_source.hpp says why it is close to no disturbance),
@@ -29,16 +30,16 @@ const std::vector<PushDirection>& push_directions();
 struct PushGenerator {
   std::string name;
   DisturbanceKind kind = DisturbanceKind::kZero;
-  int vertex = 0;  // bit 0: the upper vertex (constant)
+  int vertex = 0;  // bit 0: the upper vertex
 };
-const std::vector<PushGenerator>& push_generators();
+std::vector<PushGenerator> push_generators();
 
 // "eq17, eq18, eq19" and "constant+, constant-, flip, random, adversarial".
 std::string push_direction_names();
 std::string push_generator_names();
 // Throws InvalidValueError naming `field` and the value for an unknown name.
 const PushDirection& push_direction(const std::string& name, const std::string& field = "direction");
-const PushGenerator& push_generator(const std::string& name, const std::string& field = "generator");
+PushGenerator push_generator(const std::string& name, const std::string& field = "generator");
 
 // The scenario with its disturbance model replaced by the push on both axes: D, W, the generators,
 // and no tube.omega_error term (the push is the whole disturbance; the plant's omega* is kept).
