@@ -168,7 +168,7 @@ target_link_libraries(tubempc_fit PUBLIC tubempc_core PRIVATE Ceres::ceres $<BUI
 
 # tubempc::robot_studies: the tubes on the multibody humanoid (push margins, CoM-height
 # mismatch, log -> fit -> tube, `tubempc robot-report`); needs the reports and the fit.
-add_library(tubempc_robot_studies src/report/robot_studies.cpp src/report/robot_report.cpp)
+add_library(tubempc_robot_studies src/report/robot_studies.cpp src/report/robot_report.cpp src/report/gait_run_artifacts.cpp)
 add_library(tubempc::robot_studies ALIAS tubempc_robot_studies)
 set_target_properties(tubempc_robot_studies PROPERTIES EXPORT_NAME robot_studies OUTPUT_NAME tubempc_robot_studies POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(tubempc_robot_studies PUBLIC tubempc_report tubempc_fit

@@ -1,49 +1,113 @@
-// The tubempc command line, parsed into a plain struct (and nothing run), so that main() only
-// dispatches and the fuzz target can drive the parser alone.
+// The tubempc command line, parsed into one options struct per subcommand (and nothing run), so
+// that main() only dispatches and the fuzz target can drive the parser alone.
 #pragma once
 
 #include <cstdint>
 #include <string>
+#include <variant>
 #include <vector>
 
 namespace tubempc::cli {
 
-struct Command {
-  std::string name;  // sets | run | reproduce | qp-solve | walk-qps; empty: help was printed
-  std::string scenario, out_dir, disturbance, dump_dir, qp_file, solver = "dense", section, tail = "anticipative";
-  bool nominal = false, terminal = false, no_figures = false, quick = false;
-  std::string plans_hrp4;  // robot-report --plans-dir
-  std::string formulation;  // run / sets on a gait scenario: a registry key instead of the scenario's
+// --max-memory-mb / --max-input-mb of the subcommands that read or compute at scale.
+struct Limits {
+  std::uint64_t max_memory_mb = 2048, max_input_mb = 16;
+};
+
+struct SetsCommand {
+  std::string scenario, formulation;
+  long sample = 0;  // gait scenarios: the sample whose horizon is printed
+  Limits limits;
+};
+
+struct RunCommand {
+  std::string scenario, out_dir, formulation, disturbance, dump_dir;
+  bool nominal = false, terminal = false;
   long steps = -1;  // -1: the scenario's
-  long sample = 0;
-  int threads = 0, seeds = 20;  // margins
-  double precision = 0.01;
-  // fit / simulate-log
-  std::string log_file, columns, loss = "cauchy";
-  int window = 25, push_window = 0;
-  double confidence = 0.95, noise = 0.001, velocity_noise = 0.01, outliers = 0.0, outlier_size = 0.1;
-  bool no_velocity = false;
-  // compare
-  std::string plans_dir, bench_json;
-  bool with_margins = false;
-  // sweep / merge
-  std::string shard;
-  std::vector<std::string> merge_dirs;
-  double max_work = 3.6e10;
-  double exact_max_work = 30000;  // qp-solve --solver exact: ExactQpOptions::max_work
-  unsigned seed = 1;  // sets on a gait scenario: the sample whose horizon is printed
+  long max_steps = 1000000;
+  Limits limits;
+};
+
+struct ReproduceCommand {
+  std::string out_dir = "reports/paper", section;
+  bool no_figures = false;
+};
+
+struct QpSolveCommand {
+  std::string qp_file, solver = "dense";
+  double exact_max_work = 30000;  // ExactQpOptions::max_work
+  Limits limits;
+};
+
+struct WalkQpsCommand {
+  std::string out_dir, tail = "anticipative";
   int horizon = 100;
   double delta = 0.01, beta = 100.0, com_height = 0.8;
-  std::uint64_t max_memory_mb = 2048, max_input_mb = 16;
-  long max_steps = 1000000;
+  Limits limits;  // not options of walk-qps: the defaults
 };
+
+struct MarginsCommand {
+  std::string scenario, out_dir;
+  int threads = 0, seeds = 20;
+  double precision = 0.01;
+  Limits limits;
+};
+
+struct RobotReportCommand {
+  std::string scenario, out_dir, plans_hrp4;
+  int threads = 0;
+  bool quick = false, no_figures = false;
+  Limits limits;
+};
+
+struct FitCommand {
+  std::string log_file, out_dir, columns, loss = "cauchy";
+  int window = 25, push_window = 0;
+  double confidence = 0.95;
+  Limits limits;
+};
+
+struct SimulateLogCommand {
+  std::string scenario, out_dir;
+  double noise = 0.001, velocity_noise = 0.01, outliers = 0.0, outlier_size = 0.1;
+  bool no_velocity = false;
+  unsigned seed = 1;
+  Limits limits;
+};
+
+struct CompareCommand {
+  std::string scenario, out_dir, plans_dir, bench_json;
+  bool with_margins = false, no_figures = false;
+  Limits limits;
+};
+
+struct SweepCommand {
+  std::string grid, out_dir, shard;
+  int threads = 0;
+  double max_work = 3.6e10;
+  Limits limits;
+};
+
+struct MergeCommand {
+  std::vector<std::string> merge_dirs;
+  std::string out_dir;
+};
+
+struct StandardPlansCommand {
+  std::string out_dir;
+};
+
+// std::monostate: help was printed.
+using Command = std::variant<std::monostate, SetsCommand, RunCommand, ReproduceCommand, QpSolveCommand, WalkQpsCommand,
+                             MarginsCommand, RobotReportCommand, FitCommand, SimulateLogCommand, CompareCommand, SweepCommand,
+                             MergeCommand, StandardPlansCommand>;
 
 // Bad arguments: ArgumentError with a one-line message naming the argument.
 struct ArgumentError {
   std::string message;
 };
 
-// Parses argv; help (-h) prints to `help_out` and returns a Command with an empty name.
+// Parses argv; help (-h) prints to `help_out` and returns std::monostate.
 // `formulations`: the registry's "key: label - description" lines, for the help texts (the
 // parser does not link the library; main passes default_formulations().describe()).
 Command parse_command_line(const std::vector<std::string>& args, std::string* help_out,

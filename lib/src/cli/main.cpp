@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <iostream>
 #include <optional>
+#include <variant>
 #include <sstream>
 #include <thread>
 
@@ -40,6 +41,7 @@
 #include "tubempc/qp/dense_qp_solver.hpp"
 #include "tubempc/qp/proximal_qp_solver.hpp"
 #include "tubempc/report/compare.hpp"
+#include "tubempc/report/gait_run_artifacts.hpp"
 #include "tubempc/report/gait_sets.hpp"
 #include "tubempc/report/lti_sets.hpp"
 #include "tubempc/report/walk_qps.hpp"
@@ -65,16 +67,18 @@ void check_threads(int threads) {
   }
 }
 
-Scenario load(const cli::Command& c) {
-  Scenario s = load_scenario(c.scenario, c.max_input_mb * kMiB);
-  s.mpc.max_memory_bytes = c.max_memory_mb * kMiB;
+template <class C>
+Scenario load(const C& c) {
+  Scenario s = load_scenario(c.scenario, c.limits.max_input_mb * kMiB);
+  s.mpc.max_memory_bytes = c.limits.max_memory_mb * kMiB;
   return s;
 }
 
-bool is_gait(const cli::Command& c) {
+template <class C>
+bool is_gait(const C& c) {
   std::string text;
   try {
-    text = read_file(c.scenario, c.max_input_mb * kMiB);
+    text = read_file(c.scenario, c.limits.max_input_mb * kMiB);
   } catch (const InputFileError& e) {
     throw ScenarioError(std::string("scenario file ") + e.what());
   }
@@ -83,22 +87,22 @@ bool is_gait(const cli::Command& c) {
 
 // The scenario with --formulation applied (a registry key) and, with --nominal, the formulation's
 // nominal counterpart.
-GaitScenario gait_scenario_of(const cli::Command& c) {
-  GaitScenario s = load_gait_scenario(c.scenario, c.max_input_mb * kMiB);
-  if (!c.formulation.empty()) s.formulation = default_formulations().at(c.formulation, "--formulation").key;
-  if (c.nominal) {
+GaitScenario gait_scenario_of(const std::string& scenario, const cli::Limits& limits, const std::string& formulation, bool nominal) {
+  GaitScenario s = load_gait_scenario(scenario, limits.max_input_mb * kMiB);
+  if (!formulation.empty()) s.formulation = default_formulations().at(formulation, "--formulation").key;
+  if (nominal) {
     s.formulation = default_formulations().nominal_of(s.formulation);
   }
   return s;
 }
 
-int cmd_gait_sets(const cli::Command& c) {
-  std::cout << gait_sets_report(gait_scenario_of(c), c.sample);
+int cmd_gait_sets(const cli::SetsCommand& c) {
+  std::cout << gait_sets_report(gait_scenario_of(c.scenario, c.limits, c.formulation, false), c.sample);
   return 0;
 }
 
-int cmd_gait_run(const cli::Command& c) {
-  GaitScenario s = gait_scenario_of(c);
+int cmd_gait_run(const cli::RunCommand& c) {
+  GaitScenario s = gait_scenario_of(c.scenario, c.limits, c.formulation, c.nominal);
   if (!c.disturbance.empty() && s.robot)
     throw InvalidValueError("--disturbance " + c.disturbance + ": not for a scenario on the robot (plant.kind: mujoco): its "
                             "disturbance is its own; a push is plant.push");
@@ -129,65 +133,20 @@ int cmd_gait_run(const cli::Command& c) {
       }
     }
   }
-  out.write("trajectory.csv", r.to_csv().to_string());
-  out.write("summary.json", run_summary_json(r.summary, g));
-  std::optional<LipResiduals> residuals;
-  std::optional<LipResidualPhases> by_phase;
-  if (g.robot) {
-    // The disturbance the LIP sees on the robot (gait/lip_residual.hpp).
-    residuals = lip_residuals(r, g.model_omega, g.plan.dt);
-    out.write("lip_residuals.csv", residuals->to_csv().to_string());
-    out.write("lip_residuals.json", residuals->to_json());
-    by_phase = lip_residuals_by_phase(*residuals, g.plane_plan);
-    out.write("lip_residuals_by_phase.json", by_phase->to_json());
-    std::ostringstream landings;
-    landings << "contact,t,position_error,yaw_error\n";
-    for (const FootLanding& l : g.landings)
-      landings << l.contact << "," << format_double(l.t) << "," << format_double(l.position_error) << "," << format_double(l.yaw_error) << "\n";
-    out.write("landings.csv", landings.str());
-    out.write("joints.csv", g.joint_log.joints_csv().to_string());
-    out.write("contact_forces.csv", g.joint_log.contact_forces_csv().to_string());
-    // The measured CoM, CoM velocity and ZMP in the log format `tubempc fit` reads.
-    out.write("robot_log.csv", gait_log_of_run(r).to_csv());
-    if (!g.film.empty()) {
-      ReportBuilder rb;
-      rb.output = &out;
-      std::optional<FilmstripPush> arrow;
-      if (!g.walk.pushes.empty()) {
-        const PelvisPush& p = g.walk.pushes.front();
-        arrow = FilmstripPush{p.t_start, p.impulse.normalized()};
-      }
-      const std::string title = (s.name.empty() ? std::string("robot walk") : s.name) +
-                                (arrow ? ", pushed " + format_double(g.walk.pushes.front().impulse.norm()) + " N s" : std::string());
-      write_robot_filmstrip(rb, "filmstrip", g.film, g.robot->sole_half_size(), title, arrow ? &*arrow : nullptr, &g.plane_plan);
-    }
-  }
+  const std::string text = write_gait_run_artifacts(out, s.name, g, r);
   if (dump) dump->commit();
   out.commit();
-  const GaitSummary& m = r.summary;
-  if (residuals) {
-    std::cout << "robot: the LIP's one-step velocity residual, p99 / max: x " << format_double(residuals->stats[0].p99(1)) << " / "
-              << format_double(residuals->stats[0].max_abs(1)) << ", y " << format_double(residuals->stats[1].p99(1)) << " / "
-              << format_double(residuals->stats[1].max_abs(1)) << " m/s per sample (lip_residuals.{csv,json}); p99 in single / double support: x "
-              << format_double(by_phase->stats[1][0].p99(1)) << " / " << format_double(by_phase->stats[0][0].p99(1)) << ", y "
-              << format_double(by_phase->stats[1][1].p99(1)) << " / " << format_double(by_phase->stats[0][1].p99(1))
-              << " (lip_residuals_by_phase.json)\n";
-  }
-  std::cout << "wrote " << (out.target() / "trajectory.csv").string() << " and " << (out.target() / "summary.json").string()
-            << ": " << m.steps << " samples, " << m.polygon_violations << " outside the true polygon (min margin "
-            << format_double(m.min_polygon_margin) << " m), max DCM error " << format_double(m.max_dcm_error) << " m, "
-            << m.infeasible_steps[0] + m.infeasible_steps[1] << " infeasible QPs, " << (is_balanced(m) ? "balanced" : "NOT balanced: " + balance_failure(m))
-            << (m.fallen_at >= 0 ? " (fell at sample " + std::to_string(m.fallen_at) + ")" : std::string()) << "\n";
+  std::cout << text;
   return 0;
 }
 
-int cmd_sets(const cli::Command& c) {
+int cmd_sets(const cli::SetsCommand& c) {
   if (is_gait(c)) return cmd_gait_sets(c);
   std::cout << lti_sets_report(load(c));
   return 0;
 }
 
-int cmd_run(const cli::Command& c) {
+int cmd_run(const cli::RunCommand& c) {
   if (is_gait(c)) return cmd_gait_run(c);
   Scenario s = load(c);
   if (!c.disturbance.empty()) s.simulation_disturbance.kind = parse_disturbance_kind(c.disturbance);
@@ -227,10 +186,10 @@ int cmd_run(const cli::Command& c) {
   return 0;
 }
 
-int cmd_qp_solve(const cli::Command& c) {
+int cmd_qp_solve(const cli::QpSolveCommand& c) {
   std::string text;
   try {
-    text = read_file(c.qp_file, c.max_input_mb * kMiB);
+    text = read_file(c.qp_file, c.limits.max_input_mb * kMiB);
   } catch (const InputFileError& e) {
     throw ScenarioError(std::string("QP file ") + e.what());
   }
@@ -252,7 +211,7 @@ int cmd_qp_solve(const cli::Command& c) {
     return 0;
   }
   QpSettings settings;
-  settings.max_memory_bytes = c.max_memory_mb * kMiB;
+  settings.max_memory_bytes = c.limits.max_memory_mb * kMiB;
   const QpResult r = solve_dense_qp(qp, settings);
   std::cout << "status: " << to_string(r.status) << "\nobjective: " << format_double(r.objective)
             << "\niterations: " << r.iterations << "\nprimal_residual: " << format_double(r.primal_residual)
@@ -264,7 +223,7 @@ int cmd_qp_solve(const cli::Command& c) {
   return 0;
 }
 
-int cmd_walk_qps(const cli::Command& c) {
+int cmd_walk_qps(const cli::WalkQpsCommand& c) {
   OutputDirectory out(c.out_dir, "-o");
   WalkQpsOptions o;
   o.horizon = c.horizon;
@@ -272,7 +231,7 @@ int cmd_walk_qps(const cli::Command& c) {
   o.zmp_tracking_weight = c.beta;
   o.com_height = c.com_height;
   o.tail = c.tail == "truncated" ? IsMpcTail::kTruncated : c.tail == "periodic" ? IsMpcTail::kPeriodic : IsMpcTail::kAnticipative;
-  o.max_memory_bytes = std::uint64_t(c.max_memory_mb) * kMiB;
+  o.max_memory_bytes = std::uint64_t(c.limits.max_memory_mb) * kMiB;
   const WalkQpsSummary w = write_walk_qps(o, out);
   out.commit();
   std::cout << "wrote " << w.qps << " IS-MPC QPs and walk.csv to " << out.target().string() << " (" << w.infeasible
@@ -280,16 +239,16 @@ int cmd_walk_qps(const cli::Command& c) {
   return 0;
 }
 
-int cmd_reproduce(const cli::Command& c) {
+int cmd_reproduce(const cli::ReproduceCommand& c) {
   reproduce(c.out_dir, c.section, !c.no_figures);
   std::cout << "wrote " << (fs::path(c.out_dir) / "report.md").string() << "\n";
   return 0;
 }
 
-int cmd_margins(const cli::Command& c) {
+int cmd_margins(const cli::MarginsCommand& c) {
   if (!is_gait(c)) throw ScenarioError("margins: " + c.scenario + " is not a gait scenario (kind: gait)");
   check_threads(c.threads);
-  const GaitScenario s = load_gait_scenario(c.scenario, c.max_input_mb * kMiB);
+  const GaitScenario s = load_gait_scenario(c.scenario, c.limits.max_input_mb * kMiB);
   OutputDirectory out(c.out_dir, "-o");
   MarginOptions o;
   o.threads = c.threads;
@@ -311,10 +270,10 @@ int cmd_margins(const cli::Command& c) {
   return 0;
 }
 
-int cmd_robot_report(const cli::Command& c) {
+int cmd_robot_report(const cli::RobotReportCommand& c) {
   if (!is_gait(c)) throw ScenarioError("robot-report: " + c.scenario + " is not a gait scenario (kind: gait)");
   check_threads(c.threads);
-  const GaitScenario s = load_gait_scenario(c.scenario, c.max_input_mb * kMiB);
+  const GaitScenario s = load_gait_scenario(c.scenario, c.limits.max_input_mb * kMiB);
   RobotReportOptions o = c.quick ? RobotReportOptions::Quick() : RobotReportOptions();
   o.plans_dir = c.plans_hrp4.empty() ? fs::path(c.scenario).parent_path() / ".." / "plans" / "lwc-hrp4" : fs::path(c.plans_hrp4);
   o.threads = c.threads;
@@ -326,11 +285,11 @@ int cmd_robot_report(const cli::Command& c) {
   return 0;
 }
 
-int cmd_fit(const cli::Command& c) {
+int cmd_fit(const cli::FitCommand& c) {
   check_output_file(c.out_dir, "-o", {fs::path(c.log_file)});
   GaitLogOptions lo;
   lo.columns = GaitLogColumns::parse_mapping(c.columns);
-  const GaitLog log = load_gait_log(c.log_file, lo, c.max_input_mb * kMiB);
+  const GaitLog log = load_gait_log(c.log_file, lo, c.limits.max_input_mb * kMiB);
   LipFitOptions o;
   o.loss = c.loss == "huber" ? LipFitOptions::Loss::kHuber : c.loss == "none" ? LipFitOptions::Loss::kNone : LipFitOptions::Loss::kCauchy;
   o.window = c.window;
@@ -351,9 +310,9 @@ int cmd_fit(const cli::Command& c) {
   return 0;
 }
 
-int cmd_simulate_log(const cli::Command& c) {
+int cmd_simulate_log(const cli::SimulateLogCommand& c) {
   check_output_file(c.out_dir, "-o", {fs::path(c.scenario)});
-  const GaitScenario s = load_gait_scenario(c.scenario, c.max_input_mb * kMiB);
+  const GaitScenario s = load_gait_scenario(c.scenario, c.limits.max_input_mb * kMiB);
   GaitExperiment g = build_gait_experiment(s);
   const GaitRunResult run = simulate_gait(g.plan, *g.x, *g.y, g.plant);
   LogNoise n;
@@ -374,14 +333,14 @@ int cmd_simulate_log(const cli::Command& c) {
   return 0;
 }
 
-int cmd_compare(const cli::Command& c) {
+int cmd_compare(const cli::CompareCommand& c) {
   if (!is_gait(c)) throw ScenarioError("compare: " + c.scenario + " is not a gait scenario (kind: gait)");
-  const GaitScenario base = load_gait_scenario(c.scenario, c.max_input_mb * kMiB);
+  const GaitScenario base = load_gait_scenario(c.scenario, c.limits.max_input_mb * kMiB);
   std::string bench_table;  // checked before any work
   if (!c.bench_json.empty()) {
     std::string text;
     try {
-      text = read_file(c.bench_json, c.max_input_mb * kMiB);
+      text = read_file(c.bench_json, c.limits.max_input_mb * kMiB);
     } catch (const InputFileError& e) {
       throw ScenarioError(std::string("--bench: ") + e.what());
     }
@@ -440,9 +399,9 @@ int cmd_compare(const cli::Command& c) {
   return 0;
 }
 
-int cmd_sweep(const cli::Command& c) {
+int cmd_sweep(const cli::SweepCommand& c) {
   check_threads(c.threads);
-  const SweepGrid g = load_sweep_grid(c.scenario);
+  const SweepGrid g = load_sweep_grid(c.grid);
   SweepOptions o;
   o.threads = c.threads;
   o.max_work = c.max_work;
@@ -472,14 +431,14 @@ int cmd_sweep(const cli::Command& c) {
   return 0;
 }
 
-int cmd_merge(const cli::Command& c) {
+int cmd_merge(const cli::MergeCommand& c) {
   std::vector<fs::path> dirs(c.merge_dirs.begin(), c.merge_dirs.end());
   merge_sweeps(dirs, c.out_dir);
   std::cout << "wrote " << (fs::path(c.out_dir) / "sweep.csv").string() << "\n";
   return 0;
 }
 
-int cmd_standard_plans(const cli::Command& c) {
+int cmd_standard_plans(const cli::StandardPlansCommand& c) {
   OutputDirectory out(c.out_dir, "-o");
   for (const PlanePlan& p : standard_plans()) out.write(p.name + ".yaml", plan_to_yaml(p));
   out.commit();
@@ -506,24 +465,32 @@ int main(int argc, char** argv) {
   try {
     std::string help;
     c = cli::parse_command_line(std::vector<std::string>(argv + 1, argv + argc), &help, default_formulations().describe());
-    if (c.name.empty()) {
+    if (std::holds_alternative<std::monostate>(c)) {
       std::cout << help;
       return 0;
     }
   } catch (const cli::ArgumentError& e) {
     return fail(e.message + " (tubempc --help)", 2);
   }
-  // The subcommands: a name -> handler table (the parser has checked the name).
-  using Handler = int (*)(const cli::Command&);
-  static const std::pair<const char*, Handler> kHandlers[] = {
-      {"sets", cmd_sets},       {"run", cmd_run},         {"reproduce", cmd_reproduce},
-      {"qp-solve", cmd_qp_solve}, {"walk-qps", cmd_walk_qps}, {"standard-plans", cmd_standard_plans},
-      {"margins", cmd_margins}, {"fit", cmd_fit},         {"compare", cmd_compare},
-      {"sweep", cmd_sweep},     {"merge", cmd_merge},     {"simulate-log", cmd_simulate_log},
-      {"robot-report", cmd_robot_report}};
+  // The subcommands: each options struct has its handler (the parser has chosen the struct).
+  struct Dispatch {
+    int operator()(std::monostate) const { return fail("no subcommand", 2); }
+    int operator()(const cli::SetsCommand& c) const { return cmd_sets(c); }
+    int operator()(const cli::RunCommand& c) const { return cmd_run(c); }
+    int operator()(const cli::ReproduceCommand& c) const { return cmd_reproduce(c); }
+    int operator()(const cli::QpSolveCommand& c) const { return cmd_qp_solve(c); }
+    int operator()(const cli::WalkQpsCommand& c) const { return cmd_walk_qps(c); }
+    int operator()(const cli::MarginsCommand& c) const { return cmd_margins(c); }
+    int operator()(const cli::RobotReportCommand& c) const { return cmd_robot_report(c); }
+    int operator()(const cli::FitCommand& c) const { return cmd_fit(c); }
+    int operator()(const cli::SimulateLogCommand& c) const { return cmd_simulate_log(c); }
+    int operator()(const cli::CompareCommand& c) const { return cmd_compare(c); }
+    int operator()(const cli::SweepCommand& c) const { return cmd_sweep(c); }
+    int operator()(const cli::MergeCommand& c) const { return cmd_merge(c); }
+    int operator()(const cli::StandardPlansCommand& c) const { return cmd_standard_plans(c); }
+  };
   try {
-    for (const auto& [name, handler] : kHandlers)
-      if (c.name == name) return handler(c);
+    return std::visit(Dispatch{}, c);
   } catch (const IoError& e) {  // an output that could not be written (an Error: caught first)
     return fail(e.what(), 1);
   } catch (const tubempc::Error& e) {  // bad input, refused limits, unreadable input files
@@ -533,5 +500,4 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     return fail(e.what(), 1);
   }
-  return fail("no subcommand", 2);
 }
