@@ -33,6 +33,7 @@ set(TUBEMPC_CORE_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/gait/sampled_plan.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/gait/lqr_tube_gait.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/gait/gait_loop.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/gait/lip_walking_plant.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/gait/lip_residual.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/gait/omega_bound.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/gait/is_mpc_gait.cpp

@@ -19,7 +19,7 @@ add_library(fuzz_core STATIC
   ${SRC}/sim/closed_loop.cpp ${SRC}/sim/disturbance_source.cpp ${SRC}/sim/disturbance_registry.cpp ${SRC}/sim/disturbances/zero.cpp
   ${SRC}/sim/disturbances/constant.cpp ${SRC}/sim/disturbances/flip.cpp ${SRC}/sim/disturbances/random.cpp ${SRC}/sim/disturbances/adversarial.cpp
   ${SRC}/sim/disturbances/pulse.cpp ${SRC}/sim/disturbances/square.cpp ${SRC}/io/scenario.cpp ${SRC}/io/qp_json.cpp ${SRC}/io/yaml_strict.cpp
-  ${SRC}/io/plan.cpp ${SRC}/io/gait_scenario.cpp ${SRC}/gait/sampled_plan.cpp ${SRC}/gait/lqr_tube_gait.cpp ${SRC}/gait/gait_loop.cpp ${SRC}/gait/omega_bound.cpp ${SRC}/fit/gait_log.cpp ${SRC}/gait/is_mpc_gait.cpp ${SRC}/mpc/is_mpc.cpp ${SRC}/qp/tridiagonal_qp.cpp ${SRC}/gait/footstep_plan.cpp ${SRC}/gait/plane_plan.cpp ${SRC}/gait/push_timing.cpp ${SRC}/gait/support_polygon.cpp
+  ${SRC}/io/plan.cpp ${SRC}/io/gait_scenario.cpp ${SRC}/gait/sampled_plan.cpp ${SRC}/gait/lqr_tube_gait.cpp ${SRC}/gait/gait_loop.cpp ${SRC}/gait/lip_walking_plant.cpp ${SRC}/gait/omega_bound.cpp ${SRC}/fit/gait_log.cpp ${SRC}/gait/is_mpc_gait.cpp ${SRC}/mpc/is_mpc.cpp ${SRC}/qp/tridiagonal_qp.cpp ${SRC}/gait/footstep_plan.cpp ${SRC}/gait/plane_plan.cpp ${SRC}/gait/push_timing.cpp ${SRC}/gait/support_polygon.cpp
   ${SRC}/gait/lip_reference.cpp ${SRC}/gait/balance.cpp ${SRC}/io/text_limits.cpp)
 target_include_directories(fuzz_core PUBLIC ${TUBEMPC_SOURCE_DIR}/lib/include)
 target_link_libraries(fuzz_core PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json)

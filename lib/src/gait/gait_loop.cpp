@@ -8,6 +8,7 @@
 
 #include "tubempc/common/errors.hpp"
 #include "tubempc/gait/balance.hpp"
+#include "tubempc/gait/lip_walking_plant.hpp"
 #include "tubempc/model/lti_system.hpp"
 
 namespace tubempc {
@@ -90,72 +91,64 @@ void close_gait_summary(int steps, int planned_steps, std::vector<double> solve_
   sum->solve_p90_us = percentile(std::move(solve_us), 0.9);
 }
 
-GaitRunResult simulate_gait(const SampledPlan& plan, GaitAxisController& ax, GaitAxisController& ay, const GaitPlant& plant) {
-  if (!(plant.omega > 0)) throw InvalidValueError("GaitPlant: omega = " + std::to_string(plant.omega) + " must be positive");
+GaitRunResult run_gait_loop(const SampledPlan& plan, GaitAxisController& ax, GaitAxisController& ay, WalkingPlant& plant) {
   const auto t0 = Clock::now();
   GaitAxisController* axes[2] = {&ax, &ay};
-  const LtiSystem P = lip_discrete_closed_form(plant.omega, plan.dt, Eigen::MatrixXd(plant.D));
-  const Eigen::Matrix3d A = P.A();
-  const Eigen::Vector3d B = P.B();
-  DisturbanceGenerator sources[2] = {
-      DisturbanceGenerator(Box(Eigen::VectorXd::Constant(1, plant.w_lower[0]), Eigen::VectorXd::Constant(1, plant.w_upper[0])),
-                           plant.disturbance[0]),
-      DisturbanceGenerator(Box(Eigen::VectorXd::Constant(1, plant.w_lower[1]), Eigen::VectorXd::Constant(1, plant.w_upper[1])),
-                           plant.disturbance[1])};
+  const double om = plant.omega();  // the true divergent component: the plant's omega* (DESIGN §7)
+  const double dcm_limit[2] = {plant.dcm_limit(0), plant.dcm_limit(1)};
+  plant.reset(ax, ay);
   GaitRunResult out;
-  out.log.resize(size_t(plan.samples));
+  out.log.reserve(size_t(plan.samples));
   std::vector<double> times;
   times.reserve(size_t(2 * plan.samples));
-  Eigen::Vector3d x[2];
-  for (int a = 0; a < 2; ++a) {
-    x[a] = axes[a]->reference_states().row(0).transpose();
-    if (plant.start_at_rest) {
-      const double centre = 0.5 * (plan.box_lower(0, a) + plan.box_upper(0, a));
-      x[a] = Eigen::Vector3d(centre, 0.0, centre);
-    }
-  }
   GaitSummary& sum = out.summary;
   sum.min_polygon_margin = kInf;
-  const double om = plant.omega;  // the true divergent component: the plant's omega* (DESIGN §7)
+  WalkingPlantSample m;
   for (int k = 0; k < plan.samples; ++k) {
-    GaitStepLog& L = out.log[size_t(k)];
+    plant.measure(k, &m);
+    // A diverged simulation is no walk: the run stops before this sample is logged or judged, so
+    // that no figure (the log, the DCM error, the LIP residuals) comes from the diverged part.
+    if (!m.divergence.empty()) {
+      sum.diverged_at = k;
+      sum.divergence = m.divergence;
+      break;
+    }
+    GaitStepLog L;
     L.t = k * plan.dt;
     for (int a = 0; a < 2; ++a) {
       GaitAxisController& ctl = *axes[a];
-      L.x[a] = x[a];
+      L.x[a] = m.x[a];
       L.x_ref[a] = ctl.reference_states().row(k).transpose();
       L.box_lower[a] = plan.box_lower(k, a);
       L.box_upper[a] = plan.box_upper(k, a);
-      L.dcm_error[a] = gait_dcm_error(x[a], L.x_ref[a], om);
-      const AxisStepResult& r = ctl.step(k, x[a]);
+      L.dcm_error[a] = gait_dcm_error(m.x[a], L.x_ref[a], om);
+      const AxisStepResult& r = ctl.step(k, m.seen[a]);
       L.u[a] = r.input;
       L.status[a] = r.status;
       L.iterations[a] = r.iterations;
       L.solve_us[a] = r.solve_time * 1e6;
       times.push_back(L.solve_us[a]);
       if (r.status != QpStatus::kOptimal) ++sum.infeasible_steps[a];
-      // The disturbance: the axis's source on W = [lower, upper] (sim/disturbance_source.hpp); the
-      // adversary looks one step ahead for the vertex that drives the divergent component
-      // furthest from the reference's, plus the ZMP's excess over the next box.
-      const double w = sources[a].next(k, [&](const Eigen::VectorXd& cand) {
-        const Eigen::Vector3d xn = A * x[a] + B * r.input + plant.D * cand(0);
-        const Eigen::Vector3d rn = ctl.reference_states().row(k + 1).transpose();
-        return std::abs((xn(0) + xn(1) / om) - (rn(0) + rn(1) / om)) +
-               std::max(plan.box_lower(k + 1, a) - xn(2), xn(2) - plan.box_upper(k + 1, a));
-      })(0);
-      L.w[a] = w;
+      L.w[a] = plant.disturbance(k, a, m.x[a], r.input, ctl);
     }
-    const double dcm = account_gait_sample(plan, k, plant.dcm_limit, &L, &sum);
-    if (plant.fall_distance > 0 && dcm > plant.fall_distance) {
+    const double dcm = account_gait_sample(m.polygon_margin, k, dcm_limit, &L, &sum, plant.outside_tolerance());
+    out.log.push_back(L);
+    plant.record(k, out.log.back());
+    if ((plant.fall_distance() > 0 && dcm > plant.fall_distance()) || m.fallen) {
       sum.fallen_at = k;
-      out.log.resize(size_t(k) + 1);
       break;
     }
-    for (int a = 0; a < 2; ++a) x[a] = A * x[a] + B * L.u[a] + plant.D * L.w[a];
+    plant.advance(k, L.u, L.w);
   }
+  plant.finish(int(out.log.size()));
   close_gait_summary(int(out.log.size()), plan.samples, std::move(times), &sum);
   sum.loop_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   return out;
+}
+
+GaitRunResult simulate_gait(const SampledPlan& plan, GaitAxisController& ax, GaitAxisController& ay, const GaitPlant& plant) {
+  LipWalkingPlant lip(plan, plant);
+  return run_gait_loop(plan, ax, ay, lip);
 }
 
 CsvTable horizon_bounds_table(const GaitAxisController& ax, const GaitAxisController& ay, int k, double dt) {

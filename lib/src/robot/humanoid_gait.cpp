@@ -151,188 +151,208 @@ CsvTable HumanoidJointLog::contact_forces_csv() const {
   return c;
 }
 
-GaitRunResult simulate_gait_on_humanoid(const PlanePlan& plan, const SampledPlan& sp, GaitAxisController& ax,
-                                        GaitAxisController& ay, double model_omega, Humanoid& robot,
-                                        const HumanoidWalkOptions& o, std::vector<FootLanding>* landings,
-                                        std::vector<HumanoidFrame>* film, HumanoidWalkStats* stats, HumanoidJointLog* joints) {
-  std::string why;
-  if (!o.IsValid(&why)) throw InvalidValueError("HumanoidWalkOptions: " + why);
-  const auto t0 = std::chrono::steady_clock::now();
-  GaitAxisController* axes[2] = {&ax, &ay};
-  const double dt = robot.timestep();
-  const int ticks = robot.steps_per_sample();
-  if (std::abs(ticks * dt - sp.dt) > 1e-9)
-    throw InvalidValueError("simulate_gait_on_humanoid: sampling.delta = " + std::to_string(sp.dt) + " s is not the robot's control sample, " +
-                            std::to_string(ticks) + " steps (steps_per_sample) of " + std::to_string(dt) + " s");
-  const LtiSystem lip = lip_discrete_closed_form(model_omega, dt, Eigen::Vector3d::Zero());
-  const Eigen::Matrix3d A = lip.A();
-  const Eigen::Vector3d B = lip.B();
-  const double om = std::sqrt(robot.gravity() / o.com_height);  // the robot's own omega*
-  FootPose left, right;
-  plan_feet_at(plan, 0.0, o.swing_height, &left, &right);
-  const Eigen::Vector3d start(ax.reference_states()(0, 0), ay.reference_states()(0, 0), o.com_height);
-  robot.reset(left, right, start, o.settle);
-  GaitRunResult out;
-  out.log.reserve(size_t(sp.samples));
-  GaitSummary& sum = out.summary;
-  sum.min_polygon_margin = INFINITY;
-  std::vector<double> times;
-  times.reserve(2 * size_t(sp.samples));
-  Eigen::Vector3d cmd[2];
-  std::vector<std::pair<double, int>> landing_times;  // (end of the swing, contact index)
-  const std::vector<PlanePhase> phases = plan.phases();  // once: the 1 ms loop reads them
-  for (const PlanePhase& ph : phases)
-    if (ph.kind == PlanePhase::Kind::kSingleSupport && ph.swing_to >= 0) landing_times.push_back({ph.t_start + ph.duration, ph.swing_to});
-  size_t next_landing = 0;
-  double lift_off_yaw_offset[2] = {0.0, 0.0};  // per foot: measured - planned yaw, last seen on the floor
-  if (landings) landings->clear();
-  if (film) film->clear();
-  double next_frame = 0.0;
-  HumanoidWalkStats st;
-  st.min_planned_polygon_margin = INFINITY;
-  std::vector<Eigen::Vector2d> corners;
-  corners.reserve(8);
-  ConvexPolygon hull;
-  hull.vertices.reserve(16);
-  if (joints) {
-    const int nj = robot.num_actuators();
-    joints->joints = robot.actuator_joint_names();
-    joints->t.resize(sp.samples);
-    joints->q.resize(sp.samples, nj);
-    joints->qdot.resize(sp.samples, nj);
-    joints->tau.resize(sp.samples, nj);
-    joints->contact_force.resize(sp.samples, 6);
+namespace {
+
+// The robot as a walking plant (gait/walking_plant.hpp); humanoid_gait.hpp has what it does.
+class HumanoidWalkingPlant final : public WalkingPlant {
+ public:
+  HumanoidWalkingPlant(const PlanePlan& plan, const SampledPlan& sp, double model_omega, Humanoid& robot,
+                       const HumanoidWalkOptions& o, std::vector<FootLanding>* landings, std::vector<HumanoidFrame>* film,
+                       HumanoidWalkStats* stats, HumanoidJointLog* joints)
+      : plan_(plan), sp_(sp), robot_(robot), o_(o), landings_(landings), film_(film), stats_(stats), joints_(joints) {
+    std::string why;
+    if (!o.IsValid(&why)) throw InvalidValueError("HumanoidWalkOptions: " + why);
+    dt_ = robot.timestep();
+    ticks_ = robot.steps_per_sample();
+    if (std::abs(ticks_ * dt_ - sp.dt) > 1e-9)
+      throw InvalidValueError("simulate_gait_on_humanoid: sampling.delta = " + std::to_string(sp.dt) + " s is not the robot's control sample, " +
+                              std::to_string(ticks_) + " steps (steps_per_sample) of " + std::to_string(dt_) + " s");
+    const LtiSystem lip = lip_discrete_closed_form(model_omega, dt_, Eigen::Vector3d::Zero());
+    A_ = lip.A();
+    B_ = lip.B();
+    om_ = std::sqrt(robot.gravity() / o.com_height);  // the robot's own omega*
   }
-  for (int k = 0; k < sp.samples; ++k) {
-    const HumanoidMeasurement meas = robot.measure();
-    // A diverged simulation is no walk: the run stops before this sample is logged or judged, so
-    // that no figure (the log, the DCM error, the LIP residuals) comes from the diverged part.
+
+  double omega() const override { return om_; }
+  double dcm_limit(int axis) const override { return o_.dcm_limit[axis]; }
+  double fall_distance() const override { return o_.fall_distance; }
+  double outside_tolerance() const override { return kTruePolygonTolerance; }
+
+  void reset(GaitAxisController& ax, GaitAxisController& ay) override {
+    axes_[0] = &ax;
+    axes_[1] = &ay;
+    FootPose left, right;
+    plan_feet_at(plan_, 0.0, o_.swing_height, &left, &right);
+    const Eigen::Vector3d start(ax.reference_states()(0, 0), ay.reference_states()(0, 0), o_.com_height);
+    robot_.reset(left, right, start, o_.settle);
+    phases_ = plan_.phases();  // once: the physics ticks read them
+    for (const PlanePhase& ph : phases_)
+      if (ph.kind == PlanePhase::Kind::kSingleSupport && ph.swing_to >= 0) landing_times_.push_back({ph.t_start + ph.duration, ph.swing_to});
+    if (landings_) landings_->clear();
+    if (film_) film_->clear();
+    st_.min_planned_polygon_margin = INFINITY;
+    corners_.reserve(8);
+    hull_.vertices.reserve(16);
+    if (joints_) {
+      const int nj = robot_.num_actuators();
+      joints_->joints = robot_.actuator_joint_names();
+      joints_->t.resize(sp_.samples);
+      joints_->q.resize(sp_.samples, nj);
+      joints_->qdot.resize(sp_.samples, nj);
+      joints_->tau.resize(sp_.samples, nj);
+      joints_->contact_force.resize(sp_.samples, 6);
+    }
+  }
+
+  void measure(int k, WalkingPlantSample* s) override {
+    meas_ = robot_.measure();
     // Diverged: MuJoCo's own verdict (robot.divergence()), or a CoM that is not finite or moves
     // faster than 20 m/s (a falling humanoid reaches some 5 m/s).
-    if (!robot.divergence().empty() || !meas.com.allFinite() || !meas.com_velocity.allFinite() ||
-        !(meas.com_velocity.norm() <= 20.0)) {
-      sum.diverged_at = k;
+    if (!robot_.divergence().empty() || !meas_.com.allFinite() || !meas_.com_velocity.allFinite() ||
+        !(meas_.com_velocity.norm() <= 20.0)) {
       std::ostringstream os;
-      os << "the simulation diverged at t = " << k * sp.dt << " s ("
-         << (robot.divergence().empty() ? std::string("the CoM's speed passed 20 m/s") : robot.divergence()) << ")";
-      sum.divergence = os.str();
-      break;
+      os << "the simulation diverged at t = " << k * sp_.dt << " s ("
+         << (robot_.divergence().empty() ? std::string("the CoM's speed passed 20 m/s") : robot_.divergence()) << ")";
+      s->divergence = os.str();
+      return;
     }
-    GaitStepLog L;
-    L.t = k * sp.dt;
-    Eigen::Vector3d x[2];
     for (int a = 0; a < 2; ++a) {
       // Logged and judged: the measured CoM, CoM velocity and ZMP.
-      x[a] = Eigen::Vector3d(meas.com(a), meas.com_velocity(a), meas.zmp_valid ? meas.zmp(a) : meas.com(a));
+      s->x[a] = Eigen::Vector3d(meas_.com(a), meas_.com_velocity(a), meas_.zmp_valid ? meas_.zmp(a) : meas_.com(a));
       // The commanded LIP (the controller's own state, integrated with the MPC's inputs) is
       // corrected towards the measured CoM and velocity by `command_correction` per sample: a
       // state observer. The MPC steps on that estimate (kEstimated) or on the raw measurement.
       // It starts on the reference (the LIP loop's start, e_0 = 0): the robot stands at the
       // reference's CoM, and the estimate learns its true velocity from the measurement.
-      if (k == 0) cmd[a] = axes[a]->reference_states().row(0).transpose();
-      else cmd[a].head<2>() += o.command_correction * (x[a].head<2>() - cmd[a].head<2>());
-      Eigen::Vector3d seen = cmd[a];
-      if (o.mpc_state == HumanoidMpcState::kMeasured) seen = x[a];
-      GaitAxisController& ctl = *axes[a];
-      L.x[a] = x[a];
-      L.x_ref[a] = ctl.reference_states().row(k).transpose();
-      L.box_lower[a] = sp.box_lower(k, a);
-      L.box_upper[a] = sp.box_upper(k, a);
-      L.dcm_error[a] = gait_dcm_error(x[a], L.x_ref[a], om);
-      const AxisStepResult& r = ctl.step(k, seen);
-      L.u[a] = r.input;
-      L.status[a] = r.status;
-      L.iterations[a] = r.iterations;
-      L.solve_us[a] = r.solve_time * 1e6;
-      times.push_back(L.solve_us[a]);
-      if (r.status != QpStatus::kOptimal) ++sum.infeasible_steps[a];
+      if (k == 0) cmd_[a] = axes_[a]->reference_states().row(0).transpose();
+      else cmd_[a].head<2>() += o_.command_correction * (s->x[a].head<2>() - cmd_[a].head<2>());
+      s->seen[a] = o_.mpc_state == HumanoidMpcState::kMeasured ? s->x[a] : cmd_[a];
     }
+    // The true polygon: the soles of the feet in contact, where they are.
+    corners_.clear();
+    for (int f = 0; f < 2; ++f) {
+      if (!(meas_.foot_force[f] > 0)) continue;
+      corners_.insert(corners_.end(), meas_.sole_corners[f], meas_.sole_corners[f] + 4);
+    }
+    const Eigen::Vector2d zmp(s->x[0](2), s->x[1](2));
+    const double planned = sp_.polygon(k).signed_distance(zmp);
+    st_.min_planned_polygon_margin = std::min(st_.min_planned_polygon_margin, planned);
+    if (planned < -1e-9) ++st_.planned_polygon_violations;
+    // No foot in contact (or no ZMP): nothing holds the robot; judged as a polygon violation of 1 m.
+    s->polygon_margin = -1.0;
+    if (!corners_.empty() && meas_.zmp_valid) {
+      convex_hull_into(&corners_, &hull_);
+      s->polygon_margin = hull_.signed_distance(zmp);
+    }
+    // Fallen (besides the DCM): the pelvis low, or a body but the feet on the floor.
+    s->fallen = robot_.pelvis_height() < o_.fall_pelvis_height || meas_.other_floor_contact;
+  }
+
+  // The robot draws no disturbance: its own is the swing leg, the upper body, the servo, a push.
+  double disturbance(int, int, const Eigen::Vector3d&, double, const GaitAxisController&) override { return 0.0; }
+
+  void record(int k, const GaitStepLog& L) override {
     // Each touchdown, at the first sample 50 ms or more after its swing ended: where the foot is
     // against where it was planned (from this sample's measurement: a measurement between samples
     // would call MuJoCo's kinematics mid-sample, which changes the state in its last bits).
-    while (landings && next_landing < landing_times.size() && L.t >= landing_times[next_landing].first + 0.05 - 1e-9) {
-      const Contact& c = plan.contacts[size_t(landing_times[next_landing].second)];
+    while (landings_ && next_landing_ < landing_times_.size() && L.t >= landing_times_[next_landing_].first + 0.05 - 1e-9) {
+      const Contact& c = plan_.contacts[size_t(landing_times_[next_landing_].second)];
       const int f = c.foot == Foot::kLeft ? 0 : 1;
       FootLanding l;
-      l.contact = landing_times[next_landing].second;
-      l.t = landing_times[next_landing].first;
-      l.position_error = (meas.foot_position[f].head<2>() - Eigen::Vector2d(c.x, c.y)).norm();
-      l.yaw_error = std::abs(std::remainder(meas.foot_yaw[f] - c.yaw, 2 * M_PI));
-      landings->push_back(l);
-      ++next_landing;
+      l.contact = landing_times_[next_landing_].second;
+      l.t = landing_times_[next_landing_].first;
+      l.position_error = (meas_.foot_position[f].head<2>() - Eigen::Vector2d(c.x, c.y)).norm();
+      l.yaw_error = std::abs(std::remainder(meas_.foot_yaw[f] - c.yaw, 2 * M_PI));
+      landings_->push_back(l);
+      ++next_landing_;
     }
-    // The true polygon: the soles of the feet in contact, where they are.
-    corners.clear();
-    for (int f = 0; f < 2; ++f) {
-      if (!(meas.foot_force[f] > 0)) continue;
-      corners.insert(corners.end(), meas.sole_corners[f], meas.sole_corners[f] + 4);
+    if (joints_) {
+      joints_->t(k) = L.t;
+      robot_.joint_state(joints_->q.row(k).data(), joints_->qdot.row(k).data(), joints_->tau.row(k).data());
+      for (int f = 0; f < 2; ++f) joints_->contact_force.block<1, 3>(k, 3 * f) = meas_.foot_contact_force[f].transpose();
     }
-    const Eigen::Vector2d zmp(x[0](2), x[1](2));
-    const double planned = sp.polygon(k).signed_distance(zmp);
-    st.min_planned_polygon_margin = std::min(st.min_planned_polygon_margin, planned);
-    if (planned < -1e-9) ++st.planned_polygon_violations;
-    // No foot in contact (or no ZMP): nothing holds the robot; judged as a polygon violation of 1 m.
-    double margin = -1.0;
-    if (!corners.empty() && meas.zmp_valid) {
-      convex_hull_into(&corners, &hull);
-      margin = hull.signed_distance(zmp);
-    }
-    const double dcm = account_gait_sample(margin, k, o.dcm_limit, &L, &sum, kTruePolygonTolerance);
-    out.log.push_back(L);
-    if (joints) {
-      joints->t(k) = L.t;
-      robot.joint_state(joints->q.row(k).data(), joints->qdot.row(k).data(), joints->tau.row(k).data());
-      for (int f = 0; f < 2; ++f) joints->contact_force.block<1, 3>(k, 3 * f) = meas.foot_contact_force[f].transpose();
-    }
-    if (film && L.t >= next_frame - 1e-9) {
+    if (film_ && L.t >= next_frame_ - 1e-9) {
       HumanoidFrame fr;
       fr.t = L.t;
-      fr.links = robot.link_segments();
+      fr.links = robot_.link_segments();
       for (int f = 0; f < 2; ++f) {
-        fr.sole_center[f] = meas.foot_position[f];
-        fr.sole_yaw[f] = meas.foot_yaw[f];
-        fr.loaded[f] = meas.foot_force[f] > 20.0;
+        fr.sole_center[f] = meas_.foot_position[f];
+        fr.sole_yaw[f] = meas_.foot_yaw[f];
+        fr.loaded[f] = meas_.foot_force[f] > 20.0;
       }
-      fr.com = meas.com;
-      fr.zmp = meas.zmp;
-      film->push_back(fr);
-      next_frame += o.film_period;
+      fr.com = meas_.com;
+      fr.zmp = meas_.zmp;
+      film_->push_back(fr);
+      next_frame_ += o_.film_period;
     }
-    // Fallen: the DCM beyond the fall distance, the pelvis low, or a body but the feet on the floor.
-    if ((o.fall_distance > 0 && dcm > o.fall_distance) || robot.pelvis_height() < o.fall_pelvis_height || meas.other_floor_contact) {
-      sum.fallen_at = k;
-      break;
-    }
-    // One sample of the whole-body controller at 1 ms.
-    for (int i = 0; i < ticks; ++i) {
-      const double t_now = k * sp.dt + (i + 1) * dt;
-      if (!o.pushes.empty()) {
+  }
+
+  // One control sample of the whole-body controller at the model's step.
+  void advance(int k, const double u[2], const double[2]) override {
+    for (int i = 0; i < ticks_; ++i) {
+      const double t_now = k * sp_.dt + (i + 1) * dt_;
+      if (!o_.pushes.empty()) {
         Eigen::Vector3d force = Eigen::Vector3d::Zero();
-        force.head<2>() = pelvis_push_force(o.pushes, long(k) * ticks + i, dt);
-        robot.set_pelvis_force(force);
+        force.head<2>() = pelvis_push_force(o_.pushes, long(k) * ticks_ + i, dt_);
+        robot_.set_pelvis_force(force);
       }
-      for (int a = 0; a < 2; ++a) cmd[a] = A * cmd[a] + B * L.u[a];
+      for (int a = 0; a < 2; ++a) cmd_[a] = A_ * cmd_[a] + B_ * u[a];
       HumanoidTargets tg;
-      tg.com = Eigen::Vector3d(cmd[0](0), cmd[1](0), o.com_height);
+      tg.com = Eigen::Vector3d(cmd_[0](0), cmd_[1](0), o_.com_height);
       double lift_off_weight[2];
-      plan_feet_at(plan, phases, t_now, o.swing_height, &tg.left, &tg.right, lift_off_weight);
-      if (o.stance_yaw_from_measurement) anchor_foot_yaw(meas.foot_yaw, lift_off_weight, &tg, lift_off_yaw_offset);
-      robot.step(tg);
+      plan_feet_at(plan_, phases_, t_now, o_.swing_height, &tg.left, &tg.right, lift_off_weight);
+      if (o_.stance_yaw_from_measurement) anchor_foot_yaw(meas_.foot_yaw, lift_off_weight, &tg, lift_off_yaw_offset_);
+      robot_.step(tg);
     }
   }
-  if (!o.pushes.empty()) robot.set_pelvis_force(Eigen::Vector3d::Zero());
-  if (stats) *stats = st;
-  if (joints) {
-    const Eigen::Index n = Eigen::Index(out.log.size());
-    joints->t.conservativeResize(n);
-    joints->q.conservativeResize(n, Eigen::NoChange);
-    joints->qdot.conservativeResize(n, Eigen::NoChange);
-    joints->tau.conservativeResize(n, Eigen::NoChange);
-    joints->contact_force.conservativeResize(n, Eigen::NoChange);
+
+  void finish(int samples) override {
+    if (!o_.pushes.empty()) robot_.set_pelvis_force(Eigen::Vector3d::Zero());
+    if (stats_) *stats_ = st_;
+    if (joints_) {
+      const Eigen::Index n = samples;
+      joints_->t.conservativeResize(n);
+      joints_->q.conservativeResize(n, Eigen::NoChange);
+      joints_->qdot.conservativeResize(n, Eigen::NoChange);
+      joints_->tau.conservativeResize(n, Eigen::NoChange);
+      joints_->contact_force.conservativeResize(n, Eigen::NoChange);
+    }
   }
-  close_gait_summary(int(out.log.size()), sp.samples, std::move(times), &sum);
-  sum.loop_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  return out;
+
+ private:
+  const PlanePlan& plan_;
+  const SampledPlan& sp_;
+  Humanoid& robot_;
+  const HumanoidWalkOptions& o_;
+  std::vector<FootLanding>* landings_;
+  std::vector<HumanoidFrame>* film_;
+  HumanoidWalkStats* stats_;
+  HumanoidJointLog* joints_;
+  GaitAxisController* axes_[2] = {nullptr, nullptr};
+  double dt_ = 0.0, om_ = 0.0;
+  int ticks_ = 0;
+  Eigen::Matrix3d A_;
+  Eigen::Vector3d B_;
+  Eigen::Vector3d cmd_[2];
+  HumanoidMeasurement meas_;
+  std::vector<PlanePhase> phases_;
+  std::vector<std::pair<double, int>> landing_times_;  // (end of the swing, contact index)
+  size_t next_landing_ = 0;
+  double lift_off_yaw_offset_[2] = {0.0, 0.0};  // per foot: measured - planned yaw, last seen on the floor
+  double next_frame_ = 0.0;
+  HumanoidWalkStats st_;
+  std::vector<Eigen::Vector2d> corners_;
+  ConvexPolygon hull_;
+};
+
+}  // namespace
+
+GaitRunResult simulate_gait_on_humanoid(const PlanePlan& plan, const SampledPlan& sp, GaitAxisController& ax,
+                                        GaitAxisController& ay, double model_omega, Humanoid& robot,
+                                        const HumanoidWalkOptions& o, std::vector<FootLanding>* landings,
+                                        std::vector<HumanoidFrame>* film, HumanoidWalkStats* stats, HumanoidJointLog* joints) {
+  HumanoidWalkingPlant plant(plan, sp, model_omega, robot, o, landings, film, stats, joints);
+  return run_gait_loop(sp, ax, ay, plant);
 }
 
 }  // namespace tubempc

@@ -9,6 +9,7 @@
 
 #include "tubempc/gait/axis_controller.hpp"
 #include "tubempc/gait/sampled_plan.hpp"
+#include "tubempc/gait/walking_plant.hpp"
 #include "tubempc/io/files.hpp"
 #include "tubempc/sim/disturbance_source.hpp"
 
@@ -67,7 +68,11 @@ struct GaitRunResult {
   CsvTable to_csv() const;
 };
 
-// Runs the plan from the reference's initial state (e_0 = 0: the nominal gait's CoM, which in
+// The one closed loop of every plant (gait/walking_plant.hpp has the order of a sample): the
+// per-sample judgement, the log, the summary and the timings are written here and nowhere else.
+GaitRunResult run_gait_loop(const SampledPlan& plan, GaitAxisController& ax, GaitAxisController& ay, WalkingPlant& plant);
+
+// The LIP plant in that loop (gait/lip_walking_plant.hpp). Runs the plan from the reference's initial state (e_0 = 0: the nominal gait's CoM, which in
 // the initial double support already moves towards the first support foot; a robot at rest
 // on the initial box centre cannot catch up with it, its DCM being behind the moving box) for
 // every sample of the plan. Both axes at once; the plant is simulated exactly (its own omega*).
