@@ -28,6 +28,7 @@
 #include "tubempc/experiment/push.hpp"
 #include "tubempc/gait/balance.hpp"
 #include "tubempc/gait/lip_residual.hpp"
+#include "tubempc/gait/lip_walking_plant.hpp"
 #include "tubempc/model/lti_system.hpp"
 #include "tubempc/io/plan.hpp"
 #include "tubempc/report/compare.hpp"
@@ -239,6 +240,76 @@ TEST(DisturbanceRegistry, AGeneratorAddedInTheTestRunsThroughRunMarginsAndSweep)
   EXPECT_EQ(run.cells_run, 2u);
   EXPECT_NE(slurp(dir / "out" / "sweep.csv").find(",test-ramp,"), std::string::npos);
   fs::remove_all(dir);
+}
+
+// A plant outside the library (README "Plants: one interface, one loop"): the LIP wrapped, with
+// a fall verdict and a divergence of its own at chosen samples, through the library's one loop.
+class WrappedLipPlant final : public WalkingPlant {
+ public:
+  WrappedLipPlant(const SampledPlan& plan, const GaitPlant& p, int fall_at, int diverge_at)
+      : inner_(plan, p), fall_at_(fall_at), diverge_at_(diverge_at) {}
+  double omega() const override { return inner_.omega(); }
+  double dcm_limit(int a) const override { return inner_.dcm_limit(a); }
+  double fall_distance() const override { return inner_.fall_distance(); }
+  double outside_tolerance() const override { return inner_.outside_tolerance(); }
+  void reset(GaitAxisController& ax, GaitAxisController& ay) override { inner_.reset(ax, ay); }
+  void measure(int k, WalkingPlantSample* s) override {
+    inner_.measure(k, s);
+    s->fallen = k == fall_at_;
+    if (k == diverge_at_) s->divergence = "the test's divergence at sample " + std::to_string(k);
+  }
+  double disturbance(int k, int a, const Eigen::Vector3d& x, double u, const GaitAxisController& c) override {
+    return inner_.disturbance(k, a, x, u, c);
+  }
+  void record(int k, const GaitStepLog& L) override {
+    EXPECT_EQ(k, recorded);  // once per logged sample, in order
+    EXPECT_DOUBLE_EQ(L.t, k * 0.04);
+    ++recorded;
+  }
+  void advance(int k, const double u[2], const double w[2]) override { inner_.advance(k, u, w); }
+  void finish(int samples) override { finished = samples; }
+  int recorded = 0, finished = -1;
+
+ private:
+  LipWalkingPlant inner_;
+  int fall_at_, diverge_at_;
+};
+
+TEST(WalkingPlant, APlantOutsideTheLibraryRunsThroughTheOneLoop) {
+  GaitScenario s = short_walk();
+  for (auto& a : s.axis) a.generator.kind = DisturbanceKind::kRandom;
+  GaitExperiment reference = build_gait_experiment(s);
+  const GaitRunResult lip = reference.run();
+  // The wrapper, never falling: the same run, number for number (inputs, disturbances, judgement).
+  GaitExperiment g = build_gait_experiment(s);
+  WrappedLipPlant same(g.plan, g.plant, -1, -1);
+  const GaitRunResult r = run_gait_loop(g.plan, *g.x, *g.y, same);
+  ASSERT_EQ(r.log.size(), lip.log.size());
+  for (size_t k = 0; k < r.log.size(); ++k)
+    for (int a = 0; a < 2; ++a) {
+      ASSERT_EQ(r.log[k].x[a], lip.log[k].x[a]) << k;
+      ASSERT_EQ(r.log[k].u[a], lip.log[k].u[a]) << k;
+      ASSERT_EQ(r.log[k].w[a], lip.log[k].w[a]) << k;
+    }
+  EXPECT_EQ(r.summary.min_polygon_margin, lip.summary.min_polygon_margin);
+  EXPECT_EQ(same.recorded, int(r.log.size()));
+  EXPECT_EQ(same.finished, int(r.log.size()));
+  // Its fall verdict at sample 7: logged and judged, then the run stops.
+  GaitExperiment g2 = build_gait_experiment(s);
+  WrappedLipPlant falls(g2.plan, g2.plant, 7, -1);
+  const GaitRunResult f = run_gait_loop(g2.plan, *g2.x, *g2.y, falls);
+  EXPECT_EQ(f.summary.fallen_at, 7);
+  EXPECT_EQ(f.log.size(), 8u);
+  EXPECT_FALSE(is_balanced(f.summary));
+  // Its divergence at sample 5: the run stops before sample 5 is logged.
+  GaitExperiment g3 = build_gait_experiment(s);
+  WrappedLipPlant diverges(g3.plan, g3.plant, -1, 5);
+  const GaitRunResult d = run_gait_loop(g3.plan, *g3.x, *g3.y, diverges);
+  EXPECT_EQ(d.summary.diverged_at, 5);
+  EXPECT_EQ(d.log.size(), 5u);
+  EXPECT_EQ(d.summary.divergence, "the test's divergence at sample 5");
+  EXPECT_EQ(diverges.finished, 5);
+  EXPECT_FALSE(is_balanced(d.summary));
 }
 
 // DESIGN §7, clause by clause: each summary fails exactly one clause (or none).
