@@ -156,6 +156,26 @@ RC_GTEST_PROP(SemidefiniteQp, UnboundedProblemsAreReportedWithACertifiedDirectio
   }
 }
 
+// Draws found hard by the two properties above (seeds 1..30): MAX_ITERATIONS, ILL_CONDITIONED or
+// INACCURATE after Goldfarb-Idnani gave up half way from a start |f| / eps ~ 1e7 away. With the
+// continuation in eps every one is answered; with eps fixed at its floor 9 of the 16 are not
+// (339056, 9782191, 84418039, 5808145, 23939029, 1395, 837271, 28932111, 2143).
+TEST(SemidefiniteQp, TheFarStartDrawsTheFixedEpsilonLoopLostAreAnswered) {
+  for (const std::uint32_t seed : {339056u, 9782191u, 84418039u, 5808145u, 23939029u, 1395u}) {
+    const SemidefiniteQpCase c = random_semidefinite_qp(seed, 2, 12, true);
+    const QpResult r = solve_dense_qp(c.problem);
+    std::string why;
+    EXPECT_EQ(r.status, QpStatus::kUnbounded) << "unbounded seed " << seed << ": " << c.description << "; " << r.BriefReport();
+    if (r.status == QpStatus::kUnbounded) EXPECT_TRUE(is_unbounded_ray(c.problem, r.unbounded_direction, &why)) << why;
+  }
+  for (const std::uint32_t seed : {837271u, 28932111u, 2143u, 32360u, 932280u, 893986u, 58864873u, 40422187u, 33476248u, 24727981u}) {
+    const SemidefiniteQpCase c = random_semidefinite_qp(seed, 15, 40, false);
+    const QpResult r = solve_dense_qp(c.problem);
+    EXPECT_EQ(r.status, QpStatus::kOptimal) << "bounded seed " << seed << ": " << c.description << "; " << r.BriefReport();
+    if (r.status == QpStatus::kOptimal) EXPECT_LE(kkt_residuals(c.problem, r.x, r.y_equality, r.z_inequality).max(), 1e-8);
+  }
+}
+
 // The quadruped's centroidal MPC QP with unweighted contact forces: DenseQpSolver alone refuses
 // it (SINGULAR_HESSIAN); solve_dense_qp answers it, checked against the oracle (2 steps) and the
 // KKT gate (10 steps, 180 variables).

@@ -53,10 +53,9 @@ void ProximalQpSolver::setup(const QpProblem& problem) {
     refused_ = QpStatus::kNotConvex;
     refused_message_ = why;
   }
-  eps_ = proximal_.regularization * std::max(1.0, max_abs(problem_.H));
-  QpProblem regularized = problem_;
-  regularized.H.diagonal().array() += eps_;
-  step_.setup(regularized);
+  eps_floor_ = proximal_.regularization * std::max(1.0, max_abs(problem_.H));
+  eps_start_ = std::max(eps_floor_, 1e-2 * std::max({1.0, max_abs(problem_.H), problem_.f.size() ? problem_.f.cwiseAbs().maxCoeff() : 0.0}));
+  set_eps(eps_start_);
   center_.setZero(n);
   shifted_f_.resize(n);
   result_ = QpResult{};
@@ -64,6 +63,13 @@ void ProximalQpSolver::setup(const QpProblem& problem) {
   result_.y_equality.setZero(problem_.num_equalities());
   result_.z_inequality.setZero(problem_.num_inequalities());
   result_.setup_time = seconds_since(t0);
+}
+
+void ProximalQpSolver::set_eps(double eps) {
+  eps_ = eps;
+  regularized_ = problem_;
+  regularized_.H.diagonal().array() += eps_;
+  step_.setup(regularized_);
 }
 
 bool ProximalQpSolver::unbounded_certificate(const Eigen::VectorXd& step, const std::vector<ActiveConstraint>& working,
@@ -164,6 +170,7 @@ const QpResult& ProximalQpSolver::solve() {
     result_.objective = result_.primal_residual = result_.dual_residual = std::numeric_limits<double>::quiet_NaN();
     return done(refused_, refused_message_);
   }
+  if (eps_ != eps_start_) set_eps(eps_start_);
   center_.setZero();
   std::vector<ActiveConstraint> working;
   outer_ = 0;
@@ -171,6 +178,9 @@ const QpResult& ProximalQpSolver::solve() {
   double last_moved = 0.0;
   std::ostringstream why;
   for (outer_ = 1; outer_ <= proximal_.max_outer_iterations; ++outer_) {
+    // Continuation: eps from eps_start down to its floor by 10 per step, so that the first
+    // steps' unconstrained minimisers stay near the centre (a far start costs GI its digits).
+    if (outer_ > 1 && eps_ > eps_floor_) set_eps(std::max(eps_floor_, 0.1 * eps_));
     shifted_f_ = problem_.f - eps_ * center_;
     step_.update_vectors(shifted_f_, problem_.e, problem_.l, problem_.u);
     // Cold: warm-started from the previous step's working set, DenseQpSolver diverged on a

@@ -2,7 +2,7 @@
 // point method (Rockafellar 1976; the outer loop DAQP uses for semidefinite problems):
 //   x_{k+1} = argmin_x 1/2 x'Hx + f'x + eps/2 |x - x_k|^2   s.t.  E x = e,  l <= A x <= u,
 // each step a strictly convex QP with Hessian H + eps I and linear term f - eps x_k, solved by one
-// DenseQpSolver set up once (H + eps I factorised once; update_vectors per step, each step cold:
+// DenseQpSolver (H + eps I factorised once per eps, see below; update_vectors per step, each step cold:
 // see proximal_qp_solver.cpp). With the step's multipliers (y, z) the original problem's
 // stationarity residual is
 //   H x_{k+1} + f + E'y + A'z = r_step - eps (x_{k+1} - x_k)        (r_step: the step's own residual),
@@ -11,7 +11,10 @@
 // KKT gate holds (a step whose own gate failed narrowly, INACCURATE, is still a step), and x is reported
 // OPTIMAL only after the KKT gate on the original data (kkt_residuals: primal, stationarity,
 // multiplier signs, complementarity, each <= optimality_tolerance); eps is not in that gate.
-// eps = regularization max(1, max_ij |H_ij|). Once a step's working set W repeats the previous
+// eps falls from eps_0 = max(eps_min, 1e-2 max(1, |H|_max, |f|_max)) by 10 per step to eps_min =
+// regularization max(1, max_ij |H_ij|) (a continuation: the first steps' unconstrained minimisers
+// -(H + eps I)^{-1}(f - eps x_k) stay near x_k; from eps_min alone they lay |f| / eps_min away,
+// about 1e7, and Goldfarb-Idnani lost the active set on the way). Once a step's working set W repeats the previous
 // one, the original problem's KKT system on W,
 //   [H  C_W'; C_W  0] [x; lambda] = [-f; b_W],
 // is solved directly (complete orthogonal decomposition: the minimum-norm solution where a face
@@ -26,10 +29,10 @@
 // SVD), which removes the steps' rounding and the slow tail of their curved part,
 // then each condition is checked on the original data for the projection r / |r|_inf (relative
 // tolerance 1e-9 of the data's scale); the status is then UNBOUNDED, `unbounded_direction` = r.
-// Known limit (measured on verification/support/random_semidefinite_qp, 30 seeds x 100 draws):
-// about 0.2 % of the bounded n = 15..40 draws and 0.15 % of the unbounded ones end in
-// MAX_ITERATIONS (an honest status, never a wrong OPTIMAL): badly scaled, degenerate vertices
-// (|H|_max ~ 1e5, every variable at a bound) on which the steps' Goldfarb-Idnani loses digits.
+// Known limit (measured on verification/support/random_semidefinite_qp, seeds 1..90 x 100 draws):
+// 5 of the 90 runs of the bounded n = 15..40 property and 8 of the 90 unbounded ones meet a draw
+// that ends in MAX_ITERATIONS (an honest status, never a wrong OPTIMAL), about 0.06 % and 0.09 %
+// of the draws (without the continuation: 16 and 18 runs): badly scaled, degenerate vertices.
 #pragma once
 
 #include <string>
@@ -66,7 +69,9 @@ class ProximalQpSolver {
 
   QpSettings settings_;
   ProximalSettings proximal_;
-  QpProblem problem_;
+  void set_eps(double eps);  // the step solver set up on H + eps I
+  QpProblem problem_, regularized_;
+  double eps_floor_ = 0.0, eps_start_ = 0.0;
   DenseQpSolver step_;
   double eps_ = 0.0;
   int outer_ = 0;
