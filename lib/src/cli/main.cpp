@@ -140,13 +140,13 @@ int cmd_gait_run(const cli::RunCommand& c) {
   return 0;
 }
 
-int cmd_sets(const cli::SetsCommand& c) {
+int execute(const cli::SetsCommand& c) {
   if (is_gait(c)) return cmd_gait_sets(c);
   std::cout << lti_sets_report(load(c));
   return 0;
 }
 
-int cmd_run(const cli::RunCommand& c) {
+int execute(const cli::RunCommand& c) {
   if (is_gait(c)) return cmd_gait_run(c);
   Scenario s = load(c);
   if (!c.disturbance.empty()) s.simulation_disturbance.kind = parse_disturbance_kind(c.disturbance);
@@ -186,7 +186,7 @@ int cmd_run(const cli::RunCommand& c) {
   return 0;
 }
 
-int cmd_qp_solve(const cli::QpSolveCommand& c) {
+int execute(const cli::QpSolveCommand& c) {
   std::string text;
   try {
     text = read_file(c.qp_file, c.limits.max_input_mb * kMiB);
@@ -223,7 +223,7 @@ int cmd_qp_solve(const cli::QpSolveCommand& c) {
   return 0;
 }
 
-int cmd_walk_qps(const cli::WalkQpsCommand& c) {
+int execute(const cli::WalkQpsCommand& c) {
   OutputDirectory out(c.out_dir, "-o");
   WalkQpsOptions o;
   o.horizon = c.horizon;
@@ -239,13 +239,13 @@ int cmd_walk_qps(const cli::WalkQpsCommand& c) {
   return 0;
 }
 
-int cmd_reproduce(const cli::ReproduceCommand& c) {
+int execute(const cli::ReproduceCommand& c) {
   reproduce(c.out_dir, c.section, !c.no_figures);
   std::cout << "wrote " << (fs::path(c.out_dir) / "report.md").string() << "\n";
   return 0;
 }
 
-int cmd_margins(const cli::MarginsCommand& c) {
+int execute(const cli::MarginsCommand& c) {
   if (!is_gait(c)) throw ScenarioError("margins: " + c.scenario + " is not a gait scenario (kind: gait)");
   check_threads(c.threads);
   const GaitScenario s = load_gait_scenario(c.scenario, c.limits.max_input_mb * kMiB);
@@ -270,7 +270,7 @@ int cmd_margins(const cli::MarginsCommand& c) {
   return 0;
 }
 
-int cmd_robot_report(const cli::RobotReportCommand& c) {
+int execute(const cli::RobotReportCommand& c) {
   if (!is_gait(c)) throw ScenarioError("robot-report: " + c.scenario + " is not a gait scenario (kind: gait)");
   check_threads(c.threads);
   const GaitScenario s = load_gait_scenario(c.scenario, c.limits.max_input_mb * kMiB);
@@ -285,7 +285,7 @@ int cmd_robot_report(const cli::RobotReportCommand& c) {
   return 0;
 }
 
-int cmd_fit(const cli::FitCommand& c) {
+int execute(const cli::FitCommand& c) {
   check_output_file(c.out_dir, "-o", {fs::path(c.log_file)});
   GaitLogOptions lo;
   lo.columns = GaitLogColumns::parse_mapping(c.columns);
@@ -310,7 +310,7 @@ int cmd_fit(const cli::FitCommand& c) {
   return 0;
 }
 
-int cmd_simulate_log(const cli::SimulateLogCommand& c) {
+int execute(const cli::SimulateLogCommand& c) {
   check_output_file(c.out_dir, "-o", {fs::path(c.scenario)});
   const GaitScenario s = load_gait_scenario(c.scenario, c.limits.max_input_mb * kMiB);
   GaitExperiment g = build_gait_experiment(s);
@@ -333,7 +333,7 @@ int cmd_simulate_log(const cli::SimulateLogCommand& c) {
   return 0;
 }
 
-int cmd_compare(const cli::CompareCommand& c) {
+int execute(const cli::CompareCommand& c) {
   if (!is_gait(c)) throw ScenarioError("compare: " + c.scenario + " is not a gait scenario (kind: gait)");
   const GaitScenario base = load_gait_scenario(c.scenario, c.limits.max_input_mb * kMiB);
   std::string bench_table;  // checked before any work
@@ -399,7 +399,7 @@ int cmd_compare(const cli::CompareCommand& c) {
   return 0;
 }
 
-int cmd_sweep(const cli::SweepCommand& c) {
+int execute(const cli::SweepCommand& c) {
   check_threads(c.threads);
   const SweepGrid g = load_sweep_grid(c.grid);
   SweepOptions o;
@@ -431,14 +431,14 @@ int cmd_sweep(const cli::SweepCommand& c) {
   return 0;
 }
 
-int cmd_merge(const cli::MergeCommand& c) {
+int execute(const cli::MergeCommand& c) {
   std::vector<fs::path> dirs(c.merge_dirs.begin(), c.merge_dirs.end());
   merge_sweeps(dirs, c.out_dir);
   std::cout << "wrote " << (fs::path(c.out_dir) / "sweep.csv").string() << "\n";
   return 0;
 }
 
-int cmd_standard_plans(const cli::StandardPlansCommand& c) {
+int execute(const cli::StandardPlansCommand& c) {
   OutputDirectory out(c.out_dir, "-o");
   for (const PlanePlan& p : standard_plans()) out.write(p.name + ".yaml", plan_to_yaml(p));
   out.commit();
@@ -454,6 +454,8 @@ int fail(const std::string& message, int code) {
   std::cerr << "tubempc: error: " << line << "\n";
   return code;
 }
+
+int execute(std::monostate) { return fail("no subcommand", 2); }
 
 }  // namespace
 
@@ -472,25 +474,9 @@ int main(int argc, char** argv) {
   } catch (const cli::ArgumentError& e) {
     return fail(e.message + " (tubempc --help)", 2);
   }
-  // The subcommands: each options struct has its handler (the parser has chosen the struct).
-  struct Dispatch {
-    int operator()(std::monostate) const { return fail("no subcommand", 2); }
-    int operator()(const cli::SetsCommand& c) const { return cmd_sets(c); }
-    int operator()(const cli::RunCommand& c) const { return cmd_run(c); }
-    int operator()(const cli::ReproduceCommand& c) const { return cmd_reproduce(c); }
-    int operator()(const cli::QpSolveCommand& c) const { return cmd_qp_solve(c); }
-    int operator()(const cli::WalkQpsCommand& c) const { return cmd_walk_qps(c); }
-    int operator()(const cli::MarginsCommand& c) const { return cmd_margins(c); }
-    int operator()(const cli::RobotReportCommand& c) const { return cmd_robot_report(c); }
-    int operator()(const cli::FitCommand& c) const { return cmd_fit(c); }
-    int operator()(const cli::SimulateLogCommand& c) const { return cmd_simulate_log(c); }
-    int operator()(const cli::CompareCommand& c) const { return cmd_compare(c); }
-    int operator()(const cli::SweepCommand& c) const { return cmd_sweep(c); }
-    int operator()(const cli::MergeCommand& c) const { return cmd_merge(c); }
-    int operator()(const cli::StandardPlansCommand& c) const { return cmd_standard_plans(c); }
-  };
+  // The subcommands: each options struct has its overload of execute (the parser chose the struct).
   try {
-    return std::visit(Dispatch{}, c);
+    return std::visit([](const auto& command) { return execute(command); }, c);
   } catch (const IoError& e) {  // an output that could not be written (an Error: caught first)
     return fail(e.what(), 1);
   } catch (const tubempc::Error& e) {  // bad input, refused limits, unreadable input files

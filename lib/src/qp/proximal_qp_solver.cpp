@@ -53,6 +53,7 @@ void ProximalQpSolver::setup(const QpProblem& problem) {
     refused_ = QpStatus::kNotConvex;
     refused_message_ = why;
   }
+  regularized_ = problem_;
   eps_floor_ = proximal_.regularization * std::max(1.0, max_abs(problem_.H));
   eps_start_ = std::max(eps_floor_, 1e-2 * std::max({1.0, max_abs(problem_.H), problem_.f.size() ? problem_.f.cwiseAbs().maxCoeff() : 0.0}));
   set_eps(eps_start_);
@@ -67,7 +68,7 @@ void ProximalQpSolver::setup(const QpProblem& problem) {
 
 void ProximalQpSolver::set_eps(double eps) {
   eps_ = eps;
-  regularized_ = problem_;
+  regularized_.H = problem_.H;
   regularized_.H.diagonal().array() += eps_;
   step_.setup(regularized_);
 }

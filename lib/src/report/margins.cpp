@@ -163,12 +163,13 @@ std::string MarginTable::to_markdown() const {
 CsvTable MarginTable::to_csv() const {
   CsvTable t;
   t.header = {"formulation", "direction", "generator", "margin", "unbounded", "grid_failure", "runs"};
+  const std::vector<PushGenerator> generators = push_generators();
   for (const MarginCell& c : cells) {
     const double dir = c.direction == "eq17" ? 17 : c.direction == "eq18" ? 18 : c.direction == "eq19" ? 19
                      : c.direction == "omega+" ? 1 : -1;
     double gen = 0;
-    for (size_t g = 0; g < push_generators().size(); ++g)
-      if (c.generator == push_generators()[g].name) gen = double(g + 1);
+    for (size_t g = 0; g < generators.size(); ++g)
+      if (c.generator == generators[g].name) gen = double(g + 1);
     double code = -1;
     for (size_t f = 0; f < formulations.size(); ++f)
       if (formulations[f] == c.formulation) code = double(f);

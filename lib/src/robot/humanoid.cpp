@@ -279,6 +279,7 @@ Humanoid::Humanoid(const HumanoidOptions& options) : impl_(std::make_unique<Impl
   }
   // Which actuated joints are a leg's, and whose.
   std::vector<int> side_of_joint(size_t(I.m->njnt), -1);
+  std::vector<char> actuated(size_t(I.m->njnt), 0);
   for (int side = 0; side < 2; ++side)
     for (size_t k = 0; k < rd.leg_joints[side].size(); ++k)
       side_of_joint[size_t(I.joint(rd.leg_joints[side][k], (side == 0 ? "legs.left[" : "legs.right[") + std::to_string(k) + "]"))] = side;
@@ -288,13 +289,12 @@ Humanoid::Humanoid(const HumanoidOptions& options) : impl_(std::make_unique<Impl
     I.act_dof.push_back(I.m->jnt_dofadr[j]);
     I.leg_side.push_back(side_of_joint[size_t(j)]);
     I.leg_joint.push_back(I.leg_side.back() >= 0);
+    actuated[size_t(j)] = 1;
   }
-  for (int side = 0; side < 2; ++side)
-    for (const std::string& name : rd.leg_joints[side]) {
-      bool actuated = false;
-      for (int i = 0; i < I.m->nu; ++i) actuated = actuated || I.m->actuator_trnid[2 * i] == mj_name2id(I.m, mjOBJ_JOINT, name.c_str());
-      if (!actuated) throw IoError(I.where(side == 0 ? "legs.left" : "legs.right") + "joint '" + name + "' has no actuator");
-    }
+  for (int j = 0; j < I.m->njnt; ++j)
+    if (side_of_joint[size_t(j)] >= 0 && !actuated[size_t(j)])
+      throw IoError(I.where(side_of_joint[size_t(j)] == 0 ? "legs.left" : "legs.right") + "joint '" + mj_id2name(I.m, mjOBJ_JOINT, j) +
+                    "' has no actuator");
   I.gain_p = I.kp;
   for (size_t i = 0; i < I.kp.size(); ++i) {
     if (!I.leg_joint[i]) continue;

@@ -8,7 +8,7 @@ namespace tubempc {
 #include "disturbances/builtin.def"
 #undef TUBEMPC_DISTURBANCE
 
-Eigen::VectorXd DisturbanceDraw::vertex(int index) const {
+Eigen::VectorXd box_vertex(const Box& W, int index) {
   Eigen::VectorXd v(W.dimension());
   for (Eigen::Index i = 0; i < v.size(); ++i) v(i) = ((index >> i) & 1) ? W.upper()(i) : W.lower()(i);
   return v;

@@ -11,11 +11,7 @@ DisturbanceGenerator::DisturbanceGenerator(const Box& W, DisturbanceOptions opti
   next_ = disturbance_registry().at(options.kind.name).next;
 }
 
-Eigen::VectorXd DisturbanceGenerator::vertex(int index) const {
-  Eigen::VectorXd v(W_.dimension());
-  for (Eigen::Index i = 0; i < v.size(); ++i) v(i) = ((index >> i) & 1) ? W_.upper()(i) : W_.lower()(i);
-  return v;
-}
+Eigen::VectorXd DisturbanceGenerator::vertex(int index) const { return box_vertex(W_, index); }
 
 Eigen::VectorXd DisturbanceGenerator::next(int k, const std::function<double(const Eigen::VectorXd&)>& badness) {
   return next_(DisturbanceDraw{W_, k, options_, rng_, badness});

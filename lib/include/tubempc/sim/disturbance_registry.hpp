@@ -38,6 +38,9 @@ inline const char* to_string(const DisturbanceKind& k) { return k.name.c_str(); 
 
 struct DisturbanceOptions;
 
+// Vertex `index` of the box W: bit i selects upper_i.
+Eigen::VectorXd box_vertex(const Box& W, int index);
+
 // What a generator sees at sample k.
 struct DisturbanceDraw {
   const Box& W;
@@ -46,8 +49,7 @@ struct DisturbanceDraw {
   std::mt19937& rng;  // seeded with options.seed at the generator's construction
   // The loop's one-step-ahead badness of a w (the adversary's objective; sim/disturbance_source.hpp).
   const std::function<double(const Eigen::VectorXd& w)>& badness;
-  // Vertex `index` of W: bit i selects upper_i.
-  Eigen::VectorXd vertex(int index) const;
+  Eigen::VectorXd vertex(int index) const { return box_vertex(W, index); }
 };
 
 struct DisturbanceKindSpec {
