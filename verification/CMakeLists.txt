@@ -82,6 +82,8 @@ target_compile_definitions(test_formulations PRIVATE TUBEMPC_SOURCE_DIR="${PROJE
 if(TARGET tubempc_robot)
   tubempc_test(test_robot KIND reproduction LIBS tubempc::robot tubempc::experiment tubempc::report)
   target_compile_definitions(test_robot PRIVATE TUBEMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  tubempc_test(test_robot_fall KIND reproduction LIBS tubempc::robot tubempc::experiment)
+  target_compile_definitions(test_robot_fall PRIVATE TUBEMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   tubempc_test(test_robot_pushes KIND reproduction LIBS tubempc::robot_studies)
   target_compile_definitions(test_robot_pushes PRIVATE TUBEMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 else()

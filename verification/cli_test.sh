@@ -76,9 +76,9 @@ check "sweep exits 0" "[ $rc -eq 0 ] && [ -s $work/sw_all/sweep.csv ]"
 if "$bin" run "$src/datasets/scenarios/jvrc1_straight_10.yaml" -o "$work/robot" > "$work/robot.txt" 2>&1; then
   check "run on the robot writes the trajectory, the LIP residuals, the landings and the filmstrip" \
     "[ -s $work/robot/trajectory.csv ] && [ -s $work/robot/lip_residuals.json ] && [ \$(grep -c . $work/robot/landings.csv) -eq 11 ] && [ -s $work/robot/filmstrip_side.svg ] && [ -s $work/robot/filmstrip_top.pdf ]"
-  check "the robot walks straight_10 to its end under the LQR tube" "grep -q '^wrote .*: 911 samples' $work/robot.txt && ! grep -q 'fell at' $work/robot.txt"
+  check "the robot walks straight_10 to its end and stands 2 s after it under the LQR tube (911 + 200 samples), balanced" "grep -q '^wrote .*: 1111 samples.*, balanced$' $work/robot.txt && ! grep -q 'fell at' $work/robot.txt"
   check "run on the robot writes the joints (34 x q, qdot, tau) and the contact forces of every sample" \
-    "[ \$(head -1 $work/robot/joints.csv | tr ',' '\\n' | grep -c '^tau_') -eq 34 ] && [ \$(grep -c . $work/robot/joints.csv) -eq 912 ] && head -1 $work/robot/contact_forces.csv | grep -q '^t,left_fx,left_fy,left_fz,right_fx,right_fy,right_fz$' && [ \$(grep -c . $work/robot/contact_forces.csv) -eq 912 ] && grep -q single_support $work/robot/lip_residuals_by_phase.json && [ -s $work/robot/filmstrip_plan.csv ] && [ -s $work/robot/filmstrip_support.csv ]"
+    "[ \$(head -1 $work/robot/joints.csv | tr ',' '\\n' | grep -c '^tau_') -eq 34 ] && [ \$(grep -c . $work/robot/joints.csv) -eq 1112 ] && head -1 $work/robot/contact_forces.csv | grep -q '^t,left_fx,left_fy,left_fz,right_fx,right_fy,right_fz$' && [ \$(grep -c . $work/robot/contact_forces.csv) -eq 1112 ] && grep -q single_support $work/robot/lip_residuals_by_phase.json && [ -s $work/robot/filmstrip_plan.csv ] && [ -s $work/robot/filmstrip_support.csv ]"
 else
   check "without MuJoCo the robot scenario is refused naming plant.kind" "grep -q 'plant.kind: mujoco' $work/robot.txt"
 fi

@@ -267,7 +267,7 @@ class WrappedLipPlant final : public WalkingPlant {
     ++recorded;
   }
   void advance(int k, const double u[2], const double w[2]) override { inner_.advance(k, u, w); }
-  void finish(int samples) override { finished = samples; }
+  void finish(int samples, GaitSummary*) override { finished = samples; }
   int recorded = 0, finished = -1;
 
  private:

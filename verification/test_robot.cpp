@@ -228,7 +228,8 @@ TEST(Humanoid, TheWholeBodyControllerWalksTheNominalPlanOpenLoop) {
 // state estimate of humanoid_gait.hpp; fed the raw measurement, the same controller falls.
 TEST(Humanoid, TheLqrMpcWalksTheRobotOnItsEstimateAndFallsOnTheRawMeasurement) {
   Humanoid robot(jvrc1());
-  const GaitScenario s = robot_scenario(robot, "lqr-tube");
+  GaitScenario s = robot_scenario(robot, "lqr-tube");
+  s.robot = jvrc1_plant();  // the experiment's plan then holds the stand after the plan (balance.hpp)
   HumanoidWalkOptions w;
   w.com_height = s.com_height;
   w.dcm_limit[0] = 2 * s.plan.sole.half_length;
@@ -293,7 +294,10 @@ TEST(Humanoid, TheLqrMpcWalksTheRobotOnItsEstimateAndFallsOnTheRawMeasurement) {
   raw.mpc_state = HumanoidMpcState::kMeasured;
   GaitExperiment g2 = build_gait_experiment(s);
   const GaitSummary m2 = simulate_gait_on_humanoid(s.plan, g2.plan, *g2.x, *g2.y, s.omega(), robot, raw).summary;
-  EXPECT_GE(m2.fallen_at, 0) << "the raw measurement no longer destabilises the loop: update humanoid_gait.hpp";
+  // Unstable: the commanded CoM runs away and the robot falls, or the simulation diverges first.
+  std::printf("on the raw measurement: %d samples, %s\n", m2.steps, balance_failure(m2).c_str());
+  EXPECT_TRUE(m2.fallen_at >= 0 || m2.diverged_at >= 0) << "the raw measurement no longer destabilises the loop: update humanoid_gait.hpp";
+  EXPECT_FALSE(is_balanced(m2));
   EXPECT_LT(m2.steps, 200);
 }
 
@@ -382,8 +386,7 @@ TEST(Humanoid, TheClosedLoopDoesNotAllocatePerSample) {
 // walked to their end without a fall, every foot landing within 1 cm and 2 degrees of its planned
 // contact. One exception, a finding recorded both ways (docs/ROBOT.md): under the LQR tube the
 // feet of forward_25cm_steps land up to 1.4 cm off (the stance feet's position creep adds up
-// over the steps), and the DCM error on y reaches 0.0847 m at its last sample, above its limit
-// of twice the sole's half-width (0.084 m).
+// over the steps), and the robot, having walked the whole plan, falls in the stand after it.
 TEST(Humanoid, TwoFormulationsWalkHrp4PlansOfEveryKindAndTheFeetLandWherePlanned) {
   Humanoid probe(jvrc1());
   for (const std::string key : {"lqr-tube", "restricted-tracking-is-mpc"}) {
@@ -402,17 +405,18 @@ TEST(Humanoid, TwoFormulationsWalkHrp4PlansOfEveryKindAndTheFeetLandWherePlanned
                   key.c_str(), plan.c_str(), m.steps, m.planned_steps, m.fallen_at, m.polygon_violations, m.max_dcm_error_axis[0],
                   m.max_dcm_error_axis[1], g.landings.size(), worst_position, worst_yaw);
       const std::string what = key + ", " + plan;
-      EXPECT_EQ(m.fallen_at, -1) << what << ": " << balance_failure(m);
-      EXPECT_EQ(m.steps, m.planned_steps) << what;
       EXPECT_EQ(m.infeasible_steps[0] + m.infeasible_steps[1], 0) << what;
-      EXPECT_EQ(m.polygon_violations, 0) << what;
       EXPECT_EQ(g.landings.size(), r.plan.contacts.size() - 2) << what;
       EXPECT_LE(worst_yaw, kTwoDegrees) << what;
       if (key == "lqr-tube" && plan == "forward_25cm_steps") {
         EXPECT_GT(worst_position, 0.01) << what << " now lands within 1 cm: update docs/ROBOT.md and this test";
         EXPECT_LE(worst_position, 0.02) << what;
         EXPECT_FALSE(is_balanced(m)) << what << " is now balanced: update docs/ROBOT.md and this test";
+        EXPECT_GT(m.fallen_at * r.delta, r.plan.duration()) << what << ": the fall is in the stand, after the plan";
       } else {
+        EXPECT_EQ(m.fallen_at, -1) << what << ": " << balance_failure(m);
+        EXPECT_EQ(m.steps, m.planned_steps) << what;
+        EXPECT_EQ(m.polygon_violations, 0) << what;
         EXPECT_LE(worst_position, 0.01) << what;
         EXPECT_TRUE(is_balanced(m)) << what << ": " << balance_failure(m);
       }

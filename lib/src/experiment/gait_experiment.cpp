@@ -81,6 +81,7 @@ GaitExperiment build_gait_experiment(const GaitScenario& scenario, const Formula
     s.plan.sole.half_length = g.robot->sole_half_size().x();
     s.plan.sole.half_width = g.robot->sole_half_size().y();
     g.walk.com_height = s.robot->com_height > 0 ? s.robot->com_height : ho.robot.com_height;
+    g.walk.fall_pelvis_height = ho.robot.fall_pelvis_height;
     if (!(g.walk.com_height > g.walk.fall_pelvis_height)) {
       throw ScenarioError("plant.com_height: " + format_double(g.walk.com_height) + " m is not above the fall height, the pelvis at " +
                           format_double(g.walk.fall_pelvis_height) + " m (the robot would count as fallen standing)");
@@ -104,7 +105,9 @@ GaitExperiment build_gait_experiment(const GaitScenario& scenario, const Formula
   }
   g.plane_plan = s.plan;
   g.model_omega = s.omega();
-  g.plan = sample_plan(s.plan, s.delta, s.horizon);
+  // On a plant that can fall, the stand: the plan's final stance held kStandAfterLastStep beyond
+  // its end (a robot is judged standing still after its last step, gait/balance.hpp).
+  g.plan = sample_plan(s.plan, s.delta, s.horizon, s.robot ? kStandAfterLastStep : 0.0);
   const double omega = s.omega();
   const Eigen::Vector3d D = s.continuous_disturbance ? discretize_lip_disturbance(omega, s.delta, s.D) : s.D;
   for (int a = 0; a < 2; ++a) g.tube_disturbance[a] = AxisDisturbance{D, s.axis[a].lower, s.axis[a].upper};
@@ -136,7 +139,6 @@ GaitExperiment build_gait_experiment(const GaitScenario& scenario, const Formula
   g.plant.fall_distance = s.fall_distance;
   g.plant.start_at_rest = s.start_at_rest;
   for (int a = 0; a < 2; ++a) g.walk.dcm_limit[a] = g.plant.dcm_limit[a];
-  g.walk.fall_distance = s.fall_distance;
   return g;
 }
 

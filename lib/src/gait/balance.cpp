@@ -8,10 +8,51 @@ namespace tubempc {
 
 bool is_balanced(const GaitSummary& s) { return balance_failure(s).empty(); }
 
-std::string balance_failure(const GaitSummary& s) {
+namespace {
+
+std::string metres(double v) {
+  std::ostringstream os;
+  os.precision(3);
+  os << v;
+  return os.str();
+}
+
+// A plant that can fall: the fall, the whole plan and its stand, at rest above the feet.
+std::string fall_failure(const GaitSummary& s) {
+  if (s.fallen_at >= 0) {
+    std::ostringstream os;
+    os.precision(4);
+    os << "fell at " << s.fallen_at * s.sample_time << " s" << (s.fall_cause.empty() ? std::string() : ": " + s.fall_cause);
+    return os.str();
+  }
+  if (s.steps < s.planned_steps) return "stopped after " + std::to_string(s.steps) + " of " + std::to_string(s.planned_steps) + " samples";
   std::ostringstream os;
   auto clause = [&](const std::string& c) { os << (os.tellp() > 0 ? ", " : "") << c; };
+  if (!(s.stand_time >= kStandAfterLastStep - 1e-9))
+    clause("stood " + metres(s.stand_time) + " s after its last step, not " + metres(kStandAfterLastStep) + " s");
+  if (!(s.final_com_speed >= 0 && s.final_com_speed < kRestSpeed))
+    clause("not at rest after the stand: the CoM at " + metres(s.final_com_speed) + " m/s (at rest: below " + metres(kRestSpeed) + ")");
+  if (!(s.final_com_margin >= 0))
+    clause("the CoM " + metres(-s.final_com_margin) + " m outside the support polygon after the stand");
+  return os.str();
+}
+
+}  // namespace
+
+std::string balance_remarks(const GaitSummary& s) {
+  std::ostringstream os;
+  os << "DCM error " << metres(s.max_dcm_error_axis[0]) << " / " << metres(s.max_dcm_error_axis[1]) << " m on x / y";
+  if (s.first_dcm_violation >= 0) os << " (above its limit from sample " << s.first_dcm_violation << ")";
+  os << ", " << s.infeasible_steps[0] + s.infeasible_steps[1] << " infeasible QPs, ZMP margin " << metres(s.min_polygon_margin) << " m";
+  if (s.polygon_violations > 0) os << " (" << s.polygon_violations << " samples outside)";
+  return os.str();
+}
+
+std::string balance_failure(const GaitSummary& s) {
   if (s.diverged_at >= 0) return s.divergence.empty() ? "the simulation diverged at sample " + std::to_string(s.diverged_at) : s.divergence;
+  if (s.judged_by_fall) return fall_failure(s);
+  std::ostringstream os;
+  auto clause = [&](const std::string& c) { os << (os.tellp() > 0 ? ", " : "") << c; };
   if (s.fallen_at >= 0) clause("fell at sample " + std::to_string(s.fallen_at));
   else if (s.steps < s.planned_steps) clause("stopped after " + std::to_string(s.steps) + " of " + std::to_string(s.planned_steps) + " samples");
   if (s.polygon_violations > 0) clause(std::to_string(s.polygon_violations) + " samples with the ZMP outside the polygon");

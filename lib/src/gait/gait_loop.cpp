@@ -38,6 +38,13 @@ std::string GaitSummary::to_json() const {
   j["why_not_balanced"] = balance_failure(*this);
   j["first_dcm_violation"] = first_dcm_violation;
   j["fallen_at"] = fallen_at;
+  j["fall_cause"] = fall_cause;
+  j["judged_by_fall"] = judged_by_fall;
+  if (judged_by_fall) {
+    j["stand_time"] = stand_time;
+    j["final_com_speed"] = final_com_speed;
+    j["final_com_margin"] = final_com_margin;
+  }
   j["diverged_at"] = diverged_at;
   j["divergence"] = divergence;
   j["solve_median_us"] = solve_median_us;
@@ -103,6 +110,8 @@ GaitRunResult run_gait_loop(const SampledPlan& plan, GaitAxisController& ax, Gai
   times.reserve(size_t(2 * plan.samples));
   GaitSummary& sum = out.summary;
   sum.min_polygon_margin = kInf;
+  sum.sample_time = plan.dt;
+  sum.judged_by_fall = plant.can_fall();
   WalkingPlantSample m;
   for (int k = 0; k < plan.samples; ++k) {
     plant.measure(k, &m);
@@ -136,11 +145,13 @@ GaitRunResult run_gait_loop(const SampledPlan& plan, GaitAxisController& ax, Gai
     plant.record(k, out.log.back());
     if ((plant.fall_distance() > 0 && dcm > plant.fall_distance()) || m.fallen) {
       sum.fallen_at = k;
+      sum.fall_cause = m.fallen ? m.fall_cause : "the DCM error " + format_double(dcm) + " m beyond the fall distance " +
+                                                    format_double(plant.fall_distance()) + " m";
       break;
     }
     plant.advance(k, L.u, L.w);
   }
-  plant.finish(int(out.log.size()));
+  plant.finish(int(out.log.size()), &sum);
   close_gait_summary(int(out.log.size()), plan.samples, std::move(times), &sum);
   sum.loop_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   return out;

@@ -7,8 +7,8 @@
 
 namespace tubempc {
 
-void check_plan_samples(const PlanePlan& plan, double dt, int horizon) {
-  const double samples = plan.duration() / dt + double(horizon) + 2.0;
+void check_plan_samples(const PlanePlan& plan, double dt, int horizon, double stand) {
+  const double samples = (plan.duration() + stand) / dt + double(horizon) + 2.0;
   if (!(samples <= double(kMaxPlanSamples))) {
     std::ostringstream os;
     os.precision(6);
@@ -18,16 +18,17 @@ void check_plan_samples(const PlanePlan& plan, double dt, int horizon) {
   }
 }
 
-SampledPlan sample_plan(const PlanePlan& plan, double dt, int horizon) {
+SampledPlan sample_plan(const PlanePlan& plan, double dt, int horizon, double stand) {
   if (!(dt > 0) || !std::isfinite(dt)) throw InvalidValueError("sample_plan: dt = " + std::to_string(dt) + " must be positive");
   if (horizon < 1) throw InvalidValueError("sample_plan: horizon = " + std::to_string(horizon) + " must be >= 1");
+  if (!(stand >= 0) || !std::isfinite(stand)) throw InvalidValueError("sample_plan: stand = " + std::to_string(stand) + " must be >= 0");
   validate_plan(plan);
-  check_plan_samples(plan, dt, horizon);
+  check_plan_samples(plan, dt, horizon, stand);
   SampledPlan s;
   s.dt = dt;
   s.horizon = horizon;
   const double T = plan.duration();
-  s.samples = int(std::floor(T / dt + 1e-9)) + 1;
+  s.samples = int(std::floor((T + stand) / dt + 1e-9)) + 1;
   const int padded = s.samples + horizon + 1;
   s.box_lower.resize(padded, 2);
   s.box_upper.resize(padded, 2);

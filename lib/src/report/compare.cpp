@@ -146,7 +146,10 @@ std::string comparison_preamble(const std::string& command, const GaitScenario& 
        << o.grid_velocity << " m/s around the reference) whose first QP is feasible (the LQR tube's QP is feasible from "
           "every state: u = xdot_z always meets the ZMP rows).";
   if (base.robot)
-    head << " On the robot (plant.kind: mujoco): the sample at which the robot fell (or the simulation diverged: the run "
+    head << " On the robot (plant.kind: mujoco) balanced is what the robot did (gait/balance.hpp), not the clause above: no "
+            "fall (pelvis above its stated height, no body but the feet on the floor) through the plan and a stand of "
+         << kStandAfterLastStep << " s after its last step, ending at rest (CoM below " << kRestSpeed
+         << " m/s) above its feet; the other columns are reported beside it. Then whether it fell, when and why (or the simulation diverged: the run "
             "stops there, docs/ROBOT.md), the feet landed against the plan's "
             "steps, and the worst landing's distance [cm] and yaw [deg] from its planned contact (measured at the first "
             "control sample 50 ms or more after the touchdown).";
@@ -189,9 +192,11 @@ std::string comparison_markdown(const std::vector<ComparisonReport>& reports, co
          << (w.area_is_grid ? ">= " : "") << significant(w.feasible_area) << " |";
       if (margins) os << " " << significant(w.margin) << " |";
       if (robot) {
-        os << " " << (m.diverged_at >= 0   ? "the simulation diverged at sample " + std::to_string(m.diverged_at)
-                      : m.fallen_at >= 0 ? "at sample " + std::to_string(m.fallen_at)
-                                         : std::string("no")) << " | " << w.landings << " / "
+        // The robot's own verdict: a fall with its time and cause; a walk that did not fall and
+        // is not balanced says why (the stand, not at rest).
+        os << " " << (m.diverged_at >= 0 ? "the simulation diverged at sample " + std::to_string(m.diverged_at)
+                      : is_balanced(m)   ? std::string("no")
+                                         : balance_failure(m)) << " | " << w.landings << " / "
            << w.planned_landings << " | ";
         if (w.landings > 0) os << significant(100 * w.worst_landing, 2) << " / " << significant(w.worst_landing_yaw * 180 / M_PI, 2);
         os << " |";

@@ -68,7 +68,7 @@ std::string write_gait_run_artifacts(OutputDirectory& out, const std::string& ti
      << format_double(m.min_polygon_margin) << " m), max DCM error " << format_double(m.max_dcm_error) << " m, "
      << m.infeasible_steps[0] + m.infeasible_steps[1] << " infeasible QPs, "
      << (is_balanced(m) ? "balanced" : "NOT balanced: " + balance_failure(m))
-     << (m.fallen_at >= 0 ? " (fell at sample " + std::to_string(m.fallen_at) + ")" : std::string()) << "\n";
+     << (m.fallen_at >= 0 && !m.judged_by_fall ? " (fell at sample " + std::to_string(m.fallen_at) + ")" : std::string()) << "\n";
   return text + os.str();
 }
 

@@ -153,12 +153,20 @@ RobotPushCell robot_push_cell(const GaitScenario& s, const std::string& directio
   search.relative_precision = o.relative_precision;
   search.grid_points = o.grid_points;
   ++c.runs;
-  c.walks_unpushed = robot_push_run_passes(s, direction, phase, 0.0, o, &c.unpushed_failure, registry);
+  GaitSummary unpushed;
+  c.walks_unpushed = robot_push_run_passes(s, direction, phase, 0.0, o, &c.unpushed_failure, registry, &unpushed);
+  c.at_margin = balance_remarks(unpushed);
   if (c.walks_unpushed) {
+    double best = 0.0;  // the largest impulse seen to pass: at_margin is its run's
     auto ok = [&](double impulse) {
       std::string why;
       ++c.runs;
-      const bool pass = robot_push_run_passes(s, direction, phase, impulse, o, &why, registry);
+      GaitSummary run;
+      const bool pass = robot_push_run_passes(s, direction, phase, impulse, o, &why, registry, &run);
+      if (pass && impulse > best) {
+        best = impulse;
+        c.at_margin = balance_remarks(run);
+      }
       if (!pass && (c.failing_impulse < 0 || impulse < c.failing_impulse)) {
         c.failing_impulse = impulse;
         c.first_failure = "at " + impulse_text(impulse, false) + " N s: " + why;
@@ -236,15 +244,16 @@ RobotPushTable robot_push_margins(const GaitScenario& s, const std::vector<std::
 
 std::string RobotPushTable::to_markdown() const {
   std::ostringstream os;
-  os << "| formulation | plan | push | phase | t [s] | robot margin [N s] | grid check below | LIP margin [N s] | robot runs | first failure on the robot |\n"
-        "|---|---|---|---|---|---|---|---|---|---|\n";
+  os << "| formulation | plan | push | phase | t [s] | robot margin [N s] | grid check below | LIP margin [N s] | robot runs | "
+        "first failure on the robot | beside the verdict, at the margin |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const RobotPushCell& c : cells) {
     os << "| " << c.label << " | " << c.plan << " | " << c.direction << " | " << c.phase << " | " << impulse_text(c.push_time, false) << " | ";
     if (!c.walks_unpushed) os << "not balanced unpushed";
     else os << impulse_text(c.margin, c.unbounded);
     os << " | " << (!c.walks_unpushed ? std::string("-") : c.grid_failure < 0 ? std::string("passes") : "fails at " + format_double(c.grid_failure))
        << " | " << impulse_text(c.lip_margin, c.lip_unbounded) << " | " << c.runs << " | "
-       << (c.walks_unpushed ? c.first_failure : c.unpushed_failure) << " |\n";
+       << (c.walks_unpushed ? c.first_failure : c.unpushed_failure) << " | " << c.at_margin << " |\n";
   }
   return os.str();
 }
@@ -296,6 +305,7 @@ std::string RobotPushTable::to_json() const {
     e["grid_failure"] = c.grid_failure < 0 ? nlohmann::json(nullptr) : nlohmann::json(c.grid_failure);
     e["failing_impulse"] = c.failing_impulse < 0 ? nlohmann::json(nullptr) : nlohmann::json(c.failing_impulse);
     e["first_failure"] = c.walks_unpushed ? c.first_failure : c.unpushed_failure;
+    e["at_margin"] = c.at_margin;
     e["runs"] = c.runs;
     e["lip_margin"] = c.lip_margin;
     e["lip_unbounded"] = c.lip_unbounded;

@@ -74,16 +74,13 @@ Ranking ranking(const RobotPushTable& t) {
   return r;
 }
 
-// What a pushed walk did, short enough for a title: never a time for a fall that did not happen
-// (fallen_at -1), and a walk that did not fall says why it is not balanced.
-std::string push_outcome(const GaitSummary& m, double delta) {
-  if (is_balanced(m)) return "recovered";
-  if (m.diverged_at >= 0) return "simulation diverged at " + num(m.diverged_at * delta) + " s";
-  if (m.fallen_at >= 0) return "fell at " + num(m.fallen_at * delta) + " s";
-  if (m.first_dcm_violation >= 0)
-    return "no fall, DCM error " + report_detail::significant(m.max_dcm_error, 3) + " m";
-  if (m.polygon_violations > 0) return "no fall, ZMP outside at " + std::to_string(m.polygon_violations) + " samples";
-  return "no fall, " + std::to_string(m.infeasible_steps[0] + m.infeasible_steps[1]) + " infeasible QPs";
+// What a pushed walk did, short enough for a title: the verdict (balance.hpp: on the robot,
+// survived, or fell with its time and cause) and the largest DCM error beside it.
+std::string push_outcome(const GaitSummary& m) {
+  if (!is_balanced(m)) return balance_failure(m);
+  const int worse = m.max_dcm_error_axis[1] > m.max_dcm_error_axis[0] ? 1 : 0;
+  return std::string(m.judged_by_fall ? "survived" : "balanced") + ", " + (worse == 1 ? "lateral" : "forward") + " DCM error " +
+         report_detail::significant(m.max_dcm_error_axis[worse], 2) + " m";
 }
 
 // A walk with a push of `impulse` on the first push cell's setting, filmed.
@@ -96,7 +93,7 @@ void film_push(ReportBuilder& rb, const GaitScenario& s, const RobotPushCell& c,
   const GaitRunResult r = g.run();
   std::ostringstream title;
   title << c.label << ", " << c.plan << ": " << num(impulse) << " N s " << c.direction << " at " << num(c.push_time)
-        << " s (" << push_outcome(r.summary, s.delta) << ")";
+        << " s (" << push_outcome(r.summary) << ")";
   const FilmstripPush arrow{c.push_time, robot_push_unit(c.direction)};
   write_robot_filmstrip(rb, name, g.film, Eigen::Vector2d(g.plane_plan.sole.half_length, g.plane_plan.sole.half_width), title.str(),
                         &arrow, &g.plane_plan);
@@ -130,8 +127,11 @@ RobotReportTimes write_robot_report(const GaitScenario& scenario, const std::fil
         " on a stiff joint servo. No stabiliser beyond the MPC's own feedback. The MPC steps on a state estimate: the commanded LIP,"
         " corrected towards the measured CoM and CoM velocity by kappa = "
      << num(scenario.robot->command_correction)
-     << " per sample. **Balance** is the one definition (gait/balance.hpp) on the robot: the whole plan walked without a fall, the measured ZMP in"
-        " the true support polygon (the soles in contact, where they are), no infeasible QP, and the DCM within its limit. The tube of every"
+     << " per sample. **Balance** on the robot is what the robot did (gait/balance.hpp): no fall (the pelvis above "
+     << num(robot.fall_pelvis_height) << " m and no body but the feet on the floor) through the plan and a stand of "
+     << num(kStandAfterLastStep) << " s after its last step, ending with the CoM at rest (below " << num(kRestSpeed)
+     << " m/s) above its feet. A push margin is the largest impulse survived. The DCM error, the infeasible QPs and the ZMP margin"
+        " are reported beside the verdict, not folded into it; the LIP counterpart keeps the LIP's DCM clause. The tube of every"
         " restricted formulation is the scenario's W; the robot ignores the scenario's injected disturbance (its disturbance is its own, plus the push).\n\n";
   // 1. Push margins.
   RobotPushOptions po;

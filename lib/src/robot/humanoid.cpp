@@ -407,7 +407,10 @@ HumanoidMeasurement Humanoid::measure() const {
       out.foot_contact_force[f] += fw;
       foot = true;
     }
-    if (!foot) out.other_floor_contact = true;
+    if (!foot && !out.other_floor_contact) {
+      out.other_floor_contact = true;
+      out.other_floor_body = I.m->geom_bodyid[other];
+    }
     px += fn * con.pos[0];
     py += fn * con.pos[1];
   }
@@ -431,6 +434,11 @@ Eigen::Vector3d Humanoid::reference_com() const {
 }
 
 double Humanoid::pelvis_height() const { return impl_->d->xpos[3 * impl_->pelvis + 2]; }
+
+std::string Humanoid::body_name(int body) const {
+  const char* n = body >= 0 && body < impl_->m->nbody ? mj_id2name(impl_->m, mjOBJ_BODY, body) : nullptr;
+  return n ? std::string(n) : "body " + std::to_string(body);
+}
 
 }  // namespace tubempc
 

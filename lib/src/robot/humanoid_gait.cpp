@@ -175,8 +175,9 @@ class HumanoidWalkingPlant final : public WalkingPlant {
 
   double omega() const override { return om_; }
   double dcm_limit(int axis) const override { return o_.dcm_limit[axis]; }
-  double fall_distance() const override { return o_.fall_distance; }
+  double fall_distance() const override { return 0.0; }  // it falls by itself: never stopped on the DCM
   double outside_tolerance() const override { return kTruePolygonTolerance; }
+  bool can_fall() const override { return true; }
 
   void reset(GaitAxisController& ax, GaitAxisController& ay) override {
     axes_[0] = &ax;
@@ -240,12 +241,25 @@ class HumanoidWalkingPlant final : public WalkingPlant {
     if (planned < -1e-9) ++st_.planned_polygon_violations;
     // No foot in contact (or no ZMP): nothing holds the robot; judged as a polygon violation of 1 m.
     s->polygon_margin = -1.0;
-    if (!corners_.empty() && meas_.zmp_valid) {
+    s->com_polygon_margin = -1.0;
+    if (!corners_.empty()) {
       convex_hull_into(&corners_, &hull_);
-      s->polygon_margin = hull_.signed_distance(zmp);
+      if (meas_.zmp_valid) s->polygon_margin = hull_.signed_distance(zmp);
+      s->com_polygon_margin = hull_.signed_distance(meas_.com.head<2>());
     }
-    // Fallen (besides the DCM): the pelvis low, or a body but the feet on the floor.
-    s->fallen = robot_.pelvis_height() < o_.fall_pelvis_height || meas_.other_floor_contact;
+    // Fallen: the pelvis below its stated height, or a body but the feet on the floor.
+    const double pelvis = robot_.pelvis_height();
+    s->fallen = pelvis < o_.fall_pelvis_height || meas_.other_floor_contact;
+    if (s->fallen) {  // the run stops here: the text is made once
+      std::ostringstream os;
+      os.precision(3);
+      if (pelvis < o_.fall_pelvis_height) os << "pelvis at " << pelvis << " m, below " << o_.fall_pelvis_height << " m";
+      if (meas_.other_floor_contact)
+        os << (pelvis < o_.fall_pelvis_height ? "; " : "") << "'" << robot_.body_name(meas_.other_floor_body) << "' on the floor";
+      s->fall_cause = os.str();
+    }
+    last_com_speed_ = meas_.com_velocity.head<2>().norm();
+    last_com_margin_ = s->com_polygon_margin;
   }
 
   // The robot draws no disturbance: its own is the swing leg, the upper body, the servo, a push.
@@ -306,9 +320,14 @@ class HumanoidWalkingPlant final : public WalkingPlant {
     }
   }
 
-  void finish(int samples) override {
+  void finish(int samples, GaitSummary* sum) override {
     if (!o_.pushes.empty()) robot_.set_pelvis_force(Eigen::Vector3d::Zero());
     if (stats_) *stats_ = st_;
+    // The stand: from the last planned touchdown to the last sample logged, and how it ended.
+    const double last_touchdown = landing_times_.empty() ? 0.0 : landing_times_.back().first;
+    sum->stand_time = samples > 0 ? std::max(0.0, (samples - 1) * sp_.dt - last_touchdown) : 0.0;
+    sum->final_com_speed = samples > 0 ? last_com_speed_ : -1.0;
+    sum->final_com_margin = last_com_margin_;
     if (joints_) {
       const Eigen::Index n = samples;
       joints_->t.conservativeResize(n);
@@ -340,6 +359,7 @@ class HumanoidWalkingPlant final : public WalkingPlant {
   size_t next_landing_ = 0;
   double lift_off_yaw_offset_[2] = {0.0, 0.0};  // per foot: measured - planned yaw, last seen on the floor
   double next_frame_ = 0.0;
+  double last_com_speed_ = -1.0, last_com_margin_ = -1.0;  // at the last measurement
   HumanoidWalkStats st_;
   std::vector<Eigen::Vector2d> corners_;
   ConvexPolygon hull_;

@@ -26,8 +26,8 @@ std::string RobotDescription::canonical() const {
   os << "half_sitting";
   for (const auto& [joint, q] : half_sitting) os << " " << joint << "=" << q;
   os << "\nservo " << servo.gains_file << " " << servo.kp << " " << servo.kd << " " << servo.leg_stiffness << " "
-     << servo.leg_damping << " " << servo.swing_leg_damping << "\ncom_height " << com_height << "\nsteps_per_sample "
-     << steps_per_sample << "\n";
+     << servo.leg_damping << " " << servo.swing_leg_damping << "\ncom_height " << com_height << "\nfall_pelvis_height "
+     << fall_pelvis_height << "\nsteps_per_sample " << steps_per_sample << "\n";
   return os.str();
 }
 
@@ -44,7 +44,7 @@ double positive_number(const YAML::Node& n, const std::string& key) {
 RobotDescription parse(const std::string& text, const std::filesystem::path& file) {
   const YAML::Node root = load_one_document(text, "robot description");
   only_keys(root, "", {"name", "model", "floor_geom", "base_body", "feet", "legs", "half_sitting", "servo", "com_height",
-                       "steps_per_sample"});
+                       "fall_pelvis_height", "steps_per_sample"});
   const std::filesystem::path base = file.parent_path();
   auto required = [&](const YAML::Node& parent, const char* key, const std::string& path) {
     const YAML::Node n = parent[key];
@@ -94,6 +94,10 @@ RobotDescription parse(const std::string& text, const std::filesystem::path& fil
   d.servo.swing_leg_damping =
       servo["swing_leg_damping"] ? positive_number(servo["swing_leg_damping"], "servo.swing_leg_damping") : d.servo.leg_damping;
   d.com_height = positive_number(required(root, "com_height", "com_height"), "com_height");
+  d.fall_pelvis_height = positive_number(required(root, "fall_pelvis_height", "fall_pelvis_height"), "fall_pelvis_height");
+  if (!(d.fall_pelvis_height < d.com_height))
+    fail("fall_pelvis_height", "expected a height below com_height (" + std::to_string(d.com_height) + " m), got " +
+                                   std::to_string(d.fall_pelvis_height));
   d.steps_per_sample = int(integer(required(root, "steps_per_sample", "steps_per_sample"), "steps_per_sample", 1, 100000));
   return d;
 }

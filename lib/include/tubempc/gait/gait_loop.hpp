@@ -54,7 +54,14 @@ struct GaitSummary {
   double max_dcm_error_axis[2] = {0, 0};
   int planned_steps = 0;         // the plan's samples (steps < planned_steps: the run stopped)
   int first_dcm_violation = -1;  // sample index, -1: none (either axis above its dcm_limit)
-  int fallen_at = -1;            // the sample where the DCM error passed fall_distance (run stopped)
+  int fallen_at = -1;            // the sample where it fell (the DCM error passed fall_distance, or the
+  std::string fall_cause;        // plant's verdict: the robot), and what happened; the run stopped
+  double sample_time = 0.0;      // the plan's delta [s]: fallen_at * sample_time is the fall's time
+  // A plant that can fall (the robot) is judged by what it did (balance.hpp), with these:
+  bool judged_by_fall = false;
+  double stand_time = 0.0;       // s from the last planned touchdown to the last sample
+  double final_com_speed = -1.0; // |CoM velocity| in the plane at the last sample [m/s] (-1: not measured)
+  double final_com_margin = 0.0; // signed distance of the CoM's ground point to the true polygon there [m]
   int diverged_at = -1;          // the robot: the sample where the simulation diverged (run stopped
   std::string divergence;        // before it: no figure comes from the diverged part), and why
   double solve_median_us = 0.0, solve_p90_us = 0.0;  // per QP (both axes)

@@ -26,7 +26,7 @@ class LipWalkingPlant final : public WalkingPlant {
   double disturbance(int k, int axis, const Eigen::Vector3d& x, double u, const GaitAxisController& ctl) override;
   void record(int, const GaitStepLog&) override {}
   void advance(int k, const double u[2], const double w[2]) override;
-  void finish(int) override {}
+  void finish(int, GaitSummary*) override {}
 
  private:
   const SampledPlan& plan_;

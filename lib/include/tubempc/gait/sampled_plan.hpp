@@ -11,9 +11,10 @@
 
 namespace tubempc {
 
-// The plan sampled at t_k = k dt: samples = floor(duration / dt) + 1 (k = 0..samples-1), and the
-// arrays padded by `horizon` + 1 samples beyond, where the final double support is held (the
-// robot standing). Per axis a (0: x, 1: y): the ZMP box and its centre (the reference ZMP path).
+// The plan sampled at t_k = k dt: samples = floor((duration + stand) / dt) + 1 (k = 0..samples-1),
+// and the arrays padded by `horizon` + 1 samples beyond. Beyond the plan's duration its final
+// double support is held as it ends (the robot standing): for `stand` seconds of the closed loop
+// (a robot is judged standing still after its last step, gait/balance.hpp) and over the padding. Per axis a (0: x, 1: y): the ZMP box and its centre (the reference ZMP path).
 struct SampledPlan {
   double dt = 0.0;
   int samples = 0, horizon = 0;
@@ -23,11 +24,11 @@ struct SampledPlan {
   int padded() const { return int(box_lower.rows()); }
   const ConvexPolygon& polygon(int k) const { return phase_polygons[size_t(sample_phase[size_t(std::min(k, padded() - 1))])]; }
 };
-// Throws InvalidValueError for dt <= 0 or horizon < 1; validates the plan.
-SampledPlan sample_plan(const PlanePlan& plan, double dt, int horizon);
+// Throws InvalidValueError for dt <= 0, horizon < 1 or stand < 0; validates the plan.
+SampledPlan sample_plan(const PlanePlan& plan, double dt, int horizon, double stand = 0.0);
 // Refused before any allocation: a plan sampled into more than kMaxPlanSamples samples
 // (ResourceLimitError naming sampling.delta).
 inline constexpr long kMaxPlanSamples = 2000000;
-void check_plan_samples(const PlanePlan& plan, double dt, int horizon);
+void check_plan_samples(const PlanePlan& plan, double dt, int horizon, double stand = 0.0);
 
 }  // namespace tubempc

@@ -43,6 +43,7 @@ struct RobotPushCell {
   double grid_failure = -1.0;        // the first grid impulse below `margin` that fails (-1: none)
   double failing_impulse = -1.0;     // the smallest impulse seen to fail (-1: none)
   std::string first_failure;         // why that impulse failed
+  std::string at_margin;             // beside the verdict, of the run at the margin (balance_remarks)
   int runs = 0;
   double lip_margin = -1.0;          // N s (-1: not searched)
   bool lip_unbounded = false;

@@ -57,6 +57,7 @@ struct HumanoidMeasurement {
   // The force of the floor on each foot (the sum over its contacts, world frame, z up) [N].
   Eigen::Vector3d foot_contact_force[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   bool other_floor_contact = false;   // a body other than the feet touches the floor
+  int other_floor_body = -1;          // the first such body (Humanoid::body_name), -1: none
   bool zmp_valid = false;     // false: no contact force (the ZMP is undefined)
 };
 
@@ -97,6 +98,7 @@ class Humanoid {
   // The reference configuration's CoM (what the IK achieved) and the pelvis height of the simulated robot.
   Eigen::Vector3d reference_com() const;
   double pelvis_height() const;
+  std::string body_name(int body) const;  // the model's name of body id `body`
   // The actuated joints in actuator order, and their state written into caller arrays of
   // num_actuators() entries (no allocation): q [rad], qdot [rad/s], and the servo's torque in the
   // last step [N m]: the actuator's, plus for the leg joints the joint damping that is the servo's

@@ -20,9 +20,10 @@
 // off its plan moves the polygon with it; HumanoidWalkStats has the margin against the plan's
 // polygon too; the ZMP counts as outside beyond 1e-6 m, the contact geometry's numerical
 // noise), the DCM error uses the robot's
-// omega* = sqrt(g / com_height), and the run stops when the robot has fallen (pelvis below
-// `fall_pelvis_height`, the DCM error beyond `fall_distance`, or a body but the feet touching
-// the floor).
+// omega* = sqrt(g / com_height). The robot can fall (WalkingPlant::can_fall): the run stops when
+// it has fallen, the pelvis below `fall_pelvis_height` (the description's) or a body but the feet
+// touching the floor, and balance is what it did (gait/balance.hpp: no fall through the plan and
+// the stand after it, at rest above its feet at the end); the DCM error is reported, never a fall.
 #pragma once
 
 #include <string>
@@ -62,9 +63,8 @@ struct HumanoidWalkOptions {
   // ones (0: the commanded LIP runs open loop; 1: restarted from the measurement every sample).
   double command_correction = 0.005;
   double settle = 0.5;             // s of standing before the first sample
-  double fall_pelvis_height = 0.5; // m
-  double dcm_limit[2] = {0.0, 0.0};
-  double fall_distance = 1.0;
+  double fall_pelvis_height = 0.5; // m; build_gait_experiment takes the robot description's
+  double dcm_limit[2] = {0.0, 0.0};  // reported beside the verdict (GaitSummary::first_dcm_violation)
   double film_period = 0.5;        // s between the frames of `film` (when one is asked for)
   std::vector<PelvisPush> pushes;
   // The feet's yaw anchored to the robot: a foot on the floor is held at the yaw it measures (not

@@ -14,6 +14,8 @@
 //     the joints' PD tau = Kp (q_ref - q) - Kd qdot; the leg joints' Kp is leg_stiffness and their
 //     damping MuJoCo's joint damping (leg_damping; swing_leg_damping for a foot in the air);
 //   com_height: m                   the CoM height the robot walks at (plant.com_height overrides)
+//   fall_pelvis_height: m           fallen: the base body (pelvis) below this height (or a body but
+//                                   the feet touching the floor); below com_height
 //   steps_per_sample: N             physics steps per control sample: delta = N * the model's timestep
 // Only the description's fields are read here (no MuJoCo): Humanoid checks the names against
 // the model. Errors name the file and the key.
@@ -46,6 +48,7 @@ struct RobotDescription {
   std::vector<std::pair<std::string, double>> half_sitting;
   ServoDescription servo;
   double com_height = 0.0;
+  double fall_pelvis_height = 0.0;
   int steps_per_sample = 0;
   // The description's canonical text (every field above, the paths resolved): its identity.
   std::string canonical() const;
