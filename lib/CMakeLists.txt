@@ -127,6 +127,7 @@ add_library(tubempc_experiment
   src/experiment/synthetic_log.cpp
   src/experiment/amplitude_search.cpp
   src/experiment/plant_identity.cpp
+  src/experiment/restriction_binding.cpp
 )
 add_library(tubempc::experiment ALIAS tubempc_experiment)
 set_target_properties(tubempc_experiment PROPERTIES EXPORT_NAME experiment OUTPUT_NAME tubempc_experiment

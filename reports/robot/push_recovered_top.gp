@@ -4,11 +4,11 @@ set output 'push_recovered_top.svg'
 set datafile separator ','
 set grid
 set key outside right top
-set title 'nominal MPC, straight_10: 4.25 N s forward at 3.35 s (recovered): top view' noenhanced
+set title 'nominal MPC, straight_10: 5 N s forward at 3.35 s (survived, lateral DCM error 0.088 m): top view' noenhanced
 set arrow 1 from 0.32768,-0.047163 to 0.57768,-0.047163 lw 3 lc rgb 'red' front
 set label 1 'push at 3.35 s' at 0.32768,-0.10716 tc rgb 'red' front noenhanced
-set xrange [-0.2445:2.159]
-set yrange [-0.6377:0.6325]
+set xrange [-0.2445:2.16]
+set yrange [-0.6408:0.6761]
 set size ratio -1
 set xlabel 'x [m]'
 set ylabel 'y [m]'
@@ -26,11 +26,11 @@ set output 'push_recovered_top.pdf'
 set datafile separator ','
 set grid
 set key outside right top
-set title 'nominal MPC, straight_10: 4.25 N s forward at 3.35 s (recovered): top view' noenhanced
+set title 'nominal MPC, straight_10: 5 N s forward at 3.35 s (survived, lateral DCM error 0.088 m): top view' noenhanced
 set arrow 1 from 0.32768,-0.047163 to 0.57768,-0.047163 lw 3 lc rgb 'red' front
 set label 1 'push at 3.35 s' at 0.32768,-0.10716 tc rgb 'red' front noenhanced
-set xrange [-0.2445:2.159]
-set yrange [-0.6377:0.6325]
+set xrange [-0.2445:2.16]
+set yrange [-0.6408:0.6761]
 set size ratio -1
 set xlabel 'x [m]'
 set ylabel 'y [m]'

@@ -26,5 +26,5 @@ servo:
   leg_stiffness: 2000           # N m / rad (the motors clamp at their ctrlrange: 88 N m hips, 139 knees, 50 ankles)
   leg_damping: 20               # N m s / rad, as MuJoCo joint damping
 com_height: 0.66                # m
-fall_pelvis_height: 0.45        # m: fallen below (its pelvis stands at 0.75 m), or a body but the feet on the floor
+fall_pelvis_height: 0.48        # m: fallen below (two thirds of the 0.72 m it stands at), or a body but the feet on the floor
 steps_per_sample: 5             # the model's 2 ms step: delta = 0.01 s

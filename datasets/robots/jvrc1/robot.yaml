@@ -31,5 +31,5 @@ servo:
   leg_damping: 600              # N m s / rad
   swing_leg_damping: 600        # N m s / rad, the leg of a foot in the air
 com_height: 0.80                # m, the CoM height the robot walks at (plant.com_height overrides)
-fall_pelvis_height: 0.5         # m: fallen below (its pelvis stands at 0.85 m), or a body but the feet on the floor
+fall_pelvis_height: 0.5         # m: fallen below (two thirds of the 0.75 m it stands at), or a body but the feet on the floor
 steps_per_sample: 10            # physics steps (the model's 1 ms) per control sample: delta = 0.01 s

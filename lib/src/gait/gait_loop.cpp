@@ -127,6 +127,7 @@ GaitRunResult run_gait_loop(const SampledPlan& plan, GaitAxisController& ax, Gai
     for (int a = 0; a < 2; ++a) {
       GaitAxisController& ctl = *axes[a];
       L.x[a] = m.x[a];
+      L.seen[a] = m.seen[a];
       L.x_ref[a] = ctl.reference_states().row(k).transpose();
       L.box_lower[a] = plan.box_lower(k, a);
       L.box_upper[a] = plan.box_upper(k, a);

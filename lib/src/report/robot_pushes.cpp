@@ -53,6 +53,27 @@ bool judged(const std::function<GaitExperiment()>& make, std::string* why, GaitS
   return r.balanced();
 }
 
+// The restriction's binding in the robot's run at `impulse` (0: unpushed) of a restricted
+// formulation, against its nominal counterpart on the same states.
+RestrictionBinding robot_binding(const GaitScenario& base, const std::string& direction, const std::string& phase, double impulse,
+                                 const RobotPushOptions& o, const FormulationRegistry& registry) {
+  GaitScenario s = base;
+  if (impulse > 0) s.robot->push = RobotPushSpec{direction, phase, o.step, o.duration, impulse};
+  else s.robot->push.reset();
+  GaitScenario n = s;
+  n.formulation = registry.nominal_of(s.formulation);
+  RestrictionBinding b;
+  try {
+    GaitExperiment g = build_gait_experiment(s, registry);
+    const GaitExperiment gn = build_gait_experiment(n, registry);
+    const GaitRunResult r = g.run();
+    b = restriction_binding(g, gn, r);
+  } catch (const DegenerateSetError& e) {
+    b.not_comparable = std::string("restriction empty: ") + e.what();
+  }
+  return b;
+}
+
 }  // namespace
 
 namespace {
@@ -178,6 +199,9 @@ RobotPushCell robot_push_cell(const GaitScenario& s, const std::string& directio
     c.unbounded = r.unbounded;
     c.grid_failure = r.grid_failure;
   }
+  const Formulation& formulation = registry.at(s.formulation);
+  c.restricted = formulation.restricted && !formulation.nominal.empty();
+  if (c.restricted) c.binding = robot_binding(s, direction, phase, c.walks_unpushed ? c.margin : 0.0, o, registry);
   if (o.lip_counterpart) {
     const RobotBody body = known_body ? *known_body : robot_body(s, registry);
     std::string why;
@@ -193,6 +217,18 @@ RobotPushCell robot_push_cell(const GaitScenario& s, const std::string& directio
       c.lip_failing_impulse = r.first_failure;
     } else {
       c.lip_margin = 0.0;
+    }
+    if (c.restricted) {
+      GaitScenario n = s;
+      n.formulation = formulation.nominal;
+      try {
+        GaitExperiment g = lip_push_experiment(s, direction, phase, c.lip_margin, body, o, registry);
+        const GaitExperiment gn = lip_push_experiment(n, direction, phase, c.lip_margin, body, o, registry);
+        const GaitRunResult r = g.run();
+        c.lip_binding = restriction_binding(g, gn, r);
+      } catch (const DegenerateSetError& e) {
+        c.lip_binding.not_comparable = std::string("restriction empty: ") + e.what();
+      }
     }
   }
   return c;
@@ -242,18 +278,24 @@ RobotPushTable robot_push_margins(const GaitScenario& s, const std::vector<std::
 }
 
 
+namespace {
+bool o_lip(const RobotPushCell& c) { return c.lip_margin >= 0; }  // the LIP counterpart was searched
+}  // namespace
+
 std::string RobotPushTable::to_markdown() const {
   std::ostringstream os;
   os << "| formulation | plan | push | phase | t [s] | robot margin [N s] | grid check below | LIP margin [N s] | robot runs | "
-        "first failure on the robot | beside the verdict, at the margin |\n"
-        "|---|---|---|---|---|---|---|---|---|---|---|\n";
+        "first failure on the robot | beside the verdict, at the margin | restriction binds, robot at its margin | "
+        "restriction binds, LIP at its margin |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const RobotPushCell& c : cells) {
     os << "| " << c.label << " | " << c.plan << " | " << c.direction << " | " << c.phase << " | " << impulse_text(c.push_time, false) << " | ";
     if (!c.walks_unpushed) os << "not balanced unpushed";
     else os << impulse_text(c.margin, c.unbounded);
     os << " | " << (!c.walks_unpushed ? std::string("-") : c.grid_failure < 0 ? std::string("passes") : "fails at " + format_double(c.grid_failure))
        << " | " << impulse_text(c.lip_margin, c.lip_unbounded) << " | " << c.runs << " | "
-       << (c.walks_unpushed ? c.first_failure : c.unpushed_failure) << " | " << c.at_margin << " |\n";
+       << (c.walks_unpushed ? c.first_failure : c.unpushed_failure) << " | " << c.at_margin << " | " << (c.restricted ? c.binding.to_text() : std::string("- (nominal)")) << " | "
+       << (c.restricted && o_lip(c) ? c.lip_binding.to_text() : std::string("-")) << " |\n";
   }
   return os.str();
 }
@@ -274,12 +316,14 @@ std::string RobotPushTable::to_latex() const {
 CsvTable RobotPushTable::to_csv() const {
   CsvTable t;
   t.header = {"cell", "push_time", "walks_unpushed", "margin", "unbounded", "grid_failure", "failing_impulse", "runs",
-              "lip_margin", "lip_unbounded", "lip_failing_impulse", "lip_runs"};
+              "lip_margin", "lip_unbounded", "lip_failing_impulse", "lip_runs", "restricted", "binding_samples", "binding",
+              "lip_binding_samples", "lip_binding"};
   for (size_t i = 0; i < cells.size(); ++i) {
     const RobotPushCell& c = cells[i];
     t.rows.push_back({double(i), c.push_time, double(c.walks_unpushed), c.margin, double(c.unbounded), c.grid_failure,
                       c.failing_impulse, double(c.runs), c.lip_margin, double(c.lip_unbounded), c.lip_failing_impulse,
-                      double(c.lip_runs)});
+                      double(c.lip_runs), double(c.restricted), double(c.binding.samples), double(c.binding.binding),
+                      double(c.lip_binding.samples), double(c.lip_binding.binding)});
   }
   return t;
 }
@@ -310,6 +354,22 @@ std::string RobotPushTable::to_json() const {
     e["lip_margin"] = c.lip_margin;
     e["lip_unbounded"] = c.lip_unbounded;
     e["lip_runs"] = c.lip_runs;
+    if (c.restricted) {
+      auto binding = [](const RestrictionBinding& b) {
+        nlohmann::ordered_json j;
+        j["samples"] = b.samples;
+        j["binding"] = b.binding;
+        j["binding_axis"] = {b.binding_axis[0], b.binding_axis[1]};
+        j["restricted_active"] = b.restricted_active;
+        j["nominal_crosses"] = b.nominal_crosses;
+        j["unsolved"] = b.unsolved;
+        j["restricted_rows"] = b.restricted_rows;
+        j["not_comparable"] = b.not_comparable;
+        return j;
+      };
+      e["binding"] = binding(c.binding);
+      e["lip_binding"] = binding(c.lip_binding);
+    }
     j["cells"].push_back(e);
   }
   return j.dump(2) + "\n";

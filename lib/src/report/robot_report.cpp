@@ -1,6 +1,8 @@
 #include "tubempc/report/robot_report.hpp"
 
+#include <array>
 #include <chrono>
+#include <map>
 #include <filesystem>
 #include <cmath>
 #include <sstream>
@@ -160,6 +162,27 @@ RobotReportTimes write_robot_report(const GaitScenario& scenario, const std::fil
      << "**Does the LIP's ranking hold on the robot?** Over the pairs of formulations in the same column (plan, push, phase): "
      << rk.concordant << " pairs ordered the same way, " << rk.discordant << " the other way, " << rk.tied
      << " tied within the search's precision on either plant.\n\n";
+  // How often the restriction binds (experiment/restriction_binding.hpp), per restricted formulation.
+  {
+    std::map<std::string, std::array<int, 4>> by;  // label -> cells, cells binding on the robot, on the LIP, LIP cells
+    for (const RobotPushCell& c : pushes.cells) {
+      if (!c.restricted) continue;
+      std::array<int, 4>& n = by[c.label];
+      ++n[0];
+      n[1] += c.binding.binding > 0;
+      if (c.lip_margin >= 0) {
+        ++n[3];
+        n[2] += c.lip_binding.binding > 0;
+      }
+    }
+    md << "**Does the restriction act?** In the run at each margin, the samples where a restricted row of the QP is active and"
+          " the nominal counterpart's plan, from the same state, crosses the restricted bound (the last two columns;"
+          " experiment/restriction_binding.hpp). Cells where it binds at least once:";
+    for (const auto& [label, n] : by)
+      md << " " << label << ": " << n[1] << " of " << n[0] << " on the robot, " << n[2] << " of " << n[3] << " on the LIP;";
+    md << " a cell where it never binds cannot tell the tube from no tube (its margin is its nominal counterpart's by"
+          " construction).\n\n";
+  }
   // Filmstrips of the first cell that has a margin and a failure.
   for (const RobotPushCell& c : pushes.cells) {
     if (!c.walks_unpushed || c.margin <= 0 || c.failing_impulse <= 0) continue;

@@ -35,6 +35,7 @@ struct GaitPlant {
 struct GaitStepLog {
   double t = 0.0;
   Eigen::Vector3d x[2];  // true state per axis
+  Eigen::Vector3d seen[2];  // the state the controllers stepped on (the plant's estimate; = x on the LIP)
   Eigen::Vector3d x_ref[2];
   double u[2] = {0, 0}, w[2] = {0, 0};
   QpStatus status[2] = {QpStatus::kNotRun, QpStatus::kNotRun};

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "tubempc/experiment/gait_experiment.hpp"
+#include "tubempc/experiment/restriction_binding.hpp"
 
 namespace tubempc {
 
@@ -44,6 +45,10 @@ struct RobotPushCell {
   double failing_impulse = -1.0;     // the smallest impulse seen to fail (-1: none)
   std::string first_failure;         // why that impulse failed
   std::string at_margin;             // beside the verdict, of the run at the margin (balance_remarks)
+  // A restricted formulation: how often its restriction binds (experiment/restriction_binding.hpp)
+  // in the run at the robot's margin, and in the LIP counterpart's run at the LIP's margin.
+  bool restricted = false;
+  RestrictionBinding binding, lip_binding;
   int runs = 0;
   double lip_margin = -1.0;          // N s (-1: not searched)
   bool lip_unbounded = false;
