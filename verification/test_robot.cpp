@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <unsupported/Eigen/MatrixFunctions>
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -513,4 +515,44 @@ TEST(Humanoid, ADivergedSimulationIsReportedAsSuchWithNoFigureFromItsDivergedPar
     }
   EXPECT_LT(m.max_dcm_error, 5.0);
   EXPECT_NE(m.to_json().find("\"diverged_at\": " + std::to_string(m.diverged_at)), std::string::npos);
+}
+
+// The state the MPC steps on, every sample, is the stated estimator's (robot/humanoid_gait.hpp):
+// the commanded LIP propagated over the sample with the MPC's input, then moved kappa of the way
+// to the measured CoM and CoM velocity; its ZMP the commanded one. Recomputed here from the logged
+// measurement and inputs with the continuous LIP's matrix exponential (not the library's
+// discretisation), for two kappas.
+TEST(Humanoid, TheMpcStepsOnTheStatedEstimateOfTheLoggedMeasurementEverySample) {
+  for (const double kappa : {0.005, 0.02}) {
+    GaitScenario s = load_gait_scenario(std::string(TUBEMPC_SOURCE_DIR) + "/datasets/scenarios/jvrc1_straight_10.yaml");
+    s.formulation = "lqr-tube";
+    s.robot->command_correction = kappa;
+    GaitExperiment g = build_gait_experiment(s);
+    const GaitRunResult r = g.run();
+    ASSERT_TRUE(is_balanced(r.summary)) << balance_failure(r.summary);
+    const double om = s.omega();
+    Eigen::Matrix4d M = Eigen::Matrix4d::Zero();  // (c, cdot, p, u): the LIP with the ZMP velocity input held
+    M(0, 1) = 1;
+    M(1, 0) = om * om;
+    M(1, 2) = -om * om;
+    M(2, 3) = 1;
+    const Eigen::Matrix4d Phi = (M * s.delta).exp();
+    double worst = 0.0;
+    for (size_t k = 0; k < r.log.size(); ++k)
+      for (int a = 0; a < 2; ++a) {
+        Eigen::Vector3d expected;
+        if (k == 0) {
+          expected = g.axis(a).reference_states().row(0).transpose();
+        } else {
+          Eigen::Vector4d z;
+          z << r.log[k - 1].seen[a], r.log[k - 1].u[a];
+          const Eigen::Vector3d predicted = (Phi * z).head<3>();
+          expected = predicted;
+          expected.head<2>() += kappa * (r.log[k].x[a].head<2>() - predicted.head<2>());
+        }
+        worst = std::max(worst, (r.log[k].seen[a] - expected).cwiseAbs().maxCoeff());
+      }
+    std::printf("kappa %.3f: the MPC's state against the estimate recomputed from the log: worst %.3g\n", kappa, worst);
+    EXPECT_LT(worst, 1e-9) << "kappa " << kappa;
+  }
 }
