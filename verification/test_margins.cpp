@@ -9,6 +9,7 @@
 #include "tubempc/experiment/gait_experiment.hpp"
 #include "tubempc/experiment/push.hpp"
 #include "tubempc/gait/balance.hpp"
+#include "tubempc/io/gait_scenario.hpp"
 #include "tubempc/report/compare.hpp"
 #include "tubempc/report/margins.hpp"
 
@@ -158,4 +159,37 @@ TEST(Compare, AFullyFeasibleGridReportsTheSampledRegionsArea) {
   // The LQR tube's QP is feasible from every state (u = xdot_z meets every ZMP row): both of its
   // rows are full grids.
   EXPECT_GE(full, 2);
+}
+
+// with_push replaces the scenario's whole disturbance model, its tube.omega_error term included
+// (experiment/push.hpp): on a base scenario that has one (section3_omega.yaml: e = 0.1), the pushed
+// scenario's tube is the push alone, and at a push the tube alone admits, keeping the omega term
+// would have emptied the restriction (the verdict of the run, hence the margin, would change).
+TEST(WithPush, APushReplacesTheScenariosOmegaErrorTube) {
+  GaitScenario base = load_gait_scenario(std::string(TUBEMPC_SOURCE_DIR) + "/datasets/scenarios/section3_omega.yaml");
+  base.formulation = "lqr-tube";
+  ASSERT_TRUE(base.tube_omega_error.has_value());
+  GaitScenario without = base;
+  without.tube_omega_error.reset();
+  // eq17 (on xdot_c, continuous): the direction in which a kept omega term would add to the push.
+  const double wbar = 0.17;
+  const GaitScenario pushed = with_push(base, "eq17", "constant+", wbar);
+  EXPECT_FALSE(pushed.tube_omega_error.has_value());
+  const GaitExperiment g = build_gait_experiment(pushed);
+  const GaitExperiment ref = build_gait_experiment(with_push(without, "eq17", "constant+", wbar));
+  for (int a = 0; a < 2; ++a) {
+    EXPECT_EQ(g.tube_disturbance[a].lower, -wbar);
+    EXPECT_EQ(g.tube_disturbance[a].upper, wbar);
+    EXPECT_EQ(g.tube_disturbance[a].D, ref.tube_disturbance[a].D);
+  }
+  EXPECT_FALSE(g.omega_bound.has_value());
+  const JudgedRun r = judge_run(pushed);
+  EXPECT_TRUE(r.balanced()) << r.failure;
+  // Kept, the omega term adds to the push and the restriction is empty: another verdict.
+  GaitScenario kept = pushed;
+  kept.tube_omega_error = base.tube_omega_error;
+  const JudgedRun k = judge_run(kept);
+  std::printf("|w| = %.2f: the push alone %s; with the omega term kept %s\n", wbar, r.failure.empty() ? "balanced" : r.failure.c_str(),
+              k.failure.c_str());
+  EXPECT_FALSE(k.built) << "kept, the omega term no longer empties the restriction at |w| = " << wbar << ": choose another push";
 }
