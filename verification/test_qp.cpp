@@ -428,3 +428,67 @@ RC_GTEST_PROP(QpOracle, ExactSemidefinitenessMatchesConstruction, ()) {
     RC_ASSERT(!is_positive_semidefinite_exact(M, &why));
   }
 }
+
+// kkt_residuals reports every violation at its true size (issue: a gate is only as good as its
+// residuals): one row of each kind violated by a known amount, each alone, against the
+// hand-computed relative violation; then the sign and complementarity of the multipliers.
+TEST(KktResiduals, EachRowKindsViolationIsReportedAtItsTrueSize) {
+  QpProblem qp;
+  qp.H = Eigen::Matrix2d::Identity();
+  qp.f = Eigen::Vector2d::Zero();
+  qp.E.resize(1, 2);
+  qp.E << 1, 1;
+  qp.e.resize(1);
+  qp.e << 3.0;
+  qp.A.resize(3, 2);
+  qp.A << 1, 0,   // lower only: x0 >= 1
+      0, 1,       // upper only: x1 <= 5
+      1, -1;      // two-sided: -2 <= x0 - x1 <= 4
+  const double inf = std::numeric_limits<double>::infinity();
+  qp.l.resize(3);
+  qp.u.resize(3);
+  qp.l << 1.0, -inf, -2.0;
+  qp.u << inf, 5.0, 4.0;
+  const Eigen::VectorXd y0 = Eigen::VectorXd::Zero(1), z0 = Eigen::VectorXd::Zero(3);
+  auto primal = [&](double x0, double x1) { return kkt_residuals(qp, Eigen::Vector2d(x0, x1), y0, z0).primal; };
+  EXPECT_DOUBLE_EQ(primal(1.0, 2.0), 0.0);               // feasible: on the lower bound, the equality met
+  EXPECT_NEAR(primal(0.7, 2.3), 0.3, 1e-15);             // the lower row by 0.3 (|l| = 1)
+  // The other rows without the equality, so that each is violated alone.
+  {
+    QpProblem q = qp;
+    q.E.resize(0, 2);
+    q.e.resize(0);
+    auto p = [&](double x0, double x1) {
+      return kkt_residuals(q, Eigen::Vector2d(x0, x1), Eigen::VectorXd(), z0).primal;
+    };
+    const double over = 5.0 + 5e-6, under = 1.0 - 1e-7;  // the violations as represented: over - 5, 1 - under
+    EXPECT_DOUBLE_EQ(p(4.0, over), (over - 5.0) / 5.0);    // the upper row by 5e-6, relative to |u| = 5
+    EXPECT_NEAR(p(9.0, 4.0), 1.0 / 4.0, 1e-15);           // the two-sided row's upper side by 1 (|u| = 4)
+    EXPECT_NEAR(p(1.0, 3.5), 0.5 / 2.0, 1e-15);           // its lower side by 0.5 (|l| = 2)
+    EXPECT_DOUBLE_EQ(p(under, 1.0), 1.0 - under);          // a tiny lower violation is not rounded away
+  }
+  EXPECT_NEAR(primal(1.0, 2.01), 0.01 / 3.0, 1e-15);     // the equality by 0.01 (|e| = 3)
+  // Stationarity: H x + f + E'y + A'z at x = (1, 2), y = 0.5, z = 0: (1.5, 2.5), scaled by
+  // max(1, |f|, |Hx|) = 2.
+  {
+    Eigen::VectorXd y(1);
+    y << 0.5;
+    EXPECT_NEAR(kkt_residuals(qp, Eigen::Vector2d(1, 2), y, z0).stationarity, 2.5 / 2.0, 1e-15);
+  }
+  // The multipliers: z < 0 belongs to a lower bound; on the upper-only row it is a sign error.
+  {
+    Eigen::VectorXd z = z0;
+    z(1) = -0.25;
+    EXPECT_NEAR(kkt_residuals(qp, Eigen::Vector2d(1, 2), y0, z).dual_sign, 0.25, 1e-15);
+    // z > 0 belongs to an upper bound; on the lower-only row it is a sign error.
+    z = z0;
+    z(0) = 0.4;
+    EXPECT_NEAR(kkt_residuals(qp, Eigen::Vector2d(1, 2), y0, z).dual_sign, 0.4, 1e-15);
+    // A lower multiplier on the two-sided row with slack (x0 - x1 = -1, l = -2: slack 1) is a
+    // complementarity error of |z| slack / (max(1, |z|) max(1, |l|)) = 0.5 * 1 / 2.
+    z = z0;
+    z(2) = -0.5;
+    EXPECT_NEAR(kkt_residuals(qp, Eigen::Vector2d(1, 2), y0, z).complementarity, 0.25, 1e-15);
+    EXPECT_DOUBLE_EQ(kkt_residuals(qp, Eigen::Vector2d(1, 2), y0, z).dual_sign, 0.0);
+  }
+}
