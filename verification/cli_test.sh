@@ -72,6 +72,17 @@ sc="$src/datasets/scenarios/section2_3.yaml"
 grid="$src/reports/sweep/example_grid.yaml"
 "$bin" sweep "$grid" -o "$work/sw_all" --threads 2 > /dev/null; rc=$?
 check "sweep exits 0" "[ $rc -eq 0 ] && [ -s $work/sw_all/sweep.csv ]"
+# run --nominal: every formulation's registry counterpart, the same trajectory as running it by name,
+# and not the restricted run (Section 4's constant push binds the restriction of each).
+for pair in lqr-tube:nominal-mpc restricted-is-mpc:nominal-is-mpc shrinking-box-is-mpc:nominal-is-mpc restricted-tracking-is-mpc:tracking-is-mpc; do
+  f=${pair%%:*}; n=${pair##*:}
+  "$bin" run "$src/datasets/scenarios/section4_is_mpc.yaml" --formulation "$f" --nominal -o "$work/nom_$f" > /dev/null 2>&1
+  "$bin" run "$src/datasets/scenarios/section4_is_mpc.yaml" --formulation "$n" -o "$work/nom_by_name_$f" > /dev/null 2>&1
+  # Every column but the last two (the solve times).
+  check "run --formulation $f --nominal runs $n" "[ -s $work/nom_$f/trajectory.csv ] && cmp -s <(cut -d, -f1-26 $work/nom_$f/trajectory.csv) <(cut -d, -f1-26 $work/nom_by_name_$f/trajectory.csv)"
+done
+"$bin" run "$src/datasets/scenarios/section4_is_mpc.yaml" --formulation restricted-tracking-is-mpc -o "$work/nom_restricted" > /dev/null 2>&1
+check "run --nominal differs from the restricted run it strips" "! cmp -s <(cut -d, -f1-26 $work/nom_restricted/trajectory.csv) <(cut -d, -f1-26 $work/nom_restricted-tracking-is-mpc/trajectory.csv)"
 # A robot scenario (JVRC-1 in MuJoCo): the LIP outputs plus the robot's, when MuJoCo is built in.
 if "$bin" run "$src/datasets/scenarios/jvrc1_straight_10.yaml" -o "$work/robot" > "$work/robot.txt" 2>&1; then
   check "run on the robot writes the trajectory, the LIP residuals, the landings and the filmstrip" \

@@ -682,3 +682,42 @@ TEST(Compare, TheCommittedStandardPlansTableEqualsDirectRuns) {
   }
   EXPECT_EQ(cells, int(plans.size() * reg.size()));
 }
+
+// The registry's `nominal` of every formulation that names one is the same controller without its
+// restriction: the formulation run with W = {0} (its restriction vanishes) walks exactly as its
+// nominal counterpart run with the scenario's W (a nominal formulation ignores W). The shrinking
+// box's restriction is a fixed fraction of the box, not W's reachable sets, so W = {0} does not
+// remove it: for it the check is that the nominal counterpart is the IS-MPC it shrinks.
+TEST(Registry, EveryNominalCounterpartIsTheSameControllerWithoutItsRestriction) {
+  const FormulationRegistry& reg = default_formulations();
+  int checked = 0;
+  for (const Formulation& f : reg.all()) {
+    if (f.nominal.empty()) {
+      EXPECT_EQ(reg.nominal_of(f.key), f.key) << f.key;
+      continue;
+    }
+    // Restricted by W's reachable sets, or (the shrinking box) by a fixed schedule.
+    EXPECT_TRUE(f.restricted || f.key == "shrinking-box-is-mpc") << f.key << " names a nominal counterpart but restricts nothing";
+    EXPECT_EQ(reg.nominal_of(f.key), f.nominal);
+    const Formulation& n = reg.at(f.nominal);
+    EXPECT_FALSE(n.restricted) << f.nominal;
+    if (f.key == "shrinking-box-is-mpc") {
+      EXPECT_EQ(f.nominal, "nominal-is-mpc");
+      continue;
+    }
+    GaitScenario zero = short_walk();
+    zero.formulation = f.key;
+    for (auto& a : zero.axis) a.lower = a.upper = 0.0;
+    GaitScenario nominal = short_walk();
+    nominal.formulation = f.nominal;
+    // The same plant in both: the scenario's disturbance drawn (the W = {0} run's plant draws the push too).
+    GaitExperiment gz = build_gait_experiment(zero), gn = build_gait_experiment(nominal);
+    gz.plant = gn.plant;
+    const GaitRunResult rz = gz.run(), rn = gn.run();
+    ASSERT_EQ(rz.log.size(), rn.log.size()) << f.key;
+    for (size_t k = 0; k < rz.log.size(); ++k)
+      for (int a = 0; a < 2; ++a) ASSERT_NEAR(rz.log[k].u[a], rn.log[k].u[a], 1e-9) << f.key << " vs " << f.nominal << " at sample " << k;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 3);  // lqr-tube, restricted-is-mpc, restricted-tracking-is-mpc
+}

@@ -200,7 +200,7 @@ RobotPushCell robot_push_cell(const GaitScenario& s, const std::string& directio
     c.grid_failure = r.grid_failure;
   }
   const Formulation& formulation = registry.at(s.formulation);
-  c.restricted = formulation.restricted && !formulation.nominal.empty();
+  c.restricted = !formulation.nominal.empty();  // a restriction by W (restricted) or a fixed one (the shrinking box)
   if (c.restricted) c.binding = robot_binding(s, direction, phase, c.walks_unpushed ? c.margin : 0.0, o, registry);
   if (o.lip_counterpart) {
     const RobotBody body = known_body ? *known_body : robot_body(s, registry);

@@ -45,7 +45,8 @@ struct RobotPushCell {
   double failing_impulse = -1.0;     // the smallest impulse seen to fail (-1: none)
   std::string first_failure;         // why that impulse failed
   std::string at_margin;             // beside the verdict, of the run at the margin (balance_remarks)
-  // A restricted formulation: how often its restriction binds (experiment/restriction_binding.hpp)
+  // A formulation with a nominal counterpart (restricted by W, or the shrinking box's fixed
+  // restriction): how often its restriction binds (experiment/restriction_binding.hpp)
   // in the run at the robot's margin, and in the LIP counterpart's run at the LIP's margin.
   bool restricted = false;
   RestrictionBinding binding, lip_binding;
