@@ -108,11 +108,21 @@ pairs = [('balanced', int(m['balanced'])), ('polygon_violations', m['polygon_vio
          ('min_polygon_margin', m['min_polygon_margin']), ('max_dcm_error', m['max_dcm_error']),
          ('infeasible_qps', sum(m['infeasible_steps'])), ('samples', m['steps']), ('fallen_at', m['fallen_at'])]
 bad = [(k, row[k], v) for k, v in pairs if float(row[k]) != float(v)]
-if bad or m['fallen_at'] <= 0:
+if bad or (len(sys.argv) < 4 and m['fallen_at'] <= 0):
     print('differ:', bad, 'fallen_at', m['fallen_at'])
     sys.exit(1)
 PY
 check "one sweep cell equals a direct run (every summary field)" "python3 $work/cell_compare.py $work/cell_sw/sweep.csv $work/cell_run/summary.json"
+# The omega_error axis with its documented sign: a cell with omega_error e is the run with the
+# plant's omega* = omega (1 + e) (plant.omega_scale), for e = -0.1 and +0.1, which differ.
+for e in -0.1 0.1; do
+  sed -e "s/omega_error: \[0.0\]/omega_error: [$e]/" -e 's/wbar: \[0.3\]/wbar: [0.1]/' "$work/cell_grid.yaml" > "$work/cell_grid_$e.yaml"
+  sed -e 's/-0.3, upper: 0.3/-0.1, upper: 0.1/g' "$work/cell_direct.yaml" > "$work/cell_direct_$e.yaml"
+  echo "plant: {omega_scale: $(python3 -c "print(1 + $e)")}" >> "$work/cell_direct_$e.yaml"
+  "$bin" sweep "$work/cell_grid_$e.yaml" -o "$work/cell_sw_$e" > /dev/null && "$bin" run "$work/cell_direct_$e.yaml" -o "$work/cell_run_$e" > /dev/null
+  check "a sweep cell with omega_error $e equals the run with plant.omega_scale 1 + ($e)" "python3 $work/cell_compare.py $work/cell_sw_$e/sweep.csv $work/cell_run_$e/summary.json any"
+done
+check "omega_error -0.1 and +0.1 give different runs" "! cmp -s $work/cell_run_-0.1/trajectory.csv $work/cell_run_0.1/trajectory.csv"
 "$bin" sweep "$grid" -o "$work/sw_0" --shard 0/3 > /dev/null && "$bin" sweep "$grid" -o "$work/sw_1" --shard 1/3 > /dev/null &&
   "$bin" sweep "$grid" -o "$work/sw_2" --shard 2/3 > /dev/null && "$bin" merge "$work/sw_0" "$work/sw_1" "$work/sw_2" -o "$work/sw_m" > /dev/null
 check "three shards merged equal the unsharded table" "cmp -s $work/sw_all/sweep.csv $work/sw_m/sweep.csv"
