@@ -2,6 +2,9 @@
 // Section 2.3 (Figures 1-3) from the scenario file.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
+
 #include "tubempc/common/errors.hpp"
 #include "tubempc/io/scenario.hpp"
 #include "tubempc/mpc/restricted_mpc.hpp"
@@ -210,4 +213,55 @@ TEST(Reproduction, Section23ClaimHoldsUnderTheAdversaryAndTheRestrictionEmptiesA
   big.disturbance = Box(s.disturbance.lower() * 3.0, s.disturbance.upper() * 3.0);
   EXPECT_THROW(scenario_mpc(big, true), DegenerateSetError);
   EXPECT_NO_THROW(scenario_mpc(big, false));
+}
+
+// The closed loop's violation counts against an independent recount from the logged trajectory,
+// on runs that violate by a little: the nominal MPC under the constant lower vertex of W scaled
+// by f, f found by bisection so that the worst output violation lies between 1e-6 and 1e-3 (a
+// count with a looser threshold, 1e-3 say, would miss every one of these).
+TEST(ClosedLoop, ViolationCountsEqualARecountFromTheLogForViolationsOf1e6To1e3) {
+  const Scenario base = section23();
+  auto run = [&](double f) {
+    Scenario s = base;
+    s.disturbance = Box(f * base.disturbance.lower(), f * base.disturbance.upper());
+    RestrictedConstraintMpc mpc = scenario_mpc(s, false);
+    DisturbanceGenerator gen(s.disturbance, {DisturbanceKind::kConstantVertex, 1, 0});
+    return simulate_closed_loop(mpc, s.x0, 200, gen);
+  };
+  // The recount: every logged sample against the scenario's own Y, U, X (not the MPC's copies).
+  auto outside = [](const Bounds& b, const Eigen::VectorXd& v) {
+    if (b.empty()) return 0.0;
+    double worst = 0.0;
+    for (Eigen::Index i = 0; i < v.size(); ++i) worst = std::max({worst, b.lower(i) - v(i), v(i) - b.upper(i)});
+    return worst;
+  };
+  double lo = 0.0, hi = 1.0;
+  ASSERT_LT(run(hi).summary.worst_output_margin, -1e-3) << "the full W must violate";
+  ASSERT_GE(run(lo).summary.worst_output_margin, 0.0);
+  for (int targets = 0; targets < 3; ++targets) {
+    const double goal = targets == 0 ? 1e-6 * 3 : targets == 1 ? 3e-5 : 5e-4;  // worst violation sought
+    double a = lo, b = hi;
+    for (int it = 0; it < 60; ++it) {
+      const double m = 0.5 * (a + b);
+      (-run(m).summary.worst_output_margin < goal ? a : b) = m;
+    }
+    const ClosedLoopResult r = run(b);
+    int out = 0, in = 0, st = 0;
+    double worst = 0.0;
+    for (const ClosedLoopStep& s : r.log) {
+      const double vy = outside(base.output, s.y), vu = outside(base.input, s.u), vx = outside(base.state, s.x);
+      worst = std::max(worst, vy);
+      out += vy > 1e-9;
+      in += vu > 1e-9;
+      st += vx > 1e-9;
+    }
+    std::printf("f = %.9f: worst output violation %.3g, %d output / %d input / %d state violations\n", b, worst, out, in, st);
+    ASSERT_GT(worst, 1e-6);
+    ASSERT_LT(worst, 1e-3);
+    EXPECT_GE(out, 1);
+    EXPECT_EQ(r.summary.output_violations, out);
+    EXPECT_EQ(r.summary.input_violations, in);
+    EXPECT_EQ(r.summary.state_violations, st);
+    EXPECT_NEAR(-r.summary.worst_output_margin, worst, 1e-12);
+  }
 }
