@@ -556,3 +556,28 @@ TEST(Humanoid, TheMpcStepsOnTheStatedEstimateOfTheLoggedMeasurementEverySample) 
     EXPECT_LT(worst, 1e-9) << "kappa " << kappa;
   }
 }
+
+// The DCM error on the robot uses the robot's omega* = sqrt(g / h*) of the height it walks at, not
+// the model's: a walk at h* = 0.76 m with the MPC's model at h = 0.80 m, every logged DCM error
+// recomputed from the logged CoM state and reference with the robot's omega*, and shown to differ
+// from the model's omega's.
+TEST(Humanoid, TheRobotsDcmErrorUsesTheOmegaOfTheHeightItWalksAt) {
+  GaitScenario s = load_gait_scenario(std::string(TUBEMPC_SOURCE_DIR) + "/datasets/scenarios/jvrc1_straight_10.yaml");
+  s.formulation = "tracking-is-mpc";
+  s.robot->com_height = 0.76;
+  GaitExperiment g = build_gait_experiment(s);
+  const GaitRunResult r = g.run();
+  const double omega_robot = std::sqrt(g.robot->gravity() / 0.76), omega_model = s.omega();
+  ASSERT_GT(std::abs(omega_robot / omega_model - 1), 0.02);
+  double worst = 0.0, apart = 0.0;
+  for (const GaitStepLog& L : r.log)
+    for (int a = 0; a < 2; ++a) {
+      auto dcm = [&](double om) { return std::abs((L.x[a](0) + L.x[a](1) / om) - (L.x_ref[a](0) + L.x_ref[a](1) / om)); };
+      worst = std::max(worst, std::abs(L.dcm_error[a] - dcm(omega_robot)));
+      apart = std::max(apart, std::abs(dcm(omega_robot) - dcm(omega_model)));
+    }
+  std::printf("h* 0.76 m, model 0.80 m: logged DCM error against the robot's omega*: worst %.3g; robot's vs model's omega: up to %.3g m\n",
+              worst, apart);
+  EXPECT_LT(worst, 1e-12);
+  EXPECT_GT(apart, 1e-4);  // 0.9 mm: eight orders above the recomputation's agreement
+}
