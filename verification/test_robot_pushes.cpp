@@ -295,3 +295,34 @@ TEST(RobotPushes, TheLipCounterpartOfAPushShorterThanDeltaReceivesTheImpulse) {
     EXPECT_NEAR(ev, impulse / body.mass + integral, 0.01 * impulse / body.mass) << duration << " s";
   }
 }
+
+// A push-margin cell's numbers are ordered, in every direction and phase of the table (the LQR
+// tube on straight_10): margin < the smallest failing impulse <= (1 + precision) margin, and closed
+// loops the search did not run confirm both ends: survived at the margin, not at the failing
+// impulse, each verdict read off the robot itself.
+TEST(RobotPushes, EveryDirectionAndPhaseHasAnOrderedMarginConfirmedByDirectRuns) {
+  const GaitScenario s = jvrc1_scenario("lqr-tube");
+  RobotPushOptions o;
+  o.relative_precision = 0.1;
+  o.lip_counterpart = false;
+  for (const std::string direction : {"forward", "left"})
+    for (const std::string phase : {"mid-single-support", "start-double-support"}) {
+      const RobotPushCell c = robot_push_cell(s, direction, phase, o);
+      const std::string what = direction + ", " + phase;
+      std::printf("%s: margin %.4g N s, first failure %.4g N s (%s)\n", what.c_str(), c.margin, c.failing_impulse, c.first_failure.c_str());
+      ASSERT_TRUE(c.walks_unpushed) << what;
+      ASSERT_FALSE(c.unbounded) << what;
+      ASSERT_GT(c.failing_impulse, 0.0) << what;
+      EXPECT_LT(c.margin, c.failing_impulse) << what;
+      EXPECT_LE(c.failing_impulse, (1 + o.relative_precision) * c.margin * (1 + 1e-12)) << what;
+      auto walk = [&](double impulse) {
+        GaitScenario p = s;
+        p.robot->push = RobotPushSpec{direction, phase, o.step, o.duration, impulse};
+        GaitExperiment g = build_gait_experiment(p);
+        return g.run().summary;
+      };
+      EXPECT_TRUE(is_balanced(walk(c.margin))) << what << " at the margin";
+      const GaitSummary failed = walk(c.failing_impulse);
+      EXPECT_FALSE(is_balanced(failed)) << what << " at the failing impulse";
+    }
+}
