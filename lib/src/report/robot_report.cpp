@@ -180,8 +180,8 @@ RobotReportTimes write_robot_report(const GaitScenario& scenario, const std::fil
           " experiment/restriction_binding.hpp). Cells where it binds at least once:";
     for (const auto& [label, n] : by)
       md << " " << label << ": " << n[1] << " of " << n[0] << " on the robot, " << n[2] << " of " << n[3] << " on the LIP;";
-    md << " a cell where it never binds cannot tell the tube from no tube (its margin is its nominal counterpart's by"
-          " construction).\n\n";
+    md << " in a cell where it never binds, the run at the margin is its nominal counterpart's run, sample for sample:"
+          " that cell cannot tell the tube from no tube.\n\n";
   }
   // Filmstrips of the first cell that has a margin and a failure.
   for (const RobotPushCell& c : pushes.cells) {
