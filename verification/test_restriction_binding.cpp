@@ -18,8 +18,9 @@ using namespace tubempc;
 
 namespace {
 
-GaitScenario section3(const std::string& formulation, double w) {
-  GaitScenario s = load_gait_scenario(std::string(TUBEMPC_SOURCE_DIR) + "/datasets/scenarios/section3_lqr_tube.yaml");
+// A paper scenario (datasets/scenarios/NAME.yaml) under `formulation`, its W scaled to |w| <= w.
+GaitScenario paper_scenario(const std::string& name, const std::string& formulation, double w) {
+  GaitScenario s = load_gait_scenario(std::string(TUBEMPC_SOURCE_DIR) + "/datasets/scenarios/" + name + ".yaml");
   s.formulation = formulation;
   for (auto& a : s.axis) {
     a.lower = -w;
@@ -27,6 +28,8 @@ GaitScenario section3(const std::string& formulation, double w) {
   }
   return s;
 }
+GaitScenario section3(const std::string& formulation, double w) { return paper_scenario("section3_lqr_tube", formulation, w); }
+GaitScenario section4(const std::string& formulation, double w) { return paper_scenario("section4_is_mpc", formulation, w); }
 
 struct Agreement {
   int same_where_not_crossing = 0, not_crossing = 0, differ_where_binding = 0, binding = 0;
@@ -58,16 +61,6 @@ Agreement agreement(const GaitScenario& restricted, const std::string& nominal_k
 }
 
 }  // namespace
-
-GaitScenario section4(const std::string& formulation, double w) {
-  GaitScenario s = load_gait_scenario(std::string(TUBEMPC_SOURCE_DIR) + "/datasets/scenarios/section4_is_mpc.yaml");
-  s.formulation = formulation;
-  for (auto& a : s.axis) {
-    a.lower = -w;
-    a.upper = w;
-  }
-  return s;
-}
 
 RestrictionBinding binding_of(const GaitScenario& s, GaitRunResult* run) {
   GaitExperiment g = build_gait_experiment(s);

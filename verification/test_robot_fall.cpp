@@ -11,6 +11,7 @@
 #include <sstream>
 #include <string>
 
+#include "robot_scenarios.hpp"
 #include "tubempc/experiment/gait_experiment.hpp"
 #include "tubempc/gait/balance.hpp"
 #include "tubempc/io/gait_scenario.hpp"
@@ -20,11 +21,7 @@ using namespace tubempc;
 
 namespace {
 
-GaitScenario jvrc1_scenario(const std::string& formulation) {
-  GaitScenario s = load_gait_scenario(std::string(TUBEMPC_SOURCE_DIR) + "/datasets/scenarios/jvrc1_straight_10.yaml");
-  s.formulation = formulation;
-  return s;
-}
+using verify::jvrc1_scenario;
 
 GaitScenario on_hrp4_plan(const GaitScenario& base, const std::string& plan) {
   return scenario_on_plan(base, load_plan(std::string(TUBEMPC_SOURCE_DIR) + "/datasets/plans/lwc-hrp4/" + plan + ".yaml"), plan);

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "robot_scenarios.hpp"
 #include "tubempc/experiment/gait_experiment.hpp"
 #include "tubempc/gait/balance.hpp"
 #include "tubempc/io/gait_scenario.hpp"
@@ -27,11 +28,7 @@ using namespace tubempc;
 
 namespace {
 
-GaitScenario jvrc1_scenario(const std::string& formulation) {
-  GaitScenario s = load_gait_scenario(std::string(TUBEMPC_SOURCE_DIR) + "/datasets/scenarios/jvrc1_straight_10.yaml");
-  s.formulation = formulation;
-  return s;
-}
+using verify::jvrc1_scenario;
 
 // An independent closed loop: the scenario with its push, built and run as `tubempc run` does.
 GaitSummary pushed_walk(GaitScenario s, const std::string& direction, double impulse) {

@@ -10,7 +10,7 @@ bool is_balanced(const GaitSummary& s) { return balance_failure(s).empty(); }
 
 namespace {
 
-std::string metres(double v) {
+std::string three_digits(double v) {
   std::ostringstream os;
   os.precision(3);
   os << v;
@@ -29,11 +29,11 @@ std::string fall_failure(const GaitSummary& s) {
   std::ostringstream os;
   auto clause = [&](const std::string& c) { os << (os.tellp() > 0 ? ", " : "") << c; };
   if (!(s.stand_time >= kStandAfterLastStep - 1e-9))
-    clause("stood " + metres(s.stand_time) + " s after its last step, not " + metres(kStandAfterLastStep) + " s");
+    clause("stood " + three_digits(s.stand_time) + " s after its last step, not " + three_digits(kStandAfterLastStep) + " s");
   if (!(s.final_com_speed >= 0 && s.final_com_speed < kRestSpeed))
-    clause("not at rest after the stand: the CoM at " + metres(s.final_com_speed) + " m/s (at rest: below " + metres(kRestSpeed) + ")");
+    clause("not at rest after the stand: the CoM at " + three_digits(s.final_com_speed) + " m/s (at rest: below " + three_digits(kRestSpeed) + ")");
   if (!(s.final_com_margin >= 0))
-    clause("the CoM " + metres(-s.final_com_margin) + " m outside the support polygon after the stand");
+    clause("the CoM " + three_digits(-s.final_com_margin) + " m outside the support polygon after the stand");
   return os.str();
 }
 
@@ -41,9 +41,9 @@ std::string fall_failure(const GaitSummary& s) {
 
 std::string balance_remarks(const GaitSummary& s) {
   std::ostringstream os;
-  os << "DCM error " << metres(s.max_dcm_error_axis[0]) << " / " << metres(s.max_dcm_error_axis[1]) << " m on x / y";
+  os << "DCM error " << three_digits(s.max_dcm_error_axis[0]) << " / " << three_digits(s.max_dcm_error_axis[1]) << " m on x / y";
   if (s.first_dcm_violation >= 0) os << " (above its limit from sample " << s.first_dcm_violation << ")";
-  os << ", " << s.infeasible_steps[0] + s.infeasible_steps[1] << " infeasible QPs, ZMP margin " << metres(s.min_polygon_margin) << " m";
+  os << ", " << s.infeasible_steps[0] + s.infeasible_steps[1] << " infeasible QPs, ZMP margin " << three_digits(s.min_polygon_margin) << " m";
   if (s.polygon_violations > 0) os << " (" << s.polygon_violations << " samples outside)";
   return os.str();
 }

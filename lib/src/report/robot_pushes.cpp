@@ -53,25 +53,31 @@ bool judged(const std::function<GaitExperiment()>& make, std::string* why, GaitS
   return r.balanced();
 }
 
-// The restriction's binding in the robot's run at `impulse` (0: unpushed) of a restricted
-// formulation, against its nominal counterpart on the same states.
-RestrictionBinding robot_binding(const GaitScenario& base, const std::string& direction, const std::string& phase, double impulse,
-                                 const RobotPushOptions& o, const FormulationRegistry& registry) {
-  GaitScenario s = base;
-  if (impulse > 0) s.robot->push = RobotPushSpec{direction, phase, o.step, o.duration, impulse};
-  else s.robot->push.reset();
+// The restriction's binding in the run of `make(scenario)`, against the nominal counterpart's
+// experiment `make` builds from the same scenario with the registry's nominal key.
+RestrictionBinding binding_of(const GaitScenario& s, const FormulationRegistry& registry,
+                              const std::function<GaitExperiment(const GaitScenario&)>& make) {
   GaitScenario n = s;
   n.formulation = registry.nominal_of(s.formulation);
   RestrictionBinding b;
   try {
-    GaitExperiment g = build_gait_experiment(s, registry);
-    const GaitExperiment gn = build_gait_experiment(n, registry);
+    GaitExperiment g = make(s);
+    const GaitExperiment gn = make(n);
     const GaitRunResult r = g.run();
     b = restriction_binding(g, gn, r);
   } catch (const DegenerateSetError& e) {
     b.not_comparable = std::string("restriction empty: ") + e.what();
   }
   return b;
+}
+
+// The scenario with the robot push of `impulse` (none at 0).
+GaitScenario robot_pushed(const GaitScenario& base, const std::string& direction, const std::string& phase, double impulse,
+                          const RobotPushOptions& o) {
+  GaitScenario s = base;
+  if (impulse > 0) s.robot->push = RobotPushSpec{direction, phase, o.step, o.duration, impulse};
+  else s.robot->push.reset();
+  return s;
 }
 
 }  // namespace
@@ -95,9 +101,7 @@ bool robot_push_run_passes(const GaitScenario& base, const std::string& directio
                            const RobotPushOptions& o, std::string* why, const FormulationRegistry& registry, GaitSummary* summary) {
   require_robot(base);
   check(o);
-  GaitScenario s = base;
-  if (impulse > 0) s.robot->push = RobotPushSpec{direction, phase, o.step, o.duration, impulse};
-  else s.robot->push.reset();
+  const GaitScenario s = robot_pushed(base, direction, phase, impulse, o);
   return judged([&] { return build_gait_experiment(s, registry); }, why, summary);
 }
 
@@ -201,7 +205,9 @@ RobotPushCell robot_push_cell(const GaitScenario& s, const std::string& directio
   }
   const Formulation& formulation = registry.at(s.formulation);
   c.restricted = !formulation.nominal.empty();  // a restriction by W (restricted) or a fixed one (the shrinking box)
-  if (c.restricted) c.binding = robot_binding(s, direction, phase, c.walks_unpushed ? c.margin : 0.0, o, registry);
+  if (c.restricted)
+    c.binding = binding_of(robot_pushed(s, direction, phase, c.walks_unpushed ? c.margin : 0.0, o), registry,
+                           [&](const GaitScenario& x) { return build_gait_experiment(x, registry); });
   if (o.lip_counterpart) {
     const RobotBody body = known_body ? *known_body : robot_body(s, registry);
     std::string why;
@@ -218,18 +224,10 @@ RobotPushCell robot_push_cell(const GaitScenario& s, const std::string& directio
     } else {
       c.lip_margin = 0.0;
     }
-    if (c.restricted) {
-      GaitScenario n = s;
-      n.formulation = formulation.nominal;
-      try {
-        GaitExperiment g = lip_push_experiment(s, direction, phase, c.lip_margin, body, o, registry);
-        const GaitExperiment gn = lip_push_experiment(n, direction, phase, c.lip_margin, body, o, registry);
-        const GaitRunResult r = g.run();
-        c.lip_binding = restriction_binding(g, gn, r);
-      } catch (const DegenerateSetError& e) {
-        c.lip_binding.not_comparable = std::string("restriction empty: ") + e.what();
-      }
-    }
+    if (c.restricted)
+      c.lip_binding = binding_of(s, registry, [&](const GaitScenario& x) {
+        return lip_push_experiment(x, direction, phase, c.lip_margin, body, o, registry);
+      });
   }
   return c;
 }
@@ -278,10 +276,6 @@ RobotPushTable robot_push_margins(const GaitScenario& s, const std::vector<std::
 }
 
 
-namespace {
-bool o_lip(const RobotPushCell& c) { return c.lip_margin >= 0; }  // the LIP counterpart was searched
-}  // namespace
-
 std::string RobotPushTable::to_markdown() const {
   std::ostringstream os;
   os << "| formulation | plan | push | phase | t [s] | robot margin [N s] | grid check below | LIP margin [N s] | robot runs | "
@@ -295,7 +289,7 @@ std::string RobotPushTable::to_markdown() const {
     os << " | " << (!c.walks_unpushed ? std::string("-") : c.grid_failure < 0 ? std::string("passes") : "fails at " + format_double(c.grid_failure))
        << " | " << impulse_text(c.lip_margin, c.lip_unbounded) << " | " << c.runs << " | "
        << (c.walks_unpushed ? c.first_failure : c.unpushed_failure) << " | " << c.at_margin << " | " << (c.restricted ? c.binding.to_text() : std::string("- (nominal)")) << " | "
-       << (c.restricted && o_lip(c) ? c.lip_binding.to_text() : std::string("-")) << " |\n";
+       << (c.restricted && c.lip_margin >= 0 ? c.lip_binding.to_text() : std::string("-")) << " |\n";
   }
   return os.str();
 }

@@ -1,6 +1,5 @@
 #include "tubempc/report/robot_report.hpp"
 
-#include <array>
 #include <chrono>
 #include <map>
 #include <filesystem>
@@ -164,22 +163,26 @@ RobotReportTimes write_robot_report(const GaitScenario& scenario, const std::fil
      << " tied within the search's precision on either plant.\n\n";
   // How often the restriction binds (experiment/restriction_binding.hpp), per restricted formulation.
   {
-    std::map<std::string, std::array<int, 4>> by;  // label -> cells, cells binding on the robot, on the LIP, LIP cells
+    struct Cells {
+      int robot = 0, robot_binding = 0, lip = 0, lip_binding = 0;
+    };
+    std::map<std::string, Cells> by;  // per label
     for (const RobotPushCell& c : pushes.cells) {
       if (!c.restricted) continue;
-      std::array<int, 4>& n = by[c.label];
-      ++n[0];
-      n[1] += c.binding.binding > 0;
+      Cells& n = by[c.label];
+      ++n.robot;
+      n.robot_binding += c.binding.binding > 0;
       if (c.lip_margin >= 0) {
-        ++n[3];
-        n[2] += c.lip_binding.binding > 0;
+        ++n.lip;
+        n.lip_binding += c.lip_binding.binding > 0;
       }
     }
     md << "**Does the restriction act?** In the run at each margin, the samples where a restricted row of the QP is active and"
           " the nominal counterpart's plan, from the same state, crosses the restricted bound (the last two columns;"
           " experiment/restriction_binding.hpp). Cells where it binds at least once:";
     for (const auto& [label, n] : by)
-      md << " " << label << ": " << n[1] << " of " << n[0] << " on the robot, " << n[2] << " of " << n[3] << " on the LIP;";
+      md << " " << label << ": " << n.robot_binding << " of " << n.robot << " on the robot, " << n.lip_binding << " of " << n.lip
+         << " on the LIP;";
     md << " in a cell where it never binds, the run at the margin is its nominal counterpart's run, sample for sample:"
           " that cell cannot tell the tube from no tube.\n\n";
   }
