@@ -38,6 +38,8 @@ set(TUBEMPC_CORE_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/gait/omega_bound.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/gait/is_mpc_gait.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/gait/balance.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/gait/compensated_axis.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/observer/disturbance_observer.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/fit/gait_log.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/mpc/is_mpc.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/mpc/restricted_mpc.cpp
@@ -98,6 +100,11 @@ add_library(tubempc_formulations
   src/formulations/tracking_is_mpc.cpp
   src/formulations/restricted_tracking_is_mpc.cpp
   src/formulations/is_mpc_certificate.cpp
+  src/formulations/compensated_parts.cpp
+  src/formulations/compensated_mpc.cpp
+  src/formulations/compensated_lqr_tube.cpp
+  src/formulations/compensated_is_mpc.cpp
+  src/formulations/compensated_restricted_is_mpc.cpp
 )
 add_library(tubempc::formulations ALIAS tubempc_formulations)
 set_target_properties(tubempc_formulations PROPERTIES EXPORT_NAME formulations OUTPUT_NAME tubempc_formulations

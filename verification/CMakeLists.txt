@@ -92,6 +92,8 @@ else()
 endif()
 target_include_directories(test_formulations PRIVATE ${PROJECT_BINARY_DIR}/lib/generated)
 tubempc_test(test_fit KIND reproduction LIBS tubempc::fit tubempc::experiment)
+tubempc_test(test_observer KIND reproduction LIBS tubempc::experiment)
+target_compile_definitions(test_observer PRIVATE TUBEMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 tubempc_test(test_restriction_binding KIND reproduction LIBS tubempc::experiment)
 target_compile_definitions(test_restriction_binding PRIVATE TUBEMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # Nightly only: the exact oracle on every QP of a full gait of every formulation (minutes).

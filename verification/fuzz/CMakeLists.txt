@@ -20,7 +20,8 @@ add_library(fuzz_core STATIC
   ${SRC}/sim/disturbances/constant.cpp ${SRC}/sim/disturbances/flip.cpp ${SRC}/sim/disturbances/random.cpp ${SRC}/sim/disturbances/adversarial.cpp
   ${SRC}/sim/disturbances/pulse.cpp ${SRC}/sim/disturbances/square.cpp ${SRC}/io/scenario.cpp ${SRC}/io/qp_json.cpp ${SRC}/io/yaml_strict.cpp
   ${SRC}/io/plan.cpp ${SRC}/io/gait_scenario.cpp ${SRC}/gait/sampled_plan.cpp ${SRC}/gait/lqr_tube_gait.cpp ${SRC}/gait/gait_loop.cpp ${SRC}/gait/lip_walking_plant.cpp ${SRC}/gait/omega_bound.cpp ${SRC}/fit/gait_log.cpp ${SRC}/gait/is_mpc_gait.cpp ${SRC}/mpc/is_mpc.cpp ${SRC}/qp/tridiagonal_qp.cpp ${SRC}/gait/footstep_plan.cpp ${SRC}/gait/plane_plan.cpp ${SRC}/gait/push_timing.cpp ${SRC}/gait/support_polygon.cpp
-  ${SRC}/gait/lip_reference.cpp ${SRC}/gait/balance.cpp ${SRC}/io/text_limits.cpp)
+  ${SRC}/gait/lip_reference.cpp ${SRC}/gait/balance.cpp ${SRC}/io/text_limits.cpp
+  ${SRC}/gait/compensated_axis.cpp ${SRC}/observer/disturbance_observer.cpp)
 target_include_directories(fuzz_core PUBLIC ${TUBEMPC_SOURCE_DIR}/lib/include)
 target_link_libraries(fuzz_core PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json)
 foreach(name scenario_fuzzer qp_json_fuzzer)
@@ -42,6 +43,8 @@ add_executable(sweep_fuzzer sweep_fuzzer.cpp ${SRC}/report/sweep.cpp ${SRC}/repo
   ${SRC}/formulations/registry.cpp ${SRC}/formulations/nominal_mpc.cpp ${SRC}/formulations/lqr_tube.cpp
   ${SRC}/formulations/nominal_is_mpc.cpp ${SRC}/formulations/restricted_is_mpc.cpp ${SRC}/formulations/shrinking_box_is_mpc.cpp
   ${SRC}/formulations/tracking_is_mpc.cpp ${SRC}/formulations/restricted_tracking_is_mpc.cpp ${SRC}/formulations/is_mpc_certificate.cpp
+  ${SRC}/formulations/compensated_parts.cpp ${SRC}/formulations/compensated_mpc.cpp ${SRC}/formulations/compensated_lqr_tube.cpp
+  ${SRC}/formulations/compensated_is_mpc.cpp ${SRC}/formulations/compensated_restricted_is_mpc.cpp
   ${SRC}/exact/rational.cpp ${SRC}/exact/certificates.cpp ${SRC}/exact/vertex_enumeration.cpp ${SRC}/exact/qp_oracle.cpp)
 target_compile_definitions(sweep_fuzzer PRIVATE TUBEMPC_VERSION="fuzz" TUBEMPC_SOURCE_DIR="${TUBEMPC_SOURCE_DIR}")
 target_link_libraries(sweep_fuzzer PRIVATE fuzz_core CGAL::CGAL)

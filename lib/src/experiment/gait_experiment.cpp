@@ -2,10 +2,13 @@
 
 #include "tubempc/common/errors.hpp"
 
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 
 #include "tubempc/gait/balance.hpp"
 #include "tubempc/experiment/plant_identity.hpp"
+#include "tubempc/model/lti_system.hpp"
 
 namespace tubempc {
 
@@ -55,6 +58,18 @@ bool robot_plant_available() {
 #else
   return false;
 #endif
+}
+
+AxisDisturbance deviation_bound(const GaitScenario& s, double omega, const AxisDisturbance& w, int axis) {
+  if (const auto& stated = s.tube_deviation[axis]) return AxisDisturbance{w.D, stated->first, stated->second};
+  const double width = w.upper - w.lower;
+  const double rate = s.observer.rate_bound >= 0 ? s.observer.rate_bound : width;
+  const LtiSystem m = lip_discrete_closed_form(omega, s.delta, Eigen::MatrixXd(w.D));
+  if (w.D.isZero()) return AxisDisturbance{w.D, 0.0, 0.0};
+  const DisturbanceObserverModel observer(m.A(), m.B().col(0), w.D, s.delta, s.observer);
+  // |w_{k+i} - d^_k| <= |w_{k+i} - w_k| + |w_k - d^_k|, i < N (DESIGN §9).
+  const double b = std::min(double(s.horizon - 1) * rate, width) + observer.steady_error_bound(rate);
+  return AxisDisturbance{w.D, -b, b};
 }
 
 GaitExperiment build_gait_experiment(const GaitScenario& scenario, const FormulationRegistry& registry) {
@@ -123,8 +138,9 @@ GaitExperiment build_gait_experiment(const GaitScenario& scenario, const Formula
       g.tube_disturbance[a] = same ? AxisDisturbance{Dw, s.axis[a].lower - wb, s.axis[a].upper + wb} : AxisDisturbance{Dw, -wb, wb};
     }
   }
+  for (int a = 0; a < 2; ++a) g.tube_deviation[a] = deviation_bound(s, omega, g.tube_disturbance[a], a);
   for (int a = 0; a < 2; ++a) {
-    const FormulationInputs in{g.plan, a, omega, g.tube_disturbance[a], s.lqr, s.is_mpc};
+    const FormulationInputs in{g.plan, a, omega, g.tube_disturbance[a], s.lqr, s.is_mpc, s.observer, g.tube_deviation[a]};
     (a == 0 ? g.x : g.y) = g.formulation->make_axis(in);
   }
   g.plant.omega = omega * s.plant_omega_scale;

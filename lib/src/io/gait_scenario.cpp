@@ -163,7 +163,7 @@ GaitScenario parse_gait_scenario(const std::string& text, const std::filesystem:
   YAML::Node root = load_one_document(text, "gait scenario");
   if (!root || !root.IsMap()) throw ScenarioError("gait scenario: expected a mapping at the top level");
   only_keys(root, "", {"name", "kind", "model", "sampling", "plan", "formulation", "lqr", "is_mpc", "restriction",
-                       "disturbance", "plant", "tube", "simulation", "include"});
+                       "disturbance", "plant", "tube", "observer", "simulation", "include"});
   if (const YAML::Node inc = root["include"]) {
     // A fragment (e.g. the bounds.yaml of `tubempc fit`): its top-level keys join the scenario's;
     // a key in both is an error, so nothing is overridden silently.
@@ -311,12 +311,47 @@ GaitScenario parse_gait_scenario(const std::string& text, const std::filesystem:
     }
   }
   if (const YAML::Node t = root["tube"]) {
-    only_keys(t, "tube", {"omega_error"});
+    only_keys(t, "tube", {"omega_error", "deviation"});
     if (t["omega_error"]) {
       const double e = number(t["omega_error"], "tube.omega_error");
       if (!(e >= 0 && e < 1)) fail("tube.omega_error", "expected a relative error in [0, 1), got " + format_double(e));
       s.tube_omega_error = e;
     }
+    if (const YAML::Node dv = t["deviation"]) {
+      // W~ per axis: {x: {lower, upper}, y: {lower, upper}} (the compensated formulations' tube).
+      if (!dv.IsMap()) fail("tube.deviation", "expected {x: {lower, upper}, y: {lower, upper}}");
+      only_keys(dv, "tube.deviation", {"x", "y"});
+      for (int a = 0; a < 2; ++a) {
+        const std::string path = std::string("tube.deviation.") + (a == 0 ? "x" : "y");
+        const YAML::Node n = dv[a == 0 ? "x" : "y"];
+        if (!n || !n.IsMap()) fail(path, "expected {lower, upper}");
+        only_keys(n, path, {"lower", "upper"});
+        if (!n["lower"] || !n["upper"]) fail(path, "expected both lower and upper");
+        const double lo = number(n["lower"], path + ".lower"), hi = number(n["upper"], path + ".upper");
+        if (!(lo <= 0 && 0 <= hi)) fail(path, "expected lower <= 0 <= upper (a deviation from the estimate), got [" + format_double(lo) + ", " + format_double(hi) + "]");
+        s.tube_deviation[a] = std::make_pair(lo, hi);
+      }
+    }
+  }
+  if (const YAML::Node o = root["observer"]) {
+    if (!o.IsMap()) fail("observer", "expected a mapping");
+    only_keys(o, "observer", {"disturbance_rate_std", "position_process_std", "velocity_process_std", "zmp_process_std", "position_std",
+                              "velocity_std", "zmp_std", "measure_velocity", "initial_estimate", "rate_bound"});
+    ObserverOptions& ob = s.observer;
+    struct Field {
+      const char* key;
+      double* value;
+    };
+    const Field fields[] = {{"disturbance_rate_std", &ob.disturbance_rate_std}, {"position_process_std", &ob.position_process_std},
+                            {"velocity_process_std", &ob.velocity_process_std}, {"zmp_process_std", &ob.zmp_process_std},
+                            {"position_std", &ob.position_std}, {"velocity_std", &ob.velocity_std}, {"zmp_std", &ob.zmp_std},
+                            {"initial_estimate", &ob.initial_estimate}, {"rate_bound", &ob.rate_bound}};
+    for (const Field& f : fields)
+      if (o[f.key]) *f.value = number(o[f.key], std::string("observer.") + f.key);
+    if (o["measure_velocity"]) ob.measure_velocity = boolean(o["measure_velocity"], "observer.measure_velocity");
+    if (o["rate_bound"] && !(ob.rate_bound >= 0)) fail("observer.rate_bound", "expected a bound >= 0, got " + format_double(ob.rate_bound));
+    std::string why;
+    if (!ob.IsValid(&why)) fail("observer." + why.substr(0, why.find(' ')), why);
   }
   if (const YAML::Node m = root["simulation"]) {
     only_keys(m, "simulation", {"dcm_limit", "fall_distance", "start"});

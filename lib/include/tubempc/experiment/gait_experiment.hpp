@@ -28,6 +28,10 @@ struct GaitExperiment {
   const Formulation* formulation = nullptr;  // the registry's entry
   SampledPlan plan;
   AxisDisturbance tube_disturbance[2];  // what a restricted formulation tightens by
+  // W~: what a compensated restricted formulation tightens by (DESIGN §9): tube.deviation when
+  // stated, else [-b, b], b = min((N - 1) rbar, width W) + ebar(rbar), rbar = observer.rate_bound
+  // (default: the width of W), ebar the observer's steady error bound.
+  AxisDisturbance tube_deviation[2];
   std::optional<OmegaUncertaintyBound> omega_bound;
   std::unique_ptr<GaitAxisController> x, y;
   GaitPlant plant;
@@ -63,6 +67,9 @@ JudgedRun judge_run(const GaitScenario& s, const FormulationRegistry& registry =
 // and, for a pushed robot walk, "push": {direction: [x, y] (unit), impulse [N s], t_start [s],
 // duration [s]}, so that a pushed run says so.
 std::string run_summary_json(const GaitSummary& summary, const GaitExperiment& g);
+
+// W~ of one axis (GaitExperiment::tube_deviation) for the tube's W `w` of that axis.
+AxisDisturbance deviation_bound(const GaitScenario& s, double omega, const AxisDisturbance& w, int axis);
 
 // Whether this build has the robot plant (MuJoCo).
 bool robot_plant_available();

@@ -18,6 +18,7 @@
 
 #include "tubempc/gait/is_mpc_gait.hpp"
 #include "tubempc/gait/lqr_tube_gait.hpp"
+#include "tubempc/observer/disturbance_observer.hpp"
 
 namespace tubempc {
 
@@ -29,6 +30,11 @@ struct FormulationInputs {
   const AxisDisturbance& disturbance;  // the tube's W on this axis (with the omega-error term, DESIGN §5)
   const LqrTubeOptions& lqr;           // the scenario's lqr weights (its restriction flag is the factory's to set)
   const IsMpcGaitOptions& is_mpc;      // the scenario's is_mpc weights and tail (likewise)
+  const ObserverOptions& observer;     // the scenario's observer (compensated formulations, DESIGN §9)
+  // W~, the bound on the deviation w - d^ of the disturbance from the observer's held estimate
+  // (tube.deviation, or derived from observer.rate_bound: GaitExperiment): what a compensated
+  // restricted formulation tightens by instead of `disturbance`.
+  const AxisDisturbance& deviation;
 };
 
 struct Formulation {
@@ -37,8 +43,11 @@ struct Formulation {
   std::string description;  // one line
   std::string source;       // where the formulation comes from (paper section, public implementation)
   // True: the formulation tightens its constraints by the scenario's disturbance bound, and by the
-  // equivalent disturbance of tube.omega_error when the scenario states one; false: it ignores both.
+  // equivalent disturbance of tube.omega_error when the scenario states one (a compensated one: by
+  // the deviation bound W~); false: it ignores both.
   bool restricted = false;
+  // True: the formulation observes the disturbance and compensates its estimate (CompensatedAxis).
+  bool compensated = false;
   // The key of the same controller without its restriction ("" when this one is nominal or has
   // none): `run --nominal`, and `sets` where the restriction is empty.
   std::string nominal;

@@ -11,6 +11,7 @@
 
 #include "tubempc/gait/is_mpc_gait.hpp"
 #include "tubempc/gait/lqr_tube_gait.hpp"
+#include "tubempc/observer/disturbance_observer.hpp"
 #include "tubempc/sim/disturbance_source.hpp"
 #include "tubempc/io/files.hpp"
 
@@ -62,6 +63,10 @@ struct GaitScenario {
   bool continuous_disturbance = false;               // D in continuous time (eqs. 17-18)
   GaitAxisDisturbance axis[2];
   double plant_omega_scale = 1.0;  // omega* = omega * scale (plant.omega_scale or plant.com_height)
+  // tube.deviation: W~, the bound on w - d^ for the compensated formulations (DESIGN §9), per axis;
+  // nullopt: derived from the observer (GaitExperiment::tube_deviation).
+  std::optional<std::pair<double, double>> tube_deviation[2];
+  ObserverOptions observer;        // `observer:` (DESIGN §9)
   std::optional<double> tube_omega_error;  // the tube's W from omega (1 +- e) (DESIGN §5) instead
   double dcm_limit[2] = {0.0, 0.0};  // per axis; 0: default_dcm_limit (gait/balance.hpp)
   double fall_distance = 1.0;

@@ -1,0 +1,52 @@
+#include "tubempc/gait/compensated_axis.hpp"
+
+#include <Eigen/LU>
+#include <cmath>
+#include <sstream>
+
+#include "tubempc/common/errors.hpp"
+
+namespace tubempc {
+
+CompensatedAxis::CompensatedAxis(std::unique_ptr<GaitAxisController> inner, const Eigen::Matrix3d& A, const Eigen::Vector3d& B,
+                                 const Eigen::Vector3d& D, double sample_time, const ObserverOptions& options)
+    : inner_(std::move(inner)), model_(A, B, D, sample_time, options), observer_(model_) {
+  if (!inner_) throw InvalidValueError("CompensatedAxis: no inner controller");
+  if (!(std::abs(B(2)) > 0)) throw InvalidValueError("CompensatedAxis: the input does not reach the ZMP (B_z = 0)");
+  // The ZMP part of D enters like the input: cancel it there; the rest by a CoM shift.
+  alpha_ = D(2) / B(2);
+  const Eigen::Vector3d rest = D - B * alpha_;
+  Eigen::Matrix2d E = A.topLeftCorner<2, 2>() - Eigen::Matrix2d::Identity();
+  shift_.head<2>() = E.inverse() * rest.head<2>();
+  shift_(2) = 0.0;
+  estimate_ = options.initial_estimate;
+}
+
+const AxisStepResult& CompensatedAxis::step(int k, const Eigen::Vector3d& x) {
+  if (k != last_k_ + 1 || k == 0) {
+    observer_.reset(x, model_.options().initial_estimate);
+    estimate_ = observer_.disturbance();
+  } else {
+    estimate_ = observer_.update(last_input_, x);
+  }
+  last_k_ = k;
+  shifted_ = x + shift_ * estimate_;
+  result_ = inner_->step(k, shifted_);
+  result_.input -= alpha_ * estimate_;
+  last_input_ = result_.input;
+  return result_;
+}
+
+QpProblem CompensatedAxis::condensed_qp(int k, const Eigen::Vector3d& x) const {
+  return inner_->condensed_qp(k, x + shift_ * estimate_);
+}
+
+std::string CompensatedAxis::describe_restriction(int k) const {
+  std::ostringstream os;
+  os << inner_->describe_restriction(k) << "; compensated: observer rho(M) = " << model_.spectral_radius()
+     << ", settling (5 %) " << model_.settling_time() << " s, state shift per unit w (" << shift_(0) << ", " << shift_(1)
+     << ", 0), input offset " << alpha_;
+  return os.str();
+}
+
+}  // namespace tubempc

@@ -1,0 +1,116 @@
+#include "tubempc/observer/disturbance_observer.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <cmath>
+
+#include "tubempc/common/errors.hpp"
+#include "tubempc/lqr/dare.hpp"
+
+namespace tubempc {
+
+bool ObserverOptions::IsValid(std::string* why) const {
+  auto fail = [&](const std::string& name, double v, const char* rule) {
+    if (why) *why = name + " = " + std::to_string(v) + " " + rule;
+    return false;
+  };
+  struct Entry {
+    const char* name;
+    double value;
+  };
+  const Entry positive[] = {{"position_std", position_std}, {"zmp_std", zmp_std}, {"velocity_std", velocity_std},
+                            {"disturbance_rate_std", disturbance_rate_std}};
+  for (const Entry& e : positive)
+    if (!(e.value > 0) || !std::isfinite(e.value)) return fail(e.name, e.value, "must be positive and finite");
+  const Entry nonnegative[] = {{"position_process_std", position_process_std},
+                               {"velocity_process_std", velocity_process_std},
+                               {"zmp_process_std", zmp_process_std}};
+  for (const Entry& e : nonnegative)
+    if (!(e.value >= 0) || !std::isfinite(e.value)) return fail(e.name, e.value, "must be finite and >= 0");
+  if (!std::isfinite(initial_estimate)) return fail("initial_estimate", initial_estimate, "must be finite");
+  if (!std::isfinite(rate_bound)) return fail("rate_bound", rate_bound, "must be finite (negative: not stated)");
+  return true;
+}
+
+DisturbanceObserverModel::DisturbanceObserverModel(const Eigen::Matrix3d& A, const Eigen::Vector3d& B, const Eigen::Vector3d& D,
+                                                   double sample_time, const ObserverOptions& options)
+    : dt_(sample_time), options_(options) {
+  std::string why;
+  if (!options.IsValid(&why)) throw InvalidValueError("ObserverOptions: " + why);
+  if (!(sample_time > 0)) throw InvalidValueError("DisturbanceObserverModel: sample_time = " + std::to_string(sample_time));
+  A_.setZero();
+  A_.topLeftCorner<3, 3>() = A;
+  A_.block<3, 1>(0, 3) = D;
+  A_(3, 3) = 1.0;
+  B_.setZero();
+  B_.head<3>() = B;
+  const int m = options.measure_velocity ? 3 : 2;
+  C_.setZero(m, 4);
+  Eigen::VectorXd variance(m);
+  C_(0, 0) = 1.0;
+  variance(0) = options.position_std * options.position_std;
+  if (options.measure_velocity) {
+    C_(1, 1) = 1.0;
+    variance(1) = options.velocity_std * options.velocity_std;
+  }
+  C_(m - 1, 2) = 1.0;
+  variance(m - 1) = options.zmp_std * options.zmp_std;
+  Eigen::Vector4d q(options.position_process_std, options.velocity_process_std, options.zmp_process_std,
+                    options.disturbance_rate_std);
+  const Eigen::MatrixXd Q = q.cwiseProduct(q).asDiagonal();
+  const Eigen::MatrixXd V = variance.asDiagonal();
+  // The filter's DARE is the regulator's on the dual pair (A_a', C_m').
+  const LqrSolution dual = solve_lqr(A_.transpose(), C_.transpose(), Q, V);
+  P_ = dual.P;
+  const Eigen::MatrixXd S = C_ * P_ * C_.transpose() + V;
+  K_ = P_ * C_.transpose() * S.inverse();
+  M_ = (Eigen::Matrix4d::Identity() - K_ * C_) * A_;
+  rho_ = M_.eigenvalues().cwiseAbs().maxCoeff();
+  if (!(rho_ < 1.0)) throw InvalidValueError("DisturbanceObserverModel: the error dynamics are not Schur (rho = " + std::to_string(rho_) + ")");
+  // ebar / rbar = sum_n |e_4' M^n (I - K C) G|, summed until ||M^n||_F < 1e-15; the rest of the
+  // series is at most ||M^n||_F times the part summed so far (each later term is e_4' M^j M^n G).
+  const Eigen::Vector4d G = (Eigen::Matrix4d::Identity() - K_ * C_) * Eigen::Vector4d::UnitW();
+  Eigen::Matrix4d power = Eigen::Matrix4d::Identity();
+  double sum = 0.0;
+  for (int n = 0; n < 1000000; ++n) {
+    sum += std::abs((power * G)(3));
+    power = M_ * power;
+    if (power.norm() < 1e-15) break;
+  }
+  rate_gain_ = sum * (1.0 + 2.0 * power.norm());
+}
+
+double DisturbanceObserverModel::settling_time(double fraction) const {
+  Eigen::Matrix4d power = Eigen::Matrix4d::Identity();
+  int last_above = -1;
+  for (int j = 0; j < 1000000 && power.norm() > fraction * 1e-6; ++j) {
+    if (std::abs(power(3, 3)) > fraction) last_above = j;
+    power = M_ * power;
+  }
+  return double(last_above + 1) * dt_;
+}
+
+void DisturbanceObserver::reset(const Eigen::Vector3d& x, double d0) {
+  z_.head<3>() = x;
+  z_(3) = d0;
+}
+
+double DisturbanceObserver::update(double previous_input, const Eigen::Vector3d& measured) {
+  const DisturbanceObserverModel& m = *model_;
+  prior_.noalias() = m.A() * z_;
+  prior_ += m.B() * previous_input;
+  const Eigen::MatrixXd& C = m.C();
+  const Eigen::MatrixXd& K = m.gain();
+  const int rows = int(C.rows());
+  // C_m selects components: the innovation of row i is measured(j) - prior(j) for its column j.
+  for (int i = 0; i < rows; ++i) {
+    int j = 0;
+    while (C(i, j) == 0.0) ++j;
+    innovation_(i) = measured(j) - prior_(j);
+  }
+  z_ = prior_;
+  for (int i = 0; i < rows; ++i) z_ += K.col(i) * innovation_(i);
+  return z_(3);
+}
+
+}  // namespace tubempc
