@@ -132,6 +132,7 @@ add_library(tubempc_experiment
   src/experiment/gait_experiment.cpp
   src/experiment/push.cpp
   src/experiment/synthetic_log.cpp
+  src/experiment/log_deviation.cpp
   src/experiment/amplitude_search.cpp
   src/experiment/plant_identity.cpp
   src/experiment/restriction_binding.cpp

@@ -97,7 +97,7 @@ std::string slurp(const fs::path& p) {
 
 TEST(FormulationRegistry, RefusesBadAndDuplicateEntriesByName) {
   FormulationRegistry r = default_formulations();
-  EXPECT_EQ(r.size(), 7u);
+  EXPECT_EQ(r.size(), 11u);
   Formulation dup = heavy_tube_formulation();
   dup.key = "lqr-tube";
   try {
@@ -719,5 +719,7 @@ TEST(Registry, EveryNominalCounterpartIsTheSameControllerWithoutItsRestriction) 
       for (int a = 0; a < 2; ++a) ASSERT_NEAR(rz.log[k].u[a], rn.log[k].u[a], 1e-9) << f.key << " vs " << f.nominal << " at sample " << k;
     ++checked;
   }
-  EXPECT_EQ(checked, 3);  // lqr-tube, restricted-is-mpc, restricted-tracking-is-mpc
+  // lqr-tube, restricted-is-mpc, restricted-tracking-is-mpc, compensated-lqr-tube and
+  // compensated-restricted-is-mpc (W = {0} and no rate: the derived W~ is {0} too, DESIGN §9).
+  EXPECT_EQ(checked, 5);
 }

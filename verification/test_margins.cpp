@@ -110,7 +110,9 @@ TEST(Margins, EveryCellIsComputedAndTheLqrMarginsHoldIndependently) {
     }
     non_monotonic += c.grid_failure >= 0;
     if (c.failing_amplitude > 0) {
-      EXPECT_GT(c.failing_amplitude, c.margin) << what;
+      // Above the margin, unless the grid below it found the smaller failure (non-monotonic).
+      if (c.grid_failure < 0) EXPECT_GT(c.failing_amplitude, c.margin) << what;
+      else EXPECT_LE(c.failing_amplitude, c.grid_failure) << what;
       EXPECT_FALSE(all_seeds(c.failing_amplitude)) << what << ": passes at its failing amplitude " << c.failing_amplitude;
       ++above;
     } else {

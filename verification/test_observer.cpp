@@ -218,6 +218,7 @@ TEST(Compensation, ACompensatedTubeHoldsAConstantPushWhereTheUncompensatedRestri
 // stated rate bound or, unstated, the width of W; tube.deviation replaces it.
 TEST(Compensation, TheDerivedDeviationBoundFollowsTheRateAssumption) {
   GaitScenario s = with_push(section3(), "eq19", "constant+", 0.12);
+  s.observer.rate_bound = -1;  // not stated
   const GaitExperiment g = build_gait_experiment(s);
   const Lip m = lip(s.omega(), s.delta, "eq19");
   const DisturbanceObserverModel model(m.A, m.B, m.D, s.delta, s.observer);
@@ -248,4 +249,30 @@ TEST(Compensation, BadObserverFieldsAreRefusedByName) {
   refused("observer: {gain: 3}\n", "gain");
   refused("tube: {deviation: {x: {lower: 0.1, upper: 0.2}, y: {lower: -1, upper: 1}}}\n", "tube.deviation.x");
   refused("tube: {deviation: {x: {lower: -0.1, upper: 0.2}}}\n", "tube.deviation.y");
+}
+
+// Compensating nothing changes nothing: with no disturbance the LIP's residual is zero, the
+// estimate stays at 0, and every compensated formulation steps exactly as its uncompensated
+// counterpart (the restricted ones with W = {0}: W~ = {0} too).
+TEST(Compensation, WithoutADisturbanceEveryCompensatedFormulationWalksAsItsUncompensatedCounterpart) {
+  const FormulationRegistry& reg = default_formulations();
+  int checked = 0;
+  for (const Formulation& f : reg.all()) {
+    if (!f.compensated) continue;
+    const Formulation& u = reg.at(f.uncompensated);
+    EXPECT_FALSE(u.compensated) << f.key;
+    EXPECT_EQ(u.restricted, f.restricted) << f.key;
+    GaitScenario s = section3();
+    for (auto& a : s.axis) a.lower = a.upper = 0.0;
+    s.observer.rate_bound = -1;  // no rate assumption: W~ = {0} with W
+    s.formulation = f.key;
+    const GaitRunResult rc = build_gait_experiment(s).run();
+    s.formulation = u.key;
+    const GaitRunResult ru = build_gait_experiment(s).run();
+    ASSERT_EQ(rc.log.size(), ru.log.size()) << f.key;
+    for (size_t k = 0; k < rc.log.size(); ++k)
+      for (int a = 0; a < 2; ++a) ASSERT_EQ(rc.log[k].u[a], ru.log[k].u[a]) << f.key << " at sample " << k;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 4);
 }

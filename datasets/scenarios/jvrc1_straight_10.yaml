@@ -18,3 +18,7 @@ disturbance:
   x: {lower: -0.12, upper: 0.12}
   y: {lower: -0.12, upper: 0.12}
 plant: {kind: mujoco, robot: ../robots/jvrc1/robot.yaml, com_height: 0.8, command_correction: 0.005}
+# The compensated formulations (DESIGN §9): the default observer on the measured state, and a
+# tube W~ that assumes the disturbance changes by at most 0.001 per sample, as in the paper
+# scenarios; the robot's own W~, identified from its log, is in reports/robot/fit.md.
+observer: {rate_bound: 0.001}

@@ -17,3 +17,7 @@ disturbance:
   time: continuous
   x: {lower: -0.133, upper: 0.133, generator: constant, vertex: 1}
   y: {lower: -0.133, upper: 0.133, generator: constant, vertex: 1}
+# The compensated formulations (DESIGN §9): the default observer, and a tube W~ that assumes the
+# disturbance changes by at most 0.001 per sample (0.1 per second, in the units of w); the
+# generators that break the assumption (flip, random, adversarial) show what it costs.
+observer: {rate_bound: 0.001}

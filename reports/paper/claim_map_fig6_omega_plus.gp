@@ -4,7 +4,7 @@ set output 'claim_map_fig6_omega_plus.svg'
 set datafile separator ','
 set grid
 set key outside right top
-set multiplot layout 2,2 title "Figure 6: the omega tube balances where the nominal does not (omega+, zero)\nlight blue: both hold, green: only the restricted, orange: only the nominal, red: neither" noenhanced
+set multiplot layout 3,2 title "Figure 6: the omega tube balances where the nominal does not (omega+, zero)\nlight blue: both hold, green: only the restricted, orange: only the nominal, red: neither" noenhanced
 set datafile separator ','
 set cbrange [-0.5:3.5]
 unset colorbox
@@ -22,6 +22,10 @@ set title 'restricted IS-MPC vs nominal IS-MPC' noenhanced
 plot 'claim_map_fig6_omega_plus.csv' skip 1 using ($11 == 1 ? $12 : 1/0):13:8 with points pt 5 ps 5 lc palette
 set title 'restricted tracking IS-MPC vs tracking IS-MPC' noenhanced
 plot 'claim_map_fig6_omega_plus.csv' skip 1 using ($11 == 2 ? $12 : 1/0):13:8 with points pt 5 ps 5 lc palette
+set title 'compensated LQR tube vs compensated MPC' noenhanced
+plot 'claim_map_fig6_omega_plus.csv' skip 1 using ($11 == 3 ? $12 : 1/0):13:8 with points pt 5 ps 5 lc palette
+set title 'compensated restricted IS-MPC vs compensated IS-MPC' noenhanced
+plot 'claim_map_fig6_omega_plus.csv' skip 1 using ($11 == 4 ? $12 : 1/0):13:8 with points pt 5 ps 5 lc palette
 unset multiplot
 
 unset output
@@ -31,7 +35,7 @@ set output 'claim_map_fig6_omega_plus.pdf'
 set datafile separator ','
 set grid
 set key outside right top
-set multiplot layout 2,2 title "Figure 6: the omega tube balances where the nominal does not (omega+, zero)\nlight blue: both hold, green: only the restricted, orange: only the nominal, red: neither" noenhanced
+set multiplot layout 3,2 title "Figure 6: the omega tube balances where the nominal does not (omega+, zero)\nlight blue: both hold, green: only the restricted, orange: only the nominal, red: neither" noenhanced
 set datafile separator ','
 set cbrange [-0.5:3.5]
 unset colorbox
@@ -49,6 +53,10 @@ set title 'restricted IS-MPC vs nominal IS-MPC' noenhanced
 plot 'claim_map_fig6_omega_plus.csv' skip 1 using ($11 == 1 ? $12 : 1/0):13:8 with points pt 5 ps 5 lc palette
 set title 'restricted tracking IS-MPC vs tracking IS-MPC' noenhanced
 plot 'claim_map_fig6_omega_plus.csv' skip 1 using ($11 == 2 ? $12 : 1/0):13:8 with points pt 5 ps 5 lc palette
+set title 'compensated LQR tube vs compensated MPC' noenhanced
+plot 'claim_map_fig6_omega_plus.csv' skip 1 using ($11 == 3 ? $12 : 1/0):13:8 with points pt 5 ps 5 lc palette
+set title 'compensated restricted IS-MPC vs compensated IS-MPC' noenhanced
+plot 'claim_map_fig6_omega_plus.csv' skip 1 using ($11 == 4 ? $12 : 1/0):13:8 with points pt 5 ps 5 lc palette
 unset multiplot
 
 unset output

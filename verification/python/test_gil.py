@@ -42,10 +42,15 @@ def test_a_margin_search_releases_the_gil(tubempc):
 
 def test_a_batch_of_runs_releases_the_gil(tubempc):
     s = tubempc.load_scenario(SCENARIOS / "section4_is_mpc.yaml")
-    s.horizon = 300  # one closed loop of about 0.1 s
-    start = time.perf_counter()
-    tubempc.run(s)
-    one = time.perf_counter() - start
+    # One closed loop long enough to tell (above 0.05 s): the horizon grows until it is, so that a
+    # faster machine does not turn the check into a precondition failure.
+    for horizon in (300, 400, 500, 600):
+        s.horizon = horizon
+        start = time.perf_counter()
+        tubempc.run(s)
+        one = time.perf_counter() - start
+        if one > 0.05:
+            break
     length, pause, iterations = longest_pause_during(lambda: [tubempc.run(s) for _ in range(4)])
     # With the GIL held the main thread would stop for a whole run at a time.
     assert one > 0.05 and iterations > 100 and pause < 0.5 * one, (one, length, pause, iterations)

@@ -120,6 +120,7 @@ Command parse_command_line(const std::vector<std::string>& args, std::string* he
   fit->add_option("--push-window", fit_c.push_window, "intervals per push estimate in the fragment (default: the shortest, 1 with velocity and 2 without, which covers fast pushes and noise; longer windows average the noise out and cover pushes steady over the window)")
       ->check(CLI::Range(1, 100000));
   fit->add_option("--confidence", fit_c.confidence, "of the omega interval (default 0.95)")->check(CLI::Range(0.5, 0.999999));
+  fit->add_option("--deviation", fit_c.deviation_horizon, "also identify W~, the bound on w - d^ of the compensated formulations (DESIGN §9), for an MPC horizon of N samples; needs the CoM velocity and uniform sampling")->check(CLI::Range(1, 100000));
   limits(fit, fit_c.limits);
 
   auto* slog = app.add_subcommand("simulate-log", "a synthetic log of a gait scenario's closed loop (its plant's omega*) with noise and outliers");

@@ -64,6 +64,7 @@ struct FitCommand {
   std::string log_file, out_dir, columns, loss = "cauchy";
   int window = 25, push_window = 0;
   double confidence = 0.95;
+  int deviation_horizon = 0;  // --deviation N: W~ for the compensated formulations (0: not computed)
   Limits limits;
 };
 

@@ -29,6 +29,7 @@
 #include "tubempc/report/robot_report.hpp"
 #include "tubempc/report/robot_studies.hpp"
 #include "tubempc/fit/lip_fit.hpp"
+#include "tubempc/experiment/log_deviation.hpp"
 #include "tubempc/gait/footstep_plan.hpp"
 #include "tubempc/io/files.hpp"
 #include "tubempc/io/qp_json.hpp"
@@ -305,7 +306,11 @@ int execute(const cli::FitCommand& c) {
                             (r.status == LipFitResult::Status::kRefused ? "refused" : r.status == LipFitResult::Status::kFailed ? "failed" : "did not converge") +
                             ", no fragment written: " + r.message);
   }
-  write_file_atomic(c.out_dir, r.to_yaml(c.log_file));
+  LipFitResult out = r;
+  if (c.deviation_horizon > 0) {
+    for (const AxisLogDeviation& d : add_log_deviation(log, c.deviation_horizon, &out)) std::cout << d.describe() << "\n";
+  }
+  write_file_atomic(c.out_dir, out.to_yaml(c.log_file));
   std::cout << "wrote " << c.out_dir << "\n";
   return 0;
 }

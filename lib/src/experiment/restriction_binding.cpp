@@ -47,6 +47,10 @@ RestrictionBinding restriction_binding(const GaitExperiment& restricted, const G
     const GaitStepLog& L = run.log[k];
     bool binds = false, active = false, crosses = false;
     for (int a = 0; a < 2; ++a) {
+      // A controller with state (an observer) is brought to sample k as in the run.
+      const double previous = k > 0 ? run.log[k - 1].u[a] : 0.0;
+      restricted.axis(a).observe(int(k), L.seen[a], previous);
+      nominal.axis(a).observe(int(k), L.seen[a], previous);
       const QpProblem pr = restricted.axis(a).condensed_qp(int(k), L.seen[a]);
       const QpProblem pn = nominal.axis(a).condensed_qp(int(k), L.seen[a]);
       if (const std::string why = shape_difference(pr, pn); !why.empty()) {

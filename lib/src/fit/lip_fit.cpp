@@ -561,7 +561,14 @@ std::string LipFitResult::to_yaml(const std::string& source) const {
      << "# windows of " << push_window << " intervals, including the push the ZMP offsets absorbed (" << offset_push(0) << ", "
      << offset_push(1) << " m/s^2)\n"
      << "model: {com_height: " << com_height << "}\n"
-     << "tube: {omega_error: " << omega_relative_error << "}\n"
+     << "tube: {omega_error: " << omega_relative_error;
+  if (deviation_horizon > 0) {
+    os << ",\n  # W~ of the compensated formulations: w - d^ held over " << deviation_horizon << " samples; w itself spans ["
+       << residual_w_lower(0) << ", " << residual_w_upper(0) << "] on x and [" << residual_w_lower(1) << ", " << residual_w_upper(1)
+       << "] on y\n  deviation: {x: {lower: " << deviation_lower(0) << ", upper: " << deviation_upper(0) << "}, y: {lower: "
+       << deviation_lower(1) << ", upper: " << deviation_upper(1) << "}}";
+  }
+  os << "}\n"
      << "disturbance:\n  D: [0, 1, 0]\n  time: continuous\n"
      << "  x: {lower: " << -w_max(0) << ", upper: " << w_max(0) << "}\n"
      << "  y: {lower: " << -w_max(1) << ", upper: " << w_max(1) << "}\n";

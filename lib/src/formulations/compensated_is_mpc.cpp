@@ -12,6 +12,7 @@ Formulation compensated_is_mpc_formulation() {
   f.source = "Smaldone et al., robust IS-MPC for HRP-4 (its Controller.cpp: a Luenberger observer on CoM and ZMP); DESIGN §9";
   f.restricted = false;
   f.compensated = true;
+  f.uncompensated = "nominal-is-mpc";
   f.nominal = "";
   f.make_axis = [](const FormulationInputs& in) -> std::unique_ptr<GaitAxisController> {
     IsMpcGaitOptions o = in.is_mpc;

@@ -22,6 +22,8 @@ bool Formulation::IsValid(std::string* why) const {
   if (label.empty()) return fail("formulation '" + key + "' has no label");
   if (description.empty()) return fail("formulation '" + key + "' has no description");
   if (!make_axis) return fail("formulation '" + key + "' has no factory (make_axis)");
+  if (compensated != !uncompensated.empty())
+    return fail("formulation '" + key + "': a compensated formulation names its uncompensated counterpart, and only it");
   return true;
 }
 

@@ -22,14 +22,18 @@ CompensatedAxis::CompensatedAxis(std::unique_ptr<GaitAxisController> inner, cons
   estimate_ = options.initial_estimate;
 }
 
-const AxisStepResult& CompensatedAxis::step(int k, const Eigen::Vector3d& x) {
+void CompensatedAxis::observe(int k, const Eigen::Vector3d& x, double previous_input) {
   if (k != last_k_ + 1 || k == 0) {
     observer_.reset(x, model_.options().initial_estimate);
     estimate_ = observer_.disturbance();
   } else {
-    estimate_ = observer_.update(last_input_, x);
+    estimate_ = observer_.update(previous_input, x);
   }
   last_k_ = k;
+}
+
+const AxisStepResult& CompensatedAxis::step(int k, const Eigen::Vector3d& x) {
+  observe(k, x, last_input_);
   shifted_ = x + shift_ * estimate_;
   result_ = inner_->step(k, shifted_);
   result_.input -= alpha_ * estimate_;

@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 
 #include "tubempc/common/errors.hpp"
@@ -111,6 +112,50 @@ double DisturbanceObserver::update(double previous_input, const Eigen::Vector3d&
   z_ = prior_;
   for (int i = 0; i < rows; ++i) z_ += K.col(i) * innovation_(i);
   return z_(3);
+}
+
+}  // namespace tubempc
+
+namespace tubempc {
+
+HeldEstimateDeviation held_estimate_deviation(const DisturbanceObserverModel& model, const std::vector<Eigen::Vector3d>& states,
+                                              const std::vector<double>& inputs, int horizon, int skip) {
+  const int K = int(states.size());
+  if (skip < 0) skip = int(std::ceil(model.settling_time() / model.sample_time() - 1e-9));
+  if (horizon < 1) throw InvalidValueError("held_estimate_deviation: horizon = " + std::to_string(horizon) + " must be >= 1");
+  if (int(inputs.size()) != K - 1)
+    throw InvalidValueError("held_estimate_deviation: " + std::to_string(inputs.size()) + " inputs for " + std::to_string(K) +
+                            " states (expected one fewer)");
+  if (K < skip + horizon + 1)
+    throw InvalidValueError("held_estimate_deviation: " + std::to_string(K) + " samples, fewer than the " + std::to_string(skip) +
+                            " skipped (the observer's settling) plus the horizon " + std::to_string(horizon) + " plus one");
+  const Eigen::Matrix3d A = model.A().topLeftCorner<3, 3>();
+  const Eigen::Vector3d B = model.B().head<3>(), D = model.D();
+  const double dd = D.squaredNorm();
+  std::vector<double> w(static_cast<size_t>(K - 1));
+  std::vector<double> estimate(static_cast<size_t>(K));
+  DisturbanceObserver obs(model);
+  obs.reset(states[0], model.options().initial_estimate);
+  estimate[0] = obs.disturbance();
+  for (int k = 0; k + 1 < K; ++k) {
+    w[size_t(k)] = D.dot(states[size_t(k + 1)] - A * states[size_t(k)] - B * inputs[size_t(k)]) / dd;
+    estimate[size_t(k + 1)] = obs.update(inputs[size_t(k)], states[size_t(k + 1)]);
+  }
+  HeldEstimateDeviation r;
+  r.skipped = skip;
+  r.samples = K - 1 - skip;
+  r.lower = r.w_lower = INFINITY;
+  r.upper = r.w_upper = -INFINITY;
+  for (int k = skip; k + 1 < K; ++k) {
+    r.w_lower = std::min(r.w_lower, w[size_t(k)]);
+    r.w_upper = std::max(r.w_upper, w[size_t(k)]);
+    for (int i = 0; i < horizon && k + i + 1 < K; ++i) {
+      const double dev = w[size_t(k + i)] - estimate[size_t(k)];
+      r.lower = std::min(r.lower, dev);
+      r.upper = std::max(r.upper, dev);
+    }
+  }
+  return r;
 }
 
 }  // namespace tubempc

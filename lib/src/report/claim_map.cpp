@@ -171,6 +171,33 @@ std::string ClaimMap::summary(const FormulationRegistry& registry) const {
     }
     os << "\n";
   }
+  // A compensated restricted formulation beside the same controller without the observer, cell by cell.
+  for (const auto& [r, n] : pairs) {
+    const Formulation& f = registry.at(r);
+    if (!f.compensated) continue;
+    const std::string& u = f.uncompensated;
+    int gained = 0, lost = 0, both = 0, total = 0;
+    double wlo = INFINITY, whi = -INFINITY;
+    for (const ClaimCell& c : cells) {
+      if (c.restricted != r) continue;
+      for (const ClaimCell& d : cells) {
+        if (d.restricted != u || d.wbar != c.wbar || d.value != c.value) continue;
+        ++total;
+        both += c.restricted_balanced && d.restricted_balanced;
+        lost += !c.restricted_balanced && d.restricted_balanced;
+        if (c.restricted_balanced && !d.restricted_balanced) {
+          ++gained;
+          wlo = std::min(wlo, c.wbar);
+          whi = std::max(whi, c.wbar);
+        }
+      }
+    }
+    if (total == 0) continue;
+    os << "- **" << f.label << " vs " << registry.at(u).label << "** (the observer's gain, " << direction << ", " << generator
+       << "): the compensated one balances where the uncompensated does not in " << gained << " of " << total << " cells";
+    if (gained > 0) os << " (amplitudes " << num(wlo) << "–" << num(whi) << ")";
+    os << ", the reverse in " << lost << ", both in " << both << ".\n";
+  }
   return os.str();
 }
 

@@ -1,6 +1,7 @@
 #include "tubempc/report/robot_report.hpp"
 
 #include <chrono>
+#include <algorithm>
 #include <map>
 #include <filesystem>
 #include <cmath>
@@ -36,6 +37,46 @@ RobotReportOptions RobotReportOptions::Quick() {
 }
 
 namespace {
+
+// One sentence per compensated restricted formulation of the push table: built in how many
+// cells, and its margins against its nominal counterpart and against the uncompensated one.
+std::string robot_compensation_summary(const RobotPushTable& t, const FormulationRegistry& registry) {
+  std::ostringstream os;
+  const double tie = t.options.relative_precision * 2.5;
+  auto same_column = [](const RobotPushCell& a, const RobotPushCell& b) {
+    return a.plan == b.plan && a.direction == b.direction && a.phase == b.phase;
+  };
+  std::vector<std::string> seen;
+  for (const RobotPushCell& c : t.cells) {
+    const Formulation* f = registry.find(c.formulation);
+    if (!f || !f->compensated || !f->restricted || std::find(seen.begin(), seen.end(), f->key) != seen.end()) continue;
+    seen.push_back(f->key);
+    int cells = 0, built = 0;
+    int vs[2][3] = {{0, 0, 0}, {0, 0, 0}};  // [nominal, uncompensated][larger, smaller, tied]
+    int compared[2] = {0, 0};
+    for (const RobotPushCell& a : t.cells) {
+      if (a.formulation != f->key) continue;
+      ++cells;
+      built += a.unpushed_failure.rfind("restriction empty", 0) != 0;
+      const std::string other[2] = {f->nominal, f->uncompensated};
+      for (int o = 0; o < 2; ++o) {
+        for (const RobotPushCell& b : t.cells) {
+          if (b.formulation != other[o] || !same_column(a, b)) continue;
+          ++compared[o];
+          const double m = std::max(a.margin, b.margin);
+          if (std::abs(a.margin - b.margin) <= tie * m) ++vs[o][2];
+          else ++vs[o][a.margin > b.margin ? 0 : 1];
+        }
+      }
+    }
+    os << "**Does a tube on the observed deviation help (" << f->label << ")?** Its restriction is non-empty in " << built << " of " << cells
+       << " cells. Against its nominal counterpart (" << registry.at(f->nominal).label << ") it survives a larger push in " << vs[0][0]
+       << " of " << compared[0] << " cells, a smaller one in " << vs[0][1] << ", the same within the search's precision in " << vs[0][2]
+       << "; against the same controller without the observer (" << registry.at(f->uncompensated).label << ") larger in " << vs[1][0]
+       << " of " << compared[1] << ", smaller in " << vs[1][1] << ", the same in " << vs[1][2] << ".\n\n";
+  }
+  return os.str();
+}
 
 // A number for the report's prose: 4 significant digits.
 std::string num(double v) { return report_detail::significant(v, 4); }
@@ -186,6 +227,9 @@ RobotReportTimes write_robot_report(const GaitScenario& scenario, const std::fil
     md << " in a cell where it never binds, the run at the margin is its nominal counterpart's run, sample for sample:"
           " that cell cannot tell the tube from no tube.\n\n";
   }
+  // The compensated formulations (DESIGN §9) beside their nominal counterpart and beside the same
+  // controller without the observer, column by column (plan, push, phase).
+  md << robot_compensation_summary(pushes, default_formulations());
   // Filmstrips of the first cell that has a margin and a failure.
   for (const RobotPushCell& c : pushes.cells) {
     if (!c.walks_unpushed || c.margin <= 0 || c.failing_impulse <= 0) continue;

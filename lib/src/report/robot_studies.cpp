@@ -157,6 +157,7 @@ RobotFitStudy robot_fit_study(const GaitScenario& base, const std::string& fit_f
   LipFitOptions fo;
   fo.gravity = base.gravity;
   st.fit = fit_lip(st.log, fo);
+  if (st.fit.status == LipFitResult::Status::kConverged) st.deviation = add_log_deviation(st.log, base.horizon, &st.fit);
   st.fragment = st.fit.to_yaml("robot walk " + fit_formulation + " on " + st.fit_plan);
   if (st.fit.status != LipFitResult::Status::kConverged) return st;
   // The fitted tube: model h, omega error and W on xdot_c (continuous), as the fragment states.
@@ -167,7 +168,10 @@ RobotFitStudy robot_fit_study(const GaitScenario& base, const std::string& fit_f
   fitted.tube_omega_error = st.fit.omega_relative_error;
   fitted.D = Eigen::Vector3d(0, 1, 0);
   fitted.continuous_disturbance = true;
-  for (int a = 0; a < 2; ++a) fitted.axis[a] = GaitAxisDisturbance{-st.fit.w_max(a), st.fit.w_max(a), {}};
+  for (int a = 0; a < 2; ++a) {
+    fitted.axis[a] = GaitAxisDisturbance{-st.fit.w_max(a), st.fit.w_max(a), {}};
+    fitted.tube_deviation[a] = std::make_pair(st.fit.deviation_lower(a), st.fit.deviation_upper(a));
+  }
   for (const std::string& f : formulations) {
     for (bool fitted_height : {true, false})
       for (const auto& [name, plan] : held_out) st.walks.push_back(RobotFitWalk{name, f, fitted_height, false, false, ""});
@@ -202,6 +206,11 @@ std::string RobotFitStudy::to_markdown() const {
      << fixed(fit.w_max(1), 3) << " | residual / δ: p99 " << fixed(residuals.stats[0].p99(1) / residuals.delta, 3) << " / "
      << fixed(residuals.stats[1].p99(1) / residuals.delta, 3) << ", max " << fixed(residuals.stats[0].max_abs(1) / residuals.delta, 3)
      << " / " << fixed(residuals.stats[1].max_abs(1) / residuals.delta, 3) << " |\n"
+     << "| W̃ x / y [m/s²] (w − d̂, the observer's estimate held over " << fit.deviation_horizon << " samples; DESIGN §9) | ["
+     << fixed(fit.deviation_lower(0), 3) << ", " << fixed(fit.deviation_upper(0), 3) << "] / [" << fixed(fit.deviation_lower(1), 3) << ", "
+     << fixed(fit.deviation_upper(1), 3) << "] | w itself, same residuals: [" << fixed(fit.residual_w_lower(0), 3) << ", "
+     << fixed(fit.residual_w_upper(0), 3) << "] / [" << fixed(fit.residual_w_lower(1), 3) << ", " << fixed(fit.residual_w_upper(1), 3)
+     << "] |\n"
      << "| status | " << (fit.status == LipFitResult::Status::kConverged ? std::string("converged") : "not converged: " + fit.message) << " | |\n\n";
   if (!walks.empty()) {
     os << "The fitted tube on plans the fit did not see, with the model's h the fitted one (the fragment as written) and the robot's own:\n\n"

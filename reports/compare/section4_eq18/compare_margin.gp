@@ -13,7 +13,7 @@ set key outside right top
 set xlabel 'plan'
 set termoption noenhanced
 set ylabel 'min polygon margin [m]'
-plot 'compare_margin.csv' skip 1 using 3:xtic(2) title 'nominal MPC', '' skip 1 using 4 title 'LQR tube', '' skip 1 using 5 title 'nominal IS-MPC', '' skip 1 using 6 title 'restricted IS-MPC', '' skip 1 using 7 title 'shrinking-box IS-MPC', '' skip 1 using 8 title 'tracking IS-MPC', '' skip 1 using 9 title 'restricted tracking IS-MPC'
+plot 'compare_margin.csv' skip 1 using 3:xtic(2) title 'nominal MPC', '' skip 1 using 4 title 'LQR tube', '' skip 1 using 5 title 'nominal IS-MPC', '' skip 1 using 6 title 'restricted IS-MPC', '' skip 1 using 7 title 'shrinking-box IS-MPC', '' skip 1 using 8 title 'tracking IS-MPC', '' skip 1 using 9 title 'restricted tracking IS-MPC', '' skip 1 using 10 title 'compensated MPC', '' skip 1 using 11 title 'compensated LQR tube', '' skip 1 using 12 title 'compensated IS-MPC', '' skip 1 using 13 title 'compensated restricted IS-MPC'
 
 unset output
 set terminal pdfcairo size 9in,5in font 'sans,10'
@@ -31,6 +31,6 @@ set key outside right top
 set xlabel 'plan'
 set termoption noenhanced
 set ylabel 'min polygon margin [m]'
-plot 'compare_margin.csv' skip 1 using 3:xtic(2) title 'nominal MPC', '' skip 1 using 4 title 'LQR tube', '' skip 1 using 5 title 'nominal IS-MPC', '' skip 1 using 6 title 'restricted IS-MPC', '' skip 1 using 7 title 'shrinking-box IS-MPC', '' skip 1 using 8 title 'tracking IS-MPC', '' skip 1 using 9 title 'restricted tracking IS-MPC'
+plot 'compare_margin.csv' skip 1 using 3:xtic(2) title 'nominal MPC', '' skip 1 using 4 title 'LQR tube', '' skip 1 using 5 title 'nominal IS-MPC', '' skip 1 using 6 title 'restricted IS-MPC', '' skip 1 using 7 title 'shrinking-box IS-MPC', '' skip 1 using 8 title 'tracking IS-MPC', '' skip 1 using 9 title 'restricted tracking IS-MPC', '' skip 1 using 10 title 'compensated MPC', '' skip 1 using 11 title 'compensated LQR tube', '' skip 1 using 12 title 'compensated IS-MPC', '' skip 1 using 13 title 'compensated restricted IS-MPC'
 
 unset output

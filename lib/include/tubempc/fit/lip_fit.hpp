@@ -86,6 +86,12 @@ struct LipFitResult {
   double seconds = 0.0;
   std::string ceres_report;     // Ceres' BriefReport of the final pass
   std::string message;          // why the status is not kConverged
+  // `fit --deviation` (DESIGN §9): W~, the extremes of the held-estimate deviation per axis, for
+  // the compensated formulations' tube (tube.deviation in the fragment), beside the extremes of
+  // the residual disturbance w itself from the same residuals; horizon 0: not computed.
+  int deviation_horizon = 0;
+  Eigen::Vector2d deviation_lower = Eigen::Vector2d::Zero(), deviation_upper = Eigen::Vector2d::Zero();
+  Eigen::Vector2d residual_w_lower = Eigen::Vector2d::Zero(), residual_w_upper = Eigen::Vector2d::Zero();
   std::string BriefReport() const;
   // The fragment a gait scenario includes (`include: bounds.yaml`): model.com_height, the omega
   // interval as tube.omega_error, and the disturbance bound (the maximum) per axis.

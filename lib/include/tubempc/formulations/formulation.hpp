@@ -46,8 +46,11 @@ struct Formulation {
   // equivalent disturbance of tube.omega_error when the scenario states one (a compensated one: by
   // the deviation bound W~); false: it ignores both.
   bool restricted = false;
-  // True: the formulation observes the disturbance and compensates its estimate (CompensatedAxis).
+  // True: the formulation observes the disturbance and compensates its estimate (CompensatedAxis);
+  // `uncompensated` is then the key of the same controller without the observer (claim maps and
+  // margins set the two side by side).
   bool compensated = false;
+  std::string uncompensated;
   // The key of the same controller without its restriction ("" when this one is nominal or has
   // none): `run --nominal`, and `sets` where the restriction is empty.
   std::string nominal;

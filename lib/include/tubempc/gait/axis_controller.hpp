@@ -45,6 +45,14 @@ class GaitAxisController {
   virtual QpProblem condensed_qp(int k, const Eigen::Vector3d& x) const = 0;
   // One line on the restriction at sample k (what it tightens, by how much), for `tubempc sets`.
   virtual std::string describe_restriction(int k) const = 0;
+  // What step(k, x) does to the controller's own state, without solving, for a replay of a logged
+  // run (restriction_binding): `previous_input` is the input applied between k - 1 and k. A
+  // controller without state (every MPC here) ignores it; an observer (CompensatedAxis) updates.
+  virtual void observe(int k, const Eigen::Vector3d& x, double previous_input) {
+    (void)k;
+    (void)x;
+    (void)previous_input;
+  }
 };
 
 }  // namespace tubempc

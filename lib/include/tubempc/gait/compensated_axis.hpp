@@ -35,6 +35,8 @@ class CompensatedAxis : public GaitAxisController {
   // estimate before any).
   QpProblem condensed_qp(int k, const Eigen::Vector3d& x) const override;
   std::string describe_restriction(int k) const override;
+  // The observer's part of step(k, x): restart (k = 0 or out of sequence) or update.
+  void observe(int k, const Eigen::Vector3d& x, double previous_input) override;
 
   const GaitAxisController& inner() const { return *inner_; }
   const DisturbanceObserverModel& observer_model() const { return model_; }

@@ -16,6 +16,7 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <vector>
 
 namespace tubempc {
 
@@ -45,6 +46,7 @@ class DisturbanceObserverModel {
 
   const Eigen::Matrix4d& A() const { return A_; }
   const Eigen::Vector4d& B() const { return B_; }
+  Eigen::Vector3d D() const { return A_.block<3, 1>(0, 3); }
   // Rows: x_c, (xdot_c,) x_z; columns: z.
   const Eigen::MatrixXd& C() const { return C_; }
   const Eigen::MatrixXd& gain() const { return K_; }      // 4 x m
@@ -86,5 +88,23 @@ class DisturbanceObserver {
   Eigen::Vector4d z_ = Eigen::Vector4d::Zero(), prior_ = Eigen::Vector4d::Zero();
   Eigen::Vector3d innovation_ = Eigen::Vector3d::Zero();
 };
+
+}  // namespace tubempc
+
+namespace tubempc {
+
+// W~ identified from a log (DESIGN §9): the disturbance of each one-step residual,
+// w_k = D'(x_{k+1} - A x_k - B u_k) / D'D, the observer run along the logged states and inputs,
+// and the extremes of the held-estimate deviation w_{k+i} - d^_k over i < horizon and the samples
+// k >= skip (the observer's transient excluded: `skip` samples, the settling time by default).
+struct HeldEstimateDeviation {
+  double lower = 0.0, upper = 0.0;      // of w_{k+i} - d^_k
+  double w_lower = 0.0, w_upper = 0.0;  // of w_k itself (the uncompensated tube's W)
+  int samples = 0, skipped = 0;         // residuals used, samples skipped at the start
+};
+// states[k] (k = 0..K-1) and inputs[k] (k = 0..K-2, the input applied between k and k+1). Throws
+// InvalidValueError when there are fewer than skip + horizon + 1 states or the sizes disagree.
+HeldEstimateDeviation held_estimate_deviation(const DisturbanceObserverModel& model, const std::vector<Eigen::Vector3d>& states,
+                                              const std::vector<double>& inputs, int horizon, int skip = -1);
 
 }  // namespace tubempc

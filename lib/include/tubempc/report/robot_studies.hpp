@@ -14,6 +14,8 @@
 // walked on plans the fit did not see.
 #pragma once
 
+#include "tubempc/experiment/log_deviation.hpp"
+
 #include <string>
 #include <utility>
 #include <vector>
@@ -72,16 +74,19 @@ struct RobotFitStudy {
   std::string fit_plan, fit_formulation;
   double robot_height = 0.0, robot_omega = 0.0;  // h*, sqrt(g / h*)
   GaitLog log;
-  LipFitResult fit;
+  LipFitResult fit;              // with W~ (deviation_*)
+  std::vector<AxisLogDeviation> deviation;
   LipResiduals residuals;      // of the fitted walk, at the model's omega
   std::string fragment;        // what `tubempc fit` writes (fit.to_yaml)
   std::vector<RobotFitWalk> walks;
   std::string to_markdown() const;
 };
 
-// Fits the walk of `fit_formulation` on the scenario's plan, then walks every formulation of
-// `formulations` with the fitted tube (a nominal one ignores it: the comparison) on each
-// held-out plan (name, plan), at the fitted and at the robot's own h.
+// Fits the walk of `fit_formulation` on the scenario's plan, with W~ from the same log
+// (add_log_deviation over the scenario's horizon, DESIGN §9), then walks every formulation of
+// `formulations` with the fitted tube (a nominal one ignores it: the comparison; a compensated
+// restricted one tightens by the fitted W~) on each held-out plan (name, plan), at the fitted and
+// at the robot's own h.
 RobotFitStudy robot_fit_study(const GaitScenario& robot_scenario, const std::string& fit_formulation,
                               const std::vector<std::string>& formulations,
                               const std::vector<std::pair<std::string, PlanePlan>>& held_out, int threads = 0,
