@@ -159,6 +159,23 @@ awk -F, '/^#/ || /^t,/ { print; next } { $1 = $1 * 1000; print }' OFS=, "$work/p
 one_line_error "fit of a log in milliseconds is refused" 2 "refused" "$bin" fit "$work/ms.csv" -o "$work/ms_bounds.yaml"
 check "the refused fit wrote no fragment" "[ ! -e $work/ms_bounds.yaml ]"
 sed '0,/^t,/s/com_vx,com_vy/com_vy,com_vx/' "$work/push.csv" > "$work/swapped.csv"
+# fit --deviation: W~ of the compensated formulations, written into the fragment, read back by an
+# included scenario; a constant push is the observer's to take: W~ far narrower than W.
+"$bin" fit "$work/push.csv" -o "$work/dev_bounds.yaml" --deviation 100 > "$work/dev.txt"; rc=$?
+check "fit --deviation prints W~ per axis" "[ $rc -eq 0 ] && grep -q '^W~ (x)' $work/dev.txt && grep -q '^W~ (y)' $work/dev.txt"
+cat > "$work/dev_scenario.yaml" <<SC
+kind: gait
+plan: {standard: straight_10}
+formulation: compensated-lqr-tube
+include: dev_bounds.yaml
+SC
+"$bin" run "$work/dev_scenario.yaml" -o "$work/dev_run" > "$work/dev_run.txt"; rc=$?
+check "a scenario including the fragment with tube.deviation runs the compensated tube" "[ $rc -eq 0 ] && grep -q balanced $work/dev_run.txt"
+dev_hi=$(sed -n 's/.*deviation: {x: {lower: [^,]*, upper: \([^}]*\)}.*/\1/p' "$work/dev_bounds.yaml")
+check "W~ of a constant 0.3 push (upper $dev_hi) is below a tenth of it" "awk -v w='$dev_hi' 'BEGIN { exit !(w >= 0 && w < 0.03) }'"
+"$bin" simulate-log "$work/push.yaml" -o "$work/nov_dev.csv" --no-velocity > /dev/null
+one_line_error "fit --deviation on a log without the CoM velocity" 2 "com_vx" "$bin" fit "$work/nov_dev.csv" -o "$work/nv.yaml" --deviation 100
+check "the refused fit --deviation wrote no fragment" "[ ! -e $work/nv.yaml ]"
 "$bin" simulate-log "$work/push.yaml" -o "$work/noisy.csv" > /dev/null
 sed '0,/^t,/s/com_vx,com_vy/com_vy,com_vx/' "$work/noisy.csv" > "$work/swapped.csv"
 one_line_error "fit with the velocity columns swapped is refused" 2 "refused" "$bin" fit "$work/swapped.csv" -o "$work/sw_bounds.yaml"
@@ -173,6 +190,24 @@ one_line_error "simulate-log -o a folder, checked before the run" 2 "-o" "$bin" 
 check "both refusals before any work (within 2 s)" "[ \$(( \$(date +%s) - start )) -le 2 ]"
 "$bin" fit "$work/swapped.csv" -o "$work/x.yaml" > "$work/fit_out.txt" 2> "$work/fit_err.txt"
 check "a refused fit prints no glog lines" "! grep -q '^[IWEF][0-9]\{4\}' $work/fit_err.txt $work/fit_out.txt"
+
+# --- bench-compare: a file without repetitions is refused naming it; a planted 30 % slowdown exits 1.
+one_line_error "bench-compare of a file with one repetition per benchmark" 2 "bench_qp.json" "$bin" bench-compare "$src/reports/bench/bench_qp.json" "$src/reports/bench/bench_qp.json"
+bench_file() {  # $1 the time of BM_Solve's first repetition
+  printf '{"context": {"host_name": "vm", "num_cpus": 2, "mhz_per_cpu": 2600}, "benchmarks": ['
+  for i in 0 1 2 3 4; do
+    t=$(awk -v b="$1" -v i="$i" 'BEGIN { print b * (1 + 0.01 * i) }')
+    [ "$i" -gt 0 ] && printf ','
+    printf '{"name": "BM_Solve", "run_name": "BM_Solve", "run_type": "iteration", "real_time": %s, "cpu_time": %s, "time_unit": "ns"}' "$t" "$t"
+  done
+  printf ']}\n'
+}
+bench_file 1000 > "$work/bench_old.json"
+bench_file 1300 > "$work/bench_new.json"
+"$bin" bench-compare "$work/bench_old.json" "$work/bench_new.json" > "$work/bench_cmp.md"; rc=$?
+check "bench-compare flags a 30 % slowdown and exits 1" "[ $rc -eq 1 ] && grep -q 'BM_Solve.*slower' $work/bench_cmp.md"
+"$bin" bench-compare "$work/bench_new.json" "$work/bench_old.json" > /dev/null; rc=$?
+check "bench-compare of the speed-up exits 0" "[ $rc -eq 0 ]"
 
 # --- Readers: strict numbers, one mapping per column, no duplicate JSON keys, bounded depth.
 sed '0,/^0,/s/^0,/0x0,/' "$work/push.csv" > "$work/hex.csv"

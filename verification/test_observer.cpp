@@ -15,6 +15,7 @@
 #include "tubempc/common/errors.hpp"
 #include "tubempc/experiment/gait_experiment.hpp"
 #include "tubempc/experiment/push.hpp"
+#include "tubempc/gait/balance.hpp"
 #include "tubempc/gait/compensated_axis.hpp"
 #include "tubempc/io/gait_scenario.hpp"
 #include "tubempc/lqr/dare.hpp"
@@ -275,4 +276,93 @@ TEST(Compensation, WithoutADisturbanceEveryCompensatedFormulationWalksAsItsUncom
     ++checked;
   }
   EXPECT_EQ(checked, 4);
+}
+
+// The compensation is exact for a known constant push: with the observer started at the push
+// (observer.initial_estimate = d) it stays there, and x~ = x + s d walks exactly as the unpushed
+// closed loop of the inner controller. So a pushed LIP started leaning, x_0 = x_ref,0 - s d, under
+// the compensated controller has the ZMP of the unpushed LIP under the inner controller, sample
+// for sample, and its CoM offset by -s d (for eq. 17 the lean -d / omega^2). Two direct
+// simulations per case, every push direction, both MPC families, both axes.
+TEST(Compensation, AKnownConstantPushIsCompensatedExactly) {
+  const double push = 0.3;
+  for (const char* dir : {"eq17", "eq18", "eq19"}) {
+    for (const char* inner : {"nominal-mpc", "nominal-is-mpc"}) {
+      const std::string compensated = std::string(inner) == "nominal-mpc" ? "compensated-mpc" : "compensated-is-mpc";
+      GaitScenario sc = with_push(section3(), dir, "constant+", push);
+      sc.observer.initial_estimate = push;
+      sc.formulation = compensated;
+      GaitExperiment gp = build_gait_experiment(sc);
+      sc.formulation = inner;
+      GaitExperiment gn = build_gait_experiment(sc);
+      const Lip m = lip(gp.plant.omega, sc.delta, dir);
+      for (int a = 0; a < 2; ++a) {
+        auto& c = dynamic_cast<CompensatedAxis&>(gp.axis(a));
+        const Eigen::Vector3d shift = c.state_shift();
+        Eigen::Vector3d xp = gn.axis(a).reference_states().row(0).transpose() - shift * push;
+        Eigen::Vector3d xn = gn.axis(a).reference_states().row(0).transpose();
+        double zmp = 0.0, com = 0.0, estimate = 0.0;
+        for (int k = 0; k + 1 < gp.plan.samples; ++k) {
+          const double up = c.step(k, xp).input, un = gn.axis(a).step(k, xn).input;
+          estimate = std::max(estimate, std::abs(c.estimate() - push));
+          xp = m.A * xp + m.B * up + m.D * push;
+          xn = m.A * xn + m.B * un;
+          zmp = std::max(zmp, std::abs(xp(2) - xn(2)));
+          com = std::max(com, (xp.head<2>() + shift.head<2>() * push - xn.head<2>()).cwiseAbs().maxCoeff());
+        }
+        EXPECT_LT(estimate, 1e-9) << dir << " " << inner << " axis " << a;
+        EXPECT_LT(zmp, 1e-9) << dir << " " << inner << " axis " << a;
+        EXPECT_LT(com, 1e-9) << dir << " " << inner << " axis " << a;
+      }
+    }
+  }
+}
+
+namespace {
+// The logged states and applied inputs of one axis of a LIP run.
+void axis_log(const GaitRunResult& run, int a, std::vector<Eigen::Vector3d>* states, std::vector<double>* inputs) {
+  for (size_t k = 0; k < run.log.size(); ++k) {
+    states->push_back(run.log[k].x[a]);
+    if (k + 1 < run.log.size()) inputs->push_back(run.log[k].u[a]);
+  }
+}
+}  // namespace
+
+// W~ from a log (held_estimate_deviation): on the LIP the residual's disturbance is the plant's
+// own w (the loop's record, an independent computation); a constant push is the predictable
+// part, so after the observer's settling W~ shrinks to nothing while W is the push; a push that
+// flips sign every sample is not, and W~ is wider than W.
+TEST(Compensation, TheDeviationOfALogShrinksForAConstantPushAndNotForAFlippingOne) {
+  for (const char* gen : {"constant+", "flip"}) {
+    GaitScenario s = with_push(section3(), "eq19", gen, 0.3);
+    s.formulation = "compensated-mpc";
+    GaitExperiment g = build_gait_experiment(s);
+    const GaitRunResult run = g.run();
+    ASSERT_TRUE(is_balanced(run.summary)) << gen << ": " << balance_failure(run.summary);
+    const Lip m = lip(g.plant.omega, s.delta, "eq19");
+    const DisturbanceObserverModel model(m.A, m.B, m.D, s.delta, s.observer);
+    for (int a = 0; a < 2; ++a) {
+      std::vector<Eigen::Vector3d> states;
+      std::vector<double> inputs;
+      axis_log(run, a, &states, &inputs);
+      const HeldEstimateDeviation d = held_estimate_deviation(model, states, inputs, s.horizon);
+      double lo = INFINITY, hi = -INFINITY;
+      for (size_t k = size_t(d.skipped); k + 1 < run.log.size(); ++k) {
+        lo = std::min(lo, run.log[k].w[a]);
+        hi = std::max(hi, run.log[k].w[a]);
+      }
+      EXPECT_NEAR(d.w_lower, lo, 1e-9) << gen;
+      EXPECT_NEAR(d.w_upper, hi, 1e-9) << gen;
+      if (std::string(gen) == "constant+") {
+        EXPECT_LT(std::max(-d.lower, d.upper), 0.05 * 0.3) << "W~ of a constant push after the settling";
+      } else {
+        EXPECT_GT(d.upper - d.lower, hi - lo) << "W~ of a flipping push";
+      }
+    }
+  }
+  // Too short a log for the settling plus the horizon: refused, naming the counts.
+  std::vector<Eigen::Vector3d> few(20, Eigen::Vector3d::Zero());
+  const Lip m = lip(3.5, 0.01, "eq19");
+  const DisturbanceObserverModel model(m.A, m.B, m.D, 0.01, ObserverOptions{});
+  EXPECT_THROW(held_estimate_deviation(model, few, std::vector<double>(19, 0.0), 100), InvalidValueError);
 }

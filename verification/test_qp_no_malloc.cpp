@@ -141,3 +141,28 @@ TEST(MpcNoMalloc, LqrTubeGaitStepDoesNotAllocate) {
     xs = dense.system().A() * xs + dense.system().B() * s.input + Eigen::Vector2d(-0.2, 0.2);
   }
 }
+
+#include "tubempc/gait/compensated_axis.hpp"
+
+TEST(MpcNoMalloc, CompensatedStepDoesNotAllocate) {
+  // The observer's update and the compensation around the LQR tube (DESIGN §9), under a constant
+  // push that the observer takes: the whole step, observer included, without an allocation.
+  const PlanePlan plan = standard_plans()[0];
+  const SampledPlan sp = sample_plan(plan, 0.01, 100);
+  const double omega = lip_omega(9.81, plan.com_height);
+  const Eigen::Vector3d D(0, 0.01, 0);
+  LqrTubeOptions o;
+  o.horizon = 100;
+  auto inner = std::make_unique<LqrTubeAxis>(sp, 0, omega, AxisDisturbance{D, -0.05, 0.05}, o);
+  const Eigen::Matrix3d A = inner->model().A();
+  const Eigen::Vector3d B = inner->model().B();
+  Eigen::Vector3d x = inner->reference_states().row(0).transpose();
+  CompensatedAxis c(std::move(inner), A, B, D, 0.01, ObserverOptions{});
+  for (int k = 0; k < sp.samples; ++k) {
+    Eigen::internal::set_is_malloc_allowed(false);
+    const double u = c.step(k, x).input;
+    Eigen::internal::set_is_malloc_allowed(true);
+    x = A * x + B * u + D * 0.3;
+  }
+  EXPECT_NEAR(c.estimate(), 0.3, 1e-6);
+}

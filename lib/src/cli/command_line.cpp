@@ -31,6 +31,7 @@ Command parse_command_line(const std::vector<std::string>& args, std::string* he
   SweepCommand swp_c;
   MergeCommand mrg_c;
   StandardPlansCommand plans_c;
+  BenchCompareCommand bcmp_c;
   CLI::App app{"tubempc: robust MPC by constraint restriction (tube MPC)", "tubempc"};
   const std::string registered = formulations.empty() ? std::string() : "\n\nGait formulations (registry keys):\n" + formulations;
   app.footer(registered);
@@ -161,12 +162,20 @@ Command parse_command_line(const std::vector<std::string>& args, std::string* he
   auto* plans = app.add_subcommand("standard-plans", "write the four standard footstep plans (datasets/plans/) into a folder");
   plans->add_option("-o,--output", plans_c.out_dir, "output folder")->required()->check(nonempty);
 
+  auto* bcmp = app.add_subcommand("bench-compare", "two Google Benchmark JSON files (>= 5 repetitions each) side by side: median change and U-test p per benchmark, Markdown on stdout; exit 1 on a significant slowdown");
+  bcmp->add_option("old", bcmp_c.old_file, "the reference run's JSON")->required()->check(nonempty);
+  bcmp->add_option("new", bcmp_c.new_file, "the run compared with it")->required()->check(nonempty);
+  bcmp->add_option("--threshold", bcmp_c.threshold, "the relative change of the median a flag needs (default 0.05)")->check(CLI::Range(0.0, 10.0));
+  bcmp->add_option("--alpha", bcmp_c.alpha, "the U test's significance level (default 0.01)")->check(CLI::Range(1e-12, 0.5));
+  bcmp->add_flag("--any-machine", bcmp_c.any_machine, "compare files from different machines (the context's host, CPUs, MHz, caches)");
+  limits(bcmp, bcmp_c.limits);
+
   std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes them reversed
   try {
     app.parse(reversed);
   } catch (const CLI::CallForHelp&) {
     std::string text = app.help();
-    for (CLI::App* sub : {sets, run, rep, qps, walkq, marg, rrep, fit, slog, cmp, swp, mrg, plans}) {
+    for (CLI::App* sub : {sets, run, rep, qps, walkq, marg, rrep, fit, slog, cmp, swp, mrg, plans, bcmp}) {
       if (sub->parsed()) text = sub->help();
     }
     if (help_out) *help_out = text;
@@ -187,6 +196,7 @@ Command parse_command_line(const std::vector<std::string>& args, std::string* he
   if (swp->parsed()) return swp_c;
   if (mrg->parsed()) return mrg_c;
   if (plans->parsed()) return plans_c;
+  if (bcmp->parsed()) return bcmp_c;
   return std::monostate{};  // require_subcommand(1) makes this unreachable
 }
 

@@ -98,10 +98,17 @@ struct StandardPlansCommand {
   std::string out_dir;
 };
 
+struct BenchCompareCommand {
+  std::string old_file, new_file;
+  double threshold = 0.05, alpha = 0.01;
+  bool any_machine = false;
+  Limits limits;
+};
+
 // std::monostate: help was printed.
 using Command = std::variant<std::monostate, SetsCommand, RunCommand, ReproduceCommand, QpSolveCommand, WalkQpsCommand,
                              MarginsCommand, RobotReportCommand, FitCommand, SimulateLogCommand, CompareCommand, SweepCommand,
-                             MergeCommand, StandardPlansCommand>;
+                             MergeCommand, StandardPlansCommand, BenchCompareCommand>;
 
 // Bad arguments: ArgumentError with a one-line message naming the argument.
 struct ArgumentError {

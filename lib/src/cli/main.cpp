@@ -30,6 +30,7 @@
 #include "tubempc/report/robot_studies.hpp"
 #include "tubempc/fit/lip_fit.hpp"
 #include "tubempc/experiment/log_deviation.hpp"
+#include "tubempc/report/bench_compare.hpp"
 #include "tubempc/gait/footstep_plan.hpp"
 #include "tubempc/io/files.hpp"
 #include "tubempc/io/qp_json.hpp"
@@ -449,6 +450,17 @@ int execute(const cli::StandardPlansCommand& c) {
   out.commit();
   std::cout << "wrote " << standard_plans().size() << " plans to " << out.target().string() << "\n";
   return 0;
+}
+
+int execute(const cli::BenchCompareCommand& c) {
+  BenchCompareOptions o;
+  o.threshold = c.threshold;
+  o.alpha = c.alpha;
+  o.any_machine = c.any_machine;
+  const BenchComparison r = compare_benchmarks(read_file(c.old_file, c.limits.max_input_mb * kMiB), c.old_file,
+                                               read_file(c.new_file, c.limits.max_input_mb * kMiB), c.new_file, o);
+  std::cout << r.to_markdown();
+  return r.regressions() > 0 ? 1 : 0;
 }
 
 int fail(const std::string& message, int code) {

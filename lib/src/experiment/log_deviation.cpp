@@ -15,8 +15,8 @@ std::string AxisLogDeviation::describe() const {
   std::ostringstream os;
   os << "W~ (" << (axis == 0 ? "x" : "y") << "): w - d^ in [" << format_double(d.lower) << ", " << format_double(d.upper)
      << "] m/s^2 over " << d.samples << " residuals (the first " << d.skipped << " samples, the observer's settling, skipped), beside w in ["
-     << format_double(d.w_lower) << ", " << format_double(d.w_upper) << "] m/s^2: " << format_double((d.upper - d.lower) / (d.w_upper - d.w_lower))
-     << " of its width";
+     << format_double(d.w_lower) << ", " << format_double(d.w_upper) << "] m/s^2: the largest |w - d^| is "
+     << format_double(std::max(-d.lower, d.upper) / std::max(-d.w_lower, d.w_upper)) << " of the largest |w| (the half-width of the uncompensated tube's W)";
   return os.str();
 }
 

@@ -1,5 +1,7 @@
 #include "tubempc/report/compare.hpp"
 
+#include "benchmark_json.hpp"
+
 #include "text_format.hpp"
 
 #include <cmath>
@@ -241,7 +243,9 @@ std::string comparison_latex(const std::vector<ComparisonReport>& reports) {
   return os.str();
 }
 
-std::string benchmark_table_markdown(const std::string& text, const std::string& source) {
+namespace report_detail {
+
+nlohmann::json parse_benchmark_json(const std::string& text, const std::string& source) {
   check_nesting_depth(text, "benchmark file " + source);
   // Strict as every reader: a duplicate key is an error (nlohmann would keep the last one).
   std::vector<std::set<std::string>> keys;
@@ -263,6 +267,13 @@ std::string benchmark_table_markdown(const std::string& text, const std::string&
   if (!duplicate.empty()) throw ScenarioError("benchmark file " + source + ": duplicate key '" + bounded_message(duplicate, 80) + "'");
   if (!j.is_object() || !j.contains("benchmarks") || !j["benchmarks"].is_array())
     throw ScenarioError("benchmark file " + source + ": no 'benchmarks' array (Google Benchmark JSON expected)");
+  return j;
+}
+
+}  // namespace report_detail
+
+std::string benchmark_table_markdown(const std::string& text, const std::string& source) {
+  const nlohmann::json j = report_detail::parse_benchmark_json(text, source);
   std::ostringstream os;
   os << "### Benchmarks (`" << source << "`)\n\n";
   if (j.contains("context") && j["context"].is_object()) {
