@@ -207,7 +207,7 @@ std::string ClaimMap::gnuplot(const std::string& csv, const std::string& title, 
   gp << "set multiplot layout " << (panels + 1) / 2 << ",2 title \"" << title
      << "\\nlight blue: both hold, green: only the restricted, orange: only the nominal, red: neither\" noenhanced\n"
      << "set datafile separator ','\nset cbrange [-0.5:3.5]\nunset colorbox\n"
-     << "set palette defined (0 '#9ecae1', 1 '#31a354', 2 '#fdae6b', 3 '#de2d26')\n"
+     << kClaimClassPalette
      << "set xlabel '" << (direction == "omega+" || direction == "omega-" ? "relative omega error e" : "wbar") << "'\nset ylabel '" << parameter.label() << "'\nset key off\n"
      << "set xrange [-0.5:" << wbar.size() - 0.5 << "]\nset yrange [-0.5:" << parameter.values.size() - 0.5 << "]\n";
   gp << "set xtics (";
@@ -218,7 +218,7 @@ std::string ClaimMap::gnuplot(const std::string& csv, const std::string& title, 
   for (int p = 0; p < panels; ++p) {
     gp << "set title '" << registry.at(pairs[size_t(p)].first).label << " vs " << registry.at(pairs[size_t(p)].second).label
        << "' noenhanced\n"
-       << "plot '" << csv << "' skip 1 using ($11 == " << p << " ? $12 : 1/0):13:8 with points pt 5 ps 5 lc palette\n";
+       << "plot '" << csv << "' skip 1 using ($11 == " << p << " ? $12 : 1/0):13:(0.5):(0.5):8 with boxxyerror fs solid 1.0 noborder lc palette\n";
   }
   gp << "unset multiplot\n";
   return gp.str();

@@ -1,6 +1,7 @@
 // Shared pieces of the reproduction sections (reproduce_parts.hpp).
 #include "reproduce_parts.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <sstream>
@@ -118,7 +119,9 @@ void claim_map_section(ReportBuilder& rb, const GaitScenario& s, const std::stri
   rb.write(name + ".csv", "# restricted, nominal: registry codes (" + registry.keys() + " = 0, 1, ...); class: 0 both hold, "
                           "1 only the restricted, 2 only the nominal, 3 neither; margins in m (-1: not built)\n" +
                               map.to_csv(registry).to_string());
-  rb.plot(name, map.gnuplot(name + ".csv", claim + " (" + direction + ", " + generator + ")", registry));
+  // Two panels a row, 300 px a row.
+  const double rows = double((map.pairs.size() + 1) / 2);
+  rb.plot(name, map.gnuplot(name + ".csv", claim + " (" + direction + ", " + generator + ")", registry), std::max(1.0, 0.6 * rows));
   rb.markdown += "**Claim map: " + claim + "** under " + (omega ? "the omega error " + direction + " (the amplitude is e: omega* = omega (1 " + (direction == "omega+" ? "+" : "-") + " e), the tube from the §5 bound for e)" : "the " + direction + " push (" + generator + ")") + ", on this scenario's plan and"
                  " weights, every restricted formulation of the registry against its nominal counterpart, over the amplitude"
                  " and the " + parameter.label() + " (`" + name + ".csv` has each cell's class, and the deciding quantity: the nominal"

@@ -12,6 +12,7 @@
 #include "tubempc/experiment/amplitude_search.hpp"
 #include "tubempc/experiment/gait_experiment.hpp"
 #include "tubempc/gait/balance.hpp"
+#include "tubempc/report/claim_map.hpp"
 #include "tubempc/report/compare.hpp"
 #include "tubempc/io/files.hpp"
 #include "tubempc/io/gait_scenario.hpp"
@@ -87,7 +88,7 @@ void section2_claim_map(ReportBuilder& rb, const Scenario& base) {
   gp << "set multiplot layout 1,2 title \"Section 2.3: the restricted MPC keeps Y and U where the nominal does not\\n"
         "light blue: both hold, green: only the restricted, orange: only the nominal, red: neither\" noenhanced\n"
      << "set datafile separator ','\nset cbrange [-0.5:3.5]\nunset colorbox\nset key off\n"
-     << "set palette defined (0 '#9ecae1', 1 '#31a354', 2 '#fdae6b', 3 '#de2d26')\n"
+     << kClaimClassPalette
      << "set xlabel 'W scale f (f = 1: |w| <= 0.2)'\nset ylabel 'horizon N'\n"
      << "set xrange [-0.5:" << scale.size() - 0.5 << "]\nset yrange [-0.5:" << horizon.size() - 0.5 << "]\nset xtics (";
   for (size_t i = 0; i < scale.size(); ++i) gp << (i ? ", " : "") << "'" << fmt(scale[i], 3) << "' " << i;
@@ -96,7 +97,7 @@ void section2_claim_map(ReportBuilder& rb, const Scenario& base) {
   gp << ")\n";
   for (int g = 0; g < 2; ++g)
     gp << "set title '" << kinds[g].second << "'\nplot 'section2_claim_map.csv' skip 1 using ($1 == " << g
-       << " ? $10 : 1/0):11:7 with points pt 5 ps 5 lc palette\n";
+       << " ? $10 : 1/0):11:(0.5):(0.5):7 with boxxyerror fs solid 1.0 noborder lc palette\n";
   gp << "unset multiplot\n";
   rb.plot("section2_claim_map", gp.str());
   md += "\n![Section 2.3 claim map](section2_claim_map.svg)\n\n";

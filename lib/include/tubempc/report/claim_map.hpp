@@ -37,6 +37,11 @@ struct ClaimParameter {
   void apply(double v, GaitScenario* s) const;
 };
 const char* to_string(ClaimClass c);
+// The gnuplot palette of the four classes on cbrange [-0.5:3.5]: one flat colour per class
+// (a palette given at 0, 1, 2, 3 alone would blend neighbouring classes' colours).
+inline constexpr const char* kClaimClassPalette =
+    "set palette defined (-0.5 '#9ecae1', 0.5 '#9ecae1', 0.5 '#31a354', 1.5 '#31a354', 1.5 '#fdae6b', 2.5 '#fdae6b', "
+    "2.5 '#de2d26', 3.5 '#de2d26')\n";
 
 struct ClaimCell {
   std::string restricted, nominal;  // registry keys

@@ -20,7 +20,8 @@ struct ReportBuilder {
   void write(const std::string& name, const std::string& content);
   // Writes script `name`.gp and runs gnuplot on it (no shell) to make `name`.svg and
   // `name`.pdf. Throws IoError with gnuplot's first message line if it fails.
-  void plot(const std::string& name, const std::string& gnuplot_body);
+  // `height`: the figure's height as a multiple of the default 500 px (5 in), for stacked panels.
+  void plot(const std::string& name, const std::string& gnuplot_body, double height = 1.0);
 };
 
 }  // namespace tubempc
