@@ -132,6 +132,51 @@ TEST(GaitTube, RestrictedBoundsEqualAnIndependentPontryaginDifference) {
   }
 }
 
+// The QP the closed loop solves (the bounds step() hands its solver, LqrTubeAxis::solved_*) has
+// the restricted rows box(k + j) - z_ref(k + j) -+ h_j(+-C'), h_j by explicit powers of Phi here,
+// at every sample of a closed loop under the eq. 19 push; one computation serves the step, the
+// condensed QP and horizon_bounds (issue 34 item 1), so a slip in it is seen here.
+TEST(GaitTube, TheQpTheLoopSolvesHasTheRestrictedBounds) {
+  // Every standard plan: on some the box's offset from the reference ZMP changes along the plan
+  // (a sample slip in the box shows only there; on straight_10 the offset is constant).
+  int offset_changes = 0;
+  for (const PlanePlan& plan : plans()) {
+  const SampledPlan sp = sample_plan(plan, kDt, kN);
+  const double omega = lip_omega(9.81, plan.com_height);
+  const Eigen::Vector3d D(0, 0.01, 0);
+  LqrTubeOptions o;
+  o.horizon = kN;
+  for (int a = 0; a < 2; ++a) {
+    for (int s = 1; s < sp.padded(); ++s)
+      offset_changes += std::abs((sp.box_lower(s, a) - sp.zmp_reference(s, a)) - (sp.box_lower(s - 1, a) - sp.zmp_reference(s - 1, a))) > 1e-9;
+    LqrTubeAxis axis(sp, a, omega, AxisDisturbance{D, -0.12, 0.12}, o);
+    const Eigen::Matrix3d Phi = axis.lqr().Phi;
+    std::vector<double> h(size_t(kN + 1), 0.0);
+    Eigen::Matrix3d P = Eigen::Matrix3d::Identity();
+    for (int j = 1; j <= kN; ++j) {
+      h[size_t(j)] = h[size_t(j - 1)] + 0.12 * std::abs((P * D)(2));
+      P = Phi * P;
+    }
+    const Eigen::Matrix3d A = axis.model().A();
+    const Eigen::Vector3d B = axis.model().B();
+    Eigen::Vector3d x = axis.reference_states().row(0).transpose();
+    double worst = 0.0;
+    for (int k = 0; k < sp.samples; ++k) {
+      const double u = axis.step(k, x).input;
+      for (int j = 1; j <= kN; ++j) {
+        const int s = std::min(k + j, sp.padded() - 1);
+        const double lo = sp.box_lower(s, a) - sp.zmp_reference(s, a) + h[size_t(j)];
+        const double hi = sp.box_upper(s, a) - sp.zmp_reference(s, a) - h[size_t(j)];
+        worst = std::max({worst, std::abs(axis.solved_lower()(j - 1) - lo), std::abs(axis.solved_upper()(j - 1) - hi)});
+      }
+      x = A * x + B * u + D * 0.12;
+    }
+    EXPECT_LT(worst, 1e-12) << plan.name << " axis " << a;
+  }
+  }
+  EXPECT_GT(offset_changes, 0) << "no plan whose box offset changes: a sample slip would be invisible";
+}
+
 TEST(GaitTube, ReferenceIsAnExactTrajectoryOfTheModel) {
   for (const PlanePlan& plan : plans()) {
     const SampledPlan sp = sample_plan(plan, kDt, kN);

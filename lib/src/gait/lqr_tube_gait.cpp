@@ -165,13 +165,16 @@ void LqrTubeAxis::check_row_condition() const {
   }
 }
 
-void LqrTubeAxis::fill_bounds(int k) {
+void LqrTubeAxis::tightened_bounds(int k, Eigen::VectorXd& lo, Eigen::VectorXd& hi) const {
+  // The one computation of the restricted ZMP rows (step's QP, condensed_qp and horizon_bounds).
   for (int j = 1; j <= N_; ++j) {
     const int s = std::min(k + j, padded_ - 1);
-    lo_(j - 1) = box_lower_(s) - zref_(s) + tight_lo_(j);
-    hi_(j - 1) = box_upper_(s) - zref_(s) - tight_up_(j);
+    lo(j - 1) = box_lower_(s) - zref_(s) + tight_lo_(j);
+    hi(j - 1) = box_upper_(s) - zref_(s) - tight_up_(j);
   }
 }
+
+void LqrTubeAxis::fill_bounds(int k) { tightened_bounds(k, lo_, hi_); }
 
 const AxisStepResult& LqrTubeAxis::step(int k, const Eigen::Vector3d& x) {
   if (k < 0 || k >= padded_ - 1) {
@@ -206,22 +209,19 @@ void LqrTubeAxis::horizon_bounds(int k, Eigen::VectorXd* lower, Eigen::VectorXd*
   upper->resize(N_);
   rlower->resize(N_);
   rupper->resize(N_);
+  tightened_bounds(k, *rlower, *rupper);
   for (int j = 1; j <= N_; ++j) {
     const int s = std::min(k + j, padded_ - 1);
     (*lower)(j - 1) = box_lower_(s);
     (*upper)(j - 1) = box_upper_(s);
-    (*rlower)(j - 1) = box_lower_(s) + tight_lo_(j);
-    (*rupper)(j - 1) = box_upper_(s) - tight_up_(j);
+    (*rlower)(j - 1) += zref_(s);
+    (*rupper)(j - 1) += zref_(s);
   }
 }
 
 QpProblem LqrTubeAxis::condensed_qp(int k, const Eigen::Vector3d& x) const {
   Eigen::VectorXd lo(N_), hi(N_);
-  for (int j = 1; j <= N_; ++j) {
-    const int s = std::min(k + j, padded_ - 1);
-    lo(j - 1) = box_lower_(s) - zref_(s) + tight_lo_(j);
-    hi(j - 1) = box_upper_(s) - zref_(s) - tight_up_(j);
-  }
+  tightened_bounds(k, lo, hi);
   const Eigen::VectorXd e0 = x - ref_states_.row(k).transpose();
   return solver_.condensed(e0, lo, hi);
 }

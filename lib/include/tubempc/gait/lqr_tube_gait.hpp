@@ -66,6 +66,10 @@ class LqrTubeAxis : public GaitAxisController {
   QpProblem condensed_qp(int k, const Eigen::Vector3d& x) const override;
   std::string describe_restriction(int k) const override;
   const QpResult& last_qp() const { return solver_.result(); }
+  // The ZMP rows' bounds of the QP the last step() solved (j = 1..N, on C e_j: relative to the
+  // reference's ZMP), as the solver was given them.
+  const Eigen::VectorXd& solved_lower() const { return lo_; }
+  const Eigen::VectorXd& solved_upper() const { return hi_; }
 
   double omega() const override { return omega_; }
   const LtiSystem& model() const { return model_; }
@@ -82,6 +86,8 @@ class LqrTubeAxis : public GaitAxisController {
                                                                 const Eigen::VectorXd& tight_lo);
 
  private:
+  // The restricted ZMP rows of prediction steps 1..N at sample k, relative to the reference's ZMP.
+  void tightened_bounds(int k, Eigen::VectorXd& lower, Eigen::VectorXd& upper) const;
   void fill_bounds(int k);
   void check_row_condition() const;  // IllConditionedError above options_.max_row_condition
   int axis_ = 0, N_ = 0, padded_ = 0;
