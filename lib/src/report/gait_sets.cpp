@@ -32,7 +32,11 @@ std::string gait_sets_report(const GaitScenario& s, long sample, const Formulati
      << s.formulation << " (" << registry.at(s.formulation).label << ")\n";
   for (int a = 0; a < 2; ++a) {
     os << "# " << (a == 0 ? "x" : "y") << ": W = [" << format_double(g->tube_disturbance[a].lower) << ", "
-       << format_double(g->tube_disturbance[a].upper) << "], " << g->axis(a).describe_restriction(int(sample));
+       << format_double(g->tube_disturbance[a].upper) << "], ";
+    if (g->formulation->compensated && g->formulation->restricted)
+      os << "the tube's W~ (the deviation w - d^, DESIGN §9) = [" << format_double(g->tube_deviation[a].lower) << ", "
+         << format_double(g->tube_deviation[a].upper) << "], ";
+    os << g->axis(a).describe_restriction(int(sample));
     if (g->formulation->exact_check && empty.empty())
       os << "\n#   " << g->formulation->exact_check(g->axis(a), g->tube_disturbance[a]);
     os << "\n";
