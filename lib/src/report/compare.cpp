@@ -327,8 +327,13 @@ void comparison_figures(const std::vector<ComparisonReport>& reports, ReportBuil
   auto bars = [&](const std::string& file) {
     std::string cmd = "plot ";
     if (reports.empty()) return cmd + "NaN notitle\n";
+    // One colour per formulation (ColorBrewer's 12 "Paired" colours; gnuplot's own cycle has 8,
+    // so with more formulations two would share a colour in the legend), a fill pattern beyond 12.
+    static const char* const colours[12] = {"#a6cee3", "#1f78b4", "#b2df8a", "#33a02c", "#fb9a99", "#e31a1c",
+                                            "#fdbf6f", "#ff7f00", "#cab2d6", "#6a3d9a", "#b5b500", "#b15928"};
     for (size_t i = 0; i < reports[0].rows.size(); ++i) {
       cmd += (i == 0 ? "'" + file + "' skip 1 using 3:xtic(2)" : std::string(", '' skip 1 using ") + std::to_string(3 + i)) +
+             " lc rgb '" + colours[i % 12] + "'" + (i >= 12 ? " fs pattern " + std::to_string(1 + i / 12) : std::string()) +
              " title '" + reports[0].rows[i].label + "'";
     }
     return cmd + "\n";
