@@ -19,6 +19,7 @@
 #include "tubempc/fit/lip_fit.hpp"
 #include "tubempc/experiment/gait_experiment.hpp"
 #include "tubempc/gait/balance.hpp"
+#include "tubempc/model/lti_system.hpp"
 
 using namespace tubempc;
 
@@ -414,4 +415,48 @@ TEST(LipFit, OmegaErrorScalesWithTheNoiseAndItsSigmaIsConservative) {
   }
   EXPECT_GE(spread[1] / spread[0], 2.5);
   EXPECT_LE(spread[1] / spread[0], 6.0);
+}
+
+// `fit --push-window L` for window lengths off the ladder the fit reports by default (1, 2, 4,
+// ..., window - 1): the fragment's bound is, for each L, the largest |w| over the L-interval
+// windows s = 0, L, 2L, ... at omega-hat and both ends of its interval, recomputed here through
+// the exact discrete LIP (model/lti_system.hpp: the ZMP as the third state, u its difference
+// quotient, the push through D_d of [0; 1; 0]): w = (v_{s+L} - v-hat_{s+L}) / (the velocity
+// response to a unit push over L intervals) + omega^2 b.
+TEST(LipFit, EveryPushWindowLengthsBoundEqualsADirectRecomputation) {
+  LogNoise none;
+  none.position_sigma = 0;
+  none.velocity_sigma = 0;
+  const GaitLog log = make_gait_log(pushed_walk(DisturbanceKind::kRandom, 0), none);
+  ASSERT_TRUE(log.has_velocity());
+  for (int L : {1, 3, 5, 6, 7, 11, 13, 17, 24}) {
+    LipFitOptions o;
+    o.push_window = L;
+    const LipFitResult r = fit_lip(log, o);
+    ASSERT_EQ(r.status, LipFitResult::Status::kConverged) << L << ": " << r.BriefReport();
+    ASSERT_EQ(r.push_window, L);
+    for (int a = 0; a < 2; ++a) {
+      const double b = r.zmp_offset(a);
+      double worst = 0.0;
+      int windows = 0;
+      for (double om : {r.omega, r.omega_lower, r.omega_upper}) {
+        if (!(om >= std::sqrt(o.gravity / o.max_com_height) && om <= std::sqrt(o.gravity / o.min_com_height))) continue;
+        for (Eigen::Index s = 0; s + L < log.size(); s += L) {
+          Eigen::Vector3d x(log.com(s, a), log.com_velocity(s, a), log.zmp(s, a) - b);
+          Eigen::Vector3d unit = Eigen::Vector3d::Zero();  // the state's response to a unit push
+          for (Eigen::Index k = s; k < s + L; ++k) {
+            const double dt = log.t(k + 1) - log.t(k);
+            const Eigen::Vector3d Dd = discretize_lip_disturbance(om, dt, Eigen::Vector3d(0, 1, 0));
+            const LtiSystem m = lip_discrete_closed_form(om, dt, Eigen::MatrixXd(Dd));
+            x = m.A() * x + m.B().col(0) * ((log.zmp(k + 1, a) - log.zmp(k, a)) / dt);
+            unit = m.A() * unit + Dd;
+          }
+          const double w = (log.com_velocity(s + L, a) - x(1)) / unit(1) + om * om * b;
+          worst = std::max(worst, std::abs(w));
+          ++windows;
+        }
+      }
+      EXPECT_NEAR(r.w_max(a), worst, 1e-9 * std::max(1.0, worst)) << "L = " << L << ", axis " << a << ", " << windows << " windows";
+    }
+  }
 }
