@@ -64,8 +64,8 @@ AxisDisturbance deviation_bound(const GaitScenario& s, double omega, const AxisD
   if (const auto& stated = s.tube_deviation[axis]) return AxisDisturbance{w.D, stated->first, stated->second};
   const double width = w.upper - w.lower;
   const double rate = s.observer.rate_bound >= 0 ? s.observer.rate_bound : width;
-  const LtiSystem m = lip_discrete_closed_form(omega, s.delta, Eigen::MatrixXd(w.D));
   if (w.D.isZero()) return AxisDisturbance{w.D, 0.0, 0.0};
+  const LtiSystem m = lip_discrete_closed_form(omega, s.delta, Eigen::MatrixXd(w.D));
   const DisturbanceObserverModel observer(m.A(), m.B().col(0), w.D, s.delta, s.observer);
   // |w_{k+i} - d^_k| <= |w_{k+i} - w_k| + |w_k - d^_k|, i < N (DESIGN §9).
   const double b = std::min(double(s.horizon - 1) * rate, width) + observer.steady_error_bound(rate);

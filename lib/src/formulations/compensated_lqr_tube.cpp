@@ -1,5 +1,5 @@
-// The compensated LQR tube (DESIGN §9): the observer's estimate held over the horizon and removed by
-// CompensatedAxis; the inner LqrTubeAxis tightens by W~ (FormulationInputs::deviation).
+// The compensated LQR tube (DESIGN §9): the LQR tube, its reachable sets built for W~, the
+// observer's estimate held over the horizon and removed by CompensatedAxis.
 #include "compensated_parts.hpp"
 
 namespace tubempc {
@@ -9,18 +9,8 @@ Formulation compensated_lqr_tube_formulation() {
   f.key = "compensated-lqr-tube";
   f.label = "compensated LQR tube";
   f.description = "LQR pre-stabilised MPC with the observed disturbance held, ZMP bounds tightened by the reachable sets of the deviation W~";
-  f.source = "Smaldone et al., robust IS-MPC for HRP-4 (its Controller.cpp: a Luenberger observer on CoM and ZMP); DESIGN §9";
-  f.restricted = true;
-  f.compensated = true;
-  f.uncompensated = "lqr-tube";
   f.nominal = "compensated-mpc";
-  f.make_axis = [](const FormulationInputs& in) -> std::unique_ptr<GaitAxisController> {
-    LqrTubeOptions o = in.lqr;
-    o.horizon = in.plan.horizon;
-    o.restriction = true;
-    return compensated(std::make_unique<LqrTubeAxis>(in.plan, in.axis, in.omega, in.deviation, o), in);
-  };
-  return f;
+  return compensated_formulation(lqr_tube_formulation(), f);
 }
 
 }  // namespace tubempc

@@ -56,6 +56,10 @@ DisturbanceObserverModel::DisturbanceObserverModel(const Eigen::Matrix3d& A, con
   }
   C_(m - 1, 2) = 1.0;
   variance(m - 1) = options.zmp_std * options.zmp_std;
+  measured_count_ = m;
+  measured_[0] = 0;
+  measured_[1] = options.measure_velocity ? 1 : 2;
+  measured_[2] = 2;
   Eigen::Vector4d q(options.position_process_std, options.velocity_process_std, options.zmp_process_std,
                     options.disturbance_rate_std);
   const Eigen::MatrixXd Q = q.cwiseProduct(q).asDiagonal();
@@ -100,15 +104,10 @@ double DisturbanceObserver::update(double previous_input, const Eigen::Vector3d&
   const DisturbanceObserverModel& m = *model_;
   prior_.noalias() = m.A() * z_;
   prior_ += m.B() * previous_input;
-  const Eigen::MatrixXd& C = m.C();
   const Eigen::MatrixXd& K = m.gain();
-  const int rows = int(C.rows());
-  // C_m selects components: the innovation of row i is measured(j) - prior(j) for its column j.
-  for (int i = 0; i < rows; ++i) {
-    int j = 0;
-    while (C(i, j) == 0.0) ++j;
-    innovation_(i) = measured(j) - prior_(j);
-  }
+  const int rows = m.measured_count();
+  // C_m selects components: the innovation of row i is that component's measurement minus its prior.
+  for (int i = 0; i < rows; ++i) innovation_(i) = measured(m.measured_index(i)) - prior_(m.measured_index(i));
   z_ = prior_;
   for (int i = 0; i < rows; ++i) z_ += K.col(i) * innovation_(i);
   return z_(3);

@@ -1,5 +1,7 @@
 #include "tubempc/report/robot_studies.hpp"
 
+#include "tubempc/experiment/log_deviation.hpp"
+
 #include "parallel.hpp"
 #include "text_format.hpp"
 
@@ -157,7 +159,7 @@ RobotFitStudy robot_fit_study(const GaitScenario& base, const std::string& fit_f
   LipFitOptions fo;
   fo.gravity = base.gravity;
   st.fit = fit_lip(st.log, fo);
-  if (st.fit.status == LipFitResult::Status::kConverged) st.deviation = add_log_deviation(st.log, base.horizon, &st.fit);
+  if (st.fit.status == LipFitResult::Status::kConverged) add_log_deviation(st.log, base.horizon, &st.fit);
   st.fragment = st.fit.to_yaml("robot walk " + fit_formulation + " on " + st.fit_plan);
   if (st.fit.status != LipFitResult::Status::kConverged) return st;
   // The fitted tube: model h, omega error and W on xdot_c (continuous), as the fragment states.

@@ -49,6 +49,9 @@ class DisturbanceObserverModel {
   Eigen::Vector3d D() const { return A_.block<3, 1>(0, 3); }
   // Rows: x_c, (xdot_c,) x_z; columns: z.
   const Eigen::MatrixXd& C() const { return C_; }
+  // The measured components of the state (x_c, xdot_c, x_z), C's rows in order.
+  int measured_count() const { return measured_count_; }
+  int measured_index(int row) const { return measured_[row]; }
   const Eigen::MatrixXd& gain() const { return K_; }      // 4 x m
   const Eigen::MatrixXd& covariance() const { return P_; }  // the prior's steady state
   const Eigen::Matrix4d& error_dynamics() const { return M_; }
@@ -68,6 +71,8 @@ class DisturbanceObserverModel {
   Eigen::Vector4d B_;
   Eigen::MatrixXd C_, K_, P_;
   double rho_ = 0.0, dt_ = 0.0, rate_gain_ = 0.0;
+  int measured_[3] = {0, 1, 2};
+  int measured_count_ = 3;
   ObserverOptions options_;
 };
 
@@ -88,10 +93,6 @@ class DisturbanceObserver {
   Eigen::Vector4d z_ = Eigen::Vector4d::Zero(), prior_ = Eigen::Vector4d::Zero();
   Eigen::Vector3d innovation_ = Eigen::Vector3d::Zero();
 };
-
-}  // namespace tubempc
-
-namespace tubempc {
 
 // W~ identified from a log (DESIGN §9): the disturbance of each one-step residual,
 // w_k = D'(x_{k+1} - A x_k - B u_k) / D'D, the observer run along the logged states and inputs,

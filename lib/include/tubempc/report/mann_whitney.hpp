@@ -3,7 +3,7 @@
 //   ranks r of a ∪ b (ties: their mean rank),  U1 = sum_{i in a} r_i - n1 (n1 + 1) / 2,  U2 = n1 n2 - U1,
 //   U = max(U1, U2),
 //   exact      (no ties, and n1 <= 8 or n2 <= 8):  p = 2 #{arrangements with U' <= n1 n2 - U} / C(n1 + n2, n1),
-//              the counts by the recursion f(m, n, u) = f(m - 1, n, u - n) + f(m, n - 1, u);
+//              the counts the coefficients of the Gaussian binomial [n1 + n2 choose n1]_q;
 //   asymptotic (otherwise):  z = (U - n1 n2 / 2 - 1/2) / s,
 //              s^2 = n1 n2 / 12 ((n + 1) - sum_ties (t^3 - t) / (n (n - 1))),  p = 2 (1 - Phi(z)),
 // p clipped to [0, 1].

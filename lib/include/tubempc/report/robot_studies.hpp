@@ -14,8 +14,6 @@
 // walked on plans the fit did not see.
 #pragma once
 
-#include "tubempc/experiment/log_deviation.hpp"
-
 #include <string>
 #include <utility>
 #include <vector>
@@ -75,7 +73,6 @@ struct RobotFitStudy {
   double robot_height = 0.0, robot_omega = 0.0;  // h*, sqrt(g / h*)
   GaitLog log;
   LipFitResult fit;              // with W~ (deviation_*)
-  std::vector<AxisLogDeviation> deviation;
   LipResiduals residuals;      // of the fitted walk, at the model's omega
   std::string fragment;        // what `tubempc fit` writes (fit.to_yaml)
   std::vector<RobotFitWalk> walks;
