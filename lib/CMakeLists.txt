@@ -159,6 +159,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_
 find_package(Threads REQUIRED)
 add_library(tubempc_report src/report/reproduce.cpp src/report/report_builder.cpp src/report/robot_filmstrip.cpp src/report/reproduce_common.cpp
   src/report/mann_whitney.cpp src/report/bench_compare.cpp
+  src/report/history_record.cpp src/report/history_store.cpp src/report/history_page.cpp
   src/report/section2.cpp src/report/section3.cpp src/report/section4.cpp src/report/section_formulations.cpp
   src/report/section_departures.cpp src/report/gait_sets.cpp
   src/report/lti_sets.cpp src/report/walk_qps.cpp src/report/margins.cpp src/report/claim_map.cpp src/report/robot_pushes.cpp src/report/compare.cpp src/report/feasibility.cpp src/report/sweep.cpp

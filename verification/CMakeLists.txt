@@ -93,6 +93,7 @@ endif()
 target_include_directories(test_formulations PRIVATE ${PROJECT_BINARY_DIR}/lib/generated)
 tubempc_test(test_fit KIND reproduction LIBS tubempc::fit tubempc::experiment)
 tubempc_test(test_bench_compare LIBS tubempc::report)
+tubempc_test(test_history LIBS tubempc::report)
 tubempc_test(test_observer KIND reproduction LIBS tubempc::experiment)
 target_compile_definitions(test_observer PRIVATE TUBEMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 tubempc_test(test_restriction_binding KIND reproduction LIBS tubempc::experiment)
@@ -127,6 +128,11 @@ if(TUBEMPC_BUILD_CLI)
   add_test(NAME cli_refusal COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_refusal_test.sh $<TARGET_FILE:tubempc> ${PROJECT_SOURCE_DIR}
            ${CMAKE_CURRENT_BINARY_DIR}/cli_refusal_work)
   set_tests_properties(cli_refusal PROPERTIES LABELS "ci;reproduction" TIMEOUT 600)
+  # The history page in headless Chromium (skipped, exit 77, where Chromium is missing); the
+  # screenshot stays in history_browser_work/history_page.png.
+  add_test(NAME history_browser COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/history_browser_test.sh $<TARGET_FILE:tubempc> ${PROJECT_SOURCE_DIR}
+           ${CMAKE_CURRENT_BINARY_DIR}/history_browser_work)
+  set_tests_properties(history_browser PROPERTIES LABELS "ci;unit" SKIP_RETURN_CODE 77 TIMEOUT 300)
   # The nightly run of the same checks (a corrupted cell, an edited scenario, a killed worker).
   add_test(NAME cli_refusal.nightly COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_refusal_test.sh $<TARGET_FILE:tubempc> ${PROJECT_SOURCE_DIR}
            ${CMAKE_CURRENT_BINARY_DIR}/cli_refusal_nightly_work)

@@ -192,7 +192,9 @@ check "both refusals before any work (within 2 s)" "[ \$(( \$(date +%s) - start 
 check "a refused fit prints no glog lines" "! grep -q '^[IWEF][0-9]\{4\}' $work/fit_err.txt $work/fit_out.txt"
 
 # --- bench-compare: a file without repetitions is refused naming it; a planted 30 % slowdown exits 1.
-one_line_error "bench-compare of a file with one repetition per benchmark" 2 "bench_qp.json" "$bin" bench-compare "$src/reports/bench/bench_qp.json" "$src/reports/bench/bench_qp.json"
+mkdir -p "$work/one_rep"
+printf '{"context": {"host_name": "vm"}, "benchmarks": [{"name": "BM_A", "run_name": "BM_A", "run_type": "iteration", "real_time": 1, "cpu_time": 1, "time_unit": "ns"}]}\n' > "$work/one_rep/bench_qp.json"
+one_line_error "bench-compare of a file with one repetition per benchmark" 2 "bench_qp.json" "$bin" bench-compare "$work/one_rep/bench_qp.json" "$work/one_rep/bench_qp.json"
 bench_file() {  # $1 the time of BM_Solve's first repetition
   printf '{"context": {"host_name": "vm", "num_cpus": 2, "mhz_per_cpu": 2600}, "benchmarks": ['
   for i in 0 1 2 3 4; do
@@ -208,6 +210,44 @@ bench_file 1300 > "$work/bench_new.json"
 check "bench-compare flags a 30 % slowdown and exits 1" "[ $rc -eq 1 ] && grep -q 'BM_Solve.*slower' $work/bench_cmp.md"
 "$bin" bench-compare "$work/bench_new.json" "$work/bench_old.json" > /dev/null; rc=$?
 check "bench-compare of the speed-up exits 0" "[ $rc -eq 0 ]"
+
+# --- The history (issue 36): records appended, never rewritten; bad records refused naming the
+# file, with nothing written.
+hist=$work/history
+printf 'compiler: c++ 12\nModel name: test CPU\ncores: 2\n' > "$work/machine.txt"
+cat > "$work/verdict.json" <<'VERDICT'
+{"seed": 20261102, "samples_per_property": 1500, "passed": false, "failed": 1, "tests": [
+ {"kind": "program", "suite": "junit", "name": "test_sets.nightly", "status": "failed", "seconds": 3.5},
+ {"kind": "case", "suite": "test_sets", "name": "Sets.Nested", "status": "failed", "seconds": 1.0}]}
+VERDICT
+"$bin" history-record --kind verify --input "$work/verdict.json" --machine "$work/machine.txt" --commit 0123456789abcdef \
+  --date 2026-11-02T03:00:00Z -d "$hist" > /dev/null; rc=$?
+rec=$hist/20261102T030000Z_0123456789ab_verify.json
+check "history-record writes the verify record" "[ $rc -eq 0 ] && [ -f $rec ]"
+cp "$rec" "$work/rec_before.json"
+one_line_error "a second record of the same run" 2 "already records" "$bin" history-record --kind verify --input "$work/verdict.json" \
+  --machine "$work/machine.txt" --commit 0123456789abcdef --date 2026-11-02T03:00:00Z -d "$hist"
+check "the older record is untouched" "cmp -s $rec $work/rec_before.json"
+one_line_error "history-record of a benchmark file without repetitions" 2 "one_rep/bench_qp.json" "$bin" history-record --kind bench \
+  --input "$work/one_rep/bench_qp.json" --machine "$work/machine.txt" --commit 0123456789abcdef --date 2026-11-02T04:00:00Z -d "$hist"
+one_line_error "history-record with a bad --date" 2 "--date" "$bin" history-record --kind verify --input "$work/verdict.json" \
+  --machine "$work/machine.txt" --commit 0123456789abcdef --date 2026-11-02 -d "$hist"
+one_line_error "history-record with a bad --commit" 2 "--commit" "$bin" history-record --kind verify --input "$work/verdict.json" \
+  --machine "$work/machine.txt" --commit HEAD -d "$hist"
+check "refused records wrote nothing" "[ \$(ls $hist | wc -l) -eq 1 ]"
+"$bin" history "$hist" -o "$work/page" > "$work/page_out.txt"; rc=$?
+check "history writes the page and names the failing night's replay" "[ $rc -eq 0 ] && [ -f $work/page/index.html ] && grep -qF 'TUBEMPC_NIGHTLY_SEED=20261102 ctest --preset nightly' $work/page_out.txt"
+cp -r "$hist" "$work/hist_dup"; cp "$rec" "$work/hist_dup/copy.json"
+one_line_error "two records claiming one run" 2 "same run" "$bin" history "$work/hist_dup" -o "$work/page_dup"
+check "no page for two records of one run" "[ ! -e $work/page_dup ]"
+mkdir -p "$work/hist_cut"; head -c 200 "$rec" > "$work/hist_cut/$(basename "$rec")"
+one_line_error "a truncated record" 2 "$(basename "$rec")" "$bin" history "$work/hist_cut" -o "$work/page_cut"
+check "no page for a truncated record" "[ ! -e $work/page_cut ]"
+mkdir -p "$work/hist_future"; sed 's/"version": 1/"version": 9/' "$rec" > "$work/hist_future/$(basename "$rec")"
+one_line_error "a record of a later format version" 2 "version 9 is newer" "$bin" history "$work/hist_future" -o "$work/page_future"
+check "no page for a later version" "[ ! -e $work/page_future ]"
+"$bin" history "$work/hist_cut" -o "$work/page" > /dev/null 2>&1
+check "a refused page keeps the previous page" "[ -f $work/page/index.html ]"
 
 # --- Readers: strict numbers, one mapping per column, no duplicate JSON keys, bounded depth.
 sed '0,/^0,/s/^0,/0x0,/' "$work/push.csv" > "$work/hex.csv"

@@ -32,6 +32,8 @@ Command parse_command_line(const std::vector<std::string>& args, std::string* he
   MergeCommand mrg_c;
   StandardPlansCommand plans_c;
   BenchCompareCommand bcmp_c;
+  HistoryCommand hist_c;
+  HistoryRecordCommand hrec_c;
   CLI::App app{"tubempc: robust MPC by constraint restriction (tube MPC)", "tubempc"};
   const std::string registered = formulations.empty() ? std::string() : "\n\nGait formulations (registry keys):\n" + formulations;
   app.footer(registered);
@@ -170,12 +172,28 @@ Command parse_command_line(const std::vector<std::string>& args, std::string* he
   bcmp->add_flag("--any-machine", bcmp_c.any_machine, "compare files from different machines (the context's host, CPUs, MHz, caches)");
   limits(bcmp, bcmp_c.limits);
 
+  auto* hist = app.add_subcommand("history", "a folder of run records (reports/history/) as one static page: OUT/index.html (verdict timeline, benchmark trends with flagged changes, paper numbers over commits), its SVG figures and OUT/summary.md");
+  hist->add_option("dir", hist_c.dir, "the history folder (one record per run, written by history-record)")->required()->check(nonempty);
+  hist->add_option("-o,--output", hist_c.out_dir, "output folder")->required()->check(nonempty);
+  hist->add_option("--threshold", hist_c.threshold, "the relative change of a benchmark's median a flag needs (default 0.05)")->check(CLI::Range(0.0, 10.0));
+  hist->add_option("--alpha", hist_c.alpha, "the U test's significance level (default 0.01)")->check(CLI::Range(1e-12, 0.5));
+  limits(hist, hist_c.limits);
+
+  auto* hrec = app.add_subcommand("history-record", "append one run's record to the history folder (never rewriting one): verify (verify.sh's verdict.json), bench (Google Benchmark JSON files, >= 5 repetitions), reproduce (reproduce's numbers.json)");
+  hrec->add_option("--kind", hrec_c.kind, "verify, bench or reproduce")->required()->check(CLI::IsMember({"verify", "bench", "reproduce"}));
+  hrec->add_option("--input", hrec_c.inputs, "the run's output file(s)")->required()->check(nonempty);
+  hrec->add_option("--machine", hrec_c.machine, "the machine's facts, 'key: value' lines (reports/bench/machine.sh writes them)")->required()->check(nonempty);
+  hrec->add_option("--commit", hrec_c.commit, "the commit the run measured (git rev-parse HEAD)")->required()->check(nonempty);
+  hrec->add_option("--date", hrec_c.date, "the run's UTC date YYYY-MM-DDThh:mm:ssZ (default: now)");
+  hrec->add_option("-d,--dir", hrec_c.dir, "the history folder (default reports/history)")->check(nonempty);
+  limits(hrec, hrec_c.limits);
+
   std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes them reversed
   try {
     app.parse(reversed);
   } catch (const CLI::CallForHelp&) {
     std::string text = app.help();
-    for (CLI::App* sub : {sets, run, rep, qps, walkq, marg, rrep, fit, slog, cmp, swp, mrg, plans, bcmp}) {
+    for (CLI::App* sub : {sets, run, rep, qps, walkq, marg, rrep, fit, slog, cmp, swp, mrg, plans, bcmp, hist, hrec}) {
       if (sub->parsed()) text = sub->help();
     }
     if (help_out) *help_out = text;
@@ -197,6 +215,8 @@ Command parse_command_line(const std::vector<std::string>& args, std::string* he
   if (mrg->parsed()) return mrg_c;
   if (plans->parsed()) return plans_c;
   if (bcmp->parsed()) return bcmp_c;
+  if (hist->parsed()) return hist_c;
+  if (hrec->parsed()) return hrec_c;
   return std::monostate{};  // require_subcommand(1) makes this unreachable
 }
 

@@ -105,10 +105,24 @@ struct BenchCompareCommand {
   Limits limits;
 };
 
+struct HistoryCommand {
+  std::string dir, out_dir;
+  double threshold = 0.05, alpha = 0.01;
+  Limits limits;
+};
+
+struct HistoryRecordCommand {
+  std::string kind;                 // verify, bench, reproduce
+  std::vector<std::string> inputs;  // verdict.json / the benchmark JSON files / numbers.json
+  std::string machine, commit, date, dir = "reports/history";
+  Limits limits;
+};
+
 // std::monostate: help was printed.
 using Command = std::variant<std::monostate, SetsCommand, RunCommand, ReproduceCommand, QpSolveCommand, WalkQpsCommand,
                              MarginsCommand, RobotReportCommand, FitCommand, SimulateLogCommand, CompareCommand, SweepCommand,
-                             MergeCommand, StandardPlansCommand, BenchCompareCommand>;
+                             MergeCommand, StandardPlansCommand, BenchCompareCommand, HistoryCommand,
+                             HistoryRecordCommand>;
 
 // Bad arguments: ArgumentError with a one-line message naming the argument.
 struct ArgumentError {

@@ -2,6 +2,7 @@
 // Bad input (arguments, files, values, limits): one line "tubempc: error: ..." on stderr and
 // exit code 2; an output that cannot be written: exit 1. Outputs appear all together or not at
 // all (OutputDirectory).
+#include <ctime>
 #include <signal.h>
 #include <unistd.h>
 
@@ -31,6 +32,8 @@
 #include "tubempc/fit/lip_fit.hpp"
 #include "tubempc/experiment/log_deviation.hpp"
 #include "tubempc/report/bench_compare.hpp"
+#include "tubempc/report/history_page.hpp"
+#include "tubempc/report/history_store.hpp"
 #include "tubempc/gait/footstep_plan.hpp"
 #include "tubempc/io/files.hpp"
 #include "tubempc/io/qp_json.hpp"
@@ -461,6 +464,53 @@ int execute(const cli::BenchCompareCommand& c) {
                                                read_file(c.new_file, c.limits.max_input_mb * kMiB), c.new_file, o);
   std::cout << r.to_markdown();
   return r.regressions() > 0 ? 1 : 0;
+}
+
+int execute(const cli::HistoryCommand& c) {
+  HistoryOptions o;
+  o.threshold = c.threshold;
+  o.alpha = c.alpha;
+  std::string why;
+  if (!o.IsValid(&why)) throw InvalidValueError("history: " + why);
+  check_distinct_outputs(fs::absolute(c.dir).lexically_normal(), "DIR", fs::absolute(c.out_dir).lexically_normal(), "-o");
+  OutputDirectory out(c.out_dir, "-o");
+  const HistoryAnalysis a = analyse_history(read_history(c.dir, c.limits.max_input_mb * kMiB), o);
+  write_history_page(a, out);
+  out.commit();
+  std::cout << a.summary() << "\nwrote " << (out.target() / "index.html").string() << " and " << a.benchmarks.size()
+            << " benchmark figure(s)\n";
+  return 0;
+}
+
+int execute(const cli::HistoryRecordCommand& c) {
+  HistoryRecord r;
+  r.kind = c.kind == "verify" ? HistoryRunKind::kVerify : c.kind == "bench" ? HistoryRunKind::kBench : HistoryRunKind::kReproduce;
+  r.commit = c.commit;
+  check_history_commit(r.commit, "--commit");
+  if (c.date.empty()) {
+    const std::time_t now = std::time(nullptr);
+    char buf[32];
+    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+    r.date = buf;
+  } else {
+    r.date = c.date;
+  }
+  check_history_date(r.date, "--date");
+  const std::uintmax_t cap = c.limits.max_input_mb * kMiB;
+  r.machine = parse_machine_facts(read_file(c.machine, cap), c.machine);
+  if (r.kind != HistoryRunKind::kBench && c.inputs.size() != 1)
+    throw InvalidValueError("--input: a " + c.kind + " record is made from one file, not " + std::to_string(c.inputs.size()));
+  for (const std::string& f : c.inputs) {
+    const std::string text = read_file(f, cap);
+    if (r.kind == HistoryRunKind::kVerify) add_verdict(text, f, &r);
+    else if (r.kind == HistoryRunKind::kBench) add_benchmark_file(text, f, &r);
+    else add_paper_numbers(text, f, &r);
+  }
+  // The record as it will be read back (the same checks as every reader).
+  read_history_record(to_json(r), r.file_name());
+  const fs::path written = append_history_record(c.dir, r);
+  std::cout << "wrote " << written.string() << "\n";
+  return 0;
 }
 
 int fail(const std::string& message, int code) {

@@ -15,12 +15,6 @@ namespace {
 
 constexpr int kMinRepetitions = 5;
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 double to_ns(const std::string& unit, const std::string& source, const std::string& name) {
   if (unit == "ns") return 1.0;
   if (unit == "us") return 1e3;
@@ -90,10 +84,36 @@ BenchRuns read_benchmark_runs(const std::string& text, const std::string& source
   for (const auto& [name, samples] : out.runs) {
     if (int(samples.first.size()) < kMinRepetitions)
       throw ScenarioError("benchmark file " + source + ": " + name + " has " + std::to_string(samples.first.size()) +
-                          " repetition(s); bench-compare needs >= " + std::to_string(kMinRepetitions) +
+                          " repetition(s); a comparison needs >= " + std::to_string(kMinRepetitions) +
                           " (--benchmark_repetitions=5: with fewer the U test cannot reach p < 0.01)");
   }
   return out;
+}
+
+double sample_median(std::vector<double> v) {
+  if (v.empty()) throw InvalidValueError("sample_median: an empty sample");
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+BenchChange compare_benchmark_samples(const std::string& name, std::vector<double> old_time, std::vector<double> old_cpu,
+                                      std::vector<double> new_time, std::vector<double> new_cpu, const BenchCompareOptions& options) {
+  BenchChange ch;
+  ch.name = name;
+  ch.old_time = std::move(old_time);
+  ch.old_cpu = std::move(old_cpu);
+  ch.new_time = std::move(new_time);
+  ch.new_cpu = std::move(new_cpu);
+  ch.old_median = sample_median(ch.old_time);
+  ch.new_median = sample_median(ch.new_time);
+  ch.change = ch.new_median / ch.old_median - 1.0;
+  ch.cpu_change = sample_median(ch.new_cpu) / sample_median(ch.old_cpu) - 1.0;
+  ch.test = mann_whitney_u(ch.old_time, ch.new_time);
+  ch.cpu_test = mann_whitney_u(ch.old_cpu, ch.new_cpu);
+  ch.significant = ch.test.p < options.alpha && std::abs(ch.change) > options.threshold;
+  ch.regression = ch.significant && ch.change > 0;
+  return ch;
 }
 
 int BenchComparison::regressions() const {
@@ -120,20 +140,7 @@ BenchComparison compare_benchmarks(const std::string& old_text, const std::strin
       c.only_old.push_back(name);
       continue;
     }
-    BenchChange ch;
-    ch.name = name;
-    ch.old_time = sa.first;
-    ch.old_cpu = sa.second;
-    ch.new_time = hit->second.first;
-    ch.new_cpu = hit->second.second;
-    ch.old_median = median(ch.old_time);
-    ch.new_median = median(ch.new_time);
-    ch.change = ch.new_median / ch.old_median - 1.0;
-    ch.cpu_change = median(ch.new_cpu) / median(ch.old_cpu) - 1.0;
-    ch.test = mann_whitney_u(ch.old_time, ch.new_time);
-    ch.cpu_test = mann_whitney_u(ch.old_cpu, ch.new_cpu);
-    ch.significant = ch.test.p < options.alpha && std::abs(ch.change) > options.threshold;
-    ch.regression = ch.significant && ch.change > 0;
+    BenchChange ch = compare_benchmark_samples(name, sa.first, sa.second, hit->second.first, hit->second.second, options);
     c.rows.push_back(std::move(ch));
   }
   for (const auto& [name, sb] : b.runs)

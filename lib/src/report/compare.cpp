@@ -245,8 +245,8 @@ std::string comparison_latex(const std::vector<ComparisonReport>& reports) {
 
 namespace report_detail {
 
-nlohmann::json parse_benchmark_json(const std::string& text, const std::string& source) {
-  check_nesting_depth(text, "benchmark file " + source);
+nlohmann::json parse_strict_json(const std::string& text, const std::string& what) {
+  check_nesting_depth(text, what);
   // Strict as every reader: a duplicate key is an error (nlohmann would keep the last one).
   std::vector<std::set<std::string>> keys;
   std::string duplicate;
@@ -262,9 +262,14 @@ nlohmann::json parse_benchmark_json(const std::string& text, const std::string& 
   try {
     j = nlohmann::json::parse(text, check_keys, true, false);
   } catch (const nlohmann::json::exception& e) {
-    throw ScenarioError("benchmark file " + source + ": not JSON (" + bounded_message(e.what()) + ")");
+    throw ScenarioError(what + ": not JSON (" + bounded_message(e.what()) + ")");
   }
-  if (!duplicate.empty()) throw ScenarioError("benchmark file " + source + ": duplicate key '" + bounded_message(duplicate, 80) + "'");
+  if (!duplicate.empty()) throw ScenarioError(what + ": duplicate key '" + bounded_message(duplicate, 80) + "'");
+  return j;
+}
+
+nlohmann::json parse_benchmark_json(const std::string& text, const std::string& source) {
+  const nlohmann::json j = parse_strict_json(text, "benchmark file " + source);
   if (!j.is_object() || !j.contains("benchmarks") || !j["benchmarks"].is_array())
     throw ScenarioError("benchmark file " + source + ": no 'benchmarks' array (Google Benchmark JSON expected)");
   return j;

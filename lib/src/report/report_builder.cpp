@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include <filesystem>
+#include <stdexcept>
 
 #include "tubempc/common/errors.hpp"
 #include "tubempc/io/files.hpp"
@@ -13,6 +14,13 @@ namespace tubempc {
 void ReportBuilder::write(const std::string& name, const std::string& content) {
   output->write(name, content);
   files.push_back(name);
+}
+
+void ReportBuilder::number(const std::string& key, double value) {
+  for (const auto& [k, v] : numbers) {
+    if (k == key) throw std::logic_error("ReportBuilder::number: '" + key + "' recorded twice");
+  }
+  numbers.emplace_back(key, value);
 }
 
 void ReportBuilder::plot(const std::string& name, const std::string& body, double height) {

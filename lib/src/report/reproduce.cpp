@@ -3,6 +3,7 @@
 #include "reproduce_parts.hpp"
 #include "tubempc/common/errors.hpp"
 #include "tubempc/io/files.hpp"
+#include "tubempc/report/history_record.hpp"
 
 namespace tubempc {
 
@@ -38,6 +39,7 @@ void reproduce(const std::filesystem::path& dir, const std::string& only, bool f
   }
   if (!any) throw InvalidValueError("--section: no section named '" + only + "'");
   rb.write("report.md", rb.markdown);
+  rb.write("numbers.json", paper_numbers_json(rb.numbers));
   output.commit();
 }
 

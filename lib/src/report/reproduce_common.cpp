@@ -116,6 +116,15 @@ void claim_map_section(ReportBuilder& rb, const GaitScenario& s, const std::stri
   const std::vector<double> wbar = omega ? std::vector<double>{0.02, 0.05, 0.1, 0.15, 0.2, 0.3, 0.4}
                                          : std::vector<double>{0.03, 0.06, 0.12, 0.25, 0.5, 1.0, 2.0};
   const ClaimMap map = claim_map(s, direction, generator, wbar, parameter, 0, registry);
+  // The claim-map counts: per pair, the cells of each class.
+  for (const auto& [restricted, nominal] : map.pairs) {
+    for (const auto& [c, label] : {std::pair<ClaimClass, const char*>{ClaimClass::kBoth, "both"}, {ClaimClass::kRestrictedOnly, "restricted_only"},
+                                   {ClaimClass::kNominalOnly, "nominal_only"}, {ClaimClass::kNeither, "neither"}}) {
+      int count = 0;
+      for (const ClaimCell& cell : map.cells) count += cell.restricted == restricted && cell.cls == c;
+      rb.number(name + "." + restricted + "." + label, count);
+    }
+  }
   rb.write(name + ".csv", "# restricted, nominal: registry codes (" + registry.keys() + " = 0, 1, ...); class: 0 both hold, "
                           "1 only the restricted, 2 only the nominal, 3 neither; margins in m (-1: not built)\n" +
                               map.to_csv(registry).to_string());

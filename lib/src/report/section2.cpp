@@ -124,6 +124,9 @@ void section2(ReportBuilder& rb) {
     DisturbanceGenerator gen(s.disturbance, s.simulation_disturbance);
     const ClosedLoopResult r = simulate_closed_loop(mpc, s.x0, s.steps, gen);
     summaries[restricted] = r.summary;
+    const std::string key = std::string("section2.closed_loop.") + (restricted ? "restricted" : "nominal");
+    rb.number(key + ".output_violations", r.summary.output_violations);
+    rb.number(key + ".worst_output_margin", r.summary.worst_output_margin);
     const std::string name = restricted ? "fig2_restricted" : "fig1_nominal";
     rb.write(name + ".csv", r.to_csv().to_string());
     std::ostringstream gp;
@@ -165,6 +168,10 @@ void section2(ReportBuilder& rb) {
           std::to_string(sm[0].input_violations) + " / " + std::to_string(sm[0].infeasible_steps) + " | " +
           std::to_string(sm[1].output_violations) + " / " + std::to_string(sm[1].input_violations) + " / " +
           std::to_string(sm[1].infeasible_steps) + " |\n";
+    for (int restricted = 0; restricted < 2; ++restricted) {
+      rb.number(std::string("section2.generators.") + to_string(kind) + (restricted ? ".restricted" : ".nominal") +
+                    ".output_violations", sm[restricted].output_violations);
+    }
     gens.rows.push_back({double(gi++), 0.0, double(sm[0].output_violations), double(sm[1].output_violations),
                          double(sm[1].input_violations), double(sm[1].infeasible_steps), sm[1].worst_output_margin});
   }

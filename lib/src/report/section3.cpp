@@ -63,6 +63,8 @@ void section3(ReportBuilder& rb) {
     gp << "unset multiplot\n";
     rb.plot("fig4_horizon_bounds", gp.str());
   }
+  rb.number("section3.tightening_at_N", paper_tube.tightening_upper()(s.horizon));
+  rb.number("section3.spectral_radius", paper_tube.lqr().spectral_radius);
   md += "Figure 4: the ZMP bounds along the horizon at t = 1 s. The tightening h_{R_N}(C') after N = " +
         std::to_string(s.horizon) + " steps is " + fmt(paper_tube.tightening_upper()(s.horizon), 5) +
         " m on each side (rho(Phi) = " + fmt(paper_tube.lqr().spectral_radius, 5) + ").\n\n![Figure 4](fig4_horizon_bounds.svg)\n\n";
@@ -90,6 +92,8 @@ void section3(ReportBuilder& rb) {
   }
   md += "| run | samples | ZMP outside the true polygon | min polygon margin [m] | max DCM error [m] | infeasible QPs | "
         "balanced | QP median [us] |\n|---|---|---|---|---|---|---|---|\n";
+  rb.number("section3.fig5.nominal.min_polygon_margin", rn.summary.min_polygon_margin);
+  rb.number("section3.fig5.tube.min_polygon_margin", rt.summary.min_polygon_margin);
   md += summary_row("nominal, eq. 19 push 0.12", rn.summary);
   md += summary_row("tube, eq. 19 push 0.12", rt.summary);
   md += "\n![Figure 5](fig5_gait_disturbance.svg)\n\n![Figure 5, plane](fig5_plane.svg)\n\n";
@@ -127,6 +131,9 @@ void section3(ReportBuilder& rb) {
         "), and the tube keeps balance up to |w| = " + fmt(tube_limit.first, 4) + " (" + grid(tube_limit) +
         "). The paper's figure therefore depends on parameters it does not state (delta, N, Q, R, the box); we did not "
         "tune them until it looked alike.\n\n";
+  rb.number("section3.margin.nominal_balance_limit", nominal_limit.first);
+  rb.number("section3.margin.tube_nonempty_limit", tube_exists.first);
+  rb.number("section3.margin.tube_balance_limit", tube_limit.first);
   CsvTable margins;
   margins.header = {"quantity", "wbar"};
   margins.rows = {{0.0, nominal_limit.first}, {1.0, tube_exists.first}, {2.0, tube_limit.first}};
@@ -150,6 +157,8 @@ void section3(ReportBuilder& rb) {
         "); the tube built from it tightens the ZMP box by " + fmt(paper_tube_o.tightening_upper()(so.horizon), 4) +
         " m per side at n = N.\n\n| run | samples | ZMP outside | min margin [m] | max DCM error [m] | infeasible | balanced | "
         "QP median [us] |\n|---|---|---|---|---|---|---|---|\n";
+  rb.number("section3.omega.wbar", b.wbar_exact);
+  rb.number("section3.omega.tightening_at_N", paper_tube_o.tightening_upper()(so.horizon));
   const char* names[2] = {"fig6_minus", "fig6_plus"};
   const double fig6_tightening[2] = {paper_tube_o.tightening_upper()(so.horizon), paper_tube_o.tightening_upper()(so.horizon)};
   for (int sign = 0; sign < 2; ++sign) {
@@ -161,6 +170,8 @@ void section3(ReportBuilder& rb) {
       const GaitRunResult r = g.run();
       rb.write(std::string(names[sign]) + (restricted ? "_tube.csv" : "_nominal.csv"), r.to_csv().to_string());
       md += summary_row(std::string(restricted ? "tube" : "nominal") + ", omega* = " + fmt(scale) + " omega", r.summary);
+      rb.number(std::string("section3.fig6.") + (sign == 0 ? "minus." : "plus.") + (restricted ? "tube" : "nominal") +
+                    ".min_polygon_margin", r.summary.min_polygon_margin);
     }
     rb.plot(names[sign], gait_plots(std::string("Figure 6: omega* = ") + (sign == 0 ? "0.9" : "1.1") +
                                         " omega, nominal and tube (W from the omega bound)",

@@ -73,6 +73,7 @@ void section4(ReportBuilder& rb) {
     for (int axis = 0; axis < 2; ++axis) {
       const int c = axis ? 7 : 3;
       const int h = (axis ? ry : rx).qp().restriction()->hold[size_t(k7)];
+      rb.number(std::string("section4.hold_h_at_1s.") + (axis ? "y" : "x"), h);
       gp << "set ylabel 'ZMP " << (axis ? "y" : "x") << " [m]'\nset arrow 1 from " << (k7 + h) * s.delta
          << ", graph 0 to " << (k7 + h) * s.delta << ", graph 1 nohead dt 3 lc rgb 'gray'\nset label 1 'h = " << h
          << "' at " << (k7 + h) * s.delta << ", graph 0.1 right offset -0.5,0 front\n"
@@ -98,6 +99,12 @@ void section4(ReportBuilder& rb) {
                      "fig8_nominal.csv", "fig8_restricted.csv", "nominal", "restricted", (restricted.plan.samples - 1) * restricted.plan.dt));
   md += "| run | samples | ZMP outside the true polygon | min polygon margin [m] | max DCM error [m] | infeasible QPs | "
         "balanced | QP median [us] |\n|---|---|---|---|---|---|---|---|\n";
+  for (const auto& [name, r] : {std::pair<const char*, const GaitRunResult*>{"nominal", &rn}, {"restricted", &rr}}) {
+    const std::string key = std::string("section4.fig8.") + name;
+    rb.number(key + ".min_polygon_margin", r->summary.min_polygon_margin);
+    rb.number(key + ".polygon_violations", r->summary.polygon_violations);
+    rb.number(key + ".infeasible_qps", r->summary.infeasible_steps[0] + r->summary.infeasible_steps[1]);
+  }
   md += summary_row("nominal IS-MPC, eq. 18 push 0.133", rn.summary);
   md += summary_row("restricted IS-MPC (hold), eq. 18 push 0.133", rr.summary);
   {
@@ -206,6 +213,7 @@ void section4(ReportBuilder& rb) {
     rb.write("section4_h_sweep.csv", "# way: 0 the sole shrunk, 1 W enlarged on the fixed box; generator: 1 constant, 2 flip, 6 square, "
                                      "4 adversarial; fallen_at, dcm_violation: sample, -1 none\n" + ct.to_string());
     const double hc = 1.0 / (om2 * s.delta) - 0.5;
+    rb.number("section4.capture_hold_limit", hc);
     md += "\n(`section4_h_sweep.csv`.) Both ways give the same condition for the capture bound to exceed the half-width: "
           "wbar / omega^2 > a with a = (h + 1/2) delta wbar (sole) or wbar = a / ((h + 1/2) delta) (W) is (h + 1/2) omega^2 delta < 1, "
           "i.e. h < " + fmt(hc, 3) + " here: below it no controller holds a constant push, whichever way h was made small, so the "

@@ -49,6 +49,14 @@ struct BenchRuns {
 };
 BenchRuns read_benchmark_runs(const std::string& json_text, const std::string& source);
 
+// The median of a sample (the mean of the middle two for an even size); InvalidValueError if empty.
+double sample_median(std::vector<double> v);
+// One benchmark's two runs compared (the row of the table): medians, change, U tests, verdict.
+// The one computation bench-compare and the history page (report/history_page.hpp) share.
+BenchChange compare_benchmark_samples(const std::string& name, std::vector<double> old_time, std::vector<double> old_cpu,
+                                      std::vector<double> new_time, std::vector<double> new_cpu,
+                                      const BenchCompareOptions& options);
+
 // Throws ScenarioError naming both files when they come from different machines (and not
 // options.any_machine), InvalidValueError for bad options.
 BenchComparison compare_benchmarks(const std::string& old_text, const std::string& old_source, const std::string& new_text,
