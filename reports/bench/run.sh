@@ -4,7 +4,8 @@
 # by the U test), the machine described beside it (machine.sh: compiler, build, CPU, caches,
 # commit), and one record of the run appended to the history folder (tubempc history-record;
 # reports/history/ by default, never rewriting a record).
-#   usage: reports/bench/run.sh [--history DIR | --no-history] [--repetitions N] [--filter REGEX] [BUILD_DIR]
+#   usage: reports/bench/run.sh [-o DIR] [--history DIR | --no-history] [--repetitions N] [--filter REGEX] [BUILD_DIR]
+# (-o: where the JSON and machine.txt go, default reports/bench)
 # The default BUILD_DIR, build/native, is configured and built here with -DTUBEMPC_NATIVE=ON
 # (-march=native, as the peers' benchmarks are built); a BUILD_DIR you give is used as it is.
 # Each program's JSON states the build it measured (context "tubempc_build"). --filter passes a
@@ -14,6 +15,7 @@ cd "$(dirname "$0")/../.."
 out=reports/bench history=reports/history repetitions=5 filter= build=
 while [ $# -gt 0 ]; do
   case "$1" in
+    -o) out=$2; shift 2 ;;
     --history) history=$2; shift 2 ;;
     --no-history) history=; shift ;;
     --repetitions) repetitions=$2; shift 2 ;;
@@ -24,6 +26,7 @@ while [ $# -gt 0 ]; do
 done
 case "$repetitions" in ''|*[!0-9]*) echo "run.sh: --repetitions '$repetitions' is not a whole number" >&2; exit 2 ;; esac
 if [ "$repetitions" -lt 5 ]; then echo "run.sh: --repetitions $repetitions: the U test needs >= 5" >&2; exit 2; fi
+mkdir -p "$out"
 if [ -z "$build" ]; then
   build=build/native
   cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DTUBEMPC_NATIVE=ON -DTUBEMPC_BUILD_TESTS=OFF \
