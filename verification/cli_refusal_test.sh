@@ -66,6 +66,43 @@ one_line_error "resume after editing the scenario is refused" 2 "another grid or
 "$bin" sweep "$g" -o "$work/s1e" --shard 1/2 > /dev/null
 one_line_error "merge of shards of two scenario versions is refused" 2 "another grid" "$bin" merge "$work/s0" "$work/s1e" -o "$work/m4"
 sed -i 's/psi: 20}/psi: 10}/' "$work/exp/base.yaml"
+# Every base-scenario field is in the identity, the ones the field-by-field part lists and the
+# ones it missed (observer:, before issue 34 item 7: an edited observer.rate_bound resumed with
+# stale cells), and so are an included fragment and a plan file the grid names.
+id_refused() {  # id_refused WHAT GRID OUT: the resume after the edit is refused, nothing rewritten
+  cp "$3/sweep.csv" "$work/id_before.csv"
+  one_line_error "resume after editing $1 is refused" 2 "another grid or scenario" "$bin" sweep "$2" -o "$3"
+  check "the refused resume after editing $1 kept the table" "cmp -s $3/sweep.csv $work/id_before.csv"
+}
+id_redone_none() {  # id_redone_none WHAT GRID OUT: after the restore, the resume runs nothing
+  "$bin" sweep "$2" -o "$3" > "$work/id.txt" 2>&1
+  check "the resume after restoring $1 runs no cell" "grep -q ' 0 run, ' $work/id.txt"
+}
+for edit in 's/rate_bound: 0.001/rate_bound: 0.002/' 's/gravity: 9.81/gravity: 9.8/' 's/vertex: 1}$/vertex: 0}/' \
+            's/^name: .*/name: renamed/'; do
+  cp "$work/exp/base.yaml" "$work/exp/base.orig"
+  sed -i "$edit" "$work/exp/base.yaml"
+  if cmp -s "$work/exp/base.yaml" "$work/exp/base.orig"; then echo "FAILED: the edit $edit changed nothing"; fail=1; fi
+  id_refused "the base scenario ($edit)" "$g" "$work/all"
+  mv "$work/exp/base.orig" "$work/exp/base.yaml"
+  id_redone_none "the base scenario ($edit)" "$g" "$work/all"
+done
+mkdir -p "$work/inc"
+grep -v '^observer:' "$work/exp/base.yaml" > "$work/inc/base.yaml"
+printf 'include: frag.yaml\n' >> "$work/inc/base.yaml"
+printf '# a fragment, as tubempc fit writes one\nsimulation: {start: reference}\n' > "$work/inc/frag.yaml"
+"$bin" standard-plans -o "$work/inc/plans" > /dev/null
+sed "s|^scenario: .*|scenario: base.yaml|; s|^  plan: .*|  plan: [plans/straight_10.yaml]|" "$g" > "$work/inc/grid.yaml"
+"$bin" sweep "$work/inc/grid.yaml" -o "$work/inc/out" > /dev/null 2>&1
+check "a sweep on a scenario with an include and a plan file runs" "[ -f $work/inc/out/sweep.csv ]"
+cp "$work/inc/frag.yaml" "$work/inc/frag.orig"; sed -i 's/start: reference/start: rest/' "$work/inc/frag.yaml"
+id_refused "the included fragment" "$work/inc/grid.yaml" "$work/inc/out"
+mv "$work/inc/frag.orig" "$work/inc/frag.yaml"; id_redone_none "the included fragment" "$work/inc/grid.yaml" "$work/inc/out"
+cp "$work/inc/plans/straight_10.yaml" "$work/inc/plan.orig"
+sed -i 's/index: 2, foot: right, x: 0.2,/index: 2, foot: right, x: 0.201,/' "$work/inc/plans/straight_10.yaml"  # one step 1 mm on
+if cmp -s "$work/inc/plans/straight_10.yaml" "$work/inc/plan.orig"; then echo "FAILED: the plan edit changed nothing"; fail=1; fi
+id_refused "the grid's plan file" "$work/inc/grid.yaml" "$work/inc/out"
+mv "$work/inc/plan.orig" "$work/inc/plans/straight_10.yaml"; id_redone_none "the grid's plan file" "$work/inc/grid.yaml" "$work/inc/out"
 one_line_error "--threads above the cores" 2 "--threads" "$bin" sweep "$g" -o "$work/t" --threads $((cores + 1))
 check "the refused --threads wrote nothing" "[ ! -e $work/t ]"
 # A huge grid is refused before any work by its estimate.

@@ -9,11 +9,13 @@
 
 namespace tubempc {
 
+#ifndef TUBEMPC_HAVE_ROBOT
 namespace {
 [[noreturn]] void no_mujoco() {
   throw ScenarioError("plant.kind: mujoco: this build of tubempc has no MuJoCo (install libmujoco-dev and configure again)");
 }
 }  // namespace
+#endif
 
 ScenarioError robot_files_error(const IoError& e) { return ScenarioError(std::string("plant.robot: ") + e.what()); }
 

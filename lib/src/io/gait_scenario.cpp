@@ -164,6 +164,7 @@ GaitScenario parse_gait_scenario(const std::string& text, const std::filesystem:
   if (!root || !root.IsMap()) throw ScenarioError("gait scenario: expected a mapping at the top level");
   only_keys(root, "", {"name", "kind", "model", "sampling", "plan", "formulation", "lqr", "is_mpc", "restriction",
                        "disturbance", "plant", "tube", "observer", "simulation", "include"});
+  std::string source_text = text;
   if (const YAML::Node inc = root["include"]) {
     // A fragment (e.g. the bounds.yaml of `tubempc fit`): its top-level keys join the scenario's;
     // a key in both is an error, so nothing is overridden silently.
@@ -176,6 +177,10 @@ GaitScenario parse_gait_scenario(const std::string& text, const std::filesystem:
     } catch (const InputFileError& e) {
       fail("include", e.what());
     }
+    source_text += "\n# --- include ";  // piecewise: GCC 12's -Wrestrict misfires on a chain of +
+    source_text += inc.Scalar();
+    source_text += "\n";
+    source_text += frag;
     const YAML::Node f = load_one_document(frag, "include " + inc.Scalar());
     if (!f || !f.IsMap()) fail("include", inc.Scalar() + ": expected a mapping");
     only_keys(f, "include", {"model", "tube", "disturbance", "plant", "simulation"});
@@ -189,6 +194,7 @@ GaitScenario parse_gait_scenario(const std::string& text, const std::filesystem:
   }
   if (!root["kind"] || word(root["kind"], "kind") != "gait") fail("kind", "expected 'gait'");
   GaitScenario s;
+  s.source_text = std::move(source_text);
   for (int a = 0; a < 2; ++a) s.axis[a].generator.seed = axis_seed(1, a);  // 1 and 1001 unless stated
   if (root["name"]) {
     if (!root["name"].IsScalar()) fail("name", "expected a string");

@@ -266,6 +266,9 @@ void write_scenario(std::ostream& os, const GaitScenario& s) {
        << a.generator.vertex << " " << a.generator.pulse_start << " " << a.generator.pulse_samples << " " << a.generator.square_period << "\n";
   os << plant_identity(s) << "plan " << s.plan_source << "\n"
      << plan_to_yaml(s.plan) << "\n";
+  // The files' text too: every field, the ones listed above and the ones they miss (observer:,
+  // tube.deviation, future keys), changes the identity (issue 34 item 7).
+  os << "source " << s.source_text.size() << "\n" << s.source_text << "\n";
 }
 
 }  // namespace

@@ -72,6 +72,10 @@ struct GaitScenario {
   double fall_distance = 1.0;
   bool start_at_rest = false;      // simulation.start: reference (default) | rest (GaitPlant)
   std::optional<RobotPlantSpec> robot;  // plant.kind = mujoco
+  // The YAML this scenario was parsed from, with its included fragment's text appended: an
+  // identity (the sweep's) that hashes it changes with any edit of either file, including fields
+  // that a field-by-field identity would have to list one by one (observer:, tube.deviation).
+  std::string source_text;
   double omega() const;
 };
 
