@@ -113,3 +113,23 @@ TEST(BenchCompare, BadFilesAreRefusedNamingTheFile) {
     return o;
   }()));
 }
+
+// Google Benchmark writes a non-finite counter (the cv of identical repetitions) as a bare NaN or
+// Infinity, which JSON does not have: such a file is read, the literals as null; the same words
+// inside a string (a benchmark's name) are left alone. (A real run of bench_qp with 10
+// repetitions wrote "not_optimal": NaN in its cv aggregate, and the file was refused as not JSON.)
+TEST(BenchCompare, ReadsGoogleBenchmarksNonFiniteLiterals) {
+  std::string text = bench_json(5, 1000.0);
+  const std::string aggregate = ",\n{\"name\": \"BM_Solve_cv NaN\", \"run_name\": \"BM_Solve\", \"run_type\": \"aggregate\", "
+                                "\"aggregate_name\": \"cv\", \"real_time\": 0.01, \"cpu_time\": 0.01, \"time_unit\": \"ns\", "
+                                "\"not_optimal\": NaN, \"big\": Infinity, \"small\": -Infinity, \"neg\": -NaN}";
+  text.insert(text.rfind(']'), aggregate);
+  const BenchRuns r = read_benchmark_runs(text, "nan.json");
+  ASSERT_EQ(r.runs.size(), 2u);
+  EXPECT_EQ(r.runs[0].first, "BM_Solve");
+  EXPECT_EQ(r.runs[0].second.first.size(), 5u);  // the aggregate is not a repetition
+  // A bare NaN inside an iteration's time is still no number.
+  std::string bad = bench_json(5, 1000.0);
+  bad.replace(bad.find("\"real_time\": 1000"), 17, "\"real_time\": NaN");
+  EXPECT_THROW(read_benchmark_runs(bad, "bad.json"), ScenarioError);
+}

@@ -268,8 +268,41 @@ nlohmann::json parse_strict_json(const std::string& text, const std::string& wha
   return j;
 }
 
+std::string benchmark_nonfinite_as_null(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  bool in_string = false;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      out += c;
+      if (c == '\\' && i + 1 < text.size()) out += text[++i];
+      else if (c == '"') in_string = false;
+      continue;
+    }
+    if (c == '"') {
+      in_string = true;
+      out += c;
+      continue;
+    }
+    // Google Benchmark writes a non-finite counter as NaN, Infinity, -NaN or -Infinity.
+    bool replaced = false;
+    for (const char* word : {"-Infinity", "Infinity", "-NaN", "NaN"}) {
+      const size_t n = std::char_traits<char>::length(word);
+      if (text.compare(i, n, word) == 0) {
+        out += "null";
+        i += n - 1;
+        replaced = true;
+        break;
+      }
+    }
+    if (!replaced) out += c;
+  }
+  return out;
+}
+
 nlohmann::json parse_benchmark_json(const std::string& text, const std::string& source) {
-  const nlohmann::json j = parse_strict_json(text, "benchmark file " + source);
+  const nlohmann::json j = parse_strict_json(benchmark_nonfinite_as_null(text), "benchmark file " + source);
   if (!j.is_object() || !j.contains("benchmarks") || !j["benchmarks"].is_array())
     throw ScenarioError("benchmark file " + source + ": no 'benchmarks' array (Google Benchmark JSON expected)");
   return j;
