@@ -285,6 +285,10 @@ one_line_error "a record of a later format version" 2 "version 9 is newer" "$bin
 check "no page for a later version" "[ ! -e $work/page_future ]"
 "$bin" history "$work/hist_cut" -o "$work/page" > /dev/null 2>&1
 check "a refused page keeps the previous page" "[ -f $work/page/index.html ]"
+one_line_error "history -o the history folder itself" 2 "holds the history folder" "$bin" history "$hist" -o "$hist"
+one_line_error "history -o a folder that holds the history folder" 2 "holds the history folder" "$bin" history "$hist" -o "$work"
+"$bin" history "$hist" -o "$hist/page" > /dev/null; rc=$?
+check "history -o a subfolder of the history folder (the example's layout)" "[ $rc -eq 0 ] && [ -f $hist/page/index.html ] && [ \$(ls $hist/*.json | wc -l) -eq 1 ]"
 
 # --- Readers: strict numbers, one mapping per column, no duplicate JSON keys, bounded depth.
 sed '0,/^0,/s/^0,/0x0,/' "$work/push.csv" > "$work/hex.csv"

@@ -239,7 +239,7 @@ TEST(HistoryPage, TheMiddleNightsFailingPropertyIsNamedWithItsSeedAndReplay) {
     }
   }
   const std::string s = a.summary();
-  EXPECT_NE(s.find("test_sets/Sets.ReachableSetsAreNested failed on 2026-11-02 1111111, seed 20261102"), std::string::npos) << s;
+  EXPECT_NE(s.find("test_sets/Sets.ReachableSetsAreNested failed on 2026-11-02 03:00 1111111, seed 20261102"), std::string::npos) << s;
   EXPECT_NE(s.find(f.replay), std::string::npos);
   // A sanitizer run's test replays under the sanitizer preset.
   EXPECT_EQ(history_replay_command({"program", "junit_asan", "test_qp", "failed", 1.0}, 5), "ctest --preset debug-asan -R '^test_qp$'");

@@ -59,6 +59,34 @@ RC_GTEST_PROP(Lqr, DareResidualIsTinyAndAgreesWithValueIteration, (std::uint32_t
   if (converged) RC_ASSERT((Pv - sol.P).norm() <= 1e-7 * std::max(1.0, sol.P.norm()));
 }
 
+// The nightly property's counterexample of seeds 20261223-25 (rapidcheck's seed 710674 of the
+// generator): an unstable mode that B nearly misses makes |P| ~ 1.3e8. The doubling stops at a
+// relative residual of 1.6e-8, and the refinement that re-solved P = Phi'P Phi + Q + F'RF did not
+// improve it (SciPy's solve_discrete_are: 2.1e-8), so solve_lqr refused a solvable system; the
+// exact P rounded to double has a residual of 2.1e-11. The defect-correction Newton step reaches
+// the floor. Its P against the exact one (Newton in 60-digit arithmetic, mpmath, below): 7.4e-9
+// in norm (the doubling's P: 5.1e-10, SciPy's: 2.5e-8; the residual is a backward error).
+TEST(Lqr, ANearlyUncontrollableUnstableModeIsSolvedToTheResidualTolerance) {
+  const auto sys = verify::random_open_loop(710674, 5, 1);
+  const LqrSolution sol = solve_lqr(sys.A, sys.B, sys.Q, sys.R);
+  Eigen::MatrixXd exact(5, 5);
+  exact << 10579602.517175175, -1492748.6558260366, -14374206.131830195, 20235551.725136682, -25760929.640241295,
+      -1492748.6558260366, 210653.2429261897, 2028184.1199669305, -2855178.278468984, 3634816.675998402,
+      -14374206.131830195, 2028184.1199669305, 19529866.019227084, -27493473.342782594, 35000689.49188946,
+      20235551.725136682, -2855178.278468984, -27493473.342782594, 38704446.706200264, -49272805.23248691,
+      -25760929.640241295, 3634816.675998402, 35000689.49188946, -49272805.23248691, 62726940.15589986;
+  EXPECT_GT(sol.P.norm(), 1e8);  // the hard case
+  // The residual by this test's own formula (the DARE as written, the gain by a full solve).
+  const Eigen::MatrixXd& A = sys.A;
+  const Eigen::MatrixXd& B = sys.B;
+  const Eigen::MatrixXd G = (sys.R + B.transpose() * sol.P * B).fullPivLu().solve(B.transpose() * sol.P * A);
+  const Eigen::MatrixXd res = A.transpose() * sol.P * A - A.transpose() * sol.P * B * G + sys.Q - sol.P;
+  EXPECT_LE(res.norm() / sol.P.norm(), 1e-9);
+  EXPECT_LE(sol.relative_residual, 1e-9);
+  EXPECT_LT(sol.spectral_radius, 1.0);
+  EXPECT_LE((sol.P - exact).norm() / exact.norm(), 1e-8);
+}
+
 TEST(Lqr, PaperSection23Example) {
   const auto [A, B, Q, R] = section23();
   const LqrSolution sol = solve_lqr(A, B, Q, R);

@@ -472,7 +472,12 @@ int execute(const cli::HistoryCommand& c) {
   o.alpha = c.alpha;
   std::string why;
   if (!o.IsValid(&why)) throw InvalidValueError("history: " + why);
-  check_distinct_outputs(fs::absolute(c.dir).lexically_normal(), "DIR", fs::absolute(c.out_dir).lexically_normal(), "-o");
+  // The page may live inside the history folder (reports/history/example/page: the reader takes
+  // only the folder's own *.json), never be it or hold it (the page's swap would move the records).
+  const fs::path dir = fs::absolute(c.dir).lexically_normal(), page = fs::absolute(c.out_dir).lexically_normal();
+  if (path_is_within(dir, page))
+    throw InvalidValueError("-o: '" + page.string() + "' is or holds the history folder DIR '" + dir.string() +
+                            "' (a subfolder of DIR is fine)");
   OutputDirectory out(c.out_dir, "-o");
   const HistoryAnalysis a = analyse_history(read_history(c.dir, c.limits.max_input_mb * kMiB), o);
   write_history_page(a, out);

@@ -23,13 +23,20 @@ bool DareOptions::IsValid(std::string* why) const {
   return true;
 }
 
+namespace {
+// The DARE's residual matrix A'PA - A'PB (R + B'PB)^{-1} B'PA + Q - P.
+Eigen::MatrixXd dare_residual(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
+                              const Eigen::MatrixXd& R, const Eigen::MatrixXd& P) {
+  const Eigen::MatrixXd S = R + B.transpose() * P * B;
+  const Eigen::MatrixXd K = S.ldlt().solve(B.transpose() * P * A);
+  return A.transpose() * P * A - A.transpose() * P * B * K + Q - P;
+}
+}  // namespace
+
 double dare_relative_residual(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
                               const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R,
                               const Eigen::MatrixXd& P) {
-  const Eigen::MatrixXd S = R + B.transpose() * P * B;
-  const Eigen::MatrixXd K = S.ldlt().solve(B.transpose() * P * A);
-  const Eigen::MatrixXd res = A.transpose() * P * A - A.transpose() * P * B * K + Q - P;
-  return res.norm() / std::max(1.0, P.norm());
+  return dare_residual(A, B, Q, R, P).norm() / std::max(1.0, P.norm());
 }
 
 namespace {
@@ -159,11 +166,18 @@ LqrSolution solve_lqr(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
   sol.Phi = A + B * sol.F;
   sol.spectral_radius = spectral_radius(sol.Phi);
   sol.relative_residual = dare_relative_residual(A, B, Q, R, sol.P);
-  // Newton (Hewer 1971) refinement for ill-conditioned pairs: P = Phi'P Phi + Q + F'RF with the
-  // current stabilising F, then the new F; quadratic convergence from a stabilising start.
+  // Newton refinement for ill-conditioned pairs, in defect-correction form: the step D solves
+  // D = Phi' D Phi + Res(P) (the DARE's Frechet derivative at P is D -> Phi' D Phi - D), P + D.
+  // Quadratic convergence from a stabilising start. The step is formed from the residual, not by
+  // re-solving P = Phi' P Phi + Q + F'RF (Hewer's form): with a large P (a nearly uncontrollable
+  // unstable mode, |P| ~ 1e8) that form stalled at a relative residual of 1.6e-8 where the
+  // residual's floor in double precision is 2e-11 (a nightly seed of test_lqr found the system;
+  // verification/test_lqr.cpp). The residual is a backward error: there the refined P is 7e-9
+  // from the exact one in norm, the doubling's 5e-10 (the DARE's conditioning; SciPy's 2.5e-8).
   for (int k = 0; k < 6 && converged && sol.spectral_radius < 1.0 &&
                   sol.relative_residual > 0.01 * options.residual_tolerance; ++k) {
-    const Eigen::MatrixXd P = solve_discrete_lyapunov(sol.Phi, Q + sol.F.transpose() * R * sol.F);
+    Eigen::MatrixXd P = sol.P + solve_discrete_lyapunov(sol.Phi, dare_residual(A, B, Q, R, sol.P));
+    P = 0.5 * (P + P.transpose()).eval();
     const double residual = dare_relative_residual(A, B, Q, R, P);
     if (!P.allFinite() || !(residual < sol.relative_residual)) break;
     sol.P = P;

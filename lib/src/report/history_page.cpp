@@ -55,7 +55,11 @@ std::string percent(double x) {
   return os.str();
 }
 
-std::string run_label(const HistoryRecord& r) { return r.date.substr(0, 10) + " " + short_commit(r.commit); }
+// "2026-12-24 02:03 f86f8ff": several runs a day are told apart.
+std::string run_label(const HistoryRecord& r) { return r.date.substr(0, 10) + " " + r.date.substr(11, 5) + " " + short_commit(r.commit); }
+
+// A time in ns as "4.699 ms".
+std::string time_text(double ns);
 
 // Time in a unit that suits `max_ns`.
 std::pair<double, std::string> time_unit(double max_ns) {
@@ -63,6 +67,11 @@ std::pair<double, std::string> time_unit(double max_ns) {
   if (max_ns < 1e6) return {1e3, "\u00b5s"};
   if (max_ns < 1e9) return {1e6, "ms"};
   return {1e9, "s"};
+}
+
+std::string time_text(double ns) {
+  const auto [scale, unit] = time_unit(ns);
+  return significant(ns / scale) + " " + unit;
 }
 
 double nice_step(double range, int ticks) {
@@ -295,7 +304,7 @@ std::string HistoryAnalysis::summary() const {
     for (const HistoryBenchPoint& p : s.points)
       if (p.flagged())
         o << "- " << (p.change.regression ? "SLOWER" : "faster") << " " << s.id << ": " << percent(p.change.change) << " (median "
-          << significant(p.change.old_median) << " -> " << significant(p.change.new_median) << " ns, p = " << significant(p.change.test.p, 3)
+          << time_text(p.change.old_median) << " -> " << time_text(p.change.new_median) << ", p = " << significant(p.change.test.p, 3)
           << ") at " << run_label(bench_runs[p.run]) << " against " << run_label(bench_runs[p.compared_with]) << "\n";
   o << "\n## Paper numbers changed: " << changed_paper_numbers() << "\n\n";
   for (const HistoryPaperSeries& s : paper)
@@ -376,7 +385,7 @@ void write_history_page(const HistoryAnalysis& a, OutputDirectory& out) {
       const HistoryBenchPoint& p = a.benchmarks[i].points.back();
       const char* cls = p.flagged() ? (p.change.regression ? "regression" : "improvement") : "steady";
       h << "<tr class=\"" << cls << "\"><td><a href=\"#bench-" << i << "\">" << escape(a.benchmarks[i].id) << "</a></td><td>" << escape(run_label(a.bench_runs[p.run]))
-        << "</td><td>" << p.repetitions << "</td><td>" << significant(p.median) << " ns</td><td>" << (p.compared ? percent(p.change.change) : "&ndash;") << "</td><td>"
+        << "</td><td>" << p.repetitions << "</td><td>" << time_text(p.median) << "</td><td>" << (p.compared ? percent(p.change.change) : "&ndash;") << "</td><td>"
         << (p.compared ? significant(p.change.test.p, 3) : "&ndash;") << "</td><td>"
         << (p.flagged() ? (p.change.regression ? "slower" : "faster") : p.compared ? "no change" : (p.machine_changed ? "machine changed" : "first run")) << "</td></tr>\n";
     }
