@@ -405,13 +405,26 @@ void write_history_page(const HistoryAnalysis& a, OutputDirectory& out) {
   h << "</section>\n";
   // Paper numbers.
   h << "<section id=\"paper\">\n<h2>Paper numbers (tubempc reproduce) over commits</h2>\n";
+  if (!a.paper.empty()) {
+    int moved = 0;
+    for (const HistoryPaperSeries& s : a.paper) moved += std::find(s.changed.begin(), s.changed.end(), true) != s.changed.end();
+    h << "<p>" << moved << " of " << a.paper.size() << " numbers changed at least once (listed first, the changes marked).</p>\n";
+  }
   if (a.paper.empty()) h << "<p>No reproduce run recorded.</p>\n";
   else {
     h << "<table class=\"paper\">\n<tr><th>number</th>";
     for (size_t r = 0; r < a.paper_runs.size(); ++r)
       h << "<th" << (a.paper_machine_changed[r] ? " class=\"machine-change\" title=\"machine changed\"" : "") << ">" << escape(run_label(a.paper_runs[r])) << "</th>";
     h << "</tr>\n";
-    for (const HistoryPaperSeries& s : a.paper) {
+    // The numbers that changed first, then the others, each in key order.
+    std::vector<const HistoryPaperSeries*> rows;
+    for (int pass = 0; pass < 2; ++pass)
+      for (const HistoryPaperSeries& s : a.paper) {
+        const bool changed = std::find(s.changed.begin(), s.changed.end(), true) != s.changed.end();
+        if (changed == (pass == 0)) rows.push_back(&s);
+      }
+    for (const HistoryPaperSeries* sp : rows) {
+      const HistoryPaperSeries& s = *sp;
       h << "<tr><td>" << escape(s.key) << "</td>";
       for (size_t r = 0; r < s.values.size(); ++r) {
         std::string cls = s.changed[r] ? "changed" : "";
