@@ -460,3 +460,70 @@ TEST(LipFit, EveryPushWindowLengthsBoundEqualsADirectRecomputation) {
     }
   }
 }
+
+// The omega interval's level (issue 34 item 13). The sigma of the normal approximation assumes
+// independent residuals; the one-step residuals are differenced measurement noise (lag-1
+// correlation -0.5), which carries less noise into omega than independent residuals would, so
+// sigma overstates the estimate's spread over seeded logs: 5.0x with velocity logged, 2.3x
+// without (100 logs each, measured here). The stated 95 % interval is therefore conservative
+// (coverage ~100 %; header lip_fit.hpp). The test pins that factor: a sigma halved or doubled by
+// a change to the covariance turns it red, and so would a calibrated sigma, which must then
+// update the header's statement.
+TEST(LipFit, TheOmegaSigmaOverstatesTheSpreadByTheStatedFactor) {
+  for (bool vel : {true, false}) {
+    LogNoise n;
+    n.velocity = vel;
+    n.position_sigma = 0.0005;
+    n.velocity_sigma = 0.005;
+    std::vector<double> w;
+    double mean_sigma = 0.0;
+    const int logs = 100;
+    for (int seed = 1; seed <= logs; ++seed) {
+      n.seed = std::uint32_t(seed);
+      const LipFitResult r = fit_lip(make_gait_log(walk(0.72), n));
+      ASSERT_EQ(r.status, LipFitResult::Status::kConverged) << r.message;
+      w.push_back(r.omega);
+      mean_sigma += r.omega_sigma / logs;
+    }
+    double m = 0.0, v = 0.0;
+    for (double x : w) m += x / logs;
+    for (double x : w) v += (x - m) * (x - m) / (logs - 1);
+    const double ratio = mean_sigma / std::sqrt(v);
+    std::cout << (vel ? "velocity logged" : "position only") << ": mean sigma " << mean_sigma << ", spread " << std::sqrt(v)
+              << ", ratio " << ratio << ", bias " << m - std::sqrt(9.81 / 0.72) << "\n";
+    RecordProperty(vel ? "sigma_over_spread_velocity" : "sigma_over_spread_position", std::to_string(ratio));
+    // The spread's own sampling error over 100 logs is ~7 %: the bands are +-30 % of the factors.
+    if (vel) {
+      EXPECT_GT(ratio, 3.5);
+      EXPECT_LT(ratio, 6.5);
+    } else {
+      EXPECT_GT(ratio, 1.6);
+      EXPECT_LT(ratio, 3.0);
+    }
+  }
+}
+
+// A log that only the lag-1 rule refuses (issue 34 item 13): the ZMP sensors drift slowly
+// (3 cm, a 3 s period) on a log with negligible noise. Every other rule passes (omega off its
+// bound, h = 0.93 m physical, the interval narrow); the residuals are one slow misfit (lag-1
+// correlation 0.98). Without the rule the fit is accepted with omega 12 % off and an interval
+// that excludes the true one.
+TEST(LipFit, ASlowSensorDriftIsRefusedByTheLagOneRuleAlone) {
+  LogNoise n;
+  n.position_sigma = 1e-6;
+  n.velocity_sigma = 1e-5;
+  GaitLog g = make_gait_log(walk(0.72), n);
+  for (Eigen::Index k = 0; k < g.size(); ++k)
+    for (int axis = 0; axis < 2; ++axis) g.zmp(k, axis) += 0.03 * std::sin(2 * M_PI * g.t(k) / 3.0);
+  const LipFitResult r = fit_lip(g);
+  EXPECT_EQ(r.status, LipFitResult::Status::kRefused);
+  EXPECT_NE(r.message.find("lag-1 correlation"), std::string::npos) << r.message;
+  EXPECT_GT(r.residual_lag1, 0.95);
+  LipFitOptions no_rule;
+  no_rule.max_residual_correlation = 1.0;
+  const LipFitResult accepted = fit_lip(g, no_rule);
+  ASSERT_EQ(accepted.status, LipFitResult::Status::kConverged) << accepted.message;
+  const double omega = std::sqrt(9.81 / 0.72);
+  EXPECT_GT(std::abs(accepted.omega / omega - 1.0), 0.1);
+  EXPECT_FALSE(omega >= accepted.omega_lower && omega <= accepted.omega_upper);  // silently wrong
+}

@@ -8,7 +8,12 @@
 // residuals normalised by their robust scale (1.4826 MAD, first at the starting point, then at
 // the first pass's solution) with the robust loss (Cauchy at 2.385 or Huber at 1.345 scales, the
 // 95 %-efficiency constants). The interval comes from ceres::Covariance on the normalised
-// problem (normal approximation). This header is Ceres-free.
+// problem (normal approximation). Its level is higher than `confidence` states: the covariance
+// assumes independent residuals, while the one-step residuals are differenced measurement noise
+// (lag-1 correlation -0.5), so sigma overstates the estimate's spread over seeded logs by 5.0x
+// with velocity logged and 2.3x without (test_fit: TheOmegaSigmaOverstatesTheSpreadByTheStatedFactor;
+// the stated 95 % interval covers ~100 %). The estimate is biased low by errors in the
+// regressors, -0.06 % of omega at 0.5 mm position noise and -0.9 % at 2 mm. This header is Ceres-free.
 //
 // The push bound: a ZMP offset b and a constant push w on xdot_c are one and the same in the
 // LIP, xddot = omega^2 (x - (z - b)) = omega^2 (x - z) + omega^2 b, so one log cannot tell them
