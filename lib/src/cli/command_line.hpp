@@ -7,6 +7,8 @@
 #include <variant>
 #include <vector>
 
+#include "tubempc/experiment/synthetic_log.hpp"  // LogNoise: simulate-log's defaults
+
 namespace tubempc::cli {
 
 // --max-memory-mb / --max-input-mb of the subcommands that read or compute at scale.
@@ -70,9 +72,12 @@ struct FitCommand {
 
 struct SimulateLogCommand {
   std::string scenario, out_dir;
-  double noise = 0.001, velocity_noise = 0.01, outliers = 0.0, outlier_size = 0.1;
-  bool no_velocity = false;
-  unsigned seed = 1;
+  // The defaults are the library's (experiment/synthetic_log.hpp), as Python's are: before, the
+  // CLI drew outliers of 0.1 m and Python of 0.05 m for the same call.
+  double noise = LogNoise{}.position_sigma, velocity_noise = LogNoise{}.velocity_sigma, outliers = LogNoise{}.outlier_fraction,
+         outlier_size = LogNoise{}.outlier_size;
+  bool no_velocity = !LogNoise{}.velocity;
+  unsigned seed = LogNoise{}.seed;
   Limits limits;
 };
 

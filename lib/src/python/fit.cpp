@@ -93,8 +93,9 @@ CoM velocity; gaps (intervals above 5 x the median) are not spanned by the fit.)
         const GaitRunResult run = simulate_gait(g.plan, *g.x, *g.y, g.plant);
         return make_gait_log(run, n);
       },
-      py::arg("scenario"), py::arg("position_sigma") = 0.001, py::arg("velocity_sigma") = 0.01, py::arg("outliers") = 0.0,
-      py::arg("outlier_size") = 0.05, py::arg("velocity") = true, py::arg("seed") = 1,
+      py::arg("scenario"), py::arg("position_sigma") = LogNoise{}.position_sigma, py::arg("velocity_sigma") = LogNoise{}.velocity_sigma,
+      py::arg("outliers") = LogNoise{}.outlier_fraction, py::arg("outlier_size") = LogNoise{}.outlier_size,
+      py::arg("velocity") = LogNoise{}.velocity, py::arg("seed") = LogNoise{}.seed,
       "`tubempc simulate-log`: the scenario's closed loop on the LIP plant, logged with Gaussian noise and outliers.");
 
   py::class_<LipFitResult>(m, "FitResult", R"(The LIP fitted to a log (DESIGN §6): omega of xddot_c = omega^2 (x_c - x_z + b)

@@ -17,7 +17,7 @@ struct LogNoise {
   double position_sigma = 0.001;  // m, CoM and ZMP
   double velocity_sigma = 0.01;   // m/s
   double outlier_fraction = 0.0;
-  double outlier_size = 0.05;     // m
+  double outlier_size = 0.1;      // m (the one default: the CLI and Python take theirs from here)
   bool velocity = true;           // log com_vx, com_vy
   std::uint32_t seed = 1;
   bool IsValid(std::string* why) const;
