@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "benchmark_json.hpp"
+#include "text_format.hpp"
 #include "tubempc/common/errors.hpp"
 #include "tubempc/io/files.hpp"
 
@@ -21,14 +22,6 @@ double to_ns(const std::string& unit, const std::string& source, const std::stri
   if (unit == "ms") return 1e6;
   if (unit == "s") return 1e9;
   throw ScenarioError("benchmark file " + source + ": " + name + ": time_unit '" + unit + "' is not ns, us, ms or s");
-}
-
-std::string percent(double x) {
-  std::ostringstream os;
-  os.setf(std::ios::fixed);
-  os.precision(1);
-  os << (x >= 0 ? "+" : "") << 100.0 * x << " %";
-  return os.str();
 }
 
 std::string short_number(double x) {
@@ -156,8 +149,8 @@ std::string BenchComparison::to_markdown() const {
      << "| benchmark | old median [ns] | new median [ns] | time change | U-test p (time) | CPU change | U-test p (CPU) | repetitions | verdict |\n"
      << "|---|---|---|---|---|---|---|---|---|\n";
   for (const BenchChange& r : rows)
-    os << "| " << r.name << " | " << short_number(r.old_median) << " | " << short_number(r.new_median) << " | " << percent(r.change) << " | "
-       << short_number(r.test.p) << " | " << percent(r.cpu_change) << " | " << short_number(r.cpu_test.p) << " | " << r.old_time.size()
+    os << "| " << r.name << " | " << short_number(r.old_median) << " | " << short_number(r.new_median) << " | " << report_detail::signed_percent(r.change) << " | "
+       << short_number(r.test.p) << " | " << report_detail::signed_percent(r.cpu_change) << " | " << short_number(r.cpu_test.p) << " | " << r.old_time.size()
        << " / " << r.new_time.size() << " | "
        << (r.regression ? "**slower**" : r.significant ? "faster" : "no change") << " |\n";
   for (const std::string& n : only_old) os << "| " << n << " | only in old | | | | | | | |\n";

@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 
+#include "text_format.hpp"
 #include "tubempc/common/errors.hpp"
 #include "tubempc/io/files.hpp"
 
@@ -40,20 +41,7 @@ std::string anchored_literal(const std::string& s) {
 
 std::string short_commit(const std::string& c) { return c.substr(0, 7); }
 
-std::string significant(double x, int digits = 4) {
-  std::ostringstream os;
-  os.precision(digits);
-  os << x;
-  return os.str();
-}
-
-std::string percent(double x) {
-  std::ostringstream os;
-  os.setf(std::ios::fixed);
-  os.precision(1);
-  os << (x >= 0 ? "+" : "") << 100.0 * x << " %";
-  return os.str();
-}
+using report_detail::significant;
 
 // "2026-12-24 02:03 f86f8ff": several runs a day are told apart.
 std::string run_label(const HistoryRecord& r) { return r.date.substr(0, 10) + " " + r.date.substr(11, 5) + " " + short_commit(r.commit); }
@@ -108,7 +96,7 @@ std::string trend_svg(const HistoryBenchSeries& s, const HistoryAnalysis& a) {
   const HistoryBenchPoint& last = s.points.back();
   std::string verdict = "no significant change at the latest run";
   if (last.flagged())
-    verdict = std::string(last.change.regression ? "SLOWER" : "faster") + " at the latest run: " + percent(last.change.change) +
+    verdict = std::string(last.change.regression ? "SLOWER" : "faster") + " at the latest run: " + report_detail::signed_percent(last.change.change) +
               " (U-test p = " + significant(last.change.test.p, 3) + ")";
   else if (!last.compared)
     verdict = "the latest run has no earlier run on its machine";
@@ -160,12 +148,12 @@ std::string trend_svg(const HistoryBenchSeries& s, const HistoryAnalysis& a) {
       << "\" stroke-width=\"2\"/>\n<circle class=\"" << (slow ? "flag regression" : fast ? "flag improvement" : "point") << "\" cx=\"" << x
       << "\" cy=\"" << Y(p.median / scale) << "\" r=\"" << (p.flagged() ? 6 : 4) << "\" fill=\"" << colour << "\"><title>" << escape(run_label(a.bench_runs[p.run]))
       << ": median " << significant(p.median / scale) << " " << unit << ", " << p.repetitions << " repetitions";
-    if (p.compared) o << "; " << percent(p.change.change) << " against " << short_commit(a.bench_runs[p.compared_with].commit) << ", p = " << significant(p.change.test.p, 3);
+    if (p.compared) o << "; " << report_detail::signed_percent(p.change.change) << " against " << short_commit(a.bench_runs[p.compared_with].commit) << ", p = " << significant(p.change.test.p, 3);
     o << "</title></circle>\n";
     if (p.flagged()) {
       const bool right_edge = x > W - R - 70;  // the label left of the point there, not clipped
       o << "<text x=\"" << (right_edge ? x - 9 : x + 9) << "\" y=\"" << Y(p.median / scale) - 8 << "\" text-anchor=\""
-        << (right_edge ? "end" : "start") << "\" fill=\"" << colour << "\" font-size=\"11\">" << percent(p.change.change) << "</text>\n";
+        << (right_edge ? "end" : "start") << "\" fill=\"" << colour << "\" font-size=\"11\">" << report_detail::signed_percent(p.change.change) << "</text>\n";
     }
   }
   o << "</svg>\n";
@@ -303,7 +291,7 @@ std::string HistoryAnalysis::summary() const {
   for (const HistoryBenchSeries& s : benchmarks)
     for (const HistoryBenchPoint& p : s.points)
       if (p.flagged())
-        o << "- " << (p.change.regression ? "SLOWER" : "faster") << " " << s.id << ": " << percent(p.change.change) << " (median "
+        o << "- " << (p.change.regression ? "SLOWER" : "faster") << " " << s.id << ": " << report_detail::signed_percent(p.change.change) << " (median "
           << time_text(p.change.old_median) << " -> " << time_text(p.change.new_median) << ", p = " << significant(p.change.test.p, 3)
           << ") at " << run_label(bench_runs[p.run]) << " against " << run_label(bench_runs[p.compared_with]) << "\n";
   o << "\n## Paper numbers changed: " << changed_paper_numbers() << "\n\n";
@@ -341,7 +329,7 @@ void write_history_page(const HistoryAnalysis& a, OutputDirectory& out) {
       if (p.flagged())
         h << "<li class=\"flag " << (p.change.regression ? "regression" : "improvement") << "\" data-benchmark=\"" << escape(a.benchmarks[i].id)
           << "\"><a href=\"#bench-" << i << "\">" << escape(a.benchmarks[i].id) << "</a> " << (p.change.regression ? "<b>slower</b> " : "faster ")
-          << percent(p.change.change) << " (U-test p = " << significant(p.change.test.p, 3) << ") at " << escape(run_label(a.bench_runs[p.run]))
+          << report_detail::signed_percent(p.change.change) << " (U-test p = " << significant(p.change.test.p, 3) << ") at " << escape(run_label(a.bench_runs[p.run]))
           << " against " << escape(run_label(a.bench_runs[p.compared_with])) << "</li>\n";
   for (const HistoryPaperSeries& s : a.paper)
     for (size_t r = 0; r < s.values.size(); ++r)
@@ -385,7 +373,7 @@ void write_history_page(const HistoryAnalysis& a, OutputDirectory& out) {
       const HistoryBenchPoint& p = a.benchmarks[i].points.back();
       const char* cls = p.flagged() ? (p.change.regression ? "regression" : "improvement") : "steady";
       h << "<tr class=\"" << cls << "\"><td><a href=\"#bench-" << i << "\">" << escape(a.benchmarks[i].id) << "</a></td><td>" << escape(run_label(a.bench_runs[p.run]))
-        << "</td><td>" << p.repetitions << "</td><td>" << time_text(p.median) << "</td><td>" << (p.compared ? percent(p.change.change) : "&ndash;") << "</td><td>"
+        << "</td><td>" << p.repetitions << "</td><td>" << time_text(p.median) << "</td><td>" << (p.compared ? report_detail::signed_percent(p.change.change) : "&ndash;") << "</td><td>"
         << (p.compared ? significant(p.change.test.p, 3) : "&ndash;") << "</td><td>"
         << (p.flagged() ? (p.change.regression ? "slower" : "faster") : p.compared ? "no change" : (p.machine_changed ? "machine changed" : "first run")) << "</td></tr>\n";
     }
