@@ -2,7 +2,6 @@
 // Bad input (arguments, files, values, limits): one line "tubempc: error: ..." on stderr and
 // exit code 2; an output that cannot be written: exit 1. Outputs appear all together or not at
 // all (OutputDirectory).
-#include <ctime>
 #include <signal.h>
 #include <unistd.h>
 
@@ -488,33 +487,14 @@ int execute(const cli::HistoryCommand& c) {
 }
 
 int execute(const cli::HistoryRecordCommand& c) {
-  HistoryRecord r;
-  r.kind = c.kind == "verify" ? HistoryRunKind::kVerify : c.kind == "bench" ? HistoryRunKind::kBench : HistoryRunKind::kReproduce;
-  r.commit = c.commit;
-  check_history_commit(r.commit, "--commit");
-  if (c.date.empty()) {
-    const std::time_t now = std::time(nullptr);
-    char buf[32];
-    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
-    r.date = buf;
-  } else {
-    r.date = c.date;
-  }
-  check_history_date(r.date, "--date");
+  const HistoryRunKind kind = c.kind == "verify" ? HistoryRunKind::kVerify
+                              : c.kind == "bench" ? HistoryRunKind::kBench
+                                                  : HistoryRunKind::kReproduce;
   const std::uintmax_t cap = c.limits.max_input_mb * kMiB;
-  r.machine = parse_machine_facts(read_file(c.machine, cap), c.machine);
-  if (r.kind != HistoryRunKind::kBench && c.inputs.size() != 1)
-    throw InvalidValueError("--input: a " + c.kind + " record is made from one file, not " + std::to_string(c.inputs.size()));
-  for (const std::string& f : c.inputs) {
-    const std::string text = read_file(f, cap);
-    if (r.kind == HistoryRunKind::kVerify) add_verdict(text, f, &r);
-    else if (r.kind == HistoryRunKind::kBench) add_benchmark_file(text, f, &r);
-    else add_paper_numbers(text, f, &r);
-  }
-  // The record as it will be read back (the same checks as every reader).
-  read_history_record(to_json(r), r.file_name());
-  const fs::path written = append_history_record(c.dir, r);
-  std::cout << "wrote " << written.string() << "\n";
+  std::vector<std::pair<std::string, std::string>> inputs;
+  for (const std::string& f : c.inputs) inputs.emplace_back(read_file(f, cap), f);
+  const HistoryRecord r = make_history_record(kind, inputs, read_file(c.machine, cap), c.machine, c.commit, c.date);
+  std::cout << "wrote " << append_history_record(c.dir, r).string() << "\n";
   return 0;
 }
 

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <ctime>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -312,6 +314,38 @@ void add_paper_numbers(const std::string& text, const std::string& source, Histo
       fail("'numbers." + bounded_message(k, 80) + "' is not a number");
     }
   }
+}
+
+HistoryRecord make_history_record(HistoryRunKind kind, const std::vector<std::pair<std::string, std::string>>& inputs,
+                                  const std::string& machine_text, const std::string& machine_source,
+                                  const std::string& commit, const std::string& date) {
+  HistoryRecord r;
+  r.kind = kind;
+  r.commit = commit;
+  check_history_commit(r.commit, "--commit");
+  if (date.empty()) {
+    const std::time_t now = std::time(nullptr);
+    std::tm utc{};
+    gmtime_r(&now, &utc);
+    char buf[32];
+    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &utc);
+    r.date = buf;
+  } else {
+    r.date = date;
+  }
+  check_history_date(r.date, "--date");
+  r.machine = parse_machine_facts(machine_text, machine_source);
+  if (kind != HistoryRunKind::kBench && inputs.size() != 1)
+    throw InvalidValueError(std::string("--input: a ") + to_string(kind) + " record is made from one file, not " +
+                            std::to_string(inputs.size()));
+  if (inputs.empty()) throw InvalidValueError("--input: no file");
+  for (const auto& [text, source] : inputs) {
+    if (kind == HistoryRunKind::kVerify) add_verdict(text, source, &r);
+    else if (kind == HistoryRunKind::kBench) add_benchmark_file(text, source, &r);
+    else add_paper_numbers(text, source, &r);
+  }
+  read_history_record(to_json(r), r.file_name());  // the record as it will be read back
+  return r;
 }
 
 std::string paper_numbers_json(const std::vector<std::pair<std::string, double>>& numbers) {

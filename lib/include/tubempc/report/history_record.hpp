@@ -80,6 +80,14 @@ void add_paper_numbers(const std::string& text, const std::string& source, Histo
 // numbers.json for `tubempc reproduce` (format "tubempc-paper-numbers", version 1).
 std::string paper_numbers_json(const std::vector<std::pair<std::string, double>>& numbers);
 
+// One run's record from its output files, each (text, source): verify and reproduce from one file
+// (verdict.json, numbers.json), bench from one or more Google Benchmark files; the machine's
+// facts (machine.sh's text); the commit and date (empty: now, UTC). Checked as a reader checks
+// it (read_history_record of its own JSON). InvalidValueError / ScenarioError naming the input.
+HistoryRecord make_history_record(HistoryRunKind kind, const std::vector<std::pair<std::string, std::string>>& inputs,
+                                  const std::string& machine_text, const std::string& machine_source,
+                                  const std::string& commit, const std::string& date);
+
 // Checks a date "YYYY-MM-DDThh:mm:ssZ" (InvalidValueError naming `what` otherwise).
 void check_history_date(const std::string& date, const std::string& what);
 // Checks a commit: 7 to 40 lower-case hex digits (InvalidValueError naming `what` otherwise).
