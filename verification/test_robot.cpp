@@ -340,6 +340,82 @@ TEST(Humanoid, TheJointAndContactLogOfAWalkHoldsTheRobotsWeight) {
     }
   }
   EXPECT_GT(single, n / 3) << "single support is most of a walk";
+  // The true polygon is the soles of the feet that carry force (issue 34 item 5), against this
+  // test's own reading of the logged floor contacts and its own hull: at every sample the feet in
+  // the polygon are exactly those with a contact of positive normal force (a swing foot counted as
+  // loaded widens the polygon: a planted "> -1" turns this red), the measured ZMP lies in the hull
+  // of the force-carrying contacts (physics: it is their force-weighted mean), and that hull lies
+  // in the logged polygon (its margin is at least the contacts' hull's).
+  ASSERT_EQ(joints.floor_contacts.rows(), n);
+  ASSERT_EQ(joints.polygon_feet.size(), n);
+  auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
+  };
+  auto hull = [&](std::vector<Eigen::Vector2d> p) {  // Andrew's monotone chain, counter-clockwise
+    std::sort(p.begin(), p.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+    std::vector<Eigen::Vector2d> h(2 * p.size());
+    size_t m = 0;
+    for (size_t i = 0; i < p.size(); ++i) {
+      while (m >= 2 && cross(h[m - 2], h[m - 1], p[i]) <= 0) --m;
+      h[m++] = p[i];
+    }
+    for (size_t i = p.size() - 1, t = m + 1; i-- > 0;) {
+      while (m >= t && cross(h[m - 2], h[m - 1], p[i]) <= 0) --m;
+      h[m++] = p[i];
+    }
+    h.resize(m > 1 ? m - 1 : m);
+    return h;
+  };
+  // Signed distance to a counter-clockwise hull: positive inside (distance to the nearest edge),
+  // negative outside; a hull of one or two points is a point or a segment (inside: 0 at most).
+  auto signed_distance = [&](const std::vector<Eigen::Vector2d>& h, const Eigen::Vector2d& z) {
+    double inside = INFINITY, outside = 0.0;
+    bool in = h.size() >= 3;
+    for (size_t i = 0; i < h.size(); ++i) {
+      const Eigen::Vector2d a = h[i], b = h[(i + 1) % h.size()];
+      const Eigen::Vector2d e = b - a;
+      const double len = e.norm();
+      const double c = len > 0 ? cross(a, b, z) / len : 0.0;
+      if (h.size() >= 3) {
+        if (c < 0) in = false;
+        inside = std::min(inside, c);
+      }
+      const double s = len > 0 ? std::clamp((z - a).dot(e) / (len * len), 0.0, 1.0) : 0.0;
+      const double d = (a + s * e - z).norm();
+      outside = i == 0 ? d : std::min(outside, d);
+    }
+    return in ? inside : -outside;
+  };
+  int transitions = 0;
+  double most_optimistic = 0.0;  // the logged margin minus the contacts' hull's, at the transitions
+  for (Eigen::Index k = 0; k < n; ++k) {
+    std::vector<Eigen::Vector2d> points;
+    int feet = 0;
+    for (int c = 0; c < HumanoidMeasurement::kMaxFloorContacts; ++c) {
+      const double x = joints.floor_contacts(k, 4 * c), y = joints.floor_contacts(k, 4 * c + 1), fn = joints.floor_contacts(k, 4 * c + 2);
+      if (std::isnan(x)) break;
+      const int foot = int(joints.floor_contacts(k, 4 * c + 3));
+      if (!(fn > 0)) continue;
+      ASSERT_GE(foot, 0) << "sample " << k << ": a body other than the feet carries force";
+      feet |= 1 << foot;
+      points.emplace_back(x, y);
+    }
+    ASSERT_EQ(joints.polygon_feet(k), feet) << "sample " << k << ": the polygon's feet are not the loaded ones";
+    if (points.empty()) continue;
+    const Eigen::Vector2d zmp(r.log[size_t(k)].x[0](2), r.log[size_t(k)].x[1](2));
+    const double d = signed_distance(hull(points), zmp);
+    EXPECT_GE(d, -1e-7) << "sample " << k << ": the ZMP outside its contacts' hull";
+    EXPECT_GE(r.log[size_t(k)].polygon_margin, d - 1e-7) << "sample " << k << ": the contacts' hull leaves the polygon";
+    const bool transition = k > 0 && joints.polygon_feet(k) != joints.polygon_feet(k - 1);
+    if (transition || (k + 1 < n && joints.polygon_feet(k + 1) != joints.polygon_feet(k))) {
+      ++transitions;
+      most_optimistic = std::max(most_optimistic, r.log[size_t(k)].polygon_margin - d);
+    }
+  }
+  EXPECT_GT(transitions, 20) << "touchdowns and lift-offs";
+  std::printf("true polygon: %d touchdown/lift-off samples; there the soles' hull's margin exceeds the force-carrying "
+              "contacts' hull's by up to %.4f m\n", transitions, most_optimistic);
+  RecordProperty("polygon_optimism_at_transitions_m", std::to_string(most_optimistic));
   // The knees hold the body: the servo's torque there is far from zero through the walk.
   for (const char* knee : {"R_KNEE", "L_KNEE"}) {
     const auto at = std::find(joints.joints.begin(), joints.joints.end(), knee);

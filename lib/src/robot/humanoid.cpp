@@ -413,6 +413,11 @@ HumanoidMeasurement Humanoid::measure() const {
     }
     px += fn * con.pos[0];
     py += fn * con.pos[1];
+    if (out.floor_contact_count < HumanoidMeasurement::kMaxFloorContacts) {
+      out.floor_contacts[out.floor_contact_count] = Eigen::Vector3d(con.pos[0], con.pos[1], fn);
+      out.floor_contact_foot[out.floor_contact_count] = foot ? (I.m->geom_bodyid[other] == I.foot[0] ? 0 : 1) : -1;
+    }
+    ++out.floor_contact_count;
   }
   out.normal_force = fz;
   for (int f = 0; f < 2; ++f) {

@@ -202,6 +202,8 @@ class HumanoidWalkingPlant final : public WalkingPlant {
       joints_->qdot.resize(sp_.samples, nj);
       joints_->tau.resize(sp_.samples, nj);
       joints_->contact_force.resize(sp_.samples, 6);
+      joints_->floor_contacts.setConstant(sp_.samples, 4 * HumanoidMeasurement::kMaxFloorContacts, NAN);
+      joints_->polygon_feet.setZero(sp_.samples);
     }
   }
 
@@ -231,9 +233,11 @@ class HumanoidWalkingPlant final : public WalkingPlant {
     }
     // The true polygon: the soles of the feet in contact, where they are.
     corners_.clear();
+    polygon_feet_ = 0;
     for (int f = 0; f < 2; ++f) {
       if (!(meas_.foot_force[f] > 0)) continue;
       corners_.insert(corners_.end(), meas_.sole_corners[f], meas_.sole_corners[f] + 4);
+      polygon_feet_ |= 1 << f;
     }
     const Eigen::Vector2d zmp(s->x[0](2), s->x[1](2));
     const double planned = sp_.polygon(k).signed_distance(zmp);
@@ -284,6 +288,12 @@ class HumanoidWalkingPlant final : public WalkingPlant {
       joints_->t(k) = L.t;
       robot_.joint_state(joints_->q.row(k).data(), joints_->qdot.row(k).data(), joints_->tau.row(k).data());
       for (int f = 0; f < 2; ++f) joints_->contact_force.block<1, 3>(k, 3 * f) = meas_.foot_contact_force[f].transpose();
+      const int nc = std::min(meas_.floor_contact_count, HumanoidMeasurement::kMaxFloorContacts);
+      for (int c = 0; c < nc; ++c) {
+        joints_->floor_contacts.block<1, 3>(k, 4 * c) = meas_.floor_contacts[c].transpose();
+        joints_->floor_contacts(k, 4 * c + 3) = meas_.floor_contact_foot[c];
+      }
+      joints_->polygon_feet(k) = polygon_feet_;
     }
     if (film_ && L.t >= next_frame_ - 1e-9) {
       HumanoidFrame fr;
@@ -335,6 +345,8 @@ class HumanoidWalkingPlant final : public WalkingPlant {
       joints_->qdot.conservativeResize(n, Eigen::NoChange);
       joints_->tau.conservativeResize(n, Eigen::NoChange);
       joints_->contact_force.conservativeResize(n, Eigen::NoChange);
+      joints_->floor_contacts.conservativeResize(n, Eigen::NoChange);
+      joints_->polygon_feet.conservativeResize(n);
     }
   }
 
@@ -347,6 +359,7 @@ class HumanoidWalkingPlant final : public WalkingPlant {
   std::vector<HumanoidFrame>* film_;
   HumanoidWalkStats* stats_;
   HumanoidJointLog* joints_;
+  int polygon_feet_ = 0;  // the feet whose soles made this sample's true polygon (bit f)
   GaitAxisController* axes_[2] = {nullptr, nullptr};
   double dt_ = 0.0, om_ = 0.0;
   int ticks_ = 0;

@@ -59,6 +59,13 @@ struct HumanoidMeasurement {
   bool other_floor_contact = false;   // a body other than the feet touches the floor
   int other_floor_body = -1;          // the first such body (Humanoid::body_name), -1: none
   bool zmp_valid = false;     // false: no contact force (the ZMP is undefined)
+  // The floor's contacts of this step, as MuJoCo computed them: (x, y, normal force [N]) and the
+  // foot (0 left, 1 right, -1 another body); the first kMaxFloorContacts of them (the count says
+  // how many there were). The ZMP is their force-weighted mean.
+  static constexpr int kMaxFloorContacts = 32;
+  Eigen::Vector3d floor_contacts[kMaxFloorContacts];
+  int floor_contact_foot[kMaxFloorContacts] = {};
+  int floor_contact_count = 0;
 };
 
 class Humanoid {

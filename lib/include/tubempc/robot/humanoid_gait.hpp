@@ -117,6 +117,10 @@ struct HumanoidJointLog {
   Eigen::VectorXd t;                // [s]
   Rows q, qdot, tau;                // samples x joints: [rad], [rad/s], the servo's torque [N m]
   Rows contact_force;               // samples x 6: the floor's force on the left foot (fx, fy, fz), then the right [N]
+  // samples x 4 HumanoidMeasurement::kMaxFloorContacts: per floor contact x, y [m], normal force
+  // [N], foot (0 left, 1 right, -1 another body); NaN past the sample's contacts.
+  Rows floor_contacts;
+  Eigen::VectorXi polygon_feet;     // per sample, bit f: foot f's sole is in the true polygon
   CsvTable joints_csv() const;          // t, q_<joint>..., qdot_<joint>..., tau_<joint>...
   CsvTable contact_forces_csv() const;  // t, left_fx, left_fy, left_fz, right_fx, right_fy, right_fz
 };
