@@ -148,8 +148,18 @@ if(TARGET tubempc_python AND TUBEMPC_BUILD_CLI)
   if(tubempc_python_test_deps EQUAL 0)
     add_test(NAME python_module COMMAND ${TUBEMPC_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
              --basetemp=${CMAKE_CURRENT_BINARY_DIR}/python_work ${CMAKE_CURRENT_SOURCE_DIR}/python)
-    set_tests_properties(python_module PROPERTIES LABELS "ci;reproduction" TIMEOUT 900
-      ENVIRONMENT "PYTHONPATH=${TUBEMPC_PYTHON_DIR};PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg;TUBEMPC_CLI=$<TARGET_FILE:tubempc>;TUBEMPC_SOURCE_DIR=${PROJECT_SOURCE_DIR};TUBEMPC_BINARY_DIR=${PROJECT_BINARY_DIR};TUBEMPC_PYTHON_INSTALL_DIR=${TUBEMPC_PYTHON_INSTALL_DIR};CMAKE_COMMAND=${CMAKE_COMMAND}")
+    # Under the sanitizer build the uninstrumented interpreter loads an instrumented module: ASan's
+    # runtime must come first (LD_PRELOAD), and the interpreter's own allocations are not leaks.
+    set(tubempc_python_sanitizer_env "")
+    set(tubempc_python_timeout 900)
+    if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
+      execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE tubempc_libasan
+                      OUTPUT_STRIP_TRAILING_WHITESPACE)
+      set(tubempc_python_sanitizer_env ";LD_PRELOAD=${tubempc_libasan};ASAN_OPTIONS=detect_leaks=0")
+      set(tubempc_python_timeout 5400)
+    endif()
+    set_tests_properties(python_module PROPERTIES LABELS "ci;reproduction" TIMEOUT ${tubempc_python_timeout}
+      ENVIRONMENT "PYTHONPATH=${TUBEMPC_PYTHON_DIR};PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg;TUBEMPC_CLI=$<TARGET_FILE:tubempc>;TUBEMPC_SOURCE_DIR=${PROJECT_SOURCE_DIR};TUBEMPC_BINARY_DIR=${PROJECT_BINARY_DIR};TUBEMPC_PYTHON_INSTALL_DIR=${TUBEMPC_PYTHON_INSTALL_DIR};CMAKE_COMMAND=${CMAKE_COMMAND}${tubempc_python_sanitizer_env}")
   else()
     message(STATUS "${TUBEMPC_PYTHON_EXECUTABLE} lacks pytest, numpy or matplotlib (Debian: python3-pytest python3-numpy "
                    "python3-matplotlib): the Python module's tests are skipped")
