@@ -153,9 +153,13 @@ if(TARGET tubempc_python AND TUBEMPC_BUILD_CLI)
     set(tubempc_python_sanitizer_env "")
     set(tubempc_python_timeout 900)
     if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
+      # libstdc++ too: the interpreter does not link it, and ASan's __cxa_throw interceptor finds
+      # no real function to call unless the library is there when ASan starts.
       execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE tubempc_libasan
                       OUTPUT_STRIP_TRAILING_WHITESPACE)
-      set(tubempc_python_sanitizer_env ";LD_PRELOAD=${tubempc_libasan};ASAN_OPTIONS=detect_leaks=0")
+      execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so.6 OUTPUT_VARIABLE tubempc_libstdcxx
+                      OUTPUT_STRIP_TRAILING_WHITESPACE)
+      set(tubempc_python_sanitizer_env ";LD_PRELOAD=${tubempc_libasan} ${tubempc_libstdcxx};ASAN_OPTIONS=detect_leaks=0")
       set(tubempc_python_timeout 5400)
     endif()
     set_tests_properties(python_module PROPERTIES LABELS "ci;reproduction" TIMEOUT ${tubempc_python_timeout}
