@@ -186,6 +186,8 @@ std::string HistoryAnalysis::status(size_t t, size_t n) const {
   return st;
 }
 
+bool HistoryPaperSeries::ever_changed() const { return std::find(changed.begin(), changed.end(), true) != changed.end(); }
+
 int HistoryAnalysis::flagged_benchmarks() const {
   int n = 0;
   for (const HistoryBenchSeries& s : benchmarks)
@@ -227,6 +229,8 @@ HistoryAnalysis analyse_history(std::vector<HistoryRecord> records, const Histor
   bo.threshold = options.threshold;
   bo.alpha = options.alpha;
   std::map<std::string, size_t> series;
+  std::vector<std::string> machine;
+  for (const HistoryRecord& r : a.bench_runs) machine.push_back(r.machine_key());
   for (size_t r = 0; r < a.bench_runs.size(); ++r) {
     for (const HistoryBenchmark& b : a.bench_runs[r].benchmarks) {
       const auto [it, fresh] = series.emplace(b.id(), a.benchmarks.size());
@@ -238,10 +242,10 @@ HistoryAnalysis analyse_history(std::vector<HistoryRecord> records, const Histor
       p.min = *std::min_element(b.real_ns.begin(), b.real_ns.end());
       p.max = *std::max_element(b.real_ns.begin(), b.real_ns.end());
       p.repetitions = int(b.real_ns.size());
-      p.machine_changed = !s.points.empty() && a.bench_runs[s.points.back().run].machine_key() != a.bench_runs[r].machine_key();
+      p.machine_changed = !s.points.empty() && machine[s.points.back().run] != machine[r];
       for (size_t k = s.points.size(); k-- > 0;) {
         const size_t earlier = s.points[k].run;
-        if (a.bench_runs[earlier].machine_key() != a.bench_runs[r].machine_key()) continue;
+        if (machine[earlier] != machine[r]) continue;
         const HistoryBenchmark* old = nullptr;
         for (const HistoryBenchmark& ob : a.bench_runs[earlier].benchmarks)
           if (ob.id() == b.id()) old = &ob;
@@ -395,7 +399,7 @@ void write_history_page(const HistoryAnalysis& a, OutputDirectory& out) {
   h << "<section id=\"paper\">\n<h2>Paper numbers (tubempc reproduce) over commits</h2>\n";
   if (!a.paper.empty()) {
     int moved = 0;
-    for (const HistoryPaperSeries& s : a.paper) moved += std::find(s.changed.begin(), s.changed.end(), true) != s.changed.end();
+    for (const HistoryPaperSeries& s : a.paper) moved += s.ever_changed();
     h << "<p>" << moved << " of " << a.paper.size() << " numbers changed at least once (listed first, the changes marked).</p>\n";
   }
   if (a.paper.empty()) h << "<p>No reproduce run recorded.</p>\n";
@@ -407,10 +411,8 @@ void write_history_page(const HistoryAnalysis& a, OutputDirectory& out) {
     // The numbers that changed first, then the others, each in key order.
     std::vector<const HistoryPaperSeries*> rows;
     for (int pass = 0; pass < 2; ++pass)
-      for (const HistoryPaperSeries& s : a.paper) {
-        const bool changed = std::find(s.changed.begin(), s.changed.end(), true) != s.changed.end();
-        if (changed == (pass == 0)) rows.push_back(&s);
-      }
+      for (const HistoryPaperSeries& s : a.paper)
+        if (s.ever_changed() == (pass == 0)) rows.push_back(&s);
     for (const HistoryPaperSeries* sp : rows) {
       const HistoryPaperSeries& s = *sp;
       h << "<tr><td>" << escape(s.key) << "</td>";

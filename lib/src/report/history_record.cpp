@@ -23,9 +23,8 @@ using nlohmann::json;
 constexpr const char* kRecordFormat = "tubempc-history-record";
 constexpr const char* kNumbersFormat = "tubempc-paper-numbers";
 
-[[noreturn]] void bad(const std::string& source, const std::string& why) {
-  throw ScenarioError("history record " + source + ": " + why);
-}
+// `what` opens every message: "history record FILE", "verdict FILE", "paper numbers FILE".
+[[noreturn]] void bad(const std::string& what, const std::string& why) { throw ScenarioError(what + ": " + why); }
 
 const json& field(const json& j, const char* key, const std::string& source, const std::string& where = "") {
   if (!j.is_object() || !j.contains(key)) bad(source, "no field '" + where + key + "'");
@@ -187,64 +186,65 @@ std::string to_json(const HistoryRecord& r) {
 }
 
 HistoryRecord read_history_record(const std::string& text, const std::string& source) {
-  const json j = report_detail::parse_strict_json(text, "history record " + source);
-  if (!j.is_object()) bad(source, "not a JSON object");
-  if (string_field(j, "format", source) != kRecordFormat) bad(source, "'format' is not '" + std::string(kRecordFormat) + "'");
-  const json& v = field(j, "version", source);
-  if (!v.is_number_integer()) bad(source, "'version' is not an integer");
+  const std::string what = "history record " + source;
+  const json j = report_detail::parse_strict_json(text, what);
+  if (!j.is_object()) bad(what, "not a JSON object");
+  if (string_field(j, "format", what) != kRecordFormat) bad(what, "'format' is not '" + std::string(kRecordFormat) + "'");
+  const json& v = field(j, "version", what);
+  if (!v.is_number_integer()) bad(what, "'version' is not an integer");
   HistoryRecord r;
   r.source = source;
   r.version = v.get<int>();
   if (r.version > kHistoryRecordVersion)
-    bad(source, "format version " + std::to_string(r.version) + " is newer than this build reads (" + std::to_string(kHistoryRecordVersion) +
+    bad(what, "format version " + std::to_string(r.version) + " is newer than this build reads (" + std::to_string(kHistoryRecordVersion) +
                     "): update tubempc");
-  if (r.version < 1) bad(source, "format version " + std::to_string(r.version) + " does not exist");
-  r.kind = parse_kind(string_field(j, "kind", source), source);
-  r.date = string_field(j, "date", source);
-  r.commit = string_field(j, "commit", source);
+  if (r.version < 1) bad(what, "format version " + std::to_string(r.version) + " does not exist");
+  r.kind = parse_kind(string_field(j, "kind", what), what);
+  r.date = string_field(j, "date", what);
+  r.commit = string_field(j, "commit", what);
   try {
     check_history_date(r.date, "date");
     check_history_commit(r.commit, "commit");
   } catch (const InvalidValueError& e) {
-    bad(source, e.what());
+    bad(what, e.what());
   }
-  const json& m = field(j, "machine", source);
-  if (!m.is_object()) bad(source, "'machine' is not an object");
+  const json& m = field(j, "machine", what);
+  if (!m.is_object()) bad(what, "'machine' is not an object");
   for (const auto& [k, val] : m.items()) {
-    if (!val.is_string()) bad(source, "'machine." + k + "' is not a string");
+    if (!val.is_string()) bad(what, "'machine." + k + "' is not a string");
     r.machine.emplace_back(k, val.get<std::string>());
   }
-  r.seed = optional_integer(j, "seed", source);
-  r.samples_per_property = optional_integer(j, "samples_per_property", source);
-  const json& tests = field(j, "tests", source);
-  if (!tests.is_array()) bad(source, "'tests' is not an array");
+  r.seed = optional_integer(j, "seed", what);
+  r.samples_per_property = optional_integer(j, "samples_per_property", what);
+  const json& tests = field(j, "tests", what);
+  if (!tests.is_array()) bad(what, "'tests' is not an array");
   std::set<std::string> ids;
   for (size_t i = 0; i < tests.size(); ++i) {
-    r.tests.push_back(parse_test(tests[i], source, i));
+    r.tests.push_back(parse_test(tests[i], what, i));
     if (!ids.insert(r.tests.back().suite + "\n" + r.tests.back().id()).second)
-      bad(source, "test '" + bounded_message(r.tests.back().id(), 120) + "' is listed twice");
+      bad(what, "test '" + bounded_message(r.tests.back().id(), 120) + "' is listed twice");
   }
-  const json& benches = field(j, "benchmarks", source);
-  if (!benches.is_array()) bad(source, "'benchmarks' is not an array");
+  const json& benches = field(j, "benchmarks", what);
+  if (!benches.is_array()) bad(what, "'benchmarks' is not an array");
   ids.clear();
   for (size_t i = 0; i < benches.size(); ++i) {
     const std::string where = "benchmarks[" + std::to_string(i) + "].";
     HistoryBenchmark b;
-    b.program = string_field(benches[i], "program", source, where);
-    b.name = string_field(benches[i], "name", source, where);
-    b.real_ns = number_array(benches[i], "real_time_ns", source, where);
-    b.cpu_ns = number_array(benches[i], "cpu_time_ns", source, where);
-    if (b.real_ns.size() != b.cpu_ns.size()) bad(source, "'" + where + "real_time_ns' and 'cpu_time_ns' differ in length");
-    if (!ids.insert(b.id()).second) bad(source, "benchmark '" + bounded_message(b.id(), 120) + "' is listed twice");
+    b.program = string_field(benches[i], "program", what, where);
+    b.name = string_field(benches[i], "name", what, where);
+    b.real_ns = number_array(benches[i], "real_time_ns", what, where);
+    b.cpu_ns = number_array(benches[i], "cpu_time_ns", what, where);
+    if (b.real_ns.size() != b.cpu_ns.size()) bad(what, "'" + where + "real_time_ns' and 'cpu_time_ns' differ in length");
+    if (!ids.insert(b.id()).second) bad(what, "benchmark '" + bounded_message(b.id(), 120) + "' is listed twice");
     r.benchmarks.push_back(std::move(b));
   }
-  const json& paper = field(j, "paper", source);
-  if (!paper.is_object()) bad(source, "'paper' is not an object");
-  for (const auto& [k, val] : paper.items()) r.paper.emplace_back(k, number_value(val, source, "paper." + k));
+  const json& paper = field(j, "paper", what);
+  if (!paper.is_object()) bad(what, "'paper' is not an object");
+  for (const auto& [k, val] : paper.items()) r.paper.emplace_back(k, number_value(val, what, "paper." + k));
   // A record holds what its kind produces.
-  if (r.kind == HistoryRunKind::kVerify && (r.tests.empty() || !r.seed)) bad(source, "a verify record needs 'tests' and a 'seed'");
-  if (r.kind == HistoryRunKind::kBench && r.benchmarks.empty()) bad(source, "a bench record needs 'benchmarks'");
-  if (r.kind == HistoryRunKind::kReproduce && r.paper.empty()) bad(source, "a reproduce record needs 'paper' numbers");
+  if (r.kind == HistoryRunKind::kVerify && (r.tests.empty() || !r.seed)) bad(what, "a verify record needs 'tests' and a 'seed'");
+  if (r.kind == HistoryRunKind::kBench && r.benchmarks.empty()) bad(what, "a bench record needs 'benchmarks'");
+  if (r.kind == HistoryRunKind::kReproduce && r.paper.empty()) bad(what, "a reproduce record needs 'paper' numbers");
   return r;
 }
 
@@ -281,13 +281,7 @@ void add_verdict(const std::string& text, const std::string& source, HistoryReco
   if (!j.contains("tests") || !j["tests"].is_array() || j["tests"].empty()) fail("no 'tests' (an empty run)");
   r->seed = j["seed"].get<long long>();
   r->samples_per_property = j["samples_per_property"].get<long long>();
-  for (size_t i = 0; i < j["tests"].size(); ++i) {
-    try {
-      r->tests.push_back(parse_test(j["tests"][i], source, i));
-    } catch (const ScenarioError& e) {
-      fail(std::string(e.what()).substr(std::string("history record " + source + ": ").size()));
-    }
-  }
+  for (size_t i = 0; i < j["tests"].size(); ++i) r->tests.push_back(parse_test(j["tests"][i], "verdict " + source, i));
 }
 
 void add_benchmark_file(const std::string& text, const std::string& source, HistoryRecord* r) {
@@ -307,13 +301,7 @@ void add_paper_numbers(const std::string& text, const std::string& source, Histo
   if (!j.contains("version") || !j["version"].is_number_integer()) fail("no integer 'version'");
   if (j["version"].get<int>() > 1) fail("format version " + j["version"].dump() + " is newer than this build reads (1)");
   if (!j.contains("numbers") || !j["numbers"].is_object() || j["numbers"].empty()) fail("no 'numbers'");
-  for (const auto& [k, val] : j["numbers"].items()) {
-    try {
-      r->paper.emplace_back(k, number_value(val, source, "numbers." + k));
-    } catch (const ScenarioError&) {
-      fail("'numbers." + bounded_message(k, 80) + "' is not a number");
-    }
-  }
+  for (const auto& [k, val] : j["numbers"].items()) r->paper.emplace_back(k, number_value(val, "paper numbers " + source, "numbers." + k));
 }
 
 HistoryRecord make_history_record(HistoryRunKind kind, const std::vector<std::pair<std::string, std::string>>& inputs,

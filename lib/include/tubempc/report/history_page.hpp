@@ -58,6 +58,7 @@ struct HistoryPaperSeries {
   std::string key;
   std::vector<std::optional<double>> values;  // per reproduce run (absent: the run had no such number)
   std::vector<bool> changed;                  // differs from the previous run's value (or appeared / vanished)
+  bool ever_changed() const;
 };
 
 struct HistoryAnalysis {
