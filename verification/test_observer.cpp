@@ -366,3 +366,37 @@ TEST(Compensation, TheDeviationOfALogShrinksForAConstantPushAndNotForAFlippingOn
   const DisturbanceObserverModel model(m.A, m.B, m.D, 0.01, ObserverOptions{});
   EXPECT_THROW(held_estimate_deviation(model, few, std::vector<double>(19, 0.0), 100), InvalidValueError);
 }
+
+// DESIGN §9 "Stateful steps": a step at k other than the previous call's k + 1 (a search over
+// states, compare's feasibility grid) restarts the observer at the given state with
+// observer.initial_estimate. So a controller that has walked samples 0..39 of a pushed LIP and is
+// then asked at sample 70 answers exactly as a fresh one asked there first; asked at sample 40
+// instead (in sequence) it answers from its estimate of the push, which a fresh one has not made.
+// Every compensated formulation, under a constant eq. 19 push that the estimate has learnt.
+TEST(Compensation, AStepOutOfSequenceRestartsTheObserverAtTheGivenState) {
+  const FormulationRegistry& reg = default_formulations();
+  int checked = 0;
+  for (const Formulation& f : reg.all()) {
+    if (!f.compensated) continue;
+    GaitScenario s = with_push(section3(), "eq19", "constant+", 0.2);
+    s.formulation = f.key;
+    const GaitRunResult walk = build_gait_experiment(s).run();
+    ASSERT_GT(walk.log.size(), size_t(80)) << f.key;
+    auto walked_to_40 = [&]() {
+      GaitExperiment g = build_gait_experiment(s);
+      for (int k = 0; k < 40; ++k) g.x->step(k, walk.log[size_t(k)].seen[0]);
+      return g;
+    };
+    const Eigen::Vector3d x70 = walk.log[70].seen[0], x40 = walk.log[40].seen[0];
+    GaitExperiment a = walked_to_40();
+    const double out_of_sequence = a.x->step(70, x70).input;
+    GaitExperiment fresh = build_gait_experiment(s);
+    EXPECT_EQ(out_of_sequence, fresh.x->step(70, x70).input) << f.key;
+    GaitExperiment b = walked_to_40();
+    const double in_sequence = b.x->step(40, x40).input;
+    GaitExperiment fresh40 = build_gait_experiment(s);
+    EXPECT_GT(std::abs(in_sequence - fresh40.x->step(40, x40).input), 1e-3) << f.key << ": the learnt estimate made no difference";
+    ++checked;
+  }
+  EXPECT_EQ(checked, 4);
+}
