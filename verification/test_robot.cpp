@@ -657,3 +657,69 @@ TEST(Humanoid, TheRobotsDcmErrorUsesTheOmegaOfTheHeightItWalksAt) {
   EXPECT_LT(worst, 1e-12);
   EXPECT_GT(apart, 1e-4);  // 0.9 mm: eight orders above the recomputation's agreement
 }
+
+// The height of foot f's target at t (plan_feet_at's z).
+double plan_feet_at_height(const PlanePlan& plan, const std::vector<PlanePhase>& phases, double t, double apex, int f) {
+  FootPose p[2];
+  plan_feet_at(plan, phases, t, apex, &p[0], &p[1]);
+  return p[f].position.z();
+}
+
+// docs/ROBOT.md's swing foot (plan_feet_at, what the whole-body controller tracks): from lift-off
+// to the next contact the horizontal pose moves by h(s) = 10 s^3 - 15 s^4 + 6 s^5 of the way
+// (yaw too), the height is 16 a s^2 (1 - s)^2 (apex a at mid-swing), zero velocity at both ends;
+// the stance foot stays on its contact; the lift-off weight is 1 - h(s) in a swing and -1 on the
+// floor. Checked against the polynomials evaluated here, on a turning plan (the yaw moves), at
+// every swing of it.
+TEST(Humanoid, TheSwingFootFollowsTheStatedQuinticAndItsApex) {
+  const PlanePlan plan = turning_plan(6, 1.0, 0.15);
+  const std::vector<PlanePhase> phases = plan.phases();
+  const double apex = 0.05;
+  int swings = 0;
+  for (const PlanePhase& ph : phases) {
+    if (ph.kind != PlanePhase::Kind::kSingleSupport || ph.swing_to < 0 || ph.swing_from < 0) continue;
+    const Contact& from = plan.contacts[size_t(ph.swing_from)];
+    const Contact& to = plan.contacts[size_t(ph.swing_to)];
+    const Contact& stance = plan.contacts[size_t(ph.support_first)];
+    const int f = to.foot == Foot::kLeft ? 0 : 1;
+    for (double s : {0.0, 0.1, 0.25, 0.5, 0.7, 0.9, 1.0}) {
+      const double t = ph.t_start + s * ph.duration;
+      FootPose pose[2];
+      double weight[2];
+      plan_feet_at(plan, phases, t, apex, &pose[0], &pose[1], weight);
+      const double h = s * s * s * (10 - 15 * s + 6 * s * s);
+      const FootPose& sw = pose[f];
+      const FootPose& st = pose[1 - f];
+      if (s < 1.0) {
+        EXPECT_NEAR(sw.position.x(), from.x + h * (to.x - from.x), 1e-12) << "swing " << swings << " s " << s;
+        EXPECT_NEAR(sw.position.y(), from.y + h * (to.y - from.y), 1e-12) << "swing " << swings << " s " << s;
+        EXPECT_NEAR(sw.position.z(), 16 * apex * s * s * (1 - s) * (1 - s), 1e-12) << "swing " << swings << " s " << s;
+        EXPECT_NEAR(std::remainder(sw.yaw - (from.yaw + h * std::remainder(to.yaw - from.yaw, 2 * M_PI)), 2 * M_PI), 0.0, 1e-12);
+        if (s > 0) {
+          EXPECT_NEAR(weight[f], 1 - h, 1e-12);
+        }
+      } else {
+        EXPECT_NEAR(sw.position.x(), to.x, 1e-12);
+        EXPECT_NEAR(sw.position.y(), to.y, 1e-12);
+        EXPECT_EQ(sw.position.z(), 0.0);
+      }
+      EXPECT_EQ(weight[1 - f], -1.0);
+      EXPECT_NEAR(st.position.x(), stance.x, 1e-12);
+      EXPECT_NEAR(st.position.y(), stance.y, 1e-12);
+      EXPECT_EQ(st.position.z(), 0.0);
+    }
+    EXPECT_NEAR(plan_feet_at_height(plan, phases, ph.t_start + 0.5 * ph.duration, apex, f), apex, 1e-12);
+    // Zero velocity at lift-off and touch-down: one-sided differences over 1e-6 of the swing
+    // shrink like the square of the step (the first derivative is zero, the second is not).
+    for (double edge : {0.0, 1.0}) {
+      const double ds = 1e-6, s = edge == 0.0 ? ds : 1.0 - ds;
+      FootPose a[2], b[2];
+      plan_feet_at(plan, phases, ph.t_start + edge * ph.duration + (edge == 0.0 ? 1e-12 : -1e-12), apex, &a[0], &a[1]);
+      plan_feet_at(plan, phases, ph.t_start + s * ph.duration, apex, &b[0], &b[1]);
+      const double speed = (b[f].position - a[f].position).norm() / (ds * ph.duration);
+      EXPECT_LT(speed, 1e-4) << "swing " << swings << " at s = " << edge << ": " << speed << " m/s";
+    }
+    ++swings;
+  }
+  EXPECT_EQ(swings, 6);
+}
