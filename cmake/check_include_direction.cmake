@@ -8,6 +8,9 @@
 # of a file is the first folder under lib/include/tubempc/ or lib/src/ (io/files, io/process and
 # io/text_limits are io_core). The table is read from docs/ARCHITECTURE.md, the rows between the
 # markers "include-direction table: begin" and "... end": the docs and the checker share it.
+# A third-party header of the table between "third-party table: begin" and "... end" (CGAL,
+# Ceres, MuJoCo) may be included only under lib/src/<its module>/: never in a public header, never
+# in another module.
 # Run as
 #   cmake -DROOT=<source>/lib [-DTABLE=<source>/docs/ARCHITECTURE.md] -P check_include_direction.cmake
 # by the target `include_direction`, which every library target depends on;
@@ -44,6 +47,19 @@ foreach(line IN LISTS table_lines)
     endif()
     list(APPEND modules ${module})
     set(allowed_${module} "${deps}")
+  endif()
+endforeach()
+# The third-party table: header prefix -> the one module whose lib/src/ may include it.
+set(in_third FALSE)
+set(third_prefixes "")
+foreach(line IN LISTS table_lines)
+  if(line MATCHES "third-party table: begin")
+    set(in_third TRUE)
+  elseif(line MATCHES "third-party table: end")
+    set(in_third FALSE)
+  elseif(in_third AND line MATCHES "^\\| `([^`]+)` \\| ([a-z_]+) \\|$")
+    list(APPEND third_prefixes "${CMAKE_MATCH_1}")
+    set(third_module_${CMAKE_MATCH_1} "${CMAKE_MATCH_2}")
   endif()
 endforeach()
 if(NOT modules)
@@ -109,6 +125,14 @@ foreach(rel IN LISTS files)
       endif()
     endif()
     if(resolved STREQUAL "")
+      if(bracket STREQUAL "<")
+        foreach(prefix IN LISTS third_prefixes)
+          string(FIND "${path}" "${prefix}" at_prefix)
+          if(at_prefix EQUAL 0 AND NOT rel MATCHES "^src/${third_module_${prefix}}/")
+            list(APPEND violations "lib/${rel}: ${line} - <${prefix}...> stays in lib/src/${third_module_${prefix}}/ (docs/ARCHITECTURE.md)")
+          endif()
+        endforeach()
+      endif()
       continue()  # a system or third-party header
     endif()
     cmake_path(NORMAL_PATH resolved)

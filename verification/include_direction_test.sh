@@ -78,6 +78,26 @@ printf '#include "tubempc/report/table.hpp"\n' > "$work/lib/src/gait/section9.cp
 sed 's/^| `gait` | \(.*\) |$/| `gait` | \1, report |/' "$table" > "$work/ARCHITECTURE.md"
 check "the docs' row edited to allow it" pass "" "$work/ARCHITECTURE.md"
 
+# The third-party table (docs/ARCHITECTURE.md): CGAL, Ceres and MuJoCo only in their module's
+# private sources.
+fresh_tree
+mkdir -p "$work/lib/src/exact" "$work/lib/src/robot" "$work/lib/include/tubempc/robot"
+printf '#include <CGAL/Gmpq.h>\n#include <gmpxx.h>\n' > "$work/lib/src/exact/rational.cpp"
+printf '#include <mujoco/mujoco.h>\n' > "$work/lib/src/robot/humanoid.cpp"
+check "CGAL in exact's sources, MuJoCo in robot's" pass
+printf '#include <CGAL/Gmpq.h>\n' > "$work/lib/src/gait/exact_gait.cpp"
+check "CGAL outside exact" refuse "lib/src/gait/exact_gait.cpp: #include <CGAL/Gmpq.h> - <CGAL/...> stays in lib/src/exact/"
+fresh_tree
+mkdir -p "$work/lib/include/tubempc/robot"
+printf '#pragma once\n#include <mujoco/mujoco.h>\n' > "$work/lib/include/tubempc/robot/model.hpp"
+check "MuJoCo in robot's public header" refuse "lib/include/tubempc/robot/model.hpp: #include <mujoco/mujoco.h> - <mujoco/...> stays in lib/src/robot/"
+fresh_tree
+printf '#include <ceres/ceres.h>\n' > "$work/lib/src/report/fit_report.cpp"
+check "Ceres outside fit" refuse "<ceres/...> stays in lib/src/fit/"
+printf '#include <ceres/ceres.h>\n' > "$work/lib/src/report/fit_report.cpp"
+sed 's/^| `ceres\/` | fit |$/| `ceres\/` | report |/' "$table" > "$work/ARCHITECTURE.md"
+check "the docs' third-party row edited to allow it" pass "" "$work/ARCHITECTURE.md"
+
 rm -rf "$work/lib"
 mkdir -p "$work"
 cp -r "$source/lib" "$work/lib"
