@@ -2,10 +2,31 @@
 // allocation by Eigen inside solve() or update_vectors() aborts the test.
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
 #include "tubempc/qp/dense_qp_solver.hpp"
 #include "tubempc/qp/random_qp.hpp"
+#include "tubempc/qp/tridiagonal_qp.hpp"
 
 using namespace tubempc;
+
+// Every heap allocation of the program, counted (EIGEN_RUNTIME_NO_MALLOC sees only Eigen's; a
+// std::vector's growth goes through operator new).
+namespace {
+std::atomic<long> heap_allocations{0};
+}  // namespace
+void* operator new(std::size_t n) {
+  heap_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) { return operator new(n); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 TEST(QpNoMalloc, SolveDoesNotAllocateAfterSetup) {
   for (std::uint32_t seed = 1; seed <= 40; ++seed) {
@@ -165,4 +186,52 @@ TEST(MpcNoMalloc, CompensatedStepDoesNotAllocate) {
     x = A * x + B * u + D * 0.3;
   }
   EXPECT_NEAR(c.estimate(), 0.3, 1e-6);
+}
+
+// tridiagonal_qp.hpp's reserve(n): solve() does not allocate at size n, and at any other size
+// up to n once a problem of that size has been solved (the result's vectors take the problem's
+// size). Reserved once for 60: the first solves at 60 allocate nothing; at 7, 20 and 33 the first
+// solve may resize the result, and every later solve (cold and warm, box rows active on both
+// sides, with and without the equality row) allocates nothing, Eigen's or any other. The counter
+// is live: a problem above the reservation allocates.
+TEST(QpNoMalloc, TheTridiagonalSolverDoesNotAllocateAfterReserve) {
+  auto problem = [](int n, bool equality) {
+    TridiagonalQp qp;
+    qp.diagonal = Eigen::VectorXd::LinSpaced(n, 2.0, 3.0);
+    qp.off_diagonal = Eigen::VectorXd::Constant(n - 1, -0.6);
+    qp.f = Eigen::VectorXd::LinSpaced(n, -4.0, 4.0);
+    qp.lower = Eigen::VectorXd::Constant(n, -0.5);
+    qp.upper = Eigen::VectorXd::Constant(n, 0.8);
+    qp.has_equality = equality;
+    if (equality) {
+      qp.equality_row = Eigen::VectorXd::Ones(n);
+      qp.equality_rhs = 0.1 * n;
+    }
+    return qp;
+  };
+  TridiagonalQpSolver solver;
+  solver.reserve(60);
+  std::vector<signed char> warm;
+  warm.reserve(64);
+  int optimal = 0, solves = 0;
+  auto counted = [&](const TridiagonalQp& qp) {
+    const long before = heap_allocations.load();
+    Eigen::internal::set_is_malloc_allowed(false);
+    const QpStatus cold = solver.solve(qp).status;
+    warm.assign(solver.result().bound_state.begin(), solver.result().bound_state.end());
+    const QpStatus hot = solver.solve(qp, warm).status;
+    Eigen::internal::set_is_malloc_allowed(true);
+    optimal += (cold == QpStatus::kOptimal) + (hot == QpStatus::kOptimal);
+    solves += 2;
+    return heap_allocations.load() - before;
+  };
+  for (bool equality : {false, true}) EXPECT_EQ(counted(problem(60, equality)), 0) << "at the reserved size";
+  for (int n : {7, 20, 33}) {
+    solver.solve(problem(n, false));  // the result takes the size n
+    for (bool equality : {false, true}) EXPECT_EQ(counted(problem(n, equality)), 0) << "n " << n << " equality " << equality;
+  }
+  EXPECT_EQ(optimal, solves);
+  const long before = heap_allocations.load();
+  solver.solve(problem(90, true));
+  EXPECT_GT(heap_allocations.load() - before, 0) << "the counter saw no allocation where the solver must grow";
 }

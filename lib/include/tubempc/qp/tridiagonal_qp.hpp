@@ -76,7 +76,8 @@ class TridiagonalQpSolver {
   };
   TridiagonalQpSolver() = default;
   explicit TridiagonalQpSolver(Settings s) : settings_(s) {}
-  // Preallocates for problems of size n; solve() then does not allocate for sizes <= n.
+  // Preallocates for problems of size n: solve() then does not allocate at size n, nor at a
+  // smaller size once it has solved a problem of that size (the first resizes the result's vectors).
   void reserve(Eigen::Index n);
   // warm: bound states of a previous solution (e.g. shifted by one step), or empty.
   const TridiagonalQpResult& solve(const TridiagonalQp& qp, const std::vector<signed char>& warm = {});
