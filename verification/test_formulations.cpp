@@ -350,6 +350,56 @@ TEST(Balance, EveryToolGivesTheSameVerdictOnTheSameRun) {
   }
 }
 
+// balance.hpp on a plant that can fall: each clause decides at its edge (a stand of exactly
+// kStandAfterLastStep passes, 1 ms short fails; a CoM just below kRestSpeed passes, at it fails; its
+// ground point on the polygon's edge passes, 1 mm outside fails), and what a LIP's verdict counts
+// (the DCM above its limit, infeasible QPs, the ZMP outside) does not decide there: it is reported
+// beside (balance_remarks). Every tool's verdict agrees (the cells of the test above).
+TEST(Balance, OnAPlantThatCanFallEachClauseDecidesAtItsEdgeAndTheLipsClausesDoNot) {
+  GaitSummary ok;
+  ok.judged_by_fall = true;
+  ok.steps = ok.planned_steps = 300;
+  ok.sample_time = 0.01;
+  ok.stand_time = kStandAfterLastStep;
+  ok.final_com_speed = kRestSpeed - 1e-6;
+  ok.final_com_margin = 0.0;
+  struct Case {
+    const char* what;
+    GaitSummary m;
+    const char* failure;  // nullptr: balanced
+  };
+  std::vector<Case> cases{{"at every edge", ok, nullptr}};
+  GaitSummary m = ok;
+  m.stand_time = kStandAfterLastStep - 1e-3;
+  cases.push_back({"a stand 1 ms short", m, "stood 1.999 s after its last step, not 2 s"});
+  m = ok;
+  m.final_com_speed = kRestSpeed;
+  cases.push_back({"the CoM at the rest speed", m, "not at rest after the stand: the CoM at 0.05 m/s"});
+  m = ok;
+  m.final_com_margin = -1e-3;
+  cases.push_back({"the CoM 1 mm outside the polygon", m, "the CoM 0.001 m outside the support polygon after the stand"});
+  m = ok;
+  m.fallen_at = 120;
+  m.fall_cause = "pelvis at 0.41 m, below 0.5 m";
+  cases.push_back({"a fall", m, "fell at 1.2 s: pelvis at 0.41 m, below 0.5 m"});
+  m = ok;
+  m.first_dcm_violation = 40;
+  m.max_dcm_error_axis[1] = 0.3;
+  m.infeasible_steps[0] = 7;
+  m.polygon_violations = 3;
+  m.min_polygon_margin = -0.02;
+  cases.push_back({"a LIP's failures, no fall", m, nullptr});
+  for (const Case& c : cases) {
+    EXPECT_EQ(is_balanced(c.m), c.failure == nullptr) << c.what << ": " << balance_failure(c.m);
+    if (c.failure) EXPECT_NE(balance_failure(c.m).find(c.failure), std::string::npos) << c.what << ": " << balance_failure(c.m);
+    std::string why;
+    EXPECT_EQ(margin_run_passes(c.m, &why), c.failure == nullptr) << c.what << ": " << why;
+    EXPECT_EQ(comparison_balanced_cell(c.m) == "yes", c.failure == nullptr) << c.what;
+  }
+  EXPECT_NE(balance_remarks(cases.back().m).find("7 infeasible QPs"), std::string::npos) << balance_remarks(cases.back().m);
+  EXPECT_NE(balance_remarks(cases.back().m).find("above its limit from sample 40"), std::string::npos) << balance_remarks(cases.back().m);
+}
+
 // The DCM error is the true one: x_u = x_c + xdot_c / omega* with the plant's omega*, against
 // each axis's own limit (twice the sole's half-length on x, half-width on y).
 TEST(Balance, TheDcmUsesThePlantsOmegaAndEachAxisOwnLimit) {

@@ -10,12 +10,13 @@ bool is_balanced(const GaitSummary& s) { return balance_failure(s).empty(); }
 
 namespace {
 
-std::string three_digits(double v) {
+std::string digits(double v, int precision) {
   std::ostringstream os;
-  os.precision(3);
+  os.precision(precision);
   os << v;
   return os.str();
 }
+std::string three_digits(double v) { return digits(v, 3); }
 
 // A plant that can fall: the fall, the whole plan and its stand, at rest above the feet.
 std::string fall_failure(const GaitSummary& s) {
@@ -29,7 +30,7 @@ std::string fall_failure(const GaitSummary& s) {
   std::ostringstream os;
   auto clause = [&](const std::string& c) { os << (os.tellp() > 0 ? ", " : "") << c; };
   if (!(s.stand_time >= kStandAfterLastStep - 1e-9))
-    clause("stood " + three_digits(s.stand_time) + " s after its last step, not " + three_digits(kStandAfterLastStep) + " s");
+    clause("stood " + digits(s.stand_time, 6) + " s after its last step, not " + three_digits(kStandAfterLastStep) + " s");
   if (!(s.final_com_speed >= 0 && s.final_com_speed < kRestSpeed))
     clause("not at rest after the stand: the CoM at " + three_digits(s.final_com_speed) + " m/s (at rest: below " + three_digits(kRestSpeed) + ")");
   if (!(s.final_com_margin >= 0))
