@@ -176,6 +176,50 @@ TEST(SemidefiniteQp, TheFarStartDrawsTheFixedEpsilonLoopLostAreAnswered) {
   }
 }
 
+// Draws of the two properties that ended in MAX_ITERATIONS or ILL_CONDITIONED (seeds 1..30000
+// bounded, 1..20000 unbounded; 37 and 33 draws, 0.14 % and 0.17 %), each now answered:
+//  - bounded: at eps = 1e-4 |H| a step's Goldfarb-Idnani run ended INACCURATE far from its own KKT
+//    point (|x| 7.7e9 in a box), the loop took it and ran away (objective 7.7e132); such a step is
+//    now retried with eps ten times larger (ProximalQpSolver::eps_raises);
+//  - unbounded: the steps drifted (about 2.9 per step at eps 14.4) without ever passing the
+//    projection certificate: they keep rows active that the ray leaves, so the projection onto
+//    null(H, E, active rows) was {0}; the nearest ray of the recession cone is now tried as well.
+// Checked as the properties check them: the KKT gate and the bracket of a perturbed strictly convex
+// solve, or a ray certified on the data.
+TEST(SemidefiniteQp, TheRunawayAndDriftingDrawsAreAnswered) {
+  for (const std::uint32_t seed : {1621u, 23095u, 23315u, 25887u, 26537u, 26848u, 27800u, 27829u, 28942u, 29398u, 29487u}) {
+    const SemidefiniteQpCase c = random_semidefinite_qp(seed, 15, 40, false);
+    const QpResult r = solve_dense_qp(c.problem);
+    ASSERT_EQ(r.status, QpStatus::kOptimal) << "bounded seed " << seed << ": " << c.description << "; " << r.BriefReport();
+    EXPECT_LE(kkt_residuals(c.problem, r.x, r.y_equality, r.z_inequality).max(), 1e-8) << "bounded seed " << seed;
+    QpProblem perturbed = c.problem;
+    const double delta = 1e-2 * std::max(1.0, c.problem.H.cwiseAbs().maxCoeff());
+    perturbed.H.diagonal().array() += delta;
+    DenseQpSolver strict;
+    strict.setup(perturbed);
+    const QpResult& sr = strict.solve();
+    ASSERT_EQ(sr.status, QpStatus::kOptimal) << "bounded seed " << seed;
+    const double fx = objective(c.problem, r.x), fd = objective(c.problem, sr.x);
+    const double slack = 1e-9 * std::max(1.0, std::abs(fx));
+    EXPECT_LE(fx, fd + slack) << "bounded seed " << seed;
+    EXPECT_LE(fd, fx + 0.5 * delta * r.x.squaredNorm() + slack) << "bounded seed " << seed;
+  }
+  {  // the runaway draw's retry is counted
+    const SemidefiniteQpCase c = random_semidefinite_qp(23095u, 15, 40, false);
+    ProximalQpSolver p;
+    p.setup(c.problem);
+    EXPECT_EQ(p.solve().status, QpStatus::kOptimal);
+    EXPECT_GE(p.eps_raises(), 1);
+  }
+  for (const std::uint32_t seed : {15593u, 15772u, 16176u, 16242u, 17129u, 17718u, 18870u}) {
+    const SemidefiniteQpCase c = random_semidefinite_qp(seed, 2, 12, true);
+    const QpResult r = solve_dense_qp(c.problem);
+    std::string why;
+    ASSERT_EQ(r.status, QpStatus::kUnbounded) << "unbounded seed " << seed << ": " << c.description << "; " << r.BriefReport();
+    EXPECT_TRUE(is_unbounded_ray(c.problem, r.unbounded_direction, &why)) << "unbounded seed " << seed << ": " << why;
+  }
+}
+
 // The quadruped's centroidal MPC QP with unweighted contact forces: DenseQpSolver alone refuses
 // it (SINGULAR_HESSIAN); solve_dense_qp answers it, checked against the oracle (2 steps) and the
 // KKT gate (10 steps, 180 variables).

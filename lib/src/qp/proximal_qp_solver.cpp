@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <vector>
 
@@ -15,6 +16,11 @@ namespace tubempc {
 
 namespace {
 using Clock = std::chrono::steady_clock;
+// A step that missed its own KKT gate (INACCURATE) is still taken when its relative KKT residual
+// is below this (a narrow miss: the next step starts from it); above, it is retried (solve()).
+constexpr double kStepAcceptance = 1e-6;
+// eps is raised at most to this multiple of its start.
+constexpr double kMaxEpsRaise = 1e6;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 double max_abs(const Eigen::MatrixXd& M) { return M.size() ? M.cwiseAbs().maxCoeff() : 0.0; }
 }  // namespace
@@ -105,8 +111,67 @@ bool ProximalQpSolver::unbounded_certificate(const Eigen::VectorXd& step, const 
   const Eigen::MatrixXd N = svd.matrixV().rightCols(n - rank);  // the null space of M
   Eigen::VectorXd r = N * (N.transpose() * d);
   const double rsize = r.size() ? r.cwiseAbs().maxCoeff() : 0.0;
-  if (!(rsize >= 0.5)) return false;  // the step was not (nearly) a null direction
-  r /= rsize;
+  if (rsize >= 0.5) {
+    r /= rsize;
+    if (is_certified_ray(r)) {
+      *ray = r;
+      return true;
+    }
+  }
+  // The step still curves (its H-part decays slowly at a large eps, and it keeps rows active that
+  // the ray leaves): the nearest ray of the recession cone instead, min |r - d|^2 over r in
+  // null(H) and null(E) with every row's recession sign and f'r <= f'd / 2, a strictly convex QP
+  // in the coordinates of an orthonormal basis of null(H) and null(E); then the same checks.
+  if (!(problem_.f.dot(d) < 0)) return false;
+  Eigen::MatrixXd Z(n + problem_.E.rows(), n);
+  Z.topRows(n) = problem_.H / hscale;
+  for (Eigen::Index i = 0; i < problem_.E.rows(); ++i) Z.row(n + i) = problem_.E.row(i) / std::max(1e-300, problem_.E.row(i).cwiseAbs().maxCoeff());
+  const Eigen::BDCSVD<Eigen::MatrixXd> zsvd(Z, Eigen::ComputeFullV);
+  const Eigen::VectorXd& zs = zsvd.singularValues();
+  Eigen::Index zrank = 0;
+  while (zrank < zs.size() && zs(zrank) > 1e-10 * std::max(1.0, zs.size() ? zs(0) : 0.0)) ++zrank;
+  if (zrank == n) return false;
+  const Eigen::MatrixXd B = zsvd.matrixV().rightCols(n - zrank);
+  const Eigen::Index m = B.cols();
+  QpProblem cone;
+  cone.H = Eigen::MatrixXd::Identity(m, m);
+  cone.f = -B.transpose() * d;
+  cone.E.resize(0, m);
+  cone.e.resize(0);
+  std::vector<Eigen::Index> rows;
+  for (Eigen::Index i = 0; i < problem_.A.rows(); ++i)
+    if (std::isfinite(problem_.l(i)) || std::isfinite(problem_.u(i))) rows.push_back(i);
+  const Eigen::Index k = Eigen::Index(rows.size());
+  cone.A.resize(k + 1, m);
+  cone.l.resize(k + 1);
+  cone.u.resize(k + 1);
+  const double inf = std::numeric_limits<double>::infinity();
+  for (Eigen::Index j = 0; j < k; ++j) {
+    const Eigen::Index i = rows[size_t(j)];
+    const double an = std::max(1e-300, problem_.A.row(i).cwiseAbs().maxCoeff());
+    cone.A.row(j) = (problem_.A.row(i) / an) * B;
+    cone.l(j) = std::isfinite(problem_.l(i)) ? 0.0 : -inf;
+    cone.u(j) = std::isfinite(problem_.u(i)) ? 0.0 : inf;
+  }
+  const double fn = std::max(1.0, problem_.f.cwiseAbs().maxCoeff());
+  cone.A.row(k) = (problem_.f / fn).transpose() * B;
+  cone.l(k) = -inf;
+  cone.u(k) = 0.5 * problem_.f.dot(d) / fn;
+  DenseQpSolver nearest(settings_);
+  nearest.setup(cone);
+  const QpResult& c = nearest.solve();
+  if (c.status != QpStatus::kOptimal) return false;
+  r = B * c.x;
+  const double csize = r.size() ? r.cwiseAbs().maxCoeff() : 0.0;
+  if (!(csize > 0) || !std::isfinite(csize)) return false;
+  r /= csize;
+  if (!is_certified_ray(r)) return false;
+  *ray = r;
+  return true;
+}
+
+bool ProximalQpSolver::is_certified_ray(const Eigen::VectorXd& r) const {
+  const double hscale = std::max(1.0, max_abs(problem_.H));
   const double tol = 1e-9;
   if (!((problem_.H * r).cwiseAbs().maxCoeff() <= tol * hscale)) return false;
   if (!(problem_.f.dot(r) < -tol * std::max(1.0, problem_.f.cwiseAbs().maxCoeff()))) return false;
@@ -117,7 +182,6 @@ bool ProximalQpSolver::unbounded_certificate(const Eigen::VectorXd& step, const 
     if (std::isfinite(problem_.l(i)) && ar < -atol) return false;
     if (std::isfinite(problem_.u(i)) && ar > atol) return false;
   }
-  *ray = r;
   return true;
 }
 
@@ -174,6 +238,8 @@ const QpResult& ProximalQpSolver::solve() {
   if (eps_ != eps_start_) set_eps(eps_start_);
   center_.setZero();
   std::vector<ActiveConstraint> working;
+  double floor = eps_floor_;  // raised by a step that failed (below)
+  eps_raises_ = 0;
   outer_ = 0;
   int iterations = 0;
   double last_moved = 0.0;
@@ -181,8 +247,9 @@ const QpResult& ProximalQpSolver::solve() {
   for (outer_ = 1; outer_ <= proximal_.max_outer_iterations; ++outer_) {
     // Continuation: eps from eps_start down to its floor by 10 per step, so that the first
     // steps' unconstrained minimisers stay near the centre (a far start costs GI its digits).
-    if (outer_ > 1 && eps_ > eps_floor_) set_eps(std::max(eps_floor_, 0.1 * eps_));
+    if (outer_ > 1 && eps_ > floor) set_eps(std::max(floor, 0.1 * eps_));
     shifted_f_ = problem_.f - eps_ * center_;
+    regularized_.f = shifted_f_;  // the step's own problem, for its KKT check below
     step_.update_vectors(shifted_f_, problem_.e, problem_.l, problem_.u);
     // Cold: warm-started from the previous step's working set, DenseQpSolver diverged on a
     // degenerate vertex (the seeded generator's n 37, 37 active rows, 12 equalities: objective
@@ -198,7 +265,22 @@ const QpResult& ProximalQpSolver::solve() {
     // it, and only the original problem's gate below decides OPTIMAL; a step that is not finite
     // is not (seed 15 of the unbounded property walked INACCURATE iterates to 1e306, where
     // DenseQpSolver now stops with ILL_CONDITIONED instead of overrunning its working set).
-    if ((r.status != QpStatus::kOptimal && r.status != QpStatus::kInaccurate) || !r.x.allFinite()) {
+    bool failed = (r.status != QpStatus::kOptimal && r.status != QpStatus::kInaccurate) || !r.x.allFinite();
+    // An INACCURATE step far from its own KKT point is no step: from a far unconstrained start
+    // (|f| / eps away at a small eps) Goldfarb-Idnani can end on a wrong working set with iterates
+    // of 1e9 and more, and the loop then ran away (objective 1e132, seed 23095 of the bounded
+    // property). Such a step, or a failed one, is retried from the same centre with eps ten times
+    // larger, which stays the floor of the continuation from then on (a larger eps puts the
+    // step's minimiser nearer the centre); the polish still ends the loop at the original optimum.
+    if (!failed && r.status == QpStatus::kInaccurate)
+      failed = !(kkt_residuals(regularized_, r.x, r.y_equality, r.z_inequality).max() <= kStepAcceptance);
+    if (failed && eps_ < kMaxEpsRaise * eps_start_ && outer_ < proximal_.max_outer_iterations) {
+      floor = 10.0 * eps_;
+      set_eps(floor);
+      ++eps_raises_;
+      continue;
+    }
+    if (failed) {
       why << "proximal step " << outer_ << " (H + " << eps_ << " I): " << to_string(r.status)
           << (r.message.empty() ? "" : ": " + r.message);
       result_.objective = 0.5 * r.x.dot(problem_.H * r.x) + problem_.f.dot(r.x);

@@ -29,10 +29,18 @@
 // SVD), which removes the steps' rounding and the slow tail of their curved part,
 // then each condition is checked on the original data for the projection r / |r|_inf (relative
 // tolerance 1e-9 of the data's scale); the status is then UNBOUNDED, `unbounded_direction` = r.
-// Known limit (measured on verification/support/random_semidefinite_qp, seeds 1..90 x 100 draws):
-// 5 of the 90 runs of the bounded n = 15..40 property and 8 of the 90 unbounded ones meet a draw
-// that ends in MAX_ITERATIONS (an honest status, never a wrong OPTIMAL), about 0.06 % and 0.09 %
-// of the draws (without the continuation: 16 and 18 runs): badly scaled, degenerate vertices.
+// A step that fails, or ends INACCURATE with a relative KKT residual of its own problem above
+// 1e-6 (Goldfarb-Idnani from a far unconstrained start can end on a wrong working set, |x| 1e9 in
+// a box), is not taken: it is retried from the same centre with eps ten times larger, which is
+// the continuation's floor from then on (eps_raises()). A drifting step that the projection above
+// cannot certify (it keeps rows active that the ray leaves) is certified through the nearest ray
+// of the recession cone: min |r - d|^2 over null(H) and null(E) with the rows' recession signs
+// and f'r <= f'd / 2, a small strictly convex QP, then the same checks on the data.
+// Known limit (measured on verification/support/random_semidefinite_qp: seeds 1..30000 of the
+// bounded n = 15..40 draws, 1..20000 of the unbounded ones): 2 and 1 draws end in MAX_ITERATIONS
+// (0.007 % and 0.005 %; before the retry and the cone certificate 37 and 33): the steps converge
+// slowly at eps's floor (KKT residual 2e-5 to 9e-5 after 200 steps) and the working set does not
+// repeat for the polish. An honest status, never a wrong OPTIMAL.
 #pragma once
 
 #include <string>
@@ -58,11 +66,18 @@ class ProximalQpSolver {
   const QpResult& result() const { return result_; }
   double eps() const { return eps_; }
   int outer_iterations() const { return outer_; }
+  // How often the last solve raised eps after a step that failed or ended far from its own KKT
+  // point (INACCURATE with a relative KKT residual above 1e-6): the step is retried from the same
+  // centre with eps ten times larger, which is the continuation's floor from then on.
+  int eps_raises() const { return eps_raises_; }
 
  private:
   // The cleaned ray of a step, when it certifies unboundedness (see above).
   bool unbounded_certificate(const Eigen::VectorXd& step, const std::vector<ActiveConstraint>& working,
                              Eigen::VectorXd* ray) const;
+  // r (|r|_inf = 1) satisfies H r = 0, f'r < 0, E r = 0 and every row's recession sign on the
+  // original data, each to a relative 1e-9.
+  bool is_certified_ray(const Eigen::VectorXd& r) const;
   // The working set's KKT system of the original H solved directly (see above); true and the
   // result's x, y, z set when it passes the KKT gate at 1e-3 optimality_tolerance.
   bool polish(const std::vector<ActiveConstraint>& working);
@@ -75,6 +90,7 @@ class ProximalQpSolver {
   DenseQpSolver step_;
   double eps_ = 0.0;
   int outer_ = 0;
+  int eps_raises_ = 0;
   QpStatus refused_ = QpStatus::kNotRun;  // kNotConvex when H has a negative eigenvalue
   std::string refused_message_;
   Eigen::VectorXd center_, shifted_f_;
