@@ -183,11 +183,15 @@ TEST(SemidefiniteQp, TheFarStartDrawsTheFixedEpsilonLoopLostAreAnswered) {
 //    now retried with eps ten times larger (ProximalQpSolver::eps_raises);
 //  - unbounded: the steps drifted (about 2.9 per step at eps 14.4) without ever passing the
 //    projection certificate: they keep rows active that the ray leaves, so the projection onto
-//    null(H, E, active rows) was {0}; the nearest ray of the recession cone is now tried as well.
+//    null(H, E, active rows) was {0}; the nearest ray of the recession cone is now tried as well;
+//  - bounded, slow (13755, 22896; unbounded 10512): with the working set repeated the steps drift
+//    along a flat direction at |g| / eps per step (0.00114 for 200 steps, the KKT residual stuck
+//    at 8.6e-5); the centre now jumps to the segment's minimiser within the rows (drift_jumps).
+// Over seeds 1..70000 bounded and 1..60000 unbounded, none is left unanswered.
 // Checked as the properties check them: the KKT gate and the bracket of a perturbed strictly convex
 // solve, or a ray certified on the data.
 TEST(SemidefiniteQp, TheRunawayAndDriftingDrawsAreAnswered) {
-  for (const std::uint32_t seed : {1621u, 23095u, 23315u, 25887u, 26537u, 26848u, 27800u, 27829u, 28942u, 29398u, 29487u}) {
+  for (const std::uint32_t seed : {1621u, 23095u, 23315u, 25887u, 26537u, 26848u, 27800u, 27829u, 28942u, 29398u, 29487u, 13755u, 22896u}) {
     const SemidefiniteQpCase c = random_semidefinite_qp(seed, 15, 40, false);
     const QpResult r = solve_dense_qp(c.problem);
     ASSERT_EQ(r.status, QpStatus::kOptimal) << "bounded seed " << seed << ": " << c.description << "; " << r.BriefReport();
@@ -210,8 +214,13 @@ TEST(SemidefiniteQp, TheRunawayAndDriftingDrawsAreAnswered) {
     p.setup(c.problem);
     EXPECT_EQ(p.solve().status, QpStatus::kOptimal);
     EXPECT_GE(p.eps_raises(), 1);
+    const SemidefiniteQpCase slow = random_semidefinite_qp(22896u, 15, 40, false);
+    ProximalQpSolver q;
+    q.setup(slow.problem);
+    EXPECT_EQ(q.solve().status, QpStatus::kOptimal);
+    EXPECT_GE(q.drift_jumps(), 1);
   }
-  for (const std::uint32_t seed : {15593u, 15772u, 16176u, 16242u, 17129u, 17718u, 18870u}) {
+  for (const std::uint32_t seed : {15593u, 15772u, 16176u, 16242u, 17129u, 17718u, 18870u, 10512u}) {
     const SemidefiniteQpCase c = random_semidefinite_qp(seed, 2, 12, true);
     const QpResult r = solve_dense_qp(c.problem);
     std::string why;

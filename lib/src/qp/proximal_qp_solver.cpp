@@ -170,6 +170,21 @@ bool ProximalQpSolver::unbounded_certificate(const Eigen::VectorXd& step, const 
   return true;
 }
 
+double ProximalQpSolver::drift_jump(const Eigen::VectorXd& x, const Eigen::VectorXd& d) const {
+  const Eigen::VectorXd g = problem_.H * x + problem_.f;
+  const double slope = g.dot(d), curvature = d.dot(problem_.H * d);
+  if (!(slope < 0)) return 0.0;
+  double t = curvature > 0 ? -slope / curvature : std::numeric_limits<double>::infinity();
+  const double dn = d.cwiseAbs().maxCoeff();
+  for (Eigen::Index i = 0; i < problem_.A.rows(); ++i) {
+    const double ad = problem_.A.row(i).dot(d), ax = problem_.A.row(i).dot(x);
+    if (!(std::abs(ad) > 1e-9 * problem_.A.row(i).cwiseAbs().maxCoeff() * dn)) continue;  // along the row (rounding)
+    if (ad > 0 && std::isfinite(problem_.u(i))) t = std::min(t, (problem_.u(i) - ax) / ad);
+    if (ad < 0 && std::isfinite(problem_.l(i))) t = std::min(t, (problem_.l(i) - ax) / ad);
+  }
+  return std::isfinite(t) ? std::max(0.0, t) : 0.0;
+}
+
 bool ProximalQpSolver::is_certified_ray(const Eigen::VectorXd& r) const {
   const double hscale = std::max(1.0, max_abs(problem_.H));
   const double tol = 1e-9;
@@ -240,6 +255,7 @@ const QpResult& ProximalQpSolver::solve() {
   std::vector<ActiveConstraint> working;
   double floor = eps_floor_;  // raised by a step that failed (below)
   eps_raises_ = 0;
+  drift_jumps_ = 0;
   outer_ = 0;
   int iterations = 0;
   double last_moved = 0.0;
@@ -301,6 +317,20 @@ const QpResult& ProximalQpSolver::solve() {
     // the optimum when it passes the gate (tightly: it is exact up to rounding).
     if (outer_ > 1 && r.active_set == working && polish(working)) {
       break;
+    }
+    // The working set repeated and the step did not shrink: the iterates drift along a flat
+    // direction at |g| / eps per step (seed 22896 of the bounded property: 0.00114 per step for
+    // 200 steps, the KKT residual stuck at 8.6e-5). Jump along it: the exact minimiser of the
+    // objective on the segment x + t d that stays feasible, when that is more than one step.
+    if (outer_ > 1 && r.active_set == working && moved >= 0.5 * last_moved && moved > 0) {
+      const double t = drift_jump(r.x, step);
+      if (t > 1.0) {
+        center_ = r.x + t * step;
+        working = r.active_set;
+        last_moved = moved;
+        ++drift_jumps_;
+        continue;
+      }
     }
     center_ = r.x;
     working = r.active_set;

@@ -36,11 +36,13 @@
 // cannot certify (it keeps rows active that the ray leaves) is certified through the nearest ray
 // of the recession cone: min |r - d|^2 over null(H) and null(E) with the rows' recession signs
 // and f'r <= f'd / 2, a small strictly convex QP, then the same checks on the data.
-// Known limit (measured on verification/support/random_semidefinite_qp: seeds 1..30000 of the
-// bounded n = 15..40 draws, 1..20000 of the unbounded ones): 2 and 1 draws end in MAX_ITERATIONS
-// (0.007 % and 0.005 %; before the retry and the cone certificate 37 and 33): the steps converge
-// slowly at eps's floor (KKT residual 2e-5 to 9e-5 after 200 steps) and the working set does not
-// repeat for the polish. An honest status, never a wrong OPTIMAL.
+// With the working set repeated and a step that does not shrink, the steps drift along a flat
+// direction at |g| / eps per step; the centre then jumps to the minimiser of the objective on that
+// segment within the rows (drift_jumps()), a proximal centre, not an answer.
+// Measured on verification/support/random_semidefinite_qp: of seeds 1..70000 of the bounded
+// n = 15..40 draws and 1..60000 of the unbounded ones, every draw is answered (before the retry,
+// the cone certificate and the jump, 37 of 30000 and 33 of 20000 ended in MAX_ITERATIONS or
+// ILL_CONDITIONED). MAX_ITERATIONS stays possible and is an honest status, never a wrong OPTIMAL.
 #pragma once
 
 #include <string>
@@ -70,6 +72,8 @@ class ProximalQpSolver {
   // point (INACCURATE with a relative KKT residual above 1e-6): the step is retried from the same
   // centre with eps ten times larger, which is the continuation's floor from then on.
   int eps_raises() const { return eps_raises_; }
+  // How often the last solve jumped along a drift (see above).
+  int drift_jumps() const { return drift_jumps_; }
 
  private:
   // The cleaned ray of a step, when it certifies unboundedness (see above).
@@ -78,6 +82,10 @@ class ProximalQpSolver {
   // r (|r|_inf = 1) satisfies H r = 0, f'r < 0, E r = 0 and every row's recession sign on the
   // original data, each to a relative 1e-9.
   bool is_certified_ray(const Eigen::VectorXd& r) const;
+  // Along a drifting step d from x: the t > 0 that minimises the objective on x + t d within every
+  // row (the first row it would cross bounds it), 0 when d is no descent direction. The point is a
+  // proximal centre, not an answer: the next step restores E x = e to its own rounding.
+  double drift_jump(const Eigen::VectorXd& x, const Eigen::VectorXd& d) const;
   // The working set's KKT system of the original H solved directly (see above); true and the
   // result's x, y, z set when it passes the KKT gate at 1e-3 optimality_tolerance.
   bool polish(const std::vector<ActiveConstraint>& working);
@@ -91,6 +99,7 @@ class ProximalQpSolver {
   double eps_ = 0.0;
   int outer_ = 0;
   int eps_raises_ = 0;
+  int drift_jumps_ = 0;
   QpStatus refused_ = QpStatus::kNotRun;  // kNotConvex when H has a negative eigenvalue
   std::string refused_message_;
   Eigen::VectorXd center_, shifted_f_;
