@@ -113,6 +113,29 @@ RC_GTEST_PROP(SemidefiniteQp, MatchesTheExactOracleOnSmallProblems, ()) {
   RC_ASSERT(rel_gap(objective(c.problem, r.x), ex.objective) <= 1e-9);
 }
 
+namespace {
+// "" when r is OPTIMAL, passes the KKT gate (1e-8) and lies in the bracket of a strictly convex
+// solve of H + delta I (delta = 1e-2 |H|, well conditioned): its optimum x_d bounds the
+// objective, f(x*) <= f(x_d) and f(x_d) <= f(x*) + delta/2 |x*|^2; else what failed.
+std::string not_within_perturbed_bracket(const QpProblem& problem, const QpResult& r) {
+  if (r.status != QpStatus::kOptimal) return "not OPTIMAL: " + r.BriefReport();
+  const double kkt = kkt_residuals(problem, r.x, r.y_equality, r.z_inequality).max();
+  if (!(kkt <= 1e-8)) return "KKT residual " + std::to_string(kkt) + " above 1e-8";
+  QpProblem perturbed = problem;
+  const double delta = 1e-2 * std::max(1.0, problem.H.cwiseAbs().maxCoeff());
+  perturbed.H.diagonal().array() += delta;
+  DenseQpSolver strict;
+  strict.setup(perturbed);
+  const QpResult& s = strict.solve();
+  if (s.status != QpStatus::kOptimal) return "the perturbed solve: " + s.BriefReport();
+  const double fx = objective(problem, r.x), fd = objective(problem, s.x);
+  const double slack = 1e-9 * std::max(1.0, std::abs(fx));
+  if (!(fx <= fd + slack)) return "f(x*) " + std::to_string(fx) + " above the perturbed optimum's " + std::to_string(fd);
+  if (!(fd <= fx + 0.5 * delta * r.x.squaredNorm() + slack)) return "the perturbed optimum's f " + std::to_string(fd) + " beyond the bracket";
+  return "";
+}
+}  // namespace
+
 // Larger ones (n 15 .. 40): against a strictly convex solve of H + delta I (delta = 1e-2 |H|, well conditioned):
 // its optimum x_d bounds the objective, f(x*) <= f(x_d) and f(x_d) <= f(x*) + delta/2 |x*|^2.
 RC_GTEST_PROP(SemidefiniteQp, MatchesAPerturbedStrictlyConvexSolveOnLargerProblems, ()) {
@@ -121,20 +144,9 @@ RC_GTEST_PROP(SemidefiniteQp, MatchesAPerturbedStrictlyConvexSolveOnLargerProble
   RC_LOG() << "seed " << seed << ": " << c.description;
   const QpResult r = solve_dense_qp(c.problem);
   RC_LOG() << r.BriefReport();
-  RC_ASSERT(r.status == QpStatus::kOptimal);
-  RC_ASSERT(kkt_residuals(c.problem, r.x, r.y_equality, r.z_inequality).max() <= 1e-8);
-  QpProblem perturbed = c.problem;
-  const double delta = 1e-2 * std::max(1.0, c.problem.H.cwiseAbs().maxCoeff());
-  perturbed.H.diagonal().array() += delta;
-  DenseQpSolver strict;
-  strict.setup(perturbed);
-  const QpResult& s = strict.solve();
-  RC_LOG() << "perturbed: " << s.BriefReport();
-  RC_ASSERT(s.status == QpStatus::kOptimal);
-  const double fx = objective(c.problem, r.x), fd = objective(c.problem, s.x);
-  const double slack = 1e-9 * std::max(1.0, std::abs(fx));
-  RC_ASSERT(fx <= fd + slack);
-  RC_ASSERT(fd <= fx + 0.5 * delta * r.x.squaredNorm() + slack);
+  const std::string wrong = not_within_perturbed_bracket(c.problem, r);
+  RC_LOG() << wrong;
+  RC_ASSERT(wrong.empty());
 }
 
 // Unbounded random ones: UNBOUNDED, the direction a certificate on the data (checked here), and
@@ -194,19 +206,7 @@ TEST(SemidefiniteQp, TheRunawayAndDriftingDrawsAreAnswered) {
   for (const std::uint32_t seed : {1621u, 23095u, 23315u, 25887u, 26537u, 26848u, 27800u, 27829u, 28942u, 29398u, 29487u, 13755u, 22896u}) {
     const SemidefiniteQpCase c = random_semidefinite_qp(seed, 15, 40, false);
     const QpResult r = solve_dense_qp(c.problem);
-    ASSERT_EQ(r.status, QpStatus::kOptimal) << "bounded seed " << seed << ": " << c.description << "; " << r.BriefReport();
-    EXPECT_LE(kkt_residuals(c.problem, r.x, r.y_equality, r.z_inequality).max(), 1e-8) << "bounded seed " << seed;
-    QpProblem perturbed = c.problem;
-    const double delta = 1e-2 * std::max(1.0, c.problem.H.cwiseAbs().maxCoeff());
-    perturbed.H.diagonal().array() += delta;
-    DenseQpSolver strict;
-    strict.setup(perturbed);
-    const QpResult& sr = strict.solve();
-    ASSERT_EQ(sr.status, QpStatus::kOptimal) << "bounded seed " << seed;
-    const double fx = objective(c.problem, r.x), fd = objective(c.problem, sr.x);
-    const double slack = 1e-9 * std::max(1.0, std::abs(fx));
-    EXPECT_LE(fx, fd + slack) << "bounded seed " << seed;
-    EXPECT_LE(fd, fx + 0.5 * delta * r.x.squaredNorm() + slack) << "bounded seed " << seed;
+    EXPECT_EQ(not_within_perturbed_bracket(c.problem, r), "") << "bounded seed " << seed << ": " << c.description;
   }
   {  // the runaway draw's retry is counted
     const SemidefiniteQpCase c = random_semidefinite_qp(23095u, 15, 40, false);
