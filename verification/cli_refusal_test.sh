@@ -342,6 +342,15 @@ else
 fi
 # Pushes on the robot and the robot report (issue 20).
 robot_model="$src/datasets/robots/jvrc1/robot.yaml"
+# The stabiliser's keys (plant.stabiliser, robot/humanoid_gait.hpp): each bad value named, the LIP refuses it.
+sed "s|^plant: .*|plant: {kind: mujoco, robot: $robot_model, stabiliser: {zmp_gain: -1}}|" "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pz.yaml"
+one_line_error "a negative stabiliser gain" 2 "plant.stabiliser.zmp_gain: expected 1/s^2 in [0, 1000], got -1" "$bin" run "$work/pz.yaml" -o "$work/pz"
+sed "s|^plant: .*|plant: {kind: mujoco, robot: $robot_model, stabiliser: {zmp_gain: 50, bandwidth: 0}}|" "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pzb.yaml"
+one_line_error "a stabiliser bandwidth of 0" 2 "plant.stabiliser.bandwidth: expected rad/s in (0, 50], got 0" "$bin" run "$work/pzb.yaml" -o "$work/pzb"
+sed "s|^plant: .*|plant: {kind: mujoco, robot: $robot_model, stabiliser: {bandwidth: 2}}|" "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pzg.yaml"
+one_line_error "a stabiliser without its gain" 2 "plant.stabiliser.zmp_gain: missing" "$bin" run "$work/pzg.yaml" -o "$work/pzg"
+sed "s|^plant: .*|plant: {kind: lip, stabiliser: {zmp_gain: 50}}|" "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pzl.yaml"
+one_line_error "a stabiliser on the LIP" 2 "plant.stabiliser: only for plant.kind: mujoco" "$bin" run "$work/pzl.yaml" -o "$work/pzl"
 sed "s|^plant: .*|plant: {kind: mujoco, robot: $robot_model, push: {direction: up, impulse: 5}}|" "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pu.yaml"
 one_line_error "a push direction that is not one" 2 "plant.push.direction" "$bin" run "$work/pu.yaml" -o "$work/pu"
 sed "s|^plant: .*|plant: {kind: mujoco, robot: $robot_model, push: {direction: left, step: 3}}|" "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pi.yaml"
@@ -406,6 +415,9 @@ else
   rs_resume "resumed unchanged" 0
   rs_scenario 30; rs_refused "plant.push.impulse edited"
   rs_scenario 1; rs_resume "plant.push.impulse restored" 0
+  sed -i 's|push: {step: 2, duration: 0.1, impulse: 1}}|push: {step: 2, duration: 0.1, impulse: 1}, stabiliser: {zmp_gain: 50}}|' "$work/rs_base.yaml"
+  rs_refused "plant.stabiliser added"
+  rs_scenario 1; rs_resume "the stabiliser removed" 0
   cp "$work/rs_robot/xml/jvrc1.xml" "$work/rs_jvrc1.xml"
   sed -i 's|<mujoco model="jvrc1">|<mujoco model="jvrc1"><!-- a comment changes no compiled byte -->|' "$work/rs_robot/xml/jvrc1.xml"
   rs_resume "a comment in the included MJCF" 0

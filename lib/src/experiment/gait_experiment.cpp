@@ -102,6 +102,8 @@ GaitExperiment build_gait_experiment(const GaitScenario& scenario, const Formula
                           format_double(g.walk.fall_pelvis_height) + " m (the robot would count as fallen standing)");
     }
     g.walk.command_correction = s.robot->command_correction;
+    g.walk.zmp_admittance_gain = s.robot->zmp_admittance_gain;
+    g.walk.zmp_admittance_bandwidth = s.robot->zmp_admittance_bandwidth;
     if (s.robot->push) {
       const RobotPushSpec& p = *s.robot->push;
       PelvisPush push;

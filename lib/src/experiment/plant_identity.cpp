@@ -46,6 +46,7 @@ std::string plant_identity(const GaitScenario& s) {
   if (s.robot) {
     const RobotPlantSpec& r = *s.robot;
     os << "robot " << r.robot << " " << r.com_height << " " << r.command_correction << "\n";
+    if (r.zmp_admittance_gain > 0) os << "robot stabiliser " << r.zmp_admittance_gain << " " << r.zmp_admittance_bandwidth << "\n";
     if (r.push)
       os << "robot push " << r.push->direction << " " << r.push->phase << " " << r.push->step << " " << r.push->duration
          << " " << r.push->impulse << "\n";

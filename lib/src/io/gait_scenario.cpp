@@ -266,7 +266,7 @@ GaitScenario parse_gait_scenario(const std::string& text, const std::filesystem:
     s.axis[1] = axis_disturbance(d["y"], "disturbance.y", 1);
   }
   if (const YAML::Node p = root["plant"]) {
-    only_keys(p, "plant", {"kind", "omega_scale", "com_height", "robot", "model", "pd_gains", "command_correction", "push"});
+    only_keys(p, "plant", {"kind", "omega_scale", "com_height", "robot", "model", "pd_gains", "command_correction", "push", "stabiliser"});
     const std::string kind = p["kind"] ? word(p["kind"], "plant.kind") : "lip";
     for (const char* k : {"model", "pd_gains"})
       if (p[k])
@@ -281,6 +281,18 @@ GaitScenario parse_gait_scenario(const std::string& text, const std::filesystem:
         r.command_correction = number(p["command_correction"], "plant.command_correction");
         if (!(r.command_correction >= 0 && r.command_correction <= 1))
           fail("plant.command_correction", "expected a fraction in [0, 1], got " + format_double(r.command_correction));
+      }
+      if (const YAML::Node q = p["stabiliser"]) {
+        only_keys(q, "plant.stabiliser", {"zmp_gain", "bandwidth"});
+        if (!q["zmp_gain"]) fail("plant.stabiliser.zmp_gain", "missing: the stabiliser's gain K [1/s^2] (plant.stabiliser without it stabilises nothing)");
+        r.zmp_admittance_gain = number(q["zmp_gain"], "plant.stabiliser.zmp_gain");
+        if (!(r.zmp_admittance_gain >= 0 && r.zmp_admittance_gain <= 1000))
+          fail("plant.stabiliser.zmp_gain", "expected 1/s^2 in [0, 1000], got " + format_double(r.zmp_admittance_gain));
+        if (q["bandwidth"]) {
+          r.zmp_admittance_bandwidth = number(q["bandwidth"], "plant.stabiliser.bandwidth");
+          if (!(r.zmp_admittance_bandwidth > 0 && r.zmp_admittance_bandwidth <= 50))
+            fail("plant.stabiliser.bandwidth", "expected rad/s in (0, 50], got " + format_double(r.zmp_admittance_bandwidth));
+        }
       }
       if (const YAML::Node q = p["push"]) {
         only_keys(q, "plant.push", {"direction", "phase", "step", "duration", "impulse"});
@@ -307,7 +319,7 @@ GaitScenario parse_gait_scenario(const std::string& text, const std::filesystem:
       }
       s.robot = r;
     } else if (kind == "lip") {
-      for (const char* k : {"robot", "command_correction", "push"})
+      for (const char* k : {"robot", "command_correction", "push", "stabiliser"})
         if (p[k]) fail(std::string("plant.") + k, "only for plant.kind: mujoco");
       if (p["omega_scale"] && p["com_height"]) fail("plant", "give omega_scale or com_height, not both");
       if (p["omega_scale"]) s.plant_omega_scale = positive(p["omega_scale"], "plant.omega_scale");

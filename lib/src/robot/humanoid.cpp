@@ -434,6 +434,25 @@ HumanoidMeasurement Humanoid::measure() const {
   return out;
 }
 
+bool Humanoid::contact_zmp(Eigen::Vector2d* zmp) const {
+  const Impl& I = *impl_;
+  const mjData* d = I.d;
+  double fz = 0.0, px = 0.0, py = 0.0;
+  for (int c = 0; c < d->ncon; ++c) {
+    const mjContact& con = d->contact[c];
+    if (con.geom1 != I.floor_geom && con.geom2 != I.floor_geom) continue;
+    mjtNum f[6];
+    mj_contactForce(I.m, d, c, f);
+    const double fn = std::abs(f[0] * con.frame[2]);  // as measure(): the normal force's vertical part
+    fz += fn;
+    px += fn * con.pos[0];
+    py += fn * con.pos[1];
+  }
+  if (!(fz > 1e-6)) return false;
+  *zmp = Eigen::Vector2d(px / fz, py / fz);
+  return true;
+}
+
 Eigen::Vector3d Humanoid::reference_com() const {
   return Eigen::Map<const Eigen::Vector3d>(impl_->r->subtree_com + 3 * impl_->pelvis);
 }

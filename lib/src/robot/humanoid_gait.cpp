@@ -21,6 +21,10 @@ bool HumanoidWalkOptions::IsValid(std::string* why) const {
   if (!(com_height > 0.3 && com_height < 1.2)) return fail("com_height = " + std::to_string(com_height) + " must lie in (0.3, 1.2) m");
   if (!(swing_height >= 0 && swing_height < 0.3)) return fail("swing_height = " + std::to_string(swing_height) + " must lie in [0, 0.3) m");
   if (!(settle >= 0)) return fail("settle must be >= 0");
+  if (!(zmp_admittance_gain >= 0 && zmp_admittance_gain <= 1000))
+    return fail("zmp_admittance_gain = " + std::to_string(zmp_admittance_gain) + " must lie in [0, 1000] 1/s^2");
+  if (!(zmp_admittance_bandwidth > 0 && zmp_admittance_bandwidth <= 50))
+    return fail("zmp_admittance_bandwidth = " + std::to_string(zmp_admittance_bandwidth) + " must lie in (0, 50] rad/s");
   if (!(command_correction >= 0 && command_correction <= 1))
     return fail("command_correction = " + std::to_string(command_correction) + " must lie in [0, 1]");
   if (!(fall_pelvis_height > 0)) return fail("fall_pelvis_height must be > 0");
@@ -186,6 +190,7 @@ class HumanoidWalkingPlant final : public WalkingPlant {
     plan_feet_at(plan_, 0.0, o_.swing_height, &left, &right);
     const Eigen::Vector3d start(ax.reference_states()(0, 0), ay.reference_states()(0, 0), o_.com_height);
     robot_.reset(left, right, start, o_.settle);
+    for (int a = 0; a < 2; ++a) admittance_c_[a] = admittance_v_[a] = 0.0;
     phases_ = plan_.phases();  // once: the physics ticks read them
     for (const PlanePhase& ph : phases_)
       if (ph.kind == PlanePhase::Kind::kSingleSupport && ph.swing_to >= 0) landing_times_.push_back({ph.t_start + ph.duration, ph.swing_to});
@@ -323,6 +328,20 @@ class HumanoidWalkingPlant final : public WalkingPlant {
       for (int a = 0; a < 2; ++a) cmd_[a] = A_ * cmd_[a] + B_ * u[a];
       HumanoidTargets tg;
       tg.com = Eigen::Vector3d(cmd_[0](0), cmd_[1](0), o_.com_height);
+      if (o_.zmp_admittance_gain > 0) {
+        // The stabiliser (HumanoidWalkOptions::zmp_admittance_gain): without a contact the
+        // admittance only relaxes.
+        Eigen::Vector2d zmp;
+        const bool touching = robot_.contact_zmp(&zmp);
+        const double w = o_.zmp_admittance_bandwidth;
+        for (int a = 0; a < 2; ++a) {
+          const double error = touching ? zmp(a) - cmd_[a](2) : 0.0;
+          const double acceleration = o_.zmp_admittance_gain * error - 2.0 * w * admittance_v_[a] - w * w * admittance_c_[a];
+          admittance_v_[a] += dt_ * acceleration;
+          admittance_c_[a] += dt_ * admittance_v_[a];
+          tg.com(a) += admittance_c_[a];
+        }
+      }
       double lift_off_weight[2];
       plan_feet_at(plan_, phases_, t_now, o_.swing_height, &tg.left, &tg.right, lift_off_weight);
       if (o_.stance_yaw_from_measurement) anchor_foot_yaw(meas_.foot_yaw, lift_off_weight, &tg, lift_off_yaw_offset_);
@@ -366,6 +385,7 @@ class HumanoidWalkingPlant final : public WalkingPlant {
   Eigen::Matrix3d A_;
   Eigen::Vector3d B_;
   Eigen::Vector3d cmd_[2];
+  double admittance_c_[2] = {0.0, 0.0}, admittance_v_[2] = {0.0, 0.0};  // the stabiliser's dc and dc'
   HumanoidMeasurement meas_;
   std::vector<PlanePhase> phases_;
   std::vector<std::pair<double, int>> landing_times_;  // (end of the swing, contact index)

@@ -1,7 +1,8 @@
 // The plant's part of a run's identity: every input of the scenario's plant that can change a
 // closed loop, written as text, one field a token, doubles with 17 digits:
 //   LIP    omega_scale, the balance limits, start
-//   robot  the description's path, com_height, command_correction, the push (direction, phase,
+//   robot  the description's path, com_height, command_correction, the stabiliser (when on: its
+//          gain and bandwidth), the push (direction, phase,
 //          step, duration, impulse) and the robot's fingerprint (robot/model_fingerprint.hpp:
 //          the compiled MJCF with its includes and meshes, the description's every field and
 //          the servo gain file's bytes)

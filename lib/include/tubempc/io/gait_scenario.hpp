@@ -30,6 +30,8 @@ struct GaitAxisDisturbance {
 // start-double-support, step: S, duration: T, impulse: I}`: a force I / T [N] on the pelvis for
 // T s from the middle of single support S (counted from 1) or the start of the double support
 // after it (robot/humanoid_gait.hpp, PelvisPush).
+// `plant.stabiliser: {zmp_gain: K, bandwidth: W}`: the whole-body controller's ZMP admittance
+// (HumanoidWalkOptions::zmp_admittance_gain, _bandwidth; off unless stated).
 struct RobotPushSpec {
   std::string direction = "forward", phase = "mid-single-support";
   int step = 3;
@@ -41,6 +43,8 @@ struct RobotPlantSpec {
   std::string robot;                  // the robot description's path
   double com_height = 0.0;           // 0: the description's com_height
   double command_correction = 0.005;  // HumanoidWalkOptions::command_correction
+  double zmp_admittance_gain = 0.0;    // HumanoidWalkOptions::zmp_admittance_gain (plant.stabiliser.zmp_gain)
+  double zmp_admittance_bandwidth = 2.0;  // HumanoidWalkOptions::zmp_admittance_bandwidth (plant.stabiliser.bandwidth)
   std::optional<RobotPushSpec> push;
 };
 

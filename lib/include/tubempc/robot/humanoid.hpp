@@ -97,6 +97,10 @@ class Humanoid {
   // An external force [N] on the pelvis for the next steps (zero to remove it).
   void set_pelvis_force(const Eigen::Vector3d& force);
   HumanoidMeasurement measure() const;
+  // The ZMP of the floor contacts as the last step computed them (sum f_z p / sum f_z over the
+  // contacts with the floor, at the start of that step): no kinematics recomputed, no allocation
+  // (the stabiliser's 1 kHz feedback). False, *zmp untouched, when nothing touches the floor.
+  bool contact_zmp(Eigen::Vector2d* zmp) const;
   // "" while the simulation is sound, else why it diverged: MuJoCo's warning (a bad qacc, qvel
   // or qpos, after which MuJoCo resets the state) or the generalised velocity that passed 1000,
   // with MuJoCo's clock (which counts reset()'s settling); cleared by reset(). MuJoCo's warnings are kept here,

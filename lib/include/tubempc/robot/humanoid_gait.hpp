@@ -6,7 +6,10 @@
 //   the axis controllers step on that estimate and return the ZMP velocity u_a;
 //   within the sample, at the model's 1 ms step: x_cmd+ = A(omega_model, 1 ms) x_cmd + B u, the
 //   CoM target is (c_x, c_y, com_height), the feet follow the plan (swing: lift-off, apex
-//   `swing_height`, touch-down with zero velocity), and the whole-body controller tracks them.
+//   `swing_height`, touch-down with zero velocity), and the whole-body controller tracks them;
+//   with the stabiliser on (zmp_admittance_gain K > 0) the CoM target is c_cmd + dc,
+//     dc'' = K (p_meas - p_cmd) - 2 w dc' - w^2 dc  (per axis, at 1 ms),
+//   p_meas the contact forces' ZMP, p_cmd the commanded LIP's.
 //   The feet's yaw is anchored to the robot (HumanoidWalkOptions::stance_yaw_from_measurement).
 // Measured on JVRC-1 (straight_10, the Section 3 scenario, no injected disturbance): with the
 // LQR MPCs and the tracking IS-MPC the robot walks the whole plan for kappa <= 0.02; the LQR
@@ -63,6 +66,15 @@ struct HumanoidWalkOptions {
   // ones (0: the commanded LIP runs open loop; 1: restarted from the measurement every sample).
   double command_correction = 0.005;
   double settle = 0.5;             // s of standing before the first sample
+  // The stabiliser: a ZMP admittance of the CoM target, per axis at the model's step,
+  //   dc'' = K (p_meas - p_cmd) - 2 w dc' - w^2 dc,   CoM target = c_cmd + dc,
+  // p_meas the contact forces' ZMP of the last physics step (Humanoid::contact_zmp), p_cmd the
+  // commanded LIP's ZMP (the MPC's own, integrated from its inputs). A position-controlled robot
+  // realises a ZMP through its CoM acceleration (p = c - c''/omega^2): where the measured ZMP is
+  // ahead of the commanded one the target accelerates so as to move it back. K [1/s^2] = 0: off
+  // (the default: the commanded CoM is the target); w [rad/s] returns dc to 0 (critically damped).
+  double zmp_admittance_gain = 0.0;
+  double zmp_admittance_bandwidth = 2.0;
   double fall_pelvis_height = 0.5; // m; build_gait_experiment takes the robot description's
   double dcm_limit[2] = {0.0, 0.0};  // reported beside the verdict (GaitSummary::first_dcm_violation)
   double film_period = 0.5;        // s between the frames of `film` (when one is asked for)

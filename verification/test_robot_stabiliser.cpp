@@ -1,0 +1,71 @@
+// The MPC on the measured robot with the whole-body controller's stabiliser (issue 32 items 2
+// and 3, in part; robot/humanoid_gait.hpp): the ZMP admittance of the CoM target,
+//   dc'' = K (p_meas - p_cmd) - 2 w dc' - w^2 dc,   CoM target = c_cmd + dc,
+// lets the MPCs step on the robot's measured CoM state every sample (command_correction 1: the
+// raw measurement; 0.1: an estimator with a 0.1 s time constant) where without it the same
+// closed loop falls. Checked on the robot itself: the MPC's state against the logged
+// measurement, the fall verdict, the feet against the plan. The walk starts from rest: the plan's
+// initial double support is 1.5 s (straight_10's 0.6 s starts the LIP reference at 0.118 m/s
+// lateral, which the robot standing at rest does not have, and the measured-state loop falls
+// at 1.4 s with and without the stabiliser: docs/ROBOT.md).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "robot_scenarios.hpp"
+#include "tubempc/experiment/gait_experiment.hpp"
+#include "tubempc/gait/balance.hpp"
+#include "tubempc/io/gait_scenario.hpp"
+
+using namespace tubempc;
+
+namespace {
+
+GaitScenario from_rest(double command_correction, double zmp_gain) {
+  GaitScenario s = verify::jvrc1_scenario("lqr-tube");
+  s.plan.timing.initial_double_support = 1.5;
+  s.robot->command_correction = command_correction;
+  s.robot->zmp_admittance_gain = zmp_gain;
+  return s;
+}
+
+}  // namespace
+
+TEST(RobotStabiliser, TheMpcOnTheRawMeasurementWalksWithTheZmpAdmittanceAndFallsWithout) {
+  GaitExperiment g = build_gait_experiment(from_rest(1.0, 50.0));
+  const GaitRunResult r = g.run();
+  ASSERT_TRUE(r.summary.judged_by_fall);
+  EXPECT_TRUE(is_balanced(r.summary)) << balance_failure(r.summary);
+  EXPECT_EQ(r.summary.steps, r.summary.planned_steps);
+  // The MPC stepped on the measurement: from the second sample its CoM position and velocity are
+  // the logged measured ones, to the rounding of cmd + 1 (x - cmd) (its ZMP is the commanded one).
+  ASSERT_GT(r.log.size(), size_t(1000));
+  for (size_t k = 1; k < r.log.size(); ++k)
+    for (int a = 0; a < 2; ++a) {
+      ASSERT_NEAR(r.log[k].seen[a](0), r.log[k].x[a](0), 1e-15) << "sample " << k << " axis " << a;
+      ASSERT_NEAR(r.log[k].seen[a](1), r.log[k].x[a](1), 1e-15) << "sample " << k << " axis " << a;
+    }
+  // The robot stands at the end, at rest (read off the robot), and every foot landed within 1 cm
+  // and 2 degrees of its plan.
+  EXPECT_GT(g.robot->pelvis_height(), g.robot->description().fall_pelvis_height);
+  EXPECT_FALSE(g.robot->measure().other_floor_contact);
+  EXPECT_LT(g.robot->measure().com_velocity.head<2>().norm(), kRestSpeed);
+  ASSERT_EQ(g.landings.size(), size_t(10));
+  for (const FootLanding& l : g.landings) {
+    EXPECT_LT(l.position_error, 0.01) << "contact " << l.contact;
+    EXPECT_LT(l.yaw_error, 2.0 * M_PI / 180.0) << "contact " << l.contact;
+  }
+  // The same closed loop without the stabiliser falls, or its simulation diverges.
+  const GaitRunResult without = build_gait_experiment(from_rest(1.0, 0.0)).run();
+  EXPECT_FALSE(is_balanced(without.summary)) << "the MPC on the raw measurement walked without the stabiliser";
+  EXPECT_LT(without.summary.steps, without.summary.planned_steps) << balance_failure(without.summary);
+}
+
+TEST(RobotStabiliser, AnEstimatorWithATenthOfASecondTimeConstantWalksWithItAndFallsWithout) {
+  // command_correction 0.1 per 10 ms sample: the estimate's time constant is 0.1 s.
+  const GaitRunResult with = build_gait_experiment(from_rest(0.1, 50.0)).run();
+  EXPECT_TRUE(is_balanced(with.summary)) << balance_failure(with.summary);
+  const GaitRunResult without = build_gait_experiment(from_rest(0.1, 0.0)).run();
+  EXPECT_FALSE(is_balanced(without.summary)) << "kappa 0.1 walked without the stabiliser";
+}
