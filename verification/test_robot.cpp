@@ -451,13 +451,23 @@ TEST(Humanoid, TheClosedLoopDoesNotAllocatePerSample) {
     *samples = int(r.log.size());
     return count;
   };
-  int n_short = 0, n_long = 0;
-  const long a_short = allocations_of_a_walk(straight_plan(4, 0.2), &n_short);
-  const long a_long = allocations_of_a_walk(straight_plan(10, 0.2), &n_long);
-  std::printf("heap allocations of a walk: %ld for %d samples, %ld for %d samples (%.3f per extra sample)\n", a_short, n_short, a_long,
-              n_long, double(a_long - a_short) / (n_long - n_short));
-  ASSERT_GT(n_long, n_short + 500);
-  EXPECT_LT(double(a_long - a_short) / (n_long - n_short), 0.02);
+  // The default controller, then the stabiliser with the MPC on the raw measurement (the walk from
+  // rest that loop needs: a 1.5 s initial double support).
+  for (const bool stabilised : {false, true}) {
+    PlanTiming timing;
+    if (stabilised) {
+      timing.initial_double_support = 1.5;
+      w.command_correction = 1.0;
+      w.zmp_admittance_gain = 50.0;
+    }
+    int n_short = 0, n_long = 0;
+    const long a_short = allocations_of_a_walk(straight_plan(4, 0.2, 0.18, timing), &n_short);
+    const long a_long = allocations_of_a_walk(straight_plan(10, 0.2, 0.18, timing), &n_long);
+    std::printf("heap allocations of a walk%s: %ld for %d samples, %ld for %d samples (%.3f per extra sample)\n",
+                stabilised ? " (stabiliser, kappa 1)" : "", a_short, n_short, a_long, n_long, double(a_long - a_short) / (n_long - n_short));
+    ASSERT_GT(n_long, n_short + 500);
+    EXPECT_LT(double(a_long - a_short) / (n_long - n_short), 0.02);
+  }
 }
 
 // Six HRP-4 plans of different kinds under the LQR tube and the restricted tracking IS-MPC,

@@ -43,9 +43,9 @@ struct RobotPlantSpec {
   std::string robot;                  // the robot description's path
   double com_height = 0.0;           // 0: the description's com_height
   double command_correction = 0.005;  // HumanoidWalkOptions::command_correction
-  double zmp_admittance_gain = 0.0;    // HumanoidWalkOptions::zmp_admittance_gain (plant.stabiliser.zmp_gain)
-  double zmp_admittance_bandwidth = 2.0;  // HumanoidWalkOptions::zmp_admittance_bandwidth (plant.stabiliser.bandwidth)
   std::optional<RobotPushSpec> push;
+  double zmp_admittance_gain = 0.0;       // HumanoidWalkOptions::zmp_admittance_gain (plant.stabiliser.zmp_gain)
+  double zmp_admittance_bandwidth = 2.0;  // HumanoidWalkOptions::zmp_admittance_bandwidth (plant.stabiliser.bandwidth)
 };
 
 struct GaitScenario {
