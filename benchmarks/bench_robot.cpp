@@ -1,7 +1,9 @@
 // The robot closed loop (robot/humanoid_gait.hpp): JVRC-1 in MuJoCo at 1 kHz, the whole-body
 // controller every step, the two LQR-tube axis MPCs at 100 Hz, on straight_10 (9.1 s of walk).
 // Reported: wall time per walk and the real-time factor (simulated s per wall s, counter
-// "realtime_x"). The target: at least 5x real time on one core.
+// "realtime_x"). The target: at least 5x real time on one core. Argument 1: the
+// stabiliser on (plant.stabiliser.zmp_gain 50) with the MPC on the raw measurement
+// (command_correction 1), the walk from rest it needs (a 1.5 s initial double support).
 #include <benchmark/benchmark.h>
 
 #include "benchmark_main.hpp"
@@ -14,8 +16,13 @@
 namespace {
 
 void BM_Jvrc1WalksStraight10(benchmark::State& state) {
-  const tubempc::GaitScenario s =
+  tubempc::GaitScenario s =
       tubempc::load_gait_scenario(std::string(TUBEMPC_SOURCE_DIR) + "/datasets/scenarios/jvrc1_straight_10.yaml");
+  if (state.range(0) == 1) {
+    s.plan.timing.initial_double_support = 1.5;
+    s.robot->command_correction = 1.0;
+    s.robot->zmp_admittance_gain = 50.0;
+  }
   double simulated = 0.0;
   for (auto _ : state) {
     state.PauseTiming();
@@ -27,7 +34,7 @@ void BM_Jvrc1WalksStraight10(benchmark::State& state) {
   }
   state.counters["realtime_x"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_Jvrc1WalksStraight10)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Jvrc1WalksStraight10)->ArgName("stabiliser")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 
