@@ -349,6 +349,8 @@ sed "s|^plant: .*|plant: {kind: mujoco, robot: $robot_model, stabiliser: {zmp_ga
 one_line_error "a stabiliser bandwidth of 0" 2 "plant.stabiliser.bandwidth: expected rad/s in (0, 50], got 0" "$bin" run "$work/pzb.yaml" -o "$work/pzb"
 sed "s|^plant: .*|plant: {kind: mujoco, robot: $robot_model, stabiliser: {bandwidth: 2}}|" "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pzg.yaml"
 one_line_error "a stabiliser without its gain" 2 "plant.stabiliser.zmp_gain: missing" "$bin" run "$work/pzg.yaml" -o "$work/pzg"
+sed "s|^plant: .*|plant: {kind: mujoco, robot: $robot_model, start_stand: -1}|" "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pss.yaml"
+one_line_error "a negative start stand" 2 "plant.start_stand: expected s in [0, 10], got -1" "$bin" run "$work/pss.yaml" -o "$work/pss"
 sed "s|^plant: .*|plant: {kind: lip, stabiliser: {zmp_gain: 50}}|" "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pzl.yaml"
 one_line_error "a stabiliser on the LIP" 2 "plant.stabiliser: only for plant.kind: mujoco" "$bin" run "$work/pzl.yaml" -o "$work/pzl"
 sed "s|^plant: .*|plant: {kind: mujoco, robot: $robot_model, push: {direction: up, impulse: 5}}|" "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pu.yaml"

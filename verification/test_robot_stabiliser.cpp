@@ -24,7 +24,7 @@ namespace {
 
 GaitScenario from_rest(double command_correction, double zmp_gain) {
   GaitScenario s = verify::jvrc1_scenario("lqr-tube");
-  s.plan.timing.initial_double_support = 1.5;
+  s.robot->start_stand = 1.5;  // plant.start_stand
   s.robot->command_correction = command_correction;
   s.robot->zmp_admittance_gain = zmp_gain;
   return s;
@@ -33,7 +33,16 @@ GaitScenario from_rest(double command_correction, double zmp_gain) {
 }  // namespace
 
 TEST(RobotStabiliser, TheMpcOnTheRawMeasurementWalksWithTheZmpAdmittanceAndFallsWithout) {
+  // The committed scenario (datasets/scenarios/jvrc1_stabilised.yaml) is this case.
+  const GaitScenario file = load_gait_scenario(std::string(TUBEMPC_SOURCE_DIR) + "/datasets/scenarios/jvrc1_stabilised.yaml");
+  ASSERT_TRUE(file.robot.has_value());
+  EXPECT_EQ(file.robot->command_correction, 1.0);
+  EXPECT_EQ(file.robot->zmp_admittance_gain, 50.0);
+  EXPECT_EQ(file.robot->zmp_admittance_bandwidth, 2.0);
+  EXPECT_EQ(file.robot->start_stand, 1.5);
   GaitExperiment g = build_gait_experiment(from_rest(1.0, 50.0));
+  // plant.start_stand lengthened the plan's initial double support (straight_10's is 0.6 s).
+  ASSERT_EQ(g.plane_plan.phases().front().duration, 1.5);
   const GaitRunResult r = g.run();
   ASSERT_TRUE(r.summary.judged_by_fall);
   EXPECT_TRUE(is_balanced(r.summary)) << balance_failure(r.summary);

@@ -79,6 +79,8 @@ GaitExperiment build_gait_experiment(const GaitScenario& scenario, const Formula
   if (s.robot && s.start_at_rest)
     throw ScenarioError("simulation.start: rest is for the LIP plant (the robot starts standing on the reference's CoM)");
   if (s.robot) {
+    // plant.start_stand: the walk starts from rest (before the pushes are timed on the plan).
+    if (s.robot->start_stand > s.plan.timing.initial_double_support) s.plan.timing.initial_double_support = s.robot->start_stand;
 #ifdef TUBEMPC_HAVE_ROBOT
     HumanoidOptions ho;
     try {

@@ -47,6 +47,7 @@ std::string plant_identity(const GaitScenario& s) {
     const RobotPlantSpec& r = *s.robot;
     os << "robot " << r.robot << " " << r.com_height << " " << r.command_correction << "\n";
     if (r.zmp_admittance_gain > 0) os << "robot stabiliser " << r.zmp_admittance_gain << " " << r.zmp_admittance_bandwidth << "\n";
+    if (r.start_stand > 0) os << "robot start_stand " << r.start_stand << "\n";
     if (r.push)
       os << "robot push " << r.push->direction << " " << r.push->phase << " " << r.push->step << " " << r.push->duration
          << " " << r.push->impulse << "\n";

@@ -266,7 +266,7 @@ GaitScenario parse_gait_scenario(const std::string& text, const std::filesystem:
     s.axis[1] = axis_disturbance(d["y"], "disturbance.y", 1);
   }
   if (const YAML::Node p = root["plant"]) {
-    only_keys(p, "plant", {"kind", "omega_scale", "com_height", "robot", "model", "pd_gains", "command_correction", "push", "stabiliser"});
+    only_keys(p, "plant", {"kind", "omega_scale", "com_height", "robot", "model", "pd_gains", "command_correction", "push", "stabiliser", "start_stand"});
     const std::string kind = p["kind"] ? word(p["kind"], "plant.kind") : "lip";
     for (const char* k : {"model", "pd_gains"})
       if (p[k])
@@ -281,6 +281,10 @@ GaitScenario parse_gait_scenario(const std::string& text, const std::filesystem:
         r.command_correction = number(p["command_correction"], "plant.command_correction");
         if (!(r.command_correction >= 0 && r.command_correction <= 1))
           fail("plant.command_correction", "expected a fraction in [0, 1], got " + format_double(r.command_correction));
+      }
+      if (p["start_stand"]) {
+        r.start_stand = number(p["start_stand"], "plant.start_stand");
+        if (!(r.start_stand >= 0 && r.start_stand <= 10)) fail("plant.start_stand", "expected s in [0, 10], got " + format_double(r.start_stand));
       }
       if (const YAML::Node q = p["stabiliser"]) {
         only_keys(q, "plant.stabiliser", {"zmp_gain", "bandwidth"});
@@ -319,7 +323,7 @@ GaitScenario parse_gait_scenario(const std::string& text, const std::filesystem:
       }
       s.robot = r;
     } else if (kind == "lip") {
-      for (const char* k : {"robot", "command_correction", "push", "stabiliser"})
+      for (const char* k : {"robot", "command_correction", "push", "stabiliser", "start_stand"})
         if (p[k]) fail(std::string("plant.") + k, "only for plant.kind: mujoco");
       if (p["omega_scale"] && p["com_height"]) fail("plant", "give omega_scale or com_height, not both");
       if (p["omega_scale"]) s.plant_omega_scale = positive(p["omega_scale"], "plant.omega_scale");

@@ -2,7 +2,7 @@
 // closed loop, written as text, one field a token, doubles with 17 digits:
 //   LIP    omega_scale, the balance limits, start
 //   robot  the description's path, com_height, command_correction, the stabiliser (when on: its
-//          gain and bandwidth), the push (direction, phase,
+//          gain and bandwidth), start_stand (when > 0), the push (direction, phase,
 //          step, duration, impulse) and the robot's fingerprint (robot/model_fingerprint.hpp:
 //          the compiled MJCF with its includes and meshes, the description's every field and
 //          the servo gain file's bytes)

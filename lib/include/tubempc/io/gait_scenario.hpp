@@ -31,7 +31,8 @@ struct GaitAxisDisturbance {
 // T s from the middle of single support S (counted from 1) or the start of the double support
 // after it (robot/humanoid_gait.hpp, PelvisPush).
 // `plant.stabiliser: {zmp_gain: K, bandwidth: W}`: the whole-body controller's ZMP admittance
-// (HumanoidWalkOptions::zmp_admittance_gain, _bandwidth; off unless stated).
+// (HumanoidWalkOptions::zmp_admittance_gain, _bandwidth; off unless stated). `plant.start_stand: S`:
+// the plan's initial double support lengthened to at least S s on the robot.
 struct RobotPushSpec {
   std::string direction = "forward", phase = "mid-single-support";
   int step = 3;
@@ -46,6 +47,10 @@ struct RobotPlantSpec {
   std::optional<RobotPushSpec> push;
   double zmp_admittance_gain = 0.0;       // HumanoidWalkOptions::zmp_admittance_gain (plant.stabiliser.zmp_gain)
   double zmp_admittance_bandwidth = 2.0;  // HumanoidWalkOptions::zmp_admittance_bandwidth (plant.stabiliser.bandwidth)
+  // plant.start_stand: S [s]: the plan's initial double support lengthened to at least S on the
+  // robot (0: the plan's own), so that a walk whose LIP reference starts moving at once starts
+  // from rest (docs/ROBOT.md, the stabiliser).
+  double start_stand = 0.0;
 };
 
 struct GaitScenario {

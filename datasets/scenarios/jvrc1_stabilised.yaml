@@ -1,0 +1,26 @@
+# JVRC-1 in MuJoCo with the whole-body controller's stabiliser and the MPC on the measured robot
+# (docs/ROBOT.md "The stabiliser"): jvrc1_straight_10.yaml with the plant line changed:
+#  - plant.command_correction: 1, the MPCs' CoM position and velocity the raw measurement every
+#    sample (their ZMP the commanded one);
+#  - plant.stabiliser: the ZMP admittance of the CoM target, K = 50 1/s^2, bandwidth 2 rad/s;
+#  - plant.start_stand: 1.5, the plan's initial double support lengthened to 1.5 s, so that the
+#    walk starts from rest (with straight_10's 0.6 s the measured-state loop falls near 1.4 s).
+name: jvrc1-stabilised
+kind: gait
+model: {com_height: 0.8, gravity: 9.81}
+sampling: {delta: 0.01, horizon: 100}
+plan: {standard: straight_10}
+formulation: lqr-tube
+lqr: {state_weight: 1, input_weight: 0.01, psi: 10}
+# The tube of the restricted formulations: the paper's Section 3 bound (eq. 19). The robot does
+# not draw it (its disturbance is its own: tubempc run writes the LIP's residuals).
+disturbance:
+  D: [0, 0.01, 0]
+  time: discrete
+  x: {lower: -0.12, upper: 0.12}
+  y: {lower: -0.12, upper: 0.12}
+plant: {kind: mujoco, robot: ../robots/jvrc1/robot.yaml, com_height: 0.8, command_correction: 1, stabiliser: {zmp_gain: 50, bandwidth: 2}, start_stand: 1.5}
+# The compensated formulations (DESIGN §9): the default observer on the measured state, and a
+# tube W~ that assumes the disturbance changes by at most 0.001 per sample, as in the paper
+# scenarios; the robot's own W~, identified from its log, is in reports/robot/fit.md.
+observer: {rate_bound: 0.001}
