@@ -13,10 +13,18 @@
 using namespace tubempc;
 
 // Every heap allocation of the program, counted (EIGEN_RUNTIME_NO_MALLOC sees only Eigen's; a
-// std::vector's growth goes through operator new).
+// std::vector's growth goes through operator new). Not under AddressSanitizer, whose runtime
+// replaces operator new itself (a replacement here mixes its new with our free): the count is then
+// skipped and Eigen's guard alone checks.
+#if defined(__SANITIZE_ADDRESS__)
+#define TUBEMPC_COUNT_ALLOCATIONS 0
+#else
+#define TUBEMPC_COUNT_ALLOCATIONS 1
+#endif
 namespace {
 std::atomic<long> heap_allocations{0};
 }  // namespace
+#if TUBEMPC_COUNT_ALLOCATIONS
 void* operator new(std::size_t n) {
   heap_allocations.fetch_add(1, std::memory_order_relaxed);
   if (void* p = std::malloc(n ? n : 1)) return p;
@@ -27,6 +35,7 @@ void operator delete(void* p) noexcept { std::free(p); }
 void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#endif
 
 TEST(QpNoMalloc, SolveDoesNotAllocateAfterSetup) {
   for (std::uint32_t seed = 1; seed <= 40; ++seed) {
@@ -223,7 +232,7 @@ TEST(QpNoMalloc, TheTridiagonalSolverDoesNotAllocateAfterReserve) {
     Eigen::internal::set_is_malloc_allowed(true);
     optimal += (cold == QpStatus::kOptimal) + (hot == QpStatus::kOptimal);
     solves += 2;
-    return heap_allocations.load() - before;
+    return TUBEMPC_COUNT_ALLOCATIONS ? heap_allocations.load() - before : 0L;
   };
   for (bool equality : {false, true}) EXPECT_EQ(counted(problem(60, equality)), 0) << "at the reserved size";
   for (int n : {7, 20, 33}) {
@@ -233,5 +242,5 @@ TEST(QpNoMalloc, TheTridiagonalSolverDoesNotAllocateAfterReserve) {
   EXPECT_EQ(optimal, solves);
   const long before = heap_allocations.load();
   solver.solve(problem(90, true));
-  EXPECT_GT(heap_allocations.load() - before, 0) << "the counter saw no allocation where the solver must grow";
+  if (TUBEMPC_COUNT_ALLOCATIONS) EXPECT_GT(heap_allocations.load() - before, 0) << "the counter saw no allocation where the solver must grow";
 }
