@@ -60,6 +60,7 @@ void ProximalQpSolver::setup(const QpProblem& problem) {
     refused_message_ = why;
   }
   regularized_ = problem_;
+  recession_basis_ready_ = false;
   eps_floor_ = proximal_.regularization * std::max(1.0, max_abs(problem_.H));
   eps_start_ = std::max(eps_floor_, 1e-2 * std::max({1.0, max_abs(problem_.H), problem_.f.size() ? problem_.f.cwiseAbs().maxCoeff() : 0.0}));
   set_eps(eps_start_);
@@ -123,16 +124,9 @@ bool ProximalQpSolver::unbounded_certificate(const Eigen::VectorXd& step, const 
   // null(H) and null(E) with every row's recession sign and f'r <= f'd / 2, a strictly convex QP
   // in the coordinates of an orthonormal basis of null(H) and null(E); then the same checks.
   if (!(problem_.f.dot(d) < 0)) return false;
-  Eigen::MatrixXd Z(n + problem_.E.rows(), n);
-  Z.topRows(n) = problem_.H / hscale;
-  for (Eigen::Index i = 0; i < problem_.E.rows(); ++i) Z.row(n + i) = problem_.E.row(i) / std::max(1e-300, problem_.E.row(i).cwiseAbs().maxCoeff());
-  const Eigen::BDCSVD<Eigen::MatrixXd> zsvd(Z, Eigen::ComputeFullV);
-  const Eigen::VectorXd& zs = zsvd.singularValues();
-  Eigen::Index zrank = 0;
-  while (zrank < zs.size() && zs(zrank) > 1e-10 * std::max(1.0, zs.size() ? zs(0) : 0.0)) ++zrank;
-  if (zrank == n) return false;
-  const Eigen::MatrixXd B = zsvd.matrixV().rightCols(n - zrank);
+  const Eigen::MatrixXd& B = recession_basis();
   const Eigen::Index m = B.cols();
+  if (m == 0) return false;
   QpProblem cone;
   cone.H = Eigen::MatrixXd::Identity(m, m);
   cone.f = -B.transpose() * d;
@@ -168,6 +162,21 @@ bool ProximalQpSolver::unbounded_certificate(const Eigen::VectorXd& step, const 
   if (!is_certified_ray(r)) return false;
   *ray = r;
   return true;
+}
+
+const Eigen::MatrixXd& ProximalQpSolver::recession_basis() const {
+  if (recession_basis_ready_) return recession_basis_;
+  const Eigen::Index n = problem_.num_variables();
+  Eigen::MatrixXd Z(n + problem_.E.rows(), n);
+  Z.topRows(n) = problem_.H / std::max(1.0, max_abs(problem_.H));
+  for (Eigen::Index i = 0; i < problem_.E.rows(); ++i) Z.row(n + i) = problem_.E.row(i) / std::max(1e-300, problem_.E.row(i).cwiseAbs().maxCoeff());
+  const Eigen::BDCSVD<Eigen::MatrixXd> svd(Z, Eigen::ComputeFullV);
+  const Eigen::VectorXd& sv = svd.singularValues();
+  Eigen::Index rank = 0;
+  while (rank < sv.size() && sv(rank) > 1e-10 * std::max(1.0, sv.size() ? sv(0) : 0.0)) ++rank;
+  recession_basis_ = svd.matrixV().rightCols(n - rank);
+  recession_basis_ready_ = true;
+  return recession_basis_;
 }
 
 double ProximalQpSolver::drift_jump(const Eigen::VectorXd& x, const Eigen::VectorXd& d) const {

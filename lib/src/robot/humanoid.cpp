@@ -45,6 +45,22 @@ Eigen::Matrix3d body_rotation(const mjData* d, int b) {
   return R;
 }
 
+// The ZMP of the floor contacts: the normal-force-weighted mean of their points (flat floor),
+// undefined (false) without a contact force. measure() and contact_zmp() both sum through it.
+struct ContactZmpSum {
+  double fz = 0.0, px = 0.0, py = 0.0;
+  void add(double fn, const mjtNum* pos) {
+    fz += fn;
+    px += fn * pos[0];
+    py += fn * pos[1];
+  }
+  bool zmp(Eigen::Vector2d* out) const {
+    if (!(fz > 1e-6)) return false;
+    *out = Eigen::Vector2d(px / fz, py / fz);
+    return true;
+  }
+};
+
 }  // namespace
 
 struct Humanoid::Impl {
@@ -153,6 +169,15 @@ struct Humanoid::Impl {
       }
       sole_half.y() = half_width;
     }
+  }
+
+  // Contact c's force (MuJoCo's contact frame) into f and its normal force's vertical part [N]
+  // (flat floor), or -1 when c is not a contact with the floor.
+  double floor_normal_force(int c, mjtNum f[6]) const {
+    const mjContact& con = d->contact[c];
+    if (con.geom1 != floor_geom && con.geom2 != floor_geom) return -1.0;
+    mj_contactForce(m, d, c, f);
+    return std::abs(f[0] * con.frame[2]);
   }
 
   // The sole centre and yaw of foot f of the simulated robot, from its body frame (after mj_kinematics).
@@ -387,14 +412,13 @@ HumanoidMeasurement Humanoid::measure() const {
   out.t = d->time;
   out.com = Eigen::Map<const Eigen::Vector3d>(d->subtree_com + 3 * I.pelvis);
   out.com_velocity = Eigen::Map<const Eigen::Vector3d>(d->subtree_linvel + 3 * I.pelvis);
-  double fz = 0.0, px = 0.0, py = 0.0;
+  ContactZmpSum sum;
   for (int c = 0; c < d->ncon; ++c) {
-    const mjContact& con = d->contact[c];
-    if (I.floor_geom >= 0 && con.geom1 != I.floor_geom && con.geom2 != I.floor_geom) continue;
     mjtNum f[6];
-    mj_contactForce(I.m, d, c, f);
-    const double fn = std::abs(f[0] * con.frame[2]);  // the normal force's vertical part (flat floor)
-    fz += fn;
+    const double fn = I.floor_normal_force(c, f);
+    if (fn < 0) continue;
+    const mjContact& con = d->contact[c];
+    sum.add(fn, con.pos);
     // The contact frame's rows are the normal and the two tangents; the floor pushes up.
     Eigen::Vector3d fw = Eigen::Vector3d::Zero();
     for (int r = 0; r < 3; ++r) fw += f[r] * Eigen::Vector3d(con.frame[3 * r], con.frame[3 * r + 1], con.frame[3 * r + 2]);
@@ -411,15 +435,13 @@ HumanoidMeasurement Humanoid::measure() const {
       out.other_floor_contact = true;
       out.other_floor_body = I.m->geom_bodyid[other];
     }
-    px += fn * con.pos[0];
-    py += fn * con.pos[1];
     if (out.floor_contact_count < HumanoidMeasurement::kMaxFloorContacts) {
       out.floor_contacts[out.floor_contact_count] = Eigen::Vector3d(con.pos[0], con.pos[1], fn);
       out.floor_contact_foot[out.floor_contact_count] = foot ? (I.m->geom_bodyid[other] == I.foot[0] ? 0 : 1) : -1;
     }
     ++out.floor_contact_count;
   }
-  out.normal_force = fz;
+  out.normal_force = sum.fz;
   for (int f = 0; f < 2; ++f) {
     const FootPose sole = I.sole_pose(f);
     out.foot_position[f] = sole.position;
@@ -429,28 +451,19 @@ HumanoidMeasurement Humanoid::measure() const {
       out.sole_corners[f][c] = (I.contact_foot_position[f] + I.contact_foot_rotation[f] * local).head<2>();
     }
   }
-  out.zmp_valid = fz > 1e-6;
-  if (out.zmp_valid) out.zmp = Eigen::Vector2d(px / fz, py / fz);
+  out.zmp_valid = sum.zmp(&out.zmp);
   return out;
 }
 
 bool Humanoid::contact_zmp(Eigen::Vector2d* zmp) const {
   const Impl& I = *impl_;
-  const mjData* d = I.d;
-  double fz = 0.0, px = 0.0, py = 0.0;
-  for (int c = 0; c < d->ncon; ++c) {
-    const mjContact& con = d->contact[c];
-    if (con.geom1 != I.floor_geom && con.geom2 != I.floor_geom) continue;
+  ContactZmpSum sum;
+  for (int c = 0; c < I.d->ncon; ++c) {
     mjtNum f[6];
-    mj_contactForce(I.m, d, c, f);
-    const double fn = std::abs(f[0] * con.frame[2]);  // as measure(): the normal force's vertical part
-    fz += fn;
-    px += fn * con.pos[0];
-    py += fn * con.pos[1];
+    const double fn = I.floor_normal_force(c, f);
+    if (fn >= 0) sum.add(fn, I.d->contact[c].pos);
   }
-  if (!(fz > 1e-6)) return false;
-  *zmp = Eigen::Vector2d(px / fz, py / fz);
-  return true;
+  return sum.zmp(zmp);
 }
 
 Eigen::Vector3d Humanoid::reference_com() const {

@@ -82,6 +82,9 @@ class ProximalQpSolver {
   // r (|r|_inf = 1) satisfies H r = 0, f'r < 0, E r = 0 and every row's recession sign on the
   // original data, each to a relative 1e-9.
   bool is_certified_ray(const Eigen::VectorXd& r) const;
+  // An orthonormal basis of null(H) and null(E) (scaled rows, an SVD), computed on first use after
+  // setup() and kept: every drifting step's cone certificate works in it.
+  const Eigen::MatrixXd& recession_basis() const;
   // Along a drifting step d from x: the t > 0 that minimises the objective on x + t d within every
   // row (the first row it would cross bounds it), 0 when d is no descent direction. The point is a
   // proximal centre, not an answer: the next step restores E x = e to its own rounding.
@@ -103,6 +106,8 @@ class ProximalQpSolver {
   QpStatus refused_ = QpStatus::kNotRun;  // kNotConvex when H has a negative eigenvalue
   std::string refused_message_;
   Eigen::VectorXd center_, shifted_f_;
+  mutable Eigen::MatrixXd recession_basis_;  // recession_basis(), valid when recession_basis_ready_
+  mutable bool recession_basis_ready_ = false;
   QpResult result_;
 };
 
