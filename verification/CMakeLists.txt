@@ -126,6 +126,11 @@ if(TUBEMPC_BUILD_CLI)
     # reports/robot regenerated (about 10 minutes on 2 cores: nightly).
     add_test(NAME robot_regression.nightly COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paper_regression.sh $<TARGET_FILE:tubempc> ${PROJECT_SOURCE_DIR} robot)
     set_tests_properties(robot_regression.nightly PROPERTIES LABELS "nightly" TIMEOUT 3600)
+    # reports/robot_stabilised: the same with the stabiliser and the MPC on the 0.1 s estimate
+    # (about 20 minutes on 2 cores: nightly).
+    add_test(NAME robot_stabilised_regression.nightly COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paper_regression.sh $<TARGET_FILE:tubempc>
+             ${PROJECT_SOURCE_DIR} robot_stabilised)
+    set_tests_properties(robot_stabilised_regression.nightly PROPERTIES LABELS "nightly" TIMEOUT 3600)
   endif()
   add_test(NAME cli_refusal COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_refusal_test.sh $<TARGET_FILE:tubempc> ${PROJECT_SOURCE_DIR}
            ${CMAKE_CURRENT_BINARY_DIR}/cli_refusal_work)

@@ -6,9 +6,10 @@
 # exactly; the columns of solve times (solve_*: solve_us_x, solve_time, solve_median_us, by header name) vary from run to
 # run and are skipped. report.md is compared line by line: its text exactly and every number in
 # it to a relative 1e-9 (Markdown table columns whose header names a solve time are skipped).
-# usage: paper_regression.sh TUBEMPC_BINARY SOURCE_DIR [paper | robot]
+# usage: paper_regression.sh TUBEMPC_BINARY SOURCE_DIR [paper | robot | robot_stabilised]
 #   paper (default): reports/paper from `tubempc reproduce`;
-#   robot: reports/robot from `tubempc robot-report datasets/scenarios/jvrc1_straight_10.yaml`.
+#   robot: reports/robot from `tubempc robot-report datasets/scenarios/jvrc1_straight_10.yaml`;
+#   robot_stabilised: reports/robot_stabilised from the same on datasets/scenarios/jvrc1_stabilised.yaml.
 set -uo pipefail
 bin=$1 src=$2 report=${3:-paper}
 work=$(mktemp -d)
@@ -19,7 +20,11 @@ case "$report" in
   robot) "$bin" robot-report "$src/datasets/scenarios/jvrc1_straight_10.yaml" --no-figures -o "$work/robot" > /dev/null ||
            { echo "FAIL: robot-report"; exit 1; }
          min_csv=2 ;;
-  *) echo "usage: paper_regression.sh BINARY SOURCE_DIR [paper | robot]"; exit 2 ;;
+  robot_stabilised)
+         "$bin" robot-report "$src/datasets/scenarios/jvrc1_stabilised.yaml" --no-figures -o "$work/robot_stabilised" > /dev/null ||
+           { echo "FAIL: robot-report"; exit 1; }
+         min_csv=2 ;;
+  *) echo "usage: paper_regression.sh BINARY SOURCE_DIR [paper | robot | robot_stabilised]"; exit 2 ;;
 esac
 status=0 count=0
 for ref in "$src"/reports/$report/*.csv; do

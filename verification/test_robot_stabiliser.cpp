@@ -33,13 +33,6 @@ GaitScenario from_rest(double command_correction, double zmp_gain) {
 }  // namespace
 
 TEST(RobotStabiliser, TheMpcOnTheRawMeasurementWalksWithTheZmpAdmittanceAndFallsWithout) {
-  // The committed scenario (datasets/scenarios/jvrc1_stabilised.yaml) is this case.
-  const GaitScenario file = load_gait_scenario(std::string(TUBEMPC_SOURCE_DIR) + "/datasets/scenarios/jvrc1_stabilised.yaml");
-  ASSERT_TRUE(file.robot.has_value());
-  EXPECT_EQ(file.robot->command_correction, 1.0);
-  EXPECT_EQ(file.robot->zmp_admittance_gain, 50.0);
-  EXPECT_EQ(file.robot->zmp_admittance_bandwidth, 2.0);
-  EXPECT_EQ(file.robot->start_stand, 1.5);
   GaitExperiment g = build_gait_experiment(from_rest(1.0, 50.0));
   // plant.start_stand lengthened the plan's initial double support (straight_10's is 0.6 s).
   ASSERT_EQ(g.plane_plan.phases().front().duration, 1.5);
@@ -72,9 +65,25 @@ TEST(RobotStabiliser, TheMpcOnTheRawMeasurementWalksWithTheZmpAdmittanceAndFalls
 }
 
 TEST(RobotStabiliser, AnEstimatorWithATenthOfASecondTimeConstantWalksWithItAndFallsWithout) {
-  // command_correction 0.1 per 10 ms sample: the estimate's time constant is 0.1 s.
+  // The committed scenario (datasets/scenarios/jvrc1_stabilised.yaml) is this case.
+  const GaitScenario file = load_gait_scenario(std::string(TUBEMPC_SOURCE_DIR) + "/datasets/scenarios/jvrc1_stabilised.yaml");
+  ASSERT_TRUE(file.robot.has_value());
+  EXPECT_EQ(file.robot->command_correction, 0.1);
+  EXPECT_EQ(file.robot->zmp_admittance_gain, 50.0);
+  EXPECT_EQ(file.robot->zmp_admittance_bandwidth, 2.0);
+  EXPECT_EQ(file.robot->start_stand, 1.5);
+  // command_correction 0.1 per 10 ms sample: the estimate's time constant is
+  // -0.01 s / ln(1 - 0.1) = 0.095 s.
   const GaitRunResult with = build_gait_experiment(from_rest(0.1, 50.0)).run();
   EXPECT_TRUE(is_balanced(with.summary)) << balance_failure(with.summary);
+  // From its first sample the robot stands on the floor and its ZMP stays in its true polygon:
+  // a sole loaded at every sample (a margin of -1 is no contact) and no sample outside. The
+  // correction's first sample moves the CoM target by 0.1 of the settled robot's offset from the
+  // reference's start; at command_correction 1 the whole offset (3.8 mm) lifts the feet off the
+  // floor for some 30 ms (docs/ROBOT.md "A hop at the start").
+  ASSERT_GT(with.log.size(), size_t(1000));
+  for (size_t k = 0; k < with.log.size(); ++k)
+    ASSERT_GT(with.log[k].polygon_margin, -1e-6) << "sample " << k << ": the ZMP left the robot's true polygon or no sole was loaded";
   const GaitRunResult without = build_gait_experiment(from_rest(0.1, 0.0)).run();
   EXPECT_FALSE(is_balanced(without.summary)) << "kappa 0.1 walked without the stabiliser";
 }

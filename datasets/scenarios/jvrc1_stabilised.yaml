@@ -1,7 +1,10 @@
 # JVRC-1 in MuJoCo with the whole-body controller's stabiliser and the MPC on the measured robot
 # (docs/ROBOT.md "The stabiliser"): jvrc1_straight_10.yaml with the plant line changed:
-#  - plant.command_correction: 1, the MPCs' CoM position and velocity the raw measurement every
-#    sample (their ZMP the commanded one);
+#  - plant.command_correction: 0.1, the MPCs' CoM position and velocity an estimate corrected
+#    towards the raw measurement by 0.1 per 10 ms sample (a time constant of 0.095 s; their ZMP
+#    the commanded one). The raw measurement (1) also walks, but its first sample moves the CoM
+#    target by the settled robot's 3.8 mm lateral offset from the reference's start at once and the feet
+#    leave the floor for 30 ms (docs/ROBOT.md "A hop at the start");
 #  - plant.stabiliser: the ZMP admittance of the CoM target, K = 50 1/s^2, bandwidth 2 rad/s;
 #  - plant.start_stand: 1.5, the plan's initial double support lengthened to 1.5 s, so that the
 #    walk starts from rest (with straight_10's 0.6 s the measured-state loop falls near 1.4 s).
@@ -19,7 +22,7 @@ disturbance:
   time: discrete
   x: {lower: -0.12, upper: 0.12}
   y: {lower: -0.12, upper: 0.12}
-plant: {kind: mujoco, robot: ../robots/jvrc1/robot.yaml, com_height: 0.8, command_correction: 1, stabiliser: {zmp_gain: 50, bandwidth: 2}, start_stand: 1.5}
+plant: {kind: mujoco, robot: ../robots/jvrc1/robot.yaml, com_height: 0.8, command_correction: 0.1, stabiliser: {zmp_gain: 50, bandwidth: 2}, start_stand: 1.5}
 # The compensated formulations (DESIGN §9): the default observer on the measured state, and a
 # tube W~ that assumes the disturbance changes by at most 0.001 per sample, as in the paper
 # scenarios; the robot's own W~, identified from its log, is in reports/robot/fit.md.

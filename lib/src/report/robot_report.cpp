@@ -166,10 +166,26 @@ RobotReportTimes write_robot_report(const GaitScenario& scenario, const std::fil
      << "**Setup.** " << robot.name << " in MuJoCo (robots/" << robot_folder << "/robot.yaml, " << num(1000 * scenario.delta / robot.steps_per_sample)
      << " ms step) walks the plans with its CoM at h* = " << num(h)
      << " m. The whole-body controller is the same for every formulation: damped least-squares IK (CoM, both feet, pelvis, posture)"
-        " on a stiff joint servo. No stabiliser beyond the MPC's own feedback. The MPC steps on a state estimate: the commanded LIP,"
-        " corrected towards the measured CoM and CoM velocity by kappa = "
-     << num(scenario.robot->command_correction)
-     << " per sample. **Balance** on the robot is what the robot did (gait/balance.hpp): no fall (the pelvis above "
+        " on a stiff joint servo. ";
+  const RobotPlantSpec& plant = *scenario.robot;
+  const double kappa = plant.command_correction;
+  if (plant.zmp_admittance_gain > 0) {
+    md << "Its stabiliser (plant.stabiliser) is a ZMP admittance of the CoM target, per axis at the model's step:"
+          " dc'' = K (p_measured - p_commanded) - 2 w dc' - w^2 dc, the target c_commanded + dc, with K = "
+       << num(plant.zmp_admittance_gain) << " 1/s^2 and w = " << num(plant.zmp_admittance_bandwidth) << " rad/s. ";
+    if (kappa >= 1)
+      md << "The MPC steps on the measured CoM and CoM velocity every sample (kappa = 1), its ZMP the commanded one.";
+    else
+      md << "The MPC steps on a state estimate: the commanded LIP, corrected towards the measured CoM and CoM velocity by kappa = "
+         << num(kappa) << " per sample (a time constant of " << num(-scenario.delta / std::log1p(-kappa)) << " s), its ZMP the commanded one.";
+  } else {
+    md << "No stabiliser beyond the MPC's own feedback. The MPC steps on a state estimate: the commanded LIP,"
+          " corrected towards the measured CoM and CoM velocity by kappa = "
+       << num(kappa) << " per sample.";
+  }
+  if (plant.start_stand > 0)
+    md << " Every plan's initial double support is lengthened to at least " << num(plant.start_stand) << " s (plant.start_stand), so the walk starts from rest.";
+  md << " **Balance** on the robot is what the robot did (gait/balance.hpp): no fall (the pelvis above "
      << num(robot.fall_pelvis_height) << " m and no body but the feet on the floor) through the plan and a stand of "
      << num(kStandAfterLastStep) << " s after its last step, ending with the CoM at rest (below " << num(kRestSpeed)
      << " m/s) above its feet. A push margin is the largest impulse survived. The DCM error, the infeasible QPs and the ZMP margin"
