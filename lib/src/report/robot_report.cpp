@@ -117,9 +117,15 @@ Ranking ranking(const RobotPushTable& t) {
 }
 
 // What a pushed walk did, short enough for a title: the verdict (balance.hpp: on the robot,
-// survived, or fell with its time and cause) and the largest DCM error beside it.
+// survived, or fell with its time and cause) and the largest DCM error beside it. A failure's
+// parenthesised detail (MuJoCo's own words on a divergence) stays in the table, not the title.
 std::string push_outcome(const GaitSummary& m) {
-  if (!is_balanced(m)) return balance_failure(m);
+  if (!is_balanced(m)) {
+    std::string failure = balance_failure(m);
+    const size_t detail = failure.find(" (");
+    if (detail != std::string::npos) failure.resize(detail);
+    return failure;
+  }
   const int worse = m.max_dcm_error_axis[1] > m.max_dcm_error_axis[0] ? 1 : 0;
   return std::string(m.judged_by_fall ? "survived" : "balanced") + ", " + (worse == 1 ? "lateral" : "forward") + " DCM error " +
          report_detail::significant(m.max_dcm_error_axis[worse], 2) + " m";
