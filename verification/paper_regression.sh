@@ -17,11 +17,10 @@ trap 'rm -rf "$work"' EXIT
 case "$report" in
   paper) "$bin" reproduce --no-figures -o "$work/paper" > /dev/null || { echo "FAIL: reproduce"; exit 1; }
          min_csv=10 ;;
-  robot) "$bin" robot-report "$src/datasets/scenarios/jvrc1_straight_10.yaml" --no-figures -o "$work/robot" > /dev/null ||
-           { echo "FAIL: robot-report"; exit 1; }
-         min_csv=2 ;;
-  robot_stabilised)
-         "$bin" robot-report "$src/datasets/scenarios/jvrc1_stabilised.yaml" --no-figures -o "$work/robot_stabilised" > /dev/null ||
+  robot | robot_stabilised)
+         scenario=jvrc1_straight_10.yaml
+         [ "$report" = robot_stabilised ] && scenario=jvrc1_stabilised.yaml
+         "$bin" robot-report "$src/datasets/scenarios/$scenario" --no-figures -o "$work/$report" > /dev/null ||
            { echo "FAIL: robot-report"; exit 1; }
          min_csv=2 ;;
   *) echo "usage: paper_regression.sh BINARY SOURCE_DIR [paper | robot | robot_stabilised]"; exit 2 ;;
