@@ -10,6 +10,7 @@
 
 #include <string>
 
+#include "tubempc/plant/robot_plant.hpp"
 #include "tubempc/experiment/gait_experiment.hpp"
 #include "tubempc/io/gait_scenario.hpp"
 
@@ -30,7 +31,7 @@ void BM_Jvrc1WalksStraight10(benchmark::State& state) {
     state.ResumeTiming();
     const tubempc::GaitRunResult r = g.run();
     benchmark::DoNotOptimize(r.summary.min_polygon_margin);
-    simulated += r.summary.steps * g.plan.dt + g.walk.settle;
+    simulated += r.summary.steps * g.plan.dt + g.plant_as<tubempc::RobotPlantModel>()->walk.settle;
   }
   state.counters["realtime_x"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
 }

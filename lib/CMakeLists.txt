@@ -79,6 +79,7 @@ target_link_libraries(tubempc_exact PUBLIC tubempc_core PRIVATE CGAL::CGAL $<BUI
 
 add_library(tubempc_io
   src/io/qp_json.cpp
+  src/io/report_builder.cpp
   src/io/scenario.cpp
   src/io/plan.cpp
   src/io/gait_scenario.cpp
@@ -118,7 +119,8 @@ target_link_libraries(tubempc_formulations PUBLIC tubempc_core PRIVATE tubempc_e
 find_path(TUBEMPC_MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
 find_library(TUBEMPC_MUJOCO_LIBRARY mujoco)
 if(TUBEMPC_MUJOCO_INCLUDE_DIR AND TUBEMPC_MUJOCO_LIBRARY)
-  add_library(tubempc_robot src/robot/humanoid.cpp src/robot/humanoid_gait.cpp src/robot/model_fingerprint.cpp src/robot/robot_description.cpp)
+  add_library(tubempc_robot src/robot/humanoid.cpp src/robot/humanoid_gait.cpp src/robot/model_fingerprint.cpp src/robot/robot_description.cpp
+    src/robot/robot_filmstrip.cpp)
   add_library(tubempc::robot ALIAS tubempc_robot)
   set_target_properties(tubempc_robot PROPERTIES EXPORT_NAME robot OUTPUT_NAME tubempc_robot POSITION_INDEPENDENT_CODE ON)
   target_include_directories(tubempc_robot PRIVATE ${TUBEMPC_MUJOCO_INCLUDE_DIR})
@@ -129,6 +131,9 @@ endif()
 
 # tubempc::experiment - scenario -> experiment (formulation, plant, disturbance), the pushes.
 add_library(tubempc_experiment
+  src/plant/plant_kind.cpp
+  src/plant/lip_plant.cpp
+  src/plant/measured_log.cpp
   src/experiment/gait_experiment.cpp
   src/experiment/push.cpp
   src/experiment/synthetic_log.cpp
@@ -142,6 +147,7 @@ set_target_properties(tubempc_experiment PROPERTIES EXPORT_NAME experiment OUTPU
   POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(tubempc_experiment PUBLIC tubempc_io tubempc_formulations PRIVATE $<BUILD_INTERFACE:tubempc_warnings>)
 if(TARGET tubempc_robot)
+  target_sources(tubempc_experiment PRIVATE src/plant/robot_plant.cpp)
   target_link_libraries(tubempc_experiment PUBLIC tubempc_robot)
   target_compile_definitions(tubempc_experiment PRIVATE TUBEMPC_HAVE_ROBOT=1)
 endif()
@@ -157,7 +163,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_
              ${PROJECT_SOURCE_DIR}/datasets/scenarios/section4_is_mpc.yaml)
 
 find_package(Threads REQUIRED)
-add_library(tubempc_report src/report/reproduce.cpp src/report/report_builder.cpp src/report/robot_filmstrip.cpp src/report/reproduce_common.cpp
+add_library(tubempc_report src/report/reproduce.cpp src/report/reproduce_common.cpp
   src/report/mann_whitney.cpp src/report/bench_compare.cpp
   src/report/history_record.cpp src/report/history_store.cpp src/report/history_page.cpp
   src/report/section2.cpp src/report/section3.cpp src/report/section4.cpp src/report/section_formulations.cpp

@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "robot_scenarios.hpp"
 #include "tubempc/experiment/gait_experiment.hpp"
 #include "tubempc/gait/balance.hpp"
 #include "tubempc/io/gait_scenario.hpp"
@@ -22,6 +23,8 @@
 #include "tubempc/robot/humanoid_gait.hpp"
 
 using namespace tubempc;
+using verify::robot_of;
+using verify::walk_of;
 
 // Every heap allocation of this program, C and C++ (Eigen's and MuJoCo's go through malloc):
 // glibc lets a program interpose malloc and forward to __libc_malloc. Not under AddressSanitizer,
@@ -84,6 +87,7 @@ RobotPlantSpec jvrc1_plant() { return RobotPlantSpec{robot_file("jvrc1"), 0.0, 0
 GaitScenario robot_scenario_on_hrp4_plan(const Humanoid& robot, const std::string& formulation, const std::string& plan) {
   GaitScenario s = scenario_on_plan(robot_scenario(robot, formulation),
                                     load_plan(std::string(TUBEMPC_SOURCE_DIR) + "/datasets/plans/lwc-hrp4/" + plan + ".yaml"), plan);
+  s.plant_kind = "mujoco";
   s.robot = jvrc1_plant();
   return s;
 }
@@ -231,6 +235,7 @@ TEST(Humanoid, TheWholeBodyControllerWalksTheNominalPlanOpenLoop) {
 TEST(Humanoid, TheLqrMpcWalksTheRobotOnItsEstimateAndFallsOnTheRawMeasurement) {
   Humanoid robot(jvrc1());
   GaitScenario s = robot_scenario(robot, "lqr-tube");
+  s.plant_kind = "mujoco";
   s.robot = jvrc1_plant();  // the experiment's plan then holds the stand after the plan (balance.hpp)
   HumanoidWalkOptions w;
   w.com_height = s.com_height;
@@ -484,17 +489,17 @@ TEST(Humanoid, TwoFormulationsWalkHrp4PlansOfEveryKindAndTheFeetLandWherePlanned
       GaitExperiment g = build_gait_experiment(r);
       const GaitSummary m = g.run().summary;
       double worst_position = 0.0, worst_yaw = 0.0;
-      for (const FootLanding& l : g.landings) {
+      for (const FootLanding& l : walk_of(g).landed) {
         worst_position = std::max(worst_position, l.position_error);
         worst_yaw = std::max(worst_yaw, l.yaw_error);
       }
       std::printf("%s, %s: %d of %d samples, fell at %d, %d outside the true polygon, max DCM error %.4f / %.4f m, %zu landings, "
                   "worst %.4f m / %.4f rad\n",
                   key.c_str(), plan.c_str(), m.steps, m.planned_steps, m.fallen_at, m.polygon_violations, m.max_dcm_error_axis[0],
-                  m.max_dcm_error_axis[1], g.landings.size(), worst_position, worst_yaw);
+                  m.max_dcm_error_axis[1], walk_of(g).landed.size(), worst_position, worst_yaw);
       const std::string what = key + ", " + plan;
       EXPECT_EQ(m.infeasible_steps[0] + m.infeasible_steps[1], 0) << what;
-      EXPECT_EQ(g.landings.size(), r.plan.contacts.size() - 2) << what;
+      EXPECT_EQ(walk_of(g).landed.size(), r.plan.contacts.size() - 2) << what;
       EXPECT_LE(worst_yaw, kTwoDegrees) << what;
       if (key == "lqr-tube" && plan == "forward_25cm_steps") {
         EXPECT_GT(worst_position, 0.01) << what << " now lands within 1 cm: update docs/ROBOT.md and this test";
@@ -528,10 +533,10 @@ TEST(Humanoid, CompareOnTheRobotReportsTheLandingsOfEachWalk) {
   GaitExperiment g = build_gait_experiment(s, only);
   const GaitSummary m = g.run().summary;
   double worst = 0.0, worst_yaw = 0.0;
-  for (const FootLanding& l : g.landings) worst = std::max(worst, l.position_error), worst_yaw = std::max(worst_yaw, l.yaw_error);
+  for (const FootLanding& l : walk_of(g).landed) worst = std::max(worst, l.position_error), worst_yaw = std::max(worst_yaw, l.yaw_error);
   EXPECT_TRUE(row.robot);
   EXPECT_EQ(row.run.fallen_at, m.fallen_at);
-  EXPECT_EQ(row.landings, int(g.landings.size()));
+  EXPECT_EQ(row.landings, int(walk_of(g).landed.size()));
   EXPECT_EQ(row.planned_landings, int(s.plan.contacts.size()) - 2);
   EXPECT_EQ(row.worst_landing, worst);
   EXPECT_EQ(row.worst_landing_yaw, worst_yaw);
@@ -549,7 +554,8 @@ TEST(Humanoid, TheRestrictedTrackingIsMpcWalksTheRobotAndThePaperCostFalls) {
   Humanoid probe(jvrc1());
   for (const std::string key : {"restricted-tracking-is-mpc", "restricted-is-mpc"}) {
     GaitScenario s = robot_scenario(probe, key);
-    s.robot = jvrc1_plant();
+    s.plant_kind = "mujoco";
+  s.robot = jvrc1_plant();
     GaitExperiment g = build_gait_experiment(s);
     const GaitSummary m = g.run().summary;
     std::printf("%s on JVRC-1, straight_10: %d of %d samples, fell at %d, %d infeasible QPs\n", key.c_str(), m.steps,
@@ -653,7 +659,7 @@ TEST(Humanoid, TheRobotsDcmErrorUsesTheOmegaOfTheHeightItWalksAt) {
   s.robot->com_height = 0.76;
   GaitExperiment g = build_gait_experiment(s);
   const GaitRunResult r = g.run();
-  const double omega_robot = std::sqrt(g.robot->gravity() / 0.76), omega_model = s.omega();
+  const double omega_robot = std::sqrt(robot_of(g).robot->gravity() / 0.76), omega_model = s.omega();
   ASSERT_GT(std::abs(omega_robot / omega_model - 1), 0.02);
   double worst = 0.0, apart = 0.0;
   for (const GaitStepLog& L : r.log)

@@ -18,6 +18,8 @@
 #include "tubempc/io/plan.hpp"
 
 using namespace tubempc;
+using verify::robot_of;
+using verify::walk_of;
 
 namespace {
 
@@ -43,8 +45,8 @@ double last_touchdown(const PlanePlan& plan) {
 // Whether the robot, as the run left it, has fallen by the description's clauses: read off the
 // simulated robot directly (its pelvis, its contacts with the floor).
 bool robot_has_fallen(const GaitExperiment& g) {
-  const HumanoidMeasurement m = g.robot->measure();
-  return g.robot->pelvis_height() < g.robot->description().fall_pelvis_height || m.other_floor_contact;
+  const HumanoidMeasurement m = robot_of(g).robot->measure();
+  return robot_of(g).robot->pelvis_height() < robot_of(g).robot->description().fall_pelvis_height || m.other_floor_contact;
 }
 
 }  // namespace
@@ -61,7 +63,7 @@ TEST(RobotFall, AWalkWithALargeDcmErrorAndNoFallIsSurvived) {
   EXPECT_TRUE(is_balanced(m)) << balance_failure(m);
   EXPECT_EQ(m.fallen_at, -1);
   EXPECT_EQ(m.steps, m.planned_steps);
-  EXPECT_FALSE(robot_has_fallen(g)) << "pelvis at " << g.robot->pelvis_height();
+  EXPECT_FALSE(robot_has_fallen(g)) << "pelvis at " << robot_of(g).robot->pelvis_height();
   // At rest at the end, recomputed from the logged CoM velocity.
   const GaitStepLog& last = r.log.back();
   EXPECT_NEAR(std::hypot(last.x[0](1), last.x[1](1)), m.final_com_speed, 1e-12);
@@ -76,13 +78,13 @@ TEST(RobotFall, APushThatFellsTheRobotIsAFallWithItsTimeAndCauseAndOneFarBelowIs
   const GaitSummary m = hard.run().summary;
   ASSERT_GE(m.fallen_at, 0) << balance_failure(m);
   std::printf("40 N s left at the 3rd single support: %s\n", balance_failure(m).c_str());
-  EXPECT_TRUE(robot_has_fallen(hard)) << "the run stopped at a sample the robot had not fallen: pelvis at " << hard.robot->pelvis_height();
+  EXPECT_TRUE(robot_has_fallen(hard)) << "the run stopped at a sample the robot had not fallen: pelvis at " << robot_of(hard).robot->pelvis_height();
   EXPECT_FALSE(m.fall_cause.empty());
   std::ostringstream when;
   when.precision(4);
   when << "fell at " << m.fallen_at * base.delta << " s: " << m.fall_cause;
   EXPECT_EQ(balance_failure(m), when.str());
-  EXPECT_GT(m.fallen_at * base.delta, hard.walk.pushes.at(0).t_start);
+  EXPECT_GT(m.fallen_at * base.delta, robot_of(hard).walk.pushes.at(0).t_start);
   EXPECT_EQ(m.steps, m.fallen_at + 1);
   EXPECT_EQ(balance_failure(m).find("-"), std::string::npos) << "no negative time: " << balance_failure(m);
 
@@ -95,15 +97,15 @@ TEST(RobotFall, APushThatFellsTheRobotIsAFallWithItsTimeAndCauseAndOneFarBelowIs
 TEST(RobotFall, ABodyOnTheFloorIsAFallWhateverThePelvisHeight) {
   // The pelvis clause set out of reach (2 cm): only the contact clause can see this fall.
   GaitExperiment g = build_gait_experiment(pushed(jvrc1_scenario("nominal-mpc"), "left", "mid-single-support", 3, 40.0));
-  g.walk.fall_pelvis_height = 0.02;
+  robot_of(g).walk.fall_pelvis_height = 0.02;
   const GaitSummary m = g.run().summary;
   ASSERT_GE(m.fallen_at, 0) << balance_failure(m);
   std::printf("the pelvis clause at 2 cm: %s\n", balance_failure(m).c_str());
   EXPECT_NE(m.fall_cause.find("on the floor"), std::string::npos) << m.fall_cause;
   EXPECT_EQ(m.fall_cause.find("pelvis"), std::string::npos) << m.fall_cause;
-  const HumanoidMeasurement now = g.robot->measure();
+  const HumanoidMeasurement now = robot_of(g).robot->measure();
   EXPECT_TRUE(now.other_floor_contact);
-  EXPECT_NE(m.fall_cause.find(g.robot->body_name(now.other_floor_body)), std::string::npos) << m.fall_cause;
+  EXPECT_NE(m.fall_cause.find(robot_of(g).robot->body_name(now.other_floor_body)), std::string::npos) << m.fall_cause;
 }
 
 TEST(RobotFall, TheRobotStandsTwoSecondsAfterItsLastStepAndIsJudgedThere) {

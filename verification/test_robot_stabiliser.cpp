@@ -19,6 +19,8 @@
 #include "tubempc/io/gait_scenario.hpp"
 
 using namespace tubempc;
+using verify::robot_of;
+using verify::walk_of;
 
 namespace {
 
@@ -50,11 +52,11 @@ TEST(RobotStabiliser, TheMpcOnTheRawMeasurementWalksWithTheZmpAdmittanceAndFalls
     }
   // The robot stands at the end, at rest (read off the robot), and every foot landed within 1 cm
   // and 2 degrees of its plan.
-  EXPECT_GT(g.robot->pelvis_height(), g.robot->description().fall_pelvis_height);
-  EXPECT_FALSE(g.robot->measure().other_floor_contact);
-  EXPECT_LT(g.robot->measure().com_velocity.head<2>().norm(), kRestSpeed);
-  ASSERT_EQ(g.landings.size(), size_t(10));
-  for (const FootLanding& l : g.landings) {
+  EXPECT_GT(robot_of(g).robot->pelvis_height(), robot_of(g).robot->description().fall_pelvis_height);
+  EXPECT_FALSE(robot_of(g).robot->measure().other_floor_contact);
+  EXPECT_LT(robot_of(g).robot->measure().com_velocity.head<2>().norm(), kRestSpeed);
+  ASSERT_EQ(walk_of(g).landed.size(), size_t(10));
+  for (const FootLanding& l : walk_of(g).landed) {
     EXPECT_LT(l.position_error, 0.01) << "contact " << l.contact;
     EXPECT_LT(l.yaw_error, 2.0 * M_PI / 180.0) << "contact " << l.contact;
   }

@@ -39,6 +39,7 @@ target_link_options(cli_fuzzer PRIVATE -fsanitize=fuzzer,address)
 set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
 find_package(CGAL REQUIRED)
 add_executable(sweep_fuzzer sweep_fuzzer.cpp ${SRC}/report/sweep.cpp ${SRC}/report/parallel.cpp ${SRC}/report/robot_pushes.cpp ${SRC}/experiment/amplitude_search.cpp
+  ${SRC}/plant/plant_kind.cpp ${SRC}/plant/lip_plant.cpp
   ${SRC}/experiment/gait_experiment.cpp ${SRC}/experiment/push.cpp ${SRC}/experiment/plant_identity.cpp ${SRC}/experiment/restriction_binding.cpp
   ${SRC}/formulations/registry.cpp ${SRC}/formulations/nominal_mpc.cpp ${SRC}/formulations/lqr_tube.cpp
   ${SRC}/formulations/nominal_is_mpc.cpp ${SRC}/formulations/restricted_is_mpc.cpp ${SRC}/formulations/shrinking_box_is_mpc.cpp

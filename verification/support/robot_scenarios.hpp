@@ -5,7 +5,9 @@
 
 #include <string>
 
+#include "tubempc/experiment/gait_experiment.hpp"
 #include "tubempc/io/gait_scenario.hpp"
+#include "tubempc/plant/robot_plant.hpp"
 
 namespace tubempc::verify {
 
@@ -14,5 +16,9 @@ inline GaitScenario jvrc1_scenario(const std::string& formulation) {
   s.formulation = formulation;
   return s;
 }
+
+// The robot of an experiment on it (plant/robot_plant.hpp), and what its last walk left.
+inline RobotPlantModel& robot_of(const GaitExperiment& g) { return *g.plant_as<RobotPlantModel>(); }
+inline const RobotPlantRun& walk_of(const GaitExperiment& g) { return *g.run_as<RobotPlantRun>(); }
 
 }  // namespace tubempc::verify

@@ -13,12 +13,9 @@
 namespace tubempc {
 
 GaitRunResult GaitExperiment::run() {
-  if (robot) {
-#ifdef TUBEMPC_HAVE_ROBOT
-    return simulate_gait_on_humanoid(plane_plan, plan, *x, *y, model_omega, *robot, walk, &landings, &film, &robot_stats, &joint_log);
-#endif
-  }
-  return simulate_gait(plan, *x, *y, plant);
+  last_run.reset();
+  last_run = plant_model->start(plan, plane_plan, plant);
+  return run_gait_loop(plan, *x, *y, last_run->plant());
 }
 
 JudgedRun judge_run(const std::function<GaitExperiment()>& make) {
@@ -41,15 +38,7 @@ JudgedRun judge_run(const GaitScenario& s, const FormulationRegistry& registry) 
 }
 
 std::string run_summary_json(const GaitSummary& summary, const GaitExperiment& g) {
-  if (g.walk.pushes.empty() || !g.robot) return summary.to_json();
-  nlohmann::ordered_json j = nlohmann::ordered_json::parse(summary.to_json());
-  nlohmann::ordered_json pushes = nlohmann::ordered_json::array();
-  for (const PelvisPush& p : g.walk.pushes) {
-    const Eigen::Vector2d unit = p.impulse.normalized();
-    pushes.push_back({{"direction", {unit.x(), unit.y()}}, {"impulse", p.impulse.norm()}, {"t_start", p.t_start}, {"duration", p.duration}});
-  }
-  j["push"] = pushes.size() == 1 ? pushes.front() : pushes;
-  return j.dump(2) + "\n";
+  return g.last_run ? g.last_run->summary_json(summary) : summary.to_json();
 }
 
 bool robot_plant_available() {
@@ -72,61 +61,17 @@ AxisDisturbance deviation_bound(const GaitScenario& s, double omega, const AxisD
   return AxisDisturbance{w.D, -b, b};
 }
 
-GaitExperiment build_gait_experiment(const GaitScenario& scenario, const FormulationRegistry& registry) {
+GaitExperiment build_gait_experiment(const GaitScenario& scenario, const FormulationRegistry& registry, const PlantKindRegistry& plants) {
   GaitExperiment g;
   g.formulation = &registry.at(scenario.formulation);
+  const PlantKind& kind = plants.at(scenario.plant_kind);
+  PlantSetup setup = kind.make(scenario);
+  g.plant_model = std::move(setup.model);
+  // The scenario on the plan the kind runs (a robot's own sole, its start stand).
   GaitScenario s = scenario;
-  if (s.robot && s.start_at_rest)
-    throw ScenarioError("simulation.start: rest is for the LIP plant (the robot starts standing on the reference's CoM)");
-  if (s.robot) {
-    // plant.start_stand: the walk starts from rest (before the pushes are timed on the plan).
-    if (s.robot->start_stand > s.plan.timing.initial_double_support) s.plan.timing.initial_double_support = s.robot->start_stand;
-#ifdef TUBEMPC_HAVE_ROBOT
-    HumanoidOptions ho;
-    try {
-      ho.robot = load_robot_description(s.robot->robot);
-      g.robot = std::make_shared<Humanoid>(ho);
-    } catch (const IoError& e) {
-      throw robot_files_error(e);
-    }
-    const double control_sample = g.robot->steps_per_sample() * g.robot->timestep();
-    if (std::abs(control_sample - s.delta) > 1e-9)
-      throw ScenarioError("sampling.delta: " + format_double(s.delta) + " s is not the control sample of " + ho.robot.name + ", " +
-                          std::to_string(g.robot->steps_per_sample()) + " steps (steps_per_sample in " + ho.robot.file + ") of " +
-                          format_double(g.robot->timestep()) + " s");
-    g.robot_mass = g.robot->mass();
-    s.plan.sole.half_length = g.robot->sole_half_size().x();
-    s.plan.sole.half_width = g.robot->sole_half_size().y();
-    g.walk.com_height = s.robot->com_height > 0 ? s.robot->com_height : ho.robot.com_height;
-    g.walk.fall_pelvis_height = ho.robot.fall_pelvis_height;
-    if (!(g.walk.com_height > g.walk.fall_pelvis_height)) {
-      throw ScenarioError("plant.com_height: " + format_double(g.walk.com_height) + " m is not above the fall height, the pelvis at " +
-                          format_double(g.walk.fall_pelvis_height) + " m (the robot would count as fallen standing)");
-    }
-    g.walk.command_correction = s.robot->command_correction;
-    g.walk.zmp_admittance_gain = s.robot->zmp_admittance_gain;
-    g.walk.zmp_admittance_bandwidth = s.robot->zmp_admittance_bandwidth;
-    if (s.robot->push) {
-      const RobotPushSpec& p = *s.robot->push;
-      PelvisPush push;
-      push.duration = p.duration;
-      try {
-        push.t_start = push_time(s.plan, parse_push_phase(p.phase, "plant.push.phase"), p.step);
-      } catch (const InvalidValueError& e) {
-        throw ScenarioError(std::string("plant.push.step: ") + e.what());
-      }
-      push.impulse = p.impulse * robot_push_unit(p.direction, "plant.push.direction");
-      g.walk.pushes = {push};
-    }
-#else
-    throw ScenarioError("plant.kind: mujoco: this build of tubempc has no MuJoCo (install libmujoco-dev and configure again)");
-#endif
-  }
+  s.plan = std::move(setup.plan);
   g.plane_plan = s.plan;
-  g.model_omega = s.omega();
-  // On a plant that can fall, the stand: the plan's final stance held kStandAfterLastStep beyond
-  // its end (a robot is judged standing still after its last step, gait/balance.hpp).
-  g.plan = sample_plan(s.plan, s.delta, s.horizon, s.robot ? kStandAfterLastStep : 0.0);
+  g.plan = sample_plan(s.plan, s.delta, s.horizon, setup.stand_after);
   const double omega = s.omega();
   const Eigen::Vector3d D = s.continuous_disturbance ? discretize_lip_disturbance(omega, s.delta, s.D) : s.D;
   for (int a = 0; a < 2; ++a) g.tube_disturbance[a] = AxisDisturbance{D, s.axis[a].lower, s.axis[a].upper};
@@ -158,7 +103,6 @@ GaitExperiment build_gait_experiment(const GaitScenario& scenario, const Formula
   }
   g.plant.fall_distance = s.fall_distance;
   g.plant.start_at_rest = s.start_at_rest;
-  for (int a = 0; a < 2; ++a) g.walk.dcm_limit[a] = g.plant.dcm_limit[a];
   return g;
 }
 

@@ -34,6 +34,7 @@ py::array view(const double* data, py::ssize_t rows, py::ssize_t cols, py::handl
 }  // namespace tubempc::python
 
 #include "tubempc/experiment/gait_experiment.hpp"
+#include "tubempc/robot/humanoid_gait.hpp"
 
 namespace tubempc::python {
 

@@ -3,6 +3,9 @@
 #include <pybind11/stl/filesystem.h>
 
 #include "bindings.hpp"
+#ifdef TUBEMPC_HAVE_ROBOT
+#include "tubempc/plant/robot_plant.hpp"
+#endif
 #include "tubempc/gait/balance.hpp"
 #include "tubempc/gait/lip_residual.hpp"
 
@@ -12,12 +15,16 @@ RunRecord run_experiment(GaitExperiment& g) {
   RunRecord r;
   r.result = g.run();
   r.summary_json = run_summary_json(r.result.summary, g);
-  r.robot = bool(g.robot);
-  r.model_omega = g.robot ? g.model_omega : g.axis(0).omega();
+  r.robot = g.plant_model->can_fall();
+  r.model_omega = g.plant_model->model_omega();
   r.delta = g.plan.dt;
-  r.landings = std::move(g.landings);
   r.plan = g.plane_plan;
-  r.joints = std::move(g.joint_log);
+#ifdef TUBEMPC_HAVE_ROBOT
+  if (const RobotPlantRun* robot = g.run_as<RobotPlantRun>()) {
+    r.landings = robot->landed;
+    r.joints = robot->joints;
+  }
+#endif
   const auto& log = r.result.log;
   const Eigen::Index n = Eigen::Index(log.size());
   r.state.resize(n, 6);

@@ -210,7 +210,7 @@ uses): the sampled plan, the formulation's two axis controllers, the tube's W pe
       .def_property_readonly("horizon", [](const Experiment& e) { return e.g.plan.horizon; })
       .def_property_readonly("dt", [](const Experiment& e) { return e.g.plan.dt; })
       .def_property_readonly("plant_omega", [](const Experiment& e) { return e.g.plant.omega; }, "omega* of the LIP plant")
-      .def_property_readonly("is_robot", [](const Experiment& e) { return bool(e.g.robot); })
+      .def_property_readonly("is_robot", [](const Experiment& e) { return e.g.plant_model->can_fall(); }, "the plant can fall (the robot)")
       .def_property_readonly("box_lower", [](const Experiment& e) -> const Eigen::MatrixXd& { return e.g.plan.box_lower; },
                              "(samples + N + 1) x 2: the ZMP box's lower corner per padded sample")
       .def_property_readonly("box_upper", [](const Experiment& e) -> const Eigen::MatrixXd& { return e.g.plan.box_upper; })

@@ -73,15 +73,14 @@ ComparisonReport compare_formulations(const GaitScenario& base, const CompareOpt
       row.built = true;
       const GaitRunResult r = g.run();
       row.run = r.summary;
-      if (g.robot) {
+      // A plant that can fall is judged by what it did; its landings against the plan beside.
+      if (g.plant_model->can_fall()) {
         row.robot = true;
-        row.landings = int(g.landings.size());
-        for (const PlanePhase& ph : g.plane_plan.phases())
-          if (ph.kind == PlanePhase::Kind::kSingleSupport && ph.swing_to >= 0) ++row.planned_landings;
-        for (const FootLanding& l : g.landings) {
-          row.worst_landing = std::max(row.worst_landing, l.position_error);
-          row.worst_landing_yaw = std::max(row.worst_landing_yaw, l.yaw_error);
-        }
+        const PlantLandings l = g.last_run->landings();
+        row.landings = l.landed;
+        row.planned_landings = l.planned;
+        row.worst_landing = l.worst_position;
+        row.worst_landing_yaw = l.worst_yaw;
       }
       for (const GaitStepLog& L : r.log)
         for (int a = 0; a < 2; ++a) row.max_com_deviation = std::max(row.max_com_deviation, std::abs(L.x[a](0) - L.x_ref[a](0)));

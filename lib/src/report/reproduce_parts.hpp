@@ -10,7 +10,7 @@
 
 #include "tubempc/gait/gait_loop.hpp"
 #include "tubempc/io/gait_scenario.hpp"
-#include "tubempc/report/report_builder.hpp"
+#include "tubempc/io/report_builder.hpp"
 
 namespace tubempc::reproduce_detail {
 

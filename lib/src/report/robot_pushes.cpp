@@ -94,7 +94,7 @@ std::string impulse_text(double v, bool unbounded) {
 RobotBody robot_body(const GaitScenario& s, const FormulationRegistry& registry) {
   require_robot(s);
   const GaitExperiment g = build_gait_experiment(s, registry);
-  return RobotBody{g.robot_mass, g.plane_plan.sole};
+  return RobotBody{g.plant_model->mass(), g.plane_plan.sole};
 }
 
 bool robot_push_run_passes(const GaitScenario& base, const std::string& direction, const std::string& phase, double impulse,
@@ -119,6 +119,7 @@ GaitExperiment lip_push_experiment(const GaitScenario& base, const std::string& 
   if (!(body.mass > 0)) throw InvalidValueError("lip_push_experiment: robot mass = " + format_double(body.mass) + " must be positive");
   GaitScenario s = base;
   s.robot.reset();
+  s.plant_kind = "lip";
   s.plan.sole = body.sole;
   const Eigen::Vector2d unit = robot_push_unit(direction, "direction");
   double t0 = 0.0;

@@ -14,8 +14,9 @@
 #include "tubempc/gait/balance.hpp"
 #include "tubempc/io/files.hpp"
 #include "tubempc/io/plan.hpp"
-#include "tubempc/report/report_builder.hpp"
-#include "tubempc/report/robot_filmstrip.hpp"
+#include "tubempc/io/report_builder.hpp"
+#include "tubempc/plant/robot_plant.hpp"
+#include "tubempc/robot/robot_filmstrip.hpp"
 #include "tubempc/report/robot_pushes.hpp"
 #include "tubempc/report/robot_studies.hpp"
 #include "tubempc/robot/robot_description.hpp"
@@ -137,13 +138,13 @@ void film_push(ReportBuilder& rb, const GaitScenario& s, const RobotPushCell& c,
   GaitScenario p = s;
   p.robot->push = RobotPushSpec{c.direction, c.phase, int(step), duration, impulse};
   GaitExperiment g = build_gait_experiment(p);
-  g.walk.film_period = 0.25;
+  g.plant_as<RobotPlantModel>()->walk.film_period = 0.25;
   const GaitRunResult r = g.run();
   std::ostringstream title;
   title << c.label << ", " << c.plan << ": " << num(impulse) << " N s " << c.direction << " at " << num(c.push_time)
         << " s (" << push_outcome(r.summary) << ")";
   const FilmstripPush arrow{c.push_time, robot_push_unit(c.direction)};
-  write_robot_filmstrip(rb, name, g.film, Eigen::Vector2d(g.plane_plan.sole.half_length, g.plane_plan.sole.half_width), title.str(),
+  write_robot_filmstrip(rb, name, g.run_as<RobotPlantRun>()->film, Eigen::Vector2d(g.plane_plan.sole.half_length, g.plane_plan.sole.half_width), title.str(),
                         &arrow, &g.plane_plan);
 }
 

@@ -400,12 +400,19 @@ class HumanoidWalkingPlant final : public WalkingPlant {
 
 }  // namespace
 
+std::unique_ptr<WalkingPlant> make_humanoid_walking_plant(const PlanePlan& plan, const SampledPlan& sp, double model_omega, Humanoid& robot,
+                                                         const HumanoidWalkOptions& o, std::vector<FootLanding>* landings,
+                                                         std::vector<HumanoidFrame>* film, HumanoidWalkStats* stats,
+                                                         HumanoidJointLog* joints) {
+  return std::make_unique<HumanoidWalkingPlant>(plan, sp, model_omega, robot, o, landings, film, stats, joints);
+}
+
 GaitRunResult simulate_gait_on_humanoid(const PlanePlan& plan, const SampledPlan& sp, GaitAxisController& ax,
                                         GaitAxisController& ay, double model_omega, Humanoid& robot,
                                         const HumanoidWalkOptions& o, std::vector<FootLanding>* landings,
                                         std::vector<HumanoidFrame>* film, HumanoidWalkStats* stats, HumanoidJointLog* joints) {
-  HumanoidWalkingPlant plant(plan, sp, model_omega, robot, o, landings, film, stats, joints);
-  return run_gait_loop(sp, ax, ay, plant);
+  const std::unique_ptr<WalkingPlant> plant = make_humanoid_walking_plant(plan, sp, model_omega, robot, o, landings, film, stats, joints);
+  return run_gait_loop(sp, ax, ay, *plant);
 }
 
 }  // namespace tubempc

@@ -5,10 +5,11 @@
 //             omega_uncertainty_bound) on xdot_c. A restricted formulation tightens by it; a
 //             nominal one is handed it and ignores it (Formulation::restricted);
 //   x, y      the formulation's axis controllers, from the registry's factory;
-//   plant     the exact LIP with omega* = omega * plant.omega_scale, the scenario's disturbance
-//             and generators, and the balance limits (gait/balance.hpp); or, for
-//             plant.kind = mujoco, the multibody humanoid (robot/humanoid_gait.hpp), the plan's
-//             sole replaced by the robot's own (the polygon the ZMP is judged against).
+//   plant     the scenario's LIP: omega* = omega * plant.omega_scale, the scenario's disturbance
+//             and generators, and the balance limits (gait/balance.hpp) on the plan's sole; the
+//             plant of plant.kind: lip, the LIP counterpart of any other;
+//   plant_model  what plant.kind's registry entry made (plant/plant_kind.hpp): the LIP, or the
+//             multibody robot (plant/robot_plant.hpp, whose plan has the robot's own sole).
 #pragma once
 
 #include <functional>
@@ -20,7 +21,7 @@
 #include "tubempc/gait/gait_loop.hpp"
 #include "tubempc/gait/omega_bound.hpp"
 #include "tubempc/io/gait_scenario.hpp"
-#include "tubempc/robot/humanoid_gait.hpp"
+#include "tubempc/plant/plant_kind.hpp"
 
 namespace tubempc {
 
@@ -35,19 +36,23 @@ struct GaitExperiment {
   std::optional<OmegaUncertaintyBound> omega_bound;
   std::unique_ptr<GaitAxisController> x, y;
   GaitPlant plant;
-  // plant.kind = mujoco: the robot, the unsampled plan its feet follow, the model's omega.
-  std::shared_ptr<Humanoid> robot;
-  HumanoidWalkOptions walk;
-  PlanePlan plane_plan;
-  double model_omega = 0.0;
-  double robot_mass = 0.0;            // kg
-  std::vector<FootLanding> landings;  // filled by run() on the robot
-  std::vector<HumanoidFrame> film;    // likewise, one frame per walk.film_period
-  HumanoidWalkStats robot_stats;      // likewise
-  HumanoidJointLog joint_log;         // likewise: joints and contact forces per sample
+  PlanePlan plane_plan;  // the unsampled plan (the kind's: a robot's feet follow it)
+  std::shared_ptr<PlantModel> plant_model;
+  std::unique_ptr<PlantRun> last_run;  // what run() last left (summary JSON, landings, files)
   GaitAxisController& axis(int a) const { return a == 0 ? *x : *y; }
-  // Runs the closed loop on the plant (simulate_gait, or simulate_gait_on_humanoid).
+  // Runs the one closed loop (run_gait_loop) on a plant started from plant_model; last_run holds
+  // it afterwards.
   GaitRunResult run();
+  // A kind's own model or run by type (nullptr when the plant is of another kind): for studies of
+  // one kind's quantities, such as the robot's push table.
+  template <class M>
+  M* plant_as() const {
+    return dynamic_cast<M*>(plant_model.get());
+  }
+  template <class R>
+  const R* run_as() const {
+    return dynamic_cast<const R*>(last_run.get());
+  }
 };
 
 // One closed loop judged by the one definition of balance (gait/balance.hpp): `built` false when
@@ -63,9 +68,9 @@ struct JudgedRun {
 JudgedRun judge_run(const std::function<GaitExperiment()>& make);
 JudgedRun judge_run(const GaitScenario& s, const FormulationRegistry& registry = default_formulations());
 
-// summary.json of a run (`tubempc run`, Python's Run.summary): the summary (GaitSummary::to_json)
-// and, for a pushed robot walk, "push": {direction: [x, y] (unit), impulse [N s], t_start [s],
-// duration [s]}, so that a pushed run says so.
+// summary.json of the experiment's last run (`tubempc run`, Python's Run.summary): the summary
+// (GaitSummary::to_json) and the plant's own fields (PlantRun::summary_json: for a pushed robot
+// walk "push": {direction: [x, y] (unit), impulse [N s], t_start [s], duration [s]}).
 std::string run_summary_json(const GaitSummary& summary, const GaitExperiment& g);
 
 // W~ of one axis (GaitExperiment::tube_deviation) for the tube's W `w` of that axis.
@@ -74,9 +79,11 @@ AxisDisturbance deviation_bound(const GaitScenario& s, double omega, const AxisD
 // Whether this build has the robot plant (MuJoCo).
 bool robot_plant_available();
 
-// Throws ScenarioError naming `formulation` for a key the registry lacks (and naming plant.kind
-// when the build has no MuJoCo), ScenarioError naming plant.model or plant.pd_gains for robot files that do not load, DegenerateSetError
+// Throws ScenarioError naming `formulation` for a key the registry lacks, naming plant.kind for a
+// kind `plants` lacks (or mujoco in a build without MuJoCo), the kind's own (plant.robot for robot
+// files that do not load), DegenerateSetError
 // where the restriction empties, IllConditionedError for a horizon beyond double precision.
-GaitExperiment build_gait_experiment(const GaitScenario& s, const FormulationRegistry& registry = default_formulations());
+GaitExperiment build_gait_experiment(const GaitScenario& s, const FormulationRegistry& registry = default_formulations(),
+                                     const PlantKindRegistry& plants = default_plant_kinds());
 
 }  // namespace tubempc

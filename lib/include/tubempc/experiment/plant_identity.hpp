@@ -1,6 +1,7 @@
 // The plant's part of a run's identity: every input of the scenario's plant that can change a
 // closed loop, written as text, one field a token, doubles with 17 digits:
-//   LIP    omega_scale, the balance limits, start
+//   every kind  omega_scale, the balance limits, start; then the kind's own (PlantKind::identity):
+//   LIP    nothing more
 //   robot  the description's path, com_height, command_correction, the stabiliser (when on: its
 //          gain and bandwidth), start_stand (when > 0), the push (direction, phase,
 //          step, duration, impulse) and the robot's fingerprint (robot/model_fingerprint.hpp:
@@ -13,18 +14,15 @@
 #include <string>
 
 #include "tubempc/io/gait_scenario.hpp"
+#include "tubempc/plant/plant_kind.hpp"
 #include "tubempc/robot/robot_description.hpp"
 
 namespace tubempc {
 
 // Throws ScenarioError naming plant.robot (a description or model that does not load, with the
 // description's key and MuJoCo's own text) and naming plant.kind in a build without MuJoCo.
-std::string plant_identity(const GaitScenario& s);
+std::string plant_identity(const GaitScenario& s, const PlantKindRegistry& plants = default_plant_kinds());
 
-// A robot's files are the scenario's input: an IoError of loading them (robot/robot_description.hpp,
-// robot/humanoid.hpp, robot/model_fingerprint.hpp) as the ScenarioError naming plant.robot, so that
-// it exits 2 as bad input.
-ScenarioError robot_files_error(const IoError& e);
 
 // The CoM height the robot walks at: plant.com_height when stated, else the robot description's
 // (ScenarioError naming plant.robot when it does not load); the model's h on the LIP plant.

@@ -80,6 +80,13 @@ struct GaitScenario {
   double dcm_limit[2] = {0.0, 0.0};  // per axis; 0: default_dcm_limit (gait/balance.hpp)
   double fall_distance = 1.0;
   bool start_at_rest = false;      // simulation.start: reference (default) | rest (GaitPlant)
+  // plant.kind: a key of the plant kinds' registry (plant/plant_kind.hpp), checked when the
+  // experiment is built. The built-in kinds' keys are parsed here: lip's into plant_omega_scale,
+  // mujoco's into `robot`; another kind reads its own from plant_yaml (the `plant:` block as YAML
+  // text; plant_base_dir resolves its relative paths).
+  std::string plant_kind = "lip";
+  std::string plant_yaml;
+  std::string plant_base_dir = ".";
   std::optional<RobotPlantSpec> robot;  // plant.kind = mujoco
   // The YAML this scenario was parsed from, with its included fragment's text appended: an
   // identity (the sweep's) that hashes it changes with any edit of either file, including fields

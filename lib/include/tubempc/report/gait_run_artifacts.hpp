@@ -1,9 +1,6 @@
 // The files of one gait run, written into an output folder (staged: OutputDirectory commits them):
-//   trajectory.csv, summary.json                      every plant
-//   lip_residuals.{csv,json}, lip_residuals_by_phase.json (the disturbance the LIP sees,
-//   gait/lip_residual.hpp), landings.csv, joints.csv, contact_forces.csv, robot_log.csv (the
-//   log `tubempc fit` reads) and the filmstrip (report/robot_filmstrip.hpp)   the robot
-// and the lines `tubempc run` prints about them.
+// trajectory.csv and summary.json for every plant, then the plant's own (PlantRun::write_artifacts:
+// the robot's are listed in plant/robot_plant.hpp), and the lines `tubempc run` prints about them.
 #pragma once
 
 #include <string>

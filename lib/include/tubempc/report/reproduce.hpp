@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "tubempc/report/report_builder.hpp"
+#include "tubempc/io/report_builder.hpp"
 
 namespace tubempc {
 

@@ -21,6 +21,7 @@
 #include "tubempc/experiment/gait_experiment.hpp"
 #include "tubempc/fit/gait_log.hpp"
 #include "tubempc/fit/lip_fit.hpp"
+#include "tubempc/plant/measured_log.hpp"
 #include "tubempc/gait/lip_residual.hpp"
 
 namespace tubempc {
@@ -55,8 +56,6 @@ RobotHeightTable robot_height_mismatch(const GaitScenario& robot_scenario, const
                                        const std::vector<double>& height_errors, int threads = 0,
                                        const FormulationRegistry& registry = default_formulations());
 
-// The log of a walk in `tubempc simulate-log`'s format: t, the measured CoM, ZMP and CoM velocity.
-GaitLog gait_log_of_run(const GaitRunResult& run);
 
 struct RobotFitWalk {
   std::string plan, formulation;

@@ -29,6 +29,7 @@
 // the stand after it, at rest above its feet at the end); the DCM error is reported, never a fall.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -141,6 +142,14 @@ struct HumanoidWalkStats {
   int planned_polygon_violations = 0;
   double min_planned_polygon_margin = 0.0;
 };
+
+// The robot as a plant of the one loop (gait/walking_plant.hpp), what simulate_gait_on_humanoid
+// runs; the plans, the robot, the options and the outputs must outlive it.
+std::unique_ptr<WalkingPlant> make_humanoid_walking_plant(const PlanePlan& plan, const SampledPlan& sampled, double model_omega,
+                                                         Humanoid& robot, const HumanoidWalkOptions& options,
+                                                         std::vector<FootLanding>* landings = nullptr,
+                                                         std::vector<HumanoidFrame>* film = nullptr, HumanoidWalkStats* stats = nullptr,
+                                                         HumanoidJointLog* joints = nullptr);
 
 // Runs the plan on the robot; `sampled` is sample_plan(plan, delta, N) of the controllers.
 // `landings` (optional) receives every touchdown the walk reached.

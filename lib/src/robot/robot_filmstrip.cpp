@@ -1,4 +1,4 @@
-#include "tubempc/report/robot_filmstrip.hpp"
+#include "tubempc/robot/robot_filmstrip.hpp"
 
 #include <cmath>
 #include <sstream>

@@ -1,4 +1,4 @@
-#include "tubempc/report/report_builder.hpp"
+#include "tubempc/io/report_builder.hpp"
 
 #include <cmath>
 

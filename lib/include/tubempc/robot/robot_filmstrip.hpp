@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "tubempc/report/report_builder.hpp"
+#include "tubempc/io/report_builder.hpp"
 #include "tubempc/robot/humanoid_gait.hpp"
 
 namespace tubempc {

@@ -1,0 +1,81 @@
+#include "tubempc/plant/plant_kind.hpp"
+
+#include <cctype>
+
+#include "tubempc/common/errors.hpp"
+
+namespace tubempc {
+
+#define TUBEMPC_PLANT_KIND(name) PlantKind name##_plant_kind();
+#include "builtin.def"
+#undef TUBEMPC_PLANT_KIND
+
+#ifndef TUBEMPC_HAVE_ROBOT
+// A build without MuJoCo knows the key and refuses it with what to do.
+PlantKind mujoco_plant_kind() {
+  PlantKind k;
+  k.key = "mujoco";
+  k.description = "the multibody humanoid in MuJoCo (not in this build)";
+  auto refuse = [](const GaitScenario&) -> std::string {
+    throw ScenarioError("plant.kind: mujoco: this build of tubempc has no MuJoCo (install libmujoco-dev and configure again)");
+  };
+  k.identity = refuse;
+  k.make = [refuse](const GaitScenario& s) -> PlantSetup {
+    refuse(s);
+    return {};
+  };
+  return k;
+}
+#endif
+
+bool PlantKind::IsValid(std::string* why) const {
+  auto fail = [&](const std::string& m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (key.empty() || key.size() > 64) return fail("key '" + key + "' must have 1 to 64 characters");
+  for (char c : key)
+    if (!(std::islower(static_cast<unsigned char>(c)) || std::isdigit(static_cast<unsigned char>(c)) || c == '-'))
+      return fail("key '" + key + "' may hold lowercase letters, digits and '-' only");
+  if (description.empty()) return fail("plant kind '" + key + "' has no description");
+  if (!identity) return fail("plant kind '" + key + "' has no identity");
+  if (!make) return fail("plant kind '" + key + "' has no factory (make)");
+  return true;
+}
+
+void PlantKindRegistry::add(PlantKind k) {
+  std::string why;
+  if (!k.IsValid(&why)) throw InvalidValueError("PlantKindRegistry::add: " + why);
+  if (find(k.key)) throw InvalidValueError("PlantKindRegistry::add: the key '" + k.key + "' is registered already");
+  entries_.push_back(std::move(k));
+}
+
+const PlantKind* PlantKindRegistry::find(const std::string& key) const {
+  for (const PlantKind& k : entries_)
+    if (k.key == key) return &k;
+  return nullptr;
+}
+
+const PlantKind& PlantKindRegistry::at(const std::string& key) const {
+  if (const PlantKind* k = find(key)) return *k;
+  throw ScenarioError("plant.kind: '" + key + "' is not one of " + keys());
+}
+
+std::string PlantKindRegistry::keys(const std::string& separator) const {
+  std::string s;
+  for (const PlantKind& k : entries_) s += (s.empty() ? "" : separator) + k.key;
+  return s;
+}
+
+const PlantKindRegistry& default_plant_kinds() {
+  static const PlantKindRegistry registry = [] {
+    PlantKindRegistry r;
+#define TUBEMPC_PLANT_KIND(name) r.add(name##_plant_kind());
+#include "builtin.def"
+#undef TUBEMPC_PLANT_KIND
+    return r;
+  }();
+  return registry;
+}
+
+}  // namespace tubempc
