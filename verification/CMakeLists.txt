@@ -80,6 +80,7 @@ target_compile_definitions(test_claim_map PRIVATE TUBEMPC_SOURCE_DIR="${PROJECT_
 tubempc_test(test_feasibility KIND reproduction LIBS tubempc::report)
 tubempc_test(test_formulations KIND reproduction LIBS tubempc::report)
 target_compile_definitions(test_formulations PRIVATE TUBEMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(test_formulations PRIVATE yaml-cpp)
 if(TARGET tubempc_robot)
   tubempc_test(test_robot KIND reproduction LIBS tubempc::robot tubempc::experiment tubempc::report)
   target_compile_definitions(test_robot PRIVATE TUBEMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

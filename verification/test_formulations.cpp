@@ -9,6 +9,7 @@
 // - a discriminating case: on the Section 4 scenario the restricted tracking IS-MPC balances and
 //   its nominal version does not.
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cmath>
@@ -25,6 +26,8 @@
 #include "tubempc/embedded_scenarios.hpp"
 #include "tubempc/experiment/amplitude_search.hpp"
 #include "tubempc/experiment/gait_experiment.hpp"
+#include "tubempc/experiment/plant_identity.hpp"
+#include "tubempc/plant/plant_kind.hpp"
 #include "tubempc/experiment/push.hpp"
 #include "tubempc/gait/balance.hpp"
 #include "tubempc/gait/lip_residual.hpp"
@@ -310,6 +313,96 @@ TEST(WalkingPlant, APlantOutsideTheLibraryRunsThroughTheOneLoop) {
   EXPECT_EQ(d.summary.divergence, "the test's divergence at sample 5");
   EXPECT_EQ(diverges.finished, 5);
   EXPECT_FALSE(is_balanced(d.summary));
+}
+
+// A plant kind added outside the library (plant/plant_kind.hpp): "test-falling-lip", the LIP
+// wrapped to fall at the sample its own key `fall_at` names (read from the scenario's plant: block,
+// GaitScenario::plant_yaml), registered in a copy of the built-in kinds.
+class FallingLipModel final : public PlantModel {
+ public:
+  FallingLipModel(double omega, int fall_at) : omega_(omega), fall_at_(fall_at) {}
+  const std::string& kind() const override { return kind_; }
+  bool can_fall() const override { return false; }
+  double model_omega() const override { return omega_; }
+  std::unique_ptr<PlantRun> start(const SampledPlan& plan, const PlanePlan&, const GaitPlant& lip) override {
+    struct Run final : PlantRun {
+      Run(const SampledPlan& plan, const GaitPlant& lip, int fall_at) : plant_(plan, lip, fall_at, -1) {}
+      WalkingPlant& plant() override { return plant_; }
+      std::string summary_json(const GaitSummary& m) const override { return "{\"test-falling-lip\": " + std::to_string(m.fallen_at) + "}"; }
+      WrappedLipPlant plant_;
+    };
+    return std::make_unique<Run>(plan, lip, fall_at_);
+  }
+
+ private:
+  std::string kind_ = "test-falling-lip";
+  double omega_;
+  int fall_at_;
+};
+
+int fall_at_of(const GaitScenario& s) {
+  const YAML::Node n = YAML::Load(s.plant_yaml);
+  if (!n["fall_at"]) throw ScenarioError("plant.fall_at: missing (plant.kind: test-falling-lip)");
+  return n["fall_at"].as<int>();
+}
+
+PlantKind falling_lip_kind() {
+  PlantKind k;
+  k.key = "test-falling-lip";
+  k.description = "the LIP, falling at plant.fall_at (registered by the test)";
+  k.identity = [](const GaitScenario& s) { return "test-falling-lip fall_at " + std::to_string(fall_at_of(s)) + "\n"; };
+  k.make = [](const GaitScenario& s) {
+    PlantSetup setup;
+    setup.plan = s.plan;
+    setup.model = std::make_shared<FallingLipModel>(s.omega(), fall_at_of(s));
+    return setup;
+  };
+  return k;
+}
+
+TEST(PlantKinds, AKindAddedOutsideTheLibraryIsNamedInTheScenarioMadeAndRunByTheOneLoop) {
+  const std::string text = R"(
+kind: gait
+model: {com_height: 0.8, gravity: 9.81}
+sampling: {delta: 0.04, horizon: 25}
+plan: {standard: straight_10}
+formulation: lqr-tube
+disturbance:
+  x: {lower: -0.05, upper: 0.05, generator: constant, vertex: 1}
+  y: {lower: -0.05, upper: 0.05, generator: constant, vertex: 1}
+plant: {kind: test-falling-lip, fall_at: 7}
+)";
+  const GaitScenario s = parse_gait_scenario(text, TUBEMPC_SOURCE_DIR "/datasets/scenarios");
+  EXPECT_EQ(s.plant_kind, "test-falling-lip");
+  PlantKindRegistry kinds = default_plant_kinds();
+  kinds.add(falling_lip_kind());
+  // The built-in registry refuses the key, naming the field and the keys it has.
+  try {
+    build_gait_experiment(s);
+    ADD_FAILURE() << "built a plant kind the registry lacks";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()), "plant.kind: 'test-falling-lip' is not one of lip, mujoco");
+  }
+  GaitExperiment g = build_gait_experiment(s, default_formulations(), kinds);
+  EXPECT_EQ(g.plant_model->kind(), "test-falling-lip");
+  const GaitRunResult r = g.run();
+  EXPECT_EQ(r.summary.fallen_at, 7);
+  EXPECT_EQ(r.log.size(), 8u);
+  EXPECT_EQ(run_summary_json(r.summary, g), "{\"test-falling-lip\": 7}");
+  // Its identity is the kind's, and its own key changes it.
+  const std::string id = plant_identity(s, kinds);
+  EXPECT_NE(id.find("test-falling-lip fall_at 7\n"), std::string::npos) << id;
+  GaitScenario other = parse_gait_scenario(std::string(text).replace(text.find("fall_at: 7"), 10, "fall_at: 9"),
+                                           TUBEMPC_SOURCE_DIR "/datasets/scenarios");
+  EXPECT_NE(plant_identity(other, kinds), id);
+  GaitExperiment g9 = build_gait_experiment(other, default_formulations(), kinds);
+  EXPECT_EQ(g9.run().summary.fallen_at, 9);
+  // The built-in LIP kind on the same scenario runs the whole plan, as the LIP plant does.
+  GaitScenario lip = s;
+  lip.plant_kind = "lip";
+  GaitExperiment gl = build_gait_experiment(lip);
+  EXPECT_EQ(gl.run().summary.fallen_at, -1);
+  EXPECT_EQ(gl.plant_model->kind(), "lip");
 }
 
 // DESIGN §7, clause by clause: each summary fails exactly one clause (or none).

@@ -33,7 +33,7 @@ def test_set_generator_is_refused_on_the_robot(tubempc):
     if not tubempc.robot_plant_available():
         pytest.skip("this build has no MuJoCo")
     s = tubempc.load_scenario(SCENARIOS / "jvrc1_straight_10.yaml")
-    with pytest.raises(tubempc.InvalidValueError, match="set_generator: not for a scenario on the robot"):
+    with pytest.raises(tubempc.InvalidValueError, match="set_generator: not for plant.kind: mujoco: the robot's disturbance"):
         s.set_generator("random", 5)
 
 

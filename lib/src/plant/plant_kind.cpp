@@ -16,6 +16,7 @@ PlantKind mujoco_plant_kind() {
   PlantKind k;
   k.key = "mujoco";
   k.description = "the multibody humanoid in MuJoCo (not in this build)";
+  k.own_disturbance = "the robot's disturbance and omega* are its own; a push is plant.push";
   auto refuse = [](const GaitScenario&) -> std::string {
     throw ScenarioError("plant.kind: mujoco: this build of tubempc has no MuJoCo (install libmujoco-dev and configure again)");
   };
@@ -65,6 +66,11 @@ std::string PlantKindRegistry::keys(const std::string& separator) const {
   std::string s;
   for (const PlantKind& k : entries_) s += (s.empty() ? "" : separator) + k.key;
   return s;
+}
+
+void check_draws_scenario_disturbance(const GaitScenario& s, const std::string& what, const PlantKindRegistry& kinds) {
+  const PlantKind& k = kinds.at(s.plant_kind);
+  if (!k.own_disturbance.empty()) throw InvalidValueError(what + ": not for plant.kind: " + k.key + ": " + k.own_disturbance);
 }
 
 const PlantKindRegistry& default_plant_kinds() {

@@ -185,6 +185,7 @@ PlantKind mujoco_plant_kind() {
   PlantKind k;
   k.key = "mujoco";
   k.description = "the multibody humanoid of a robot description (plant.robot) in MuJoCo, under the whole-body controller";
+  k.own_disturbance = "the robot's disturbance and omega* are its own; a push is plant.push";
   k.identity = robot_identity;
   k.make = make_robot_plant;
   return k;

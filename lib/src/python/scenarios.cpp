@@ -133,6 +133,7 @@ Values are copied: setting a property changes this object only.)")
       .def_readwrite("plant_omega_scale", &GaitScenario::plant_omega_scale, "omega* = omega * this (the plant's true CoM height)")
       .def_readwrite("start_at_rest", &GaitScenario::start_at_rest)
       .def_readwrite("tube_omega_error", &GaitScenario::tube_omega_error, "e of the tube's omega (1 +- e) term (DESIGN §5), or None")
+      .def_readonly("plant_kind", &GaitScenario::plant_kind, "plant.kind: a key of the plant kinds' registry")
       .def_property_readonly("is_robot", [](const GaitScenario& s) { return s.robot.has_value(); },
                              "plant.kind = mujoco: the closed loop runs on the multibody humanoid")
       .def_property_readonly("D", [](const GaitScenario& s) { return Eigen::Vector3d(s.D); }, "the disturbance input, as given")
@@ -160,9 +161,7 @@ Values are copied: setting a property changes this object only.)")
       .def(
           "set_generator",
           [](GaitScenario& s, const std::string& kind, std::optional<std::uint32_t> seed) {
-            if (s.robot)
-              throw InvalidValueError("set_generator: not for a scenario on the robot (plant.kind: mujoco): its disturbance "
-                                      "is its own; a push is plant.push");
+            check_draws_scenario_disturbance(s, "set_generator");
             const DisturbanceKind k = parse_disturbance_kind(kind);
             for (int a = 0; a < 2; ++a) {
               s.axis[a].generator.kind = k;

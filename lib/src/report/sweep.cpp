@@ -332,10 +332,11 @@ SweepGrid parse_sweep_grid(const std::string& text, const fs::path& base_dir, co
       if (push && gr[k]) fail(std::string("grid.") + k, "not a key of measure: robot-push-margin (the push is the disturbance)");
     for (const char* k : {"push_direction", "push_phase"})
       if (!push && gr[k]) fail(std::string("grid.") + k, "only for measure: robot-push-margin");
+    const std::string& own = default_plant_kinds().at(g.base.plant_kind).own_disturbance;
     for (const char* k : {"omega_error", "generator"})
-      if (!push && g.base.robot && gr[k])
-        fail(std::string("grid.") + k, "not a key of a grid on the robot (plant.kind: mujoco): the robot's omega* and its "
-                                       "disturbance are its own (grid.wbar and grid.direction set the tube's W)");
+      if (!push && !own.empty() && gr[k])
+        fail(std::string("grid.") + k, "not a key of a grid on plant.kind: " + g.base.plant_kind + ": " + own +
+                                       " (grid.wbar and grid.direction set the tube's W)");
     if (gr["push_direction"]) g.push_direction = list<std::string>(gr["push_direction"], "grid.push_direction", [](const YAML::Node& n, const std::string& p) {
       const std::string d = word(n, p);
       try {

@@ -91,6 +91,10 @@ struct PlantKind {
   std::string description;  // one line
   std::function<std::string(const GaitScenario&)> identity;
   std::function<PlantSetup(const GaitScenario&)> make;
+  // Empty: the plant draws the scenario's disturbance generators with the scenario's omega*
+  // (the LIP); else why it does not, the text with which a tool refuses to set them (`run
+  // --disturbance`, a sweep grid's generator and omega_error, Python's set_generator).
+  std::string own_disturbance;
   bool IsValid(std::string* why) const;
 };
 
@@ -111,5 +115,10 @@ class PlantKindRegistry {
 // The built-in kinds (lib/src/plant/builtin.def): lip, mujoco (in a build without MuJoCo its
 // make and identity throw ScenarioError naming plant.kind).
 const PlantKindRegistry& default_plant_kinds();
+
+// Throws InvalidValueError "<what>: not for plant.kind: KEY: <own_disturbance>" when the
+// scenario's plant draws a disturbance of its own (ScenarioError for a kind `kinds` lacks).
+void check_draws_scenario_disturbance(const GaitScenario& s, const std::string& what,
+                                      const PlantKindRegistry& kinds = default_plant_kinds());
 
 }  // namespace tubempc
