@@ -1,7 +1,7 @@
-#include <cctype>
 #include <sstream>
 
 #include "tubempc/common/errors.hpp"
+#include "tubempc/common/keyed_entries.hpp"
 #include "tubempc/formulations/formulation.hpp"
 
 namespace tubempc {
@@ -15,10 +15,7 @@ bool Formulation::IsValid(std::string* why) const {
     if (why) *why = m;
     return false;
   };
-  if (key.empty() || key.size() > 64) return fail("key '" + key + "' must have 1 to 64 characters");
-  for (char c : key)
-    if (!(std::islower(static_cast<unsigned char>(c)) || std::isdigit(static_cast<unsigned char>(c)) || c == '-'))
-      return fail("key '" + key + "' may hold lowercase letters, digits and '-' only");
+  if (const std::string k = registry_key_problem(key); !k.empty()) return fail(k);
   if (label.empty()) return fail("formulation '" + key + "' has no label");
   if (description.empty()) return fail("formulation '" + key + "' has no description");
   if (!make_axis) return fail("formulation '" + key + "' has no factory (make_axis)");
@@ -27,18 +24,9 @@ bool Formulation::IsValid(std::string* why) const {
   return true;
 }
 
-void FormulationRegistry::add(Formulation f) {
-  std::string why;
-  if (!f.IsValid(&why)) throw InvalidValueError("FormulationRegistry::add: " + why);
-  if (find(f.key)) throw InvalidValueError("FormulationRegistry::add: the key '" + f.key + "' is registered already");
-  entries_.push_back(std::move(f));
-}
+void FormulationRegistry::add(Formulation f) { add_keyed(&entries_, std::move(f), "FormulationRegistry"); }
 
-const Formulation* FormulationRegistry::find(const std::string& key) const {
-  for (const Formulation& f : entries_)
-    if (f.key == key) return &f;
-  return nullptr;
-}
+const Formulation* FormulationRegistry::find(const std::string& key) const { return find_keyed(entries_, key); }
 
 const Formulation& FormulationRegistry::at(const std::string& key, const std::string& field) const {
   if (const Formulation* f = find(key)) return *f;
@@ -56,11 +44,7 @@ int FormulationRegistry::index_of(const std::string& key) const {
   return -1;
 }
 
-std::string FormulationRegistry::keys(const std::string& separator) const {
-  std::string s;
-  for (const Formulation& f : entries_) s += (s.empty() ? "" : separator) + f.key;
-  return s;
-}
+std::string FormulationRegistry::keys(const std::string& separator) const { return joined_keys(entries_, separator); }
 
 std::string FormulationRegistry::describe() const {
   std::ostringstream os;

@@ -1,8 +1,7 @@
 #include "tubempc/plant/plant_kind.hpp"
 
-#include <cctype>
-
 #include "tubempc/common/errors.hpp"
+#include "tubempc/common/keyed_entries.hpp"
 
 namespace tubempc {
 
@@ -34,39 +33,23 @@ bool PlantKind::IsValid(std::string* why) const {
     if (why) *why = m;
     return false;
   };
-  if (key.empty() || key.size() > 64) return fail("key '" + key + "' must have 1 to 64 characters");
-  for (char c : key)
-    if (!(std::islower(static_cast<unsigned char>(c)) || std::isdigit(static_cast<unsigned char>(c)) || c == '-'))
-      return fail("key '" + key + "' may hold lowercase letters, digits and '-' only");
+  if (const std::string k = registry_key_problem(key); !k.empty()) return fail(k);
   if (description.empty()) return fail("plant kind '" + key + "' has no description");
   if (!identity) return fail("plant kind '" + key + "' has no identity");
   if (!make) return fail("plant kind '" + key + "' has no factory (make)");
   return true;
 }
 
-void PlantKindRegistry::add(PlantKind k) {
-  std::string why;
-  if (!k.IsValid(&why)) throw InvalidValueError("PlantKindRegistry::add: " + why);
-  if (find(k.key)) throw InvalidValueError("PlantKindRegistry::add: the key '" + k.key + "' is registered already");
-  entries_.push_back(std::move(k));
-}
+void PlantKindRegistry::add(PlantKind k) { add_keyed(&entries_, std::move(k), "PlantKindRegistry"); }
 
-const PlantKind* PlantKindRegistry::find(const std::string& key) const {
-  for (const PlantKind& k : entries_)
-    if (k.key == key) return &k;
-  return nullptr;
-}
+const PlantKind* PlantKindRegistry::find(const std::string& key) const { return find_keyed(entries_, key); }
 
 const PlantKind& PlantKindRegistry::at(const std::string& key) const {
   if (const PlantKind* k = find(key)) return *k;
   throw ScenarioError("plant.kind: '" + key + "' is not one of " + keys());
 }
 
-std::string PlantKindRegistry::keys(const std::string& separator) const {
-  std::string s;
-  for (const PlantKind& k : entries_) s += (s.empty() ? "" : separator) + k.key;
-  return s;
-}
+std::string PlantKindRegistry::keys(const std::string& separator) const { return joined_keys(entries_, separator); }
 
 void check_draws_scenario_disturbance(const GaitScenario& s, const std::string& what, const PlantKindRegistry& kinds) {
   const PlantKind& k = kinds.at(s.plant_kind);
