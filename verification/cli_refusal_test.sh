@@ -330,6 +330,8 @@ else
   rd_case "contact_spheres on a foot without four spheres" 's/sole: mesh_bottom_face/sole: contact_spheres/' "feet.sole: contact_spheres needs four colliding spheres on body 'L_ANKLE_P_S', it has 0"
   rd_case "an unknown key" 's/^floor_geom: floor/floor_gem: floor/' "floor_gem: unknown key"
   rd_case "a missing key" '/^steps_per_sample/d' "steps_per_sample: missing"
+  rd_case "a CoM feedback gain below 0" 's/^com_height: /com_feedback: {position: -0.5}\ncom_height: /' "com_feedback.position: expected a gain in [0, 10], got -0.5"
+  rd_case "an unknown key of com_feedback" 's/^com_height: /com_feedback: {damping: 0.1}\ncom_height: /' "com_feedback.damping: unknown key"
   rd_case "a gain file that does not exist" 's|gains_file: pdgains/PDgains_sim.dat|gains_file: no_such_gains.dat|' "servo.gains_file: $work/rd_robot/no_such_gains.dat cannot be read"
   rd_case "a control sample that is not the scenario's delta" 's/^steps_per_sample: 10 /steps_per_sample: 20 /' "sampling.delta: 0.01 s is not the control sample of JVRC-1, 20 steps"
   printf '<mujoco model="broken">\n  <worldbody>\n    <body name="x">\n' > "$work/rd_robot/xml/malformed.xml"

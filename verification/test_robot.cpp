@@ -173,6 +173,42 @@ TEST(Humanoid, TheG1StandsTenSecondsFromItsDescriptionAlone) {
             << " N, worst |CoM z - h| " << worst_height << " m, worst ZMP offset " << worst_zmp << " m\n";
 }
 
+// The description's com_feedback (robot/robot_description.hpp): on its soft legs (2000 N m/rad)
+// the G1 reset at a CoM target over one sole (the plans' start: lateral -0.062 m, the feet
+// 0.15 m apart, the sole's outer edge at -0.1 m) settles beyond it and tips over the outer edge;
+// with the whole-body controller's CoM target corrected by the measured CoM (datasets/robots/g1:
+// position 0.5, velocity 0.1 s) it stands there, within 2 cm of the target.
+TEST(Humanoid, TheG1sCoMFeedbackHoldsItOverOneSoleWhereWithoutItItTips) {
+  const HumanoidOptions with = robot_options("g1");
+  ASSERT_GT(with.robot.com_position_feedback, 0.0);
+  ASSERT_GT(with.robot.com_velocity_feedback, 0.0);
+  HumanoidOptions without = with;
+  without.robot.com_position_feedback = without.robot.com_velocity_feedback = 0.0;
+  const FootPose left{Eigen::Vector3d(0, 0.075, 0), 0.0}, right{Eigen::Vector3d(0, -0.075, 0), 0.0};
+  const Eigen::Vector3d com(0.035, -0.062, with.robot.com_height);
+  struct Stand {
+    double lowest_pelvis = 1e9, worst_lateral = 0.0;
+  };
+  auto stand = [&](const HumanoidOptions& o) {
+    Humanoid robot(o);
+    robot.reset(left, right, com, 0.5);
+    Stand s;
+    for (int k = 0; k < int(std::lround(4.0 / robot.timestep())); ++k) {
+      robot.step(HumanoidTargets{com, left, right});
+      if (k % 5) continue;
+      s.lowest_pelvis = std::min(s.lowest_pelvis, robot.pelvis_height());
+      s.worst_lateral = std::max(s.worst_lateral, std::abs(robot.measure().com.y() - com.y()));
+    }
+    return s;
+  };
+  const Stand held = stand(with), tipped = stand(without);
+  EXPECT_GT(held.lowest_pelvis, with.robot.fall_pelvis_height);
+  EXPECT_LT(held.worst_lateral, 0.02) << "the CoM against its target over the right sole";
+  EXPECT_LT(tipped.lowest_pelvis, without.robot.fall_pelvis_height) << "without the feedback the G1 stood (the test's premise)";
+  std::cout << "G1 over one sole: with com_feedback the pelvis >= " << held.lowest_pelvis << " m, CoM within " << held.worst_lateral
+            << " m; without, the pelvis down to " << tipped.lowest_pelvis << " m\n";
+}
+
 // The sole by physics, independently of the mesh reading: pushed sideways, the standing robot
 // rolls onto the outer edge of its right foot, and the ZMP of the contact forces goes to that
 // edge (foot centre - half_width) and no further. With the mesh's bounding box as the sole

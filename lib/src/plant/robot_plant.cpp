@@ -179,6 +179,23 @@ std::string robot_identity(const GaitScenario& s) {
   return os.str();
 }
 
+std::string robot_report_text(const GaitScenario& s) {
+  std::ostringstream head;
+  head << " On the robot (plant.kind: mujoco) balanced is what the robot did (gait/balance.hpp), not the clause above: no "
+          "fall (pelvis above its stated height, no body but the feet on the floor) through the plan and a stand of "
+       << kStandAfterLastStep << " s after its last step, ending at rest (CoM below " << kRestSpeed
+       << " m/s) above its feet; the other columns are reported beside it. Then whether it fell, when and why (or the simulation diverged: the run "
+          "stops there, docs/ROBOT.md), the feet landed against the plan's "
+          "steps, and the worst landing's distance [cm] and yaw [deg] from its planned contact (measured at the first "
+          "control sample 50 ms or more after the touchdown).";
+  if (s.robot && s.robot->push) {
+    const RobotPushSpec& p = *s.robot->push;
+    head << " Every walk is pushed (plant.push): " << p.impulse << " N s " << p.direction << " over " << p.duration
+         << " s on the pelvis, at the " << p.phase << " of step " << p.step << ".";
+  }
+  return head.str();
+}
+
 }  // namespace
 
 PlantKind mujoco_plant_kind() {
@@ -187,6 +204,7 @@ PlantKind mujoco_plant_kind() {
   k.description = "the multibody humanoid of a robot description (plant.robot) in MuJoCo, under the whole-body controller";
   k.own_disturbance = "the robot's disturbance and omega* are its own; a push is plant.push";
   k.identity = robot_identity;
+  k.report_text = robot_report_text;
   k.make = make_robot_plant;
   return k;
 }

@@ -146,19 +146,8 @@ std::string comparison_preamble(const std::string& command, const GaitScenario& 
           "(x_c, xdot_c) on a " << o.feasible_grid << " x " << o.feasible_grid << " grid (+-" << o.grid_position << " m, +-"
        << o.grid_velocity << " m/s around the reference) whose first QP is feasible (the LQR tube's QP is feasible from "
           "every state: u = xdot_z always meets the ZMP rows).";
-  if (base.robot)
-    head << " On the robot (plant.kind: mujoco) balanced is what the robot did (gait/balance.hpp), not the clause above: no "
-            "fall (pelvis above its stated height, no body but the feet on the floor) through the plan and a stand of "
-         << kStandAfterLastStep << " s after its last step, ending at rest (CoM below " << kRestSpeed
-         << " m/s) above its feet; the other columns are reported beside it. Then whether it fell, when and why (or the simulation diverged: the run "
-            "stops there, docs/ROBOT.md), the feet landed against the plan's "
-            "steps, and the worst landing's distance [cm] and yaw [deg] from its planned contact (measured at the first "
-            "control sample 50 ms or more after the touchdown).";
-  if (base.robot && base.robot->push) {
-    const RobotPushSpec& p = *base.robot->push;
-    head << " Every walk is pushed (plant.push): " << p.impulse << " N s " << p.direction << " over " << p.duration
-         << " s on the pelvis, at the " << p.phase << " of step " << p.step << ".";
-  }
+  // The plant's own words: how a plant that can fall is judged, what it adds (PlantKind::report_text).
+  if (const PlantKind& kind = default_plant_kinds().at(base.plant_kind); kind.report_text) head << kind.report_text(base);
   head << "\n\n";
   if (!refused.empty()) head << "Plans refused:\n" << refused << "\n";
   if (!height_notes.empty()) head << "CoM height (the scenario's model.com_height when stated, else each plan's own):\n" << height_notes << "\n";

@@ -79,6 +79,9 @@ struct Humanoid::Impl {
   Eigen::Vector2d sole_points[4];  // the sole's corners in the foot frame (x, y), corner order of sole_corners
   double ankle_height = 0.0, half_sitting_com = 0.0, total_mass = 0.0;
   Eigen::Vector3d pelvis_force = Eigen::Vector3d::Zero();
+  // The description's com_feedback: the last CoM target (its velocity), valid after the first step.
+  Eigen::Vector3d last_com_target = Eigen::Vector3d::Zero();
+  bool have_last_com_target = false;
   Eigen::Matrix3d contact_foot_rotation[2];
   Eigen::Vector3d contact_foot_position[2];
   // Workspace (sized once).
@@ -380,6 +383,7 @@ void Humanoid::reset(const FootPose& left, const FootPose& right, const Eigen::V
   mj_forward(I.m, I.d);
   I.keep_contact_feet();
   I.pelvis_force.setZero();
+  I.have_last_com_target = false;
   I.divergence.clear();
   for (int kind = 0; kind < mjNWARNING; ++kind) I.d->warning[kind].number = 0;
   const int steps = int(std::lround(settle / I.m->opt.timestep));
@@ -393,7 +397,25 @@ void Humanoid::step(const HumanoidTargets& targets) {
   for (size_t i = 0; i < I.leg_side.size(); ++i)
     if (I.leg_side[i] >= 0)
       I.m->dof_damping[I.act_dof[i]] = swinging[I.leg_side[i]] ? I.o.robot.servo.swing_leg_damping : I.o.robot.servo.leg_damping;
-  impl_->ik_step(targets);
+  const RobotDescription& rd = I.o.robot;
+  if (rd.com_position_feedback > 0 || rd.com_velocity_feedback > 0) {
+    // c_target = c* - P (c - c*) - V (cdot - cdot*) in the plane, on the measured CoM.
+    mj_kinematics(I.m, I.d);
+    mj_comPos(I.m, I.d);
+    mj_comVel(I.m, I.d);
+    mj_subtreeVel(I.m, I.d);
+    const Eigen::Vector3d c = Eigen::Map<const Eigen::Vector3d>(I.d->subtree_com + 3 * I.pelvis);
+    const Eigen::Vector3d v = Eigen::Map<const Eigen::Vector3d>(I.d->subtree_linvel + 3 * I.pelvis);
+    const Eigen::Vector3d v_target =
+        I.have_last_com_target ? Eigen::Vector3d((targets.com - I.last_com_target) / I.m->opt.timestep) : Eigen::Vector3d::Zero();
+    I.last_com_target = targets.com;
+    I.have_last_com_target = true;
+    HumanoidTargets corrected = targets;
+    corrected.com.head<2>() -= rd.com_position_feedback * (c - targets.com).head<2>() + rd.com_velocity_feedback * (v - v_target).head<2>();
+    impl_->ik_step(corrected);
+  } else {
+    impl_->ik_step(targets);
+  }
   impl_->pd_and_step();
 }
 

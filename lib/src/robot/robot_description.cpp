@@ -28,6 +28,8 @@ std::string RobotDescription::canonical() const {
   os << "\nservo " << servo.gains_file << " " << servo.kp << " " << servo.kd << " " << servo.leg_stiffness << " "
      << servo.leg_damping << " " << servo.swing_leg_damping << "\ncom_height " << com_height << "\nfall_pelvis_height "
      << fall_pelvis_height << "\nsteps_per_sample " << steps_per_sample << "\n";
+  if (com_position_feedback != 0 || com_velocity_feedback != 0)
+    os << "com_feedback " << com_position_feedback << " " << com_velocity_feedback << "\n";
   return os.str();
 }
 
@@ -43,7 +45,7 @@ double positive_number(const YAML::Node& n, const std::string& key) {
 
 RobotDescription parse(const std::string& text, const std::filesystem::path& file) {
   const YAML::Node root = load_one_document(text, "robot description");
-  only_keys(root, "", {"name", "model", "floor_geom", "base_body", "feet", "legs", "half_sitting", "servo", "com_height",
+  only_keys(root, "", {"name", "model", "floor_geom", "base_body", "feet", "legs", "half_sitting", "servo", "com_feedback", "com_height",
                        "fall_pelvis_height", "steps_per_sample"});
   const std::filesystem::path base = file.parent_path();
   auto required = [&](const YAML::Node& parent, const char* key, const std::string& path) {
@@ -93,6 +95,15 @@ RobotDescription parse(const std::string& text, const std::filesystem::path& fil
   d.servo.leg_damping = positive_number(required(servo, "leg_damping", "servo.leg_damping"), "servo.leg_damping");
   d.servo.swing_leg_damping =
       servo["swing_leg_damping"] ? positive_number(servo["swing_leg_damping"], "servo.swing_leg_damping") : d.servo.leg_damping;
+  if (const YAML::Node f = root["com_feedback"]) {
+    only_keys(f, "com_feedback", {"position", "velocity"});
+    if (f["position"]) d.com_position_feedback = number(f["position"], "com_feedback.position");
+    if (f["velocity"]) d.com_velocity_feedback = number(f["velocity"], "com_feedback.velocity");
+    if (!(d.com_position_feedback >= 0 && d.com_position_feedback <= 10))
+      fail("com_feedback.position", "expected a gain in [0, 10], got " + std::to_string(d.com_position_feedback));
+    if (!(d.com_velocity_feedback >= 0 && d.com_velocity_feedback <= 10))
+      fail("com_feedback.velocity", "expected s in [0, 10], got " + std::to_string(d.com_velocity_feedback));
+  }
   d.com_height = positive_number(required(root, "com_height", "com_height"), "com_height");
   d.fall_pelvis_height = positive_number(required(root, "fall_pelvis_height", "fall_pelvis_height"), "fall_pelvis_height");
   if (!(d.fall_pelvis_height < d.com_height))

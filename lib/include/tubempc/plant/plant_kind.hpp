@@ -95,6 +95,9 @@ struct PlantKind {
   // (the LIP); else why it does not, the text with which a tool refuses to set them (`run
   // --disturbance`, a sweep grid's generator and omega_error, Python's set_generator).
   std::string own_disturbance;
+  // Optional: the sentences a report (compare's preamble) adds about this plant: how it is
+  // judged when it can fall, and what its scenario does to it (a push); each opens with a space.
+  std::function<std::string(const GaitScenario&)> report_text;
   bool IsValid(std::string* why) const;
 };
 

@@ -13,6 +13,11 @@
 //   servo: {gains_file: PATH | kp: K, kd: D, leg_stiffness: K, leg_damping: D, swing_leg_damping: D}
 //     the joints' PD tau = Kp (q_ref - q) - Kd qdot; the leg joints' Kp is leg_stiffness and their
 //     damping MuJoCo's joint damping (leg_damping; swing_leg_damping for a foot in the air);
+//   com_feedback: {position: P, velocity: V}   optional (default 0, 0): the whole-body
+//                                   controller's CoM target corrected at every physics step by the
+//                                   measured CoM, c_target = c* - P (c - c*) - V (cdot - cdot*) in
+//                                   the plane (cdot* the target's own velocity): V damps the
+//                                   robot's sway on soft legs, P takes back the servo's offset
 //   com_height: m                   the CoM height the robot walks at (plant.com_height overrides)
 //   fall_pelvis_height: m           fallen: the base body (pelvis) below this height (or a body but
 //                                   the feet touching the floor); below com_height
@@ -47,6 +52,7 @@ struct RobotDescription {
   std::vector<std::string> leg_joints[2];
   std::vector<std::pair<std::string, double>> half_sitting;
   ServoDescription servo;
+  double com_position_feedback = 0.0, com_velocity_feedback = 0.0;  // com_feedback: position, velocity [s]
   double com_height = 0.0;
   double fall_pelvis_height = 0.0;
   int steps_per_sample = 0;
