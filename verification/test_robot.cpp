@@ -685,6 +685,26 @@ TEST(Humanoid, TheMpcStepsOnTheStatedEstimateOfTheLoggedMeasurementEverySample) 
   }
 }
 
+// What a walk leaves (plant/robot_plant.hpp, RobotPlantRun) stays readable after the experiment
+// that ran it is moved (a Python Experiment, a vector of experiments): its landings against the
+// plan and its files are the run's own (under the sanitizers a dangling plan would be a
+// use-after-free here).
+TEST(Humanoid, WhatAWalkLeftSurvivesAMoveOfItsExperiment) {
+  GaitExperiment g = build_gait_experiment(verify::jvrc1_scenario("lqr-tube"));
+  const GaitRunResult r = g.run();
+  const PlantLandings before = g.last_run->landings();
+  const std::string summary = run_summary_json(r.summary, g);
+  std::vector<GaitExperiment> moved;
+  moved.push_back(std::move(g));
+  moved.emplace_back(build_gait_experiment(verify::jvrc1_scenario("nominal-mpc")));
+  const PlantLandings after = moved.front().last_run->landings();
+  EXPECT_EQ(after.landed, before.landed);
+  EXPECT_EQ(after.planned, before.planned);
+  EXPECT_GT(after.planned, 0);
+  EXPECT_EQ(after.worst_position, before.worst_position);
+  EXPECT_EQ(run_summary_json(r.summary, moved.front()), summary);
+}
+
 // The DCM error on the robot uses the robot's omega* = sqrt(g / h*) of the height it walks at, not
 // the model's: a walk at h* = 0.76 m with the MPC's model at h = 0.80 m, every logged DCM error
 // recomputed from the logged CoM state and reference with the robot's omega*, and shown to differ

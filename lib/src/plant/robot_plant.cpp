@@ -21,8 +21,8 @@ namespace tubempc {
 ScenarioError robot_files_error(const IoError& e) { return ScenarioError(std::string("plant.robot: ") + e.what()); }
 
 RobotPlantRun::RobotPlantRun(const RobotPlantModel& model, const SampledPlan& plan, const PlanePlan& plane_plan)
-    : model_(model), plan_(plan), plane_plan_(plane_plan) {
-  plant_ = make_humanoid_walking_plant(plane_plan, plan, model.model_omega(), *model.robot, model.walk, &landed, &film, &stats, &joints);
+    : model_(model), dt_(plan.dt), plane_plan_(plane_plan) {
+  plant_ = make_humanoid_walking_plant(plane_plan_, plan, model.model_omega(), *model.robot, model.walk, &landed, &film, &stats, &joints);
 }
 
 std::string RobotPlantRun::summary_json(const GaitSummary& summary) const {
@@ -51,7 +51,7 @@ PlantLandings RobotPlantRun::landings() const {
 
 std::string RobotPlantRun::write_artifacts(OutputDirectory& out, const std::string& title, const GaitRunResult& r) const {
   // The disturbance the LIP sees on the robot (gait/lip_residual.hpp).
-  const LipResiduals residuals = lip_residuals(r, model_.model_omega(), plan_.dt);
+  const LipResiduals residuals = lip_residuals(r, model_.model_omega(), dt_);
   out.write("lip_residuals.csv", residuals.to_csv().to_string());
   out.write("lip_residuals.json", residuals.to_json());
   const LipResidualPhases by_phase = lip_residuals_by_phase(residuals, plane_plan_);

@@ -46,9 +46,9 @@ class RobotPlantRun final : public PlantRun {
   HumanoidJointLog joints;          // joints and contact forces per sample
 
  private:
-  const RobotPlantModel& model_;
-  const SampledPlan& plan_;
-  const PlanePlan& plane_plan_;
+  const RobotPlantModel& model_;  // shared by the experiment (its address outlives a move of it)
+  double dt_;
+  PlanePlan plane_plan_;  // a copy: what the run left stays readable after its experiment moved
   std::unique_ptr<WalkingPlant> plant_;
 };
 
