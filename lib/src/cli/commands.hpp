@@ -54,15 +54,19 @@ Scenario load(const C& c) {
   return s;
 }
 
+// An input file's text within --max-input-mb; one that cannot be read is bad input, named by
+// `what` ("scenario file ", "QP file ", "--bench: ") before the file error's own text.
+inline std::string read_input(const std::string& path, const Limits& limits, const std::string& what) {
+  try {
+    return read_file(path, limits.max_input_mb * kMiB);
+  } catch (const InputFileError& e) {
+    throw ScenarioError(what + e.what());
+  }
+}
+
 template <class C>
 bool is_gait(const C& c) {
-  std::string text;
-  try {
-    text = read_file(c.scenario, c.limits.max_input_mb * kMiB);
-  } catch (const InputFileError& e) {
-    throw ScenarioError(std::string("scenario file ") + e.what());
-  }
-  return is_gait_scenario_text(text);
+  return is_gait_scenario_text(read_input(c.scenario, c.limits, "scenario file "));
 }
 
 // The scenario with --formulation applied (a registry key) and, with --nominal, the formulation's

@@ -1,55 +1,14 @@
 // The tubempc subcommands bench-compare, history and history-record: speed and nights side by side (commands.hpp).
 #include "commands.hpp"
 
-#include <signal.h>
-#include <unistd.h>
-#include <algorithm>
-#include <cmath>
 #include <filesystem>
 #include <iostream>
-#include <optional>
-#include <variant>
-#include <sstream>
-#include <thread>
+
 #include "tubempc/common/errors.hpp"
-#include "tubempc/exact/certificates.hpp"
-#include "tubempc/formulations/is_mpc_certificate.hpp"
-#include "tubempc/exact/qp_oracle.hpp"
-#include "tubempc/experiment/gait_experiment.hpp"
-#include "tubempc/experiment/synthetic_log.hpp"
-#include "tubempc/fit/gait_log.hpp"
-#include "tubempc/gait/balance.hpp"
-#include "tubempc/gait/lip_residual.hpp"
-#include "tubempc/io/report_builder.hpp"
-#include "tubempc/robot/robot_filmstrip.hpp"
-#include "tubempc/report/robot_report.hpp"
-#include "tubempc/report/robot_studies.hpp"
-#include "tubempc/fit/lip_fit.hpp"
-#include "tubempc/experiment/log_deviation.hpp"
+#include "tubempc/io/files.hpp"
 #include "tubempc/report/bench_compare.hpp"
 #include "tubempc/report/history_page.hpp"
 #include "tubempc/report/history_store.hpp"
-#include "tubempc/gait/footstep_plan.hpp"
-#include "tubempc/io/files.hpp"
-#include "tubempc/io/qp_json.hpp"
-#include "tubempc/io/gait_scenario.hpp"
-#include "tubempc/io/plan.hpp"
-#include "tubempc/io/text_limits.hpp"
-#include "tubempc/io/scenario.hpp"
-#include "tubempc/model/lti_system.hpp"
-#include "tubempc/mpc/is_mpc.hpp"
-#include "tubempc/qp/dense_qp_solver.hpp"
-#include "tubempc/qp/proximal_qp_solver.hpp"
-#include "tubempc/report/compare.hpp"
-#include "tubempc/report/gait_run_artifacts.hpp"
-#include "tubempc/report/gait_sets.hpp"
-#include "tubempc/report/lti_sets.hpp"
-#include "tubempc/report/walk_qps.hpp"
-#include "tubempc/report/margins.hpp"
-#include "tubempc/report/reproduce.hpp"
-#include "tubempc/report/sweep.hpp"
-#include "tubempc/sets/reachable_sets.hpp"
-#include "tubempc/sim/closed_loop.hpp"
 
 namespace tubempc::cli {
 

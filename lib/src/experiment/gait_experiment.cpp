@@ -13,7 +13,7 @@
 namespace tubempc {
 
 GaitRunResult GaitExperiment::run() {
-  last_run.reset();
+  last_run.reset();  // the last run's plant lets go of the model (the robot) before a new one takes it
   last_run = plant_model->start(plan, plane_plan, plant);
   return run_gait_loop(plan, *x, *y, last_run->plant());
 }

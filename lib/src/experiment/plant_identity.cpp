@@ -21,11 +21,7 @@ namespace {
 RobotDescription scenario_robot(const GaitScenario& s) {
   if (!s.robot) throw ScenarioError("plant.kind: the scenario is on the LIP, not a robot (plant.kind: mujoco)");
 #ifdef TUBEMPC_HAVE_ROBOT
-  try {
-    return load_robot_description(s.robot->robot);
-  } catch (const IoError& e) {
-    throw robot_files_error(e);
-  }
+  return scenario_robot_description(s);
 #else
   no_mujoco();
 #endif

@@ -274,10 +274,11 @@ GaitScenario parse_gait_scenario(const std::string& text, const std::filesystem:
       e << p;
       s.plant_yaml = e.c_str();
     }
-    if (kind == "lip" || kind == "mujoco")
+    const bool builtin_kind = kind == "lip" || kind == "mujoco";  // any other: its registry entry reads plant_yaml
+    if (builtin_kind)
       only_keys(p, "plant", {"kind", "omega_scale", "com_height", "robot", "model", "pd_gains", "command_correction", "push", "stabiliser", "start_stand"});
     for (const char* k : {"model", "pd_gains"})
-      if (p[k] && (kind == "lip" || kind == "mujoco"))
+      if (p[k] && builtin_kind)
         fail(std::string("plant.") + k, "replaced by plant.robot: a robot description (datasets/robots/<name>/robot.yaml) names the model, its bodies, joints and servo");
     if (kind == "mujoco") {
       if (p["omega_scale"]) fail("plant.omega_scale", "not a key of plant.kind: mujoco (the robot's omega* is its own)");
@@ -336,7 +337,7 @@ GaitScenario parse_gait_scenario(const std::string& text, const std::filesystem:
       if (p["omega_scale"] && p["com_height"]) fail("plant", "give omega_scale or com_height, not both");
       if (p["omega_scale"]) s.plant_omega_scale = positive(p["omega_scale"], "plant.omega_scale");
       if (p["com_height"]) s.plant_omega_scale = std::sqrt(s.com_height / positive(p["com_height"], "plant.com_height"));
-    }  // any other kind: its registry entry reads plant_yaml (plant/plant_kind.hpp)
+    }
   }
   if (const YAML::Node t = root["tube"]) {
     only_keys(t, "tube", {"omega_error", "deviation"});

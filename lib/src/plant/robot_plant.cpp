@@ -92,18 +92,22 @@ std::unique_ptr<PlantRun> RobotPlantModel::start(const SampledPlan& plan, const 
 
 namespace {
 
-RobotDescription description_of(const RobotPlantSpec& r) {
+const RobotPlantSpec& spec_of(const GaitScenario& s) {
+  if (!s.robot) throw ScenarioError("plant.robot: plant.kind: mujoco needs a robot description (datasets/robots/<name>/robot.yaml)");
+  return *s.robot;
+}
+
+}  // namespace
+
+RobotDescription scenario_robot_description(const GaitScenario& s) {
   try {
-    return load_robot_description(r.robot);
+    return load_robot_description(spec_of(s).robot);
   } catch (const IoError& e) {
     throw robot_files_error(e);
   }
 }
 
-const RobotPlantSpec& spec_of(const GaitScenario& s) {
-  if (!s.robot) throw ScenarioError("plant.robot: plant.kind: mujoco needs a robot description (datasets/robots/<name>/robot.yaml)");
-  return *s.robot;
-}
+namespace {
 
 PlantSetup make_robot_plant(const GaitScenario& s) {
   const RobotPlantSpec& spec = spec_of(s);
@@ -115,8 +119,8 @@ PlantSetup make_robot_plant(const GaitScenario& s) {
   if (spec.start_stand > setup.plan.timing.initial_double_support) setup.plan.timing.initial_double_support = spec.start_stand;
   auto model = std::make_shared<RobotPlantModel>();
   HumanoidOptions ho;
+  ho.robot = scenario_robot_description(s);
   try {
-    ho.robot = load_robot_description(spec.robot);
     model->robot = std::make_shared<Humanoid>(ho);
   } catch (const IoError& e) {
     throw robot_files_error(e);
@@ -172,7 +176,7 @@ std::string robot_identity(const GaitScenario& s) {
   else
     os << "robot push none\n";
   try {
-    os << "robot fingerprint " << mujoco_model_fingerprint(description_of(r)) << "\n";
+    os << "robot fingerprint " << mujoco_model_fingerprint(scenario_robot_description(s)) << "\n";
   } catch (const IoError& e) {
     throw robot_files_error(e);
   }

@@ -20,9 +20,9 @@ RunRecord run_experiment(GaitExperiment& g) {
   r.delta = g.plan.dt;
   r.plan = g.plane_plan;
 #ifdef TUBEMPC_HAVE_ROBOT
-  if (const RobotPlantRun* robot = g.run_as<RobotPlantRun>()) {
-    r.landings = robot->landed;
-    r.joints = robot->joints;
+  if (RobotPlantRun* robot = g.run_as<RobotPlantRun>()) {
+    r.landings = std::move(robot->landed);
+    r.joints = std::move(robot->joints);
   }
 #endif
   const auto& log = r.result.log;

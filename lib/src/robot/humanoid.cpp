@@ -79,6 +79,16 @@ struct Humanoid::Impl {
   Eigen::Vector2d sole_points[4];  // the sole's corners in the foot frame (x, y), corner order of sole_corners
   double ankle_height = 0.0, half_sitting_com = 0.0, total_mass = 0.0;
   Eigen::Vector3d pelvis_force = Eigen::Vector3d::Zero();
+  // The whole body's CoM position and velocity of the simulated robot now (the pelvis subtree's
+  // centre of mass and mj_subtreeVel's linear momentum / mass): measure() and com_feedback.
+  void measured_com(Eigen::Vector3d* c, Eigen::Vector3d* v) const {
+    mj_kinematics(m, d);
+    mj_comPos(m, d);
+    mj_comVel(m, d);
+    mj_subtreeVel(m, d);
+    *c = Eigen::Map<const Eigen::Vector3d>(d->subtree_com + 3 * pelvis);
+    *v = Eigen::Map<const Eigen::Vector3d>(d->subtree_linvel + 3 * pelvis);
+  }
   // The description's com_feedback: the last CoM target (its velocity), valid after the first step.
   Eigen::Vector3d last_com_target = Eigen::Vector3d::Zero();
   bool have_last_com_target = false;
@@ -400,12 +410,8 @@ void Humanoid::step(const HumanoidTargets& targets) {
   const RobotDescription& rd = I.o.robot;
   if (rd.com_position_feedback > 0 || rd.com_velocity_feedback > 0) {
     // c_target = c* - P (c - c*) - V (cdot - cdot*) in the plane, on the measured CoM.
-    mj_kinematics(I.m, I.d);
-    mj_comPos(I.m, I.d);
-    mj_comVel(I.m, I.d);
-    mj_subtreeVel(I.m, I.d);
-    const Eigen::Vector3d c = Eigen::Map<const Eigen::Vector3d>(I.d->subtree_com + 3 * I.pelvis);
-    const Eigen::Vector3d v = Eigen::Map<const Eigen::Vector3d>(I.d->subtree_linvel + 3 * I.pelvis);
+    Eigen::Vector3d c, v;
+    I.measured_com(&c, &v);
     const Eigen::Vector3d v_target =
         I.have_last_com_target ? Eigen::Vector3d((targets.com - I.last_com_target) / I.m->opt.timestep) : Eigen::Vector3d::Zero();
     I.last_com_target = targets.com;
@@ -426,14 +432,9 @@ const std::string& Humanoid::divergence() const { return impl_->divergence; }
 HumanoidMeasurement Humanoid::measure() const {
   const Impl& I = *impl_;
   mjData* d = I.d;
-  mj_kinematics(I.m, d);
-  mj_comPos(I.m, d);
-  mj_comVel(I.m, d);
-  mj_subtreeVel(I.m, d);
   HumanoidMeasurement out;
+  I.measured_com(&out.com, &out.com_velocity);
   out.t = d->time;
-  out.com = Eigen::Map<const Eigen::Vector3d>(d->subtree_com + 3 * I.pelvis);
-  out.com_velocity = Eigen::Map<const Eigen::Vector3d>(d->subtree_linvel + 3 * I.pelvis);
   ContactZmpSum sum;
   for (int c = 0; c < d->ncon; ++c) {
     mjtNum f[6];

@@ -53,6 +53,10 @@ struct GaitExperiment {
   const R* run_as() const {
     return dynamic_cast<const R*>(last_run.get());
   }
+  template <class R>
+  R* run_as() {
+    return dynamic_cast<R*>(last_run.get());
+  }
 };
 
 // One closed loop judged by the one definition of balance (gait/balance.hpp): `built` false when

@@ -77,4 +77,8 @@ PlantKind mujoco_plant_kind();
 // it exits 2 as bad input.
 ScenarioError robot_files_error(const IoError& e);
 
+// The robot description of a scenario on the robot (plant.robot), loaded; ScenarioError naming
+// plant.robot when it does not load (robot_files_error) or the scenario has none.
+RobotDescription scenario_robot_description(const GaitScenario& s);
+
 }  // namespace tubempc
