@@ -405,6 +405,64 @@ plant: {kind: test-falling-lip, fall_at: 7}
   EXPECT_EQ(gl.plant_model->kind(), "lip");
 }
 
+// The tools take any kind: compare, margins and sweep run the test's kind from the registry they
+// are given (its fall at sample 7 in every row, cell and sweep line), and the sweep identity
+// carries the kind's own key, so that editing it redoes a resumed sweep's cells.
+TEST(PlantKinds, CompareMarginsAndSweepRunAKindAddedOutsideTheLibrary) {
+  const fs::path dir = temp_dir("plant_kind_tools");
+  const std::string scenario = R"(
+kind: gait
+model: {com_height: 0.8, gravity: 9.81}
+sampling: {delta: 0.04, horizon: 25}
+plan: {standard: straight_10}
+formulation: lqr-tube
+disturbance:
+  x: {lower: -0.05, upper: 0.05, generator: constant, vertex: 1}
+  y: {lower: -0.05, upper: 0.05, generator: constant, vertex: 1}
+plant: {kind: test-falling-lip, fall_at: 7}
+)";
+  std::ofstream(dir / "falls.yaml") << scenario;
+  const GaitScenario s = parse_gait_scenario(scenario, dir);
+  PlantKindRegistry kinds = default_plant_kinds();
+  kinds.add(falling_lip_kind());
+  GaitScenario lip = s;
+  lip.plant_kind = "lip";
+
+  CompareOptions co;
+  co.feasible_grid = 3;
+  const ComparisonReport falls = compare_formulations(s, co, default_formulations(), kinds);
+  const ComparisonReport walks = compare_formulations(lip, co, default_formulations(), kinds);
+  ASSERT_EQ(falls.rows.size(), walks.rows.size());
+  int built = 0;
+  for (size_t i = 0; i < falls.rows.size(); ++i) {
+    if (!falls.rows[i].built) continue;
+    ++built;
+    EXPECT_EQ(falls.rows[i].run.fallen_at, 7) << falls.rows[i].formulation;
+    EXPECT_EQ(walks.rows[i].run.fallen_at, -1) << walks.rows[i].formulation;
+  }
+  EXPECT_GE(built, 2);
+  EXPECT_THROW(compare_formulations(s, co), ScenarioError);  // the built-in kinds lack it
+
+  MarginOptions mo;
+  mo.threads = 1;
+  const MarginCell mf = margin_cell(s, "lqr-tube", "eq19", "constant+", mo, default_formulations(), kinds);
+  const MarginCell ml = margin_cell(lip, "lqr-tube", "eq19", "constant+", mo, default_formulations(), kinds);
+  EXPECT_EQ(mf.margin, 0.0);  // it falls at every amplitude
+  EXPECT_NE(mf.first_failure.find("fell"), std::string::npos) << mf.first_failure;
+  EXPECT_GT(ml.margin, 0.0);
+
+  const std::string grid = "kind: sweep\nscenario: falls.yaml\ngrid: {formulation: [lqr-tube], wbar: [0.05], delta: [0.04], horizon: [25]}\n";
+  EXPECT_THROW(parse_sweep_grid(grid, dir), ScenarioError);
+  const SweepGrid g = parse_sweep_grid(grid, dir, default_formulations(), kinds);
+  const std::string row = sweep_cell_row(g, 0);
+  GaitExperiment direct = build_gait_experiment(sweep_cell_scenario(g, 0), default_formulations(), kinds);
+  EXPECT_NE(row.find(sweep_result_fields(direct.run().summary)), std::string::npos) << row;
+  EXPECT_EQ(direct.run().summary.fallen_at, 7);
+  std::ofstream(dir / "falls.yaml") << std::string(scenario).replace(scenario.find("fall_at: 7"), 10, "fall_at: 9");
+  EXPECT_NE(parse_sweep_grid(grid, dir, default_formulations(), kinds).identity, g.identity);
+  fs::remove_all(dir);
+}
+
 // DESIGN §7, clause by clause: each summary fails exactly one clause (or none).
 TEST(Balance, EveryToolGivesTheSameVerdictOnTheSameRun) {
   struct Case {

@@ -33,8 +33,8 @@ JudgedRun judge_run(const std::function<GaitExperiment()>& make) {
   return r;
 }
 
-JudgedRun judge_run(const GaitScenario& s, const FormulationRegistry& registry) {
-  return judge_run([&] { return build_gait_experiment(s, registry); });
+JudgedRun judge_run(const GaitScenario& s, const FormulationRegistry& registry, const PlantKindRegistry& plants) {
+  return judge_run([&] { return build_gait_experiment(s, registry, plants); });
 }
 
 std::string run_summary_json(const GaitSummary& summary, const GaitExperiment& g) {

@@ -134,8 +134,6 @@ Values are copied: setting a property changes this object only.)")
       .def_readwrite("start_at_rest", &GaitScenario::start_at_rest)
       .def_readwrite("tube_omega_error", &GaitScenario::tube_omega_error, "e of the tube's omega (1 +- e) term (DESIGN §5), or None")
       .def_readonly("plant_kind", &GaitScenario::plant_kind, "plant.kind: a key of the plant kinds' registry")
-      .def_property_readonly("is_robot", [](const GaitScenario& s) { return s.robot.has_value(); },
-                             "plant.kind = mujoco: the closed loop runs on the multibody humanoid")
       .def_property_readonly("D", [](const GaitScenario& s) { return Eigen::Vector3d(s.D); }, "the disturbance input, as given")
       .def(
           "disturbance",

@@ -56,7 +56,8 @@ bool on_robot(const std::vector<ComparisonReport>& reports) {
 
 std::string comparison_balanced_cell(const GaitSummary& m) { return is_balanced(m) ? "yes" : "**no**"; }
 
-ComparisonReport compare_formulations(const GaitScenario& base, const CompareOptions& o, const FormulationRegistry& registry) {
+ComparisonReport compare_formulations(const GaitScenario& base, const CompareOptions& o, const FormulationRegistry& registry,
+                                      const PlantKindRegistry& plants) {
   std::string why;
   if (!o.IsValid(&why)) throw InvalidValueError("CompareOptions: " + why);
   ComparisonReport rep;
@@ -69,7 +70,7 @@ ComparisonReport compare_formulations(const GaitScenario& base, const CompareOpt
     GaitScenario s = base;
     s.formulation = f.key;
     try {
-      GaitExperiment g = build_gait_experiment(s, registry);
+      GaitExperiment g = build_gait_experiment(s, registry, plants);
       row.built = true;
       const GaitRunResult r = g.run();
       row.run = r.summary;
@@ -97,7 +98,7 @@ ComparisonReport compare_formulations(const GaitScenario& base, const CompareOpt
         row.mean_width[a] = sum / double(count);
       }
       // Conservatism 2: the sagittal initial states (x_c, xdot_c) whose first QP is feasible.
-      GaitExperiment fresh = build_gait_experiment(s, registry);
+      GaitExperiment fresh = build_gait_experiment(s, registry, plants);
       GaitAxisController& ax = *fresh.x;
       const Eigen::Vector3d x0 = ax.reference_states().row(0).transpose();
       const int G = o.feasible_grid;
@@ -119,7 +120,7 @@ ComparisonReport compare_formulations(const GaitScenario& base, const CompareOpt
       const double cell = (2 * o.grid_position / (G - 1)) * (2 * o.grid_velocity / (G - 1));
       row.feasible_area = weight * cell;
       row.area_is_grid = feasible == G * G;
-      if (o.margins) row.margin = margin_cell(s, f.key, direction_of(s), "constant+", o.margin_options, registry).margin;
+      if (o.margins) row.margin = margin_cell(s, f.key, direction_of(s), "constant+", o.margin_options, registry, plants).margin;
     } catch (const DegenerateSetError& e) {
       row.built = false;
       row.why_not = e.what();
@@ -133,7 +134,7 @@ ComparisonReport compare_formulations(const GaitScenario& base, const CompareOpt
 }
 
 std::string comparison_preamble(const std::string& command, const GaitScenario& base, const std::string& refused,
-                                const std::string& height_notes, const CompareOptions& o) {
+                                const std::string& height_notes, const CompareOptions& o, const PlantKindRegistry& plants) {
   std::ostringstream head;
   head << "# " << command << "\n\n"
        << "Formulations: every registered one (the table after the results names each one's source); the scenario's "
@@ -147,7 +148,7 @@ std::string comparison_preamble(const std::string& command, const GaitScenario& 
        << o.grid_velocity << " m/s around the reference) whose first QP is feasible (the LQR tube's QP is feasible from "
           "every state: u = xdot_z always meets the ZMP rows).";
   // The plant's own words: how a plant that can fall is judged, what it adds (PlantKind::report_text).
-  if (const PlantKind& kind = default_plant_kinds().at(base.plant_kind); kind.report_text) head << kind.report_text(base);
+  if (const PlantKind& kind = plants.at(base.plant_kind); kind.report_text) head << kind.report_text(base);
   head << "\n\n";
   if (!refused.empty()) head << "Plans refused:\n" << refused << "\n";
   if (!height_notes.empty()) head << "CoM height (the scenario's model.com_height when stated, else each plan's own):\n" << height_notes << "\n";

@@ -34,8 +34,8 @@ bool MarginOptions::IsValid(std::string* why) const {
 namespace {
 
 // One closed loop of the scenario under `registry`: passes (is_balanced) or the reason it does not.
-bool passes(const GaitScenario& s, const FormulationRegistry& registry, std::string* why) {
-  const JudgedRun r = judge_run(s, registry);
+bool passes(const GaitScenario& s, const FormulationRegistry& registry, const PlantKindRegistry& plants, std::string* why) {
+  const JudgedRun r = judge_run(s, registry, plants);
   *why = r.failure;
   return r.balanced();
 }
@@ -43,7 +43,7 @@ bool passes(const GaitScenario& s, const FormulationRegistry& registry, std::str
 // direction: a push direction's name, or "" for the omega margin (sign by omega_sign_plus).
 MarginCell compute_cell(const GaitScenario& base, const Formulation& f, const std::string& direction,
                         const std::string& generator, bool omega_sign_plus, const MarginOptions& o,
-                        const FormulationRegistry& registry) {
+                        const FormulationRegistry& registry, const PlantKindRegistry& plants) {
   MarginCell c;
   c.formulation = f.key;
   c.label = f.label;
@@ -68,7 +68,7 @@ MarginCell compute_cell(const GaitScenario& base, const Formulation& f, const st
       }
       std::string why;
       ++c.runs;
-      if (!passes(s, registry, &why)) {
+      if (!passes(s, registry, plants, &why)) {
         all = false;
         if (c.first_failure.empty()) {
           std::ostringstream os;
@@ -102,17 +102,19 @@ bool margin_run_passes(const GaitSummary& m, std::string* why) {
 }
 
 MarginCell margin_cell(const GaitScenario& scenario, const std::string& formulation, const std::string& direction,
-                       const std::string& generator, const MarginOptions& o, const FormulationRegistry& registry) {
+                       const std::string& generator, const MarginOptions& o, const FormulationRegistry& registry,
+                       const PlantKindRegistry& plants) {
   std::string why;
   if (!o.IsValid(&why)) throw InvalidValueError("margins: " + why);
   const Formulation& f = registry.at(formulation);
-  if (direction == "omega+" || direction == "omega-") return compute_cell(scenario, f, "", "", direction == "omega+", o, registry);
+  if (direction == "omega+" || direction == "omega-") return compute_cell(scenario, f, "", "", direction == "omega+", o, registry, plants);
   push_direction(direction, "margin_cell: direction (or omega+, omega-)");
   push_generator(generator, "margin_cell: generator");
-  return compute_cell(scenario, f, direction, generator, false, o, registry);
+  return compute_cell(scenario, f, direction, generator, false, o, registry, plants);
 }
 
-MarginTable robustness_margins(const GaitScenario& scenario, const MarginOptions& o, const FormulationRegistry& registry) {
+MarginTable robustness_margins(const GaitScenario& scenario, const MarginOptions& o, const FormulationRegistry& registry,
+                               const PlantKindRegistry& plants) {
   std::string why;
   if (!o.IsValid(&why)) throw InvalidValueError("margins: " + why);
   const auto t0 = std::chrono::steady_clock::now();
@@ -135,7 +137,7 @@ MarginTable robustness_margins(const GaitScenario& scenario, const MarginOptions
   const std::exception_ptr error = report_detail::parallel_for(
       jobs.size(), table.threads,
       [&](size_t i) {
-        table.cells[i] = compute_cell(scenario, *jobs[i].f, jobs[i].direction, jobs[i].generator, jobs[i].plus, o, registry);
+        table.cells[i] = compute_cell(scenario, *jobs[i].f, jobs[i].direction, jobs[i].generator, jobs[i].plus, o, registry, plants);
       },
       [&](size_t d) {
         if (!o.progress) return;

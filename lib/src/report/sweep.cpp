@@ -154,7 +154,7 @@ std::string sweep_cell_row(const SweepGrid& g, size_t index) {
     return os.str();
   }
   try {
-    GaitExperiment e = build_gait_experiment(s, *g.registry);
+    GaitExperiment e = build_gait_experiment(s, *g.registry, *g.plants);
     os << sweep_result_fields(e.run().summary);
   } catch (const DegenerateSetError&) {
     os << "0,0,0,0,0,0,0,-1";  // the restriction is empty: the formulation does not exist here
@@ -253,7 +253,7 @@ std::string read_all(const fs::path& p) { return read_file(p, 1 << 20); }
 
 // Every input a cell's result depends on, written out: the parsed scenario (so that an edited
 // scenario, plan or included file changes it, whichever file it came from).
-void write_scenario(std::ostream& os, const GaitScenario& s) {
+void write_scenario(std::ostream& os, const GaitScenario& s, const PlantKindRegistry& plants) {
   os.precision(17);
   os << "name " << s.name << "\ncom_height " << s.com_height << " from_plan " << s.com_height_from_plan << " gravity "
      << s.gravity << " delta " << s.delta << " horizon " << s.horizon << " formulation " << s.formulation << "\nlqr "
@@ -264,7 +264,7 @@ void write_scenario(std::ostream& os, const GaitScenario& s) {
   for (const auto& a : s.axis)
     os << "axis " << a.lower << " " << a.upper << " " << a.generator.kind.name << " " << a.generator.seed << " "
        << a.generator.vertex << " " << a.generator.pulse_start << " " << a.generator.pulse_samples << " " << a.generator.square_period << "\n";
-  os << plant_identity(s) << "plan " << s.plan_source << "\n"
+  os << plant_identity(s, plants) << "plan " << s.plan_source << "\n"
      << plan_to_yaml(s.plan) << "\n";
   // The files' text too: every field, the ones listed above and the ones they miss (observer:,
   // tube.deviation, future keys), changes the identity (issue 34 item 7).
@@ -290,7 +290,8 @@ bool SweepOptions::IsValid(std::string* why) const {
   return true;
 }
 
-SweepGrid parse_sweep_grid(const std::string& text, const fs::path& base_dir, const FormulationRegistry& registry) {
+SweepGrid parse_sweep_grid(const std::string& text, const fs::path& base_dir, const FormulationRegistry& registry,
+                           const PlantKindRegistry& plants) {
   const YAML::Node root = load_one_document(text, "sweep grid");
   if (!root || !root.IsMap()) throw ScenarioError("sweep grid: expected a mapping at the top level");
   only_keys(root, "", {"kind", "scenario", "grid", "measure", "push"});
@@ -298,6 +299,7 @@ SweepGrid parse_sweep_grid(const std::string& text, const fs::path& base_dir, co
   if (!root["scenario"] || !root["scenario"].IsScalar()) fail("scenario", "expected the base gait scenario's file");
   SweepGrid g;
   g.registry = &registry;
+  g.plants = &plants;
   fs::path sc = root["scenario"].Scalar();
   if (sc.is_relative()) sc = base_dir / sc;
   try {
@@ -332,7 +334,7 @@ SweepGrid parse_sweep_grid(const std::string& text, const fs::path& base_dir, co
       if (push && gr[k]) fail(std::string("grid.") + k, "not a key of measure: robot-push-margin (the push is the disturbance)");
     for (const char* k : {"push_direction", "push_phase"})
       if (!push && gr[k]) fail(std::string("grid.") + k, "only for measure: robot-push-margin");
-    const std::string& own = default_plant_kinds().at(g.base.plant_kind).own_disturbance;
+    const std::string& own = plants.at(g.base.plant_kind).own_disturbance;
     for (const char* k : {"omega_error", "generator"})
       if (!push && !own.empty() && gr[k])
         fail(std::string("grid.") + k, "not a key of a grid on plant.kind: " + g.base.plant_kind + ": " + own +
@@ -446,7 +448,7 @@ SweepGrid parse_sweep_grid(const std::string& text, const fs::path& base_dir, co
   // scenario with its plan and included files, every plan of the grid, the program's version).
   std::ostringstream all;
   all << "tubempc " << TUBEMPC_VERSION << "\n" << text << "\n";
-  write_scenario(all, g.base);
+  write_scenario(all, g.base, *g.plants);
   for (size_t i = 0; i < g.plans.size(); ++i) all << "grid plan " << g.plan_names[i] << "\n" << plan_to_yaml(g.plans[i]) << "\n";
   std::ostringstream h;
   h << std::hex << fnv1a(all.str());
@@ -454,14 +456,14 @@ SweepGrid parse_sweep_grid(const std::string& text, const fs::path& base_dir, co
   return g;
 }
 
-SweepGrid load_sweep_grid(const fs::path& path, const FormulationRegistry& registry) {
+SweepGrid load_sweep_grid(const fs::path& path, const FormulationRegistry& registry, const PlantKindRegistry& plants) {
   std::string text;
   try {
     text = read_file(path, kDefaultMaxInputBytes);
   } catch (const InputFileError& e) {
     throw ScenarioError(std::string("sweep grid file ") + e.what());
   }
-  return parse_sweep_grid(text, path.parent_path().empty() ? fs::path(".") : path.parent_path(), registry);
+  return parse_sweep_grid(text, path.parent_path().empty() ? fs::path(".") : path.parent_path(), registry, plants);
 }
 
 std::string check_sweep_cell(const std::string& content, const std::string& identity, std::size_t index, std::string* why,

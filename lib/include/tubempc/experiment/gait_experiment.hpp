@@ -70,7 +70,8 @@ struct JudgedRun {
   bool balanced() const { return built && failure.empty(); }
 };
 JudgedRun judge_run(const std::function<GaitExperiment()>& make);
-JudgedRun judge_run(const GaitScenario& s, const FormulationRegistry& registry = default_formulations());
+JudgedRun judge_run(const GaitScenario& s, const FormulationRegistry& registry = default_formulations(),
+                    const PlantKindRegistry& plants = default_plant_kinds());
 
 // summary.json of the experiment's last run (`tubempc run`, Python's Run.summary): the summary
 // (GaitSummary::to_json) and the plant's own fields (PlantRun::summary_json: for a pushed robot

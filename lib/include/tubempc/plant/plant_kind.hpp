@@ -22,7 +22,9 @@
 //
 // Adding one: copy lib/src/plant/lip_plant.cpp, change the entry, add TUBEMPC_PLANT_KIND(name) to
 // lib/src/plant/builtin.def; or, without touching the library, PlantKindRegistry r =
-// default_plant_kinds(); r.add(my_kind()); and pass r to build_gait_experiment.
+// default_plant_kinds(); r.add(my_kind()); and pass r to build_gait_experiment, judge_run,
+// compare_formulations, margin_cell / robustness_margins or parse_sweep_grid (each takes the
+// registry it looks plant.kind up in, the built-in one by default).
 #pragma once
 
 #include <functional>

@@ -47,14 +47,17 @@ struct ComparisonReport {
 
 // One row per registered formulation, in the registry's order.
 ComparisonReport compare_formulations(const GaitScenario& scenario, const CompareOptions& options = {},
-                                      const FormulationRegistry& registry = default_formulations());
+                                      const FormulationRegistry& registry = default_formulations(),
+                                      const PlantKindRegistry& plants = default_plant_kinds());
 // The Markdown "balanced" cell of a run: "yes" exactly when is_balanced (gait/balance.hpp).
 std::string comparison_balanced_cell(const GaitSummary& run);
 
 // The Markdown preamble of compare.md: the command, what the columns mean (balance, conservatism),
-// the plans refused and the CoM-height notes (either may be empty), and the two figures.
+// the plans refused and the CoM-height notes (either may be empty), the plant's own sentences
+// (PlantKind::report_text of `plants`' entry for the scenario's kind), and the two figures.
 std::string comparison_preamble(const std::string& command, const GaitScenario& base, const std::string& refused_plans,
-                                const std::string& height_notes, const CompareOptions& options);
+                                const std::string& height_notes, const CompareOptions& options,
+                                const PlantKindRegistry& plants = default_plant_kinds());
 
 // Several plans: one Markdown document and one LaTeX table with a block per plan.
 std::string comparison_markdown(const std::vector<ComparisonReport>& reports, const std::string& header);

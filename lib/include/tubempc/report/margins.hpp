@@ -57,11 +57,13 @@ bool margin_run_passes(const GaitSummary& summary, std::string* why);
 // Every registered formulation x direction (eqs. 17, 18, 19) x generator, and the omega margins,
 // on the scenario's plan and parameters (its disturbance replaced by each push: with_push).
 MarginTable robustness_margins(const GaitScenario& scenario, const MarginOptions& options = {},
-                               const FormulationRegistry& registry = default_formulations());
+                               const FormulationRegistry& registry = default_formulations(),
+                               const PlantKindRegistry& plants = default_plant_kinds());
 // One cell: a registry key, direction eq17 | eq18 | eq19 | omega+ | omega-, generator as in
 // experiment/push.hpp (ignored for omega). InvalidValueError / ScenarioError for other names.
 MarginCell margin_cell(const GaitScenario& scenario, const std::string& formulation, const std::string& direction,
                        const std::string& generator, const MarginOptions& options = {},
-                       const FormulationRegistry& registry = default_formulations());
+                       const FormulationRegistry& registry = default_formulations(),
+                       const PlantKindRegistry& plants = default_plant_kinds());
 
 }  // namespace tubempc

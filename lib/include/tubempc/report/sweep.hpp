@@ -44,6 +44,7 @@ struct SweepGrid {
   std::vector<int> horizon{100};
   std::vector<std::string> formulation{"lqr-tube"};  // registry keys
   const FormulationRegistry* registry = &default_formulations();  // where the keys are looked up
+  const PlantKindRegistry* plants = &default_plant_kinds();        // where plant.kind is looked up
   std::vector<std::string> plan_names;   // "(scenario)" for the base's plan, or standard names / files
   std::vector<PlanePlan> plans;
   std::vector<std::string> direction{"eq19"};   // eq17 | eq18 | eq19
@@ -58,10 +59,13 @@ struct SweepGrid {
 };
 
 // Throws ScenarioError naming the key. `base_dir` resolves the scenario and plan files; the
-// formulation keys are checked against `registry` (which must outlive the grid).
+// formulation keys are checked against `registry`, the base scenario's plant.kind against `plants`
+// (both must outlive the grid).
 SweepGrid parse_sweep_grid(const std::string& yaml_text, const std::filesystem::path& base_dir,
-                           const FormulationRegistry& registry = default_formulations());
-SweepGrid load_sweep_grid(const std::filesystem::path& path, const FormulationRegistry& registry = default_formulations());
+                           const FormulationRegistry& registry = default_formulations(),
+                           const PlantKindRegistry& plants = default_plant_kinds());
+SweepGrid load_sweep_grid(const std::filesystem::path& path, const FormulationRegistry& registry = default_formulations(),
+                          const PlantKindRegistry& plants = default_plant_kinds());
 
 // Cell `index` of the grid (cells are numbered with the plan slowest and push_phase fastest):
 // its scenario (the base on the cell's plan, formulation, horizon, delta, push and omega error),
