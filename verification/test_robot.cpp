@@ -177,7 +177,7 @@ TEST(Humanoid, TheG1StandsTenSecondsFromItsDescriptionAlone) {
 // the G1 reset at a CoM target over one sole (the plans' start: lateral -0.062 m, the feet
 // 0.15 m apart, the sole's outer edge at -0.1 m) settles beyond it and tips over the outer edge;
 // with the whole-body controller's CoM target corrected by the measured CoM (datasets/robots/g1:
-// position 0.5, velocity 0.1 s) it stands there, within 2 cm of the target.
+// position 5, velocity 0.3 s) it stands there, within 2 cm of the target.
 TEST(Humanoid, TheG1sCoMFeedbackHoldsItOverOneSoleWhereWithoutItItTips) {
   const HumanoidOptions with = robot_options("g1");
   ASSERT_GT(with.robot.com_position_feedback, 0.0);

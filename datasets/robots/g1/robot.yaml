@@ -25,9 +25,9 @@ servo:
   kd: 8                         # N m s / rad
   leg_stiffness: 2000           # N m / rad (the motors clamp at their ctrlrange: 88 N m hips, 139 knees, 50 ankles)
   leg_damping: 20               # N m s / rad, as MuJoCo joint damping
-com_feedback:                   # the CoM target corrected by the measured CoM (robot_description.hpp): the soft legs
-  position: 0.5                 # take back half the offset (without it, a target over one sole settles 1.2-1.6 times as far out and tips)
-  velocity: 0.1                 # s: damps the lateral sway
+com_feedback:                   # the CoM target corrected by the measured CoM (robot_description.hpp): on the soft legs a
+  position: 5                   # target over one sole settles 1.33 times as far out and tips; P = 5 leaves 1.04 (docs/ROBOT.md, G1)
+  velocity: 0.3                 # s: damps the lateral sway (P = 5, V = 0.3 s: the G1 walks with the MPC on its measurement)
 com_height: 0.66                # m
 fall_pelvis_height: 0.48        # m: fallen below (two thirds of the 0.72 m it stands at), or a body but the feet on the floor
 steps_per_sample: 5             # the model's 2 ms step: delta = 0.01 s

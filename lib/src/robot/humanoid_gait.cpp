@@ -232,9 +232,19 @@ class HumanoidWalkingPlant final : public WalkingPlant {
       // state observer. The MPC steps on that estimate (kEstimated) or on the raw measurement.
       // It starts on the reference (the LIP loop's start, e_0 = 0): the robot stands at the
       // reference's CoM, and the estimate learns its true velocity from the measurement.
+      // With ramp_correction the estimate the MPC sees is corrected at once, and the CoM target
+      // takes the same correction over the sample's physics steps (advance).
       if (k == 0) cmd_[a] = axes_[a]->reference_states().row(0).transpose();
-      else cmd_[a].head<2>() += o_.command_correction * (s->x[a].head<2>() - cmd_[a].head<2>());
-      s->seen[a] = o_.mpc_state == HumanoidMpcState::kMeasured ? s->x[a] : cmd_[a];
+      Eigen::Vector3d correction = Eigen::Vector3d::Zero();
+      if (k > 0) correction.head<2>() = o_.command_correction * (s->x[a].head<2>() - cmd_[a].head<2>());
+      if (o_.ramp_correction) {
+        pending_[a] = correction;
+        estimate_[a] = cmd_[a] + correction;
+      } else {
+        cmd_[a] += correction;
+        estimate_[a] = cmd_[a];
+      }
+      s->seen[a] = o_.mpc_state == HumanoidMpcState::kMeasured ? s->x[a] : estimate_[a];
     }
     // The true polygon: the soles of the feet in contact, where they are.
     corners_.clear();
@@ -325,7 +335,17 @@ class HumanoidWalkingPlant final : public WalkingPlant {
         force.head<2>() = pelvis_push_force(o_.pushes, long(k) * ticks_ + i, dt_);
         robot_.set_pelvis_force(force);
       }
-      for (int a = 0; a < 2; ++a) cmd_[a] = A_ * cmd_[a] + B_ * u[a];
+      for (int a = 0; a < 2; ++a) {
+        if (o_.ramp_correction) {
+          // An equal share of what is left of the correction each step, propagated with the LIP,
+          // so that cmd + pending follows the LIP from the estimate and pending is 0 at the end.
+          const Eigen::Vector3d share = pending_[a] / double(ticks_ - i);
+          cmd_[a] = A_ * (cmd_[a] + share) + B_ * u[a];
+          pending_[a] = A_ * (pending_[a] - share);
+        } else {
+          cmd_[a] = A_ * cmd_[a] + B_ * u[a];
+        }
+      }
       HumanoidTargets tg;
       tg.com = Eigen::Vector3d(cmd_[0](0), cmd_[1](0), o_.com_height);
       if (o_.zmp_admittance_gain > 0) {
@@ -384,7 +404,9 @@ class HumanoidWalkingPlant final : public WalkingPlant {
   int ticks_ = 0;
   Eigen::Matrix3d A_;
   Eigen::Vector3d B_;
-  Eigen::Vector3d cmd_[2];
+  Eigen::Vector3d cmd_[2];                 // the commanded LIP: the CoM target's state
+  Eigen::Vector3d estimate_[2];            // what the MPC steps on (kEstimated)
+  Eigen::Vector3d pending_[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  // ramp_correction's rest
   double admittance_c_[2] = {0.0, 0.0}, admittance_v_[2] = {0.0, 0.0};  // the stabiliser's dc and dc'
   HumanoidMeasurement meas_;
   std::vector<PlanePhase> phases_;

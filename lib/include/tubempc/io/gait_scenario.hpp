@@ -33,6 +33,8 @@ struct GaitAxisDisturbance {
 // `plant.stabiliser: {zmp_gain: K, bandwidth: W}`: the whole-body controller's ZMP admittance
 // (HumanoidWalkOptions::zmp_admittance_gain, _bandwidth; off unless stated). `plant.start_stand: S`:
 // the plan's initial double support lengthened to at least S s on the robot.
+// `plant.correction_ramp: true`: the CoM target takes the estimate's correction over the sample
+// instead of at it (HumanoidWalkOptions::ramp_correction; off unless stated).
 struct RobotPushSpec {
   std::string direction = "forward", phase = "mid-single-support";
   int step = 3;
@@ -51,6 +53,7 @@ struct RobotPlantSpec {
   // robot (0: the plan's own), so that a walk whose LIP reference starts moving at once starts
   // from rest (docs/ROBOT.md, the stabiliser).
   double start_stand = 0.0;
+  bool correction_ramp = false;  // HumanoidWalkOptions::ramp_correction (plant.correction_ramp)
 };
 
 struct GaitScenario {

@@ -3,7 +3,8 @@
 //   body, ZMP from the contact forces); the controller's state estimate is the commanded LIP
 //   x_cmd = (c, cdot, p) corrected towards the measured CoM and velocity,
 //     x_cmd <- x_cmd + kappa (x_meas - x_cmd) on (c, cdot),  kappa = command_correction,
-//   the axis controllers step on that estimate and return the ZMP velocity u_a;
+//   the axis controllers step on that estimate and return the ZMP velocity u_a (with
+//   ramp_correction the CoM target takes the correction over the sample, below);
 //   within the sample, at the model's 1 ms step: x_cmd+ = A(omega_model, 1 ms) x_cmd + B u, the
 //   CoM target is (c_x, c_y, com_height), the feet follow the plan (swing: lift-off, apex
 //   `swing_height`, touch-down with zero velocity), and the whole-body controller tracks them;
@@ -66,6 +67,13 @@ struct HumanoidWalkOptions {
   // Per sample, the commanded CoM and velocity move this fraction of the way to the measured
   // ones (0: the commanded LIP runs open loop; 1: restarted from the measurement every sample).
   double command_correction = 0.005;
+  // How the CoM target takes the correction: false, at the sample (the target steps by kappa
+  // times the error every sample); true, ramped over the sample's physics steps (an equal share
+  // of the rest each step, propagated with the LIP, so that the target reaches the LIP's
+  // prediction from the corrected estimate at the sample's end: no step). The MPC sees the
+  // corrected estimate at once either way. A step of a few millimetres every 10 ms makes the
+  // light G1's feet bounce on its contact spheres (docs/ROBOT.md, G1).
+  bool ramp_correction = false;
   double settle = 0.5;             // s of standing before the first sample
   // The stabiliser: a ZMP admittance of the CoM target, per axis at the model's step,
   //   dc'' = K (p_meas - p_cmd) - 2 w dc' - w^2 dc,   CoM target = c_cmd + dc,
