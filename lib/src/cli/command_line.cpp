@@ -109,7 +109,9 @@ Command parse_command_line(const std::vector<std::string>& args, std::string* he
   rrep->add_option("scenario", rrep_c.scenario, "gait scenario YAML on the robot (plant.kind: mujoco)")->required()->check(nonempty);
   rrep->add_option("-o,--output", rrep_c.out_dir, "output folder")->required()->check(nonempty);
   rrep->add_option("--threads", rrep_c.threads, "worker threads (default: the machine's cores)")->check(CLI::Range(1, 1024));
-  rrep->add_option("--plans-dir", rrep_c.plans_hrp4, "the HRP-4 plans (default: ../plans/lwc-hrp4 beside the scenario's folder)")->check(nonempty);
+  rrep->add_option("--plans-dir", rrep_c.plans_hrp4, "the plans' folder (default: ../plans/lwc-hrp4 beside the scenario's folder)")->check(nonempty);
+  rrep->add_option("--push-plans", rrep_c.push_plans, "the push table's plans, names of --plans-dir's files without .yaml, comma-separated (default: forward_25cm_steps,backward_20cm_steps,curved_20cm_steps)")->delimiter(',');
+  rrep->add_option("--held-out-plans", rrep_c.held_out_plans, "the fitted tube's held-out plans, as --push-plans (default: the same three)")->delimiter(',');
   rrep->add_flag("--quick", rrep_c.quick, "a small report (two formulations, one plan, push and phase, three heights: about a minute)");
   rrep->add_flag("--no-figures", rrep_c.no_figures, "CSV, Markdown and gnuplot scripts only (no gnuplot run)");
   limits(rrep, rrep_c.limits);

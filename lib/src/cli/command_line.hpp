@@ -57,6 +57,7 @@ struct MarginsCommand {
 
 struct RobotReportCommand {
   std::string scenario, out_dir, plans_hrp4;
+  std::vector<std::string> push_plans, held_out_plans;  // empty: RobotReportOptions' (HRP-4 plan names)
   int threads = 0;
   bool quick = false, no_figures = false;
   Limits limits;

@@ -58,6 +58,8 @@ int execute(const RobotReportCommand& c) {
   const GaitScenario s = load_gait_scenario(c.scenario, c.limits.max_input_mb * kMiB);
   RobotReportOptions o = c.quick ? RobotReportOptions::Quick() : RobotReportOptions();
   o.plans_dir = c.plans_hrp4.empty() ? fs::path(c.scenario).parent_path() / ".." / "plans" / "lwc-hrp4" : fs::path(c.plans_hrp4);
+  if (!c.push_plans.empty()) o.push_plans = c.push_plans;
+  if (!c.held_out_plans.empty()) o.held_out_plans = c.held_out_plans;
   o.threads = c.threads;
   o.figures = !c.no_figures;
   o.progress = ::isatty(2) != 0;
