@@ -380,6 +380,8 @@ fi
 sed "s|^plant: .*|plant: {kind: lip, push: {impulse: 5}}|" "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pl.yaml"
 one_line_error "a push on the LIP plant" 2 "plant.push" "$bin" run "$work/pl.yaml" -o "$work/pl"
 one_line_error "robot-report on a LIP scenario" 2 "plant.kind" "$bin" robot-report "$src/datasets/scenarios/section3_lqr_tube.yaml" -o "$work/rr"
+one_line_error "robot-report with a push plan not in --plans-dir" 2 "plan file $src/datasets/plans/g1/nope.yaml: cannot read" "$bin" robot-report "$src/datasets/scenarios/g1_stabilised.yaml" --plans-dir "$src/datasets/plans/g1" --push-plans straight_10,nope -o "$work/rrp"
+check "... writes nothing" "[ ! -e $work/rrp ]"
 check "a refused robot report writes nothing" "[ ! -e $work/rr ]"
 printf 'kind: sweep\nscenario: %s\nmeasure: robot-push-margin\n' "$src/datasets/scenarios/section3_lqr_tube.yaml" > "$work/pg1.yaml"
 one_line_error "a push-margin sweep on a LIP scenario" 2 "measure" "$bin" sweep "$work/pg1.yaml" -o "$work/pg1"

@@ -24,9 +24,9 @@ using verify::walk_of;
 
 namespace {
 
-GaitScenario from_rest(double command_correction, double zmp_gain) {
+GaitScenario from_rest(double command_correction, double zmp_gain, double start_stand = 1.5) {
   GaitScenario s = verify::jvrc1_scenario("lqr-tube");
-  s.robot->start_stand = 1.5;  // plant.start_stand
+  s.robot->start_stand = start_stand;  // plant.start_stand
   s.robot->command_correction = command_correction;
   s.robot->zmp_admittance_gain = zmp_gain;
   return s;
@@ -73,10 +73,10 @@ TEST(RobotStabiliser, AnEstimatorWithATenthOfASecondTimeConstantWalksWithItAndFa
   EXPECT_EQ(file.robot->command_correction, 0.1);
   EXPECT_EQ(file.robot->zmp_admittance_gain, 50.0);
   EXPECT_EQ(file.robot->zmp_admittance_bandwidth, 2.0);
-  EXPECT_EQ(file.robot->start_stand, 1.5);
+  EXPECT_EQ(file.robot->start_stand, 2.5);
   // command_correction 0.1 per 10 ms sample: the estimate's time constant is
   // -0.01 s / ln(1 - 0.1) = 0.095 s.
-  const GaitRunResult with = build_gait_experiment(from_rest(0.1, 50.0)).run();
+  const GaitRunResult with = build_gait_experiment(from_rest(0.1, 50.0, 2.5)).run();
   EXPECT_TRUE(is_balanced(with.summary)) << balance_failure(with.summary);
   // From its first sample the robot stands on the floor and its ZMP stays in its true polygon:
   // a sole loaded at every sample (a margin of -1 is no contact) and no sample outside. The
@@ -86,6 +86,6 @@ TEST(RobotStabiliser, AnEstimatorWithATenthOfASecondTimeConstantWalksWithItAndFa
   ASSERT_GT(with.log.size(), size_t(1000));
   for (size_t k = 0; k < with.log.size(); ++k)
     ASSERT_GT(with.log[k].polygon_margin, -1e-6) << "sample " << k << ": the ZMP left the robot's true polygon or no sole was loaded";
-  const GaitRunResult without = build_gait_experiment(from_rest(0.1, 0.0)).run();
+  const GaitRunResult without = build_gait_experiment(from_rest(0.1, 0.0, 2.5)).run();
   EXPECT_FALSE(is_balanced(without.summary)) << "kappa 0.1 walked without the stabiliser";
 }

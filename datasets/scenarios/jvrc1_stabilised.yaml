@@ -6,8 +6,11 @@
 #    target by the settled robot's 3.8 mm lateral offset from the reference's start at once and the feet
 #    leave the floor for 30 ms (docs/ROBOT.md "A hop at the start");
 #  - plant.stabiliser: the ZMP admittance of the CoM target, K = 50 1/s^2, bandwidth 2 rad/s;
-#  - plant.start_stand: 1.5, the plan's initial double support lengthened to 1.5 s, so that the
-#    walk starts from rest (with straight_10's 0.6 s the measured-state loop falls near 1.4 s).
+#  - plant.start_stand: 2.5, the plan's initial double support lengthened to 2.5 s, so that the
+#    walk starts from rest (with straight_10's 0.6 s the measured-state loop falls near 1.4 s) and
+#    the first weight shift is slow enough for the CoM to follow it on every HRP-4 plan (at 1.5 s
+#    curved_15cm_steps diverges at 1.68 s: the double support's ZMP box moves from the right
+#    sole to the left one faster than the CoM, leaves it behind and the CoM falls outward).
 name: jvrc1-stabilised
 kind: gait
 model: {com_height: 0.8, gravity: 9.81}
@@ -22,7 +25,7 @@ disturbance:
   time: discrete
   x: {lower: -0.12, upper: 0.12}
   y: {lower: -0.12, upper: 0.12}
-plant: {kind: mujoco, robot: ../robots/jvrc1/robot.yaml, com_height: 0.8, command_correction: 0.1, stabiliser: {zmp_gain: 50, bandwidth: 2}, start_stand: 1.5}
+plant: {kind: mujoco, robot: ../robots/jvrc1/robot.yaml, com_height: 0.8, command_correction: 0.1, stabiliser: {zmp_gain: 50, bandwidth: 2}, start_stand: 2.5}
 # The compensated formulations (DESIGN §9): the default observer on the measured state, and a
 # tube W~ that assumes the disturbance changes by at most 0.001 per sample, as in the paper
 # scenarios; the robot's own W~, identified from its log, is in reports/robot/fit.md.
