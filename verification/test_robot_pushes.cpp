@@ -64,6 +64,23 @@ TEST(RobotPushes, APushWellBelowTheMarginIsSurvivedAndOneWellAboveIsNot) {
 // pulse the CoM velocity's deviation e_v between them obeys the LIP, e_v' = omega^2 (e_c - e_z) + w,
 // so e_v(t0 + T) = I / m + the integral of omega^2 (e_c - e_z), the integral summed from the logs
 // (trapezoid: the rule's error is second order in delta).
+// The push table's time column is when the robot is pushed: on a scenario with a start stand
+// (plant.start_stand 2.5 s against straight_10's 0.6 s) the robot's plant.push lands 1.9 s later
+// than on the scenario's own plan, and robot_push_time says so (it read the scenario's plan
+// before, so reports/robot_stabilised's t column was 0.9 s early).
+TEST(RobotPushes, ThePushTimeIsWhenTheRobotIsPushedOnItsLengthenedPlan) {
+  GaitScenario s = load_gait_scenario(std::string(TUBEMPC_SOURCE_DIR) + "/datasets/scenarios/jvrc1_stabilised.yaml");
+  ASSERT_EQ(s.robot->start_stand, 2.5);
+  for (const char* phase : {"mid-single-support", "start-double-support"}) {
+    s.robot->push = RobotPushSpec{"forward", phase, 4, 0.1, 1.0};
+    const GaitExperiment g = build_gait_experiment(s);
+    const std::vector<PelvisPush>& pushes = verify::robot_of(g).walk.pushes;
+    ASSERT_EQ(pushes.size(), 1u);
+    EXPECT_NEAR(robot_push_time(s, phase, 4), pushes[0].t_start, 1e-12) << phase;
+    EXPECT_NEAR(robot_push_time(s, phase, 4) - push_time(s.plan, parse_push_phase(phase, "phase"), 4), 2.5 - 0.6, 1e-9) << phase;
+  }
+}
+
 TEST(RobotPushes, TheLipPulseActsOnThePushsSamplesWithTheImpulseOverTheMass) {
   const GaitScenario s = jvrc1_scenario("lqr-tube");
   const RobotBody body = robot_body(s);

@@ -408,6 +408,12 @@ GaitScenario parse_gait_scenario(const std::string& text, const std::filesystem:
   return s;
 }
 
+PlanePlan robot_walk_plan(const GaitScenario& s) {
+  PlanePlan plan = s.plan;
+  if (s.robot && s.robot->start_stand > plan.timing.initial_double_support) plan.timing.initial_double_support = s.robot->start_stand;
+  return plan;
+}
+
 GaitScenario scenario_on_plan(const GaitScenario& base, const PlanePlan& plan, const std::string& source) {
   GaitScenario s = base;
   s.plan = plan;

@@ -114,9 +114,7 @@ PlantSetup make_robot_plant(const GaitScenario& s) {
   if (s.start_at_rest)
     throw ScenarioError("simulation.start: rest is for the LIP plant (the robot starts standing on the reference's CoM)");
   PlantSetup setup;
-  setup.plan = s.plan;
-  // plant.start_stand: the walk starts from rest (before the pushes are timed on the plan).
-  if (spec.start_stand > setup.plan.timing.initial_double_support) setup.plan.timing.initial_double_support = spec.start_stand;
+  setup.plan = robot_walk_plan(s);  // the walk starts from rest (before the pushes are timed on it)
   auto model = std::make_shared<RobotPlantModel>();
   HumanoidOptions ho;
   ho.robot = scenario_robot_description(s);

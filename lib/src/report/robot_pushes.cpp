@@ -157,6 +157,14 @@ bool lip_push_run_passes(const GaitScenario& base, const std::string& direction,
   return judged([&] { return lip_push_experiment(base, direction, phase, impulse, body, o, registry); }, why, summary);
 }
 
+double robot_push_time(const GaitScenario& s, const std::string& phase, int step) {
+  try {
+    return push_time(robot_walk_plan(s), parse_push_phase(phase, "phase"), step);
+  } catch (const InvalidValueError& e) {
+    throw ScenarioError(std::string("push step: ") + e.what());
+  }
+}
+
 RobotPushCell robot_push_cell(const GaitScenario& s, const std::string& direction, const std::string& phase,
                               const RobotPushOptions& o, const FormulationRegistry& registry, const RobotBody* known_body) {
   require_robot(s);
@@ -168,11 +176,7 @@ RobotPushCell robot_push_cell(const GaitScenario& s, const std::string& directio
   c.direction = direction;
   c.phase = phase;
   robot_push_unit(direction, "direction");
-  try {
-    c.push_time = push_time(s.plan, parse_push_phase(phase, "phase"), o.step);
-  } catch (const InvalidValueError& e) {
-    throw ScenarioError(std::string("push step: ") + e.what());
-  }
+  c.push_time = robot_push_time(s, phase, o.step);
   AmplitudeSearchOptions search;
   search.start = o.start;
   search.cap = o.max_impulse;

@@ -106,6 +106,11 @@ GaitScenario load_gait_scenario(const std::filesystem::path& path, std::uintmax_
 // the model's CoM height is the scenario's model.com_height when it states one, else the new
 // plan's own; the caller reports a plan whose stated height is not the one used.
 GaitScenario scenario_on_plan(const GaitScenario& base, const PlanePlan& plan, const std::string& source);
+
+// The plan the robot of a scenario on it walks (the mujoco kind's make, plant/robot_plant.hpp):
+// the scenario's, its initial double support lengthened to plant.start_stand. A push on the robot
+// (plant.push, the push table) is timed on this plan. A scenario not on the robot: its plan.
+PlanePlan robot_walk_plan(const GaitScenario& s);
 // True when the file's top level has `kind: gait` (the other scenarios are LTI ones).
 bool is_gait_scenario_text(const std::string& yaml_text);
 

@@ -36,7 +36,7 @@ struct RobotPushOptions {
 
 struct RobotPushCell {
   std::string formulation, label, plan, direction, phase;
-  double push_time = 0.0;            // s
+  double push_time = 0.0;            // s: when the robot is pushed (on robot_walk_plan, its start stand included)
   bool walks_unpushed = false;       // balanced at I = 0 (else the margin is 0 and no search runs)
   std::string unpushed_failure;
   double margin = 0.0;               // N s, the largest impulse found to pass
@@ -95,6 +95,11 @@ GaitExperiment lip_push_experiment(const GaitScenario& robot_scenario, const std
 bool lip_push_run_passes(const GaitScenario& robot_scenario, const std::string& direction, const std::string& phase,
                          double impulse, const RobotBody& body, const RobotPushOptions& options, std::string* why,
                          const FormulationRegistry& registry = default_formulations(), GaitSummary* summary = nullptr);
+
+// When a push of `phase` and single support `step` reaches the robot of a scenario on it: on the
+// plan the robot walks (robot_walk_plan: its start stand included), as plant.push is timed.
+// ScenarioError for a step the plan lacks.
+double robot_push_time(const GaitScenario& robot_scenario, const std::string& phase, int step);
 
 // One cell (the scenario's plan and formulation). ScenarioError for a scenario that is not on the
 // robot or a push step the plan lacks; InvalidValueError for bad options or names. `body`: the
