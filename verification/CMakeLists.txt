@@ -134,6 +134,10 @@ if(TUBEMPC_BUILD_CLI)
     add_test(NAME robot_stabilised_regression.nightly COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paper_regression.sh $<TARGET_FILE:tubempc>
              ${PROJECT_SOURCE_DIR} robot_stabilised)
     set_tests_properties(robot_stabilised_regression.nightly PROPERTIES LABELS "nightly" TIMEOUT 3600)
+    # reports/robot_g1: the same report on the Unitree G1 (datasets/scenarios/g1_stabilised.yaml, its own plans)
+    add_test(NAME robot_g1_regression.nightly COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paper_regression.sh $<TARGET_FILE:tubempc>
+             ${PROJECT_SOURCE_DIR} robot_g1)
+    set_tests_properties(robot_g1_regression.nightly PROPERTIES LABELS "nightly" TIMEOUT 3600)
   endif()
   add_test(NAME cli_refusal COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_refusal_test.sh $<TARGET_FILE:tubempc> ${PROJECT_SOURCE_DIR}
            ${CMAKE_CURRENT_BINARY_DIR}/cli_refusal_work)

@@ -6,10 +6,13 @@
 # exactly; the columns of solve times (solve_*: solve_us_x, solve_time, solve_median_us, by header name) vary from run to
 # run and are skipped. report.md is compared line by line: its text exactly and every number in
 # it to a relative 1e-9 (Markdown table columns whose header names a solve time are skipped).
-# usage: paper_regression.sh TUBEMPC_BINARY SOURCE_DIR [paper | robot | robot_stabilised]
+# usage: paper_regression.sh TUBEMPC_BINARY SOURCE_DIR [paper | robot | robot_stabilised | robot_g1]
 #   paper (default): reports/paper from `tubempc reproduce`;
 #   robot: reports/robot from `tubempc robot-report datasets/scenarios/jvrc1_straight_10.yaml`;
-#   robot_stabilised: reports/robot_stabilised from the same on datasets/scenarios/jvrc1_stabilised.yaml.
+#   robot_stabilised: reports/robot_stabilised from the same on datasets/scenarios/jvrc1_stabilised.yaml;
+#   robot_g1: reports/robot_g1 from the same on datasets/scenarios/g1_stabilised.yaml with the G1's
+#     plans (--plans-dir datasets/plans/g1 --push-plans straight_10,side_step_8
+#     --held-out-plans turning_12,stop_and_go_10).
 set -uo pipefail
 bin=$1 src=$2 report=${3:-paper}
 work=$(mktemp -d)
@@ -17,13 +20,15 @@ trap 'rm -rf "$work"' EXIT
 case "$report" in
   paper) "$bin" reproduce --no-figures -o "$work/paper" > /dev/null || { echo "FAIL: reproduce"; exit 1; }
          min_csv=10 ;;
-  robot | robot_stabilised)
-         scenario=jvrc1_straight_10.yaml
+  robot | robot_stabilised | robot_g1)
+         scenario=jvrc1_straight_10.yaml plans=()
          [ "$report" = robot_stabilised ] && scenario=jvrc1_stabilised.yaml
-         "$bin" robot-report "$src/datasets/scenarios/$scenario" --no-figures -o "$work/$report" > /dev/null ||
+         [ "$report" = robot_g1 ] && scenario=g1_stabilised.yaml &&
+           plans=(--plans-dir "$src/datasets/plans/g1" --push-plans straight_10,side_step_8 --held-out-plans turning_12,stop_and_go_10)
+         "$bin" robot-report "$src/datasets/scenarios/$scenario" "${plans[@]}" --no-figures -o "$work/$report" > /dev/null ||
            { echo "FAIL: robot-report"; exit 1; }
          min_csv=2 ;;
-  *) echo "usage: paper_regression.sh BINARY SOURCE_DIR [paper | robot | robot_stabilised]"; exit 2 ;;
+  *) echo "usage: paper_regression.sh BINARY SOURCE_DIR [paper | robot | robot_stabilised | robot_g1]"; exit 2 ;;
 esac
 status=0 count=0
 for ref in "$src"/reports/$report/*.csv; do
