@@ -360,8 +360,8 @@ PlantKind falling_lip_kind() {
   return k;
 }
 
-TEST(PlantKinds, AKindAddedOutsideTheLibraryIsNamedInTheScenarioMadeAndRunByTheOneLoop) {
-  const std::string text = R"(
+// A scenario on the test's kind, falling at sample 7.
+const char* const kFallingLipScenario = R"(
 kind: gait
 model: {com_height: 0.8, gravity: 9.81}
 sampling: {delta: 0.04, horizon: 25}
@@ -372,6 +372,9 @@ disturbance:
   y: {lower: -0.05, upper: 0.05, generator: constant, vertex: 1}
 plant: {kind: test-falling-lip, fall_at: 7}
 )";
+
+TEST(PlantKinds, AKindAddedOutsideTheLibraryIsNamedInTheScenarioMadeAndRunByTheOneLoop) {
+  const std::string text = kFallingLipScenario;
   const GaitScenario s = parse_gait_scenario(text, TUBEMPC_SOURCE_DIR "/datasets/scenarios");
   EXPECT_EQ(s.plant_kind, "test-falling-lip");
   PlantKindRegistry kinds = default_plant_kinds();
@@ -410,17 +413,7 @@ plant: {kind: test-falling-lip, fall_at: 7}
 // carries the kind's own key, so that editing it redoes a resumed sweep's cells.
 TEST(PlantKinds, CompareMarginsAndSweepRunAKindAddedOutsideTheLibrary) {
   const fs::path dir = temp_dir("plant_kind_tools");
-  const std::string scenario = R"(
-kind: gait
-model: {com_height: 0.8, gravity: 9.81}
-sampling: {delta: 0.04, horizon: 25}
-plan: {standard: straight_10}
-formulation: lqr-tube
-disturbance:
-  x: {lower: -0.05, upper: 0.05, generator: constant, vertex: 1}
-  y: {lower: -0.05, upper: 0.05, generator: constant, vertex: 1}
-plant: {kind: test-falling-lip, fall_at: 7}
-)";
+  const std::string scenario = kFallingLipScenario;
   std::ofstream(dir / "falls.yaml") << scenario;
   const GaitScenario s = parse_gait_scenario(scenario, dir);
   PlantKindRegistry kinds = default_plant_kinds();
