@@ -511,6 +511,33 @@ TEST(Humanoid, TheClosedLoopDoesNotAllocatePerSample) {
   }
 }
 
+// The same on the G1 with its walking feedback (datasets/scenarios/g1_stabilised.yaml): the MPC on
+// the 0.1 s estimate with the ramped correction (five 2 ms steps a sample), the stabiliser and
+// the description's com_feedback.
+TEST(Humanoid, TheG1sClosedLoopDoesNotAllocatePerSample) {
+  if (!TUBEMPC_COUNT_ALLOCATIONS) GTEST_SKIP() << "AddressSanitizer interposes malloc: allocations are not counted";
+  const GaitScenario g1 = load_gait_scenario(std::string(TUBEMPC_SOURCE_DIR) + "/datasets/scenarios/g1_stabilised.yaml");
+  auto allocations_of_a_walk = [&](int steps, int* samples) -> long {
+    GaitScenario s = scenario_on_plan(g1, straight_plan(steps, 0.15, 0.15, g1.plan.timing), "test");
+    GaitExperiment g = build_gait_experiment(s);
+    RobotPlantModel& m = verify::robot_of(g);
+    EXPECT_TRUE(m.walk.ramp_correction);
+    const long before = heap_allocations.load();
+    const GaitRunResult r = simulate_gait_on_humanoid(g.plane_plan, g.plan, *g.x, *g.y, s.omega(), *m.robot, m.walk);
+    const long count = heap_allocations.load() - before;
+    EXPECT_EQ(r.summary.fallen_at, -1);
+    *samples = int(r.log.size());
+    return count;
+  };
+  int n_short = 0, n_long = 0;
+  const long a_short = allocations_of_a_walk(4, &n_short);
+  const long a_long = allocations_of_a_walk(10, &n_long);
+  std::printf("heap allocations of a G1 walk: %ld for %d samples, %ld for %d samples (%.3f per extra sample)\n", a_short, n_short,
+              a_long, n_long, double(a_long - a_short) / (n_long - n_short));
+  ASSERT_GT(n_long, n_short + 400);
+  EXPECT_LT(double(a_long - a_short) / (n_long - n_short), 0.02);
+}
+
 // Six HRP-4 plans of different kinds under the LQR tube and the restricted tracking IS-MPC,
 // walked to their end without a fall, every foot landing within 1 cm and 2 degrees of its planned
 // contact. One exception, a finding recorded both ways (docs/ROBOT.md): under the LQR tube the
