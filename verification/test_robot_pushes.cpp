@@ -115,6 +115,25 @@ TEST(RobotPushes, TheLipPulseActsOnThePushsSamplesWithTheImpulseOverTheMass) {
 // multibody robot's effective omega is 10-15 % below sqrt(g / h*) (the LIP ignores the angular
 // momentum of the swing leg and the upper body, and the servo's lag), so the tolerance pinned
 // against the robot's omega is that finding, not the fit's precision.
+// W~ is the fit's only where it was computed (LipFitResult::deviation_horizon > 0): a fit that did
+// not converge (the G1's walk log, reports/robot_g1/fit.md) reports it as not computed, not as a
+// box of zeros.
+TEST(RobotFit, TheReportsDeviationRowSaysNotComputedWhenTheFitComputedNone) {
+  RobotFitStudy st;
+  st.residuals.delta = 0.01;
+  st.fit.status = LipFitResult::Status::kNoConvergence;
+  st.fit.message = "the test's fit";
+  const std::string none = st.to_markdown();
+  EXPECT_NE(none.find("| W̃ x / y [m/s²] (w − d̂; DESIGN §9) | not computed (the status below) | - |"), std::string::npos) << none;
+  EXPECT_EQ(none.find("held over 0 samples"), std::string::npos) << none;
+  st.fit.status = LipFitResult::Status::kConverged;
+  st.fit.deviation_horizon = 100;
+  st.fit.deviation_lower = Eigen::Vector2d(-1.25, -0.5);
+  st.fit.deviation_upper = Eigen::Vector2d(1.0, 0.75);
+  const std::string some = st.to_markdown();
+  EXPECT_NE(some.find("held over 100 samples; DESIGN §9) | [-1.250, 1.000] / [-0.500, 0.750] |"), std::string::npos) << some;
+}
+
 TEST(RobotFit, TheFittedOmegaOfARobotLogMatchesAnIndependentRegressionAndSitsBelowTheRobotsOmega) {
   const GaitScenario s = jvrc1_scenario("lqr-tube");
   const RobotFitStudy st = robot_fit_study(s, "lqr-tube", {}, {});

@@ -177,6 +177,16 @@ RobotFitStudy robot_fit_study(const GaitScenario& base, const std::string& fit_f
 }
 
 std::string RobotFitStudy::to_markdown() const {
+  // W~ exists only where the fit converged (LipFitResult::deviation_horizon > 0).
+  auto deviation_row = [&] {
+    std::ostringstream r;
+    r << "| W̃ x / y [m/s²] (w − d̂, the observer's estimate held over " << fit.deviation_horizon << " samples; DESIGN §9) | ["
+      << fixed(fit.deviation_lower(0), 3) << ", " << fixed(fit.deviation_upper(0), 3) << "] / [" << fixed(fit.deviation_lower(1), 3) << ", "
+      << fixed(fit.deviation_upper(1), 3) << "] | w itself, same residuals: [" << fixed(fit.residual_w_lower(0), 3) << ", "
+      << fixed(fit.residual_w_upper(0), 3) << "] / [" << fixed(fit.residual_w_lower(1), 3) << ", " << fixed(fit.residual_w_upper(1), 3)
+      << "] |\n";
+    return r.str();
+  };
   std::ostringstream os;
   os << "Fitted: the " << fit_formulation << " walk of " << fit_plan << " (" << log.size() << " samples of the measured CoM, CoM velocity and ZMP).\n\n"
      << "| quantity | fit | the robot |\n|---|---|---|\n"
@@ -188,11 +198,7 @@ std::string RobotFitStudy::to_markdown() const {
      << fixed(fit.w_max(1), 3) << " | residual / δ: p99 " << fixed(residuals.stats[0].p99(1) / residuals.delta, 3) << " / "
      << fixed(residuals.stats[1].p99(1) / residuals.delta, 3) << ", max " << fixed(residuals.stats[0].max_abs(1) / residuals.delta, 3)
      << " / " << fixed(residuals.stats[1].max_abs(1) / residuals.delta, 3) << " |\n"
-     << "| W̃ x / y [m/s²] (w − d̂, the observer's estimate held over " << fit.deviation_horizon << " samples; DESIGN §9) | ["
-     << fixed(fit.deviation_lower(0), 3) << ", " << fixed(fit.deviation_upper(0), 3) << "] / [" << fixed(fit.deviation_lower(1), 3) << ", "
-     << fixed(fit.deviation_upper(1), 3) << "] | w itself, same residuals: [" << fixed(fit.residual_w_lower(0), 3) << ", "
-     << fixed(fit.residual_w_upper(0), 3) << "] / [" << fixed(fit.residual_w_lower(1), 3) << ", " << fixed(fit.residual_w_upper(1), 3)
-     << "] |\n"
+     << (fit.deviation_horizon > 0 ? deviation_row() : std::string("| W̃ x / y [m/s²] (w − d̂; DESIGN §9) | not computed (the status below) | - |\n"))
      << "| status | " << (fit.status == LipFitResult::Status::kConverged ? std::string("converged") : "not converged: " + fit.message) << " | |\n\n";
   if (!walks.empty()) {
     os << "The fitted tube on plans the fit did not see, with the model's h the fitted one (the fragment as written) and the robot's own:\n\n"
