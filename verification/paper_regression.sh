@@ -11,7 +11,7 @@
 #   robot: reports/robot from `tubempc robot-report datasets/scenarios/jvrc1_straight_10.yaml`;
 #   robot_stabilised: reports/robot_stabilised from the same on datasets/scenarios/jvrc1_stabilised.yaml;
 #   robot_g1: reports/robot_g1 from the same on datasets/scenarios/g1_stabilised.yaml with the G1's
-#     plans (--plans-dir datasets/plans/g1 --push-plans straight_10,side_step_8
+#     plans (--plans-dir datasets/plans/g1 --push-plans side_step_8
 #     --held-out-plans turning_12,stop_and_go_10).
 set -uo pipefail
 bin=$1 src=$2 report=${3:-paper}
@@ -24,7 +24,7 @@ case "$report" in
          scenario=jvrc1_straight_10.yaml plans=()
          [ "$report" = robot_stabilised ] && scenario=jvrc1_stabilised.yaml
          [ "$report" = robot_g1 ] && scenario=g1_stabilised.yaml &&
-           plans=(--plans-dir "$src/datasets/plans/g1" --push-plans straight_10,side_step_8 --held-out-plans turning_12,stop_and_go_10)
+           plans=(--plans-dir "$src/datasets/plans/g1" --push-plans side_step_8 --held-out-plans turning_12,stop_and_go_10)
          "$bin" robot-report "$src/datasets/scenarios/$scenario" "${plans[@]}" --no-figures -o "$work/$report" > /dev/null ||
            { echo "FAIL: robot-report"; exit 1; }
          min_csv=2 ;;
