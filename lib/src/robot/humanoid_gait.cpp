@@ -232,19 +232,13 @@ class HumanoidWalkingPlant final : public WalkingPlant {
       // state observer. The MPC steps on that estimate (kEstimated) or on the raw measurement.
       // It starts on the reference (the LIP loop's start, e_0 = 0): the robot stands at the
       // reference's CoM, and the estimate learns its true velocity from the measurement.
-      // With ramp_correction the estimate the MPC sees is corrected at once, and the CoM target
-      // takes the same correction over the sample's physics steps (advance).
+      // The estimate is cmd + pending: with ramp_correction the correction waits in pending and
+      // reaches the CoM target over the sample's physics steps (advance), else at once.
       if (k == 0) cmd_[a] = axes_[a]->reference_states().row(0).transpose();
       Eigen::Vector3d correction = Eigen::Vector3d::Zero();
       if (k > 0) correction.head<2>() = o_.command_correction * (s->x[a].head<2>() - cmd_[a].head<2>());
-      if (o_.ramp_correction) {
-        pending_[a] = correction;
-        estimate_[a] = cmd_[a] + correction;
-      } else {
-        cmd_[a] += correction;
-        estimate_[a] = cmd_[a];
-      }
-      s->seen[a] = o_.mpc_state == HumanoidMpcState::kMeasured ? s->x[a] : estimate_[a];
+      (o_.ramp_correction ? pending_[a] : cmd_[a]) += correction;
+      s->seen[a] = o_.mpc_state == HumanoidMpcState::kMeasured ? s->x[a] : Eigen::Vector3d(cmd_[a] + pending_[a]);
     }
     // The true polygon: the soles of the feet in contact, where they are.
     corners_.clear();
@@ -336,15 +330,12 @@ class HumanoidWalkingPlant final : public WalkingPlant {
         robot_.set_pelvis_force(force);
       }
       for (int a = 0; a < 2; ++a) {
-        if (o_.ramp_correction) {
-          // An equal share of what is left of the correction each step, propagated with the LIP,
-          // so that cmd + pending follows the LIP from the estimate and pending is 0 at the end.
-          const Eigen::Vector3d share = pending_[a] / double(ticks_ - i);
-          cmd_[a] = A_ * (cmd_[a] + share) + B_ * u[a];
-          pending_[a] = A_ * (pending_[a] - share);
-        } else {
-          cmd_[a] = A_ * cmd_[a] + B_ * u[a];
-        }
+        // An equal share of what is left of the correction each step (none without the ramp),
+        // propagated with the LIP: cmd + pending follows the LIP from the estimate, pending is 0
+        // at the sample's end.
+        const Eigen::Vector3d share = pending_[a] / double(ticks_ - i);
+        cmd_[a] = A_ * (cmd_[a] + share) + B_ * u[a];
+        pending_[a] = A_ * (pending_[a] - share);
       }
       HumanoidTargets tg;
       tg.com = Eigen::Vector3d(cmd_[0](0), cmd_[1](0), o_.com_height);
@@ -405,8 +396,7 @@ class HumanoidWalkingPlant final : public WalkingPlant {
   Eigen::Matrix3d A_;
   Eigen::Vector3d B_;
   Eigen::Vector3d cmd_[2];                 // the commanded LIP: the CoM target's state
-  Eigen::Vector3d estimate_[2];            // what the MPC steps on (kEstimated)
-  Eigen::Vector3d pending_[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  // ramp_correction's rest
+  Eigen::Vector3d pending_[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  // the correction not yet in cmd (ramp_correction)
   double admittance_c_[2] = {0.0, 0.0}, admittance_v_[2] = {0.0, 0.0};  // the stabiliser's dc and dc'
   HumanoidMeasurement meas_;
   std::vector<PlanePhase> phases_;
