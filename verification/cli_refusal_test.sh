@@ -458,7 +458,9 @@ one_line_error "a scenario nested 70 000 levels deep" 2 "nested deeper" "$bin" r
 mkdir -p "$work/empty_plans" "$work/bad_plans"; echo "name: [" > "$work/bad_plans/bad.yaml"
 one_line_error "compare --plans on an empty folder" 2 "no readable plan" "$bin" compare "$src/datasets/scenarios/section3_lqr_tube.yaml" -o "$work/ce" --plans "$work/empty_plans"
 one_line_error "compare --plans on a folder of bad plans" 2 "no readable plan" "$bin" compare "$src/datasets/scenarios/section3_lqr_tube.yaml" -o "$work/cb" --plans "$work/bad_plans"
-check "the refused compares wrote nothing" "[ ! -e $work/ce ] && [ ! -e $work/cb ]"
+one_line_error "compare with --plans given twice for three scenarios" 2 "--plans: given 2 times for 3 scenarios" "$bin" compare "$src/datasets/scenarios/section3_lqr_tube.yaml" "$src/datasets/scenarios/section4_is_mpc.yaml" "$src/datasets/scenarios/section2_3.yaml" -o "$work/cp" --plans "$src/datasets/plans" --plans "$src/datasets/plans"
+one_line_error "compare with a scenario given twice" 2 "given twice" "$bin" compare "$src/datasets/scenarios/section3_lqr_tube.yaml" "$src/datasets/scenarios/section3_lqr_tube.yaml" -o "$work/cd"
+check "the refused compares wrote nothing" "[ ! -e $work/ce ] && [ ! -e $work/cb ] && [ ! -e $work/cp ] && [ ! -e $work/cd ]"
 
 # --- The formulation registry (issue 17): --help lists every key; a key the registry lacks is
 # refused naming the field, from the command line and from a scenario or grid file.

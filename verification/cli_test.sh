@@ -143,6 +143,38 @@ one_line_error "merge with a shard missing" "cells missing" "$bin" merge "$work/
 one_line_error "a bad --shard" "--shard" "$bin" sweep "$grid" -o "$work/sw_bad" --shard 3/3
 one_line_error "compare with a missing --bench file" "--bench" "$bin" compare "$src/datasets/scenarios/section3_lqr_tube.yaml" -o "$work/cmp_bad" --bench "$work/none.json"
 check "nothing written for the refused compare" "[ ! -e $work/cmp_bad ]"
+# --- compare on several scenarios (issue 32: both robots in one report): the one report's rows are
+# the separate reports' rows, in the scenarios' order, each run named scenario/plan.
+s3="$src/datasets/scenarios/section3_lqr_tube.yaml" s4="$src/datasets/scenarios/section4_is_mpc.yaml"
+"$bin" compare "$s3" "$s4" --plans "$src/datasets/plans" --plans "$src/datasets/plans/g1" -o "$work/cmp_both" --no-figures > /dev/null; rc=$?
+check "compare on two scenarios exits 0" "[ $rc -eq 0 ]"
+"$bin" compare "$s3" --plans "$src/datasets/plans" -o "$work/cmp_s3" --no-figures > /dev/null
+"$bin" compare "$s4" --plans "$src/datasets/plans/g1" -o "$work/cmp_s4" --no-figures > /dev/null
+cat > "$work/cmp_join.py" <<'PY'
+import csv, sys
+def table(d):
+    rows = list(csv.DictReader(open(d + "/compare.csv")))
+    names = {r["index"]: r["plan"] for r in csv.DictReader(open(d + "/compare_margin.csv"))}
+    return rows, names
+both, both_names = table(sys.argv[1])
+parts = [table(d) for d in sys.argv[2:4]]
+prefixes = [sys.argv[4] + "/", sys.argv[5] + "/"]
+expected, offset = [], 0
+for (rows, names), prefix in zip(parts, prefixes):
+    for r in rows:
+        expected.append((str(int(float(r["plan_index"])) + offset), prefix + names[str(int(float(r["plan_index"])))], r))
+    offset += len(names)
+assert len(expected) == len(both), (len(expected), len(both))
+for (index, name, r), b in zip(expected, both):
+    assert str(int(float(b["plan_index"]))) == index, (index, b["plan_index"])
+    assert both_names[index] == name, (both_names[index], name)
+    for k in r:
+        if k.startswith("solve_") or k == "plan_index": continue
+        assert r[k] == b[k], (name, k, r[k], b[k])
+print(len(both), "rows")
+PY
+check "the two-scenario report's rows are each scenario's own report's rows, named scenario/plan" "python3 $work/cmp_join.py $work/cmp_both $work/cmp_s3 $work/cmp_s4 paper-section-3.2 paper-section-4.2"
+check "the two-scenario report lists both scenarios" "grep -q '^- .paper-section-3.2/.: ' $work/cmp_both/compare.md && grep -q '^- .paper-section-4.2/.: .*plans/g1: 4 runs' $work/cmp_both/compare.md"
 # --- Gait scenarios: run and sets on a real HRP-4 plan; errors name the key.
 gs="$src/datasets/scenarios/hrp4_forward_30cm.yaml"
 "$bin" run "$gs" -o "$work/gait" --dump-qp "$work/gait_qps" > "$work/gait.txt"; rc=$?

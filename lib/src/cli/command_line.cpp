@@ -139,11 +139,13 @@ Command parse_command_line(const std::vector<std::string>& args, std::string* he
   slog->add_option("--seed", slog_c.seed, "noise seed (default 1)");
   limits(slog, slog_c.limits);
 
-  auto* cmp = app.add_subcommand("compare", "every registered gait formulation on one scenario or a folder of plans: DIR/compare.{md,tex,csv}");
+  auto* cmp = app.add_subcommand("compare", "every registered gait formulation on one or more scenarios, each on its plan or a folder of plans: DIR/compare.{md,tex,csv}");
   cmp->footer(registered);
-  cmp->add_option("scenario", cmp_c.scenario, "gait scenario YAML (its plan, disturbance and parameters)")->required()->check(nonempty);
+  cmp->add_option("scenarios", cmp_c.scenarios, "gait scenario YAML (its plan, disturbance and parameters); several: one report, each run named scenario/plan")
+      ->required()->check(nonempty);
   cmp->add_option("-o,--output", cmp_c.out_dir, "output folder")->required()->check(nonempty);
-  cmp->add_option("--plans", cmp_c.plans_dir, "run every plan file of this folder instead (each with its own CoM height)")->check(nonempty);
+  cmp->add_option("--plans", cmp_c.plans_dirs, "run every plan file of this folder instead (each with its own CoM height); once for every scenario, or once per scenario in their order")
+      ->check(nonempty)->expected(1)->take_all();
   cmp->add_flag("--margins", cmp_c.with_margins, "add the constant-push margin of each formulation (slow)");
   cmp->add_flag("--no-figures", cmp_c.no_figures, "write the CSV and gnuplot scripts but do not run gnuplot");
   cmp->add_option("--bench", cmp_c.bench_json, "a Google Benchmark JSON file (reports/bench/bench_qp.json) whose table joins the report")->check(nonempty);

@@ -83,7 +83,8 @@ struct SimulateLogCommand {
 };
 
 struct CompareCommand {
-  std::string scenario, out_dir, plans_dir, bench_json;
+  std::vector<std::string> scenarios, plans_dirs;  // --plans: none, one for all, or one per scenario
+  std::string out_dir, bench_json;
   bool with_margins = false, no_figures = false;
   Limits limits;
 };

@@ -69,42 +69,90 @@ int execute(const RobotReportCommand& c) {
   return 0;
 }
 
+namespace {
+// The runs of one scenario of `compare`: its own plan, or every plan of plans_dir. With label
+// set (more than one scenario), each run's plan is named "<scenario name>/<plan name>" in the
+// report and the notes name the scenario.
+struct CompareRuns {
+  std::vector<GaitScenario> runs;
+  std::string skipped, height_notes;
+};
+
+CompareRuns compare_runs(const GaitScenario& base, const std::string& plans_dir, bool label) {
+  CompareRuns r;
+  const std::string prefix = label ? base.name + "/" : std::string();
+  if (plans_dir.empty()) {
+    r.runs.push_back(base);
+    r.runs.back().plan.name = prefix + base.plan.name;
+    return r;
+  }
+  std::vector<fs::path> files;
+  if (!fs::is_directory(plans_dir)) throw InvalidValueError("--plans: '" + plans_dir + "' is not a folder");
+  for (const auto& e : fs::directory_iterator(plans_dir))
+    if (e.path().extension() == ".yaml") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  for (const fs::path& f : files) {
+    const std::string file = prefix + f.filename().string();
+    try {
+      const PlanePlan plan = load_plan(f);
+      GaitScenario s = scenario_on_plan(base, plan, "file " + f.filename().string());
+      s.plan.name = prefix + s.plan.name;
+      if (s.com_height != plan.com_height) {
+        r.height_notes += "- " + file + ": the plan states com_height " + format_double(plan.com_height) +
+                          " m; the scenario's model.com_height " + format_double(s.com_height) + " m is used\n";
+      }
+      r.runs.push_back(s);
+    } catch (const ScenarioError& e) {
+      r.skipped += "- " + file + ": " + e.what() + "\n";
+    }
+  }
+  if (r.runs.empty()) {
+    throw InvalidValueError("--plans: '" + plans_dir + "' holds no readable plan (*.yaml)" +
+                            (r.skipped.empty() ? std::string() : "; refused: " + r.skipped.substr(2, r.skipped.find('\n') - 2) + " ..."));
+  }
+  return r;
+}
+}  // namespace
+
 int execute(const CompareCommand& c) {
-  if (!is_gait(c)) throw ScenarioError("compare: " + c.scenario + " is not a gait scenario (kind: gait)");
-  const GaitScenario base = load_gait_scenario(c.scenario, c.limits.max_input_mb * kMiB);
+  const size_t n = c.scenarios.size();
+  if (c.plans_dirs.size() > 1 && c.plans_dirs.size() != n) {
+    throw InvalidValueError("--plans: given " + std::to_string(c.plans_dirs.size()) + " times for " + std::to_string(n) +
+                            " scenarios (give it once for all of them, or once per scenario in their order)");
+  }
+  // Every scenario is read and every folder listed before any run.
+  std::vector<GaitScenario> bases;
+  for (const std::string& file : c.scenarios) {
+    if (!is_gait_scenario_text(read_input(file, c.limits, "scenario file ")))
+      throw ScenarioError("compare: " + file + " is not a gait scenario (kind: gait)");
+    bases.push_back(load_gait_scenario(file, c.limits.max_input_mb * kMiB));
+  }
   std::string bench_table;  // checked before any work
   if (!c.bench_json.empty()) {
     bench_table = benchmark_table_markdown(read_input(c.bench_json, c.limits, "--bench: "), c.bench_json);
   }
-  OutputDirectory out(c.out_dir, "-o");
+  auto plans_of = [&](size_t i) { return c.plans_dirs.empty() ? std::string() : c.plans_dirs[c.plans_dirs.size() == 1 ? 0 : i]; };
   std::vector<GaitScenario> runs;
-  std::string skipped, height_notes;
-  if (c.plans_dir.empty()) {
-    runs.push_back(base);
-  } else {
-    std::vector<fs::path> files;
-    if (!fs::is_directory(c.plans_dir)) throw InvalidValueError("--plans: '" + c.plans_dir + "' is not a folder");
-    for (const auto& e : fs::directory_iterator(c.plans_dir))
-      if (e.path().extension() == ".yaml") files.push_back(e.path());
-    std::sort(files.begin(), files.end());
-    for (const fs::path& f : files) {
-      try {
-        const PlanePlan plan = load_plan(f);
-        GaitScenario s = scenario_on_plan(base, plan, "file " + f.filename().string());
-        if (s.com_height != plan.com_height) {
-          height_notes += "- " + f.filename().string() + ": the plan states com_height " + format_double(plan.com_height) +
-                          " m; the scenario's model.com_height " + format_double(s.com_height) + " m is used\n";
-        }
-        runs.push_back(s);
-      } catch (const ScenarioError& e) {
-        skipped += "- " + f.filename().string() + ": " + e.what() + "\n";
-      }
+  std::string skipped, height_notes, scenario_list, command = "tubempc compare";
+  for (size_t i = 0; i < n; ++i) {
+    CompareRuns r = compare_runs(bases[i], plans_of(i), n > 1);
+    for (const GaitScenario& s : r.runs) {
+      for (const GaitScenario& earlier : runs)
+        if (earlier.plan.name == s.plan.name)
+          throw InvalidValueError("compare: the run '" + s.plan.name + "' is given twice (a scenario name and a plan name repeated)");
+    }
+    runs.insert(runs.end(), r.runs.begin(), r.runs.end());
+    skipped += r.skipped;
+    height_notes += r.height_notes;
+    command += " " + c.scenarios[i];
+    if (c.plans_dirs.size() == n || (i + 1 == n && c.plans_dirs.size() == 1)) command += plans_of(i).empty() ? "" : " --plans " + plans_of(i);
+    if (n > 1) {
+      scenario_list += "- `" + bases[i].name + "/`: " + c.scenarios[i] + " (" + comparison_scenario_text(bases[i]) + "), " +
+                       (plans_of(i).empty() ? std::string("its own plan") : "the plans of " + plans_of(i)) + ": " +
+                       std::to_string(r.runs.size()) + " run" + (r.runs.size() == 1 ? "" : "s") + "\n";
     }
   }
-  if (runs.empty()) {
-    throw InvalidValueError("--plans: '" + c.plans_dir + "' holds no readable plan (*.yaml)" +
-                            (skipped.empty() ? std::string() : "; refused: " + skipped.substr(2, skipped.find('\n') - 2) + " ..."));
-  }
+  OutputDirectory out(c.out_dir, "-o");
   CompareOptions o;
   o.margins = c.with_margins;
   std::vector<ComparisonReport> reports;
@@ -113,8 +161,8 @@ int execute(const CompareCommand& c) {
     if (::isatty(2)) std::cerr << "\rcompare: " << reports.size() << "/" << runs.size() << " plans" << std::flush;
   }
   if (::isatty(2)) std::cerr << "\n";
-  const std::string head = comparison_preamble("tubempc compare " + c.scenario + (c.plans_dir.empty() ? std::string() : " --plans " + c.plans_dir),
-                                                base, skipped, height_notes, o);
+  std::string head = comparison_preamble(command, bases[0], skipped, height_notes, o);
+  if (n > 1) head += "Scenarios (each run is named scenario/plan):\n" + scenario_list + "\n";
   std::string md = comparison_markdown(reports, head);
   if (!bench_table.empty()) md += "\n" + bench_table;
   out.write("compare.md", md);

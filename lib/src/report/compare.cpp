@@ -156,6 +156,15 @@ std::string comparison_preamble(const std::string& command, const GaitScenario& 
   return head.str();
 }
 
+std::string comparison_scenario_text(const GaitScenario& s) {
+  std::ostringstream os;
+  os << "plant.kind " << s.plant_kind;
+  if (s.robot) os << ", robot " << s.robot->robot;
+  os << ", delta = " << significant(s.delta) << " s, N = " << s.horizon << ", W x [" << significant(s.axis[0].lower) << ", "
+     << significant(s.axis[0].upper) << "], y [" << significant(s.axis[1].lower) << ", " << significant(s.axis[1].upper) << "]";
+  return os.str();
+}
+
 std::string ComparisonReport::to_markdown() const { return comparison_markdown({*this}, ""); }
 std::string ComparisonReport::to_latex() const { return comparison_latex({*this}); }
 

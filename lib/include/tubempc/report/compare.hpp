@@ -59,6 +59,11 @@ std::string comparison_preamble(const std::string& command, const GaitScenario& 
                                 const std::string& height_notes, const CompareOptions& options,
                                 const PlantKindRegistry& plants = default_plant_kinds());
 
+// One scenario in a line (a report of several names each one): its plant kind (and robot), delta,
+// N and the W of each axis, e.g. "plant.kind mujoco, robot ../robots/g1/robot.yaml, delta = 0.01 s,
+// N = 100, W x [-0.12, 0.12], y [-0.12, 0.12]".
+std::string comparison_scenario_text(const GaitScenario& s);
+
 // Several plans: one Markdown document and one LaTeX table with a block per plan.
 std::string comparison_markdown(const std::vector<ComparisonReport>& reports, const std::string& header);
 std::string comparison_latex(const std::vector<ComparisonReport>& reports);
