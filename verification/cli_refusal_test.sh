@@ -216,6 +216,13 @@ check "the refused fit --deviation wrote no fragment" "[ ! -e $work/nv.yaml ]"
 "$bin" simulate-log "$work/push.yaml" -o "$work/noisy.csv" > /dev/null
 sed '0,/^t,/s/com_vx,com_vy/com_vy,com_vx/' "$work/noisy.csv" > "$work/swapped.csv"
 one_line_error "fit with the velocity columns swapped is refused" 2 "refused" "$bin" fit "$work/swapped.csv" -o "$work/sw_bounds.yaml"
+# fit --omega: the velocity columns swapped are still refused (a units check, not an omega one);
+# an omega whose CoM height is not physical is refused naming --omega; neither writes a fragment.
+one_line_error "fit --omega with the velocity columns swapped is refused" 2 "velocity disagrees" "$bin" fit "$work/swapped.csv" -o "$work/sw_given.yaml" --omega 3.5
+one_line_error "fit --omega 100 (h = 1 mm) is refused" 2 "--omega = 100" "$bin" fit "$work/push.csv" -o "$work/o100.yaml" --omega 100
+check "the refused fits --omega wrote no fragment" "[ ! -e $work/sw_given.yaml ] && [ ! -e $work/o100.yaml ]"
+"$bin" fit "$work/push.csv" -o "$work/given.yaml" --omega 3.5 > "$work/given.txt"; rc=$?
+check "fit --omega holds omega and writes omega_error 0" "[ $rc -eq 0 ] && grep -q 'given (not fitted)' $work/given.txt && grep -q 'omega_error: 0' $work/given.yaml"
 "$bin" simulate-log "$work/push.yaml" -o "$work/nov.csv" --no-velocity > /dev/null
 one_line_error "fit with --window 3 on a position-only log is refused" 2 "refused" "$bin" fit "$work/nov.csv" -o "$work/w3.yaml" --window 3
 one_line_error "fit -o the input log" 2 "input file" "$bin" fit "$work/push.csv" -o "$work/push.csv"

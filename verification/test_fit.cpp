@@ -74,6 +74,28 @@ Coverage coverage(double h_star, LogNoise noise, int logs, LipFitOptions o = {})
   return c;
 }
 
+// The largest |push| on xdot_c over the windows of L intervals of a velocity log, at each omega
+// of `omegas`, with the ZMP offset b, plus omega^2 b (lip_fit.hpp), recomputed with the closed-form
+// discrete LIP, not the fit's own step.
+double direct_push_bound(const GaitLog& log, int a, const std::vector<double>& omegas, double b, int L) {
+  double worst = 0.0;
+  for (double om : omegas) {
+    for (Eigen::Index s = 0; s + L < log.size(); s += L) {
+      Eigen::Vector3d x(log.com(s, a), log.com_velocity(s, a), log.zmp(s, a) - b);
+      Eigen::Vector3d unit = Eigen::Vector3d::Zero();  // the state's response to a unit push
+      for (Eigen::Index k = s; k < s + L; ++k) {
+        const double dt = log.t(k + 1) - log.t(k);
+        const Eigen::Vector3d Dd = discretize_lip_disturbance(om, dt, Eigen::Vector3d(0, 1, 0));
+        const LtiSystem m = lip_discrete_closed_form(om, dt, Eigen::MatrixXd(Dd));
+        x = m.A() * x + m.B().col(0) * ((log.zmp(k + 1, a) - log.zmp(k, a)) / dt);
+        unit = m.A() * unit + Dd;
+      }
+      worst = std::max(worst, std::abs((log.com_velocity(s + L, a) - x(1)) / unit(1) + om * om * b));
+    }
+  }
+  return worst;
+}
+
 }  // namespace
 
 TEST(GaitLog, BadRowsNameTheLine) {
@@ -436,27 +458,11 @@ TEST(LipFit, EveryPushWindowLengthsBoundEqualsADirectRecomputation) {
     ASSERT_EQ(r.status, LipFitResult::Status::kConverged) << L << ": " << r.BriefReport();
     ASSERT_EQ(r.push_window, L);
     for (int a = 0; a < 2; ++a) {
-      const double b = r.zmp_offset(a);
-      double worst = 0.0;
-      int windows = 0;
-      for (double om : {r.omega, r.omega_lower, r.omega_upper}) {
-        if (!(om >= std::sqrt(o.gravity / o.max_com_height) && om <= std::sqrt(o.gravity / o.min_com_height))) continue;
-        for (Eigen::Index s = 0; s + L < log.size(); s += L) {
-          Eigen::Vector3d x(log.com(s, a), log.com_velocity(s, a), log.zmp(s, a) - b);
-          Eigen::Vector3d unit = Eigen::Vector3d::Zero();  // the state's response to a unit push
-          for (Eigen::Index k = s; k < s + L; ++k) {
-            const double dt = log.t(k + 1) - log.t(k);
-            const Eigen::Vector3d Dd = discretize_lip_disturbance(om, dt, Eigen::Vector3d(0, 1, 0));
-            const LtiSystem m = lip_discrete_closed_form(om, dt, Eigen::MatrixXd(Dd));
-            x = m.A() * x + m.B().col(0) * ((log.zmp(k + 1, a) - log.zmp(k, a)) / dt);
-            unit = m.A() * unit + Dd;
-          }
-          const double w = (log.com_velocity(s + L, a) - x(1)) / unit(1) + om * om * b;
-          worst = std::max(worst, std::abs(w));
-          ++windows;
-        }
-      }
-      EXPECT_NEAR(r.w_max(a), worst, 1e-9 * std::max(1.0, worst)) << "L = " << L << ", axis " << a << ", " << windows << " windows";
+      std::vector<double> omegas;
+      for (double om : {r.omega, r.omega_lower, r.omega_upper})
+        if (om >= std::sqrt(o.gravity / o.max_com_height) && om <= std::sqrt(o.gravity / o.min_com_height)) omegas.push_back(om);
+      const double worst = direct_push_bound(log, a, omegas, r.zmp_offset(a), L);
+      EXPECT_NEAR(r.w_max(a), worst, 1e-9 * std::max(1.0, worst)) << "L = " << L << ", axis " << a;
     }
   }
 }
@@ -526,4 +532,45 @@ TEST(LipFit, ASlowSensorDriftIsRefusedByTheLagOneRuleAlone) {
   const double omega = std::sqrt(9.81 / 0.72);
   EXPECT_GT(std::abs(accepted.omega / omega - 1.0), 0.1);
   EXPECT_FALSE(omega >= accepted.omega_lower && omega <= accepted.omega_upper);  // silently wrong
+}
+
+// omega given (`fit --omega`, lip_fit.hpp): the slow-drift log above, which the free fit refuses
+// by the lag-1 rule, with the true omega given. omega is held exactly (interval of zero width),
+// the fit converges, the lag-1 correlation is still reported, and the push bound is the direct
+// recomputation at that omega alone; the drift (3 cm on the ZMP, omega^2 * 0.03 = 0.41 m/s^2 as
+// a push) is inside it. A given omega whose CoM height is not physical is refused naming --omega.
+TEST(LipFit, AGivenOmegaIsHeldAndTheBoundIsTheDirectRecomputationAtIt) {
+  LogNoise n;
+  n.position_sigma = 1e-6;
+  n.velocity_sigma = 1e-5;
+  GaitLog g = make_gait_log(walk(0.72), n);
+  for (Eigen::Index k = 0; k < g.size(); ++k)
+    for (int axis = 0; axis < 2; ++axis) g.zmp(k, axis) += 0.03 * std::sin(2 * M_PI * g.t(k) / 3.0);
+  ASSERT_EQ(fit_lip(g).status, LipFitResult::Status::kRefused);
+  const double omega = std::sqrt(9.81 / 0.72);
+  LipFitOptions o;
+  o.known_omega = omega;
+  const LipFitResult r = fit_lip(g, o);
+  ASSERT_EQ(r.status, LipFitResult::Status::kConverged) << r.BriefReport();
+  EXPECT_TRUE(r.omega_given);
+  EXPECT_EQ(r.omega, omega);
+  EXPECT_EQ(r.omega_lower, omega);
+  EXPECT_EQ(r.omega_upper, omega);
+  EXPECT_EQ(r.omega_relative_error, 0.0);
+  EXPECT_NEAR(r.com_height, 0.72, 1e-12);
+  EXPECT_GT(r.residual_lag1, 0.9);
+  for (int a = 0; a < 2; ++a) {
+    const double direct = direct_push_bound(g, a, {omega}, r.zmp_offset(a), 1);
+    EXPECT_NEAR(r.w_max(a), direct, 1e-9 * std::max(1.0, direct)) << "axis " << a;
+    EXPECT_GT(r.w_max(a), omega * omega * 0.03 * 0.9) << "axis " << a;  // the drift's push, nearly all of it
+  }
+  EXPECT_NE(r.to_yaml("test").find("omega_error: 0"), std::string::npos);
+  LipFitOptions bad;
+  bad.known_omega = 100.0;  // h = 0.001 m
+  try {
+    fit_lip(g, bad);
+    ADD_FAILURE() << "an unphysical --omega was accepted";
+  } catch (const InvalidValueError& e) {
+    EXPECT_NE(std::string(e.what()).find("--omega = 100"), std::string::npos) << e.what();
+  }
 }

@@ -126,6 +126,8 @@ Command parse_command_line(const std::vector<std::string>& args, std::string* he
       ->check(CLI::Range(1, 100000));
   fit->add_option("--confidence", fit_c.confidence, "of the omega interval (default 0.95)")->check(CLI::Range(0.5, 0.999999));
   fit->add_option("--deviation", fit_c.deviation_horizon, "also identify W~, the bound on w - d^ of the compensated formulations (DESIGN §9), for an MPC horizon of N samples; needs the CoM velocity and uniform sampling")->check(CLI::Range(1, 100000));
+  fit->add_option("--omega", fit_c.omega, "omega [1/s] given, not fitted (e.g. the robot's sqrt(g / h*)): only the ZMP offsets and the bounds are identified (lip_fit.hpp)")
+      ->check(CLI::Range(1e-3, 1e3));
   limits(fit, fit_c.limits);
 
   auto* slog = app.add_subcommand("simulate-log", "a synthetic log of a gait scenario's closed loop (its plant's omega*) with noise and outliers");

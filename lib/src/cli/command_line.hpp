@@ -68,6 +68,7 @@ struct FitCommand {
   int window = 25, push_window = 0;
   double confidence = 0.95;
   int deviation_horizon = 0;  // --deviation N: W~ for the compensated formulations (0: not computed)
+  double omega = 0.0;         // --omega: given, not fitted (0: fitted)
   Limits limits;
 };
 

@@ -29,6 +29,7 @@ int execute(const FitCommand& c) {
   o.window = c.window;
   o.confidence = c.confidence;
   o.push_window = c.push_window;
+  o.known_omega = c.omega;
   const LipFitResult r = fit_lip(log, o);
   std::cout << r.BriefReport();
   for (Eigen::Index g : log.gaps)

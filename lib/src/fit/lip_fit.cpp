@@ -254,6 +254,11 @@ bool LipFitOptions::IsValid(std::string* why) const {
   if (!(min_com_height > 0 && max_com_height > min_com_height)) return fail("need 0 < min_com_height < max_com_height");
   if (!(max_omega_relative_error > 0)) return fail("max_omega_relative_error must be positive");
   if (!(max_residual_correlation > 0 && max_residual_correlation <= 1)) return fail("max_residual_correlation must lie in (0, 1]");
+  if (!(known_omega >= 0) || !std::isfinite(known_omega)) return fail("--omega = " + std::to_string(known_omega) + " must be finite and > 0");
+  if (known_omega > 0 && !(gravity / (known_omega * known_omega) >= min_com_height && gravity / (known_omega * known_omega) <= max_com_height)) {
+    return fail("--omega = " + std::to_string(known_omega) + " 1/s is h_CoM = g / omega^2 = " + std::to_string(gravity / (known_omega * known_omega)) +
+                " m, outside [" + std::to_string(min_com_height) + ", " + std::to_string(max_com_height) + "] m");
+  }
   return true;
 }
 
@@ -276,7 +281,9 @@ LipFitResult fit_lip(const GaitLog& log, const LipFitOptions& o) {
   std::vector<char> gap(size_t(log.size()), 0);
   for (Eigen::Index g : log.gaps) gap[size_t(g)] = 1;
   const auto wins = windows(log, o.window);
-  double omega = std::sqrt(o.gravity / o.initial_com_height);
+  const bool given = o.known_omega > 0;
+  res.omega_given = given;
+  double omega = given ? o.known_omega : std::sqrt(o.gravity / o.initial_com_height);
   double b[2] = {0.0, 0.0};
   std::vector<std::array<double, 2>> states;  // window initial states (position-only logs)
   for (int axis = 0; axis < 2; ++axis)
@@ -326,6 +333,7 @@ LipFitResult fit_lip(const GaitLog& log, const LipFitOptions& o) {
     ceres::LossFunction* loss = nullptr;
     problem.AddParameterBlock(&omega, 1);
     problem.SetParameterLowerBound(&omega, 0, kOmegaLowerBound);
+    if (given) problem.SetParameterBlockConstant(&omega);
     for (int axis = 0; axis < 2; ++axis) {
       problem.AddParameterBlock(&b[axis], 1);
       if (!o.fit_offsets) problem.SetParameterBlockConstant(&b[axis]);
@@ -337,7 +345,7 @@ LipFitResult fit_lip(const GaitLog& log, const LipFitOptions& o) {
     };
     int nres = 0;
     if (vel) {
-      res.method = "one-step prediction of the logged state (velocity logged)";
+      res.method = std::string("one-step prediction of the logged state (velocity logged)") + (given ? "; omega given" : "");
       for (int axis = 0; axis < 2; ++axis) {
         for (Eigen::Index k = 0; k + 1 < log.size(); ++k) {
           if (gap[size_t(k)]) continue;
@@ -349,7 +357,7 @@ LipFitResult fit_lip(const GaitLog& log, const LipFitOptions& o) {
         }
       }
     } else {
-      res.method = "multiple shooting over windows of " + std::to_string(o.window) + " samples (position only)";
+      res.method = "multiple shooting over windows of " + std::to_string(o.window) + " samples (position only)" + (given ? "; omega given" : "");
       size_t wi = 0;
       for (int axis = 0; axis < 2; ++axis) {
         for (const auto& [s, e] : wins) {
@@ -392,6 +400,7 @@ LipFitResult fit_lip(const GaitLog& log, const LipFitOptions& o) {
       update_scales();
       continue;
     }
+    if (given) break;  // no interval to compute: omega is the given value
     // Covariance of omega on the normalised problem.
     ceres::Covariance::Options co;
     // Sparse QR: the multiple-shooting problem has thousands of window states, and a dense
@@ -488,7 +497,14 @@ LipFitResult fit_lip(const GaitLog& log, const LipFitOptions& o) {
     res.residual_lag1 = lag1;
     for (int axis = 0; axis < 2 && vel; ++axis) res.velocity_slope(axis) = velocity_slope(log, gap, axis);
     const double slope_error = vel ? (res.velocity_slope.array() - 1.0).abs().maxCoeff() : 0.0;
-    if (omega <= kOmegaLowerBound * (1 + 1e-3)) {
+    if (given) {
+      // omega is not estimated: only the units check below applies (the header's last paragraph).
+      if (vel && !(slope_error <= o.max_velocity_slope_error)) {
+        why << "the logged velocity disagrees with the logged positions: (x_{k+1} - x_k) / dt = s (v_k + v_{k+1}) / 2 with s = "
+            << res.velocity_slope(0) << " / " << res.velocity_slope(1) << " (x / y), not 1 +- " << o.max_velocity_slope_error
+            << " (velocity columns in other units, swapped or mislabelled?)";
+      }
+    } else if (omega <= kOmegaLowerBound * (1 + 1e-3)) {
       why << "omega = " << omega << " 1/s sits on its search bound " << kOmegaLowerBound
           << " (are the times in seconds? the columns mapped right?)";
     } else if (vel && !(slope_error <= o.max_velocity_slope_error)) {
@@ -531,8 +547,13 @@ std::string LipFitResult::BriefReport() const {
                                                                  : status == Status::kRefused    ? "REFUSED"
                                                                                                  : "NOT_RUN")
      << " (" << method << ")\n"
-     << "omega = " << omega << " 1/s, " << confidence * 100 << " % interval [" << omega_lower << ", " << omega_upper
-     << "] (sigma " << omega_sigma << ")\n"
+     << "omega = " << omega << " 1/s, ";
+  if (omega_given) {
+    os << "given (not fitted)\n";
+  } else {
+    os << confidence * 100 << " % interval [" << omega_lower << ", " << omega_upper << "] (sigma " << omega_sigma << ")\n";
+  }
+  os
      << "h_CoM = " << com_height << " m, interval [" << com_height_lower << ", " << com_height_upper << "]\n"
      << "ZMP offsets: x " << zmp_offset(0) << " m, y " << zmp_offset(1) << " m\n"
      << "window-end residuals: max " << residual_max(0) << " / " << residual_max(1) << ", quantile " << residual_quantile(0)
@@ -555,8 +576,13 @@ std::string LipFitResult::to_yaml(const std::string& source) const {
   std::ostringstream os;
   os.precision(17);
   os << "# tubempc fit " << source << ": " << method << "\n"
-     << "# omega = " << omega << " 1/s (" << confidence * 100 << " % interval [" << omega_lower << ", " << omega_upper
-     << "]), h_CoM = " << com_height << " m, ZMP offsets " << zmp_offset(0) << ", " << zmp_offset(1) << " m\n"
+     << "# omega = " << omega << " 1/s (";
+  if (omega_given) {
+    os << "given, not fitted";
+  } else {
+    os << confidence * 100 << " % interval [" << omega_lower << ", " << omega_upper << "]";
+  }
+  os << "), h_CoM = " << com_height << " m, ZMP offsets " << zmp_offset(0) << ", " << zmp_offset(1) << " m\n"
      << "# the tube: the omega interval as a relative error (DESIGN §5) and the largest equivalent push per axis over\n"
      << "# windows of " << push_window << " intervals, including the push the ZMP offsets absorbed (" << offset_push(0) << ", "
      << offset_push(1) << " m/s^2)\n"

@@ -34,6 +34,15 @@
 // CoM height or its interval leaves [min_com_height, max_com_height], the interval is wider than
 // +-max_omega_relative_error, or the one-step residuals are one systematic misfit (lag-1
 // correlation above max_residual_correlation: swapped columns, wrong units).
+//
+// omega given (known_omega > 0, `fit --omega`): omega is held at that value (the robot's own
+// sqrt(g / h*) where its description is trusted), and the fit identifies only the ZMP offsets and
+// the push bounds (and W~). Its interval is that one value (relative error 0). The rules that
+// judge an omega estimate (its search bound, its interval, the lag-1 rule: a slow misfit biases
+// omega-hat) do not apply and are not checked; the lag-1 correlation is still reported
+// (residual_lag1), and a high one says the bound covers a slow part the LIP does not explain,
+// which is exactly what an observer can take out (DESIGN §9). The velocity-slope rule still
+// refuses (it checks the log's units, not omega).
 #pragma once
 
 #include <Eigen/Core>
@@ -59,6 +68,7 @@ struct LipFitOptions {
   double max_omega_relative_error = 0.5;
   double max_residual_correlation = 0.9;
   double max_velocity_slope_error = 0.1;  // the velocity-consistency check (velocity logged)
+  double known_omega = 0.0;          // 1/s; > 0: omega given, not fitted (the header's last paragraph)
   bool IsValid(std::string* why) const;
 };
 
@@ -66,6 +76,7 @@ struct LipFitResult {
   enum class Status { kNotRun, kConverged, kNoConvergence, kFailed, kRefused };
   Status status = Status::kNotRun;
   std::string method;
+  bool omega_given = false;  // LipFitOptions::known_omega: omega held, not fitted
   double omega = 0.0, omega_sigma = 0.0, omega_lower = 0.0, omega_upper = 0.0;
   double com_height = 0.0, com_height_lower = 0.0, com_height_upper = 0.0;
   double confidence = 0.0;
