@@ -174,6 +174,28 @@ for (index, name, r), b in zip(expected, both):
 print(len(both), "rows")
 PY
 check "the two-scenario report's rows are each scenario's own report's rows, named scenario/plan" "python3 $work/cmp_join.py $work/cmp_both $work/cmp_s3 $work/cmp_s4 paper-section-3.2 paper-section-4.2"
+cat > "$work/cmp_outcome.py" <<'PY'
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1] + "/compare.csv")))
+cells = list(csv.DictReader(open(sys.argv[1] + "/compare_outcome.csv")))
+plans = len({r["plan_index"] for r in rows})
+assert len(cells) == len(rows), (len(cells), len(rows))
+for r, c in zip(rows, cells):
+    # the same run: formulation, and the plan counted from the top
+    assert int(c["formulation_index"]) == int(float(r["formulation"])), (c, r["formulation"])
+    assert int(c["plan_row"]) == plans - 1 - int(float(r["plan_index"])), (c, r["plan_index"])
+    built, balanced = float(r["built"]) == 1, float(r["balanced"]) == 1
+    expected = 4 if not built else 0 if balanced else None
+    if expected is not None:
+        assert int(c["outcome"]) == expected, (c, r)
+    else:
+        assert int(c["outcome"]) in (1, 2, 3), (c, r)
+gp = open(sys.argv[1] + "/compare_outcome.gp").read()
+n = sum(float(r["balanced"]) == 1 for r in rows)
+assert ("Outcome of each run: %d of %d balanced" % (n, len(rows))) in gp, gp[:400]
+print(n, "of", len(rows), "balanced")
+PY
+check "the outcome figure's cells and title agree with compare.csv" "python3 $work/cmp_outcome.py $work/cmp_both"
 check "the two-scenario report lists both scenarios" "grep -q '^- .paper-section-3.2/.: ' $work/cmp_both/compare.md && grep -q '^- .paper-section-4.2/.: .*plans/g1: 4 runs' $work/cmp_both/compare.md"
 # --- Gait scenarios: run and sets on a real HRP-4 plan; errors name the key.
 gs="$src/datasets/scenarios/hrp4_forward_30cm.yaml"

@@ -6,20 +6,33 @@
 # exactly; the columns of solve times (solve_*: solve_us_x, solve_time, solve_median_us, by header name) vary from run to
 # run and are skipped. report.md is compared line by line: its text exactly and every number in
 # it to a relative 1e-9 (Markdown table columns whose header names a solve time are skipped).
-# usage: paper_regression.sh TUBEMPC_BINARY SOURCE_DIR [paper | robot | robot_stabilised | robot_g1]
+# usage: paper_regression.sh TUBEMPC_BINARY SOURCE_DIR [paper | robot | robot_stabilised | robot_g1 | compare_robots]
 #   paper (default): reports/paper from `tubempc reproduce`;
 #   robot: reports/robot from `tubempc robot-report datasets/scenarios/jvrc1_straight_10.yaml`;
 #   robot_stabilised: reports/robot_stabilised from the same on datasets/scenarios/jvrc1_stabilised.yaml;
 #   robot_g1: reports/robot_g1 from the same on datasets/scenarios/g1_stabilised.yaml with the G1's
 #     plans (--plans-dir datasets/plans/g1 --push-plans side_step_8
-#     --held-out-plans turning_12,stop_and_go_10).
+#     --held-out-plans turning_12,stop_and_go_10);
+#   compare_robots: reports/compare/robots, the one compare report of both robots (compare.md and
+#     its CSV files): JVRC-1 and the G1 stabilised, each on its standard plans and the HRP-4 plans.
 set -uo pipefail
 bin=$1 src=$2 report=${3:-paper}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+dir=$report md=report.md
 case "$report" in
   paper) "$bin" reproduce --no-figures -o "$work/paper" > /dev/null || { echo "FAIL: reproduce"; exit 1; }
          min_csv=10 ;;
+  compare_robots)
+         dir=compare/robots md=compare.md sc="$src/datasets/scenarios" pl="$src/datasets/plans"
+         mkdir -p "$work/compare"
+         # Run from the source folder: compare.md names the files as given, and the committed
+         # report was made from there with these relative paths.
+         (cd "$src" && "$bin" compare datasets/scenarios/jvrc1_stabilised.yaml datasets/scenarios/jvrc1_stabilised.yaml \
+            datasets/scenarios/g1_stabilised.yaml datasets/scenarios/g1_stabilised.yaml --plans datasets/plans \
+            --plans datasets/plans/lwc-hrp4 --plans datasets/plans/g1 --plans datasets/plans/lwc-hrp4 --no-figures \
+            -o "$work/compare/robots" > /dev/null) || { echo "FAIL: compare"; exit 1; }
+         min_csv=2 ;;
   robot | robot_stabilised | robot_g1)
          scenario=jvrc1_straight_10.yaml plans=()
          [ "$report" = robot_stabilised ] && scenario=jvrc1_stabilised.yaml
@@ -28,12 +41,12 @@ case "$report" in
          "$bin" robot-report "$src/datasets/scenarios/$scenario" "${plans[@]}" --no-figures -o "$work/$report" > /dev/null ||
            { echo "FAIL: robot-report"; exit 1; }
          min_csv=2 ;;
-  *) echo "usage: paper_regression.sh BINARY SOURCE_DIR [paper | robot | robot_stabilised | robot_g1]"; exit 2 ;;
+  *) echo "usage: paper_regression.sh BINARY SOURCE_DIR [paper | robot | robot_stabilised | robot_g1 | compare_robots]"; exit 2 ;;
 esac
 status=0 count=0
-for ref in "$src"/reports/$report/*.csv; do
+for ref in "$src"/reports/$dir/*.csv; do
   name=$(basename "$ref")
-  new="$work/$report/$name"
+  new="$work/$dir/$name"
   if [ ! -f "$new" ]; then echo "FAIL: $name is no longer written"; status=1; continue; fi
   if ! awk -F, -v name="$name" '
     NR == FNR { a[FNR] = $0; n = FNR; next }
@@ -54,10 +67,10 @@ for ref in "$src"/reports/$report/*.csv; do
   fi
   count=$((count + 1))
 done
-[ "$count" -gt "$min_csv" ] || { echo "FAIL: only $count CSV files in reports/$report"; status=1; }
-# report.md: the text exactly, the numbers to a relative 1e-9; in a Markdown table the cells of
+[ "$count" -gt "$min_csv" ] || { echo "FAIL: only $count CSV files in reports/$dir"; status=1; }
+# report.md (compare.md): the text exactly, the numbers to a relative 1e-9; in a Markdown table the cells of
 # a column whose header names a time ([us], [ms], solve) are skipped, by name.
-if ! awk '
+if ! awk -v md="$md" '
   function same(ca, cb,    ra, rb, sa, sb, i, x, y, d, s) {
     sa = skeleton(ca, ra); sb = skeleton(cb, rb)
     if (sa != sb || ra[0] != rb[0]) return 0
@@ -79,17 +92,17 @@ if ! awk '
   NR == FNR { a[FNR] = $0; n = FNR; next }
   {
     ref = a[FNR]
-    if ($0 !~ /^[|]/) { inside = 0; if (!same(ref, $0)) { print "FAIL: report.md line " FNR ": \"" ref "\" -> \"" $0 "\""; bad = 1; exit } ; next }
+    if ($0 !~ /^[|]/) { inside = 0; if (!same(ref, $0)) { print "FAIL: " md " line " FNR ": \"" ref "\" -> \"" $0 "\""; bad = 1; exit } ; next }
     nb = split($0, cb, "|"); na = split(ref, ca, "|")
-    if (na != nb) { print "FAIL: report.md line " FNR ": " na " cells, now " nb; bad = 1; exit }
+    if (na != nb) { print "FAIL: " md " line " FNR ": " na " cells, now " nb; bad = 1; exit }
     if (!inside) { inside = 1; for (j = 1; j <= nb; ++j) timed[j] = (cb[j] ~ /\[us\]|\[ms\]|solve|µs/) }
     for (j = 1; j <= nb; ++j) {
       if (timed[j] && ca[j] != cb[j] && cb[j] !~ /[a-zA-Z]/) continue
-      if (!same(ca[j], cb[j])) { print "FAIL: report.md line " FNR " cell " j ": \"" ca[j] "\" -> \"" cb[j] "\""; bad = 1; exit }
+      if (!same(ca[j], cb[j])) { print "FAIL: " md " line " FNR " cell " j ": \"" ca[j] "\" -> \"" cb[j] "\""; bad = 1; exit }
     }
   }
-  END { if (!bad && FNR != n) { print "FAIL: report.md: " n " lines, now " FNR; bad = 1 } exit bad }' "$src/reports/$report/report.md" "$work/$report/report.md"; then
+  END { if (!bad && FNR != n) { print "FAIL: " md ": " n " lines, now " FNR; bad = 1 } exit bad }' "$src/reports/$dir/$md" "$work/$dir/$md"; then
   status=1
 fi
-[ $status -eq 0 ] && echo "reports/$report: $count CSV files and report.md regenerate with the same numbers"
+[ $status -eq 0 ] && echo "reports/$dir: $count CSV files and $md regenerate with the same numbers"
 exit $status

@@ -20,6 +20,7 @@
 #include "tubempc/io/gait_scenario.hpp"
 #include "tubempc/io/plan.hpp"
 #include "tubempc/plant/robot_plant.hpp"
+#include "tubempc/report/robot_studies.hpp"
 
 using namespace tubempc;
 using verify::robot_of;
@@ -130,4 +131,30 @@ TEST(RobotG1, WalksItsFourStandardPlans) {
     std::cout << plan << ": " << (is_balanced(r.summary) ? "walked" : balance_failure(r.summary)) << ", worst landing " << 1000 * worst
               << " mm\n";
   }
+}
+
+// The G1's walk log, fitted (issue 33 item 5: a tube from the robot's own W~). The free fit is
+// refused by the lag-1 rule (its one-step residuals correlate 0.93 from sample to sample: the LIP
+// misses a slow part of the G1's walk), so robot_fit_study fits again with omega held at the
+// robot's sqrt(g / h*) (h* = 0.66 m, the description's), identifying the ZMP offsets, the push
+// bound and W~; the held-out plan is walked at the robot's h only, and the report says why.
+TEST(RobotG1, ItsLogIsFittedWithOmegaHeldAtTheRobotsWhereTheFreeFitIsRefused) {
+  const GaitScenario s = g1_scenario();
+  const PlanePlan held_out = load_plan(std::string(TUBEMPC_SOURCE_DIR) + "/datasets/plans/g1/turning_12.yaml");
+  const RobotFitStudy st = robot_fit_study(s, "lqr-tube", {"nominal-mpc"}, {{"turning_12", held_out}}, 1);
+  ASSERT_TRUE(st.free_fit.has_value());
+  EXPECT_EQ(st.free_fit->status, LipFitResult::Status::kRefused);
+  EXPECT_NE(st.free_fit->message.find("lag-1 correlation"), std::string::npos) << st.free_fit->message;
+  ASSERT_EQ(st.fit.status, LipFitResult::Status::kConverged) << st.fit.BriefReport();
+  EXPECT_TRUE(st.fit.omega_given);
+  EXPECT_NEAR(st.fit.omega, std::sqrt(9.81 / 0.66), 1e-12);
+  EXPECT_EQ(st.fit.omega_relative_error, 0.0);
+  EXPECT_EQ(st.fit.deviation_horizon, s.horizon);
+  for (int a = 0; a < 2; ++a) EXPECT_LT(st.fit.deviation_lower(a), st.fit.deviation_upper(a)) << "axis " << a;
+  ASSERT_EQ(st.walks.size(), 1u);
+  EXPECT_FALSE(st.walks[0].fitted_height);
+  const std::string md = st.to_markdown();
+  EXPECT_NE(md.find("The free fit (omega fitted) is refused: the one-step residuals"), std::string::npos) << md;
+  EXPECT_NE(md.find("| omega [1/s] | 3.8553 (given) |"), std::string::npos) << md;
+  EXPECT_NE(st.fragment.find("omega_error: 0"), std::string::npos) << st.fragment;
 }

@@ -152,7 +152,7 @@ std::string comparison_preamble(const std::string& command, const GaitScenario& 
   head << "\n\n";
   if (!refused.empty()) head << "Plans refused:\n" << refused << "\n";
   if (!height_notes.empty()) head << "CoM height (the scenario's model.com_height when stated, else each plan's own):\n" << height_notes << "\n";
-  head << "![minimum polygon margin](compare_margin.svg)\n\n![restricted lateral width](compare_width.svg)\n\n";
+  head << "![the outcome of each run](compare_outcome.svg)\n\n![minimum polygon margin](compare_margin.svg)\n\n![restricted lateral width](compare_width.svg)\n\n";
   return head.str();
 }
 
@@ -335,7 +335,67 @@ std::string benchmark_table_markdown(const std::string& text, const std::string&
   return os.str() + "\n";
 }
 
+ComparisonOutcome comparison_outcome(const ComparisonRow& w) {
+  if (!w.built) return ComparisonOutcome::kNotBuilt;
+  if (w.run.diverged_at >= 0) return ComparisonOutcome::kDiverged;
+  if (w.run.fallen_at >= 0) return ComparisonOutcome::kFell;
+  return is_balanced(w.run) ? ComparisonOutcome::kBalanced : ComparisonOutcome::kNotBalanced;
+}
+
+namespace {
+// A text inside a gnuplot single-quoted string ('' is the quote itself).
+std::string gnuplot_quoted(const std::string& text) {
+  std::string out;
+  for (char c : text) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out;
+}
+
+// The outcome figure (compare_outcome): one cell per run, plans down, formulations across.
+void outcome_figure(const std::vector<ComparisonReport>& reports, ReportBuilder& rb) {
+  struct Kind {
+    const char* legend;
+    const char* title;
+    const char* colour;
+  };
+  static const Kind kinds[5] = {{"balanced", "balanced", "#1a9850"},
+                                {"not balanced, no fall", "not balanced without a fall", "#fdae61"},
+                                {"fell (the LIP: DCM error past its fall distance)", "fell", "#d73027"},
+                                {"the simulation diverged", "diverged", "#762a83"},
+                                {"not built (restriction empty)", "not built", "#bdbdbd"}};
+  int count[5] = {0, 0, 0, 0, 0};
+  std::ostringstream csv;
+  csv << "formulation_index,plan_row,outcome,colour,plan,formulation\n";
+  const size_t P = reports.size();
+  for (size_t p = 0; p < P; ++p) {
+    for (size_t f = 0; f < reports[p].rows.size(); ++f) {
+      const int k = int(comparison_outcome(reports[p].rows[f]));
+      ++count[k];
+      // The first plan on top: row P - 1 - p.
+      csv << f << "," << P - 1 - p << "," << k << "," << std::stoi(std::string(kinds[k].colour + 1), nullptr, 16) << ","
+          << reports[p].plan << "," << reports[p].rows[f].formulation << "\n";
+    }
+  }
+  rb.write("compare_outcome.csv", csv.str());
+  std::ostringstream gp;
+  const int total = count[0] + count[1] + count[2] + count[3] + count[4];
+  gp << "set title 'Outcome of each run: " << count[0] << " of " << total << " balanced";
+  for (int k = 1; k < 5; ++k)
+    if (count[k] > 0) gp << ", " << count[k] << " " << kinds[k].title;
+  gp << "'\nset termoption noenhanced\nset key outside right top\nunset grid\nset tics scale 0\n"
+     << "set xrange [-0.5:" << (P ? double(reports[0].rows.size()) - 0.5 : 0.5) << "]\nset yrange [-0.5:" << double(P) - 0.5 << "]\n"
+     << "set xtics rotate by -40 font ',8' (";
+  for (size_t f = 0; P && f < reports[0].rows.size(); ++f) gp << (f ? ", " : "") << "'" << gnuplot_quoted(reports[0].rows[f].label) << "' " << f;
+  gp << ")\nset ytics font '," << (P > 40 ? 6 : 8) << "' (";
+  for (size_t p = 0; p < P; ++p) gp << (p ? ", " : "") << "'" << gnuplot_quoted(reports[p].plan) << "' " << P - 1 - p;
+  gp << ")\nplot 'compare_outcome.csv' skip 1 using 1:2:(0.48):(0.48):4 with boxxyerror fs solid 1.0 noborder lc rgb variable notitle";
+  for (int k = 0; k < 5; ++k) gp << ", NaN with boxes fs solid 1.0 lc rgb '" << kinds[k].colour << "' title '" << kinds[k].legend << "'";
+  gp << "\n";
+  rb.plot("compare_outcome", gp.str(), std::max(1.0, (14.0 * double(P) + 220.0) / 500.0));
+}
+}  // namespace
+
 void comparison_figures(const std::vector<ComparisonReport>& reports, ReportBuilder& rb) {
+  outcome_figure(reports, rb);
   auto table = [&](auto value) {
     std::ostringstream os;
     os.precision(10);

@@ -287,7 +287,9 @@ RobotReportTimes write_robot_report(const GaitScenario& scenario, const std::fil
   const std::string fit_md = fit.to_markdown();
   rb.write("fit.md", fit_md);
   md << "## 3. From the robot's log to a tube\n\n" << fit_md << "\n"
-     << "robot_log.csv is the log (the format of `tubempc simulate-log`); `tubempc fit robot_log.csv -o fit_bounds.yaml` writes the"
+     << "robot_log.csv is the log (the format of `tubempc simulate-log`); `tubempc fit robot_log.csv"
+     << (fit.fit.omega_given ? " --omega " + format_double(fit.fit.omega) : std::string())
+     << (fit.fit.deviation_horizon > 0 ? " --deviation " + std::to_string(fit.fit.deviation_horizon) : std::string()) << " -o fit_bounds.yaml` writes the"
         " fragment above.\n";
   rb.write("report.md", md.str());
   out.commit();

@@ -139,6 +139,11 @@ RobotFitStudy robot_fit_study(const GaitScenario& base, const std::string& fit_f
   LipFitOptions fo;
   fo.gravity = base.gravity;
   st.fit = fit_lip(st.log, fo);
+  if (st.fit.status != LipFitResult::Status::kConverged) {
+    st.free_fit = st.fit;
+    fo.known_omega = st.robot_omega;
+    st.fit = fit_lip(st.log, fo);
+  }
   if (st.fit.status == LipFitResult::Status::kConverged) add_log_deviation(st.log, base.horizon, &st.fit);
   st.fragment = st.fit.to_yaml("robot walk " + fit_formulation + " on " + st.fit_plan);
   if (st.fit.status != LipFitResult::Status::kConverged) return st;
@@ -154,8 +159,9 @@ RobotFitStudy robot_fit_study(const GaitScenario& base, const std::string& fit_f
     fitted.axis[a] = GaitAxisDisturbance{-st.fit.w_max(a), st.fit.w_max(a), {}};
     fitted.tube_deviation[a] = std::make_pair(st.fit.deviation_lower(a), st.fit.deviation_upper(a));
   }
+  const std::vector<bool> heights = st.fit.omega_given ? std::vector<bool>{false} : std::vector<bool>{true, false};
   for (const std::string& f : formulations) {
-    for (bool fitted_height : {true, false})
+    for (bool fitted_height : heights)
       for (const auto& [name, plan] : held_out) st.walks.push_back(RobotFitWalk{name, f, fitted_height, false, false, ""});
   }
   const std::exception_ptr error = report_detail::parallel_for(
@@ -188,9 +194,17 @@ std::string RobotFitStudy::to_markdown() const {
     return r.str();
   };
   std::ostringstream os;
-  os << "Fitted: the " << fit_formulation << " walk of " << fit_plan << " (" << log.size() << " samples of the measured CoM, CoM velocity and ZMP).\n\n"
-     << "| quantity | fit | the robot |\n|---|---|---|\n"
-     << "| omega [1/s] | " << fixed(fit.omega, 4) << " [" << fixed(fit.omega_lower, 4) << ", " << fixed(fit.omega_upper, 4) << "] | "
+  os << "Fitted: the " << fit_formulation << " walk of " << fit_plan << " (" << log.size() << " samples of the measured CoM, CoM velocity and ZMP).\n\n";
+  if (free_fit) {
+    os << "The free fit (omega fitted) is refused: " << free_fit->message << " (its omega " << fixed(free_fit->omega, 4) << " ["
+       << fixed(free_fit->omega_lower, 4) << ", " << fixed(free_fit->omega_upper, 4) << "]). The table is the fit with omega held at the robot's "
+       << "sqrt(g / h*) = " << fixed(robot_omega, 4) << " 1/s (`tubempc fit --omega`): only the ZMP offsets and the bounds are identified, "
+       << "and the bounds cover the slow part of the residual (lag-1 correlation " << fixed(fit.residual_lag1, 3)
+       << ") that the LIP does not explain.\n\n";
+  }
+  os << "| quantity | fit | the robot |\n|---|---|---|\n"
+     << "| omega [1/s] | " << fixed(fit.omega, 4)
+     << (fit.omega_given ? std::string(" (given)") : " [" + fixed(fit.omega_lower, 4) + ", " + fixed(fit.omega_upper, 4) + "]") << " | "
      << fixed(robot_omega, 4) << " (h* = " << fixed(robot_height, 3) << " m) |\n"
      << "| h [m] | " << fixed(fit.com_height, 4) << " | " << fixed(robot_height, 3) << " |\n"
      << "| ZMP offset x / y [m] | " << fixed(fit.zmp_offset(0), 4) << " / " << fixed(fit.zmp_offset(1), 4) << " | - |\n"
@@ -199,10 +213,12 @@ std::string RobotFitStudy::to_markdown() const {
      << fixed(residuals.stats[1].p99(1) / residuals.delta, 3) << ", max " << fixed(residuals.stats[0].max_abs(1) / residuals.delta, 3)
      << " / " << fixed(residuals.stats[1].max_abs(1) / residuals.delta, 3) << " |\n"
      << (fit.deviation_horizon > 0 ? deviation_row() : std::string("| W̃ x / y [m/s²] (w − d̂; DESIGN §9) | not computed (the status below) | - |\n"))
-     << "| status | " << (fit.status == LipFitResult::Status::kConverged ? std::string("converged") : "not converged: " + fit.message) << " | |\n\n";
+     << "| status | " << (fit.status == LipFitResult::Status::kConverged ? std::string(fit.omega_given ? "converged (omega given)" : "converged")
+                                                                             : "not converged: " + fit.message) << " | |\n\n";
   if (!walks.empty()) {
-    os << "The fitted tube on plans the fit did not see, with the model's h the fitted one (the fragment as written) and the robot's own:\n\n"
-          "| formulation | plan | model h [m] | tube | walks |\n|---|---|---|---|---|\n";
+    os << (fit.omega_given ? "The fitted tube on plans the fit did not see, with the model's h the robot's own (the fragment as written):\n\n"
+                           : "The fitted tube on plans the fit did not see, with the model's h the fitted one (the fragment as written) and the robot's own:\n\n")
+       << "| formulation | plan | model h [m] | tube | walks |\n|---|---|---|---|---|\n";
     for (const RobotFitWalk& w : walks)
       os << "| " << w.formulation << " | " << w.plan << " | " << fixed(w.fitted_height ? fit.com_height : robot_height, 3) << " | "
          << (w.built ? "built" : "restriction empty") << " | "

@@ -64,6 +64,12 @@ std::string comparison_preamble(const std::string& command, const GaitScenario& 
 // N = 100, W x [-0.12, 0.12], y [-0.12, 0.12]".
 std::string comparison_scenario_text(const GaitScenario& s);
 
+// What a run did, as the outcome figure (compare_outcome.svg) colours it: the restriction empty;
+// the simulation diverged; the robot fell; balanced (gait/balance.hpp); or not balanced without
+// a fall (the LIP's DCM clause, a robot not at rest after its stand).
+enum class ComparisonOutcome { kBalanced = 0, kNotBalanced = 1, kFell = 2, kDiverged = 3, kNotBuilt = 4 };
+ComparisonOutcome comparison_outcome(const ComparisonRow& row);
+
 // Several plans: one Markdown document and one LaTeX table with a block per plan.
 std::string comparison_markdown(const std::vector<ComparisonReport>& reports, const std::string& header);
 std::string comparison_latex(const std::vector<ComparisonReport>& reports);

@@ -14,6 +14,8 @@
 // walked on plans the fit did not see.
 #pragma once
 
+#include <optional>
+
 #include <string>
 #include <utility>
 #include <vector>
@@ -72,6 +74,9 @@ struct RobotFitStudy {
   double robot_height = 0.0, robot_omega = 0.0;  // h*, sqrt(g / h*)
   GaitLog log;
   LipFitResult fit;              // with W~ (deviation_*)
+  // The free fit (omega fitted), kept where it did not converge: `fit` is then the fit with omega
+  // held at the robot's robot_omega (LipFitOptions::known_omega, `tubempc fit --omega`).
+  std::optional<LipFitResult> free_fit;
   LipResiduals residuals;      // of the fitted walk, at the model's omega
   std::string fragment;        // what `tubempc fit` writes (fit.to_yaml)
   std::vector<RobotFitWalk> walks;
@@ -79,10 +84,11 @@ struct RobotFitStudy {
 };
 
 // Fits the walk of `fit_formulation` on the scenario's plan, with W~ from the same log
-// (add_log_deviation over the scenario's horizon, DESIGN §9), then walks every formulation of
+// (add_log_deviation over the scenario's horizon, DESIGN §9); where the free fit does not
+// converge, fits again with omega held at the robot's sqrt(g / h*). Then walks every formulation of
 // `formulations` with the fitted tube (a nominal one ignores it: the comparison; a compensated
 // restricted one tightens by the fitted W~) on each held-out plan (name, plan), at the fitted and
-// at the robot's own h.
+// at the robot's own h (the robot's only, when omega was held at the robot's).
 RobotFitStudy robot_fit_study(const GaitScenario& robot_scenario, const std::string& fit_formulation,
                               const std::vector<std::string>& formulations,
                               const std::vector<std::pair<std::string, PlanePlan>>& held_out, int threads = 0,
