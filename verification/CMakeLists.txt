@@ -138,7 +138,7 @@ if(TUBEMPC_BUILD_CLI)
     add_test(NAME robot_g1_regression.nightly COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paper_regression.sh $<TARGET_FILE:tubempc>
              ${PROJECT_SOURCE_DIR} robot_g1)
     set_tests_properties(robot_g1_regression.nightly PROPERTIES LABELS "nightly" TIMEOUT 3600)
-    # reports/compare/robots: every formulation on both robots in one compare report (about 30 minutes)
+    # reports/compare/robots: every formulation on both robots in one compare report (about 11 minutes)
     add_test(NAME compare_robots_regression.nightly COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paper_regression.sh $<TARGET_FILE:tubempc>
              ${PROJECT_SOURCE_DIR} compare_robots)
     set_tests_properties(compare_robots_regression.nightly PROPERTIES LABELS "nightly" TIMEOUT 5400)
