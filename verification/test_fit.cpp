@@ -96,6 +96,18 @@ double direct_push_bound(const GaitLog& log, int a, const std::vector<double>& o
   return worst;
 }
 
+// The LQR tube's walk at h* = 0.72 m with negligible noise and the ZMP sensors drifting slowly
+// (3 cm, a 3 s period): a log that only the lag-1 rule refuses.
+GaitLog slow_drift_log() {
+  LogNoise n;
+  n.position_sigma = 1e-6;
+  n.velocity_sigma = 1e-5;
+  GaitLog g = make_gait_log(walk(0.72), n);
+  for (Eigen::Index k = 0; k < g.size(); ++k)
+    for (int axis = 0; axis < 2; ++axis) g.zmp(k, axis) += 0.03 * std::sin(2 * M_PI * g.t(k) / 3.0);
+  return g;
+}
+
 }  // namespace
 
 TEST(GaitLog, BadRowsNameTheLine) {
@@ -515,12 +527,7 @@ TEST(LipFit, TheOmegaSigmaOverstatesTheSpreadByTheStatedFactor) {
 // correlation 0.98). Without the rule the fit is accepted with omega 12 % off and an interval
 // that excludes the true one.
 TEST(LipFit, ASlowSensorDriftIsRefusedByTheLagOneRuleAlone) {
-  LogNoise n;
-  n.position_sigma = 1e-6;
-  n.velocity_sigma = 1e-5;
-  GaitLog g = make_gait_log(walk(0.72), n);
-  for (Eigen::Index k = 0; k < g.size(); ++k)
-    for (int axis = 0; axis < 2; ++axis) g.zmp(k, axis) += 0.03 * std::sin(2 * M_PI * g.t(k) / 3.0);
+  const GaitLog g = slow_drift_log();
   const LipFitResult r = fit_lip(g);
   EXPECT_EQ(r.status, LipFitResult::Status::kRefused);
   EXPECT_NE(r.message.find("lag-1 correlation"), std::string::npos) << r.message;
@@ -540,12 +547,7 @@ TEST(LipFit, ASlowSensorDriftIsRefusedByTheLagOneRuleAlone) {
 // recomputation at that omega alone; the drift (3 cm on the ZMP, omega^2 * 0.03 = 0.41 m/s^2 as
 // a push) is inside it. A given omega whose CoM height is not physical is refused naming --omega.
 TEST(LipFit, AGivenOmegaIsHeldAndTheBoundIsTheDirectRecomputationAtIt) {
-  LogNoise n;
-  n.position_sigma = 1e-6;
-  n.velocity_sigma = 1e-5;
-  GaitLog g = make_gait_log(walk(0.72), n);
-  for (Eigen::Index k = 0; k < g.size(); ++k)
-    for (int axis = 0; axis < 2; ++axis) g.zmp(k, axis) += 0.03 * std::sin(2 * M_PI * g.t(k) / 3.0);
+  const GaitLog g = slow_drift_log();
   ASSERT_EQ(fit_lip(g).status, LipFitResult::Status::kRefused);
   const double omega = std::sqrt(9.81 / 0.72);
   LipFitOptions o;
