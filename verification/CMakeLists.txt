@@ -117,6 +117,12 @@ if(TUBEMPC_BUILD_CLI)
   set_tests_properties(cli PROPERTIES LABELS "ci;reproduction")
   add_test(NAME paper_regression COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paper_regression.sh $<TARGET_FILE:tubempc> ${PROJECT_SOURCE_DIR})
   set_tests_properties(paper_regression PROPERTIES LABELS "ci;reproduction")
+  # The committed LIP compare reports regenerated and every number compared (seconds each).
+  foreach(report standard_plans hrp4_plans section4_eq18)
+    add_test(NAME compare_${report}_regression COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paper_regression.sh $<TARGET_FILE:tubempc>
+             ${PROJECT_SOURCE_DIR} compare_${report})
+    set_tests_properties(compare_${report}_regression PROPERTIES LABELS "ci;reproduction")
+  endforeach()
   # A sweep sharded by GNU parallel (ci) and by a single-node Slurm started by the test (nightly),
   # merged and compared byte for byte with the unsharded run; exit 77: skipped, with the reason.
   add_test(NAME sweep_scheduler_parallel COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_scheduler_test.sh parallel $<TARGET_FILE:tubempc>
@@ -138,6 +144,10 @@ if(TUBEMPC_BUILD_CLI)
     add_test(NAME robot_g1_regression.nightly COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paper_regression.sh $<TARGET_FILE:tubempc>
              ${PROJECT_SOURCE_DIR} robot_g1)
     set_tests_properties(robot_g1_regression.nightly PROPERTIES LABELS "nightly" TIMEOUT 3600)
+    # reports/compare/jvrc1_hrp4_plans: the 25 HRP-4 plans on JVRC-1's default loop (about 4 minutes)
+    add_test(NAME compare_jvrc1_hrp4_plans_regression.nightly COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paper_regression.sh
+             $<TARGET_FILE:tubempc> ${PROJECT_SOURCE_DIR} compare_jvrc1_hrp4_plans)
+    set_tests_properties(compare_jvrc1_hrp4_plans_regression.nightly PROPERTIES LABELS "nightly" TIMEOUT 3600)
     # reports/compare/robots: every formulation on both robots in one compare report (about 11 minutes)
     add_test(NAME compare_robots_regression.nightly COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paper_regression.sh $<TARGET_FILE:tubempc>
              ${PROJECT_SOURCE_DIR} compare_robots)

@@ -6,15 +6,16 @@
 # exactly; the columns of solve times (solve_*: solve_us_x, solve_time, solve_median_us, by header name) vary from run to
 # run and are skipped. report.md is compared line by line: its text exactly and every number in
 # it to a relative 1e-9 (Markdown table columns whose header names a solve time are skipped).
-# usage: paper_regression.sh TUBEMPC_BINARY SOURCE_DIR [paper | robot | robot_stabilised | robot_g1 | compare_robots]
+# usage: paper_regression.sh TUBEMPC_BINARY SOURCE_DIR [paper | robot | robot_stabilised | robot_g1 | compare_NAME]
 #   paper (default): reports/paper from `tubempc reproduce`;
 #   robot: reports/robot from `tubempc robot-report datasets/scenarios/jvrc1_straight_10.yaml`;
 #   robot_stabilised: reports/robot_stabilised from the same on datasets/scenarios/jvrc1_stabilised.yaml;
 #   robot_g1: reports/robot_g1 from the same on datasets/scenarios/g1_stabilised.yaml with the G1's
 #     plans (--plans-dir datasets/plans/g1 --push-plans side_step_8
 #     --held-out-plans turning_12,stop_and_go_10);
-#   compare_robots: reports/compare/robots, the one compare report of both robots (compare.md and
-#     its CSV files): JVRC-1 and the G1 stabilised, each on its standard plans and the HRP-4 plans.
+#   compare_NAME: reports/compare/NAME (compare.md and its CSV files) from the command that wrote
+#     it (reports/README.md): standard_plans, hrp4_plans, section4_eq18 (the LIP, seconds),
+#     jvrc1_hrp4_plans (JVRC-1, 4 min) and robots (both robots stabilised, 11 min).
 set -uo pipefail
 bin=$1 src=$2 report=${3:-paper}
 work=$(mktemp -d)
@@ -23,15 +24,22 @@ dir=$report md=report.md
 case "$report" in
   paper) "$bin" reproduce --no-figures -o "$work/paper" > /dev/null || { echo "FAIL: reproduce"; exit 1; }
          min_csv=10 ;;
-  compare_robots)
-         dir=compare/robots md=compare.md sc="$src/datasets/scenarios" pl="$src/datasets/plans"
+  compare_*)
+         # A committed compare report, by its folder's name, with the command that wrote it, run
+         # from the source folder (compare.md names the files as given).
+         name=${report#compare_} dir=compare/${report#compare_} md=compare.md
+         case "$name" in
+           standard_plans) args=(datasets/scenarios/section3_lqr_tube.yaml --plans datasets/plans --bench reports/bench/bench_qp.json) ;;
+           hrp4_plans) args=(datasets/scenarios/section3_lqr_tube.yaml --plans datasets/plans/lwc-hrp4) ;;
+           section4_eq18) args=(datasets/scenarios/section4_is_mpc.yaml --margins) ;;
+           jvrc1_hrp4_plans) args=(datasets/scenarios/jvrc1_straight_10.yaml --plans datasets/plans/lwc-hrp4) ;;
+           robots) args=(datasets/scenarios/jvrc1_stabilised.yaml datasets/scenarios/jvrc1_stabilised.yaml
+                         datasets/scenarios/g1_stabilised.yaml datasets/scenarios/g1_stabilised.yaml --plans datasets/plans
+                         --plans datasets/plans/lwc-hrp4 --plans datasets/plans/g1 --plans datasets/plans/lwc-hrp4) ;;
+           *) echo "paper_regression.sh: no committed compare report reports/compare/$name"; exit 2 ;;
+         esac
          mkdir -p "$work/compare"
-         # Run from the source folder: compare.md names the files as given, and the committed
-         # report was made from there with these relative paths.
-         (cd "$src" && "$bin" compare datasets/scenarios/jvrc1_stabilised.yaml datasets/scenarios/jvrc1_stabilised.yaml \
-            datasets/scenarios/g1_stabilised.yaml datasets/scenarios/g1_stabilised.yaml --plans datasets/plans \
-            --plans datasets/plans/lwc-hrp4 --plans datasets/plans/g1 --plans datasets/plans/lwc-hrp4 --no-figures \
-            -o "$work/compare/robots" > /dev/null) || { echo "FAIL: compare"; exit 1; }
+         (cd "$src" && "$bin" compare "${args[@]}" --no-figures -o "$work/$dir" > /dev/null) || { echo "FAIL: compare"; exit 1; }
          min_csv=2 ;;
   robot | robot_stabilised | robot_g1)
          scenario=jvrc1_straight_10.yaml plans=()
@@ -41,7 +49,7 @@ case "$report" in
          "$bin" robot-report "$src/datasets/scenarios/$scenario" "${plans[@]}" --no-figures -o "$work/$report" > /dev/null ||
            { echo "FAIL: robot-report"; exit 1; }
          min_csv=2 ;;
-  *) echo "usage: paper_regression.sh BINARY SOURCE_DIR [paper | robot | robot_stabilised | robot_g1 | compare_robots]"; exit 2 ;;
+  *) echo "usage: paper_regression.sh BINARY SOURCE_DIR [paper | robot | robot_stabilised | robot_g1 | compare_NAME]"; exit 2 ;;
 esac
 status=0 count=0
 for ref in "$src"/reports/$dir/*.csv; do
