@@ -8,6 +8,7 @@
 #include <rapidcheck/gtest.h>
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -399,4 +400,46 @@ TEST(Compensation, AStepOutOfSequenceRestartsTheObserverAtTheGivenState) {
     ++checked;
   }
   EXPECT_EQ(checked, 4);
+}
+
+// The log's d^ (GaitStepLog::disturbance_estimate, trajectory.csv's d_hat_x / d_hat_y) is the
+// estimate the controller compensated at that sample: on the LIP under a constant eq. 19 push the
+// logged input equals a fresh nominal MPC's input at the logged state shifted by s d^, minus
+// alpha d^ (the compensation's own equation, with the logged d^), at every sample; from the
+// observer's settling time on d^ is within 5 % of the plant's logged w; the CSV carries the same
+// numbers; and an uncompensated formulation logs NaN (it has no observer).
+TEST(Compensation, TheLoggedEstimateIsTheOneTheControllerCompensated) {
+  const double push = 0.3;
+  GaitScenario s = with_push(section3(), "eq19", "constant+", push);
+  s.formulation = "compensated-mpc";
+  GaitExperiment g = build_gait_experiment(s);
+  const auto& cx = dynamic_cast<const CompensatedAxis&>(*g.x);
+  const Eigen::Vector3d shift = cx.state_shift();
+  const double alpha = cx.input_offset();
+  const int settled = int(std::lround(cx.observer_model().settling_time(0.05) / s.delta));
+  const GaitRunResult run = g.run();
+  ASSERT_TRUE(is_balanced(run.summary)) << balance_failure(run.summary);
+  s.formulation = "nominal-mpc";
+  GaitExperiment inner = build_gait_experiment(s);
+  double worst_input = 0.0, worst_after = 0.0;
+  for (size_t k = 0; k < run.log.size(); ++k) {
+    const GaitStepLog& L = run.log[k];
+    for (int a = 0; a < 2; ++a) {
+      const double d = L.disturbance_estimate[a];
+      ASSERT_TRUE(std::isfinite(d)) << "sample " << k;
+      const double u = inner.axis(a).step(int(k), L.seen[a] + shift * d).input - alpha * d;
+      worst_input = std::max(worst_input, std::abs(u - L.u[a]));
+      if (int(k) >= settled) worst_after = std::max(worst_after, std::abs(d - L.w[a]) / push);
+    }
+  }
+  EXPECT_LT(worst_input, 1e-7) << "the logged estimate is not the compensated one";
+  EXPECT_LE(worst_after, 0.05);
+  EXPECT_GT(std::abs(run.log[0].disturbance_estimate[0] - push), 0.5 * push) << "the estimate starts at the push";
+  const CsvTable csv = run.to_csv();
+  const size_t col = size_t(std::find(csv.header.begin(), csv.header.end(), "d_hat_y") - csv.header.begin());
+  ASSERT_LT(col, csv.header.size());
+  EXPECT_EQ(csv.header[col - 1], "d_hat_x");
+  EXPECT_EQ(csv.rows[100][col], run.log[100].disturbance_estimate[1]);
+  const GaitRunResult plain = build_gait_experiment(s).run();
+  EXPECT_TRUE(std::isnan(plain.log[100].disturbance_estimate[0]) && std::isnan(plain.log[100].disturbance_estimate[1]));
 }

@@ -37,6 +37,7 @@ const AxisStepResult& CompensatedAxis::step(int k, const Eigen::Vector3d& x) {
   shifted_ = x + shift_ * estimate_;
   result_ = inner_->step(k, shifted_);
   result_.input -= alpha_ * estimate_;
+  result_.disturbance_estimate = estimate_;
   last_input_ = result_.input;
   return result_;
 }

@@ -58,13 +58,13 @@ CsvTable GaitRunResult::to_csv() const {
   t.header = {"t",        "com_x",   "com_vx",  "zmp_x",   "com_y",   "com_vy",   "zmp_y",    "ref_com_x", "ref_zmp_x",
               "ref_com_y", "ref_zmp_y", "box_x_lo", "box_x_hi", "box_y_lo", "box_y_hi", "w_x",      "w_y",       "u_x",
               "u_y",      "polygon_margin", "dcm_error_x", "dcm_error_y", "status_x", "status_y", "iterations_x",
-              "iterations_y", "solve_us_x", "solve_us_y"};
+              "iterations_y", "solve_us_x", "solve_us_y", "d_hat_x", "d_hat_y"};
   for (const GaitStepLog& s : log) {
     t.rows.push_back({s.t, s.x[0](0), s.x[0](1), s.x[0](2), s.x[1](0), s.x[1](1), s.x[1](2), s.x_ref[0](0), s.x_ref[0](2),
                       s.x_ref[1](0), s.x_ref[1](2), s.box_lower[0], s.box_upper[0], s.box_lower[1], s.box_upper[1], s.w[0],
                       s.w[1], s.u[0], s.u[1], s.polygon_margin, s.dcm_error[0], s.dcm_error[1], double(int(s.status[0])),
                       double(int(s.status[1])), double(s.iterations[0]), double(s.iterations[1]), s.solve_us[0],
-                      s.solve_us[1]});
+                      s.solve_us[1], s.disturbance_estimate[0], s.disturbance_estimate[1]});
   }
   return t;
 }
@@ -135,6 +135,7 @@ GaitRunResult run_gait_loop(const SampledPlan& plan, GaitAxisController& ax, Gai
       const AxisStepResult& r = ctl.step(k, m.seen[a]);
       L.u[a] = r.input;
       L.status[a] = r.status;
+      L.disturbance_estimate[a] = r.disturbance_estimate;
       L.iterations[a] = r.iterations;
       L.solve_us[a] = r.solve_time * 1e6;
       times.push_back(L.solve_us[a]);

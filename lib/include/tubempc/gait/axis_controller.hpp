@@ -22,6 +22,9 @@ struct AxisStepResult {
   int iterations = 0, active = 0;
   double solve_time = 0.0;  // seconds (the QP)
   bool used_previous_plan = false;  // the QP was not OPTIMAL: the rule of step() applied
+  // The disturbance estimate d^ this step compensated (a compensated formulation's observer,
+  // gait/compensated_axis.hpp); NaN: the controller has no observer.
+  double disturbance_estimate = std::numeric_limits<double>::quiet_NaN();
   // The objective of condensed_qp(k, x) at the solution (NaN: the controller does not report it).
   double objective = std::numeric_limits<double>::quiet_NaN();
 };
