@@ -249,6 +249,10 @@ TEST(Compensation, BadObserverFieldsAreRefusedByName) {
   refused("observer: {zmp_std: 0}\n", "observer.zmp_std");
   refused("observer: {rate_bound: -1}\n", "observer.rate_bound");
   refused("observer: {gain: 3}\n", "gain");
+  refused("observer: {measure: zmp}\n", "observer.measure");
+  EXPECT_TRUE(parse_gait_scenario(base + "observer: {measure: plant}\n").observer.measure_plant);
+  EXPECT_FALSE(parse_gait_scenario(base + "observer: {measure: controller}\n").observer.measure_plant);
+  EXPECT_FALSE(parse_gait_scenario(base).observer.measure_plant);
   refused("tube: {deviation: {x: {lower: 0.1, upper: 0.2}, y: {lower: -1, upper: 1}}}\n", "tube.deviation.x");
   refused("tube: {deviation: {x: {lower: -0.1, upper: 0.2}}}\n", "tube.deviation.y");
 }

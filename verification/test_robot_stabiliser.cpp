@@ -16,6 +16,8 @@
 #include "robot_scenarios.hpp"
 #include "tubempc/experiment/gait_experiment.hpp"
 #include "tubempc/gait/balance.hpp"
+#include "tubempc/gait/compensated_axis.hpp"
+#include "tubempc/observer/disturbance_observer.hpp"
 #include "tubempc/io/gait_scenario.hpp"
 
 using namespace tubempc;
@@ -88,4 +90,41 @@ TEST(RobotStabiliser, AnEstimatorWithATenthOfASecondTimeConstantWalksWithItAndFa
     ASSERT_GT(with.log[k].polygon_margin, -1e-6) << "sample " << k << ": the ZMP left the robot's true polygon or no sole was loaded";
   const GaitRunResult without = build_gait_experiment(from_rest(0.1, 0.0, 2.5)).run();
   EXPECT_FALSE(is_balanced(without.summary)) << "kappa 0.1 walked without the stabiliser";
+}
+
+// What the compensated formulations' observer measures on the robot (observer.measure): by
+// default the state the MPC steps on (the estimate, its ZMP the commanded one), with `plant` the
+// robot's measured CoM, CoM velocity and ZMP. Replayed from the log with a fresh observer of the
+// same design: each run's logged d^ is the replay on the logged state its option names, sample for
+// sample, and not the replay on the other (the two differ on the robot; on the LIP they are one).
+TEST(RobotStabiliser, TheObserverMeasuresWhatItsOptionNames) {
+  for (bool plant : {false, true}) {
+    GaitScenario s = from_rest(0.1, 50.0, 2.5);
+    s.formulation = "compensated-mpc";
+    s.observer.measure_plant = plant;
+    GaitExperiment g = build_gait_experiment(s);
+    const auto& cx = dynamic_cast<const CompensatedAxis&>(*g.x);
+    const GaitRunResult r = g.run();
+    ASSERT_GT(r.log.size(), size_t(500)) << balance_failure(r.summary);
+    double named = 0.0, other = 0.0;
+    for (int source = 0; source < 2; ++source) {
+      const bool measured = source == 1;
+      DisturbanceObserver replay(cx.observer_model());
+      double worst = 0.0;
+      for (size_t k = 0; k < r.log.size(); ++k) {
+        const Eigen::Vector3d& y = measured ? r.log[k].x[0] : r.log[k].seen[0];
+        double d = 0.0;
+        if (k == 0) {
+          replay.reset(y, s.observer.initial_estimate);
+          d = replay.disturbance();
+        } else {
+          d = replay.update(r.log[k - 1].u[0], y);
+        }
+        worst = std::max(worst, std::abs(d - r.log[k].disturbance_estimate[0]));
+      }
+      (measured == plant ? named : other) = worst;
+    }
+    EXPECT_LT(named, 1e-12) << (plant ? "plant" : "controller") << ": the logged estimate is not the replay on the named state";
+    EXPECT_GT(other, 1e-3) << (plant ? "plant" : "controller") << ": the two measurements gave one estimate";
+  }
 }

@@ -33,7 +33,9 @@ void CompensatedAxis::observe(int k, const Eigen::Vector3d& x, double previous_i
 }
 
 const AxisStepResult& CompensatedAxis::step(int k, const Eigen::Vector3d& x) {
-  observe(k, x, last_input_);
+  // The plant's measurement of this sample when the observer is told to measure it (and has it).
+  const bool plant = model_.options().measure_plant && measured_k_ == k;
+  observe(k, plant ? measured_ : x, last_input_);
   shifted_ = x + shift_ * estimate_;
   result_ = inner_->step(k, shifted_);
   result_.input -= alpha_ * estimate_;

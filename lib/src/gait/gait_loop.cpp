@@ -132,6 +132,7 @@ GaitRunResult run_gait_loop(const SampledPlan& plan, GaitAxisController& ax, Gai
       L.box_lower[a] = plan.box_lower(k, a);
       L.box_upper[a] = plan.box_upper(k, a);
       L.dcm_error[a] = gait_dcm_error(m.x[a], L.x_ref[a], om);
+      ctl.measure(k, m.x[a]);
       const AxisStepResult& r = ctl.step(k, m.seen[a]);
       L.u[a] = r.input;
       L.status[a] = r.status;

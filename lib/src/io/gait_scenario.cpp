@@ -366,7 +366,7 @@ GaitScenario parse_gait_scenario(const std::string& text, const std::filesystem:
   if (const YAML::Node o = root["observer"]) {
     if (!o.IsMap()) fail("observer", "expected a mapping");
     only_keys(o, "observer", {"disturbance_rate_std", "position_process_std", "velocity_process_std", "zmp_process_std", "position_std",
-                              "velocity_std", "zmp_std", "measure_velocity", "initial_estimate", "rate_bound"});
+                              "velocity_std", "zmp_std", "measure_velocity", "initial_estimate", "rate_bound", "measure"});
     ObserverOptions& ob = s.observer;
     struct Field {
       const char* key;
@@ -379,6 +379,11 @@ GaitScenario parse_gait_scenario(const std::string& text, const std::filesystem:
     for (const Field& f : fields)
       if (o[f.key]) *f.value = number(o[f.key], std::string("observer.") + f.key);
     if (o["measure_velocity"]) ob.measure_velocity = boolean(o["measure_velocity"], "observer.measure_velocity");
+    if (o["measure"]) {
+      const std::string m = word(o["measure"], "observer.measure");
+      if (m != "controller" && m != "plant") fail("observer.measure", "expected controller or plant, got '" + m + "'");
+      ob.measure_plant = m == "plant";
+    }
     if (o["rate_bound"] && !(ob.rate_bound >= 0)) fail("observer.rate_bound", "expected a bound >= 0, got " + format_double(ob.rate_bound));
     std::string why;
     if (!ob.IsValid(&why)) fail("observer." + why.substr(0, why.find(' ')), why);

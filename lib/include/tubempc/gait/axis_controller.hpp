@@ -51,6 +51,14 @@ class GaitAxisController {
   // What step(k, x) does to the controller's own state, without solving, for a replay of a logged
   // run (restriction_binding): `previous_input` is the input applied between k - 1 and k. A
   // controller without state (every MPC here) ignores it; an observer (CompensatedAxis) updates.
+  // The plant's measurement of this axis at sample k (CoM, CoM velocity, ZMP), given before
+  // step(k, seen) by the closed loop; seen (the state the MPC steps on) may be the plant's estimate.
+  // A controller that reads only the state it steps on ignores it (every one but an observer told
+  // to measure the plant, ObserverOptions::measure_plant).
+  virtual void measure(int k, const Eigen::Vector3d& measured) {
+    (void)k;
+    (void)measured;
+  }
   virtual void observe(int k, const Eigen::Vector3d& x, double previous_input) {
     (void)k;
     (void)x;

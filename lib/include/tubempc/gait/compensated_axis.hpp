@@ -37,6 +37,11 @@ class CompensatedAxis : public GaitAxisController {
   std::string describe_restriction(int k) const override;
   // The observer's part of step(k, x): restart (k = 0 or out of sequence) or update.
   void observe(int k, const Eigen::Vector3d& x, double previous_input) override;
+  // Kept for the next step(k, x) when the observer measures the plant (options.measure_plant).
+  void measure(int k, const Eigen::Vector3d& measured) override {
+    measured_ = measured;
+    measured_k_ = k;
+  }
 
   const GaitAxisController& inner() const { return *inner_; }
   const DisturbanceObserverModel& observer_model() const { return model_; }
@@ -53,6 +58,8 @@ class CompensatedAxis : public GaitAxisController {
   int last_k_ = -2;
   double last_input_ = 0.0, estimate_ = 0.0;
   Eigen::Vector3d shifted_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d measured_ = Eigen::Vector3d::Zero();
+  int measured_k_ = -1;
   AxisStepResult result_;
 };
 

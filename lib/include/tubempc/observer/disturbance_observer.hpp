@@ -29,6 +29,11 @@ struct ObserverOptions {
   double velocity_std = 1e-2;  // m/s, the measured CoM velocity
   double zmp_std = 1e-3;       // m, the measured ZMP
   bool measure_velocity = true;
+  // What the observer measures on a plant that gives both (the robot): false, the state the MPC
+  // steps on (the plant's estimate, its ZMP the commanded one); true, the plant's measurement (the
+  // measured CoM, CoM velocity and ZMP). On the LIP the two are the same. `observer.measure:
+  // controller | plant`.
+  bool measure_plant = false;
   double initial_estimate = 0.0;  // d^_0 in the units of w
   // The bound on |w_{k+1} - w_k| the derived tube W~ assumes (units of w per sample); negative:
   // none stated, the width of W is used (a disturbance that may jump across W in one sample).
