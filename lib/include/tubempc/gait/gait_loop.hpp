@@ -39,7 +39,7 @@ struct GaitStepLog {
   Eigen::Vector3d seen[2];  // the state the controllers stepped on (the plant's estimate; = x on the LIP)
   Eigen::Vector3d x_ref[2];
   double u[2] = {0, 0}, w[2] = {0, 0};
-  // The observer's estimate d^ the controller compensated at this sample (eq. 19 units, as w);
+  // The observer's estimate d^ the controller compensated at this sample (in the units of w);
   // NaN for a formulation without an observer (AxisStepResult::disturbance_estimate).
   double disturbance_estimate[2] = {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
   QpStatus status[2] = {QpStatus::kNotRun, QpStatus::kNotRun};
