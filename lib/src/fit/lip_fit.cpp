@@ -255,8 +255,9 @@ bool LipFitOptions::IsValid(std::string* why) const {
   if (!(max_omega_relative_error > 0)) return fail("max_omega_relative_error must be positive");
   if (!(max_residual_correlation > 0 && max_residual_correlation <= 1)) return fail("max_residual_correlation must lie in (0, 1]");
   if (!(known_omega >= 0) || !std::isfinite(known_omega)) return fail("--omega = " + std::to_string(known_omega) + " must be finite and > 0");
-  if (known_omega > 0 && !(gravity / (known_omega * known_omega) >= min_com_height && gravity / (known_omega * known_omega) <= max_com_height)) {
-    return fail("--omega = " + std::to_string(known_omega) + " 1/s is h_CoM = g / omega^2 = " + std::to_string(gravity / (known_omega * known_omega)) +
+  const double known_height = known_omega > 0 ? gravity / (known_omega * known_omega) : 0.0;
+  if (known_omega > 0 && !(known_height >= min_com_height && known_height <= max_com_height)) {
+    return fail("--omega = " + std::to_string(known_omega) + " 1/s is h_CoM = g / omega^2 = " + std::to_string(known_height) +
                 " m, outside [" + std::to_string(min_com_height) + ", " + std::to_string(max_com_height) + "] m");
   }
   return true;
@@ -497,20 +498,17 @@ LipFitResult fit_lip(const GaitLog& log, const LipFitOptions& o) {
     res.residual_lag1 = lag1;
     for (int axis = 0; axis < 2 && vel; ++axis) res.velocity_slope(axis) = velocity_slope(log, gap, axis);
     const double slope_error = vel ? (res.velocity_slope.array() - 1.0).abs().maxCoeff() : 0.0;
-    if (given) {
-      // omega is not estimated: only the units check below applies (the header's last paragraph).
-      if (vel && !(slope_error <= o.max_velocity_slope_error)) {
-        why << "the logged velocity disagrees with the logged positions: (x_{k+1} - x_k) / dt = s (v_k + v_{k+1}) / 2 with s = "
-            << res.velocity_slope(0) << " / " << res.velocity_slope(1) << " (x / y), not 1 +- " << o.max_velocity_slope_error
-            << " (velocity columns in other units, swapped or mislabelled?)";
-      }
-    } else if (omega <= kOmegaLowerBound * (1 + 1e-3)) {
+    // With omega given only the units check applies: the other rules judge an omega estimate (the
+    // header's last paragraph).
+    if (!given && omega <= kOmegaLowerBound * (1 + 1e-3)) {
       why << "omega = " << omega << " 1/s sits on its search bound " << kOmegaLowerBound
           << " (are the times in seconds? the columns mapped right?)";
     } else if (vel && !(slope_error <= o.max_velocity_slope_error)) {
       why << "the logged velocity disagrees with the logged positions: (x_{k+1} - x_k) / dt = s (v_k + v_{k+1}) / 2 with s = "
           << res.velocity_slope(0) << " / " << res.velocity_slope(1) << " (x / y), not 1 +- " << o.max_velocity_slope_error
           << " (velocity columns in other units, swapped or mislabelled?)";
+    } else if (given) {
+      // omega held: nothing more to judge.
     } else if (!(h >= o.min_com_height && h <= o.max_com_height)) {
       why << "h_CoM = " << h << " m lies outside the physical range [" << o.min_com_height << ", " << o.max_com_height << "] m";
     } else if (!(res.omega_lower > 0) || !(res.omega_relative_error <= o.max_omega_relative_error) ||

@@ -48,9 +48,6 @@ class GaitAxisController {
   virtual QpProblem condensed_qp(int k, const Eigen::Vector3d& x) const = 0;
   // One line on the restriction at sample k (what it tightens, by how much), for `tubempc sets`.
   virtual std::string describe_restriction(int k) const = 0;
-  // What step(k, x) does to the controller's own state, without solving, for a replay of a logged
-  // run (restriction_binding): `previous_input` is the input applied between k - 1 and k. A
-  // controller without state (every MPC here) ignores it; an observer (CompensatedAxis) updates.
   // The plant's measurement of this axis at sample k (CoM, CoM velocity, ZMP), given before
   // step(k, seen) by the closed loop; seen (the state the MPC steps on) may be the plant's estimate.
   // A controller that reads only the state it steps on ignores it (every one but an observer told
@@ -59,6 +56,9 @@ class GaitAxisController {
     (void)k;
     (void)measured;
   }
+  // What step(k, x) does to the controller's own state, without solving, for a replay of a logged
+  // run (restriction_binding): `previous_input` is the input applied between k - 1 and k. A
+  // controller without state (every MPC here) ignores it; an observer (CompensatedAxis) updates.
   virtual void observe(int k, const Eigen::Vector3d& x, double previous_input) {
     (void)k;
     (void)x;
