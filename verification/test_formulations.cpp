@@ -576,6 +576,30 @@ TEST(Balance, TheDcmUsesThePlantsOmegaAndEachAxisOwnLimit) {
   EXPECT_LT(h2.run().summary.first_dcm_violation, 0);
 }
 
+// is_mpc.on_infeasible reaches every IS-MPC formulation's controller: from a CoM running away at
+// 3 m/s sideways the QP is infeasible, and the step applies the previous plan (default) or the
+// nearest bounded plan, whose first ZMP is on the bound the CoM runs towards (tested exactly in
+// test_qp_is_mpc).
+TEST(IsMpcInfeasibleRule, EveryIsMpcFormulationAppliesTheScenariosRule) {
+  const Eigen::Vector3d x(0.0, 3.0, 0.0);
+  for (const char* key : {"nominal-is-mpc", "tracking-is-mpc", "restricted-is-mpc", "compensated-is-mpc"}) {
+    for (const IsMpcInfeasibleRule rule : {IsMpcInfeasibleRule::kPreviousPlan, IsMpcInfeasibleRule::kNearestBounded}) {
+      GaitScenario s = short_walk();
+      s.formulation = key;
+      s.is_mpc.on_infeasible = rule;
+      GaitExperiment g = build_gait_experiment(s);
+      const AxisStepResult& r = g.axis(1).step(0, x);
+      EXPECT_EQ(r.status, QpStatus::kInfeasible) << key;
+      const bool nearest = rule == IsMpcInfeasibleRule::kNearestBounded;
+      EXPECT_EQ(r.used_previous_plan, !nearest) << key;
+      Eigen::VectorXd lo, hi, rlo, rhi;
+      g.axis(1).horizon_bounds(0, &lo, &hi, &rlo, &rhi);
+      if (nearest) EXPECT_NEAR(x(2) + s.delta * r.input, rhi(0), 1e-9) << key;
+      else EXPECT_EQ(r.input, 0.0) << key;
+    }
+  }
+}
+
 // The shrinking box of the public robust IS-MPC: each bound moves in by 0.02 n / N.
 TEST(ShrinkingBoxIsMpc, TheRestrictionIsLinearInThePredictionStep) {
   const GaitScenario base = short_walk();

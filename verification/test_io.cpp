@@ -343,6 +343,7 @@ TEST(GaitScenario, BadKeysAndValuesNameThePath) {
       {"omega_scale: 1.0", "omega_scale: 0", "plant.omega_scale"},
       {"kind: gait", "kind: gait\nsurprise: 1", "surprise"},
       {"restriction: true", "restriction: maybe", "restriction"},
+      {"kind: gait", "kind: gait\nis_mpc: {on_infeasible: retry}", "is_mpc.on_infeasible"},
   };
   for (const Bad& b : cases) {
     const std::string e = gait_error_of(replace(kGait, b.from, b.to));

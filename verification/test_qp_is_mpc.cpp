@@ -282,6 +282,53 @@ TEST(StructuredWarmStart, InfeasibilityIsItsOwnStatus) {
   EXPECT_EQ(solve_qp_exact(qp.dense(x, 0)).status, QpStatus::kInfeasible);
 }
 
+// is_mpc.on_infeasible: nearest-bounded. From a CoM running away at 3 m/s no ZMP plan inside the
+// bounds meets the stability equality. The reference is a second algorithm: the equality moved
+// into the cost with a large weight, mu (E u - e)^2 added to the dense QP (bounds only, the dense
+// solver), whose minimiser tends to the plan nearest to the equality as mu grows; that plan puts
+// every ZMP on its upper bound. The default rule applies the (empty) previous plan: 0.
+TEST(IsMpcInfeasibleRule, TheNearestBoundedPlanIsTheHeavilyPenalisedQpsAndPutsEveryZmpOnItsBound) {
+  const Case c{0.05, 20, 100.0, IsMpcTail::kTruncated};
+  const Eigen::Vector3d x(0.0, 3.0, 0.0);
+  const IsMpcQp previous = make_qp(c);
+  IsMpcController by_previous(previous);
+  const IsMpcController::Step p = by_previous.step(x, 0);
+  EXPECT_EQ(p.status, QpStatus::kInfeasible);
+  EXPECT_FALSE(p.nearest_bounded);
+  EXPECT_EQ(p.input, 0.0);
+
+  IsMpcOptions o = previous.options();
+  o.on_infeasible = IsMpcInfeasibleRule::kNearestBounded;
+  const IsMpcQp qp(o, previous.schedule());
+  IsMpcController controller(qp);
+  const IsMpcController::Step s = controller.step(x, 0);
+  EXPECT_EQ(s.status, QpStatus::kInfeasible);  // the QP stays infeasible: the rule is not a solution
+  ASSERT_TRUE(s.nearest_bounded);
+
+  const QpProblem d = qp.dense(x, 0);
+  QpProblem penalised = d;
+  const double mu = 1e6 * d.H.diagonal().mean() / d.E.row(0).squaredNorm();
+  penalised.H += mu * d.E.row(0).transpose() * d.E.row(0);
+  penalised.f -= mu * d.e(0) * d.E.row(0).transpose();
+  penalised.E.resize(0, c.horizon);
+  penalised.e.resize(0);
+  DenseQpSolver solver;
+  solver.setup(penalised);
+  const QpResult& r = solver.solve();
+  ASSERT_EQ(r.status, QpStatus::kOptimal);
+  const int N = c.horizon;
+  double z = x(2), zr = x(2);
+  for (int i = 0; i < N; ++i) {
+    z += c.delta * controller.plan()(i);
+    zr += c.delta * r.x(i);
+    EXPECT_NEAR(z, zr, 1e-9) << "prediction step " << i + 1;  // a nanometre
+    EXPECT_NEAR(z, qp.upper_bound(0, i + 1), 1e-12) << "prediction step " << i + 1;
+  }
+  EXPECT_NEAR(s.input, r.x(0), 1e-8);
+  EXPECT_NEAR(s.equality_miss, d.E.row(0).dot(controller.plan()) - d.e(0), 1e-12);
+  EXPECT_LT(s.equality_miss, 0.0);  // short of the equality: the CoM still runs away
+}
+
 // The walk shifted by 100 m along x gives the same iterations and plans: the tolerances do not
 // grow with the distance from the origin.
 TEST(StructuredWarmStart, AWalkShiftedBy100mGivesTheSameIterationsAndPlans) {

@@ -55,6 +55,7 @@ IsMpcAxis::IsMpcAxis(const SampledPlan& plan, int axis, double omega, const IsMp
   o.input_weight = options.input_weight;
   o.zmp_tracking_weight = options.zmp_tracking_weight;
   o.tail = options.tail;
+  o.on_infeasible = options.on_infeasible;
   if (options.horizon != plan.horizon) {
     throw InvalidValueError("IsMpcAxis: horizon = " + std::to_string(options.horizon) + " but the plan was sampled for " +
                             std::to_string(plan.horizon));
@@ -73,7 +74,7 @@ const AxisStepResult& IsMpcAxis::step(int k, const Eigen::Vector3d& x) {
   result_.iterations = s.iterations;
   result_.active = 0;
   result_.solve_time = s.solve_time;
-  result_.used_previous_plan = s.status != QpStatus::kOptimal;
+  result_.used_previous_plan = s.status != QpStatus::kOptimal && !s.nearest_bounded;
   return result_;
 }
 

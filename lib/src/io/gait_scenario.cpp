@@ -227,7 +227,13 @@ GaitScenario parse_gait_scenario(const std::string& text, const std::filesystem:
   if (root["restriction"] && !legacy)
     fail("restriction", "only with formulation lqr-tube or is-mpc; '" + s.formulation + "' states its restriction itself");
   if (const YAML::Node m = root["is_mpc"]) {
-    only_keys(m, "is_mpc", {"input_weight", "zmp_tracking_weight", "tail"});
+    only_keys(m, "is_mpc", {"input_weight", "zmp_tracking_weight", "tail", "on_infeasible"});
+    if (m["on_infeasible"]) {
+      const std::string r = word(m["on_infeasible"], "is_mpc.on_infeasible");
+      if (r == "previous-plan") s.is_mpc.on_infeasible = IsMpcInfeasibleRule::kPreviousPlan;
+      else if (r == "nearest-bounded") s.is_mpc.on_infeasible = IsMpcInfeasibleRule::kNearestBounded;
+      else fail("is_mpc.on_infeasible", "expected previous-plan or nearest-bounded, got " + r);
+    }
     if (m["input_weight"]) s.is_mpc.input_weight = positive(m["input_weight"], "is_mpc.input_weight");
     if (m["zmp_tracking_weight"]) {
       s.is_mpc.zmp_tracking_weight = number(m["zmp_tracking_weight"], "is_mpc.zmp_tracking_weight");

@@ -286,9 +286,32 @@ IsMpcController::Step IsMpcController::step(const Eigen::Vector3d& x, Eigen::Ind
     warm_.clear();
     if (d.status == QpStatus::kOptimal) plan_.accept(d.x);
   }
+  if (out.status == QpStatus::kInfeasible && qp_.options().on_infeasible == IsMpcInfeasibleRule::kNearestBounded) {
+    // Every coefficient a_j of the equality a'z = b in the ZMP positions is positive, so a'z over
+    // the bounds ranges over [a'lower, a'upper]; infeasible means b lies outside it, and the plan
+    // nearest to the equality is then unique: every ZMP on the bound on b's side.
+    const TridiagonalQp& t = structured_;
+    const double above = t.equality_row.dot(t.upper) - t.equality_rhs, below = t.equality_row.dot(t.lower) - t.equality_rhs;
+    const bool to_upper = above < 0.0, to_lower = below > 0.0;
+    if (to_upper || to_lower) {
+      const Eigen::VectorXd& z = to_upper ? t.upper : t.lower;
+      double prev = x(2);
+      for (int i = 0; i < N; ++i) {
+        plan_.values()(i) = (z(i) - prev) / qp_.options().delta;
+        prev = z(i);
+      }
+      out.nearest_bounded = true;
+      // In the units of the dense form's E u - e: a'z - b times (1 - lambda) / (omega delta).
+      const double omega = qp_.options().omega, delta = qp_.options().delta;
+      out.equality_miss = (to_upper ? above : below) * (1.0 - std::exp(-omega * delta)) / (omega * delta);
+    }
+  }
   if (out.status == QpStatus::kOptimal) {
     out.input = plan_.first();
     out.cost = qp_.cost(plan_.plan(), x, k);
+  } else if (out.nearest_bounded) {
+    out.input = plan_.first();
+    out.cost = std::numeric_limits<double>::quiet_NaN();
   } else {
     // Documented rule (mpc/shifted_plan.hpp): the previous plan shifted by one step, zeros
     // entering at the end; its first input applied (0 if there is none).

@@ -16,6 +16,7 @@ struct IsMpcGaitOptions {
   double input_weight = 10.0;        // Psi
   double zmp_tracking_weight = 0.0;  // beta (0: the paper's cost)
   IsMpcTail tail = IsMpcTail::kAnticipative;
+  IsMpcInfeasibleRule on_infeasible = IsMpcInfeasibleRule::kPreviousPlan;
   bool restriction = true;
   bool IsValid(std::string* why) const;
 };
@@ -32,8 +33,8 @@ class IsMpcAxis : public GaitAxisController {
   // e.g. linear_is_mpc_restriction; nullopt: nominal. options.restriction is ignored.
   IsMpcAxis(const SampledPlan& plan, int axis, double omega, const IsMpcGaitOptions& options,
             std::optional<IsMpcRestriction> restriction);
-  // The IS-MPC input at sample k. Rule when the QP is not OPTIMAL: the previous plan's next
-  // input (IsMpcController::step), reported in the status.
+  // The IS-MPC input at sample k. Rule when the QP is not OPTIMAL: options.on_infeasible
+  // (IsMpcController::step), reported in the status.
   const AxisStepResult& step(int k, const Eigen::Vector3d& x) override;
   const Eigen::MatrixXd& reference_states() const override { return ref_states_; }
   double omega() const override { return omega_; }

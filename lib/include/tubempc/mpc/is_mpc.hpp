@@ -26,6 +26,15 @@ enum class IsMpcTail {
   kAnticipative,  // u~ from the reference ZMP through the footsteps previewed past the horizon
 };
 
+// What a step applies when its QP is infeasible (no ZMP plan inside the bounds meets the
+// stability equality from the state given).
+enum class IsMpcInfeasibleRule {
+  kPreviousPlan,   // the previous plan shifted by one step (mpc/shifted_plan.hpp): open loop
+  kNearestBounded, // the plan inside the bounds nearest to the equality: every ZMP of the horizon on
+                   // the bound the DCM runs towards (exact: the equality's coefficients in the ZMP
+                   // positions are all positive)
+};
+
 struct IsMpcOptions {
   double omega = 0.0;
   double delta = 0.0;
@@ -33,6 +42,7 @@ struct IsMpcOptions {
   double input_weight = 10.0;        // Psi
   double zmp_tracking_weight = 0.0;  // beta
   IsMpcTail tail = IsMpcTail::kAnticipative;
+  IsMpcInfeasibleRule on_infeasible = IsMpcInfeasibleRule::kPreviousPlan;
   bool IsValid(std::string* why) const;
 };
 
@@ -99,8 +109,9 @@ class IsMpcQp {
 // Receding-horizon IS-MPC: the structured (ZMP-position) solver warm-started from the previous
 // bound states shifted by one step (it repairs or restarts a bad warm set itself and decides
 // infeasibility exactly), with the dense Goldfarb-Idnani solver as fallback only when the
-// structured iteration does not settle (MAX_ITERATIONS) or H is not positive definite. Infeasible steps follow the documented rule of
-// `step`: the previous plan's next input is applied (0 if there is none).
+// structured iteration does not settle (MAX_ITERATIONS) or H is not positive definite. Infeasible
+// steps follow options().on_infeasible: the previous plan's next input (0 if there is none), or
+// the first input of the nearest bounded plan (status still kInfeasible, `nearest_bounded` set).
 class IsMpcController {
  public:
   explicit IsMpcController(const IsMpcQp& qp);
@@ -108,6 +119,8 @@ class IsMpcController {
     double input = 0.0;       // u_0 applied
     QpStatus status = QpStatus::kNotRun;
     bool used_fallback = false;
+    bool nearest_bounded = false;  // infeasible, and the nearest bounded plan's input applied
+    double equality_miss = 0.0;    // that plan's E u - e (m; 0 otherwise)
     int iterations = 0;
     double solve_time = 0.0;  // seconds
     double cost = 0.0;        // J of the plan (NaN if infeasible)
