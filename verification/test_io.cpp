@@ -314,6 +314,12 @@ TEST(GaitScenario, ParsesAndBuilds) {
   // plant.com_height: omega* = sqrt(g / h*), i.e. omega_scale = sqrt(h / h*).
   const GaitScenario h = parse_gait_scenario(replace(kGait, "plant: {omega_scale: 1.0}", "plant: {com_height: 0.9}"));
   EXPECT_NEAR(h.omega() * h.plant_omega_scale, std::sqrt(9.81 / 0.9), 1e-14);
+  // is_mpc.on_infeasible (DESIGN §4): the previous plan unless stated.
+  EXPECT_EQ(s.is_mpc.on_infeasible, IsMpcInfeasibleRule::kPreviousPlan);
+  EXPECT_EQ(parse_gait_scenario(kGait + std::string("is_mpc: {on_infeasible: nearest-bounded}\n")).is_mpc.on_infeasible,
+            IsMpcInfeasibleRule::kNearestBounded);
+  EXPECT_EQ(parse_gait_scenario(kGait + std::string("is_mpc: {on_infeasible: previous-plan}\n")).is_mpc.on_infeasible,
+            IsMpcInfeasibleRule::kPreviousPlan);
   // Every committed gait scenario parses and builds (the plan file resolves from the scenario's folder).
   for (const char* f : {"section3_lqr_tube.yaml", "section3_omega.yaml", "hrp4_forward_30cm.yaml"}) {
     const GaitScenario c = load_gait_scenario(std::filesystem::path(TUBEMPC_SOURCE_DIR) / "datasets/scenarios" / f);
