@@ -174,6 +174,21 @@ for (index, name, r), b in zip(expected, both):
 print(len(both), "rows")
 PY
 check "the two-scenario report's rows are each scenario's own report's rows, named scenario/plan" "python3 $work/cmp_join.py $work/cmp_both $work/cmp_s3 $work/cmp_s4 paper-section-3.2 paper-section-4.2"
+# The command a compare report prints on its first line runs as printed (one --plans after each
+# scenario) and gives the same report: run without a shell, the rows compared but the solve times.
+cat > "$work/cmp_rerun.py" <<'PY'
+import csv, shlex, subprocess, sys
+binary, report, out = sys.argv[1:4]
+line = open(report + "/compare.md").readline()
+assert line.startswith("# tubempc compare "), line
+args = shlex.split(line[len("# tubempc "):]) + ["-o", out, "--no-figures"]
+subprocess.run([binary] + args, check=True, stdout=subprocess.DEVNULL)
+def rows(d):
+    return [{k: v for k, v in r.items() if not k.startswith("solve_")} for r in csv.DictReader(open(d + "/compare.csv"))]
+assert rows(report) == rows(out), "the re-run report differs"
+print(len(rows(out)), "rows")
+PY
+check "the two-scenario report's printed command re-runs to the same rows" "python3 $work/cmp_rerun.py $bin $work/cmp_both $work/cmp_rerun"
 cat > "$work/cmp_outcome.py" <<'PY'
 import csv, sys
 rows = list(csv.DictReader(open(sys.argv[1] + "/compare.csv")))

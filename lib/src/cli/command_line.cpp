@@ -147,7 +147,7 @@ Command parse_command_line(const std::vector<std::string>& args, std::string* he
       ->required()->check(nonempty);
   cmp->add_option("-o,--output", cmp_c.out_dir, "output folder")->required()->check(nonempty);
   cmp->add_option("--plans", cmp_c.plans_dirs, "run every plan file of this folder instead (each with its own CoM height); once for every scenario, or once per scenario in their order")
-      ->check(nonempty)->expected(1)->take_all();
+      ->check(nonempty)->expected(1)->allow_extra_args(false)->take_all();
   cmp->add_flag("--margins", cmp_c.with_margins, "add the constant-push margin of each formulation (slow)");
   cmp->add_flag("--no-figures", cmp_c.no_figures, "write the CSV and gnuplot scripts but do not run gnuplot");
   cmp->add_option("--bench", cmp_c.bench_json, "a Google Benchmark JSON file (reports/bench/bench_qp.json) whose table joins the report")->check(nonempty);
