@@ -99,7 +99,14 @@ TEST(MpcNoMalloc, RestrictedMpcStepDoesNotAllocate) {
   EXPECT_EQ(optimal, 100);
 }
 
-TEST(MpcNoMalloc, IsMpcControllerStepDoesNotAllocate) {
+namespace {
+// IsMpcController on straight_walk (N = 100, delta = 0.01, the tracking cost) on the exact LIP,
+// every step under the allocation guard; kick: added to the CoM velocity every 50 samples (from
+// sample 25). Returns the steps that were OPTIMAL and those answered by the nearest bounded plan.
+struct GuardedIsMpcWalk {
+  int steps = 0, optimal = 0, nearest = 0;
+};
+GuardedIsMpcWalk guarded_is_mpc_walk(IsMpcInfeasibleRule rule, double kick) {
   const FootstepPlan plan = straight_walk();
   const double delta = 0.01;
   const Eigen::Index K = static_cast<Eigen::Index>(std::ceil(plan.duration() / delta)) + 1;
@@ -108,51 +115,38 @@ TEST(MpcNoMalloc, IsMpcControllerStepDoesNotAllocate) {
   o.delta = delta;
   o.horizon = 100;
   o.zmp_tracking_weight = 100.0;
+  o.on_infeasible = rule;
   const IsMpcQp qp(o, sample_zmp_bounds(plan, delta, K));
   const LtiSystem lip = lip_discrete_closed_form(o.omega, delta, Eigen::Vector3d::Zero());
   IsMpcController controller(qp);
   Eigen::Vector3d x = Eigen::Vector3d::Zero(), next;
-  int optimal = 0;
+  GuardedIsMpcWalk walk;
   for (Eigen::Index k = 0; k + 1 < K; ++k) {
+    if (k % 50 == 25) x(1) += kick;
     Eigen::internal::set_is_malloc_allowed(false);
     const IsMpcController::Step s = controller.step(x, k);
     next.noalias() = lip.A() * x;
     next += lip.B() * s.input;
     Eigen::internal::set_is_malloc_allowed(true);
-    optimal += s.status == QpStatus::kOptimal;
+    ++walk.steps;
+    walk.optimal += s.status == QpStatus::kOptimal;
+    walk.nearest += s.nearest_bounded;
     x = next;
   }
-  EXPECT_EQ(optimal, K - 1);
+  return walk;
+}
+}  // namespace
+
+TEST(MpcNoMalloc, IsMpcControllerStepDoesNotAllocate) {
+  const GuardedIsMpcWalk walk = guarded_is_mpc_walk(IsMpcInfeasibleRule::kPreviousPlan, 0.0);
+  EXPECT_EQ(walk.optimal, walk.steps);
 }
 
 // The nearest bounded plan of an infeasible step (is_mpc.on_infeasible: nearest-bounded) does not
-// allocate either: a CoM kicked to 0.5 m/s every 50 samples leaves the feasible set.
+// allocate either: a CoM kicked by 0.5 m/s every 50 samples leaves the feasible set.
 TEST(MpcNoMalloc, IsMpcNearestBoundedStepDoesNotAllocate) {
-  const FootstepPlan plan = straight_walk();
-  const double delta = 0.01;
-  const Eigen::Index K = static_cast<Eigen::Index>(std::ceil(plan.duration() / delta)) + 1;
-  IsMpcOptions o;
-  o.omega = lip_omega(9.81, 0.8);
-  o.delta = delta;
-  o.horizon = 100;
-  o.zmp_tracking_weight = 100.0;
-  o.on_infeasible = IsMpcInfeasibleRule::kNearestBounded;
-  const IsMpcQp qp(o, sample_zmp_bounds(plan, delta, K));
-  const LtiSystem lip = lip_discrete_closed_form(o.omega, delta, Eigen::Vector3d::Zero());
-  IsMpcController controller(qp);
-  Eigen::Vector3d x = Eigen::Vector3d::Zero(), next;
-  int nearest = 0;
-  for (Eigen::Index k = 0; k + 1 < K; ++k) {
-    if (k % 50 == 25) x(1) += 0.5;
-    Eigen::internal::set_is_malloc_allowed(false);
-    const IsMpcController::Step s = controller.step(x, k);
-    next.noalias() = lip.A() * x;
-    next += lip.B() * s.input;
-    Eigen::internal::set_is_malloc_allowed(true);
-    nearest += s.nearest_bounded;
-    x = next;
-  }
-  EXPECT_GT(nearest, 0);
+  const GuardedIsMpcWalk walk = guarded_is_mpc_walk(IsMpcInfeasibleRule::kNearestBounded, 0.5);
+  EXPECT_GT(walk.nearest, 0);
 }
 
 #include "tubempc/gait/lqr_tube_gait.hpp"
