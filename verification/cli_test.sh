@@ -189,6 +189,13 @@ assert rows(report) == rows(out), "the re-run report differs"
 print(len(rows(out)), "rows")
 PY
 check "the two-scenario report's printed command re-runs to the same rows" "python3 $work/cmp_rerun.py $bin $work/cmp_both $work/cmp_rerun"
+# A report says when its IS-MPCs ran the nearest bounded plan on infeasible QPs (is_mpc.on_infeasible).
+{ grep -v '^is_mpc:' "$s4"; echo "is_mpc: {input_weight: 10, zmp_tracking_weight: 0, tail: anticipative, on_infeasible: nearest-bounded}"; } \
+  > "$work/section4_nearest.yaml"
+"$bin" compare "$work/section4_nearest.yaml" -o "$work/cmp_nearest" --no-figures > /dev/null; rc=$?
+check "compare with is_mpc.on_infeasible: nearest-bounded exits 0" "[ $rc -eq 0 ]"
+check "its report names the rule" "grep -q 'applies the nearest bounded plan (is_mpc.on_infeasible: nearest-bounded' $work/cmp_nearest/compare.md"
+check "the default report does not" "! grep -q 'nearest bounded' $work/cmp_s4/compare.md"
 cat > "$work/cmp_outcome.py" <<'PY'
 import csv, sys
 rows = list(csv.DictReader(open(sys.argv[1] + "/compare.csv")))

@@ -139,7 +139,12 @@ std::string comparison_preamble(const std::string& command, const GaitScenario& 
   head << "# " << command << "\n\n"
        << "Formulations: every registered one (the table after the results names each one's source); the scenario's "
           "disturbance, delta = " << format_double(base.delta) << " s, N = " << base.horizon
-       << ". Balanced (DESIGN §7): the whole plan with the true ZMP in the true polygon, no infeasible QP and the DCM of "
+       << "."
+       << (base.is_mpc.on_infeasible == IsMpcInfeasibleRule::kNearestBounded
+               ? " An infeasible IS-MPC QP applies the nearest bounded plan (is_mpc.on_infeasible: nearest-bounded, DESIGN §4) "
+                 "and is still counted as infeasible."
+               : "")
+       << " Balanced (DESIGN §7): the whole plan with the true ZMP in the true polygon, no infeasible QP and the DCM of "
           "the plant's omega* within twice the sole's half-size on each axis. "
           "Conservatism: the mean width of the restricted ZMP bounds over the horizon (every 10th sample; against the "
           "box's own width, the nominal rows, it is what a restriction gives up: a reachable-set restriction grows with "
@@ -162,6 +167,7 @@ std::string comparison_scenario_text(const GaitScenario& s) {
   if (s.robot) os << ", robot " << s.robot->robot;
   os << ", delta = " << significant(s.delta) << " s, N = " << s.horizon << ", W x [" << significant(s.axis[0].lower) << ", "
      << significant(s.axis[0].upper) << "], y [" << significant(s.axis[1].lower) << ", " << significant(s.axis[1].upper) << "]";
+  if (s.is_mpc.on_infeasible == IsMpcInfeasibleRule::kNearestBounded) os << ", is_mpc.on_infeasible nearest-bounded";
   return os.str();
 }
 
