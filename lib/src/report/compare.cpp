@@ -139,12 +139,7 @@ std::string comparison_preamble(const std::string& command, const GaitScenario& 
   head << "# " << command << "\n\n"
        << "Formulations: every registered one (the table after the results names each one's source); the scenario's "
           "disturbance, delta = " << format_double(base.delta) << " s, N = " << base.horizon
-       << "."
-       << (base.is_mpc.on_infeasible == IsMpcInfeasibleRule::kNearestBounded
-               ? " An infeasible IS-MPC QP applies the nearest bounded plan (is_mpc.on_infeasible: nearest-bounded, DESIGN §4) "
-                 "and is still counted as infeasible."
-               : "")
-       << " Balanced (DESIGN §7): the whole plan with the true ZMP in the true polygon, no infeasible QP and the DCM of "
+       << "." << infeasible_rule_sentence(base) << " Balanced (DESIGN §7): the whole plan with the true ZMP in the true polygon, no infeasible QP and the DCM of "
           "the plant's omega* within twice the sole's half-size on each axis. "
           "Conservatism: the mean width of the restricted ZMP bounds over the horizon (every 10th sample; against the "
           "box's own width, the nominal rows, it is what a restriction gives up: a reachable-set restriction grows with "
@@ -159,6 +154,12 @@ std::string comparison_preamble(const std::string& command, const GaitScenario& 
   if (!height_notes.empty()) head << "CoM height (the scenario's model.com_height when stated, else each plan's own):\n" << height_notes << "\n";
   head << "![the outcome of each run](compare_outcome.svg)\n\n![minimum polygon margin](compare_margin.svg)\n\n![restricted lateral width](compare_width.svg)\n\n";
   return head.str();
+}
+
+std::string infeasible_rule_sentence(const GaitScenario& s) {
+  if (s.is_mpc.on_infeasible != IsMpcInfeasibleRule::kNearestBounded) return "";
+  return " An infeasible IS-MPC QP applies the nearest bounded plan (is_mpc.on_infeasible: nearest-bounded, DESIGN §4) and is"
+         " still counted as infeasible.";
 }
 
 std::string comparison_scenario_text(const GaitScenario& s) {

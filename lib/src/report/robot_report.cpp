@@ -17,6 +17,7 @@
 #include "tubempc/io/report_builder.hpp"
 #include "tubempc/plant/robot_plant.hpp"
 #include "tubempc/robot/robot_filmstrip.hpp"
+#include "tubempc/report/compare.hpp"
 #include "tubempc/report/robot_pushes.hpp"
 #include "tubempc/report/robot_studies.hpp"
 #include "tubempc/robot/robot_description.hpp"
@@ -190,6 +191,7 @@ RobotReportTimes write_robot_report(const GaitScenario& scenario, const std::fil
           " corrected towards the measured CoM and CoM velocity by kappa = "
        << num(kappa) << " per sample.";
   }
+  md << infeasible_rule_sentence(scenario);
   if (plant.start_stand > 0)
     md << " Every plan's initial double support is lengthened to at least " << num(plant.start_stand) << " s (plant.start_stand), so the walk starts from rest.";
   md << " **Balance** on the robot is what the robot did (gait/balance.hpp): no fall (the pelvis above "

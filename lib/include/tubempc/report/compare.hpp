@@ -59,6 +59,10 @@ std::string comparison_preamble(const std::string& command, const GaitScenario& 
                                 const std::string& height_notes, const CompareOptions& options,
                                 const PlantKindRegistry& plants = default_plant_kinds());
 
+// The sentence a report adds when its IS-MPCs apply a rule other than the previous plan on an
+// infeasible QP (is_mpc.on_infeasible, DESIGN §4), with a leading space; empty for the default.
+std::string infeasible_rule_sentence(const GaitScenario& s);
+
 // One scenario in a line (a report of several names each one): its plant kind (and robot), delta,
 // N and the W of each axis, e.g. "plant.kind mujoco, robot ../robots/g1/robot.yaml, delta = 0.01 s,
 // N = 100, W x [-0.12, 0.12], y [-0.12, 0.12]".
