@@ -209,14 +209,18 @@ TridiagonalQp IsMpcQp::zmp_form(const Eigen::Vector3d& x, Eigen::Index k) const 
 }
 
 Eigen::VectorXd IsMpcQp::inputs_from_zmp(const Eigen::VectorXd& z, double x_z) const {
-  const Eigen::Index N = z.size();
-  Eigen::VectorXd u(N);
+  Eigen::VectorXd u(z.size());
+  inputs_from_zmp(z, x_z, &u);
+  return u;
+}
+
+void IsMpcQp::inputs_from_zmp(const Eigen::VectorXd& z, double x_z, Eigen::VectorXd* u) const {
+  if (u->size() != z.size()) throw DimensionError("IsMpcQp::inputs_from_zmp: u has another size than z");
   double prev = x_z;
-  for (Eigen::Index i = 0; i < N; ++i) {
-    u(i) = (z(i) - prev) / options_.delta;
+  for (Eigen::Index i = 0; i < z.size(); ++i) {
+    (*u)(i) = (z(i) - prev) / options_.delta;
     prev = z(i);
   }
-  return u;
 }
 
 double IsMpcQp::cost(const Eigen::VectorXd& u, const Eigen::Vector3d& x, Eigen::Index k) const {
@@ -262,11 +266,7 @@ IsMpcController::Step IsMpcController::step(const Eigen::Vector3d& x, Eigen::Ind
   if (r.status == QpStatus::kOptimal) {
     out.status = QpStatus::kOptimal;
     warm_ = r.bound_state;
-    double prev = x(2);
-    for (int i = 0; i < N; ++i) {
-      plan_.values()(i) = (r.z(i) - prev) / qp_.options().delta;
-      prev = r.z(i);
-    }
+    qp_.inputs_from_zmp(r.z, x(2), &plan_.values());
   } else if (r.status == QpStatus::kInfeasible) {
     // Decided exactly by the structured solver (the stability equality cannot be met inside the
     // bounds): a status, not a reason to ask the dense solver.
@@ -294,24 +294,16 @@ IsMpcController::Step IsMpcController::step(const Eigen::Vector3d& x, Eigen::Ind
     const double above = t.equality_row.dot(t.upper) - t.equality_rhs, below = t.equality_row.dot(t.lower) - t.equality_rhs;
     const bool to_upper = above < 0.0, to_lower = below > 0.0;
     if (to_upper || to_lower) {
-      const Eigen::VectorXd& z = to_upper ? t.upper : t.lower;
-      double prev = x(2);
-      for (int i = 0; i < N; ++i) {
-        plan_.values()(i) = (z(i) - prev) / qp_.options().delta;
-        prev = z(i);
-      }
+      qp_.inputs_from_zmp(to_upper ? t.upper : t.lower, x(2), &plan_.values());
       out.nearest_bounded = true;
       // In the units of the dense form's E u - e: a'z - b times (1 - lambda) / (omega delta).
       const double omega = qp_.options().omega, delta = qp_.options().delta;
-      out.equality_miss = (to_upper ? above : below) * (1.0 - std::exp(-omega * delta)) / (omega * delta);
+      out.equality_miss = (to_upper ? above : below) * (1.0 - qp_.lambda()) / (omega * delta);
     }
   }
-  if (out.status == QpStatus::kOptimal) {
+  if (out.status == QpStatus::kOptimal || out.nearest_bounded) {
     out.input = plan_.first();
-    out.cost = qp_.cost(plan_.plan(), x, k);
-  } else if (out.nearest_bounded) {
-    out.input = plan_.first();
-    out.cost = std::numeric_limits<double>::quiet_NaN();
+    out.cost = out.status == QpStatus::kOptimal ? qp_.cost(plan_.plan(), x, k) : std::numeric_limits<double>::quiet_NaN();
   } else {
     // Documented rule (mpc/shifted_plan.hpp): the previous plan shifted by one step, zeros
     // entering at the end; its first input applied (0 if there is none).

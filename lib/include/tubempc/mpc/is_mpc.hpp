@@ -88,8 +88,10 @@ class IsMpcQp {
   // The same QP in the ZMP positions z_1..z_N (tridiagonal H, simple bounds, one equality).
   void fill_zmp_form(const Eigen::Vector3d& x, Eigen::Index k, TridiagonalQp* qp) const;
   TridiagonalQp zmp_form(const Eigen::Vector3d& x, Eigen::Index k) const;
-  // u_i = (z_{i+1} - z_i) / delta with z_0 = x_z.
+  // u_i = (z_{i+1} - z_i) / delta with z_0 = x_z; the second form writes into u (sized as z: no
+  // allocation).
   Eigen::VectorXd inputs_from_zmp(const Eigen::VectorXd& z, double x_z) const;
+  void inputs_from_zmp(const Eigen::VectorXd& z, double x_z, Eigen::VectorXd* u) const;
 
   // The cost J(u) including the constant terms, identical for both forms.
   double cost(const Eigen::VectorXd& u, const Eigen::Vector3d& x, Eigen::Index k) const;
