@@ -15,7 +15,8 @@
 #     --held-out-plans turning_12,stop_and_go_10);
 #   compare_NAME: reports/compare/NAME (compare.md and its CSV files) from the command that wrote
 #     it (reports/README.md): standard_plans, hrp4_plans, section4_eq18 (the LIP, seconds),
-#     jvrc1_hrp4_plans (JVRC-1, 4 min) and robots (both robots stabilised, 11 min).
+#     jvrc1_hrp4_plans (JVRC-1, 4 min), robots (both robots stabilised, 11 min) and robots_section4
+#     (the same loops with the paper's Section 4.2 tube, 6 min).
 set -uo pipefail
 bin=$1 src=$2 report=${3:-paper}
 work=$(mktemp -d)
@@ -36,6 +37,8 @@ case "$report" in
            robots) args=(datasets/scenarios/jvrc1_stabilised.yaml datasets/scenarios/jvrc1_stabilised.yaml
                          datasets/scenarios/g1_stabilised.yaml datasets/scenarios/g1_stabilised.yaml --plans datasets/plans
                          --plans datasets/plans/lwc-hrp4 --plans datasets/plans/g1 --plans datasets/plans/lwc-hrp4) ;;
+           robots_section4) args=(datasets/scenarios/jvrc1_section4.yaml --plans datasets/plans/lwc-hrp4
+                                  datasets/scenarios/g1_section4.yaml --plans datasets/plans/g1) ;;
            *) echo "paper_regression.sh: no committed compare report reports/compare/$name"; exit 2 ;;
          esac
          mkdir -p "$work/compare"

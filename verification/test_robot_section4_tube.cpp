@@ -1,0 +1,98 @@
+// The paper's Section 4 tube on the robot (issue 32 items 3 and 5; docs/ROBOT.md "The paper's
+// Section 4 tube on the robot"). Without a stabiliser the IS-MPC's restriction after n samples is
+// the ZMP row of sum_{i<n} A^i D W, and the ZMP row of the LIP's A is [0 0 1], so
+//   tightening(n) = n |D_z| wbar   (DESIGN §4),
+// zero for the Section 3 disturbance (eq. 19, D = [0, 0.01, 0]) that jvrc1_stabilised.yaml states,
+// 1.33 mm per sample for Section 4.2's (eq. 18, D = [0, 1, 1] continuous, |w| <= 0.133):
+// datasets/scenarios/jvrc1_section4.yaml, the same loop with that tube. On JVRC-1 in MuJoCo:
+//  - under eq. 19 the restricted IS-MPC is its nominal counterpart sample for sample: no row of
+//    its QP differs, its inputs equal the nominal IS-MPC's at every sample, and both fall;
+//  - under eq. 18 the restricted IS-MPC walks straight_10 and stands with no infeasible QP, its
+//    restriction binding, where the nominal IS-MPC (which ignores D) has infeasible QPs and diverges:
+//    a robot case that tells the tube from no tube.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "robot_scenarios.hpp"
+#include "tubempc/experiment/gait_experiment.hpp"
+#include "tubempc/experiment/restriction_binding.hpp"
+#include "tubempc/gait/balance.hpp"
+#include "tubempc/io/gait_scenario.hpp"
+
+using namespace tubempc;
+using verify::walk_of;
+
+namespace {
+
+GaitScenario scenario(const std::string& file, const std::string& formulation) {
+  GaitScenario s = load_gait_scenario(std::string(TUBEMPC_SOURCE_DIR) + "/datasets/scenarios/" + file);
+  s.formulation = formulation;
+  return s;
+}
+
+int infeasible(const GaitSummary& s) { return s.infeasible_steps[0] + s.infeasible_steps[1]; }
+
+}  // namespace
+
+TEST(RobotSection4Tube, UnderEquation19TheIsMpcRestrictionIsZeroAndItsRunIsTheNominalOnes) {
+  const GaitScenario s = scenario("jvrc1_stabilised.yaml", "restricted-is-mpc");
+  ASSERT_EQ(s.D, Eigen::Vector3d(0, 0.01, 0));
+  ASSERT_FALSE(s.continuous_disturbance);
+  GaitExperiment restricted = build_gait_experiment(s);
+  GaitScenario n = s;
+  n.formulation = "nominal-is-mpc";
+  GaitExperiment nominal = build_gait_experiment(n);
+  const GaitRunResult r = restricted.run();
+  const GaitRunResult m = nominal.run();
+  EXPECT_FALSE(is_balanced(r.summary)) << "the paper-cost IS-MPC walked under eq. 19";
+  ASSERT_EQ(r.log.size(), m.log.size());
+  ASSERT_GT(r.log.size(), size_t(100));
+  for (size_t k = 0; k < r.log.size(); ++k)
+    for (int a = 0; a < 2; ++a) ASSERT_EQ(r.log[k].u[a], m.log[k].u[a]) << "sample " << k << " axis " << a;
+  const RestrictionBinding b = restriction_binding(restricted, nominal, r);
+  EXPECT_EQ(b.restricted_rows, 0) << b.to_text();
+  EXPECT_EQ(b.binding, 0) << b.to_text();
+}
+
+TEST(RobotSection4Tube, UnderEquation18TheRestrictedIsMpcWalksWhereItsNominalCounterpartDiverges) {
+  const GaitScenario s = scenario("jvrc1_section4.yaml", "restricted-is-mpc");
+  // The loop of jvrc1_stabilised.yaml, only the tube changed.
+  const GaitScenario loop = scenario("jvrc1_stabilised.yaml", "restricted-is-mpc");
+  ASSERT_TRUE(s.robot.has_value() && loop.robot.has_value());
+  EXPECT_EQ(s.robot->command_correction, loop.robot->command_correction);
+  EXPECT_EQ(s.robot->zmp_admittance_gain, loop.robot->zmp_admittance_gain);
+  EXPECT_EQ(s.robot->zmp_admittance_bandwidth, loop.robot->zmp_admittance_bandwidth);
+  EXPECT_EQ(s.robot->start_stand, loop.robot->start_stand);
+  ASSERT_EQ(s.D, Eigen::Vector3d(0, 1, 1));
+  ASSERT_TRUE(s.continuous_disturbance);
+  ASSERT_EQ(s.axis[1].upper, 0.133);
+
+  GaitExperiment restricted = build_gait_experiment(s);
+  const GaitRunResult r = restricted.run();
+  ASSERT_TRUE(r.summary.judged_by_fall);
+  EXPECT_TRUE(is_balanced(r.summary)) << balance_failure(r.summary);
+  EXPECT_EQ(r.summary.steps, r.summary.planned_steps);
+  EXPECT_EQ(infeasible(r.summary), 0);
+  ASSERT_EQ(walk_of(restricted).landed.size(), size_t(10));
+  for (const FootLanding& l : walk_of(restricted).landed) {
+    EXPECT_LT(l.position_error, 0.015) << "contact " << l.contact;  // measured: 2.2 to 11.9 mm
+    EXPECT_LT(l.yaw_error, 2.0 * M_PI / 180.0) << "contact " << l.contact;
+  }
+  // The restriction acts: the nominal plan from the same state crosses the tube's bound and the
+  // restricted one is held on it.
+  GaitScenario n = s;
+  n.formulation = "nominal-is-mpc";
+  GaitExperiment nominal_on_its_states = build_gait_experiment(n);
+  const RestrictionBinding b = restriction_binding(restricted, nominal_on_its_states, r);
+  EXPECT_GT(b.restricted_rows, 0) << b.to_text();
+  EXPECT_GT(b.binding, 0) << b.to_text();
+
+  // The nominal IS-MPC on the same robot and loop (it ignores D): infeasible QPs, and it does not
+  // finish the plan.
+  const GaitRunResult m = build_gait_experiment(n).run();
+  EXPECT_FALSE(is_balanced(m.summary)) << "the nominal IS-MPC walked: this robot case does not tell the tube from no tube";
+  EXPECT_GT(infeasible(m.summary), 0);
+  EXPECT_LT(m.summary.steps, m.summary.planned_steps);
+}
