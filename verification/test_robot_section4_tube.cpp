@@ -9,7 +9,9 @@
 //    its QP differs, its inputs equal the nominal IS-MPC's at every sample, and both fall;
 //  - under eq. 18 the restricted IS-MPC walks straight_10 and stands with no infeasible QP, its
 //    restriction binding, where the nominal IS-MPC (which ignores D) has infeasible QPs and diverges:
-//    a robot case that tells the tube from no tube.
+//    a robot case that tells the tube from no tube;
+//  - the robot report's "Does the restriction act?" says which restriction is zero, from these
+//    two runs' own binding counts, and why when D has no ZMP component.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -20,6 +22,7 @@
 #include "tubempc/experiment/restriction_binding.hpp"
 #include "tubempc/gait/balance.hpp"
 #include "tubempc/io/gait_scenario.hpp"
+#include "tubempc/report/robot_report.hpp"
 
 using namespace tubempc;
 using verify::walk_of;
@@ -33,6 +36,23 @@ GaitScenario scenario(const std::string& file, const std::string& formulation) {
 }
 
 int infeasible(const GaitSummary& s) { return s.infeasible_steps[0] + s.infeasible_steps[1]; }
+
+// A push-table cell of the restricted IS-MPC holding a run's binding count (the report reads only
+// the label, the restricted flag, and the bindings).
+RobotPushTable one_cell_table(const RestrictionBinding& b) {
+  RobotPushTable t;
+  RobotPushCell c;
+  c.formulation = "restricted-is-mpc";
+  c.label = "restricted IS-MPC";
+  c.restricted = true;
+  c.walks_unpushed = true;
+  c.binding = b;
+  t.cells.push_back(c);
+  return t;
+}
+
+const char* const kZero = "The restriction of restricted IS-MPC is zero on this scenario";
+const char* const kNoZmpComponent = "this scenario's D has no ZMP component (D = [0, 0.01, 0])";
 
 }  // namespace
 
@@ -54,6 +74,15 @@ TEST(RobotSection4Tube, UnderEquation19TheIsMpcRestrictionIsZeroAndItsRunIsTheNo
   const RestrictionBinding b = restriction_binding(restricted, nominal, r);
   EXPECT_EQ(b.restricted_rows, 0) << b.to_text();
   EXPECT_EQ(b.binding, 0) << b.to_text();
+  // The robot report says so, and why.
+  const std::string text = restriction_binding_summary(one_cell_table(b), s.D);
+  EXPECT_NE(text.find(kZero), std::string::npos) << text;
+  EXPECT_NE(text.find(kNoZmpComponent), std::string::npos) << text;
+  EXPECT_NE(text.find("restricted IS-MPC: 0 of 1 on the robot"), std::string::npos) << text;
+  // The same zero count beside a D with a ZMP component: zero, but not for that reason.
+  const std::string other = restriction_binding_summary(one_cell_table(b), Eigen::Vector3d(0, 1, 1));
+  EXPECT_NE(other.find(kZero), std::string::npos) << other;
+  EXPECT_EQ(other.find("no ZMP component"), std::string::npos) << other;
 }
 
 TEST(RobotSection4Tube, UnderEquation18TheRestrictedIsMpcWalksWhereItsNominalCounterpartDiverges) {
@@ -88,6 +117,11 @@ TEST(RobotSection4Tube, UnderEquation18TheRestrictedIsMpcWalksWhereItsNominalCou
   const RestrictionBinding b = restriction_binding(restricted, nominal_on_its_states, r);
   EXPECT_GT(b.restricted_rows, 0) << b.to_text();
   EXPECT_GT(b.binding, 0) << b.to_text();
+  // The robot report counts it as binding and does not call it zero.
+  const std::string text = restriction_binding_summary(one_cell_table(b), s.D);
+  EXPECT_NE(text.find("restricted IS-MPC: 1 of 1 on the robot"), std::string::npos) << text;
+  EXPECT_EQ(text.find("is zero on this scenario"), std::string::npos) << text;
+  EXPECT_EQ(text.find("no ZMP component"), std::string::npos) << text;
 
   // The nominal IS-MPC on the same robot and loop (it ignores D): infeasible QPs, and it does not
   // finish the plan.

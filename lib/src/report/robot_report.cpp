@@ -26,6 +26,55 @@
 
 namespace tubempc {
 
+std::string restriction_binding_summary(const RobotPushTable& t, const Eigen::Vector3d& D) {
+  struct Cells {
+    int robot = 0, robot_binding = 0, lip = 0, lip_binding = 0;
+    int examined = 0, zero = 0;  // cells whose binding was computed; of them, with no restricted row
+  };
+  std::map<std::string, Cells> by;  // per label
+  for (const RobotPushCell& c : t.cells) {
+    if (!c.restricted) continue;
+    Cells& n = by[c.label];
+    ++n.robot;
+    n.robot_binding += c.binding.binding > 0;
+    if (c.lip_margin >= 0) {
+      ++n.lip;
+      n.lip_binding += c.lip_binding.binding > 0;
+    }
+    if (c.binding.samples > 0 && c.binding.not_comparable.empty()) {
+      ++n.examined;
+      n.zero += c.binding.restricted_rows == 0;
+    }
+  }
+  std::ostringstream md;
+  md << "**Does the restriction act?** In the run at each margin, the samples where a restricted row of the QP is active and"
+        " the nominal counterpart's plan, from the same state, crosses the restricted bound (the last two columns;"
+        " experiment/restriction_binding.hpp). Cells where it binds at least once:";
+  for (const auto& [label, n] : by)
+    md << " " << label << ": " << n.robot_binding << " of " << n.robot << " on the robot, " << n.lip_binding << " of " << n.lip
+       << " on the LIP;";
+  md << " in a cell where it never binds, the run at the margin is its nominal counterpart's run, sample for sample:"
+        " that cell cannot tell the tube from no tube.";
+  std::vector<std::string> zero;
+  for (const auto& [label, n] : by)
+    if (n.examined > 0 && n.zero == n.examined) zero.push_back(label);
+  if (!zero.empty()) {
+    md << " The restriction of ";
+    for (size_t k = 0; k < zero.size(); ++k) md << (k == 0 ? "" : k + 1 == zero.size() ? " and " : ", ") << zero[k];
+    md << (zero.size() == 1 ? " is" : " are")
+       << " zero on this scenario: in every cell where it was examined, no row of its QP differs from its nominal"
+          " counterpart's, so no push can tell it from no tube.";
+    if (D(2) == 0.0)
+      md << " An IS-MPC restriction after n samples is the ZMP row of the sum of A^i D W, n |D_z| w (the ZMP row of the"
+            " LIP's A is [0 0 1]: DESIGN §4), and this scenario's D has no ZMP component (D = ["
+         << report_detail::significant(D(0), 4) << ", " << report_detail::significant(D(1), 4) << ", 0]). For it to act, W must enter the ZMP, as in the paper's Section 4.2"
+            " (eq. 18, D = [0, 1, 1]: datasets/scenarios/jvrc1_section4.yaml, docs/ROBOT.md \"The paper's Section 4 tube on"
+            " the robot\").";
+  }
+  md << "\n\n";
+  return md.str();
+}
+
 RobotReportOptions RobotReportOptions::Quick() {
   RobotReportOptions o;
   o.push_plans = {};
@@ -227,31 +276,7 @@ RobotReportTimes write_robot_report(const GaitScenario& scenario, const std::fil
      << "**Does the LIP's ranking hold on the robot?** Over the pairs of formulations in the same column (plan, push, phase): "
      << rk.concordant << " pairs ordered the same way, " << rk.discordant << " the other way, " << rk.tied
      << " tied within the search's precision on either plant.\n\n";
-  // How often the restriction binds (experiment/restriction_binding.hpp), per restricted formulation.
-  {
-    struct Cells {
-      int robot = 0, robot_binding = 0, lip = 0, lip_binding = 0;
-    };
-    std::map<std::string, Cells> by;  // per label
-    for (const RobotPushCell& c : pushes.cells) {
-      if (!c.restricted) continue;
-      Cells& n = by[c.label];
-      ++n.robot;
-      n.robot_binding += c.binding.binding > 0;
-      if (c.lip_margin >= 0) {
-        ++n.lip;
-        n.lip_binding += c.lip_binding.binding > 0;
-      }
-    }
-    md << "**Does the restriction act?** In the run at each margin, the samples where a restricted row of the QP is active and"
-          " the nominal counterpart's plan, from the same state, crosses the restricted bound (the last two columns;"
-          " experiment/restriction_binding.hpp). Cells where it binds at least once:";
-    for (const auto& [label, n] : by)
-      md << " " << label << ": " << n.robot_binding << " of " << n.robot << " on the robot, " << n.lip_binding << " of " << n.lip
-         << " on the LIP;";
-    md << " in a cell where it never binds, the run at the margin is its nominal counterpart's run, sample for sample:"
-          " that cell cannot tell the tube from no tube.\n\n";
-  }
+  md << restriction_binding_summary(pushes, scenario.D);
   // The compensated formulations (DESIGN §9) beside their nominal counterpart and beside the same
   // controller without the observer, column by column (plan, push, phase).
   md << robot_compensation_summary(pushes, default_formulations());

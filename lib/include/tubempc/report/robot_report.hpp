@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "tubempc/io/gait_scenario.hpp"
+#include "tubempc/report/robot_pushes.hpp"
 
 namespace tubempc {
 
@@ -40,6 +41,13 @@ struct RobotReportTimes {
   int push_cells = 0, threads = 1;
   double push_seconds = 0.0, seconds = 0.0;  // the push-margin table's and the whole report's wall time
 };
+
+// The report's "Does the restriction act?" paragraph: per restricted formulation (label), the cells
+// of `t` where its restriction binds on the robot and on the LIP; then the formulations whose
+// restriction is zero (every cell whose binding was computed has no restricted row), and, when
+// the scenario's D has no ZMP component, why an IS-MPC restriction is zero by construction
+// (DESIGN §4: n |D_z| w after n samples) and what would make it act.
+std::string restriction_binding_summary(const RobotPushTable& t, const Eigen::Vector3d& D);
 
 // Writes the report into `out` (staged, swapped in on success). ScenarioError for a scenario not
 // on the robot or a plan that does not load. The times are not in the report (it is regression-checked).
