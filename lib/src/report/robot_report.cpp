@@ -59,11 +59,13 @@ std::string restriction_binding_summary(const RobotPushTable& t, const Eigen::Ve
   for (const auto& [label, n] : by)
     if (n.examined > 0 && n.zero == n.examined) zero.push_back(label);
   if (!zero.empty()) {
-    md << " The restriction of ";
+    const bool one = zero.size() == 1;
+    md << (one ? " The restriction of " : " The restrictions of ");
     for (size_t k = 0; k < zero.size(); ++k) md << (k == 0 ? "" : k + 1 == zero.size() ? " and " : ", ") << zero[k];
-    md << (zero.size() == 1 ? " is" : " are")
-       << " zero on this scenario: in every cell where it was examined, no row of its QP differs from its nominal"
-          " counterpart's, so no push can tell it from no tube.";
+    md << (one ? " is zero on this scenario: in every cell where it was examined, no row of its QP differs from its nominal"
+                 " counterpart's, so no push can tell it from no tube."
+               : " are zero on this scenario: in every cell where they were examined, no row of their QPs differs from their"
+                 " nominal counterparts', so no push can tell them from no tube.");
     if (D(2) == 0.0)
       md << " An IS-MPC restriction after n samples is the ZMP row of the sum of A^i D W, n |D_z| w (the ZMP row of the"
             " LIP's A is [0 0 1]: DESIGN §4), and this scenario's D has no ZMP component (D = ["
