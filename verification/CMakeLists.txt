@@ -146,6 +146,10 @@ if(TUBEMPC_BUILD_CLI)
     add_test(NAME robot_g1_regression.nightly COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paper_regression.sh $<TARGET_FILE:tubempc>
              ${PROJECT_SOURCE_DIR} robot_g1)
     set_tests_properties(robot_g1_regression.nightly PROPERTIES LABELS "nightly" TIMEOUT 3600)
+    # reports/robot_section4: the same report on JVRC-1 with the paper's Section 4.2 tube (jvrc1_section4.yaml)
+    add_test(NAME robot_section4_regression.nightly COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paper_regression.sh $<TARGET_FILE:tubempc>
+             ${PROJECT_SOURCE_DIR} robot_section4)
+    set_tests_properties(robot_section4_regression.nightly PROPERTIES LABELS "nightly" TIMEOUT 3600)
     # reports/compare/jvrc1_hrp4_plans: the 25 HRP-4 plans on JVRC-1's default loop (about 4 minutes)
     add_test(NAME compare_jvrc1_hrp4_plans_regression.nightly COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paper_regression.sh
              $<TARGET_FILE:tubempc> ${PROJECT_SOURCE_DIR} compare_jvrc1_hrp4_plans)

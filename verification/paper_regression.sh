@@ -6,10 +6,11 @@
 # exactly; the columns of solve times (solve_*: solve_us_x, solve_time, solve_median_us, by header name) vary from run to
 # run and are skipped. report.md is compared line by line: its text exactly and every number in
 # it to a relative 1e-9 (Markdown table columns whose header names a solve time are skipped).
-# usage: paper_regression.sh TUBEMPC_BINARY SOURCE_DIR [paper | robot | robot_stabilised | robot_g1 | compare_NAME]
+# usage: paper_regression.sh TUBEMPC_BINARY SOURCE_DIR [paper | robot | robot_stabilised | robot_g1 | robot_section4 | compare_NAME]
 #   paper (default): reports/paper from `tubempc reproduce`;
 #   robot: reports/robot from `tubempc robot-report datasets/scenarios/jvrc1_straight_10.yaml`;
 #   robot_stabilised: reports/robot_stabilised from the same on datasets/scenarios/jvrc1_stabilised.yaml;
+#   robot_section4: reports/robot_section4 from the same on datasets/scenarios/jvrc1_section4.yaml;
 #   robot_g1: reports/robot_g1 from the same on datasets/scenarios/g1_stabilised.yaml with the G1's
 #     plans (--plans-dir datasets/plans/g1 --push-plans side_step_8
 #     --held-out-plans turning_12,stop_and_go_10);
@@ -44,15 +45,16 @@ case "$report" in
          mkdir -p "$work/compare"
          (cd "$src" && "$bin" compare "${args[@]}" --no-figures -o "$work/$dir" > /dev/null) || { echo "FAIL: compare"; exit 1; }
          min_csv=2 ;;
-  robot | robot_stabilised | robot_g1)
+  robot | robot_stabilised | robot_g1 | robot_section4)
          scenario=jvrc1_straight_10.yaml plans=()
          [ "$report" = robot_stabilised ] && scenario=jvrc1_stabilised.yaml
+         [ "$report" = robot_section4 ] && scenario=jvrc1_section4.yaml
          [ "$report" = robot_g1 ] && scenario=g1_stabilised.yaml &&
            plans=(--plans-dir "$src/datasets/plans/g1" --push-plans side_step_8 --held-out-plans turning_12,stop_and_go_10)
          "$bin" robot-report "$src/datasets/scenarios/$scenario" "${plans[@]}" --no-figures -o "$work/$report" > /dev/null ||
            { echo "FAIL: robot-report"; exit 1; }
          min_csv=2 ;;
-  *) echo "usage: paper_regression.sh BINARY SOURCE_DIR [paper | robot | robot_stabilised | robot_g1 | compare_NAME]"; exit 2 ;;
+  *) echo "usage: paper_regression.sh BINARY SOURCE_DIR [paper | robot | robot_stabilised | robot_g1 | robot_section4 | compare_NAME]"; exit 2 ;;
 esac
 status=0 count=0
 for ref in "$src"/reports/$dir/*.csv; do
