@@ -113,8 +113,8 @@ TEST(RobotSection4Tube, UnderEquation18TheRestrictedIsMpcWalksWhereItsNominalCou
   // restricted one is held on it.
   GaitScenario n = s;
   n.formulation = "nominal-is-mpc";
-  GaitExperiment nominal_on_its_states = build_gait_experiment(n);
-  const RestrictionBinding b = restriction_binding(restricted, nominal_on_its_states, r);
+  GaitExperiment nominal = build_gait_experiment(n);
+  const RestrictionBinding b = restriction_binding(restricted, nominal, r);
   EXPECT_GT(b.restricted_rows, 0) << b.to_text();
   EXPECT_GT(b.binding, 0) << b.to_text();
   // The robot report counts it as binding and does not call it zero.
@@ -125,7 +125,7 @@ TEST(RobotSection4Tube, UnderEquation18TheRestrictedIsMpcWalksWhereItsNominalCou
 
   // The nominal IS-MPC on the same robot and loop (it ignores D): infeasible QPs, and it does not
   // finish the plan.
-  const GaitRunResult m = build_gait_experiment(n).run();
+  const GaitRunResult m = nominal.run();
   EXPECT_FALSE(is_balanced(m.summary)) << "the nominal IS-MPC walked: this robot case does not tell the tube from no tube";
   EXPECT_GT(infeasible(m.summary), 0);
   EXPECT_LT(m.summary.steps, m.summary.planned_steps);
