@@ -45,18 +45,20 @@ TEST(MannWhitney, AgreesWithSciPyTo1e12) {
 namespace {
 
 // A Google Benchmark JSON with `reps` repetitions of two benchmarks: BM_Solve at `solve` ns
-// (times 1 + 0.01 i for repetition i) and BM_Sets at 500 ns, plus the aggregates.
-std::string bench_json(int reps, double solve, const std::string& host = "vm") {
+// (times 1 + 0.01 i for repetition i) and BM_Sets at 500 ns, plus the aggregates. The CPU time
+// is the real time, or BM_Solve's `solve_cpu` ns (times the same factors) when that is positive.
+std::string bench_json(int reps, double solve, const std::string& host = "vm", double solve_cpu = 0.0) {
   std::ostringstream os;
   os.precision(17);
   os << "{\"context\": {\"host_name\": \"" << host << "\", \"num_cpus\": 2, \"mhz_per_cpu\": 2600, \"caches\": []},\n \"benchmarks\": [";
   bool first = true;
   for (const char* name : {"BM_Solve", "BM_Sets"}) {
-    const double base = std::string(name) == "BM_Solve" ? solve : 500.0;
+    const bool solve_row = std::string(name) == "BM_Solve";
+    const double base = solve_row ? solve : 500.0, cpu_base = solve_row && solve_cpu > 0 ? solve_cpu : base;
     for (int i = 0; i < reps; ++i) {
       os << (first ? "" : ",\n") << "{\"name\": \"" << name << "\", \"run_name\": \"" << name
          << "\", \"run_type\": \"iteration\", \"repetitions\": " << reps << ", \"repetition_index\": " << i
-         << ", \"real_time\": " << base * (1 + 0.01 * i) << ", \"cpu_time\": " << base * (1 + 0.01 * i) << ", \"time_unit\": \"ns\"}";
+         << ", \"real_time\": " << base * (1 + 0.01 * i) << ", \"cpu_time\": " << cpu_base * (1 + 0.01 * i) << ", \"time_unit\": \"ns\"}";
       first = false;
     }
     os << ",\n{\"name\": \"" << name << "_median\", \"run_name\": \"" << name
@@ -88,6 +90,27 @@ TEST(BenchCompare, APlantedThirtyPercentSlowdownIsFlaggedAndNothingElse) {
   const BenchComparison small = compare_benchmarks(bench_json(5, 1000), "old.json", bench_json(5, 1045), "new.json");
   EXPECT_LT(small.rows[0].test.p, 0.01);
   EXPECT_FALSE(small.rows[0].significant);
+}
+
+// The CPU columns are the CPU samples' own: BM_Solve's real time 30 % slower while its CPU time
+// is 10 % slower (the rest of the wall time waited), BM_Sets unchanged in both. A CPU change
+// taken against the old real time, or the CPU test run on the real times, reads -56 % or the
+// real time's p here.
+TEST(BenchCompare, TheCpuChangeAndItsTestAreTheCpuSamplesOwn) {
+  const BenchComparison c =
+      compare_benchmarks(bench_json(5, 1000, "vm", 400), "old.json", bench_json(5, 1300, "vm", 440), "new.json");
+  ASSERT_EQ(c.rows.size(), 2u);
+  EXPECT_EQ(c.rows[0].name, "BM_Solve");
+  EXPECT_NEAR(c.rows[0].change, 0.3, 1e-12);
+  EXPECT_NEAR(c.rows[0].cpu_change, 0.1, 1e-12);
+  EXPECT_NEAR(c.rows[0].cpu_test.p, 2.0 / 252.0, 1e-15);  // the five new CPU samples all above the old
+  EXPECT_NEAR(c.rows[1].cpu_change, 0.0, 1e-15);
+  // The CPU samples of BM_Solve overlap when its CPU time is unchanged but for the order: p = 1.
+  const BenchComparison same_cpu =
+      compare_benchmarks(bench_json(5, 1000, "vm", 400), "old.json", bench_json(5, 1300, "vm", 400), "new.json");
+  EXPECT_NEAR(same_cpu.rows[0].cpu_change, 0.0, 1e-15);
+  EXPECT_GT(same_cpu.rows[0].cpu_test.p, 0.9);
+  EXPECT_LT(same_cpu.rows[0].test.p, 0.01);
 }
 
 // Bad input: one error naming the file.

@@ -182,6 +182,21 @@ TEST(HistoryRecord, ABenchmarkFileWithoutRepetitionsIsRefusedNamingTheFile) {
   EXPECT_THROW(add_benchmark_file(file(5), "other/bench_qp.json", &r), ScenarioError);  // one file per program
 }
 
+// read_history's order (history_store.hpp: by date, then kind): records appended out of date
+// order read back oldest first.
+TEST(HistoryStore, ReadsTheRecordsOldestFirst) {
+  const fs::path dir = fresh_dir("order");
+  append_history_record(dir, night("2026-11-03T03:00:00Z", "aaaaaaaaaaaaaaaa", 3, false));
+  append_history_record(dir, night("2026-11-01T03:00:00Z", "bbbbbbbbbbbbbbbb", 1, false));
+  append_history_record(dir, night("2026-11-02T03:00:00Z", "cccccccccccccccc", 2, false));
+  const std::vector<HistoryRecord> v = read_history(dir, 1 << 20);
+  ASSERT_EQ(v.size(), 3u);
+  EXPECT_EQ(v[0].date, "2026-11-01T03:00:00Z");
+  EXPECT_EQ(v[1].date, "2026-11-02T03:00:00Z");
+  EXPECT_EQ(v[2].date, "2026-11-03T03:00:00Z");
+  EXPECT_EQ(v[0].commit, "bbbbbbbbbbbbbbbb");
+}
+
 TEST(HistoryStore, AppendsNeverRewritesAndRefusesTwoRecordsOfOneRun) {
   const fs::path dir = fresh_dir("store");
   const HistoryRecord a = night("2026-11-02T03:00:00Z", "0123456789abcdef", 1, false);

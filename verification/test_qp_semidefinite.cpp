@@ -266,6 +266,42 @@ TEST(SemidefiniteQp, StrictlyConvexProblemsAreSolvedAsBefore) {
   }
 }
 
+// The residuals and objective a semidefinite solve reports are those of the x it returns,
+// recomputed here from their definitions with the same row products (so they agree to the bit):
+// primal = max(0, |E_i x - e_i|, l_i - a_i x, a_i x - u_i), dual = |Hx + f + E'y + A'z|_inf. The
+// solver's iterates are primal feasible, so the violations are rounding-sized, and a residual
+// that skipped the lower side (or the equalities) would show only where that side decides the
+// maximum: the seeds are counted where it does, and both kinds must occur.
+TEST(SemidefiniteQp, TheReportedResidualsAreThoseOfTheReturnedPoint) {
+  int optimal = 0, decided_by_lower = 0, decided_by_equality = 0;
+  for (std::uint32_t seed = 1; seed <= 400; ++seed) {
+    const SemidefiniteQpCase c = random_semidefinite_qp(seed, 2, 12, false);
+    const QpProblem& p = c.problem;
+    const QpResult r = solve_dense_qp(p);
+    if (r.status != QpStatus::kOptimal) continue;
+    ++optimal;
+    double primal = 0.0, lower = 0.0, upper = 0.0, equality = 0.0;
+    for (Eigen::Index i = 0; i < p.E.rows(); ++i) equality = std::max(equality, std::abs(p.E.row(i).dot(r.x) - p.e(i)));
+    for (Eigen::Index i = 0; i < p.A.rows(); ++i) {
+      const double ax = p.A.row(i).dot(r.x);
+      lower = std::max(lower, p.l(i) - ax);
+      upper = std::max(upper, ax - p.u(i));
+    }
+    primal = std::max({equality, lower, upper});
+    if (lower > std::max(equality, upper)) ++decided_by_lower;
+    if (equality > std::max(lower, upper)) ++decided_by_equality;
+    EXPECT_EQ(r.primal_residual, primal) << "seed " << seed << ": " << c.description;
+    Eigen::VectorXd g = p.H * r.x + p.f;
+    if (p.E.rows()) g += p.E.transpose() * r.y_equality;
+    if (p.A.rows()) g += p.A.transpose() * r.z_inequality;
+    EXPECT_EQ(r.dual_residual, g.size() ? g.cwiseAbs().maxCoeff() : 0.0) << "seed " << seed;
+    EXPECT_EQ(r.objective, 0.5 * r.x.dot(p.H * r.x) + p.f.dot(r.x)) << "seed " << seed;
+  }
+  EXPECT_GE(optimal, 390);
+  EXPECT_GT(decided_by_lower, 0) << "no seed where the lower side decides the primal residual: the test cannot tell";
+  EXPECT_GT(decided_by_equality, 0) << "no seed where an equality decides the primal residual: the test cannot tell";
+}
+
 // kkt_residuals, the gate of the proximal loop (and of every solver's report), reports each kind
 // of violation at its true size (issue 34 item 11): points that violate an equality, a lower-only,
 // an upper-only and a two-sided row, a wrong-signed multiplier and a complementarity gap, each

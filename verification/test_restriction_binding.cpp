@@ -87,6 +87,10 @@ TEST(RestrictionBinding, TheCountAgreesWithTheControllersOwnStepsOnTheLip) {
   EXPECT_LT(b.binding, b.samples) << "the case needs samples where it does not bind";
   EXPECT_LE(b.binding, b.nominal_crosses);
   EXPECT_LE(b.binding, b.restricted_active);
+  // Strictly convex QPs: the nominal plan crosses exactly where a restricted row is active
+  // (restriction_binding.hpp), no tie on this run.
+  EXPECT_EQ(b.restricted_active, b.nominal_crosses);
+  EXPECT_EQ(b.binding, b.nominal_crosses);
   const Agreement ag = agreement(s, default_formulations().nominal_of(s.formulation), r, b);
   std::printf("inputs equal where the nominal plan does not cross: %d of %d; differ where it binds: %d of %d\n",
               ag.same_where_not_crossing, ag.not_crossing, ag.differ_where_binding, ag.binding);

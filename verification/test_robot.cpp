@@ -313,6 +313,17 @@ TEST(Humanoid, TheLqrMpcWalksTheRobotOnItsEstimateAndFallsOnTheRawMeasurement) {
               stats.min_planned_polygon_margin);
   EXPECT_GT(stats.planned_polygon_violations, 0);
   EXPECT_LT(stats.min_planned_polygon_margin, -0.02);
+  // Both recounted from the log: the logged (measured) ZMP against the plan's polygon of its
+  // sample, outside beyond 1e-9 m.
+  int planned_outside = 0;
+  double planned_min = INFINITY;
+  for (size_t k = 0; k < r.log.size(); ++k) {
+    const double d = g.plan.polygon(int(k)).signed_distance(Eigen::Vector2d(r.log[k].x[0](2), r.log[k].x[1](2)));
+    planned_outside += d < -1e-9;
+    planned_min = std::min(planned_min, d);
+  }
+  EXPECT_EQ(stats.planned_polygon_violations, planned_outside);
+  EXPECT_EQ(stats.min_planned_polygon_margin, planned_min);
   // A rerun (the same robot object, reset) gives the same walk, bit for bit.
   GaitExperiment again = build_gait_experiment(s);
   const GaitRunResult r2 = simulate_gait_on_humanoid(s.plan, again.plan, *again.x, *again.y, s.omega(), robot, w);

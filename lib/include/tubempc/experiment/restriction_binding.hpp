@@ -9,6 +9,12 @@
 // tol = 1e-7 max(1, |bound|): without the restriction the plan would have gone where the tube
 // forbids, and with it the plan is held at the tube's edge. A sample counts once when it binds on
 // either axis. A restriction that never binds cannot tell a tube from no tube on that run.
+// The two conditions coincide on strictly convex QPs (every formulation's), but for ties within
+// tol: when z_n crosses a restricted bound, z_r != z_n and some restricted row is active at z_r
+// (else z_r would be optimal for the rows the two share, hence z_n); when it does not, z_n is
+// feasible for P_r and z_r = z_n, active on a restricted row only if z_n lies on its bound. So
+// binding = restricted_active = nominal_crosses but for such ties (measured: equal in every one of
+// the 1344 counts the committed reports and docs print).
 #pragma once
 
 #include <string>
