@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "random_semidefinite_qp.hpp"
@@ -300,6 +302,27 @@ TEST(SemidefiniteQp, TheReportedResidualsAreThoseOfTheReturnedPoint) {
   EXPECT_GE(optimal, 390);
   EXPECT_GT(decided_by_lower, 0) << "no seed where the lower side decides the primal residual: the test cannot tell";
   EXPECT_GT(decided_by_equality, 0) << "no seed where an equality decides the primal residual: the test cannot tell";
+}
+
+// An infeasible semidefinite QP (x2 <= 1 and x2 >= 2, H = diag(1, 0)): not OPTIMAL, and the point
+// it returns is reported with its own residuals. Any x violates one of the two rows by at least
+// 0.5, so a primal residual of 0 (a failed step's defaults) would read as a feasible point.
+TEST(SemidefiniteQp, AnInfeasibleProblemReportsItsPointsViolation) {
+  QpProblem qp;
+  qp.H = Eigen::Vector2d(1.0, 0.0).asDiagonal();
+  qp.f = Eigen::Vector2d(0.0, -1.0);
+  qp.A.resize(2, 2);
+  qp.A << 0.0, 1.0, 0.0, 1.0;
+  const double inf = std::numeric_limits<double>::infinity();
+  qp.l = Eigen::Vector2d(-inf, 2.0);
+  qp.u = Eigen::Vector2d(1.0, inf);
+  const QpResult r = solve_dense_qp(qp);
+  std::printf("%s\n", r.BriefReport().c_str());
+  EXPECT_NE(r.status, QpStatus::kOptimal);
+  ASSERT_TRUE(r.x.allFinite()) << r.BriefReport();
+  const double x2 = r.x(1);
+  EXPECT_EQ(r.primal_residual, std::max({0.0, x2 - 1.0, 2.0 - x2})) << r.BriefReport();
+  EXPECT_GE(r.primal_residual, 0.5) << r.BriefReport();
 }
 
 // kkt_residuals, the gate of the proximal loop (and of every solver's report), reports each kind

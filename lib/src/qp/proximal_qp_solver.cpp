@@ -308,7 +308,7 @@ const QpResult& ProximalQpSolver::solve() {
     if (failed) {
       why << "proximal step " << outer_ << " (H + " << eps_ << " I): " << to_string(r.status)
           << (r.message.empty() ? "" : ": " + r.message);
-      result_.objective = 0.5 * r.x.dot(problem_.H * r.x) + problem_.f.dot(r.x);
+      report_point();  // the failed step's point: an infeasible problem's shows its violation
       return done(r.status, why.str());
     }
     const Eigen::VectorXd step = r.x - center_;
@@ -356,18 +356,7 @@ const QpResult& ProximalQpSolver::solve() {
   // The KKT gate on the original problem (eps not in it).
   const Eigen::VectorXd& x = result_.x;
   const KktResiduals kkt = kkt_residuals(problem_, x, result_.y_equality, result_.z_inequality);
-  Eigen::VectorXd g = problem_.H * x + problem_.f;
-  if (problem_.E.rows()) g += problem_.E.transpose() * result_.y_equality;
-  if (problem_.A.rows()) g += problem_.A.transpose() * result_.z_inequality;
-  result_.dual_residual = n ? g.cwiseAbs().maxCoeff() : 0.0;
-  double primal = 0.0;
-  for (Eigen::Index i = 0; i < problem_.E.rows(); ++i) primal = std::max(primal, std::abs(problem_.E.row(i).dot(x) - problem_.e(i)));
-  for (Eigen::Index i = 0; i < problem_.A.rows(); ++i) {
-    const double ax = problem_.A.row(i).dot(x);
-    primal = std::max({primal, problem_.l(i) - ax, ax - problem_.u(i)});
-  }
-  result_.primal_residual = primal;
-  result_.objective = 0.5 * x.dot(problem_.H * x) + problem_.f.dot(x);
+  report_point();
   if (outer_ > proximal_.max_outer_iterations) {
     why << "the proximal loop did not settle in " << proximal_.max_outer_iterations << " steps (eps " << eps_
         << "; KKT residual " << kkt.max() << ")";
@@ -385,6 +374,26 @@ const QpResult& ProximalQpSolver::solve() {
     return done(QpStatus::kInaccurate, why.str());
   }
   return done(QpStatus::kOptimal, "");
+}
+
+void ProximalQpSolver::report_point() {
+  const Eigen::VectorXd& x = result_.x;
+  if (!x.allFinite()) {
+    result_.objective = result_.primal_residual = result_.dual_residual = std::numeric_limits<double>::quiet_NaN();
+    return;
+  }
+  Eigen::VectorXd g = problem_.H * x + problem_.f;
+  if (problem_.E.rows()) g += problem_.E.transpose() * result_.y_equality;
+  if (problem_.A.rows()) g += problem_.A.transpose() * result_.z_inequality;
+  result_.dual_residual = g.size() ? g.cwiseAbs().maxCoeff() : 0.0;
+  double primal = 0.0;
+  for (Eigen::Index i = 0; i < problem_.E.rows(); ++i) primal = std::max(primal, std::abs(problem_.E.row(i).dot(x) - problem_.e(i)));
+  for (Eigen::Index i = 0; i < problem_.A.rows(); ++i) {
+    const double ax = problem_.A.row(i).dot(x);
+    primal = std::max({primal, problem_.l(i) - ax, ax - problem_.u(i)});
+  }
+  result_.primal_residual = primal;
+  result_.objective = 0.5 * x.dot(problem_.H * x) + problem_.f.dot(x);
 }
 
 QpResult solve_dense_qp(const QpProblem& problem, const QpSettings& settings, const ProximalSettings& proximal) {

@@ -92,6 +92,9 @@ class ProximalQpSolver {
   // The working set's KKT system of the original H solved directly (see above); true and the
   // result's x, y, z set when it passes the KKT gate at 1e-3 optimality_tolerance.
   bool polish(const std::vector<ActiveConstraint>& working);
+  // result_'s objective, primal and dual residuals, on the original problem, of its x, y, z (NaN for
+  // an x that is not finite): every status reports the point it returns.
+  void report_point();
 
   QpSettings settings_;
   ProximalSettings proximal_;
