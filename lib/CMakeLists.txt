@@ -12,6 +12,7 @@ add_custom_target(include_direction ALL
 
 set(TUBEMPC_CORE_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/common/checks.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/common/number_text.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/common/resources.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/io/process.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/model/lti_system.cpp

@@ -36,6 +36,7 @@ function(tubempc_test name)
 endfunction()
 
 tubempc_test(test_model)
+tubempc_test(test_number_text)
 tubempc_test(test_lqr)
 tubempc_test(test_sets LIBS tubempc::exact)
 tubempc_test(test_reachable_sets LIBS tubempc::exact)

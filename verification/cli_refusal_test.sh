@@ -341,6 +341,9 @@ else
   rd_case "a CoM feedback gain above 10" 's/^com_height: /com_feedback: {position: 10.5}\ncom_height: /' "com_feedback.position: expected a gain in [0, 10], got 10.5"
   rd_case "a CoM velocity feedback above 10 s" 's/^com_height: /com_feedback: {velocity: 12}\ncom_height: /' "com_feedback.velocity: expected s in [0, 10], got 12"
   rd_case "a CoM velocity feedback below 0" 's/^com_height: /com_feedback: {velocity: -1}\ncom_height: /' "com_feedback.velocity: expected s in [0, 10], got -1"
+  # Values quoted as written (common/number_text.hpp), not in std::to_string's six fixed decimals.
+  rd_case "a tiny negative leg stiffness" 's/^  leg_stiffness: 100000 /  leg_stiffness: -1e-6 /' "servo.leg_stiffness: expected a positive number, got -1e-06"
+  rd_case "a fall height above the CoM height" 's/^fall_pelvis_height: 0.5 /fall_pelvis_height: 0.9 /' "fall_pelvis_height: expected a height below com_height (0.8 m), got 0.9"
   rd_case "an unknown key of com_feedback" 's/^com_height: /com_feedback: {damping: 0.1}\ncom_height: /' "com_feedback.damping: unknown key"
   rd_case "a gain file that does not exist" 's|gains_file: pdgains/PDgains_sim.dat|gains_file: no_such_gains.dat|' "servo.gains_file: $work/rd_robot/no_such_gains.dat cannot be read"
   rd_case "a control sample that is not the scenario's delta" 's/^steps_per_sample: 10 /steps_per_sample: 20 /' "sampling.delta: 0.01 s is not the control sample of JVRC-1, 20 steps"

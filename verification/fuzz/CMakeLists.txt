@@ -13,7 +13,7 @@ set(SRC ${TUBEMPC_SOURCE_DIR}/lib/src)
 add_compile_options(-O1 -g -fsanitize=fuzzer-no-link,address)
 add_compile_definitions(NDEBUG)
 add_library(fuzz_core STATIC
-  ${SRC}/common/checks.cpp ${SRC}/common/resources.cpp ${SRC}/model/lti_system.cpp ${SRC}/lqr/dare.cpp
+  ${SRC}/common/checks.cpp ${SRC}/common/number_text.cpp ${SRC}/common/resources.cpp ${SRC}/model/lti_system.cpp ${SRC}/lqr/dare.cpp
   ${SRC}/sets/linear_program.cpp ${SRC}/sets/sets.cpp ${SRC}/sets/reachable_sets.cpp ${SRC}/qp/qp_problem.cpp
   ${SRC}/qp/dense_qp_solver.cpp ${SRC}/qp/stage_qp.cpp ${SRC}/mpc/restricted_mpc.cpp ${SRC}/io/files.cpp ${SRC}/io/process.cpp
   ${SRC}/sim/closed_loop.cpp ${SRC}/sim/disturbance_source.cpp ${SRC}/sim/disturbance_registry.cpp ${SRC}/sim/disturbances/zero.cpp

@@ -1,5 +1,6 @@
 // The only translation unit with Ceres (with the benchmark's and the tests' callers of fit_lip).
 #include "tubempc/fit/lip_fit.hpp"
+#include "tubempc/common/number_text.hpp"
 
 #include <ceres/ceres.h>
 
@@ -229,7 +230,7 @@ double lag1_correlation(const GaitLog& log, const std::vector<char>& gap, double
 }  // namespace
 
 double normal_two_sided_quantile(double confidence) {
-  if (!(confidence > 0 && confidence < 1)) throw InvalidValueError("confidence = " + std::to_string(confidence) + " must lie in (0, 1)");
+  if (!(confidence > 0 && confidence < 1)) throw InvalidValueError("confidence = " + number_text(confidence) + " must lie in (0, 1)");
   // P(|Z| <= z) = erf(z / sqrt 2): bisection.
   double lo = 0, hi = 40;
   for (int i = 0; i < 200; ++i) {
@@ -245,7 +246,7 @@ bool LipFitOptions::IsValid(std::string* why) const {
     return false;
   };
   if (!(gravity > 0)) return fail("gravity must be positive");
-  if (!(confidence > 0 && confidence < 1)) return fail("--confidence = " + std::to_string(confidence) + " must lie in (0, 1)");
+  if (!(confidence > 0 && confidence < 1)) return fail("--confidence = " + number_text(confidence) + " must lie in (0, 1)");
   if (window < 3) return fail("--window = " + std::to_string(window) + " must be >= 3");
   if (!(initial_com_height > 0)) return fail("initial_com_height must be positive");
   if (!(residual_quantile > 0 && residual_quantile <= 1)) return fail("residual_quantile must lie in (0, 1]");
@@ -254,11 +255,11 @@ bool LipFitOptions::IsValid(std::string* why) const {
   if (!(min_com_height > 0 && max_com_height > min_com_height)) return fail("need 0 < min_com_height < max_com_height");
   if (!(max_omega_relative_error > 0)) return fail("max_omega_relative_error must be positive");
   if (!(max_residual_correlation > 0 && max_residual_correlation <= 1)) return fail("max_residual_correlation must lie in (0, 1]");
-  if (!(known_omega >= 0) || !std::isfinite(known_omega)) return fail("--omega = " + std::to_string(known_omega) + " must be finite and > 0");
+  if (!(known_omega >= 0) || !std::isfinite(known_omega)) return fail("--omega = " + number_text(known_omega) + " must be finite and > 0");
   const double known_height = known_omega > 0 ? gravity / (known_omega * known_omega) : 0.0;
   if (known_omega > 0 && !(known_height >= min_com_height && known_height <= max_com_height)) {
-    return fail("--omega = " + std::to_string(known_omega) + " 1/s is h_CoM = g / omega^2 = " + std::to_string(known_height) +
-                " m, outside [" + std::to_string(min_com_height) + ", " + std::to_string(max_com_height) + "] m");
+    return fail("--omega = " + number_text(known_omega) + " 1/s is h_CoM = g / omega^2 = " + number_text(known_height) +
+                " m, outside [" + number_text(min_com_height) + ", " + number_text(max_com_height) + "] m");
   }
   return true;
 }

@@ -1,4 +1,5 @@
 #include "tubempc/gait/is_mpc_gait.hpp"
+#include "tubempc/common/number_text.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -24,9 +25,9 @@ bool IsMpcGaitOptions::IsValid(std::string* why) const {
     return false;
   };
   if (horizon < 1) return fail("horizon = " + std::to_string(horizon) + " must be >= 1");
-  if (!(input_weight > 0) || !std::isfinite(input_weight)) return fail("input_weight (Psi) = " + std::to_string(input_weight) + " must be positive");
+  if (!(input_weight > 0) || !std::isfinite(input_weight)) return fail("input_weight (Psi) = " + number_text(input_weight) + " must be positive");
   if (!(zmp_tracking_weight >= 0) || !std::isfinite(zmp_tracking_weight))
-    return fail("zmp_tracking_weight (beta) = " + std::to_string(zmp_tracking_weight) + " must be finite and >= 0");
+    return fail("zmp_tracking_weight (beta) = " + number_text(zmp_tracking_weight) + " must be finite and >= 0");
   return true;
 }
 
@@ -106,7 +107,7 @@ std::string IsMpcAxis::describe_restriction(int k) const {
 
 IsMpcRestriction linear_is_mpc_restriction(double shrink, int N, const ZmpSchedule& schedule, double dt) {
   if (!(shrink >= 0) || !std::isfinite(shrink))
-    throw InvalidValueError("linear_is_mpc_restriction: shrink = " + std::to_string(shrink) + " m must be finite and >= 0");
+    throw InvalidValueError("linear_is_mpc_restriction: shrink = " + number_text(shrink) + " m must be finite and >= 0");
   if (N < 1 || schedule.size() == 0) throw InvalidValueError("linear_is_mpc_restriction: horizon >= 1 and a schedule are needed");
   IsMpcRestriction r;
   r.tight_upper.resize(N + 1);

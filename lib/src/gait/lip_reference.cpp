@@ -1,4 +1,5 @@
 #include "tubempc/gait/lip_reference.hpp"
+#include "tubempc/common/number_text.hpp"
 
 #include <cmath>
 #include <string>
@@ -8,8 +9,8 @@
 namespace tubempc {
 
 LipReference lip_reference(double omega, double delta, const Eigen::VectorXd& zmp) {
-  if (!(omega > 0) || !std::isfinite(omega)) throw InvalidValueError("lip_reference: omega = " + std::to_string(omega) + " must be > 0");
-  if (!(delta > 0) || !std::isfinite(delta)) throw InvalidValueError("lip_reference: delta = " + std::to_string(delta) + " must be > 0");
+  if (!(omega > 0) || !std::isfinite(omega)) throw InvalidValueError("lip_reference: omega = " + number_text(omega) + " must be > 0");
+  if (!(delta > 0) || !std::isfinite(delta)) throw InvalidValueError("lip_reference: delta = " + number_text(delta) + " must be > 0");
   if (zmp.size() < 2 || !zmp.allFinite()) throw InvalidValueError("lip_reference: the ZMP path needs >= 2 finite samples");
   const Eigen::Index K = zmp.size() - 1;
   LipReference r;

@@ -1,4 +1,5 @@
 #include "tubempc/gait/lip_residual.hpp"
+#include "tubempc/common/number_text.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -48,7 +49,7 @@ LipResidualStats stats_of(const std::vector<Eigen::Vector3d>& r, const std::vect
 
 LipResiduals lip_residuals(const GaitRunResult& run, double omega, double delta) {
   if (!(omega > 0) || !(delta > 0))
-    throw InvalidValueError("lip_residuals: omega = " + std::to_string(omega) + " and delta = " + std::to_string(delta) +
+    throw InvalidValueError("lip_residuals: omega = " + number_text(omega) + " and delta = " + number_text(delta) +
                             " must be positive");
   const LtiSystem lip = lip_discrete_closed_form(omega, delta, Eigen::Vector3d::Zero());
   const Eigen::Matrix3d A = lip.A();

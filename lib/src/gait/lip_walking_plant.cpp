@@ -1,4 +1,5 @@
 #include "tubempc/gait/lip_walking_plant.hpp"
+#include "tubempc/common/number_text.hpp"
 
 #include <cmath>
 
@@ -9,7 +10,7 @@ namespace tubempc {
 
 namespace {
 const GaitPlant& checked(const GaitPlant& p) {
-  if (!(p.omega > 0)) throw InvalidValueError("GaitPlant: omega = " + std::to_string(p.omega) + " must be positive");
+  if (!(p.omega > 0)) throw InvalidValueError("GaitPlant: omega = " + number_text(p.omega) + " must be positive");
   return p;
 }
 Box axis_box(const GaitPlant& p, int a) {

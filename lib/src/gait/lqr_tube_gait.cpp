@@ -1,4 +1,5 @@
 #include "tubempc/gait/lqr_tube_gait.hpp"
+#include "tubempc/common/number_text.hpp"
 
 #include <Eigen/LU>
 #include <algorithm>
@@ -19,12 +20,12 @@ bool LqrTubeOptions::IsValid(std::string* why) const {
     return false;
   };
   if (horizon < 1) return fail("horizon = " + std::to_string(horizon) + " must be >= 1");
-  if (!(psi > 0) || !std::isfinite(psi)) return fail("psi = " + std::to_string(psi) + " must be positive");
+  if (!(psi > 0) || !std::isfinite(psi)) return fail("psi = " + number_text(psi) + " must be positive");
   if (!(state_weight > 0) || !std::isfinite(state_weight))
-    return fail("state_weight = " + std::to_string(state_weight) + " must be positive");
+    return fail("state_weight = " + number_text(state_weight) + " must be positive");
   if (!(input_weight > 0) || !std::isfinite(input_weight))
-    return fail("input_weight = " + std::to_string(input_weight) + " must be positive");
-  if (!(max_row_condition > 1)) return fail("max_row_condition = " + std::to_string(max_row_condition) + " must be > 1");
+    return fail("input_weight = " + number_text(input_weight) + " must be positive");
+  if (!(max_row_condition > 1)) return fail("max_row_condition = " + number_text(max_row_condition) + " must be > 1");
   return true;
 }
 

@@ -1,4 +1,5 @@
 #include "tubempc/gait/sampled_plan.hpp"
+#include "tubempc/common/number_text.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -19,9 +20,9 @@ void check_plan_samples(const PlanePlan& plan, double dt, int horizon, double st
 }
 
 SampledPlan sample_plan(const PlanePlan& plan, double dt, int horizon, double stand) {
-  if (!(dt > 0) || !std::isfinite(dt)) throw InvalidValueError("sample_plan: dt = " + std::to_string(dt) + " must be positive");
+  if (!(dt > 0) || !std::isfinite(dt)) throw InvalidValueError("sample_plan: dt = " + number_text(dt) + " must be positive");
   if (horizon < 1) throw InvalidValueError("sample_plan: horizon = " + std::to_string(horizon) + " must be >= 1");
-  if (!(stand >= 0) || !std::isfinite(stand)) throw InvalidValueError("sample_plan: stand = " + std::to_string(stand) + " must be >= 0");
+  if (!(stand >= 0) || !std::isfinite(stand)) throw InvalidValueError("sample_plan: stand = " + number_text(stand) + " must be >= 0");
   validate_plan(plan);
   check_plan_samples(plan, dt, horizon, stand);
   SampledPlan s;

@@ -1,4 +1,5 @@
 #include "tubempc/mpc/restricted_mpc.hpp"
+#include "tubempc/common/number_text.hpp"
 
 #include <Eigen/LU>
 #include <cmath>
@@ -120,7 +121,7 @@ RestrictedConstraintMpc::RestrictedConstraintMpc(const LtiSystem& sys, const Lqr
   const Eigen::VectorXd eq = sys_.A() * target_.state + sys_.B() * target_.input - target_.state;
   if (eq.cwiseAbs().maxCoeff() > 1e-9 * std::max(1.0, target_.state.cwiseAbs().maxCoeff())) {
     throw InvalidValueError("target: (x_s, u_s) is not an equilibrium, |A x_s + B u_s - x_s| = " +
-                            std::to_string(eq.cwiseAbs().maxCoeff()));
+                            number_text(eq.cwiseAbs().maxCoeff()));
   }
   const int N = options_.horizon;
   check_memory_estimate("horizon = " + std::to_string(N) + " (" + std::to_string(N * m) + " QP variables)",

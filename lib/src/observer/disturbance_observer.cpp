@@ -1,4 +1,5 @@
 #include "tubempc/observer/disturbance_observer.hpp"
+#include "tubempc/common/number_text.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
@@ -12,7 +13,7 @@ namespace tubempc {
 
 bool ObserverOptions::IsValid(std::string* why) const {
   auto fail = [&](const std::string& name, double v, const char* rule) {
-    if (why) *why = name + " = " + std::to_string(v) + " " + rule;
+    if (why) *why = name + " = " + number_text(v) + " " + rule;
     return false;
   };
   struct Entry {
@@ -38,7 +39,7 @@ DisturbanceObserverModel::DisturbanceObserverModel(const Eigen::Matrix3d& A, con
     : dt_(sample_time), options_(options) {
   std::string why;
   if (!options.IsValid(&why)) throw InvalidValueError("ObserverOptions: " + why);
-  if (!(sample_time > 0)) throw InvalidValueError("DisturbanceObserverModel: sample_time = " + std::to_string(sample_time));
+  if (!(sample_time > 0)) throw InvalidValueError("DisturbanceObserverModel: sample_time = " + number_text(sample_time));
   A_.setZero();
   A_.topLeftCorner<3, 3>() = A;
   A_.block<3, 1>(0, 3) = D;
@@ -71,7 +72,7 @@ DisturbanceObserverModel::DisturbanceObserverModel(const Eigen::Matrix3d& A, con
   K_ = P_ * C_.transpose() * S.inverse();
   M_ = (Eigen::Matrix4d::Identity() - K_ * C_) * A_;
   rho_ = M_.eigenvalues().cwiseAbs().maxCoeff();
-  if (!(rho_ < 1.0)) throw InvalidValueError("DisturbanceObserverModel: the error dynamics are not Schur (rho = " + std::to_string(rho_) + ")");
+  if (!(rho_ < 1.0)) throw InvalidValueError("DisturbanceObserverModel: the error dynamics are not Schur (rho = " + number_text(rho_) + ")");
   // ebar / rbar = sum_n |e_4' M^n (I - K C) G|, summed until ||M^n||_F < 1e-15; the rest of the
   // series is at most ||M^n||_F times the part summed so far (each later term is e_4' M^j M^n G).
   const Eigen::Vector4d G = (Eigen::Matrix4d::Identity() - K_ * C_) * Eigen::Vector4d::UnitW();

@@ -1,4 +1,5 @@
 #include "tubempc/qp/dense_qp_solver.hpp"
+#include "tubempc/common/number_text.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -62,7 +63,7 @@ bool QpSettings::IsValid(std::string* why) const {
     return false;
   }
   if (!(infeasibility_radius > 0)) {
-    if (why) *why = "infeasibility_radius = " + std::to_string(infeasibility_radius) + " must be > 0";
+    if (why) *why = "infeasibility_radius = " + number_text(infeasibility_radius) + " must be > 0";
     return false;
   }
   if (!(optimality_tolerance > 0) || !(min_rcond >= 0) || max_variables < 1) {

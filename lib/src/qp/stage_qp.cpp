@@ -1,4 +1,5 @@
 #include "tubempc/qp/stage_qp.hpp"
+#include "tubempc/common/number_text.hpp"
 
 #include <Eigen/Cholesky>
 #include <algorithm>
@@ -25,13 +26,13 @@ bool StageQpOptions::IsValid(std::string* why) const {
     return false;
   };
   if (!(primal_tolerance > 0) || !std::isfinite(primal_tolerance))
-    return fail("primal_tolerance = " + std::to_string(primal_tolerance) + " must be positive and finite");
+    return fail("primal_tolerance = " + number_text(primal_tolerance) + " must be positive and finite");
   if (!(dual_tolerance > 0) || !std::isfinite(dual_tolerance))
-    return fail("dual_tolerance = " + std::to_string(dual_tolerance) + " must be positive and finite");
+    return fail("dual_tolerance = " + number_text(dual_tolerance) + " must be positive and finite");
   if (!(infeasibility_radius > 0))
-    return fail("infeasibility_radius = " + std::to_string(infeasibility_radius) + " must be > 0");
+    return fail("infeasibility_radius = " + number_text(infeasibility_radius) + " must be > 0");
   if (!(dependency_tolerance > 0) || !(dependency_tolerance < 1))
-    return fail("dependency_tolerance = " + std::to_string(dependency_tolerance) + " must lie in (0, 1)");
+    return fail("dependency_tolerance = " + number_text(dependency_tolerance) + " must lie in (0, 1)");
   if (max_iterations < 0) return fail("max_iterations = " + std::to_string(max_iterations) + " must be >= 0");
   return true;
 }

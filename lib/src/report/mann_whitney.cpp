@@ -1,4 +1,5 @@
 #include "tubempc/report/mann_whitney.hpp"
+#include "tubempc/common/number_text.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -37,7 +38,7 @@ MannWhitneyResult mann_whitney_u(const std::vector<double>& a, const std::vector
   std::vector<double> all(a);
   all.insert(all.end(), b.begin(), b.end());
   for (double v : all)
-    if (!std::isfinite(v)) throw InvalidValueError("mann_whitney_u: a sample holds " + std::to_string(v));
+    if (!std::isfinite(v)) throw InvalidValueError("mann_whitney_u: a sample holds " + number_text(v));
   std::vector<int> order(static_cast<size_t>(n));
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](int i, int j) { return all[size_t(i)] < all[size_t(j)]; });

@@ -1,4 +1,5 @@
 #include "tubempc/robot/humanoid.hpp"
+#include "tubempc/common/number_text.hpp"
 
 #include <mujoco/mujoco.h>
 
@@ -20,7 +21,7 @@ bool HumanoidOptions::IsValid(std::string* why) const {
     return false;
   };
   if (robot.model.empty()) return fail("robot.model: the MJCF scene path is empty (load_robot_description gives one)");
-  if (!(ik_damping > 0)) return fail("ik_damping = " + std::to_string(ik_damping) + " must be > 0");
+  if (!(ik_damping > 0)) return fail("ik_damping = " + number_text(ik_damping) + " must be > 0");
   if (!(com_weight > 0) || !(foot_weight > 0) || !(pelvis_weight >= 0) || !(posture_weight >= 0))
     return fail("task weights: com and foot must be > 0, pelvis and posture >= 0");
   return true;

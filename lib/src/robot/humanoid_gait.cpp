@@ -1,4 +1,5 @@
 #include "tubempc/robot/humanoid_gait.hpp"
+#include "tubempc/common/number_text.hpp"
 
 #include <sstream>
 
@@ -18,22 +19,22 @@ bool HumanoidWalkOptions::IsValid(std::string* why) const {
     if (why) *why = m;
     return false;
   };
-  if (!(com_height > 0.3 && com_height < 1.2)) return fail("com_height = " + std::to_string(com_height) + " must lie in (0.3, 1.2) m");
-  if (!(swing_height >= 0 && swing_height < 0.3)) return fail("swing_height = " + std::to_string(swing_height) + " must lie in [0, 0.3) m");
+  if (!(com_height > 0.3 && com_height < 1.2)) return fail("com_height = " + number_text(com_height) + " must lie in (0.3, 1.2) m");
+  if (!(swing_height >= 0 && swing_height < 0.3)) return fail("swing_height = " + number_text(swing_height) + " must lie in [0, 0.3) m");
   if (!(settle >= 0)) return fail("settle must be >= 0");
   if (!(zmp_admittance_gain >= 0 && zmp_admittance_gain <= 1000))
-    return fail("zmp_admittance_gain = " + std::to_string(zmp_admittance_gain) + " must lie in [0, 1000] 1/s^2");
+    return fail("zmp_admittance_gain = " + number_text(zmp_admittance_gain) + " must lie in [0, 1000] 1/s^2");
   if (!(zmp_admittance_bandwidth > 0 && zmp_admittance_bandwidth <= 50))
-    return fail("zmp_admittance_bandwidth = " + std::to_string(zmp_admittance_bandwidth) + " must lie in (0, 50] rad/s");
+    return fail("zmp_admittance_bandwidth = " + number_text(zmp_admittance_bandwidth) + " must lie in (0, 50] rad/s");
   if (!(command_correction >= 0 && command_correction <= 1))
-    return fail("command_correction = " + std::to_string(command_correction) + " must lie in [0, 1]");
+    return fail("command_correction = " + number_text(command_correction) + " must lie in [0, 1]");
   if (!(fall_pelvis_height > 0)) return fail("fall_pelvis_height must be > 0");
-  if (!(film_period > 0)) return fail("film_period = " + std::to_string(film_period) + " must be > 0");
+  if (!(film_period > 0)) return fail("film_period = " + number_text(film_period) + " must be > 0");
   for (size_t i = 0; i < pushes.size(); ++i) {
     const PelvisPush& p = pushes[i];
     const std::string n = "pushes[" + std::to_string(i) + "]";
-    if (!(p.t_start >= 0) || !std::isfinite(p.t_start)) return fail(n + ".t_start = " + std::to_string(p.t_start) + " must be >= 0");
-    if (!(p.duration > 0 && p.duration <= 10)) return fail(n + ".duration = " + std::to_string(p.duration) + " must lie in (0, 10] s");
+    if (!(p.t_start >= 0) || !std::isfinite(p.t_start)) return fail(n + ".t_start = " + number_text(p.t_start) + " must be >= 0");
+    if (!(p.duration > 0 && p.duration <= 10)) return fail(n + ".duration = " + number_text(p.duration) + " must lie in (0, 10] s");
     if (!p.impulse.allFinite()) return fail(n + ".impulse must be finite");
   }
   return true;
@@ -169,8 +170,8 @@ class HumanoidWalkingPlant final : public WalkingPlant {
     dt_ = robot.timestep();
     ticks_ = robot.steps_per_sample();
     if (std::abs(ticks_ * dt_ - sp.dt) > 1e-9)
-      throw InvalidValueError("simulate_gait_on_humanoid: sampling.delta = " + std::to_string(sp.dt) + " s is not the robot's control sample, " +
-                              std::to_string(ticks_) + " steps (steps_per_sample) of " + std::to_string(dt_) + " s");
+      throw InvalidValueError("simulate_gait_on_humanoid: sampling.delta = " + number_text(sp.dt) + " s is not the robot's control sample, " +
+                              number_text(ticks_) + " steps (steps_per_sample) of " + number_text(dt_) + " s");
     const LtiSystem lip = lip_discrete_closed_form(model_omega, dt_, Eigen::Vector3d::Zero());
     A_ = lip.A();
     B_ = lip.B();

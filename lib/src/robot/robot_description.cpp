@@ -1,4 +1,5 @@
 #include "tubempc/robot/robot_description.hpp"
+#include "tubempc/common/number_text.hpp"
 
 #include <filesystem>
 #include <sstream>
@@ -39,7 +40,7 @@ using namespace yaml_strict;
 
 double positive_number(const YAML::Node& n, const std::string& key) {
   const double v = number(n, key);
-  if (!(v > 0 && v < 1e12)) fail(key, "expected a positive number, got " + std::to_string(v));
+  if (!(v > 0 && v < 1e12)) fail(key, "expected a positive number, got " + number_text(v));
   return v;
 }
 
@@ -100,15 +101,15 @@ RobotDescription parse(const std::string& text, const std::filesystem::path& fil
     if (f["position"]) d.com_position_feedback = number(f["position"], "com_feedback.position");
     if (f["velocity"]) d.com_velocity_feedback = number(f["velocity"], "com_feedback.velocity");
     if (!(d.com_position_feedback >= 0 && d.com_position_feedback <= 10))
-      fail("com_feedback.position", "expected a gain in [0, 10], got " + std::to_string(d.com_position_feedback));
+      fail("com_feedback.position", "expected a gain in [0, 10], got " + number_text(d.com_position_feedback));
     if (!(d.com_velocity_feedback >= 0 && d.com_velocity_feedback <= 10))
-      fail("com_feedback.velocity", "expected s in [0, 10], got " + std::to_string(d.com_velocity_feedback));
+      fail("com_feedback.velocity", "expected s in [0, 10], got " + number_text(d.com_velocity_feedback));
   }
   d.com_height = positive_number(required(root, "com_height", "com_height"), "com_height");
   d.fall_pelvis_height = positive_number(required(root, "fall_pelvis_height", "fall_pelvis_height"), "fall_pelvis_height");
   if (!(d.fall_pelvis_height < d.com_height))
-    fail("fall_pelvis_height", "expected a height below com_height (" + std::to_string(d.com_height) + " m), got " +
-                                   std::to_string(d.fall_pelvis_height));
+    fail("fall_pelvis_height", "expected a height below com_height (" + number_text(d.com_height) + " m), got " +
+                                   number_text(d.fall_pelvis_height));
   d.steps_per_sample = int(integer(required(root, "steps_per_sample", "steps_per_sample"), "steps_per_sample", 1, 100000));
   return d;
 }

@@ -1,4 +1,5 @@
 #include "tubempc/sets/reachable_sets.hpp"
+#include "tubempc/common/number_text.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
@@ -140,7 +141,7 @@ RestrictedBounds restricted_bounds(const ReachableSetSequence& reach, const Eige
 
 bool RinfOptions::IsValid(std::string* why) const {
   if (!(epsilon > 0) || !std::isfinite(epsilon)) {
-    if (why) *why = "epsilon = " + std::to_string(epsilon) + " must be finite and > 0";
+    if (why) *why = "epsilon = " + number_text(epsilon) + " must be finite and > 0";
     return false;
   }
   if (max_s < 1) {
@@ -231,7 +232,7 @@ RinfApproximation approximate_minimal_rpi(const Eigen::MatrixXd& Phi, const Eige
         std::ostringstream os;
         os << "approximate_minimal_rpi: the H-representation of D W (" << WDh.num_constraints() << " facets) does not "
            << "reproduce its support in direction " << (sg > 0 ? "+" : "-") << "e_" << i << " (zonotope " << hz
-           << ", H-representation " << (lp.status == LpStatus::kOptimal ? std::to_string(lp.value) : "unbounded")
+           << ", H-representation " << (lp.status == LpStatus::kOptimal ? number_text(lp.value) : "unbounded")
            << "): refusing a wrong outer approximation";
         throw ConvergenceError(os.str());
       }
@@ -280,8 +281,8 @@ RinfApproximation approximate_minimal_rpi(const Eigen::MatrixXd& Phi, const Eige
       }
       out.set = Zonotope(out.center, G);
       if (!(alpha >= 0.0 && alpha < 1.0) || !(eps >= 0.0 && eps <= options.epsilon) || !out.set.generators().allFinite()) {
-        throw ConvergenceError("approximate_minimal_rpi: the result fails its self-check (alpha = " + std::to_string(alpha) +
-                               ", epsilon = " + std::to_string(eps) + ")");
+        throw ConvergenceError("approximate_minimal_rpi: the result fails its self-check (alpha = " + number_text(alpha) +
+                               ", epsilon = " + number_text(eps) + ")");
       }
       return out;
     }
