@@ -6,6 +6,7 @@
 // the summary's verdict.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -92,6 +93,38 @@ TEST(RobotFall, APushThatFellsTheRobotIsAFallWithItsTimeAndCauseAndOneFarBelowIs
   const GaitSummary s = soft.run().summary;
   EXPECT_TRUE(is_balanced(s)) << balance_failure(s);
   EXPECT_FALSE(robot_has_fallen(soft));
+}
+
+// A sample with no foot on the floor has no support polygon and no measured ZMP: its margin is
+// NaN, counted in no_zmp_samples and left out of the minimum, which is over the samples that
+// have one (the robot had logged a margin of -1 m there, a number nothing had measured). Read
+// against the robot's own contact log: the feet in the polygon at each sample.
+TEST(RobotFall, ASampleWithNoFootOnTheFloorHasNoMarginAndIsCountedApart) {
+  GaitExperiment g = build_gait_experiment(pushed(jvrc1_scenario("nominal-mpc"), "left", "mid-single-support", 3, 40.0));
+  const GaitRunResult r = g.run();
+  const GaitSummary& m = r.summary;
+  const HumanoidJointLog& joints = walk_of(g).joints;
+  ASSERT_EQ(joints.polygon_feet.size(), Eigen::Index(r.log.size()));
+  int airborne = 0, outside = 0;
+  double min_margin = INFINITY;
+  for (size_t k = 0; k < r.log.size(); ++k) {
+    const double margin = r.log[k].polygon_margin;
+    if (joints.polygon_feet(Eigen::Index(k)) == 0) {
+      ++airborne;
+      EXPECT_TRUE(std::isnan(margin)) << "sample " << k << ": no foot on the floor, margin " << margin;
+    } else {
+      ASSERT_TRUE(std::isfinite(margin)) << "sample " << k;
+      min_margin = std::min(min_margin, margin);
+      outside += margin < -1e-9;
+    }
+  }
+  std::printf("40 N s left: %d of %zu samples with no foot on the floor; %s\n", airborne, r.log.size(), balance_remarks(m).c_str());
+  ASSERT_GT(airborne, 0) << "the case needs samples with no foot on the floor: find another push";
+  EXPECT_EQ(m.no_zmp_samples, airborne);
+  EXPECT_EQ(m.polygon_violations, outside);
+  EXPECT_EQ(m.min_polygon_margin, min_margin);
+  EXPECT_GT(m.min_polygon_margin, -1.0 + 1e-6) << "the minimum is a measured margin, not the old sentinel";
+  EXPECT_NE(balance_remarks(m).find(std::to_string(airborne) + " with no foot on the floor"), std::string::npos) << balance_remarks(m);
 }
 
 TEST(RobotFall, ABodyOnTheFloorIsAFallWhateverThePelvisHeight) {

@@ -1,6 +1,5 @@
 // The only translation unit with Ceres (with the benchmark's and the tests' callers of fit_lip).
 #include "tubempc/fit/lip_fit.hpp"
-#include "tubempc/common/number_text.hpp"
 
 #include <ceres/ceres.h>
 
@@ -10,6 +9,7 @@
 #include <sstream>
 
 #include "tubempc/common/errors.hpp"
+#include "tubempc/common/number_text.hpp"
 #include "tubempc/model/lti_system.hpp"
 
 namespace tubempc {

@@ -1,5 +1,6 @@
 #include "tubempc/gait/balance.hpp"
 
+#include <cmath>
 #include <sstream>
 
 #include "tubempc/common/errors.hpp"
@@ -33,7 +34,9 @@ std::string fall_failure(const GaitSummary& s) {
     clause("stood " + digits(s.stand_time, 6) + " s after its last step, not " + three_digits(kStandAfterLastStep) + " s");
   if (!(s.final_com_speed >= 0 && s.final_com_speed < kRestSpeed))
     clause("not at rest after the stand: the CoM at " + three_digits(s.final_com_speed) + " m/s (at rest: below " + three_digits(kRestSpeed) + ")");
-  if (!(s.final_com_margin >= 0))
+  if (std::isnan(s.final_com_margin))
+    clause("no foot on the floor after the stand");
+  else if (!(s.final_com_margin >= 0))
     clause("the CoM " + three_digits(-s.final_com_margin) + " m outside the support polygon after the stand");
   return os.str();
 }
@@ -45,7 +48,12 @@ std::string balance_remarks(const GaitSummary& s) {
   os << "DCM error " << three_digits(s.max_dcm_error_axis[0]) << " / " << three_digits(s.max_dcm_error_axis[1]) << " m on x / y";
   if (s.first_dcm_violation >= 0) os << " (above its limit from sample " << s.first_dcm_violation << ")";
   os << ", " << s.infeasible_steps[0] + s.infeasible_steps[1] << " infeasible QPs, ZMP margin " << three_digits(s.min_polygon_margin) << " m";
-  if (s.polygon_violations > 0) os << " (" << s.polygon_violations << " samples outside)";
+  if (s.polygon_violations > 0 || s.no_zmp_samples > 0) {
+    os << " (";
+    if (s.polygon_violations > 0) os << s.polygon_violations << " samples outside";
+    if (s.no_zmp_samples > 0) os << (s.polygon_violations > 0 ? ", " : "") << s.no_zmp_samples << " with no foot on the floor";
+    os << ")";
+  }
   return os.str();
 }
 

@@ -41,6 +41,7 @@ std::string GaitSummary::to_json() const {
   j["fall_cause"] = fall_cause;
   j["judged_by_fall"] = judged_by_fall;
   if (judged_by_fall) {
+    j["no_zmp_samples"] = no_zmp_samples;
     j["stand_time"] = stand_time;
     j["final_com_speed"] = final_com_speed;
     j["final_com_margin"] = final_com_margin;
@@ -80,8 +81,12 @@ double account_gait_sample(const SampledPlan& plan, int k, const double dcm_limi
 double account_gait_sample(double polygon_margin, int k, const double dcm_limit[2], GaitStepLog* L, GaitSummary* sum,
                            double outside_tolerance) {
   L->polygon_margin = polygon_margin;
-  sum->min_polygon_margin = std::min(sum->min_polygon_margin, L->polygon_margin);
-  if (L->polygon_margin < -outside_tolerance) ++sum->polygon_violations;
+  if (std::isnan(polygon_margin)) {
+    ++sum->no_zmp_samples;  // no polygon and no ZMP: not a margin, and not one of the minimum's samples
+  } else {
+    sum->min_polygon_margin = std::min(sum->min_polygon_margin, polygon_margin);
+    if (polygon_margin < -outside_tolerance) ++sum->polygon_violations;
+  }
   const double dcm = std::max(L->dcm_error[0], L->dcm_error[1]);
   sum->max_dcm_error = std::max(sum->max_dcm_error, dcm);
   for (int a = 0; a < 2; ++a) {

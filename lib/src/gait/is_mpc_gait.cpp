@@ -1,10 +1,10 @@
 #include "tubempc/gait/is_mpc_gait.hpp"
-#include "tubempc/common/number_text.hpp"
 
 #include <cmath>
 #include <sstream>
 
 #include "tubempc/common/errors.hpp"
+#include "tubempc/common/number_text.hpp"
 #include "tubempc/gait/lip_reference.hpp"
 
 namespace tubempc {

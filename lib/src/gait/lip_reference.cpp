@@ -1,10 +1,10 @@
 #include "tubempc/gait/lip_reference.hpp"
-#include "tubempc/common/number_text.hpp"
 
 #include <cmath>
 #include <string>
 
 #include "tubempc/common/errors.hpp"
+#include "tubempc/common/number_text.hpp"
 
 namespace tubempc {
 

@@ -1,11 +1,11 @@
 #include "tubempc/gait/lip_residual.hpp"
-#include "tubempc/common/number_text.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
 #include "tubempc/common/errors.hpp"
+#include "tubempc/common/number_text.hpp"
 #include "tubempc/model/lti_system.hpp"
 
 namespace tubempc {

@@ -1,9 +1,9 @@
 #include "tubempc/gait/lip_walking_plant.hpp"
-#include "tubempc/common/number_text.hpp"
 
 #include <cmath>
 
 #include "tubempc/common/errors.hpp"
+#include "tubempc/common/number_text.hpp"
 #include "tubempc/model/lti_system.hpp"
 
 namespace tubempc {

@@ -1,5 +1,4 @@
 #include "tubempc/gait/lqr_tube_gait.hpp"
-#include "tubempc/common/number_text.hpp"
 
 #include <Eigen/LU>
 #include <algorithm>
@@ -9,6 +8,7 @@
 
 #include "tubempc/common/checks.hpp"
 #include "tubempc/common/errors.hpp"
+#include "tubempc/common/number_text.hpp"
 #include "tubempc/gait/lip_reference.hpp"
 #include "tubempc/sets/reachable_sets.hpp"
 

@@ -1,10 +1,10 @@
 #include "tubempc/gait/sampled_plan.hpp"
-#include "tubempc/common/number_text.hpp"
 
 #include <cmath>
 #include <sstream>
 
 #include "tubempc/common/errors.hpp"
+#include "tubempc/common/number_text.hpp"
 
 namespace tubempc {
 

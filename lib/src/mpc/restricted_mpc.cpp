@@ -1,5 +1,4 @@
 #include "tubempc/mpc/restricted_mpc.hpp"
-#include "tubempc/common/number_text.hpp"
 
 #include <Eigen/LU>
 #include <cmath>
@@ -7,6 +6,7 @@
 #include <sstream>
 
 #include "tubempc/common/checks.hpp"
+#include "tubempc/common/number_text.hpp"
 #include "tubempc/sets/linear_program.hpp"
 
 namespace tubempc {

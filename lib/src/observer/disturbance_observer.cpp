@@ -1,5 +1,4 @@
 #include "tubempc/observer/disturbance_observer.hpp"
-#include "tubempc/common/number_text.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
@@ -7,6 +6,7 @@
 #include <cmath>
 
 #include "tubempc/common/errors.hpp"
+#include "tubempc/common/number_text.hpp"
 #include "tubempc/lqr/dare.hpp"
 
 namespace tubempc {

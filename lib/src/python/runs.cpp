@@ -90,7 +90,7 @@ u = xdot_z, the disturbance w, the true-polygon margin of the ZMP and the DCM er
       .def_property_readonly("box_upper", [](py::object self) { return matrix_view(self.cast<const RunRecord&>().box_upper, self); })
       .def_property_readonly("dcm_error", [](py::object self) { return matrix_view(self.cast<const RunRecord&>().dcm_error, self); })
       .def_property_readonly("polygon_margin", [](py::object self) { return vector_view(self.cast<const RunRecord&>().polygon_margin, self); },
-                             "signed distance of the true ZMP to the true support polygon [m] (> 0 inside)")
+                             "signed distance of the true ZMP to the true support polygon [m] (> 0 inside; NaN on the robot at a sample with no foot on the floor)")
       .def_property_readonly("trajectory", [](const RunRecord& r) { return columns(r.result.to_csv()); },
                              "{column: array}: the columns of `tubempc run`'s trajectory.csv (status codes as numbers)")
       .def("to_csv", [](const RunRecord& r) { return r.result.to_csv().to_string(); }, "trajectory.csv's text")

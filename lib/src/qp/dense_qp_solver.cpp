@@ -1,5 +1,4 @@
 #include "tubempc/qp/dense_qp_solver.hpp"
-#include "tubempc/common/number_text.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -9,6 +8,7 @@
 #include <sstream>
 
 #include "tubempc/common/errors.hpp"
+#include "tubempc/common/number_text.hpp"
 
 namespace tubempc {
 

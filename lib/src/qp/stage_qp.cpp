@@ -1,5 +1,4 @@
 #include "tubempc/qp/stage_qp.hpp"
-#include "tubempc/common/number_text.hpp"
 
 #include <Eigen/Cholesky>
 #include <algorithm>
@@ -11,6 +10,7 @@
 
 #include "tubempc/common/checks.hpp"
 #include "tubempc/common/errors.hpp"
+#include "tubempc/common/number_text.hpp"
 
 namespace tubempc {
 

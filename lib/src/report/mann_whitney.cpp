@@ -1,5 +1,4 @@
 #include "tubempc/report/mann_whitney.hpp"
-#include "tubempc/common/number_text.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,6 +6,7 @@
 #include <string>
 
 #include "tubempc/common/errors.hpp"
+#include "tubempc/common/number_text.hpp"
 
 namespace tubempc {
 

@@ -1,5 +1,4 @@
 #include "tubempc/robot/humanoid.hpp"
-#include "tubempc/common/number_text.hpp"
 
 #include <mujoco/mujoco.h>
 
@@ -11,6 +10,7 @@
 #include <vector>
 
 #include "tubempc/common/errors.hpp"
+#include "tubempc/common/number_text.hpp"
 #include "mujoco_warnings.hpp"
 
 namespace tubempc {

@@ -1,5 +1,4 @@
 #include "tubempc/robot/humanoid_gait.hpp"
-#include "tubempc/common/number_text.hpp"
 
 #include <sstream>
 
@@ -7,8 +6,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "tubempc/common/errors.hpp"
+#include "tubempc/common/number_text.hpp"
 #include "tubempc/gait/support_polygon.hpp"
 #include "tubempc/model/lti_system.hpp"
 
@@ -253,9 +254,10 @@ class HumanoidWalkingPlant final : public WalkingPlant {
     const double planned = sp_.polygon(k).signed_distance(zmp);
     st_.min_planned_polygon_margin = std::min(st_.min_planned_polygon_margin, planned);
     if (planned < -1e-9) ++st_.planned_polygon_violations;
-    // No foot in contact (or no ZMP): nothing holds the robot; judged as a polygon violation of 1 m.
-    s->polygon_margin = -1.0;
-    s->com_polygon_margin = -1.0;
+    // No foot on the floor: no polygon and no measured ZMP, so no margin (NaN, counted apart in
+    // GaitSummary::no_zmp_samples; it had read -1 m, a number nothing had measured).
+    s->polygon_margin = std::numeric_limits<double>::quiet_NaN();
+    s->com_polygon_margin = std::numeric_limits<double>::quiet_NaN();
     if (!corners_.empty()) {
       convex_hull_into(&corners_, &hull_);
       if (meas_.zmp_valid) s->polygon_margin = hull_.signed_distance(zmp);
@@ -405,7 +407,7 @@ class HumanoidWalkingPlant final : public WalkingPlant {
   size_t next_landing_ = 0;
   double lift_off_yaw_offset_[2] = {0.0, 0.0};  // per foot: measured - planned yaw, last seen on the floor
   double next_frame_ = 0.0;
-  double last_com_speed_ = -1.0, last_com_margin_ = -1.0;  // at the last measurement
+  double last_com_speed_ = -1.0, last_com_margin_ = std::numeric_limits<double>::quiet_NaN();  // at the last measurement
   HumanoidWalkStats st_;
   std::vector<Eigen::Vector2d> corners_;
   ConvexPolygon hull_;

@@ -1,10 +1,10 @@
 #include "tubempc/robot/robot_description.hpp"
-#include "tubempc/common/number_text.hpp"
 
 #include <filesystem>
 #include <sstream>
 
 #include "tubempc/common/errors.hpp"
+#include "tubempc/common/number_text.hpp"
 #include "tubempc/io/files.hpp"
 #include "tubempc/io/yaml_strict.hpp"
 

@@ -1,5 +1,4 @@
 #include "tubempc/sets/reachable_sets.hpp"
-#include "tubempc/common/number_text.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
@@ -10,6 +9,7 @@
 
 #include "tubempc/common/checks.hpp"
 #include "tubempc/common/errors.hpp"
+#include "tubempc/common/number_text.hpp"
 #include "tubempc/common/resources.hpp"
 #include "tubempc/sets/linear_program.hpp"
 

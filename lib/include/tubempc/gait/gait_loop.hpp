@@ -46,7 +46,9 @@ struct GaitStepLog {
   int iterations[2] = {0, 0};
   double solve_us[2] = {0, 0};
   double box_lower[2] = {0, 0}, box_upper[2] = {0, 0};
-  double polygon_margin = 0.0;  // signed distance of the true ZMP to the true support polygon
+  // Signed distance of the true ZMP to the true support polygon; NaN on the robot at a sample
+  // with no foot on the floor (no support polygon, no measured ZMP): counted in no_zmp_samples.
+  double polygon_margin = 0.0;
   double dcm_error[2] = {0, 0};
 };
 
@@ -54,7 +56,8 @@ struct GaitSummary {
   int steps = 0;
   int infeasible_steps[2] = {0, 0};
   int polygon_violations = 0;    // samples with the ZMP outside the true polygon (margin < -1e-9)
-  double min_polygon_margin = 0.0;
+  double min_polygon_margin = 0.0;  // over the samples with a ZMP (no_zmp_samples left out)
+  int no_zmp_samples = 0;        // the robot: samples with no foot on the floor (margin NaN)
   double max_dcm_error = 0.0;    // over both axes
   double max_dcm_error_axis[2] = {0, 0};
   int planned_steps = 0;         // the plan's samples (steps < planned_steps: the run stopped)
@@ -66,7 +69,7 @@ struct GaitSummary {
   bool judged_by_fall = false;
   double stand_time = 0.0;       // s from the last planned touchdown to the last sample
   double final_com_speed = -1.0; // |CoM velocity| in the plane at the last sample [m/s] (-1: not measured)
-  double final_com_margin = 0.0; // signed distance of the CoM's ground point to the true polygon there [m]
+  double final_com_margin = 0.0; // signed distance of the CoM's ground point to the true polygon there [m] (NaN: no foot on the floor)
   int diverged_at = -1;          // the robot: the sample where the simulation diverged (run stopped
   std::string divergence;        // before it: no figure comes from the diverged part), and why
   double solve_median_us = 0.0, solve_p90_us = 0.0;  // per QP (both axes)
