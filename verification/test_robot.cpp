@@ -618,8 +618,21 @@ TEST(Humanoid, CompareOnTheRobotReportsTheLandingsOfEachWalk) {
   EXPECT_NE(md.find("feet landed / planned"), std::string::npos) << md;
   EXPECT_NE(md.find(std::to_string(row.landings) + " / " + std::to_string(row.planned_landings)), std::string::npos) << md;
   const CsvTable csv = comparison_csv({rep});
-  ASSERT_EQ(csv.header.back(), "worst_landing_yaw");
-  EXPECT_EQ(csv.rows[0].back(), worst_yaw);
+  ASSERT_EQ(csv.header.size(), csv.rows[0].size());
+  ASSERT_EQ(csv.header[csv.header.size() - 2], "worst_landing_yaw");
+  EXPECT_EQ(csv.rows[0][csv.header.size() - 2], worst_yaw);
+  ASSERT_EQ(csv.header.back(), "no_zmp_samples");
+  EXPECT_EQ(csv.rows[0].back(), double(m.no_zmp_samples));
+  EXPECT_EQ(row.run.no_zmp_samples, m.no_zmp_samples);
+  // A walk with samples that had no foot on the floor (the same row, its count set): the
+  // Markdown's "ZMP outside" cell and the LaTeX row state them beside the samples outside, and
+  // the CSV's column carries the count.
+  ComparisonReport airborne = rep;
+  airborne.rows[0].run.polygon_violations = 3;
+  airborne.rows[0].run.no_zmp_samples = 13;
+  EXPECT_NE(airborne.to_markdown().find("| 3 (13 with no foot on the floor) |"), std::string::npos) << airborne.to_markdown();
+  EXPECT_NE(airborne.to_latex().find("3 (13 with no foot on the floor) &"), std::string::npos) << airborne.to_latex();
+  EXPECT_EQ(comparison_csv({airborne}).rows[0].back(), 13.0);
 }
 
 // A restricted IS-MPC on the robot: with the ZMP-tracking cost it walks straight_10 without an

@@ -133,6 +133,16 @@ ComparisonReport compare_formulations(const GaitScenario& base, const CompareOpt
   return rep;
 }
 
+// The "ZMP outside" cell: the samples with the true ZMP outside the true polygon, and on the
+// robot those with no foot on the floor beside them (no polygon, no ZMP: not counted as outside).
+namespace {
+std::string outside_cell(const GaitSummary& m) {
+  std::string cell = std::to_string(m.polygon_violations);
+  if (m.no_zmp_samples > 0) cell += " (" + std::to_string(m.no_zmp_samples) + " with no foot on the floor)";
+  return cell;
+}
+}  // namespace
+
 std::string comparison_preamble(const std::string& command, const GaitScenario& base, const std::string& refused,
                                 const std::string& height_notes, const CompareOptions& o, const PlantKindRegistry& plants) {
   std::ostringstream head;
@@ -192,8 +202,7 @@ std::string comparison_markdown(const std::vector<ComparisonReport>& reports, co
         continue;
       }
       const GaitSummary& m = w.run;
-      os << comparison_balanced_cell(m) << " | "
-         << m.polygon_violations << " | " << significant(m.min_polygon_margin) << " | " << significant(w.max_com_deviation) << " | "
+      os << comparison_balanced_cell(m) << " | " << outside_cell(m) << " | " << significant(m.min_polygon_margin) << " | " << significant(w.max_com_deviation) << " | "
          << significant(m.max_dcm_error) << " | " << m.infeasible_steps[0] + m.infeasible_steps[1] << " | " << significant(m.solve_median_us, 3)
          << " / " << significant(m.solve_p90_us, 3) << " | " << significant(w.mean_width[0]) << " / " << significant(w.mean_width[1]) << " | "
          << (w.area_is_grid ? ">= " : "") << significant(w.feasible_area) << " |";
@@ -233,7 +242,7 @@ std::string comparison_latex(const std::vector<ComparisonReport>& reports) {
         continue;
       }
       const GaitSummary& m = w.run;
-      os << m.polygon_violations << " & " << significant(m.min_polygon_margin) << " & " << significant(w.max_com_deviation) << " & "
+      os << outside_cell(m) << " & " << significant(m.min_polygon_margin) << " & " << significant(w.max_com_deviation) << " & "
          << m.infeasible_steps[0] + m.infeasible_steps[1] << " & " << significant(m.solve_median_us, 3) << " & " << significant(w.mean_width[0])
          << " & " << significant(w.mean_width[1]) << " \\\\\n";
     }
@@ -453,7 +462,8 @@ CsvTable comparison_csv(const std::vector<ComparisonReport>& reports) {
               "max_dcm_error", "infeasible", "solve_median_us", "solve_p90_us", "mean_width_x", "mean_width_y", "feasible_area",
               "margin", "max_dcm_error_x", "max_dcm_error_y"};
   const bool robot = on_robot(reports);
-  if (robot) t.header.insert(t.header.end(), {"fallen_at", "diverged_at", "landings", "planned_landings", "worst_landing", "worst_landing_yaw"});
+  if (robot)
+    t.header.insert(t.header.end(), {"fallen_at", "diverged_at", "landings", "planned_landings", "worst_landing", "worst_landing_yaw", "no_zmp_samples"});
   for (size_t p = 0; p < reports.size(); ++p) {
     for (const ComparisonRow& w : reports[p].rows) {
       const GaitSummary& m = w.run;
@@ -464,7 +474,7 @@ CsvTable comparison_csv(const std::vector<ComparisonReport>& reports) {
                         m.max_dcm_error_axis[1]});
       if (robot)
         t.rows.back().insert(t.rows.back().end(), {double(m.fallen_at), double(m.diverged_at), double(w.landings), double(w.planned_landings),
-                                                   w.worst_landing, w.worst_landing_yaw});
+                                                   w.worst_landing, w.worst_landing_yaw, double(m.no_zmp_samples)});
     }
   }
   return t;
