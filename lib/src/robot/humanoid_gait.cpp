@@ -172,7 +172,7 @@ class HumanoidWalkingPlant final : public WalkingPlant {
     ticks_ = robot.steps_per_sample();
     if (std::abs(ticks_ * dt_ - sp.dt) > 1e-9)
       throw InvalidValueError("simulate_gait_on_humanoid: sampling.delta = " + number_text(sp.dt) + " s is not the robot's control sample, " +
-                              number_text(ticks_) + " steps (steps_per_sample) of " + number_text(dt_) + " s");
+                              std::to_string(ticks_) + " steps (steps_per_sample) of " + number_text(dt_) + " s");
     const LtiSystem lip = lip_discrete_closed_form(model_omega, dt_, Eigen::Vector3d::Zero());
     A_ = lip.A();
     B_ = lip.B();
