@@ -191,8 +191,43 @@ TEST(SupportPolygons, InscribedAxisBoxIsTheLargestByBruteForce) {
   }
 }
 
-// On every HRP-4 plan and standard plan, sampled at 10 ms: the per-axis box is inside the true
-// support polygon (its four corners), non-degenerate, and moves continuously.
+// The box maximising hx hy^k against a brute-force search over hx (hy the largest feasible for
+// it), for k below, at and above 1 and soles longer than wide, square and wider than long; on a
+// sole turned by a multiple of 90 degrees it is the sole itself for every k, and near one it is
+// near the sole (the box is continuous in the yaw).
+TEST(SupportPolygons, LateralWeightedBoxIsTheLargestWeightedProductByBruteForce) {
+  for (const Sole& sole : {Sole{0.112, 0.065}, Sole{0.0995, 0.042}, Sole{0.05, 0.05}, Sole{0.03, 0.08}}) {
+    for (const double k : {0.5, 1.0, 2.0, 4.0}) {
+      for (double yaw = -3.2; yaw <= 3.2; yaw += 0.05) {
+        const Contact c{Foot::kLeft, 0.3, -0.2, 0.0, yaw, -1.0};
+        const AxisBox box = inscribed_axis_box(c, sole, k);
+        const double C = std::abs(std::cos(yaw)), S = std::abs(std::sin(yaw));
+        double best = 0;
+        for (int i = 1; i <= 20000; ++i) {
+          const double hx = 0.2 * i / 20000;
+          double hy = INFINITY;
+          if (S > 0) hy = std::min(hy, (sole.half_length - hx * C) / S);
+          if (C > 0) hy = std::min(hy, (sole.half_width - hx * S) / C);
+          if (hy > 0) best = std::max(best, hx * std::pow(hy, k));
+        }
+        EXPECT_GE(box.half.x() * std::pow(box.half.y(), k), best * (1 - 1e-3)) << "yaw " << yaw << " k " << k;
+        for (double sx : {-1.0, 1.0})
+          for (double sy : {-1.0, 1.0})
+            EXPECT_GE(sole_polygon(c, sole).signed_distance(box.center + Eigen::Vector2d(sx * box.half.x(), sy * box.half.y())), -1e-12)
+                << "yaw " << yaw << " k " << k;
+      }
+      for (const double yaw : {0.0, M_PI, 1e-9, M_PI_2 - 1e-9}) {
+        const AxisBox box = inscribed_axis_box(Contact{Foot::kLeft, 0.0, 0.0, 0.0, yaw, -1.0}, sole, k);
+        const bool turned = std::abs(yaw - M_PI_2) < 0.1;
+        EXPECT_NEAR(box.half.x(), turned ? sole.half_width : sole.half_length, 1e-8) << "yaw " << yaw << " k " << k;
+        EXPECT_NEAR(box.half.y(), turned ? sole.half_length : sole.half_width, 1e-8) << "yaw " << yaw << " k " << k;
+      }
+    }
+  }
+}
+
+// On every HRP-4 plan and standard plan, sampled at 10 ms, for the largest-area box and a box
+// weighted to the lateral side (k = 3): the per-axis box is inside the true support polygon (its four corners), non-degenerate, and moves continuously.
 TEST(SupportPolygons, PerAxisBoxesLieInsideTheTruePolygonOnEveryPlan) {
   std::vector<PlanePlan> plans = standard_plans();
   for (const auto& e : fs::directory_iterator(kPlans / "lwc-hrp4")) {
@@ -202,21 +237,23 @@ TEST(SupportPolygons, PerAxisBoxesLieInsideTheTruePolygonOnEveryPlan) {
     }
   }
   ASSERT_EQ(plans.size(), 29u);
-  for (const PlanePlan& p : plans) {
-    Eigen::Vector2d prev = zmp_box_at(p, 0.0).center;
-    double worst = INFINITY;
-    for (double t = 0.0; t <= p.duration() + 0.5; t += 0.01) {
-      const AxisBox b = zmp_box_at(p, t);
-      const ConvexPolygon poly = support_polygon_at(p, t);
-      ASSERT_GT(b.half.minCoeff(), 0.01) << p.name << " t " << t;
-      for (double sx : {-1.0, 1.0})
-        for (double sy : {-1.0, 1.0})
-          worst = std::min(worst, poly.signed_distance(b.center + Eigen::Vector2d(sx * b.half.x(), sy * b.half.y())));
-      // Per 10 ms the box moves at most (step length) x 10 ms / (shortest DSP of 0.1 s).
-      EXPECT_LE((b.center - prev).norm(), 0.8 * 0.01 / 0.1 + 1e-9) << p.name << " t " << t;
-      prev = b.center;
+  for (const double k : {1.0, 3.0}) {
+    for (const PlanePlan& p : plans) {
+      Eigen::Vector2d prev = zmp_box_at(p, 0.0, k).center;
+      double worst = INFINITY;
+      for (double t = 0.0; t <= p.duration() + 0.5; t += 0.01) {
+        const AxisBox b = zmp_box_at(p, t, k);
+        const ConvexPolygon poly = support_polygon_at(p, t);
+        ASSERT_GT(b.half.minCoeff(), 0.01) << p.name << " t " << t;
+        for (double sx : {-1.0, 1.0})
+          for (double sy : {-1.0, 1.0})
+            worst = std::min(worst, poly.signed_distance(b.center + Eigen::Vector2d(sx * b.half.x(), sy * b.half.y())));
+        // Per 10 ms the box moves at most (step length) x 10 ms / (shortest DSP of 0.1 s).
+        EXPECT_LE((b.center - prev).norm(), 0.8 * 0.01 / 0.1 + 1e-9) << p.name << " t " << t;
+        prev = b.center;
+      }
+      EXPECT_GE(worst, -1e-12) << p.name << " k " << k;
     }
-    EXPECT_GE(worst, -1e-12) << p.name;
   }
 }
 

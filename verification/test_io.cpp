@@ -320,6 +320,21 @@ TEST(GaitScenario, ParsesAndBuilds) {
             IsMpcInfeasibleRule::kNearestBounded);
   EXPECT_EQ(parse_gait_scenario(kGait + std::string("is_mpc: {on_infeasible: previous-plan}\n")).is_mpc.on_infeasible,
             IsMpcInfeasibleRule::kPreviousPlan);
+  // sampling.zmp_box_y_weight: 1 (the largest area) unless stated, and the stated k reaches the
+  // experiment's sampled plan: on soles turned by 0.5 rad the first sample's box (the initial
+  // stance's right sole) is the half-width row's own maximum, hx = b / ((k + 1) sin),
+  // hy = k b / ((k + 1) cos).
+  EXPECT_EQ(s.zmp_box_y_weight, 1.0);
+  const GaitScenario w = parse_gait_scenario(replace(kGait, "horizon: 100", "horizon: 100, zmp_box_y_weight: 2"));
+  EXPECT_EQ(w.zmp_box_y_weight, 2.0);
+  {
+    GaitScenario turned = w;
+    for (Contact& c : turned.plan.contacts) c.yaw = 0.5;
+    const GaitExperiment g = build_gait_experiment(turned);
+    const double b = turned.plan.sole.half_width;
+    EXPECT_NEAR(g.plan.box_upper(0, 0) - g.plan.box_lower(0, 0), 2 * b / (3 * std::sin(0.5)), 1e-12);
+    EXPECT_NEAR(g.plan.box_upper(0, 1) - g.plan.box_lower(0, 1), 2 * 2 * b / (3 * std::cos(0.5)), 1e-12);
+  }
   // Every committed gait scenario parses and builds (the plan file resolves from the scenario's folder).
   for (const char* f : {"section3_lqr_tube.yaml", "section3_omega.yaml", "hrp4_forward_30cm.yaml"}) {
     const GaitScenario c = load_gait_scenario(std::filesystem::path(TUBEMPC_SOURCE_DIR) / "datasets/scenarios" / f);
@@ -350,6 +365,8 @@ TEST(GaitScenario, BadKeysAndValuesNameThePath) {
       {"kind: gait", "kind: gait\nsurprise: 1", "surprise"},
       {"restriction: true", "restriction: maybe", "restriction"},
       {"kind: gait", "kind: gait\nis_mpc: {on_infeasible: retry}", "is_mpc.on_infeasible"},
+      {"horizon: 100", "horizon: 100, zmp_box_y_weight: 0", "sampling.zmp_box_y_weight: expected a positive finite number, got 0"},
+      {"horizon: 100", "horizon: 100, zmp_box_y_weight: 101", "sampling.zmp_box_y_weight: expected at most 100, got 101"},
   };
   for (const Bad& b : cases) {
     const std::string e = gait_error_of(replace(kGait, b.from, b.to));

@@ -90,3 +90,21 @@ def test_lti_sets_shapes(tubempc):
     lo, hi = tubempc.reachable_bounds(r["Phi"], s.D, s.w_lower, s.w_upper, s.C, r["output_lower"][0], r["output_upper"][0],
                                       s.horizon)
     assert np.array_equal(lo, r["output_lower"]) and np.array_equal(hi, r["output_upper"])
+
+
+def test_the_zmp_box_weight_reaches_the_sampled_plan(tubempc):
+    """sampling.zmp_box_y_weight from Python: on turning_12 (turned soles) k = 2 widens the
+    lateral boxes and narrows the sagittal ones against the largest-area default; 0 is refused."""
+    s = tubempc.load_scenario(SCENARIOS / "section3_lqr_tube.yaml")
+    turning = [p for p in tubempc.standard_plans() if p.name == "turning_12"][0]
+    base = s.on_plan(turning)
+    assert base.zmp_box_y_weight == 1.0
+    wide = tubempc.GaitScenario(base)
+    wide.zmp_box_y_weight = 2.0
+    a, b = tubempc.build(base), tubempc.build(wide)
+    width_a = np.asarray(a.box_upper) - np.asarray(a.box_lower)
+    width_b = np.asarray(b.box_upper) - np.asarray(b.box_lower)
+    assert (width_b[:, 1] > width_a[:, 1] + 1e-9).any() and (width_b[:, 0] < width_a[:, 0] - 1e-9).any()
+    assert (width_b[:, 1] >= width_a[:, 1] - 1e-12).all()
+    with pytest.raises(ValueError, match="zmp_box_y_weight: 0"):
+        wide.zmp_box_y_weight = 0.0

@@ -71,7 +71,7 @@ GaitExperiment build_gait_experiment(const GaitScenario& scenario, const Formula
   GaitScenario s = scenario;
   s.plan = std::move(setup.plan);
   g.plane_plan = s.plan;
-  g.plan = sample_plan(s.plan, s.delta, s.horizon, setup.stand_after);
+  g.plan = sample_plan(s.plan, s.delta, s.horizon, setup.stand_after, s.zmp_box_y_weight);
   const double omega = s.omega();
   const Eigen::Vector3d D = s.continuous_disturbance ? discretize_lip_disturbance(omega, s.delta, s.D) : s.D;
   for (int a = 0; a < 2; ++a) g.tube_disturbance[a] = AxisDisturbance{D, s.axis[a].lower, s.axis[a].upper};

@@ -19,10 +19,13 @@ void check_plan_samples(const PlanePlan& plan, double dt, int horizon, double st
   }
 }
 
-SampledPlan sample_plan(const PlanePlan& plan, double dt, int horizon, double stand) {
+SampledPlan sample_plan(const PlanePlan& plan, double dt, int horizon, double stand, double zmp_box_y_weight) {
   if (!(dt > 0) || !std::isfinite(dt)) throw InvalidValueError("sample_plan: dt = " + number_text(dt) + " must be positive");
   if (horizon < 1) throw InvalidValueError("sample_plan: horizon = " + std::to_string(horizon) + " must be >= 1");
   if (!(stand >= 0) || !std::isfinite(stand)) throw InvalidValueError("sample_plan: stand = " + number_text(stand) + " must be >= 0");
+  if (!(zmp_box_y_weight > 0) || !std::isfinite(zmp_box_y_weight)) {
+    throw InvalidValueError("sample_plan: zmp_box_y_weight = " + number_text(zmp_box_y_weight) + " must be positive and finite");
+  }
   validate_plan(plan);
   check_plan_samples(plan, dt, horizon, stand);
   SampledPlan s;
@@ -42,7 +45,7 @@ SampledPlan sample_plan(const PlanePlan& plan, double dt, int horizon, double st
     const double t = std::min(k * dt, T);  // beyond the plan: the final stance held
     while (phase + 1 < phases.size() && t >= phases[phase].t_start + phases[phase].duration) ++phase;
     s.sample_phase[size_t(k)] = int(phase);
-    const AxisBox b = zmp_box_at(plan, t);
+    const AxisBox b = zmp_box_at(plan, t, zmp_box_y_weight);
     for (int a = 0; a < 2; ++a) {
       s.box_lower(k, a) = b.center(a) - b.half(a);
       s.box_upper(k, a) = b.center(a) + b.half(a);

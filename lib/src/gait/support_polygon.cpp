@@ -73,18 +73,18 @@ void convex_hull_into(std::vector<Eigen::Vector2d>* points, ConvexPolygon* out) 
 }
 
 // Corners (+-hx, +-hy) inside the rectangle of half-sizes (a, b) turned by yaw iff
-// hx |c| + hy |s| <= a and hx |s| + hy |c| <= b. The largest hx hy lies where a line's
-// product maximum (hx = a / 2|c|, hy = a / 2|s|, and the same for b) is feasible, or at the
-// lines' intersection.
-AxisBox inscribed_axis_box(const Contact& c, const Sole& s) {
-  const double C = std::abs(std::cos(c.yaw)), S = std::abs(std::sin(c.yaw)), a = s.half_length, b = s.half_width;
+// hx |c| + hy |s| <= a and hx |s| + hy |c| <= b. The largest hx hy^k (log-concave, so one
+// maximiser) lies where a row's own maximum (on p hx + q hy = r: hx = r / ((k + 1) p),
+// hy = k r / ((k + 1) q)) is feasible, or at the rows' intersection.
+AxisBox inscribed_axis_box(const Contact& c, const Sole& s, double y_weight) {
+  const double C = std::abs(std::cos(c.yaw)), S = std::abs(std::sin(c.yaw)), a = s.half_length, b = s.half_width, k = y_weight;
   auto feasible = [&](double hx, double hy) { return hx >= 0 && hy >= 0 && hx * C + hy * S <= a * (1 + 1e-12) && hx * S + hy * C <= b * (1 + 1e-12); };
   std::vector<std::pair<double, double>> candidates;
   const double det = C * C - S * S;
   if (std::abs(det) > 1e-12) candidates.push_back({(a * C - b * S) / det, (b * C - a * S) / det});
   if (C > 0 && S > 0) {
-    candidates.push_back({a / (2 * C), a / (2 * S)});
-    candidates.push_back({b / (2 * S), b / (2 * C)});
+    candidates.push_back({a / ((k + 1) * C), k * a / ((k + 1) * S)});
+    candidates.push_back({b / ((k + 1) * S), k * b / ((k + 1) * C)});
   }
   // Degenerate directions: an axis-aligned sole, or a sole at 45 degrees.
   if (S == 0) candidates.push_back({a / C, b / C});
@@ -95,8 +95,8 @@ AxisBox inscribed_axis_box(const Contact& c, const Sole& s) {
   box.center = Eigen::Vector2d(c.x, c.y);
   double best = -1;
   for (const auto& [hx, hy] : candidates) {
-    if (feasible(hx, hy) && hx * hy > best) {
-      best = hx * hy;
+    if (feasible(hx, hy) && hx * std::pow(hy, k) > best) {
+      best = hx * std::pow(hy, k);
       box.half = Eigen::Vector2d(hx, hy);
     }
   }
@@ -124,13 +124,13 @@ ConvexPolygon support_polygon_at(const PlanePlan& plan, double t) {
   return convex_hull(pts);
 }
 
-AxisBox zmp_box_at(const PlanePlan& plan, double t) {
+AxisBox zmp_box_at(const PlanePlan& plan, double t, double y_weight) {
   const auto [p, s] = phase_at(plan, t);
-  const AxisBox first = inscribed_axis_box(plan.contacts[size_t(p.support_first)], plan.sole);
+  const AxisBox first = inscribed_axis_box(plan.contacts[size_t(p.support_first)], plan.sole, y_weight);
   if (p.kind == PlanePhase::Kind::kSingleSupport) return first;
   // Every double support, the initial and the final one too, moves the box from its first
   // contact to its second (the final one thus ends on the last contact's box).
-  const AxisBox second = inscribed_axis_box(plan.contacts[size_t(p.support_second)], plan.sole);
+  const AxisBox second = inscribed_axis_box(plan.contacts[size_t(p.support_second)], plan.sole, y_weight);
   AxisBox box;
   box.center = (1 - s) * first.center + s * second.center;
   box.half = (1 - s) * first.half + s * second.half;

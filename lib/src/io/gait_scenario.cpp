@@ -211,10 +211,14 @@ GaitScenario parse_gait_scenario(const std::string& text, const std::filesystem:
     if (m["gravity"]) s.gravity = positive(m["gravity"], "model.gravity");
   }
   if (const YAML::Node m = root["sampling"]) {
-    only_keys(m, "sampling", {"delta", "horizon"});
+    only_keys(m, "sampling", {"delta", "horizon", "zmp_box_y_weight"});
     if (m["delta"]) s.delta = positive(m["delta"], "sampling.delta");
     if (s.delta > 0.5) fail("sampling.delta", "expected at most 0.5 s, got " + format_double(s.delta));
     if (m["horizon"]) s.horizon = int(integer(m["horizon"], "sampling.horizon", 1, 5000));
+    if (m["zmp_box_y_weight"]) {
+      s.zmp_box_y_weight = positive(m["zmp_box_y_weight"], "sampling.zmp_box_y_weight");
+      if (s.zmp_box_y_weight > 100) fail("sampling.zmp_box_y_weight", "expected at most 100, got " + format_double(s.zmp_box_y_weight));
+    }
   }
   try {
     check_plan_samples(s.plan, s.delta, s.horizon);

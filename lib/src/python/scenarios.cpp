@@ -119,6 +119,13 @@ Values are copied: setting a property changes this object only.)")
           },
           "N, the prediction horizon (samples)")
       .def_property(
+          "zmp_box_y_weight", [](const GaitScenario& s) { return s.zmp_box_y_weight; },
+          [](GaitScenario& s, double k) {
+            if (!(k > 0) || !(k <= 100)) throw InvalidValueError("zmp_box_y_weight: " + format_double(k) + "; expected in (0, 100]");
+            s.zmp_box_y_weight = k;
+          },
+          "k: the ZMP box inside a turned sole maximises hx hy^k (sampling.zmp_box_y_weight; 1, the default: the largest area)")
+      .def_property(
           "delta", [](const GaitScenario& s) { return s.delta; },
           [](GaitScenario& s, double d) {
             if (!(d > 0)) throw InvalidValueError("delta: " + format_double(d) + " s; the sampling time must be > 0");

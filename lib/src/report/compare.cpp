@@ -143,12 +143,19 @@ std::string outside_cell(const GaitSummary& m) {
 }
 }  // namespace
 
+// Stated only when it is not the default (the largest-area box).
+std::string zmp_box_sentence(const GaitScenario& s) {
+  if (s.zmp_box_y_weight == 1.0) return "";
+  return "; the ZMP box inside a turned sole maximises hx hy^" + significant(s.zmp_box_y_weight) + " (sampling.zmp_box_y_weight)";
+}
+
 std::string comparison_preamble(const std::string& command, const GaitScenario& base, const std::string& refused,
                                 const std::string& height_notes, const CompareOptions& o, const PlantKindRegistry& plants) {
   std::ostringstream head;
   head << "# " << command << "\n\n"
        << "Formulations: every registered one (the table after the results names each one's source); the scenario's "
           "disturbance, delta = " << format_double(base.delta) << " s, N = " << base.horizon
+       << zmp_box_sentence(base)
        << "." << infeasible_rule_sentence(base) << " Balanced (DESIGN §7): the whole plan with the true ZMP in the true polygon, no infeasible QP and the DCM of "
           "the plant's omega* within twice the sole's half-size on each axis. "
           "Conservatism: the mean width of the restricted ZMP bounds over the horizon (every 10th sample; against the "
@@ -179,6 +186,7 @@ std::string comparison_scenario_text(const GaitScenario& s) {
   os << ", delta = " << significant(s.delta) << " s, N = " << s.horizon << ", W x [" << significant(s.axis[0].lower) << ", "
      << significant(s.axis[0].upper) << "], y [" << significant(s.axis[1].lower) << ", " << significant(s.axis[1].upper) << "]";
   if (s.is_mpc.on_infeasible == IsMpcInfeasibleRule::kNearestBounded) os << ", is_mpc.on_infeasible nearest-bounded";
+  if (s.zmp_box_y_weight != 1.0) os << ", sampling.zmp_box_y_weight " << significant(s.zmp_box_y_weight);
   return os.str();
 }
 

@@ -10,7 +10,7 @@
 namespace tubempc {
 
 std::string gait_sets_report(const GaitScenario& s, long sample, const FormulationRegistry& registry) {
-  const SampledPlan sp = sample_plan(s.plan, s.delta, s.horizon);
+  const SampledPlan sp = sample_plan(s.plan, s.delta, s.horizon, 0.0, s.zmp_box_y_weight);
   if (sample >= sp.samples) {
     throw InvalidValueError("--sample " + std::to_string(sample) + ": the plan has samples 0.." + std::to_string(sp.samples - 1));
   }

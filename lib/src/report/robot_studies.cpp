@@ -72,7 +72,7 @@ RobotHeightTable robot_height_mismatch(const GaitScenario& base, const std::vect
         c.walks = walk(s, registry, &c.failure, &c.fallen_at, nullptr);
         if (c.restricted) {
           s.tube_omega_error = std::abs(c.omega_error);
-          c.bound_wbar = omega_uncertainty_bound(sample_plan(s.plan, s.delta, s.horizon), s.omega(), std::abs(c.omega_error)).wbar_exact;
+          c.bound_wbar = omega_uncertainty_bound(sample_plan(s.plan, s.delta, s.horizon, 0.0, s.zmp_box_y_weight), s.omega(), std::abs(c.omega_error)).wbar_exact;
           c.bound_walks = walk(s, registry, &c.bound_failure, nullptr, &c.bound_built);
         }
       },

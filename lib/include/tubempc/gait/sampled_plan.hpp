@@ -24,8 +24,10 @@ struct SampledPlan {
   int padded() const { return int(box_lower.rows()); }
   const ConvexPolygon& polygon(int k) const { return phase_polygons[size_t(sample_phase[size_t(std::min(k, padded() - 1))])]; }
 };
-// Throws InvalidValueError for dt <= 0, horizon < 1 or stand < 0; validates the plan.
-SampledPlan sample_plan(const PlanePlan& plan, double dt, int horizon, double stand = 0.0);
+// Throws InvalidValueError for dt <= 0, horizon < 1 or stand < 0; validates the plan. The boxes
+// inside turned soles maximise hx hy^zmp_box_y_weight (support_polygon.hpp; > 0, else
+// InvalidValueError).
+SampledPlan sample_plan(const PlanePlan& plan, double dt, int horizon, double stand = 0.0, double zmp_box_y_weight = 1.0);
 // Refused before any allocation: a plan sampled into more than kMaxPlanSamples samples
 // (ResourceLimitError naming sampling.delta).
 inline constexpr long kMaxPlanSamples = 2000000;

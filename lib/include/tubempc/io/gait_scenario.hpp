@@ -65,6 +65,7 @@ struct GaitScenario {
   double gravity = 9.81;
   double delta = 0.01;
   int horizon = 100;
+  double zmp_box_y_weight = 1.0;  // sampling.zmp_box_y_weight: the box inside a turned sole maximises hx hy^k
   // A key of the formulation registry (formulations/formulation.hpp), checked when the experiment
   // is built. The older spelling `formulation: lqr-tube | is-mpc` with `restriction: BOOL` is
   // read as nominal-mpc / lqr-tube / nominal-is-mpc / restricted-is-mpc.
