@@ -218,6 +218,42 @@ assert ("Outcome of each run: %d of %d balanced" % (n, len(rows))) in gp, gp[:40
 print(n, "of", len(rows), "balanced")
 PY
 check "the outcome figure's cells and title agree with compare.csv" "python3 $work/cmp_outcome.py $work/cmp_both"
+# Past eight plans the margin and width figures are grids of one cell per run (a value each, NaN
+# where not built, the colour scale over the values), up to eight clustered bars.
+"$bin" compare "$s3" --plans "$src/datasets/plans/lwc-hrp4" -o "$work/cmp_h4" --no-figures > /dev/null
+cat > "$work/cmp_grid.py" <<'PY'
+import csv, math, sys
+rows = list(csv.DictReader(open(sys.argv[1] + "/compare.csv")))
+plans = len({r["plan_index"] for r in rows})
+for name, column, diverging in (("compare_margin", "min_polygon_margin", True), ("compare_width", "mean_width_y", False)):
+    cells = list(csv.DictReader(open("%s/%s_cells.csv" % (sys.argv[1], name))))
+    assert len(cells) == len(rows), (name, len(cells), len(rows))
+    values = []
+    for r, c in zip(rows, cells):
+        assert int(c["formulation_index"]) == int(float(r["formulation"])), (c, r["formulation"])
+        assert int(c["plan_row"]) == plans - 1 - int(float(r["plan_index"])), (c, r["plan_index"])
+        if float(r["built"]) != 1:
+            assert c["value"] == "NaN", (name, c)
+            continue
+        v = float(c["value"])
+        assert math.isclose(v, float(r[column]), rel_tol=1e-3, abs_tol=1e-12), (name, c, r[column])
+        values.append(v)
+    lo, hi = min(values), max(values)
+    if diverging:  # symmetric about 0
+        hi = max(abs(lo), abs(hi))
+        lo = -hi
+    gp = open("%s/%s.gp" % (sys.argv[1], name)).read()
+    assert "with boxxyerror" in gp and "histogram" not in gp, name
+    assert "using 1:(column(3) == column(3) ? column(2) : NaN)" in gp, name  # not-built cells stay grey
+    line = [l for l in gp.splitlines() if l.startswith("set cbrange [")][0]
+    a, b = (float(x) for x in line[len("set cbrange ["):-1].split(":"))
+    assert math.isclose(a, lo, rel_tol=1e-6, abs_tol=1e-12) and math.isclose(b, hi, rel_tol=1e-6, abs_tol=1e-12), (name, line, lo, hi)
+    if diverging:
+        assert "0 '#f7f7f7'" in gp, gp  # white at zero
+print(plans, "plans as grids")
+PY
+check "past eight plans the margin and width figures are grids that agree with compare.csv" "python3 $work/cmp_grid.py $work/cmp_h4"
+check "up to eight plans they are bars" "grep -q 'set style data histograms' $work/cmp_both/compare_margin.gp && [ ! -e $work/cmp_both/compare_margin_cells.csv ]"
 check "the two-scenario report lists both scenarios" "grep -q '^- .paper-section-3.2/.: ' $work/cmp_both/compare.md && grep -q '^- .paper-section-4.2/.: .*plans/g1: 4 runs' $work/cmp_both/compare.md"
 # --- Gait scenarios: run and sets on a real HRP-4 plan; errors name the key.
 gs="$src/datasets/scenarios/hrp4_forward_30cm.yaml"

@@ -5,6 +5,7 @@
 #include "text_format.hpp"
 
 #include <cmath>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include <set>
@@ -416,6 +417,64 @@ void outcome_figure(const std::vector<ComparisonReport>& reports, ReportBuilder&
   gp << "\n";
   rb.plot("compare_outcome", gp.str(), std::max(1.0, (14.0 * double(P) + 220.0) / 500.0));
 }
+
+// Above this many plans a figure of one value per run is a grid like the outcome figure (plans
+// down, formulations across, the value as colour), not clustered bars: with 25 plans of 11
+// formulations the bars' borders hide their colours and the plan labels overlap.
+constexpr size_t kMaxPlansAsBars = 8;
+
+// The grid: NAME_cells.csv (one row per run, value NaN where not built, drawn grey) and NAME.gp.
+// diverging: a colour scale symmetric about 0 (white), red below and blue above, to the largest
+// |value| (a scale per side would paint a margin of 3e-7 m as deep as the largest one); otherwise
+// white to blue from the smallest value to the largest.
+void value_grid_figure(const std::vector<ComparisonReport>& reports, ReportBuilder& rb, const std::string& name, const std::string& title,
+                       const std::string& label, bool diverging, double (*value)(const ComparisonRow&)) {
+  const size_t P = reports.size();
+  std::ostringstream csv;
+  csv.precision(10);
+  csv << "formulation_index,plan_row,value,plan,formulation\n";
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (size_t p = 0; p < P; ++p) {
+    for (size_t f = 0; f < reports[p].rows.size(); ++f) {
+      const ComparisonRow& w = reports[p].rows[f];
+      const double v = w.built ? value(w) : std::nan("");
+      if (std::isfinite(v)) {
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+      }
+      csv << f << "," << P - 1 - p << ",";
+      if (std::isfinite(v)) csv << v;
+      else csv << "NaN";
+      csv << "," << reports[p].plan << "," << reports[p].rows[f].formulation << "\n";
+    }
+  }
+  rb.write(name + "_cells.csv", csv.str());
+  if (!(lo <= hi)) lo = hi = 0;  // no value: a scale still
+  if (diverging) {
+    hi = std::max(std::abs(lo), std::abs(hi));
+    lo = -hi;
+  }
+  if (lo == hi) {  // every value 0, or one value
+    lo -= 1e-3;
+    hi += 1e-3;
+  }
+  std::ostringstream gp;
+  gp.precision(10);
+  gp << "set title '" << gnuplot_quoted(title) << "'\nset termoption noenhanced\nunset grid\nset tics scale 0\n"
+     << "set xrange [-0.5:" << (P ? double(reports[0].rows.size()) - 0.5 : 0.5) << "]\nset yrange [-0.5:" << double(P) - 0.5 << "]\n"
+     << "set cbrange [" << lo << ":" << hi << "]\nset cblabel '" << gnuplot_quoted(label) << "'\nset palette defined (";
+  if (diverging) gp << lo << " '#b2182b', 0 '#f7f7f7', " << hi << " '#2166ac'";
+  else gp << lo << " '#f7fbff', " << hi << " '#08306b'";
+  gp << ")\nset xtics rotate by -40 font ',8' (";
+  for (size_t f = 0; P && f < reports[0].rows.size(); ++f) gp << (f ? ", " : "") << "'" << gnuplot_quoted(reports[0].rows[f].label) << "' " << f;
+  gp << ")\nset ytics font '," << (P > 40 ? 6 : 8) << "' (";
+  for (size_t p = 0; p < P; ++p) gp << (p ? ", " : "") << "'" << gnuplot_quoted(reports[p].plan) << "' " << P - 1 - p;
+  gp << ")\nset key outside right top\n"
+     << "plot '" << name << "_cells.csv' skip 1 using 1:2:(0.48):(0.48) with boxxyerror fs solid 1.0 noborder lc rgb '#bdbdbd' title 'not built', "
+     // a NaN colour would paint the cell white over its grey: such a cell's y is made undefined
+     << "'' skip 1 using 1:(column(3) == column(3) ? column(2) : NaN):(0.48):(0.48):3 with boxxyerror fs solid 1.0 noborder lc palette notitle\n";
+  rb.plot(name, gp.str(), std::max(1.0, (14.0 * double(P) + 220.0) / 500.0));
+}
 }  // namespace
 
 void comparison_figures(const std::vector<ComparisonReport>& reports, ReportBuilder& rb) {
@@ -458,10 +517,17 @@ void comparison_figures(const std::vector<ComparisonReport>& reports, ReportBuil
     }
     return cmd + "\n";
   };
-  rb.plot("compare_margin", "set title 'Minimum signed distance of the true ZMP to the true support polygon (< 0: outside)'\n" +
-                                style + "set ylabel 'min polygon margin [m]'\n" + bars("compare_margin.csv"));
-  rb.plot("compare_width", "set title 'Mean restricted lateral ZMP width over the horizon (conservatism)'\n" + style +
-                               "set ylabel 'width [m]'\nset yrange [0:*]\n" + bars("compare_width.csv"));
+  const std::string margin_title = "Minimum signed distance of the true ZMP to the true support polygon (< 0: outside)";
+  const std::string width_title = "Mean restricted lateral ZMP width over the horizon (conservatism)";
+  if (reports.size() > kMaxPlansAsBars) {
+    value_grid_figure(reports, rb, "compare_margin", margin_title + ", each run", "min polygon margin [m]", true,
+                      [](const ComparisonRow& w) { return w.run.min_polygon_margin; });
+    value_grid_figure(reports, rb, "compare_width", width_title + ", each run", "width [m]", false,
+                      [](const ComparisonRow& w) { return w.mean_width[1]; });
+    return;
+  }
+  rb.plot("compare_margin", "set title '" + margin_title + "'\n" + style + "set ylabel 'min polygon margin [m]'\n" + bars("compare_margin.csv"));
+  rb.plot("compare_width", "set title '" + width_title + "'\n" + style + "set ylabel 'width [m]'\nset yrange [0:*]\n" + bars("compare_width.csv"));
 }
 
 CsvTable comparison_csv(const std::vector<ComparisonReport>& reports) {
