@@ -166,23 +166,33 @@ TEST(SupportPolygons, SignedDistanceMatchesLocalCoordinatesAndTheHullContainsBot
   }
 }
 
+// The brute-force search of the box tests: the largest objective(hx, hy) over hx = 0.2 i / 20000
+// (i = 1..20000), hy the largest with the corners (+-hx, +-hy) inside the sole turned by yaw.
+namespace {
+template <class Objective>
+double brute_force_best_box(const Sole& sole, double yaw, Objective objective) {
+  const double C = std::abs(std::cos(yaw)), S = std::abs(std::sin(yaw));
+  double best = 0;
+  for (int i = 1; i <= 20000; ++i) {
+    const double hx = 0.2 * i / 20000;
+    double hy = INFINITY;
+    if (S > 0) hy = std::min(hy, (sole.half_length - hx * C) / S);
+    if (C > 0) hy = std::min(hy, (sole.half_width - hx * S) / C);
+    if (S == 0 && hx > sole.half_length) hy = -1;
+    if (C == 0 && hx > sole.half_width) hy = -1;
+    if (hy > 0) best = std::max(best, objective(hx, hy));
+  }
+  return best;
+}
+}  // namespace
+
 // The inscribed box against a brute-force search over hx (hy the largest feasible for it).
 TEST(SupportPolygons, InscribedAxisBoxIsTheLargestByBruteForce) {
   const Sole sole{0.112, 0.065};
   for (double yaw = -3.2; yaw <= 3.2; yaw += 0.05) {
     const Contact c{Foot::kLeft, 0.3, -0.2, 0.0, yaw, -1.0};
     const AxisBox box = inscribed_axis_box(c, sole);
-    const double C = std::abs(std::cos(yaw)), S = std::abs(std::sin(yaw));
-    double best = 0;
-    for (int i = 1; i <= 20000; ++i) {
-      const double hx = 0.2 * i / 20000;
-      double hy = INFINITY;
-      if (S > 0) hy = std::min(hy, (sole.half_length - hx * C) / S);
-      if (C > 0) hy = std::min(hy, (sole.half_width - hx * S) / C);
-      if (S == 0 && hx > sole.half_length) hy = -1;
-      if (C == 0 && hx > sole.half_width) hy = -1;
-      if (hy > 0) best = std::max(best, hx * hy);
-    }
+    const double best = brute_force_best_box(sole, yaw, [](double hx, double hy) { return hx * hy; });
     EXPECT_GE(box.half.prod(), best * (1 - 1e-3)) << "yaw " << yaw;
     for (double sx : {-1.0, 1.0})
       for (double sy : {-1.0, 1.0})
@@ -201,15 +211,7 @@ TEST(SupportPolygons, LateralWeightedBoxIsTheLargestWeightedProductByBruteForce)
       for (double yaw = -3.2; yaw <= 3.2; yaw += 0.05) {
         const Contact c{Foot::kLeft, 0.3, -0.2, 0.0, yaw, -1.0};
         const AxisBox box = inscribed_axis_box(c, sole, k);
-        const double C = std::abs(std::cos(yaw)), S = std::abs(std::sin(yaw));
-        double best = 0;
-        for (int i = 1; i <= 20000; ++i) {
-          const double hx = 0.2 * i / 20000;
-          double hy = INFINITY;
-          if (S > 0) hy = std::min(hy, (sole.half_length - hx * C) / S);
-          if (C > 0) hy = std::min(hy, (sole.half_width - hx * S) / C);
-          if (hy > 0) best = std::max(best, hx * std::pow(hy, k));
-        }
+        const double best = brute_force_best_box(sole, yaw, [k](double hx, double hy) { return hx * std::pow(hy, k); });
         EXPECT_GE(box.half.x() * std::pow(box.half.y(), k), best * (1 - 1e-3)) << "yaw " << yaw << " k " << k;
         for (double sx : {-1.0, 1.0})
           for (double sy : {-1.0, 1.0})

@@ -217,7 +217,9 @@ GaitScenario parse_gait_scenario(const std::string& text, const std::filesystem:
     if (m["horizon"]) s.horizon = int(integer(m["horizon"], "sampling.horizon", 1, 5000));
     if (m["zmp_box_y_weight"]) {
       s.zmp_box_y_weight = positive(m["zmp_box_y_weight"], "sampling.zmp_box_y_weight");
-      if (s.zmp_box_y_weight > 100) fail("sampling.zmp_box_y_weight", "expected at most 100, got " + format_double(s.zmp_box_y_weight));
+      if (s.zmp_box_y_weight > kMaxZmpBoxYWeight) {
+        fail("sampling.zmp_box_y_weight", "expected at most " + format_double(kMaxZmpBoxYWeight) + ", got " + format_double(s.zmp_box_y_weight));
+      }
     }
   }
   try {

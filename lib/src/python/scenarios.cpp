@@ -121,7 +121,9 @@ Values are copied: setting a property changes this object only.)")
       .def_property(
           "zmp_box_y_weight", [](const GaitScenario& s) { return s.zmp_box_y_weight; },
           [](GaitScenario& s, double k) {
-            if (!(k > 0) || !(k <= 100)) throw InvalidValueError("zmp_box_y_weight: " + format_double(k) + "; expected in (0, 100]");
+            if (!(k > 0) || !(k <= kMaxZmpBoxYWeight)) {
+              throw InvalidValueError("zmp_box_y_weight: " + format_double(k) + "; expected in (0, " + format_double(kMaxZmpBoxYWeight) + "]");
+            }
             s.zmp_box_y_weight = k;
           },
           "k: the ZMP box inside a turned sole maximises hx hy^k (sampling.zmp_box_y_weight; 1, the default: the largest area)")

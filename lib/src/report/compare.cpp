@@ -142,13 +142,13 @@ std::string outside_cell(const GaitSummary& m) {
   if (m.no_zmp_samples > 0) cell += " (" + std::to_string(m.no_zmp_samples) + " with no foot on the floor)";
   return cell;
 }
-}  // namespace
 
 // Stated only when it is not the default (the largest-area box).
 std::string zmp_box_sentence(const GaitScenario& s) {
   if (s.zmp_box_y_weight == 1.0) return "";
   return "; the ZMP box inside a turned sole maximises hx hy^" + significant(s.zmp_box_y_weight) + " (sampling.zmp_box_y_weight)";
 }
+}  // namespace
 
 std::string comparison_preamble(const std::string& command, const GaitScenario& base, const std::string& refused,
                                 const std::string& height_notes, const CompareOptions& o, const PlantKindRegistry& plants) {
@@ -375,6 +375,30 @@ std::string gnuplot_quoted(const std::string& text) {
   return out;
 }
 
+// The axes of a figure of one cell per run (the outcome figure, the value grids): formulations
+// across at x = 0..F-1, plans down at y = P-1..0 (the first plan on top); the ranges, and the
+// tics naming each one.
+std::string run_grid_ranges(const std::vector<ComparisonReport>& reports) {
+  const size_t P = reports.size();
+  std::ostringstream gp;
+  gp << "set xrange [-0.5:" << (P ? double(reports[0].rows.size()) - 0.5 : 0.5) << "]\nset yrange [-0.5:" << double(P) - 0.5 << "]\n";
+  return gp.str();
+}
+
+std::string run_grid_tics(const std::vector<ComparisonReport>& reports) {
+  const size_t P = reports.size();
+  std::ostringstream gp;
+  gp << "set xtics rotate by -40 font ',8' (";
+  for (size_t f = 0; P && f < reports[0].rows.size(); ++f) gp << (f ? ", " : "") << "'" << gnuplot_quoted(reports[0].rows[f].label) << "' " << f;
+  gp << ")\nset ytics font '," << (P > 40 ? 6 : 8) << "' (";
+  for (size_t p = 0; p < P; ++p) gp << (p ? ", " : "") << "'" << gnuplot_quoted(reports[p].plan) << "' " << P - 1 - p;
+  gp << ")\n";
+  return gp.str();
+}
+
+// Its height: 14 points per plan and room for the labels.
+double run_grid_height(size_t plans) { return std::max(1.0, (14.0 * double(plans) + 220.0) / 500.0); }
+
 // The outcome figure (compare_outcome): one cell per run, plans down, formulations across.
 void outcome_figure(const std::vector<ComparisonReport>& reports, ReportBuilder& rb) {
   struct Kind {
@@ -406,16 +430,11 @@ void outcome_figure(const std::vector<ComparisonReport>& reports, ReportBuilder&
   gp << "set title 'Outcome of each run: " << count[0] << " of " << total << " balanced";
   for (int k = 1; k < 5; ++k)
     if (count[k] > 0) gp << ", " << count[k] << " " << kinds[k].title;
-  gp << "'\nset termoption noenhanced\nset key outside right top\nunset grid\nset tics scale 0\n"
-     << "set xrange [-0.5:" << (P ? double(reports[0].rows.size()) - 0.5 : 0.5) << "]\nset yrange [-0.5:" << double(P) - 0.5 << "]\n"
-     << "set xtics rotate by -40 font ',8' (";
-  for (size_t f = 0; P && f < reports[0].rows.size(); ++f) gp << (f ? ", " : "") << "'" << gnuplot_quoted(reports[0].rows[f].label) << "' " << f;
-  gp << ")\nset ytics font '," << (P > 40 ? 6 : 8) << "' (";
-  for (size_t p = 0; p < P; ++p) gp << (p ? ", " : "") << "'" << gnuplot_quoted(reports[p].plan) << "' " << P - 1 - p;
-  gp << ")\nplot 'compare_outcome.csv' skip 1 using 1:2:(0.48):(0.48):4 with boxxyerror fs solid 1.0 noborder lc rgb variable notitle";
+  gp << "'\nset termoption noenhanced\nset key outside right top\nunset grid\nset tics scale 0\n" << run_grid_ranges(reports) << run_grid_tics(reports)
+     << "plot 'compare_outcome.csv' skip 1 using 1:2:(0.48):(0.48):4 with boxxyerror fs solid 1.0 noborder lc rgb variable notitle";
   for (int k = 0; k < 5; ++k) gp << ", NaN with boxes fs solid 1.0 lc rgb '" << kinds[k].colour << "' title '" << kinds[k].legend << "'";
   gp << "\n";
-  rb.plot("compare_outcome", gp.str(), std::max(1.0, (14.0 * double(P) + 220.0) / 500.0));
+  rb.plot("compare_outcome", gp.str(), run_grid_height(P));
 }
 
 // Above this many plans a figure of one value per run is a grid like the outcome figure (plans
@@ -460,20 +479,15 @@ void value_grid_figure(const std::vector<ComparisonReport>& reports, ReportBuild
   }
   std::ostringstream gp;
   gp.precision(10);
-  gp << "set title '" << gnuplot_quoted(title) << "'\nset termoption noenhanced\nunset grid\nset tics scale 0\n"
-     << "set xrange [-0.5:" << (P ? double(reports[0].rows.size()) - 0.5 : 0.5) << "]\nset yrange [-0.5:" << double(P) - 0.5 << "]\n"
+  gp << "set title '" << gnuplot_quoted(title) << "'\nset termoption noenhanced\nunset grid\nset tics scale 0\n" << run_grid_ranges(reports)
      << "set cbrange [" << lo << ":" << hi << "]\nset cblabel '" << gnuplot_quoted(label) << "'\nset palette defined (";
   if (diverging) gp << lo << " '#b2182b', 0 '#f7f7f7', " << hi << " '#2166ac'";
   else gp << lo << " '#f7fbff', " << hi << " '#08306b'";
-  gp << ")\nset xtics rotate by -40 font ',8' (";
-  for (size_t f = 0; P && f < reports[0].rows.size(); ++f) gp << (f ? ", " : "") << "'" << gnuplot_quoted(reports[0].rows[f].label) << "' " << f;
-  gp << ")\nset ytics font '," << (P > 40 ? 6 : 8) << "' (";
-  for (size_t p = 0; p < P; ++p) gp << (p ? ", " : "") << "'" << gnuplot_quoted(reports[p].plan) << "' " << P - 1 - p;
-  gp << ")\nset key outside right top\n"
+  gp << ")\n" << run_grid_tics(reports) << "set key outside right top\n"
      << "plot '" << name << "_cells.csv' skip 1 using 1:2:(0.48):(0.48) with boxxyerror fs solid 1.0 noborder lc rgb '#bdbdbd' title 'not built', "
      // a NaN colour would paint the cell white over its grey: such a cell's y is made undefined
      << "'' skip 1 using 1:(column(3) == column(3) ? column(2) : NaN):(0.48):(0.48):3 with boxxyerror fs solid 1.0 noborder lc palette notitle\n";
-  rb.plot(name, gp.str(), std::max(1.0, (14.0 * double(P) + 220.0) / 500.0));
+  rb.plot(name, gp.str(), run_grid_height(P));
 }
 }  // namespace
 

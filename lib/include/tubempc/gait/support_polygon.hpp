@@ -39,7 +39,9 @@ struct AxisBox {
   Eigen::Vector2d center = Eigen::Vector2d::Zero(), half = Eigen::Vector2d::Zero();
 };
 // The axis-aligned box centred on the contact inside its rotated sole maximising hx hy^y_weight
-// (y_weight > 0; 1: the largest area; scenario key sampling.zmp_box_y_weight).
+// (y_weight > 0; 1: the largest area; scenario key sampling.zmp_box_y_weight, at most
+// kMaxZmpBoxYWeight there and from Python).
+inline constexpr double kMaxZmpBoxYWeight = 100.0;
 AxisBox inscribed_axis_box(const Contact& c, const Sole& s, double y_weight = 1.0);
 
 // The true polygon and the per-axis box at time t (t past the end holds the last phase).
