@@ -104,6 +104,8 @@ tubempc_test(test_bench_compare LIBS tubempc::report)
 tubempc_test(test_history LIBS tubempc::report)
 tubempc_test(test_observer KIND reproduction LIBS tubempc::experiment)
 target_compile_definitions(test_observer PRIVATE TUBEMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+tubempc_test(test_observer_decay KIND reproduction LIBS tubempc::experiment)
+target_compile_definitions(test_observer_decay PRIVATE TUBEMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 tubempc_test(test_restriction_binding KIND reproduction LIBS tubempc::experiment)
 target_compile_definitions(test_restriction_binding PRIVATE TUBEMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # Nightly only: the exact oracle on every QP of a full gait of every formulation (minutes).

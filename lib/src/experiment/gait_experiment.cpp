@@ -56,8 +56,17 @@ AxisDisturbance deviation_bound(const GaitScenario& s, double omega, const AxisD
   if (w.D.isZero()) return AxisDisturbance{w.D, 0.0, 0.0};
   const LtiSystem m = lip_discrete_closed_form(omega, s.delta, Eigen::MatrixXd(w.D));
   const DisturbanceObserverModel observer(m.A(), m.B().col(0), w.D, s.delta, s.observer);
-  // |w_{k+i} - d^_k| <= |w_{k+i} - w_k| + |w_k - d^_k|, i < N (DESIGN §9).
-  const double b = std::min(double(s.horizon - 1) * rate, width) + observer.steady_error_bound(rate);
+  // The prediction holds a^i d^_k (a = 1: held; DESIGN §9). For i < N, exactly
+  //   w_{k+i} - a^i d^_k = a^i (w_{k+i} - w_k) + (1 - a^i) w_{k+i} + a^i (w_k - d^_k),
+  // and the model's rate d_{k+1} - a d_k = a (w_{k+1} - w_k) + (1 - a) w_{k+1} of a w with
+  // |w_{k+1} - w_k| <= rbar is at most a rbar + (1 - a) |w|max, which bounds |w_k - d^_k| by ebar of it.
+  const double a = observer.decay(), wmax = std::max(std::abs(w.lower), std::abs(w.upper));
+  const double ebar = observer.steady_error_bound(a * rate + (1.0 - a) * wmax);
+  double b = 0.0;
+  for (int i = 0; i < s.horizon; ++i) {
+    const double ai = std::pow(a, i);
+    b = std::max(b, ai * (std::min(double(i) * rate, width) + ebar) + (1.0 - ai) * wmax);
+  }
   return AxisDisturbance{w.D, -b, b};
 }
 

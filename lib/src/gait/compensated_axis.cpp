@@ -1,10 +1,12 @@
 #include "tubempc/gait/compensated_axis.hpp"
 
 #include <Eigen/LU>
+#include <Eigen/SVD>
 #include <cmath>
 #include <sstream>
 
 #include "tubempc/common/errors.hpp"
+#include "tubempc/common/number_text.hpp"
 
 namespace tubempc {
 
@@ -16,7 +18,16 @@ CompensatedAxis::CompensatedAxis(std::unique_ptr<GaitAxisController> inner, cons
   // The ZMP part of D enters like the input: cancel it there; the rest by a CoM shift.
   alpha_ = D(2) / B(2);
   const Eigen::Vector3d rest = D - B * alpha_;
-  Eigen::Matrix2d E = A.topLeftCorner<2, 2>() - Eigen::Matrix2d::Identity();
+  // (A - a I) s = D - B alpha with s_z = 0 (the ZMP row holds by alpha): the CoM block. It is
+  // singular where a is the CoM's stable eigenvalue exp(-omega delta) (tau_d = 1/omega).
+  const double a = model_.decay();
+  const Eigen::Matrix2d E = A.topLeftCorner<2, 2>() - a * Eigen::Matrix2d::Identity();
+  const Eigen::JacobiSVD<Eigen::Matrix2d> svd(E);
+  const Eigen::Vector2d sigma = svd.singularValues();
+  if (!(sigma(1) > 1e-9 * sigma(0)))
+    throw InvalidValueError("observer.decay_time = " + number_text(options.decay_time) +
+                            " s: the compensating shift does not exist (the decay per sample " + number_text(a) +
+                            " is the LIP's stable eigenvalue; choose tau_d away from 1/omega)");
   shift_.head<2>() = E.inverse() * rest.head<2>();
   shift_(2) = 0.0;
   estimate_ = options.initial_estimate;

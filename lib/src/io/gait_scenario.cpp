@@ -378,7 +378,8 @@ GaitScenario parse_gait_scenario(const std::string& text, const std::filesystem:
   if (const YAML::Node o = root["observer"]) {
     if (!o.IsMap()) fail("observer", "expected a mapping");
     only_keys(o, "observer", {"disturbance_rate_std", "position_process_std", "velocity_process_std", "zmp_process_std", "position_std",
-                              "velocity_std", "zmp_std", "measure_velocity", "initial_estimate", "rate_bound", "measure"});
+                              "velocity_std", "zmp_std", "measure_velocity", "initial_estimate", "rate_bound", "measure",
+                              "decay_time"});
     ObserverOptions& ob = s.observer;
     struct Field {
       const char* key;
@@ -387,7 +388,8 @@ GaitScenario parse_gait_scenario(const std::string& text, const std::filesystem:
     const Field fields[] = {{"disturbance_rate_std", &ob.disturbance_rate_std}, {"position_process_std", &ob.position_process_std},
                             {"velocity_process_std", &ob.velocity_process_std}, {"zmp_process_std", &ob.zmp_process_std},
                             {"position_std", &ob.position_std}, {"velocity_std", &ob.velocity_std}, {"zmp_std", &ob.zmp_std},
-                            {"initial_estimate", &ob.initial_estimate}, {"rate_bound", &ob.rate_bound}};
+                            {"initial_estimate", &ob.initial_estimate}, {"rate_bound", &ob.rate_bound},
+                            {"decay_time", &ob.decay_time}};
     for (const Field& f : fields)
       if (o[f.key]) *f.value = number(o[f.key], std::string("observer.") + f.key);
     if (o["measure_velocity"]) ob.measure_velocity = boolean(o["measure_velocity"], "observer.measure_velocity");

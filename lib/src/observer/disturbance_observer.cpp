@@ -31,6 +31,7 @@ bool ObserverOptions::IsValid(std::string* why) const {
     if (!(e.value >= 0) || !std::isfinite(e.value)) return fail(e.name, e.value, "must be finite and >= 0");
   if (!std::isfinite(initial_estimate)) return fail("initial_estimate", initial_estimate, "must be finite");
   if (!std::isfinite(rate_bound)) return fail("rate_bound", rate_bound, "must be finite (negative: not stated)");
+  if (!(decay_time > 0)) return fail("decay_time", decay_time, "must be positive (s; infinite: held constant)");
   return true;
 }
 
@@ -43,7 +44,7 @@ DisturbanceObserverModel::DisturbanceObserverModel(const Eigen::Matrix3d& A, con
   A_.setZero();
   A_.topLeftCorner<3, 3>() = A;
   A_.block<3, 1>(0, 3) = D;
-  A_(3, 3) = 1.0;
+  A_(3, 3) = std::exp(-sample_time / options.decay_time);
   B_.setZero();
   B_.head<3>() = B;
   const int m = options.measure_velocity ? 3 : 2;
@@ -150,7 +151,7 @@ HeldEstimateDeviation held_estimate_deviation(const DisturbanceObserverModel& mo
     r.w_lower = std::min(r.w_lower, w[size_t(k)]);
     r.w_upper = std::max(r.w_upper, w[size_t(k)]);
     for (int i = 0; i < horizon && k + i + 1 < K; ++i) {
-      const double dev = w[size_t(k + i)] - estimate[size_t(k)];
+      const double dev = w[size_t(k + i)] - std::pow(model.decay(), i) * estimate[size_t(k)];
       r.lower = std::min(r.lower, dev);
       r.upper = std::max(r.upper, dev);
     }

@@ -1,8 +1,9 @@
 // A disturbance observer for one axis of the LIP with dynamic extension (DESIGN §9):
 //   z = (x_c, xdot_c, x_z, d),   z+ = A_a z + B_a u + G r,   y = C_m z + v,
-//   A_a = [A D; 0 1],  B_a = [B; 0],  G = e_4,
-// the disturbance d a constant driven by its rate r (d_{k+1} = d_k + r_k), entering through the
-// model's discrete D, and y the measured CoM position, CoM velocity (optional) and ZMP. The gain is
+//   A_a = [A D; 0 a],  B_a = [B; 0],  G = e_4,   a = exp(-delta / tau_d)  (a = 1: tau_d infinite),
+// the disturbance d a constant (a = 1) or a first-order decay with time constant tau_d
+// (`decay_time`), driven by its rate r (d_{k+1} = a d_k + r_k), entering through the model's
+// discrete D, and y the measured CoM position, CoM velocity (optional) and ZMP. The gain is
 // the steady-state Kalman filter's, from the project's DARE on the dual pair (A_a', C_m'):
 //   P = A_a P A_a' - A_a P C_m' (C_m P C_m' + V)^{-1} C_m P A_a' + Q,   K = P C_m' (C_m P C_m' + V)^{-1},
 // Q = diag(q_c^2, q_v^2, q_z^2, sigma_r^2), V = diag of the measurement variances. One sample:
@@ -15,6 +16,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -38,6 +40,10 @@ struct ObserverOptions {
   // The bound on |w_{k+1} - w_k| the derived tube W~ assumes (units of w per sample); negative:
   // none stated, the width of W is used (a disturbance that may jump across W in one sample).
   double rate_bound = -1.0;
+  // tau_d [s]: the disturbance model's decay, d_{k+1} = exp(-delta / tau_d) d_k between the
+  // observer's samples and over the compensated prediction (DESIGN §9's first-order option);
+  // infinity (the default): the disturbance is held constant.
+  double decay_time = std::numeric_limits<double>::infinity();
   bool IsValid(std::string* why) const;
 };
 
@@ -52,6 +58,8 @@ class DisturbanceObserverModel {
   const Eigen::Matrix4d& A() const { return A_; }
   const Eigen::Vector4d& B() const { return B_; }
   Eigen::Vector3d D() const { return A_.block<3, 1>(0, 3); }
+  // a = exp(-delta / tau_d): the disturbance's decay per sample (1: held).
+  double decay() const { return A_(3, 3); }
   // Rows: x_c, (xdot_c,) x_z; columns: z.
   const Eigen::MatrixXd& C() const { return C_; }
   // The measured components of the state (x_c, xdot_c, x_z), C's rows in order.
@@ -101,7 +109,7 @@ class DisturbanceObserver {
 
 // W~ identified from a log (DESIGN §9): the disturbance of each one-step residual,
 // w_k = D'(x_{k+1} - A x_k - B u_k) / D'D, the observer run along the logged states and inputs,
-// and the extremes of the held-estimate deviation w_{k+i} - d^_k over i < horizon and the samples
+// and the extremes of the held-estimate deviation w_{k+i} - a^i d^_k (a the model's decay) over i < horizon and the samples
 // k >= skip (the observer's transient excluded: `skip` samples, the settling time by default).
 struct HeldEstimateDeviation {
   double lower = 0.0, upper = 0.0;      // of w_{k+i} - d^_k
