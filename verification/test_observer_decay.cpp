@@ -91,6 +91,9 @@ TEST(ObserverDecay, TheShiftedStateObeysTheDecayingModelExactly) {
     EXPECT_EQ(held.observer_model().decay(), 1.0);
     EXPECT_EQ(held.state_shift(), infinite.state_shift()) << dir;
     EXPECT_EQ(held.observer_model().gain(), infinite.observer_model().gain()) << dir;
+    // `tubempc sets` states the decay where there is one.
+    EXPECT_EQ(held.describe_restriction(0).find("tau_d"), std::string::npos);
+    EXPECT_NE(compensated(m, dir, decaying(0.5)).describe_restriction(0).find("tau_d = 0.5 s"), std::string::npos);
   }
 }
 

@@ -26,7 +26,11 @@ disturbance:
   x: {lower: -0.12, upper: 0.12}
   y: {lower: -0.12, upper: 0.12}
 plant: {kind: mujoco, robot: ../robots/jvrc1/robot.yaml, com_height: 0.8, command_correction: 0.1, stabiliser: {zmp_gain: 50, bandwidth: 2}, start_stand: 2.5}
-# The compensated formulations (DESIGN §9): the default observer on the measured state, and a
+# The compensated formulations (DESIGN §9): the default observer on the measured state, a
 # tube W~ that assumes the disturbance changes by at most 0.001 per sample, as in the paper
-# scenarios; the robot's own W~, identified from its log, is in reports/robot/fit.md.
-observer: {rate_bound: 0.001}
+# scenarios (the robot's own W~, identified from its log, is in reports/robot/fit.md), and a
+# disturbance model that decays with a time constant of 1 s, about one step (docs/ROBOT.md "A
+# disturbance model that decays"): held over the horizon instead, the estimate of the
+# whole-body controller's tracking lag and the compensation form a loop that oscillates in the
+# stand after the last step, and forward_25/35/40cm_steps and koopa_50cm_steps fall.
+observer: {rate_bound: 0.001, decay_time: 1}

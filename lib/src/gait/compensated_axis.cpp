@@ -64,6 +64,9 @@ std::string CompensatedAxis::describe_restriction(int k) const {
   os << inner_->describe_restriction(k) << "; compensated: observer rho(M) = " << model_.spectral_radius()
      << ", settling (5 %) " << model_.settling_time() << " s, state shift per unit w (" << shift_(0) << ", " << shift_(1)
      << ", 0), input offset " << alpha_;
+  if (model_.decay() < 1.0)
+    os << ", the estimate decaying over the prediction with tau_d = " << model_.options().decay_time << " s (a = " << model_.decay()
+       << " per sample)";
   return os.str();
 }
 

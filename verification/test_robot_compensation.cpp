@@ -1,0 +1,69 @@
+// The compensated formulations on the robot (issue 32 item 3; DESIGN §9 "A decaying disturbance
+// model"): JVRC-1's committed stabilised scenario (datasets/scenarios/jvrc1_stabilised.yaml) models
+// the disturbance as decaying with tau_d = 1 s. On the long forward plans the held model
+// (tau_d infinite) reads the whole-body controller's tracking lag as a disturbance and holds it
+// over the 2 s horizon; the estimate and the compensation then form a loop that grows in the stand
+// after the last landing until the robot falls. Checked on the robot itself: the fall verdict, the
+// feet against the plan, the logged estimate in the stand.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "robot_scenarios.hpp"
+#include "tubempc/experiment/gait_experiment.hpp"
+#include "tubempc/gait/balance.hpp"
+#include "tubempc/io/gait_scenario.hpp"
+#include "tubempc/io/plan.hpp"
+#include "tubempc/plant/plant_kind.hpp"
+
+using namespace tubempc;
+using verify::walk_of;
+
+namespace {
+
+GaitScenario stabilised_on(const std::string& plan, const std::string& formulation) {
+  const std::string root = TUBEMPC_SOURCE_DIR;
+  const GaitScenario file = load_gait_scenario(root + "/datasets/scenarios/jvrc1_stabilised.yaml");
+  GaitScenario s = scenario_on_plan(file, load_plan(root + "/datasets/plans/lwc-hrp4/" + plan + ".yaml"), "file " + plan);
+  s.formulation = formulation;
+  return s;
+}
+
+// The largest |d^| of either axis over the samples from `from` s on.
+double largest_estimate_after(const GaitRunResult& r, double from, double delta) {
+  double m = 0.0;
+  for (size_t k = 0; k < r.log.size(); ++k)
+    if (double(k) * delta >= from)
+      for (int a = 0; a < 2; ++a) m = std::max(m, std::abs(r.log[k].disturbance_estimate[a]));
+  return m;
+}
+
+}  // namespace
+
+TEST(RobotCompensation, TheDecayingModelWalksTheForwardPlanWhereTheHeldOneFallsInTheStand) {
+  GaitScenario s = stabilised_on("forward_25cm_steps", "compensated-mpc");
+  ASSERT_EQ(s.observer.decay_time, 1.0) << "the committed scenario's observer";
+  GaitExperiment g = build_gait_experiment(s);
+  const GaitRunResult decaying = g.run();
+  ASSERT_TRUE(decaying.summary.judged_by_fall);
+  EXPECT_TRUE(is_balanced(decaying.summary)) << balance_failure(decaying.summary);
+  const PlantLandings landed = g.last_run->landings();
+  EXPECT_EQ(landed.landed, landed.planned);
+  for (const FootLanding& l : walk_of(g).landed) {
+    EXPECT_LT(l.position_error, 0.01) << "contact " << l.contact;
+    EXPECT_LT(l.yaw_error, 2.0 * M_PI / 180.0) << "contact " << l.contact;
+  }
+  // The stand: the plan's last phase (2 s of double support), in which the estimate dies out.
+  const double stand = double(decaying.log.size()) * s.delta - 2.0;
+  EXPECT_LT(largest_estimate_after(decaying, stand + 1.0, s.delta), 0.05);
+
+  s.observer.decay_time = INFINITY;  // held over the horizon
+  GaitExperiment h = build_gait_experiment(s);
+  const GaitRunResult held = h.run();
+  EXPECT_FALSE(is_balanced(held.summary)) << "the held model walked forward_25cm_steps: no case for the decay";
+  // It lands every step and falls (or diverges) after, the estimate growing in the stand.
+  const PlantLandings held_landed = h.last_run->landings();
+  EXPECT_EQ(held_landed.landed, held_landed.planned) << balance_failure(held.summary);
+  EXPECT_GT(largest_estimate_after(held, stand, s.delta), 0.5) << balance_failure(held.summary);
+}
