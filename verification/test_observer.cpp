@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "observer_fixtures.hpp"
 #include "tubempc/common/errors.hpp"
 #include "tubempc/experiment/gait_experiment.hpp"
 #include "tubempc/experiment/push.hpp"
@@ -24,23 +25,11 @@
 #include "tubempc/observer/disturbance_observer.hpp"
 
 using namespace tubempc;
+using verify::Lip;
+using verify::lip;
+using verify::section3;
 
 namespace {
-
-struct Lip {
-  Eigen::Matrix3d A;
-  Eigen::Vector3d B, D;
-};
-Lip lip(double omega, double dt, const std::string& direction) {
-  const PushDirection& p = push_direction(direction);
-  const Eigen::Vector3d D = p.continuous ? discretize_lip_disturbance(omega, dt, p.D) : p.D;
-  const LtiSystem m = lip_discrete_closed_form(omega, dt, Eigen::MatrixXd(D));
-  return Lip{m.A(), m.B().col(0), D};
-}
-
-GaitScenario section3() {
-  return load_gait_scenario(std::string(TUBEMPC_SOURCE_DIR) + "/datasets/scenarios/section3_lqr_tube.yaml");
-}
 
 }  // namespace
 
