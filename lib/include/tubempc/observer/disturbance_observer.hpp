@@ -109,10 +109,11 @@ class DisturbanceObserver {
 
 // W~ identified from a log (DESIGN §9): the disturbance of each one-step residual,
 // w_k = D'(x_{k+1} - A x_k - B u_k) / D'D, the observer run along the logged states and inputs,
-// and the extremes of the held-estimate deviation w_{k+i} - a^i d^_k (a the model's decay) over i < horizon and the samples
-// k >= skip (the observer's transient excluded: `skip` samples, the settling time by default).
+// and the extremes of the held-estimate deviation w_{k+i} - a^i d^_k (a the model's decay) over
+// i < horizon and the samples k >= skip (the observer's transient excluded: `skip` samples, the
+// settling time by default).
 struct HeldEstimateDeviation {
-  double lower = 0.0, upper = 0.0;      // of w_{k+i} - d^_k
+  double lower = 0.0, upper = 0.0;      // of w_{k+i} - a^i d^_k
   double w_lower = 0.0, w_upper = 0.0;  // of w_k itself (the uncompensated tube's W)
   int samples = 0, skipped = 0;         // residuals used, samples skipped at the start
 };
