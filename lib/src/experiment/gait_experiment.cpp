@@ -62,11 +62,10 @@ AxisDisturbance deviation_bound(const GaitScenario& s, double omega, const AxisD
   // |w_{k+1} - w_k| <= rbar is at most a rbar + (1 - a) |w|max, which bounds |w_k - d^_k| by ebar of it.
   const double a = observer.decay(), wmax = std::max(std::abs(w.lower), std::abs(w.upper));
   const double ebar = observer.steady_error_bound(a * rate + (1.0 - a) * wmax);
+  const std::vector<double> held = observer.prediction_factors(s.horizon);
   double b = 0.0;
-  for (int i = 0; i < s.horizon; ++i) {
-    const double ai = std::pow(a, i);
-    b = std::max(b, ai * (std::min(double(i) * rate, width) + ebar) + (1.0 - ai) * wmax);
-  }
+  for (size_t i = 0; i < held.size(); ++i)
+    b = std::max(b, held[i] * (std::min(double(i) * rate, width) + ebar) + (1.0 - held[i]) * wmax);
   return AxisDisturbance{w.D, -b, b};
 }
 

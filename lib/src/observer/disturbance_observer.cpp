@@ -97,6 +97,12 @@ double DisturbanceObserverModel::settling_time(double fraction) const {
   return double(last_above + 1) * dt_;
 }
 
+std::vector<double> DisturbanceObserverModel::prediction_factors(int horizon) const {
+  std::vector<double> f(size_t(std::max(horizon, 0)));
+  for (size_t i = 0; i < f.size(); ++i) f[i] = std::pow(decay(), double(i));
+  return f;
+}
+
 void DisturbanceObserver::reset(const Eigen::Vector3d& x, double d0) {
   z_.head<3>() = x;
   z_(3) = d0;
@@ -142,6 +148,7 @@ HeldEstimateDeviation held_estimate_deviation(const DisturbanceObserverModel& mo
     w[size_t(k)] = D.dot(states[size_t(k + 1)] - A * states[size_t(k)] - B * inputs[size_t(k)]) / dd;
     estimate[size_t(k + 1)] = obs.update(inputs[size_t(k)], states[size_t(k + 1)]);
   }
+  const std::vector<double> held = model.prediction_factors(horizon);
   HeldEstimateDeviation r;
   r.skipped = skip;
   r.samples = K - 1 - skip;
@@ -151,7 +158,7 @@ HeldEstimateDeviation held_estimate_deviation(const DisturbanceObserverModel& mo
     r.w_lower = std::min(r.w_lower, w[size_t(k)]);
     r.w_upper = std::max(r.w_upper, w[size_t(k)]);
     for (int i = 0; i < horizon && k + i + 1 < K; ++i) {
-      const double dev = w[size_t(k + i)] - std::pow(model.decay(), i) * estimate[size_t(k)];
+      const double dev = w[size_t(k + i)] - held[size_t(i)] * estimate[size_t(k)];
       r.lower = std::min(r.lower, dev);
       r.upper = std::max(r.upper, dev);
     }

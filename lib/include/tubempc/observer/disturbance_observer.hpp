@@ -60,6 +60,8 @@ class DisturbanceObserverModel {
   Eigen::Vector3d D() const { return A_.block<3, 1>(0, 3); }
   // a = exp(-delta / tau_d): the disturbance's decay per sample (1: held).
   double decay() const { return A_(3, 3); }
+  // a^i, i < horizon: the share of d^_k that the compensated prediction holds i samples ahead.
+  std::vector<double> prediction_factors(int horizon) const;
   // Rows: x_c, (xdot_c,) x_z; columns: z.
   const Eigen::MatrixXd& C() const { return C_; }
   // The measured components of the state (x_c, xdot_c, x_z), C's rows in order.
