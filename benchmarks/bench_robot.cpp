@@ -1,9 +1,10 @@
 // The robot closed loop (robot/humanoid_gait.hpp): JVRC-1 (and the G1, below) in MuJoCo at 1 kHz, the whole-body
-// controller every step, the two LQR-tube axis MPCs at 100 Hz, on straight_10 (9.1 s of walk).
+// controller every step, the two LQR-tube axis MPCs at 100 Hz, on straight_10.
 // Reported: wall time per walk and the real-time factor (simulated s per wall s, counter
-// "realtime_x"). The issue's target: at least 5x real time on one core. Argument 1: the
-// stabiliser on (plant.stabiliser.zmp_gain 50) with the MPC on the raw measurement
-// (command_correction 1), the walk from rest it needs (a 1.5 s initial double support).
+// "realtime_x"). The issue's target: at least 5x real time on one core. Argument "loop": 1 the
+// default robot loop (datasets/scenarios/jvrc1_stabilised.yaml: the stabiliser, the MPC on the
+// 0.1 s estimate, a 2.5 s start; 13 s of walk and stand), 0 the open loop before issue 32
+// (jvrc1_open_loop.yaml: kappa = 0.005, no stabiliser; 11.1 s).
 #include <benchmark/benchmark.h>
 
 #include "benchmark_main.hpp"
@@ -17,13 +18,8 @@
 namespace {
 
 void BM_Jvrc1WalksStraight10(benchmark::State& state) {
-  tubempc::GaitScenario s =
-      tubempc::load_gait_scenario(std::string(TUBEMPC_SOURCE_DIR) + "/datasets/scenarios/jvrc1_straight_10.yaml");
-  if (state.range(0) == 1) {
-    s.plan.timing.initial_double_support = 1.5;
-    s.robot->command_correction = 1.0;
-    s.robot->zmp_admittance_gain = 50.0;
-  }
+  const tubempc::GaitScenario s = tubempc::load_gait_scenario(
+      std::string(TUBEMPC_SOURCE_DIR) + (state.range(0) == 1 ? "/datasets/scenarios/jvrc1_stabilised.yaml" : "/datasets/scenarios/jvrc1_open_loop.yaml"));
   double simulated = 0.0;
   for (auto _ : state) {
     state.PauseTiming();
@@ -35,7 +31,7 @@ void BM_Jvrc1WalksStraight10(benchmark::State& state) {
   }
   state.counters["realtime_x"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_Jvrc1WalksStraight10)->ArgName("stabiliser")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Jvrc1WalksStraight10)->ArgName("loop")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The Unitree G1 (2 ms step, five physics steps per sample) on its straight_10
 // (datasets/scenarios/g1_stabilised.yaml: the stabiliser, the MPC on the 0.1 s estimate, the

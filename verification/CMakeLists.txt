@@ -139,14 +139,15 @@ if(TUBEMPC_BUILD_CLI)
            ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sweep_slurm_work)
   set_tests_properties(sweep_scheduler_slurm.nightly PROPERTIES LABELS "nightly" SKIP_RETURN_CODE 77 TIMEOUT 1200)
   if(TARGET tubempc_robot)
-    # reports/robot regenerated (about 10 minutes on 2 cores: nightly).
+    # reports/robot regenerated: the default robot loop, the stabiliser and the MPC on the 0.1 s
+    # estimate (about 22 minutes on 2 cores: nightly).
     add_test(NAME robot_regression.nightly COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paper_regression.sh $<TARGET_FILE:tubempc> ${PROJECT_SOURCE_DIR} robot)
     set_tests_properties(robot_regression.nightly PROPERTIES LABELS "nightly" TIMEOUT 3600)
-    # reports/robot_stabilised: the same with the stabiliser and the MPC on the 0.1 s estimate
-    # (about 20 minutes on 2 cores: nightly).
-    add_test(NAME robot_stabilised_regression.nightly COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paper_regression.sh $<TARGET_FILE:tubempc>
-             ${PROJECT_SOURCE_DIR} robot_stabilised)
-    set_tests_properties(robot_stabilised_regression.nightly PROPERTIES LABELS "nightly" TIMEOUT 3600)
+    # reports/robot_open_loop: the same on the loop before issue 32 (kappa = 0.005, no stabiliser;
+    # about 19 minutes on 2 cores: nightly).
+    add_test(NAME robot_open_loop_regression.nightly COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paper_regression.sh $<TARGET_FILE:tubempc>
+             ${PROJECT_SOURCE_DIR} robot_open_loop)
+    set_tests_properties(robot_open_loop_regression.nightly PROPERTIES LABELS "nightly" TIMEOUT 3600)
     # reports/robot_g1: the same report on the Unitree G1 (datasets/scenarios/g1_stabilised.yaml, its own plans)
     add_test(NAME robot_g1_regression.nightly COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paper_regression.sh $<TARGET_FILE:tubempc>
              ${PROJECT_SOURCE_DIR} robot_g1)

@@ -307,18 +307,18 @@ printf '{"context": {}, "benchmarks": [], "benchmarks": []}' > "$work/dup_bench.
 one_line_error "--bench JSON with a duplicate key" 2 "duplicate key" "$bin" compare "$src/datasets/scenarios/section3_lqr_tube.yaml" -o "$work/c" --bench "$work/dup_bench.json"
 python3 -c "print('[' * 70000 + ']' * 70000)" > "$work/deep.json"
 one_line_error "a QP nested 70 000 levels deep" 2 "nested deeper" "$bin" qp-solve "$work/deep.json"
-sed 's|^plant: .*|plant: {kind: robot}|' "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pk.yaml"
+sed 's|^plant: .*|plant: {kind: robot}|' "$src/datasets/scenarios/jvrc1_open_loop.yaml" > "$work/pk.yaml"
 one_line_error "an unknown plant.kind" 2 "plant.kind" "$bin" run "$work/pk.yaml" -o "$work/pk"
-sed 's|^plant: .*|plant: {kind: mujoco}|' "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pm.yaml"
+sed 's|^plant: .*|plant: {kind: mujoco}|' "$src/datasets/scenarios/jvrc1_open_loop.yaml" > "$work/pm.yaml"
 one_line_error "plant.kind: mujoco without a robot description" 2 "plant.robot" "$bin" run "$work/pm.yaml" -o "$work/pm"
-sed 's|^plant: .*|plant: {kind: mujoco, model: ../robots/jvrc1/xml/scene.xml}|' "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pold.yaml"
+sed 's|^plant: .*|plant: {kind: mujoco, model: ../robots/jvrc1/xml/scene.xml}|' "$src/datasets/scenarios/jvrc1_open_loop.yaml" > "$work/pold.yaml"
 one_line_error "the old plant.model key (replaced by plant.robot)" 2 "plant.model: replaced by plant.robot" "$bin" run "$work/pold.yaml" -o "$work/pold"
-sed 's|^plant: .*|plant: {kind: mujoco, robot: no/such/robot.yaml}|' "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pn.yaml"
+sed 's|^plant: .*|plant: {kind: mujoco, robot: no/such/robot.yaml}|' "$src/datasets/scenarios/jvrc1_open_loop.yaml" > "$work/pn.yaml"
 one_line_error "a robot description that does not exist (bad input: exit 2, naming plant.robot)" 2 "plant.robot: robot description $work/no/such/robot.yaml" "$bin" run "$work/pn.yaml" -o "$work/pn"
 # A robot description of a copy of JVRC-1 (rd_robot); each case edits one thing of it.
 rm -rf "$work/rd_robot"; cp -r "$src/datasets/robots/jvrc1" "$work/rd_robot"
 cp "$work/rd_robot/robot.yaml" "$work/rd_robot/robot.orig"
-sed "s|^plant: .*|plant: {kind: mujoco, robot: $work/rd_robot/robot.yaml}|" "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pf.yaml"
+sed "s|^plant: .*|plant: {kind: mujoco, robot: $work/rd_robot/robot.yaml}|" "$src/datasets/scenarios/jvrc1_open_loop.yaml" > "$work/pf.yaml"
 rd_case() {  # rd_case WHAT SED_EXPRESSION EXPECTED_TEXT: one edit of the description, refused naming it
   sed "$2" "$work/rd_robot/robot.orig" > "$work/rd_robot/robot.yaml"
   one_line_error "$1 (exit 2, naming plant.robot and the description's key)" 2 "$3" "$bin" run "$work/pf.yaml" -o "$work/pf"
@@ -351,39 +351,39 @@ else
   rd_case "a malformed MJCF (MuJoCo's own text)" 's|^model: xml/scene.xml |model: xml/malformed.xml |' "model: $work/rd_robot/xml/malformed.xml does not load: "
   cp "$work/rd_robot/robot.orig" "$work/rd_robot/robot.yaml"
   sed "s|^plant: .*|plant: {kind: mujoco, robot: $src/datasets/robots/jvrc1/robot.yaml, com_height: 0.45}|" \
-    "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/plow.yaml"
+    "$src/datasets/scenarios/jvrc1_open_loop.yaml" > "$work/plow.yaml"
   one_line_error "plant.com_height below the fall height" 2 "plant.com_height: 0.45" "$bin" run "$work/plow.yaml" -o "$work/plow"
   check "... writes nothing" "[ ! -e $work/plow ]"
 fi
 # Pushes on the robot and the robot report (issue 20).
 robot_model="$src/datasets/robots/jvrc1/robot.yaml"
 # The stabiliser's keys (plant.stabiliser, robot/humanoid_gait.hpp): each bad value named, the LIP refuses it.
-sed "s|^plant: .*|plant: {kind: mujoco, robot: $robot_model, stabiliser: {zmp_gain: -1}}|" "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pz.yaml"
+sed "s|^plant: .*|plant: {kind: mujoco, robot: $robot_model, stabiliser: {zmp_gain: -1}}|" "$src/datasets/scenarios/jvrc1_open_loop.yaml" > "$work/pz.yaml"
 one_line_error "a negative stabiliser gain" 2 "plant.stabiliser.zmp_gain: expected 1/s^2 in [0, 1000], got -1" "$bin" run "$work/pz.yaml" -o "$work/pz"
-sed "s|^plant: .*|plant: {kind: mujoco, robot: $robot_model, stabiliser: {zmp_gain: 50, bandwidth: 0}}|" "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pzb.yaml"
+sed "s|^plant: .*|plant: {kind: mujoco, robot: $robot_model, stabiliser: {zmp_gain: 50, bandwidth: 0}}|" "$src/datasets/scenarios/jvrc1_open_loop.yaml" > "$work/pzb.yaml"
 one_line_error "a stabiliser bandwidth of 0" 2 "plant.stabiliser.bandwidth: expected rad/s in (0, 50], got 0" "$bin" run "$work/pzb.yaml" -o "$work/pzb"
-sed "s|^plant: .*|plant: {kind: mujoco, robot: $robot_model, stabiliser: {bandwidth: 2}}|" "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pzg.yaml"
+sed "s|^plant: .*|plant: {kind: mujoco, robot: $robot_model, stabiliser: {bandwidth: 2}}|" "$src/datasets/scenarios/jvrc1_open_loop.yaml" > "$work/pzg.yaml"
 one_line_error "a stabiliser without its gain" 2 "plant.stabiliser.zmp_gain: missing" "$bin" run "$work/pzg.yaml" -o "$work/pzg"
-sed "s|^plant: .*|plant: {kind: mujoco, robot: $robot_model, start_stand: -1}|" "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pss.yaml"
+sed "s|^plant: .*|plant: {kind: mujoco, robot: $robot_model, start_stand: -1}|" "$src/datasets/scenarios/jvrc1_open_loop.yaml" > "$work/pss.yaml"
 one_line_error "a negative start stand" 2 "plant.start_stand: expected s in [0, 10], got -1" "$bin" run "$work/pss.yaml" -o "$work/pss"
-sed "s|^plant: .*|plant: {kind: mujoco, robot: $robot_model, correction_ramp: 1}|" "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pcr.yaml"
+sed "s|^plant: .*|plant: {kind: mujoco, robot: $robot_model, correction_ramp: 1}|" "$src/datasets/scenarios/jvrc1_open_loop.yaml" > "$work/pcr.yaml"
 one_line_error "a correction ramp that is not a boolean" 2 "plant.correction_ramp: expected true or false, got '1'" "$bin" run "$work/pcr.yaml" -o "$work/pcr"
-sed "s|^plant: .*|plant: {kind: lip, correction_ramp: true}|" "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pcrl.yaml"
+sed "s|^plant: .*|plant: {kind: lip, correction_ramp: true}|" "$src/datasets/scenarios/jvrc1_open_loop.yaml" > "$work/pcrl.yaml"
 one_line_error "a correction ramp on the LIP" 2 "plant.correction_ramp: only for plant.kind: mujoco" "$bin" run "$work/pcrl.yaml" -o "$work/pcrl"
-sed "s|^plant: .*|plant: {kind: lip, stabiliser: {zmp_gain: 50}}|" "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pzl.yaml"
+sed "s|^plant: .*|plant: {kind: lip, stabiliser: {zmp_gain: 50}}|" "$src/datasets/scenarios/jvrc1_open_loop.yaml" > "$work/pzl.yaml"
 one_line_error "a stabiliser on the LIP" 2 "plant.stabiliser: only for plant.kind: mujoco" "$bin" run "$work/pzl.yaml" -o "$work/pzl"
-sed "s|^plant: .*|plant: {kind: mujoco, robot: $robot_model, push: {direction: up, impulse: 5}}|" "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pu.yaml"
+sed "s|^plant: .*|plant: {kind: mujoco, robot: $robot_model, push: {direction: up, impulse: 5}}|" "$src/datasets/scenarios/jvrc1_open_loop.yaml" > "$work/pu.yaml"
 one_line_error "a push direction that is not one" 2 "plant.push.direction" "$bin" run "$work/pu.yaml" -o "$work/pu"
-sed "s|^plant: .*|plant: {kind: mujoco, robot: $robot_model, push: {direction: left, step: 3}}|" "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pi.yaml"
+sed "s|^plant: .*|plant: {kind: mujoco, robot: $robot_model, push: {direction: left, step: 3}}|" "$src/datasets/scenarios/jvrc1_open_loop.yaml" > "$work/pi.yaml"
 one_line_error "a push without an impulse" 2 "plant.push.impulse: a push needs its impulse" "$bin" run "$work/pi.yaml" -o "$work/pi"
 check "... writes nothing" "[ ! -e $work/pi ]"
-sed "s|^plant: .*|plant: {kind: mujoco, robot: $robot_model, push: {step: 99, impulse: 5}}|" "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/ps.yaml"
+sed "s|^plant: .*|plant: {kind: mujoco, robot: $robot_model, push: {step: 99, impulse: 5}}|" "$src/datasets/scenarios/jvrc1_open_loop.yaml" > "$work/ps.yaml"
 if "$bin" run "$work/ps.yaml" -o "$work/ps_probe" 2>&1 | grep -q "has no MuJoCo"; then
   echo "skipped: the robot push step case (this build has no MuJoCo)"
 else
   one_line_error "a push step the plan lacks" 2 "plant.push.step" "$bin" run "$work/ps.yaml" -o "$work/ps"
   # A pushed run says so: summary.json's "push", the filmstrip's title and arrow (issue 35 item 8).
-  sed "s|^plant: .*|plant: {kind: mujoco, robot: $robot_model, push: {direction: left, step: 3, impulse: 5}}|" "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pp.yaml"
+  sed "s|^plant: .*|plant: {kind: mujoco, robot: $robot_model, push: {direction: left, step: 3, impulse: 5}}|" "$src/datasets/scenarios/jvrc1_open_loop.yaml" > "$work/pp.yaml"
   "$bin" run "$work/pp.yaml" -o "$work/pp" > /dev/null 2>&1
   check "a pushed robot run's summary.json states the push" \
     "python3 -c 'import json, sys; p = json.load(open(sys.argv[1]))[\"push\"]; sys.exit(0 if p[\"impulse\"] == 5 and p[\"direction\"] == [0, 1] else 1)' $work/pp/summary.json"
@@ -392,7 +392,7 @@ else
   one_line_error "robot-report with a push plan not in --plans-dir" 2 "plan file $src/datasets/plans/g1/nope.yaml: cannot read" "$bin" robot-report "$src/datasets/scenarios/g1_stabilised.yaml" --plans-dir "$src/datasets/plans/g1" --push-plans straight_10,nope -o "$work/rrp"
   check "... writes nothing" "[ ! -e $work/rrp ]"
 fi
-sed "s|^plant: .*|plant: {kind: lip, push: {impulse: 5}}|" "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pl.yaml"
+sed "s|^plant: .*|plant: {kind: lip, push: {impulse: 5}}|" "$src/datasets/scenarios/jvrc1_open_loop.yaml" > "$work/pl.yaml"
 one_line_error "a push on the LIP plant" 2 "plant.push" "$bin" run "$work/pl.yaml" -o "$work/pl"
 one_line_error "robot-report on a LIP scenario" 2 "plant.kind" "$bin" robot-report "$src/datasets/scenarios/section3_lqr_tube.yaml" -o "$work/rr"
 check "a refused robot report writes nothing" "[ ! -e $work/rr ]"
@@ -400,16 +400,16 @@ printf 'kind: sweep\nscenario: %s\nmeasure: robot-push-margin\n' "$src/datasets/
 one_line_error "a push-margin sweep on a LIP scenario" 2 "measure" "$bin" sweep "$work/pg1.yaml" -o "$work/pg1"
 printf 'kind: sweep\nscenario: %s\ngrid:\n  push_direction: [left]\n' "$src/datasets/scenarios/section3_lqr_tube.yaml" > "$work/pg2.yaml"
 one_line_error "grid.push_direction without the push measure" 2 "grid.push_direction" "$bin" sweep "$work/pg2.yaml" -o "$work/pg2"
-printf 'kind: sweep\nscenario: %s\nmeasure: robot-push-margin\ngrid:\n  wbar: [0.1]\n' "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/pg3.yaml"
+printf 'kind: sweep\nscenario: %s\nmeasure: robot-push-margin\ngrid:\n  wbar: [0.1]\n' "$src/datasets/scenarios/jvrc1_open_loop.yaml" > "$work/pg3.yaml"
 one_line_error "grid.wbar in a push-margin sweep" 2 "grid.wbar" "$bin" sweep "$work/pg3.yaml" -o "$work/pg3"
 # Robot grids: keys that would label rows with values never applied are refused (issue 35 item 3).
 for k in omega_error generator; do
   [ $k = omega_error ] && v='[-0.1, 0.1]' || v='[constant+, random]'
-  printf 'kind: sweep\nscenario: %s\ngrid:\n  %s: %s\n' "$src/datasets/scenarios/jvrc1_straight_10.yaml" $k "$v" > "$work/rg_$k.yaml"
+  printf 'kind: sweep\nscenario: %s\ngrid:\n  %s: %s\n' "$src/datasets/scenarios/jvrc1_open_loop.yaml" $k "$v" > "$work/rg_$k.yaml"
   one_line_error "grid.$k on a robot base scenario" 2 "grid.$k" "$bin" sweep "$work/rg_$k.yaml" -o "$work/rg_$k"
   check "... writes nothing" "[ ! -e $work/rg_$k ]"
 done
-one_line_error "run --disturbance on a robot scenario" 2 "--disturbance" "$bin" run "$src/datasets/scenarios/jvrc1_straight_10.yaml" -o "$work/rd" --disturbance random
+one_line_error "run --disturbance on a robot scenario" 2 "--disturbance" "$bin" run "$src/datasets/scenarios/jvrc1_open_loop.yaml" -o "$work/rd" --disturbance random
 check "... writes nothing" "[ ! -e $work/rd ]"
 # A resumed robot sweep redoes its cells when any plant input changed: plant.push, the model's
 # files (an included MJCF, the PD gains), and keeps them when the compiled model is the same
@@ -420,7 +420,7 @@ else
   rm -rf "$work/rs_robot" "$work/rs"; cp -r "$src/datasets/robots/jvrc1" "$work/rs_robot"
   rs_scenario() {  # rs_scenario IMPULSE
     sed "s|^plant: .*|plant: {kind: mujoco, robot: $work/rs_robot/robot.yaml, push: {step: 2, duration: 0.1, impulse: $1}}|" \
-      "$src/datasets/scenarios/jvrc1_straight_10.yaml" > "$work/rs_base.yaml"
+      "$src/datasets/scenarios/jvrc1_open_loop.yaml" > "$work/rs_base.yaml"
   }
   rs_scenario 1
   printf 'kind: sweep\nscenario: %s\ngrid:\n  formulation: [nominal-mpc]\n' "$work/rs_base.yaml" > "$work/rs_grid.yaml"

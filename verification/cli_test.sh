@@ -84,20 +84,20 @@ done
 "$bin" run "$src/datasets/scenarios/section4_is_mpc.yaml" --formulation restricted-tracking-is-mpc -o "$work/nom_restricted" > /dev/null 2>&1
 check "run --nominal differs from the restricted run it strips" "! cmp -s <(cut -d, -f1-26 $work/nom_restricted/trajectory.csv) <(cut -d, -f1-26 $work/nom_restricted-tracking-is-mpc/trajectory.csv)"
 # A robot scenario (JVRC-1 in MuJoCo): the LIP outputs plus the robot's, when MuJoCo is built in.
-if "$bin" run "$src/datasets/scenarios/jvrc1_straight_10.yaml" -o "$work/robot" > "$work/robot.txt" 2>&1; then
+if "$bin" run "$src/datasets/scenarios/jvrc1_stabilised.yaml" -o "$work/robot" > "$work/robot.txt" 2>&1; then
   check "run on the robot writes the trajectory, the LIP residuals, the landings and the filmstrip" \
     "[ -s $work/robot/trajectory.csv ] && [ -s $work/robot/lip_residuals.json ] && [ \$(grep -c . $work/robot/landings.csv) -eq 11 ] && [ -s $work/robot/filmstrip_side.svg ] && [ -s $work/robot/filmstrip_top.pdf ]"
-  check "the robot walks straight_10 to its end and stands 2 s after it under the LQR tube (911 + 200 samples), balanced" "grep -q '^wrote .*: 1111 samples.*, balanced$' $work/robot.txt && ! grep -q 'fell at' $work/robot.txt"
+  check "the robot walks straight_10 from its 2.5 s start (plant.start_stand) to its end and stands 2 s after it under the LQR tube (1101 + 200 samples), balanced" "grep -q '^wrote .*: 1301 samples.*, balanced$' $work/robot.txt && ! grep -q 'fell at' $work/robot.txt"
   check "run on the robot writes the joints (34 x q, qdot, tau) and the contact forces of every sample" \
-    "[ \$(head -1 $work/robot/joints.csv | tr ',' '\\n' | grep -c '^tau_') -eq 34 ] && [ \$(grep -c . $work/robot/joints.csv) -eq 1112 ] && head -1 $work/robot/contact_forces.csv | grep -q '^t,left_fx,left_fy,left_fz,right_fx,right_fy,right_fz$' && [ \$(grep -c . $work/robot/contact_forces.csv) -eq 1112 ] && grep -q single_support $work/robot/lip_residuals_by_phase.json && [ -s $work/robot/filmstrip_plan.csv ] && [ -s $work/robot/filmstrip_support.csv ]"
+    "[ \$(head -1 $work/robot/joints.csv | tr ',' '\\n' | grep -c '^tau_') -eq 34 ] && [ \$(grep -c . $work/robot/joints.csv) -eq 1302 ] && head -1 $work/robot/contact_forces.csv | grep -q '^t,left_fx,left_fy,left_fz,right_fx,right_fy,right_fz$' && [ \$(grep -c . $work/robot/contact_forces.csv) -eq 1302 ] && grep -q single_support $work/robot/lip_residuals_by_phase.json && [ -s $work/robot/filmstrip_plan.csv ] && [ -s $work/robot/filmstrip_support.csv ]"
   # robot_log.csv is in simulate-log's log format (docs/ROBOT.md "Outputs"), which fit reads: its
   # header is simulate-log's, and fit on it gives the committed reports/robot/fit.md's omega.
   "$bin" simulate-log "$src/datasets/scenarios/section3_lqr_tube.yaml" -o "$work/robot_sl.csv" > /dev/null 2>&1
   check "robot_log.csv has simulate-log's columns, one row per sample" \
-    "[ \"\$(grep -v '^#' $work/robot/robot_log.csv | head -1)\" = \"\$(grep -v '^#' $work/robot_sl.csv | head -1)\" ] && [ \$(grep -vc '^#' $work/robot/robot_log.csv) -eq 1112 ]"
+    "[ \"\$(grep -v '^#' $work/robot/robot_log.csv | head -1)\" = \"\$(grep -v '^#' $work/robot_sl.csv | head -1)\" ] && [ \$(grep -vc '^#' $work/robot/robot_log.csv) -eq 1302 ]"
   "$bin" fit "$work/robot/robot_log.csv" -o "$work/robot_fit.yaml" > /dev/null 2>&1
   check "fit reads the robot's log and gives reports/robot/fit.md's omega" \
-    "grep -q '^# omega = 3.0700' $work/robot_fit.yaml && grep -q '| omega \[1/s\] | 3.0700 ' $src/reports/robot/fit.md"
+    "grep -q '^# omega = 2.9154' $work/robot_fit.yaml && grep -q '| omega \[1/s\] | 2.9154 ' $src/reports/robot/fit.md"
 else
   check "without MuJoCo the robot scenario is refused naming plant.kind" "grep -q 'plant.kind: mujoco' $work/robot.txt"
 fi

@@ -6,10 +6,12 @@
 # exactly; the columns of solve times (solve_*: solve_us_x, solve_time, solve_median_us, by header name) vary from run to
 # run and are skipped. report.md is compared line by line: its text exactly and every number in
 # it to a relative 1e-9 (Markdown table columns whose header names a solve time are skipped).
-# usage: paper_regression.sh TUBEMPC_BINARY SOURCE_DIR [paper | robot | robot_stabilised | robot_g1 | robot_section4 | compare_NAME]
+# usage: paper_regression.sh TUBEMPC_BINARY SOURCE_DIR [paper | robot | robot_open_loop | robot_g1 | robot_section4 | compare_NAME]
 #   paper (default): reports/paper from `tubempc reproduce`;
-#   robot: reports/robot from `tubempc robot-report datasets/scenarios/jvrc1_straight_10.yaml`;
-#   robot_stabilised: reports/robot_stabilised from the same on datasets/scenarios/jvrc1_stabilised.yaml;
+#   robot: reports/robot from `tubempc robot-report datasets/scenarios/jvrc1_stabilised.yaml` (the
+#     default robot loop);
+#   robot_open_loop: reports/robot_open_loop from the same on datasets/scenarios/jvrc1_open_loop.yaml
+#     (the loop before issue 32);
 #   robot_section4: reports/robot_section4 from the same on datasets/scenarios/jvrc1_section4.yaml;
 #   robot_g1: reports/robot_g1 from the same on datasets/scenarios/g1_stabilised.yaml with the G1's
 #     plans (--plans-dir datasets/plans/g1 --push-plans side_step_8
@@ -34,7 +36,7 @@ case "$report" in
            standard_plans) args=(datasets/scenarios/section3_lqr_tube.yaml --plans datasets/plans --bench reports/bench/bench_qp.json) ;;
            hrp4_plans) args=(datasets/scenarios/section3_lqr_tube.yaml --plans datasets/plans/lwc-hrp4) ;;
            section4_eq18) args=(datasets/scenarios/section4_is_mpc.yaml --margins) ;;
-           jvrc1_hrp4_plans) args=(datasets/scenarios/jvrc1_straight_10.yaml --plans datasets/plans/lwc-hrp4) ;;
+           jvrc1_hrp4_plans) args=(datasets/scenarios/jvrc1_stabilised.yaml --plans datasets/plans/lwc-hrp4) ;;
            robots) args=(datasets/scenarios/jvrc1_stabilised.yaml datasets/scenarios/jvrc1_stabilised.yaml
                          datasets/scenarios/g1_stabilised.yaml datasets/scenarios/g1_stabilised.yaml --plans datasets/plans
                          --plans datasets/plans/lwc-hrp4 --plans datasets/plans/g1 --plans datasets/plans/lwc-hrp4) ;;
@@ -45,16 +47,16 @@ case "$report" in
          mkdir -p "$work/compare"
          (cd "$src" && "$bin" compare "${args[@]}" --no-figures -o "$work/$dir" > /dev/null) || { echo "FAIL: compare"; exit 1; }
          min_csv=2 ;;
-  robot | robot_stabilised | robot_g1 | robot_section4)
-         scenario=jvrc1_straight_10.yaml plans=()
-         [ "$report" = robot_stabilised ] && scenario=jvrc1_stabilised.yaml
+  robot | robot_open_loop | robot_g1 | robot_section4)
+         scenario=jvrc1_stabilised.yaml plans=()
+         [ "$report" = robot_open_loop ] && scenario=jvrc1_open_loop.yaml
          [ "$report" = robot_section4 ] && scenario=jvrc1_section4.yaml
          [ "$report" = robot_g1 ] && scenario=g1_stabilised.yaml &&
            plans=(--plans-dir "$src/datasets/plans/g1" --push-plans side_step_8 --held-out-plans turning_12,stop_and_go_10)
          "$bin" robot-report "$src/datasets/scenarios/$scenario" "${plans[@]}" --no-figures -o "$work/$report" > /dev/null ||
            { echo "FAIL: robot-report"; exit 1; }
          min_csv=2 ;;
-  *) echo "usage: paper_regression.sh BINARY SOURCE_DIR [paper | robot | robot_stabilised | robot_g1 | robot_section4 | compare_NAME]"; exit 2 ;;
+  *) echo "usage: paper_regression.sh BINARY SOURCE_DIR [paper | robot | robot_open_loop | robot_g1 | robot_section4 | compare_NAME]"; exit 2 ;;
 esac
 status=0 count=0
 for ref in "$src"/reports/$dir/*.csv; do

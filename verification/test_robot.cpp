@@ -670,7 +670,7 @@ TEST(Humanoid, ADivergedSimulationIsReportedAsSuchWithNoFigureFromItsDivergedPar
   const std::filesystem::path scratch = std::filesystem::temp_directory_path() / ("tubempc_diverge_" + std::to_string(::getpid()));
   std::filesystem::create_directories(scratch);
   std::filesystem::current_path(scratch);
-  GaitScenario s = load_gait_scenario(std::string(TUBEMPC_SOURCE_DIR) + "/datasets/scenarios/jvrc1_straight_10.yaml");
+  GaitScenario s = load_gait_scenario(std::string(TUBEMPC_SOURCE_DIR) + "/datasets/scenarios/jvrc1_open_loop.yaml");
   s.robot->command_correction = 1.0;
   s.formulation = "lqr-tube";
   GaitExperiment g = build_gait_experiment(s);
@@ -700,12 +700,16 @@ TEST(Humanoid, ADivergedSimulationIsReportedAsSuchWithNoFigureFromItsDivergedPar
 // the commanded LIP propagated over the sample with the MPC's input, then moved kappa of the way
 // to the measured CoM and CoM velocity; its ZMP the commanded one. Recomputed here from the logged
 // measurement and inputs with the continuous LIP's matrix exponential (not the library's
-// discretisation), for two kappas.
+// discretisation), for two kappas on the open loop and for the default robot loop
+// (jvrc1_stabilised.yaml: its own kappa, 0.1, with the stabiliser).
 TEST(Humanoid, TheMpcStepsOnTheStatedEstimateOfTheLoggedMeasurementEverySample) {
-  for (const double kappa : {0.005, 0.02}) {
-    GaitScenario s = load_gait_scenario(std::string(TUBEMPC_SOURCE_DIR) + "/datasets/scenarios/jvrc1_straight_10.yaml");
+  const std::string scenarios = std::string(TUBEMPC_SOURCE_DIR) + "/datasets/scenarios/";
+  for (const double stated : {0.005, 0.02, -1.0}) {
+    GaitScenario s = load_gait_scenario(scenarios + (stated < 0 ? "jvrc1_stabilised.yaml" : "jvrc1_open_loop.yaml"));
     s.formulation = "lqr-tube";
-    s.robot->command_correction = kappa;
+    if (stated > 0) s.robot->command_correction = stated;
+    const double kappa = s.robot->command_correction;
+    if (stated < 0) EXPECT_EQ(kappa, 0.1) << "the default robot loop's estimator";
     GaitExperiment g = build_gait_experiment(s);
     const GaitRunResult r = g.run();
     ASSERT_TRUE(is_balanced(r.summary)) << balance_failure(r.summary);
@@ -741,13 +745,13 @@ TEST(Humanoid, TheMpcStepsOnTheStatedEstimateOfTheLoggedMeasurementEverySample) 
 // plan and its files are the run's own (under the sanitizers a dangling plan would be a
 // use-after-free here).
 TEST(Humanoid, WhatAWalkLeftSurvivesAMoveOfItsExperiment) {
-  GaitExperiment g = build_gait_experiment(verify::jvrc1_scenario("lqr-tube"));
+  GaitExperiment g = build_gait_experiment(verify::jvrc1_open_loop_scenario("lqr-tube"));
   const GaitRunResult r = g.run();
   const PlantLandings before = g.last_run->landings();
   const std::string summary = run_summary_json(r.summary, g);
   std::vector<GaitExperiment> moved;
   moved.push_back(std::move(g));
-  moved.emplace_back(build_gait_experiment(verify::jvrc1_scenario("nominal-mpc")));
+  moved.emplace_back(build_gait_experiment(verify::jvrc1_open_loop_scenario("nominal-mpc")));
   const PlantLandings after = moved.front().last_run->landings();
   EXPECT_EQ(after.landed, before.landed);
   EXPECT_EQ(after.planned, before.planned);
@@ -761,7 +765,7 @@ TEST(Humanoid, WhatAWalkLeftSurvivesAMoveOfItsExperiment) {
 // recomputed from the logged CoM state and reference with the robot's omega*, and shown to differ
 // from the model's omega's.
 TEST(Humanoid, TheRobotsDcmErrorUsesTheOmegaOfTheHeightItWalksAt) {
-  GaitScenario s = load_gait_scenario(std::string(TUBEMPC_SOURCE_DIR) + "/datasets/scenarios/jvrc1_straight_10.yaml");
+  GaitScenario s = load_gait_scenario(std::string(TUBEMPC_SOURCE_DIR) + "/datasets/scenarios/jvrc1_open_loop.yaml");
   s.formulation = "tracking-is-mpc";
   s.robot->com_height = 0.76;
   GaitExperiment g = build_gait_experiment(s);

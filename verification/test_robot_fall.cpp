@@ -24,7 +24,7 @@ using verify::walk_of;
 
 namespace {
 
-using verify::jvrc1_scenario;
+using verify::jvrc1_open_loop_scenario;
 
 GaitScenario on_hrp4_plan(const GaitScenario& base, const std::string& plan) {
   return scenario_on_plan(base, load_plan(std::string(TUBEMPC_SOURCE_DIR) + "/datasets/plans/lwc-hrp4/" + plan + ".yaml"), plan);
@@ -56,7 +56,7 @@ TEST(RobotFall, AWalkWithALargeDcmErrorAndNoFallIsSurvived) {
   // straight_10, a 4.4 N s forward push at the 4th single support: the lateral DCM error passes
   // the LIP's limit (twice the sole's half-width, 0.084 m on JVRC-1) and the robot walks on to
   // the end and stands: survived, the DCM error beside the verdict.
-  GaitExperiment g = build_gait_experiment(pushed(jvrc1_scenario("nominal-mpc"), "forward", "mid-single-support", 4, 4.4));
+  GaitExperiment g = build_gait_experiment(pushed(jvrc1_open_loop_scenario("nominal-mpc"), "forward", "mid-single-support", 4, 4.4));
   const GaitRunResult r = g.run();
   const GaitSummary& m = r.summary;
   ASSERT_TRUE(m.judged_by_fall);
@@ -74,7 +74,7 @@ TEST(RobotFall, AWalkWithALargeDcmErrorAndNoFallIsSurvived) {
 }
 
 TEST(RobotFall, APushThatFellsTheRobotIsAFallWithItsTimeAndCauseAndOneFarBelowIsSurvived) {
-  const GaitScenario base = jvrc1_scenario("nominal-mpc");
+  const GaitScenario base = jvrc1_open_loop_scenario("nominal-mpc");
   GaitExperiment hard = build_gait_experiment(pushed(base, "left", "mid-single-support", 3, 40.0));
   const GaitSummary m = hard.run().summary;
   ASSERT_GE(m.fallen_at, 0) << balance_failure(m);
@@ -100,7 +100,7 @@ TEST(RobotFall, APushThatFellsTheRobotIsAFallWithItsTimeAndCauseAndOneFarBelowIs
 // have one (the robot had logged a margin of -1 m there, a number nothing had measured). Read
 // against the robot's own contact log: the feet in the polygon at each sample.
 TEST(RobotFall, ASampleWithNoFootOnTheFloorHasNoMarginAndIsCountedApart) {
-  GaitExperiment g = build_gait_experiment(pushed(jvrc1_scenario("nominal-mpc"), "left", "mid-single-support", 3, 40.0));
+  GaitExperiment g = build_gait_experiment(pushed(jvrc1_open_loop_scenario("nominal-mpc"), "left", "mid-single-support", 3, 40.0));
   const GaitRunResult r = g.run();
   const GaitSummary& m = r.summary;
   const HumanoidJointLog& joints = walk_of(g).joints;
@@ -129,7 +129,7 @@ TEST(RobotFall, ASampleWithNoFootOnTheFloorHasNoMarginAndIsCountedApart) {
 
 TEST(RobotFall, ABodyOnTheFloorIsAFallWhateverThePelvisHeight) {
   // The pelvis clause set out of reach (2 cm): only the contact clause can see this fall.
-  GaitExperiment g = build_gait_experiment(pushed(jvrc1_scenario("nominal-mpc"), "left", "mid-single-support", 3, 40.0));
+  GaitExperiment g = build_gait_experiment(pushed(jvrc1_open_loop_scenario("nominal-mpc"), "left", "mid-single-support", 3, 40.0));
   robot_of(g).walk.fall_pelvis_height = 0.02;
   const GaitSummary m = g.run().summary;
   ASSERT_GE(m.fallen_at, 0) << balance_failure(m);
@@ -142,7 +142,7 @@ TEST(RobotFall, ABodyOnTheFloorIsAFallWhateverThePelvisHeight) {
 }
 
 TEST(RobotFall, TheRobotStandsTwoSecondsAfterItsLastStepAndIsJudgedThere) {
-  const GaitScenario base = jvrc1_scenario("nominal-mpc");
+  const GaitScenario base = jvrc1_open_loop_scenario("nominal-mpc");
   GaitExperiment g = build_gait_experiment(base);
   const GaitRunResult r = g.run();
   const GaitSummary& m = r.summary;

@@ -28,7 +28,7 @@ using namespace tubempc;
 
 namespace {
 
-using verify::jvrc1_scenario;
+using verify::jvrc1_open_loop_scenario;
 
 // An independent closed loop: the scenario with its push, built and run as `tubempc run` does.
 GaitSummary pushed_walk(GaitScenario s, const std::string& direction, double impulse) {
@@ -43,7 +43,7 @@ GaitSummary pushed_walk(GaitScenario s, const std::string& direction, double imp
 // survived and one of twice it is not, in closed loops the search did not run.
 TEST(RobotPushes, APushWellBelowTheMarginIsSurvivedAndOneWellAboveIsNot) {
   for (const std::string f : {"lqr-tube", "tracking-is-mpc", "restricted-tracking-is-mpc"}) {
-    const GaitScenario s = jvrc1_scenario(f);
+    const GaitScenario s = jvrc1_open_loop_scenario(f);
     RobotPushOptions o;
     o.relative_precision = 0.1;
     o.lip_counterpart = false;
@@ -67,7 +67,7 @@ TEST(RobotPushes, APushWellBelowTheMarginIsSurvivedAndOneWellAboveIsNot) {
 // The push table's time column is when the robot is pushed: on a scenario with a start stand
 // (plant.start_stand 2.5 s against straight_10's 0.6 s) the robot's plant.push lands 1.9 s later
 // than on the scenario's own plan, and robot_push_time says so (it read the scenario's plan
-// before, so reports/robot_stabilised's t column was 0.9 s early).
+// before, so the stabilised report's t column, now reports/robot's, was 0.9 s early).
 TEST(RobotPushes, ThePushTimeIsWhenTheRobotIsPushedOnItsLengthenedPlan) {
   GaitScenario s = load_gait_scenario(std::string(TUBEMPC_SOURCE_DIR) + "/datasets/scenarios/jvrc1_stabilised.yaml");
   ASSERT_EQ(s.robot->start_stand, 2.5);
@@ -82,7 +82,7 @@ TEST(RobotPushes, ThePushTimeIsWhenTheRobotIsPushedOnItsLengthenedPlan) {
 }
 
 TEST(RobotPushes, TheLipPulseActsOnThePushsSamplesWithTheImpulseOverTheMass) {
-  const GaitScenario s = jvrc1_scenario("lqr-tube");
+  const GaitScenario s = jvrc1_open_loop_scenario("lqr-tube");
   const RobotBody body = robot_body(s);
   EXPECT_NEAR(body.mass, 62.4, 0.05);
   RobotPushOptions o;
@@ -135,7 +135,7 @@ TEST(RobotFit, TheReportsDeviationRowSaysNotComputedWhenTheFitComputedNone) {
 }
 
 TEST(RobotFit, TheFittedOmegaOfARobotLogMatchesAnIndependentRegressionAndSitsBelowTheRobotsOmega) {
-  const GaitScenario s = jvrc1_scenario("lqr-tube");
+  const GaitScenario s = jvrc1_open_loop_scenario("lqr-tube");
   const RobotFitStudy st = robot_fit_study(s, "lqr-tube", {}, {});
   ASSERT_EQ(st.fit.status, LipFitResult::Status::kConverged) << st.fit.message;
   const GaitLog& l = st.log;
@@ -188,7 +188,7 @@ TEST(RobotFit, TheFittedOmegaOfARobotLogMatchesAnIndependentRegressionAndSitsBel
 // the nominal tracking IS-MPC walks the same plan too, at the same heights (identical runs): on the
 // robot no case was found where the fitted tube walks and the nominal does not.
 TEST(RobotFit, TheFittedTubeWalksAHeldOutPlanAtTheRobotsHeight) {
-  const GaitScenario s = jvrc1_scenario("lqr-tube");
+  const GaitScenario s = jvrc1_open_loop_scenario("lqr-tube");
   PlanePlan plan = load_plan(std::string(TUBEMPC_SOURCE_DIR) + "/datasets/plans/lwc-hrp4/forward_25cm_steps.yaml");
   const RobotFitStudy st = robot_fit_study(s, "lqr-tube", {"lqr-tube", "restricted-tracking-is-mpc", "tracking-is-mpc"},
                                            {{"forward_25cm_steps", plan}});
@@ -213,7 +213,7 @@ TEST(RobotFit, TheFittedTubeWalksAHeldOutPlanAtTheRobotsHeight) {
 // merged, every cell's row holds the numbers robot_push_cell gives for that cell directly.
 TEST(RobotPushes, TheShardedSweepGridEqualsTheDirectCells) {
   const std::string text =
-      "kind: sweep\nscenario: jvrc1_straight_10.yaml\nmeasure: robot-push-margin\n"
+      "kind: sweep\nscenario: jvrc1_open_loop.yaml\nmeasure: robot-push-margin\n"
       "push: {precision: 0.2, lip_counterpart: false}\n"
       "grid:\n  formulation: [lqr-tube, nominal-is-mpc]\n  push_direction: [forward]\n  push_phase: [mid-single-support]\n";
   const SweepGrid g = parse_sweep_grid(text, std::string(TUBEMPC_SOURCE_DIR) + "/datasets/scenarios");
@@ -248,7 +248,7 @@ TEST(RobotPushes, TheShardedSweepGridEqualsTheDirectCells) {
   o.relative_precision = 0.2;
   o.lip_counterpart = false;
   for (size_t i = 0; i < 2; ++i) {
-    GaitScenario s = jvrc1_scenario(i == 0 ? "lqr-tube" : "nominal-is-mpc");
+    GaitScenario s = jvrc1_open_loop_scenario(i == 0 ? "lqr-tube" : "nominal-is-mpc");
     const RobotPushCell c = robot_push_cell(s, "forward", "mid-single-support", o);
     std::ostringstream want;
     want.precision(17);
@@ -299,7 +299,7 @@ TEST(RobotPushes, TheDeliveredImpulseIsTheRequestedOneForAnyDuration) {
 // I / m plus the LIP's own term (as in the test above). Before, a 0.5 ms push touched no sample
 // and the LIP column read "unbounded".
 TEST(RobotPushes, TheLipCounterpartOfAPushShorterThanDeltaReceivesTheImpulse) {
-  const GaitScenario s = jvrc1_scenario("lqr-tube");
+  const GaitScenario s = jvrc1_open_loop_scenario("lqr-tube");
   const RobotBody body = robot_body(s);
   const double t0 = push_time(s.plan, PushPhase::kMidSingleSupport, 4);
   EXPECT_EQ(lip_pulse_samples(t0, 0.1, s.delta), std::make_pair(int(std::lround(t0 / s.delta)), 10));
@@ -334,7 +334,7 @@ TEST(RobotPushes, TheLipCounterpartOfAPushShorterThanDeltaReceivesTheImpulse) {
 // loops the search did not run confirm both ends: survived at the margin, not at the failing
 // impulse, each verdict read off the robot itself.
 TEST(RobotPushes, EveryDirectionAndPhaseHasAnOrderedMarginConfirmedByDirectRuns) {
-  const GaitScenario s = jvrc1_scenario("lqr-tube");
+  const GaitScenario s = jvrc1_open_loop_scenario("lqr-tube");
   RobotPushOptions o;
   o.relative_precision = 0.1;
   o.lip_counterpart = false;

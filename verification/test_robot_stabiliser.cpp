@@ -27,7 +27,7 @@ using verify::walk_of;
 namespace {
 
 GaitScenario from_rest(double command_correction, double zmp_gain, double start_stand = 1.5) {
-  GaitScenario s = verify::jvrc1_scenario("lqr-tube");
+  GaitScenario s = verify::jvrc1_open_loop_scenario("lqr-tube");
   s.robot->start_stand = start_stand;  // plant.start_stand
   s.robot->command_correction = command_correction;
   s.robot->zmp_admittance_gain = zmp_gain;

@@ -1,5 +1,7 @@
-# JVRC-1 in MuJoCo with the whole-body controller's stabiliser and the MPC on the measured robot
-# (docs/ROBOT.md "The stabiliser"): jvrc1_straight_10.yaml with the plant line changed:
+# The default robot loop (tubempc run, robot-report, bench_robot; reports/robot): JVRC-1 in MuJoCo
+# with the whole-body controller's stabiliser and the MPC on the measured robot (docs/ROBOT.md
+# "The stabiliser"), walking the standard straight_10 under the Section 3 LQR tube. It is
+# jvrc1_open_loop.yaml, the loop before issue 32, with the plant line changed:
 #  - plant.command_correction: 0.1, the MPCs' CoM position and velocity an estimate corrected
 #    towards the raw measurement by 0.1 per 10 ms sample (a time constant of 0.095 s; their ZMP
 #    the commanded one). The raw measurement (1) also walks, but its first sample moves the CoM

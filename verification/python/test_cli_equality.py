@@ -174,7 +174,7 @@ def test_simulated_log_and_fit_equal_cli(tubempc, tmp_path):
 def test_robot_run_equals_cli_run(tubempc, tmp_path):
     if not tubempc.robot_plant_available():
         pytest.skip("this build has no MuJoCo (Debian: libmujoco-dev)")
-    path = SCENARIOS / "jvrc1_straight_10.yaml"
+    path = SCENARIOS / "jvrc1_stabilised.yaml"
     r = tubempc.run(tubempc.load_scenario(path))
     cli("run", path, "-o", tmp_path / "cli")
     assert r.is_robot

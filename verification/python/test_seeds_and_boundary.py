@@ -32,7 +32,7 @@ def test_a_scenario_without_seeds_draws_its_axes_from_1_and_1001(tubempc):
 def test_set_generator_is_refused_on_the_robot(tubempc):
     if not tubempc.robot_plant_available():
         pytest.skip("this build has no MuJoCo")
-    s = tubempc.load_scenario(SCENARIOS / "jvrc1_straight_10.yaml")
+    s = tubempc.load_scenario(SCENARIOS / "jvrc1_stabilised.yaml")
     with pytest.raises(tubempc.InvalidValueError, match="set_generator: not for plant.kind: mujoco: the robot's disturbance"):
         s.set_generator("random", 5)
 

@@ -1,5 +1,9 @@
-// The robot scenario the robot tests start from: datasets/scenarios/jvrc1_straight_10.yaml (JVRC-1
-// in MuJoCo, straight_10) under a registered formulation. Needs TUBEMPC_SOURCE_DIR (the test
+// The robot scenario most robot tests start from: datasets/scenarios/jvrc1_open_loop.yaml (JVRC-1
+// in MuJoCo, straight_10, the loop before issue 32: the MPC on its own command corrected by
+// kappa = 0.005, no stabiliser; the verdict, push and fit machinery does not depend on the loop, and
+// these tests' cases were measured on it) under a registered formulation. The default robot loop,
+// datasets/scenarios/jvrc1_stabilised.yaml, is loaded by name where a test is
+// about it. Needs TUBEMPC_SOURCE_DIR (the test
 // target's compile definition).
 #pragma once
 
@@ -11,8 +15,8 @@
 
 namespace tubempc::verify {
 
-inline GaitScenario jvrc1_scenario(const std::string& formulation) {
-  GaitScenario s = load_gait_scenario(std::string(TUBEMPC_SOURCE_DIR) + "/datasets/scenarios/jvrc1_straight_10.yaml");
+inline GaitScenario jvrc1_open_loop_scenario(const std::string& formulation) {
+  GaitScenario s = load_gait_scenario(std::string(TUBEMPC_SOURCE_DIR) + "/datasets/scenarios/jvrc1_open_loop.yaml");
   s.formulation = formulation;
   return s;
 }
