@@ -35,7 +35,7 @@ GRID
 g="$work/exp/grid.yaml"
 "$bin" sweep "$g" -o "$work/all" > "$work/all.txt"; rc=$?
 check "sweep of the small grid exits 0" "[ $rc -eq 0 ] && [ \$(wc -l < $work/all/sweep.csv) -eq 5 ]"
-check "a plan's own CoM height that the scenario overrides is reported" "grep -q 'note: plan straight_10 states com_height 0.78' $work/all.txt"
+check "a plan's own CoM height that the scenario overrides is reported" "grep -qF 'note: plan straight_10 states com_height 0.78 m; the scenario'\''s model.com_height 0.8 m is used' $work/all.txt"
 # One cell equals a direct run of the same scenario (the scenario's model.com_height = 0.8 in both).
 sed -e 's/upper: 0.12, generator: constant, vertex: 1/upper: 0.5, generator: constant, vertex: 1/' -e 's/lower: -0.12/lower: -0.5/' \
   -e 's/^restriction: true/restriction: false/' "$work/exp/base.yaml" > "$work/exp/cell1.yaml"

@@ -149,6 +149,8 @@ s3="$src/datasets/scenarios/section3_lqr_tube.yaml" s4="$src/datasets/scenarios/
 "$bin" compare "$s3" "$s4" --plans "$src/datasets/plans" --plans "$src/datasets/plans/g1" -o "$work/cmp_both" --no-figures > /dev/null; rc=$?
 check "compare on two scenarios exits 0" "[ $rc -eq 0 ]"
 "$bin" compare "$s3" --plans "$src/datasets/plans" -o "$work/cmp_s3" --no-figures > /dev/null
+check "compare's note on a plan's own CoM height prints the heights as the shortest text that reads back (0.78, not 0.78000000000000003)" \
+  "grep -qF -- '- straight_10.yaml: the plan states com_height 0.78 m; the scenario'\''s model.com_height 0.8 m is used' $work/cmp_s3/compare.md"
 "$bin" compare "$s4" --plans "$src/datasets/plans/g1" -o "$work/cmp_s4" --no-figures > /dev/null
 cat > "$work/cmp_join.py" <<'PY'
 import csv, sys

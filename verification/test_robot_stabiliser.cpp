@@ -19,6 +19,7 @@
 #include "tubempc/gait/compensated_axis.hpp"
 #include "tubempc/observer/disturbance_observer.hpp"
 #include "tubempc/io/gait_scenario.hpp"
+#include "tubempc/io/plan.hpp"
 
 using namespace tubempc;
 using verify::robot_of;
@@ -126,5 +127,36 @@ TEST(RobotStabiliser, TheObserverMeasuresWhatItsOptionNames) {
     }
     EXPECT_LT(named, 1e-12) << (plant ? "plant" : "controller") << ": the logged estimate is not the replay on the named state";
     EXPECT_GT(other, 1e-3) << (plant ? "plant" : "controller") << ": the two measurements gave one estimate";
+  }
+}
+
+// Where faster feedback still helps (docs/ROBOT.md "The kappa sweep on the committed loop"): the
+// tracking IS-MPC on curved_15cm_steps, the plan whose turned soles leave it the narrowest
+// lateral ZMP box, on the committed loop with only plant.command_correction changed. At the
+// committed 0.1 (a 0.095 s time constant) its lateral QP becomes infeasible in single support and
+// the simulation diverges after the last landing; at 0.3 (0.028 s) the estimate follows the robot
+// closely enough that the QP stays feasible and the robot walks the plan, stands and lands every
+// foot within 1 cm and 2 degrees.
+TEST(RobotStabiliser, AFasterEstimateWalksTheCurvedPlanTheTrackingIsMpcLosesAtTheCommittedOne) {
+  const std::string root = TUBEMPC_SOURCE_DIR;
+  const GaitScenario file = load_gait_scenario(root + "/datasets/scenarios/jvrc1_stabilised.yaml");
+  GaitScenario s = scenario_on_plan(file, load_plan(root + "/datasets/plans/lwc-hrp4/curved_15cm_steps.yaml"), "file curved_15cm_steps");
+  s.formulation = "tracking-is-mpc";
+  ASSERT_EQ(s.robot->command_correction, 0.1) << "the committed loop's estimator";
+  const GaitRunResult committed = build_gait_experiment(s).run();
+  std::printf("kappa 0.1: %s\n", balance_failure(committed.summary).c_str());
+  EXPECT_FALSE(is_balanced(committed.summary)) << "the tracking IS-MPC walked curved_15cm_steps at kappa 0.1";
+  EXPECT_GT(committed.summary.infeasible_steps[1], 0) << "the failure at kappa 0.1 is the infeasible lateral QP";
+
+  s.robot->command_correction = 0.3;
+  GaitExperiment g = build_gait_experiment(s);
+  const GaitRunResult faster = g.run();
+  EXPECT_TRUE(is_balanced(faster.summary)) << balance_failure(faster.summary);
+  EXPECT_EQ(faster.summary.infeasible_steps[0] + faster.summary.infeasible_steps[1], 0);
+  const PlantLandings landed = g.last_run->landings();
+  EXPECT_EQ(landed.landed, landed.planned);
+  for (const FootLanding& l : walk_of(g).landed) {
+    EXPECT_LT(l.position_error, 0.01) << "contact " << l.contact;
+    EXPECT_LT(l.yaw_error, 2.0 * M_PI / 180.0) << "contact " << l.contact;
   }
 }

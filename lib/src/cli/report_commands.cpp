@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "tubempc/common/errors.hpp"
+#include "tubempc/common/number_text.hpp"
 #include "tubempc/io/files.hpp"
 #include "tubempc/io/gait_scenario.hpp"
 #include "tubempc/io/plan.hpp"
@@ -98,8 +99,8 @@ CompareRuns compare_runs(const GaitScenario& base, const std::string& plans_dir,
       GaitScenario s = scenario_on_plan(base, plan, "file " + f.filename().string());
       s.plan.name = prefix + s.plan.name;
       if (s.com_height != plan.com_height) {
-        r.height_notes += "- " + file + ": the plan states com_height " + format_double(plan.com_height) +
-                          " m; the scenario's model.com_height " + format_double(s.com_height) + " m is used\n";
+        r.height_notes += "- " + file + ": the plan states com_height " + number_text(plan.com_height) +
+                          " m; the scenario's model.com_height " + number_text(s.com_height) + " m is used\n";
       }
       r.runs.push_back(s);
     } catch (const ScenarioError& e) {

@@ -19,6 +19,7 @@
 #include "tubempc/io/yaml_strict.hpp"
 #include "tubempc/common/errors.hpp"
 #include "tubempc/common/fingerprint.hpp"
+#include "tubempc/common/number_text.hpp"
 #include "tubempc/experiment/plant_identity.hpp"
 #include "tubempc/experiment/push.hpp"
 #include "tubempc/gait/balance.hpp"
@@ -440,8 +441,8 @@ SweepGrid parse_sweep_grid(const std::string& text, const fs::path& base_dir, co
     if (g.plan_names[i] == "(scenario)") continue;
     const GaitScenario cell = scenario_on_plan(g.base, g.plans[i], g.plan_names[i]);
     if (cell.com_height != g.plans[i].com_height) {
-      g.notes.push_back("plan " + g.plan_names[i] + " states com_height " + format_double(g.plans[i].com_height) +
-                        " m; the scenario's model.com_height " + format_double(cell.com_height) + " m is used");
+      g.notes.push_back("plan " + g.plan_names[i] + " states com_height " + number_text(g.plans[i].com_height) +
+                        " m; the scenario's model.com_height " + number_text(cell.com_height) + " m is used");
     }
   }
   // The identity: the grid's text and everything a cell's result depends on (the parsed base
