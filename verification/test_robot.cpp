@@ -703,13 +703,14 @@ TEST(Humanoid, ADivergedSimulationIsReportedAsSuchWithNoFigureFromItsDivergedPar
 // discretisation), for two kappas on the open loop and for the default robot loop
 // (jvrc1_stabilised.yaml: its own kappa, 0.1, with the stabiliser).
 TEST(Humanoid, TheMpcStepsOnTheStatedEstimateOfTheLoggedMeasurementEverySample) {
-  const std::string scenarios = std::string(TUBEMPC_SOURCE_DIR) + "/datasets/scenarios/";
-  for (const double stated : {0.005, 0.02, -1.0}) {
-    GaitScenario s = load_gait_scenario(scenarios + (stated < 0 ? "jvrc1_stabilised.yaml" : "jvrc1_open_loop.yaml"));
-    s.formulation = "lqr-tube";
-    if (stated > 0) s.robot->command_correction = stated;
+  for (const double stated : {0.005, 0.02, -1.0}) {  // -1: the default loop's own kappa
+    GaitScenario s = verify::committed_scenario(stated < 0 ? "jvrc1_stabilised.yaml" : "jvrc1_open_loop.yaml", "lqr-tube");
+    if (stated > 0) {
+      s.robot->command_correction = stated;
+    } else {
+      EXPECT_EQ(s.robot->command_correction, 0.1) << "the default robot loop's estimator";
+    }
     const double kappa = s.robot->command_correction;
-    if (stated < 0) EXPECT_EQ(kappa, 0.1) << "the default robot loop's estimator";
     GaitExperiment g = build_gait_experiment(s);
     const GaitRunResult r = g.run();
     ASSERT_TRUE(is_balanced(r.summary)) << balance_failure(r.summary);

@@ -14,21 +14,12 @@
 #include "tubempc/experiment/gait_experiment.hpp"
 #include "tubempc/gait/balance.hpp"
 #include "tubempc/io/gait_scenario.hpp"
-#include "tubempc/io/plan.hpp"
 #include "tubempc/plant/plant_kind.hpp"
 
 using namespace tubempc;
 using verify::walk_of;
 
 namespace {
-
-GaitScenario stabilised_on(const std::string& plan, const std::string& formulation) {
-  const std::string root = TUBEMPC_SOURCE_DIR;
-  const GaitScenario file = load_gait_scenario(root + "/datasets/scenarios/jvrc1_stabilised.yaml");
-  GaitScenario s = scenario_on_plan(file, load_plan(root + "/datasets/plans/lwc-hrp4/" + plan + ".yaml"), "file " + plan);
-  s.formulation = formulation;
-  return s;
-}
 
 // The largest |d^| of either axis over the samples from `from` s on.
 double largest_estimate_after(const GaitRunResult& r, double from, double delta) {
@@ -42,7 +33,7 @@ double largest_estimate_after(const GaitRunResult& r, double from, double delta)
 }  // namespace
 
 TEST(RobotCompensation, TheDecayingModelWalksTheForwardPlanWhereTheHeldOneFallsInTheStand) {
-  GaitScenario s = stabilised_on("forward_25cm_steps", "compensated-mpc");
+  GaitScenario s = verify::on_hrp4_plan(verify::committed_scenario("jvrc1_stabilised.yaml", "compensated-mpc"), "forward_25cm_steps");
   ASSERT_EQ(s.observer.decay_time, 1.0) << "the committed scenario's observer";
   GaitExperiment g = build_gait_experiment(s);
   const GaitRunResult decaying = g.run();
@@ -50,10 +41,7 @@ TEST(RobotCompensation, TheDecayingModelWalksTheForwardPlanWhereTheHeldOneFallsI
   EXPECT_TRUE(is_balanced(decaying.summary)) << balance_failure(decaying.summary);
   const PlantLandings landed = g.last_run->landings();
   EXPECT_EQ(landed.landed, landed.planned);
-  for (const FootLanding& l : walk_of(g).landed) {
-    EXPECT_LT(l.position_error, 0.01) << "contact " << l.contact;
-    EXPECT_LT(l.yaw_error, 2.0 * M_PI / 180.0) << "contact " << l.contact;
-  }
+  verify::expect_feet_within(g, 0.01, 2.0);
   // The stand: the plan's last phase (2 s of double support), in which the estimate dies out.
   const double stand = double(decaying.log.size()) * s.delta - 2.0;
   EXPECT_LT(largest_estimate_after(decaying, stand + 1.0, s.delta), 0.05);

@@ -16,7 +16,6 @@
 #include "tubempc/experiment/gait_experiment.hpp"
 #include "tubempc/gait/balance.hpp"
 #include "tubempc/io/gait_scenario.hpp"
-#include "tubempc/io/plan.hpp"
 
 using namespace tubempc;
 using verify::robot_of;
@@ -25,10 +24,7 @@ using verify::walk_of;
 namespace {
 
 using verify::jvrc1_open_loop_scenario;
-
-GaitScenario on_hrp4_plan(const GaitScenario& base, const std::string& plan) {
-  return scenario_on_plan(base, load_plan(std::string(TUBEMPC_SOURCE_DIR) + "/datasets/plans/lwc-hrp4/" + plan + ".yaml"), plan);
-}
+using verify::on_hrp4_plan;
 
 GaitScenario pushed(GaitScenario s, const std::string& direction, const std::string& phase, int step, double impulse) {
   s.robot->push = RobotPushSpec{direction, phase, step, 0.1, impulse};

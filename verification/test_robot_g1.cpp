@@ -90,10 +90,7 @@ TEST(RobotG1, WalksItsStraightPlanWithTheMpcOnATenthOfASecondEstimate) {
   EXPECT_GT(robot_of(g).robot->pelvis_height(), robot_of(g).robot->description().fall_pelvis_height);
   EXPECT_LT(robot_of(g).robot->measure().com_velocity.head<2>().norm(), kRestSpeed);
   ASSERT_EQ(walk_of(g).landed.size(), size_t(10));
-  for (const FootLanding& l : walk_of(g).landed) {
-    EXPECT_LT(l.position_error, 0.015) << "contact " << l.contact;
-    EXPECT_LT(l.yaw_error, 2.0 * M_PI / 180.0) << "contact " << l.contact;
-  }
+  verify::expect_feet_within(g, 0.015, 2.0);
 }
 
 // The three parts of the G1's feedback, each needed: without the stabiliser, or with the

@@ -29,12 +29,6 @@ using verify::walk_of;
 
 namespace {
 
-GaitScenario scenario(const std::string& file, const std::string& formulation) {
-  GaitScenario s = load_gait_scenario(std::string(TUBEMPC_SOURCE_DIR) + "/datasets/scenarios/" + file);
-  s.formulation = formulation;
-  return s;
-}
-
 int infeasible(const GaitSummary& s) { return s.infeasible_steps[0] + s.infeasible_steps[1]; }
 
 // A push-table cell of the restricted IS-MPC holding a run's binding count (the report reads only
@@ -57,7 +51,7 @@ const char* const kNoZmpComponent = "this scenario's D has no ZMP component (D =
 }  // namespace
 
 TEST(RobotSection4Tube, UnderEquation19TheIsMpcRestrictionIsZeroAndItsRunIsTheNominalOnes) {
-  const GaitScenario s = scenario("jvrc1_stabilised.yaml", "restricted-is-mpc");
+  const GaitScenario s = verify::committed_scenario("jvrc1_stabilised.yaml", "restricted-is-mpc");
   ASSERT_EQ(s.D, Eigen::Vector3d(0, 0.01, 0));
   ASSERT_FALSE(s.continuous_disturbance);
   GaitExperiment restricted = build_gait_experiment(s);
@@ -86,9 +80,9 @@ TEST(RobotSection4Tube, UnderEquation19TheIsMpcRestrictionIsZeroAndItsRunIsTheNo
 }
 
 TEST(RobotSection4Tube, UnderEquation18TheRestrictedIsMpcWalksWhereItsNominalCounterpartDiverges) {
-  const GaitScenario s = scenario("jvrc1_section4.yaml", "restricted-is-mpc");
+  const GaitScenario s = verify::committed_scenario("jvrc1_section4.yaml", "restricted-is-mpc");
   // The loop of jvrc1_stabilised.yaml, only the tube changed.
-  const GaitScenario loop = scenario("jvrc1_stabilised.yaml", "restricted-is-mpc");
+  const GaitScenario loop = verify::committed_scenario("jvrc1_stabilised.yaml", "restricted-is-mpc");
   ASSERT_TRUE(s.robot.has_value() && loop.robot.has_value());
   EXPECT_EQ(s.robot->command_correction, loop.robot->command_correction);
   EXPECT_EQ(s.robot->zmp_admittance_gain, loop.robot->zmp_admittance_gain);
@@ -105,10 +99,7 @@ TEST(RobotSection4Tube, UnderEquation18TheRestrictedIsMpcWalksWhereItsNominalCou
   EXPECT_EQ(r.summary.steps, r.summary.planned_steps);
   EXPECT_EQ(infeasible(r.summary), 0);
   ASSERT_EQ(walk_of(restricted).landed.size(), size_t(10));
-  for (const FootLanding& l : walk_of(restricted).landed) {
-    EXPECT_LT(l.position_error, 0.015) << "contact " << l.contact;  // measured: 2.2 to 11.9 mm
-    EXPECT_LT(l.yaw_error, 2.0 * M_PI / 180.0) << "contact " << l.contact;
-  }
+  verify::expect_feet_within(restricted, 0.015, 2.0);  // measured: 2.2 to 11.9 mm
   // The restriction acts: the nominal plan from the same state crosses the tube's bound and the
   // restricted one is held on it.
   GaitScenario n = s;

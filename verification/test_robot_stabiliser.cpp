@@ -19,7 +19,6 @@
 #include "tubempc/gait/compensated_axis.hpp"
 #include "tubempc/observer/disturbance_observer.hpp"
 #include "tubempc/io/gait_scenario.hpp"
-#include "tubempc/io/plan.hpp"
 
 using namespace tubempc;
 using verify::robot_of;
@@ -59,10 +58,7 @@ TEST(RobotStabiliser, TheMpcOnTheRawMeasurementWalksWithTheZmpAdmittanceAndFalls
   EXPECT_FALSE(robot_of(g).robot->measure().other_floor_contact);
   EXPECT_LT(robot_of(g).robot->measure().com_velocity.head<2>().norm(), kRestSpeed);
   ASSERT_EQ(walk_of(g).landed.size(), size_t(10));
-  for (const FootLanding& l : walk_of(g).landed) {
-    EXPECT_LT(l.position_error, 0.01) << "contact " << l.contact;
-    EXPECT_LT(l.yaw_error, 2.0 * M_PI / 180.0) << "contact " << l.contact;
-  }
+  verify::expect_feet_within(g, 0.01, 2.0);
   // The same closed loop without the stabiliser falls, or its simulation diverges.
   const GaitRunResult without = build_gait_experiment(from_rest(1.0, 0.0)).run();
   EXPECT_FALSE(is_balanced(without.summary)) << "the MPC on the raw measurement walked without the stabiliser";
@@ -138,10 +134,7 @@ TEST(RobotStabiliser, TheObserverMeasuresWhatItsOptionNames) {
 // closely enough that the QP stays feasible and the robot walks the plan, stands and lands every
 // foot within 1 cm and 2 degrees.
 TEST(RobotStabiliser, AFasterEstimateWalksTheCurvedPlanTheTrackingIsMpcLosesAtTheCommittedOne) {
-  const std::string root = TUBEMPC_SOURCE_DIR;
-  const GaitScenario file = load_gait_scenario(root + "/datasets/scenarios/jvrc1_stabilised.yaml");
-  GaitScenario s = scenario_on_plan(file, load_plan(root + "/datasets/plans/lwc-hrp4/curved_15cm_steps.yaml"), "file curved_15cm_steps");
-  s.formulation = "tracking-is-mpc";
+  GaitScenario s = verify::on_hrp4_plan(verify::committed_scenario("jvrc1_stabilised.yaml", "tracking-is-mpc"), "curved_15cm_steps");
   ASSERT_EQ(s.robot->command_correction, 0.1) << "the committed loop's estimator";
   const GaitRunResult committed = build_gait_experiment(s).run();
   std::printf("kappa 0.1: %s\n", balance_failure(committed.summary).c_str());
@@ -155,8 +148,5 @@ TEST(RobotStabiliser, AFasterEstimateWalksTheCurvedPlanTheTrackingIsMpcLosesAtTh
   EXPECT_EQ(faster.summary.infeasible_steps[0] + faster.summary.infeasible_steps[1], 0);
   const PlantLandings landed = g.last_run->landings();
   EXPECT_EQ(landed.landed, landed.planned);
-  for (const FootLanding& l : walk_of(g).landed) {
-    EXPECT_LT(l.position_error, 0.01) << "contact " << l.contact;
-    EXPECT_LT(l.yaw_error, 2.0 * M_PI / 180.0) << "contact " << l.contact;
-  }
+  verify::expect_feet_within(g, 0.01, 2.0);
 }
