@@ -3,7 +3,7 @@
 // Reported: wall time per walk and the real-time factor (simulated s per wall s, counter
 // "realtime_x"). The issue's target: at least 5x real time on one core. Argument "loop": 1 the
 // default robot loop (datasets/scenarios/jvrc1_stabilised.yaml: the stabiliser, the MPC on the
-// 0.1 s estimate, a 2.5 s start; 13 s of walk and stand), 0 the open loop before issue 32
+// 0.028 s estimate, the landing correction, a 2.5 s start; 13 s of walk and stand), 0 the open loop before issue 32
 // (jvrc1_open_loop.yaml: kappa = 0.005, no stabiliser; 11.1 s).
 #include <benchmark/benchmark.h>
 

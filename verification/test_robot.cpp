@@ -504,19 +504,20 @@ TEST(Humanoid, TheClosedLoopDoesNotAllocatePerSample) {
     return count;
   };
   // The default controller, then the stabiliser with the MPC on the raw measurement (the walk from
-  // rest that loop needs: a 1.5 s initial double support).
+  // rest that loop needs: a 1.5 s initial double support) and the landing correction.
   for (const bool stabilised : {false, true}) {
     PlanTiming timing;
     if (stabilised) {
       timing.initial_double_support = 1.5;
       w.command_correction = 1.0;
       w.zmp_admittance_gain = 50.0;
+      w.landing_from_stance = true;
     }
     int n_short = 0, n_long = 0;
     const long a_short = allocations_of_a_walk(straight_plan(4, 0.2, 0.18, timing), &n_short);
     const long a_long = allocations_of_a_walk(straight_plan(10, 0.2, 0.18, timing), &n_long);
     std::printf("heap allocations of a walk%s: %ld for %d samples, %ld for %d samples (%.3f per extra sample)\n",
-                stabilised ? " (stabiliser, kappa 1)" : "", a_short, n_short, a_long, n_long, double(a_long - a_short) / (n_long - n_short));
+                stabilised ? " (stabiliser, kappa 1, landing correction)" : "", a_short, n_short, a_long, n_long, double(a_long - a_short) / (n_long - n_short));
     ASSERT_GT(n_long, n_short + 500);
     EXPECT_LT(double(a_long - a_short) / (n_long - n_short), 0.02);
   }
@@ -701,14 +702,14 @@ TEST(Humanoid, ADivergedSimulationIsReportedAsSuchWithNoFigureFromItsDivergedPar
 // to the measured CoM and CoM velocity; its ZMP the commanded one. Recomputed here from the logged
 // measurement and inputs with the continuous LIP's matrix exponential (not the library's
 // discretisation), for two kappas on the open loop and for the default robot loop
-// (jvrc1_stabilised.yaml: its own kappa, 0.1, with the stabiliser).
+// (jvrc1_stabilised.yaml: its own kappa, 0.3, with the stabiliser and the landing correction).
 TEST(Humanoid, TheMpcStepsOnTheStatedEstimateOfTheLoggedMeasurementEverySample) {
   for (const double stated : {0.005, 0.02, -1.0}) {  // -1: the default loop's own kappa
     GaitScenario s = verify::committed_scenario(stated < 0 ? "jvrc1_stabilised.yaml" : "jvrc1_open_loop.yaml", "lqr-tube");
     if (stated > 0) {
       s.robot->command_correction = stated;
     } else {
-      EXPECT_EQ(s.robot->command_correction, 0.1) << "the default robot loop's estimator";
+      EXPECT_EQ(s.robot->command_correction, 0.3) << "the default robot loop's estimator";
     }
     const double kappa = s.robot->command_correction;
     GaitExperiment g = build_gait_experiment(s);

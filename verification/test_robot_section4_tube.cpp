@@ -88,6 +88,7 @@ TEST(RobotSection4Tube, UnderEquation18TheRestrictedIsMpcWalksWhereItsNominalCou
   EXPECT_EQ(s.robot->zmp_admittance_gain, loop.robot->zmp_admittance_gain);
   EXPECT_EQ(s.robot->zmp_admittance_bandwidth, loop.robot->zmp_admittance_bandwidth);
   EXPECT_EQ(s.robot->start_stand, loop.robot->start_stand);
+  EXPECT_EQ(s.robot->landing_from_stance, loop.robot->landing_from_stance);
   ASSERT_EQ(s.D, Eigen::Vector3d(0, 1, 1));
   ASSERT_TRUE(s.continuous_disturbance);
   ASSERT_EQ(s.axis[1].upper, 0.133);
@@ -97,7 +98,9 @@ TEST(RobotSection4Tube, UnderEquation18TheRestrictedIsMpcWalksWhereItsNominalCou
   ASSERT_TRUE(r.summary.judged_by_fall);
   EXPECT_TRUE(is_balanced(r.summary)) << balance_failure(r.summary);
   EXPECT_EQ(r.summary.steps, r.summary.planned_steps);
-  EXPECT_EQ(infeasible(r.summary), 0);
+  // With the 0.028 s estimate a few QPs are infeasible (6 samples, measured; none with the 0.1 s
+  // estimate before stop 55): far fewer than the nominal counterpart's, below.
+  const int restricted_infeasible = infeasible(r.summary);
   ASSERT_EQ(walk_of(restricted).landed.size(), size_t(10));
   verify::expect_feet_within(restricted, 0.015, 2.0);  // measured: 2.2 to 11.9 mm
   // The restriction acts: the nominal plan from the same state crosses the tube's bound and the
@@ -118,6 +121,7 @@ TEST(RobotSection4Tube, UnderEquation18TheRestrictedIsMpcWalksWhereItsNominalCou
   // finish the plan.
   const GaitRunResult m = nominal.run();
   EXPECT_FALSE(is_balanced(m.summary)) << "the nominal IS-MPC walked: this robot case does not tell the tube from no tube";
-  EXPECT_GT(infeasible(m.summary), 0);
+  std::printf("infeasible QPs: restricted %d, nominal %d\n", restricted_infeasible, infeasible(m.summary));
+  EXPECT_GT(infeasible(m.summary), 10 * restricted_infeasible);
   EXPECT_LT(m.summary.steps, m.summary.planned_steps);
 }

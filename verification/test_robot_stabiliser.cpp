@@ -66,10 +66,10 @@ TEST(RobotStabiliser, TheMpcOnTheRawMeasurementWalksWithTheZmpAdmittanceAndFalls
 }
 
 TEST(RobotStabiliser, AnEstimatorWithATenthOfASecondTimeConstantWalksWithItAndFallsWithout) {
-  // The committed scenario (datasets/scenarios/jvrc1_stabilised.yaml) is this case.
+  // The committed scenario (datasets/scenarios/jvrc1_stabilised.yaml) has this stabiliser and
+  // start; its estimate is faster, 0.3 (the last test of this file).
   const GaitScenario file = load_gait_scenario(std::string(TUBEMPC_SOURCE_DIR) + "/datasets/scenarios/jvrc1_stabilised.yaml");
   ASSERT_TRUE(file.robot.has_value());
-  EXPECT_EQ(file.robot->command_correction, 0.1);
   EXPECT_EQ(file.robot->zmp_admittance_gain, 50.0);
   EXPECT_EQ(file.robot->zmp_admittance_bandwidth, 2.0);
   EXPECT_EQ(file.robot->start_stand, 2.5);
@@ -129,24 +129,29 @@ TEST(RobotStabiliser, TheObserverMeasuresWhatItsOptionNames) {
 // Where faster feedback still helps (docs/ROBOT.md "The kappa sweep on the committed loop"): the
 // tracking IS-MPC on curved_15cm_steps, the plan whose turned soles leave it the narrowest
 // lateral ZMP box, on the committed loop with only plant.command_correction changed. At the
-// committed 0.1 (a 0.095 s time constant) its lateral QP becomes infeasible in single support and
-// the simulation diverges after the last landing; at 0.3 (0.028 s) the estimate follows the robot
-// closely enough that the QP stays feasible and the robot walks the plan, stands and lands every
-// foot within 1 cm and 2 degrees.
-TEST(RobotStabiliser, AFasterEstimateWalksTheCurvedPlanTheTrackingIsMpcLosesAtTheCommittedOne) {
+// committed 0.3 (a 0.028 s time constant) the estimate follows the robot closely enough that the
+// QP stays feasible and the robot walks the plan, stands and lands every foot within 1 cm and 2
+// degrees; at 0.1 (0.095 s, the default before) its lateral QP becomes infeasible in single
+// support and the run fails.
+TEST(RobotStabiliser, TheCommittedEstimateWalksTheCurvedPlanTheTrackingIsMpcLosesAtATenthOfASecond) {
   GaitScenario s = verify::on_hrp4_plan(verify::committed_scenario("jvrc1_stabilised.yaml", "tracking-is-mpc"), "curved_15cm_steps");
-  ASSERT_EQ(s.robot->command_correction, 0.1) << "the committed loop's estimator";
-  const GaitRunResult committed = build_gait_experiment(s).run();
-  std::printf("kappa 0.1: %s\n", balance_failure(committed.summary).c_str());
-  EXPECT_FALSE(is_balanced(committed.summary)) << "the tracking IS-MPC walked curved_15cm_steps at kappa 0.1";
-  EXPECT_GT(committed.summary.infeasible_steps[1], 0) << "the failure at kappa 0.1 is the infeasible lateral QP";
-
-  s.robot->command_correction = 0.3;
+  ASSERT_EQ(s.robot->command_correction, 0.3) << "the committed loop's estimator";
   GaitExperiment g = build_gait_experiment(s);
-  const GaitRunResult faster = g.run();
-  EXPECT_TRUE(is_balanced(faster.summary)) << balance_failure(faster.summary);
-  EXPECT_EQ(faster.summary.infeasible_steps[0] + faster.summary.infeasible_steps[1], 0);
+  const GaitRunResult committed = g.run();
+  EXPECT_TRUE(is_balanced(committed.summary)) << balance_failure(committed.summary);
+  EXPECT_EQ(committed.summary.infeasible_steps[0] + committed.summary.infeasible_steps[1], 0);
   const PlantLandings landed = g.last_run->landings();
   EXPECT_EQ(landed.landed, landed.planned);
   verify::expect_feet_within(g, 0.01, 2.0);
+  // At 0.3 the first correction lightens the feet (the smallest floor force in the first 0.3 s is
+  // some 230 N of the robot's 611 N: docs/ROBOT.md "A hop at the start") but does not lift them:
+  // a sole is loaded and the ZMP in the true polygon at every sample.
+  for (size_t k = 0; k < committed.log.size(); ++k)
+    ASSERT_GT(committed.log[k].polygon_margin, -1e-6) << "sample " << k << ": the ZMP left the robot's true polygon or no sole was loaded";
+
+  s.robot->command_correction = 0.1;
+  const GaitRunResult slower = build_gait_experiment(s).run();
+  std::printf("kappa 0.1: %s\n", balance_failure(slower.summary).c_str());
+  EXPECT_FALSE(is_balanced(slower.summary)) << "the tracking IS-MPC walked curved_15cm_steps at kappa 0.1";
+  EXPECT_GT(slower.summary.infeasible_steps[1], 0) << "the failure at kappa 0.1 is the infeasible lateral QP";
 }

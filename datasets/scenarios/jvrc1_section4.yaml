@@ -1,5 +1,5 @@
-# JVRC-1 with the loop of jvrc1_stabilised.yaml (the MPC on a 0.1 s estimate of the measured robot, the
-# stabiliser; every plant line unchanged) and the tube of the paper's Section 4.2 instead of
+# JVRC-1 with the loop of jvrc1_stabilised.yaml (the MPC on a 0.028 s estimate of the measured robot, the
+# stabiliser, the landing correction; every plant line unchanged) and the tube of the paper's Section 4.2 instead of
 # Section 3's: the disturbance of eq. 18, D = [0, 1, 1] (on the CoM velocity and on the ZMP, the
 # dynamic extension), |w| <= 0.133, continuous time (docs/ROBOT.md "The paper's Section 4 tube on
 # the robot"). With eq. 19's D = [0, 0.01, 0] of jvrc1_stabilised.yaml the IS-MPC restrictions are zero: without
@@ -20,7 +20,7 @@ disturbance:
   time: continuous
   x: {lower: -0.133, upper: 0.133}
   y: {lower: -0.133, upper: 0.133}
-plant: {kind: mujoco, robot: ../robots/jvrc1/robot.yaml, com_height: 0.8, command_correction: 0.1, stabiliser: {zmp_gain: 50, bandwidth: 2}, start_stand: 2.5}
+plant: {kind: mujoco, robot: ../robots/jvrc1/robot.yaml, com_height: 0.8, command_correction: 0.3, stabiliser: {zmp_gain: 50, bandwidth: 2}, start_stand: 2.5, landing_from_stance: true}
 # The compensated formulations (DESIGN §9): the default observer on the measured state, and a
 # tube W~ that assumes the disturbance changes by at most 0.001 per sample, as in the paper
 # scenarios; the robot's own W~, identified from its log, is in reports/robot/fit.md.

@@ -288,7 +288,7 @@ GaitScenario parse_gait_scenario(const std::string& text, const std::filesystem:
     }
     const bool builtin_kind = kind == "lip" || kind == "mujoco";  // any other: its registry entry reads plant_yaml
     if (builtin_kind)
-      only_keys(p, "plant", {"kind", "omega_scale", "com_height", "robot", "model", "pd_gains", "command_correction", "correction_ramp", "push", "stabiliser", "start_stand"});
+      only_keys(p, "plant", {"kind", "omega_scale", "com_height", "robot", "model", "pd_gains", "command_correction", "correction_ramp", "landing_from_stance", "push", "stabiliser", "start_stand"});
     for (const char* k : {"model", "pd_gains"})
       if (p[k] && builtin_kind)
         fail(std::string("plant.") + k, "replaced by plant.robot: a robot description (datasets/robots/<name>/robot.yaml) names the model, its bodies, joints and servo");
@@ -304,6 +304,7 @@ GaitScenario parse_gait_scenario(const std::string& text, const std::filesystem:
           fail("plant.command_correction", "expected a fraction in [0, 1], got " + format_double(r.command_correction));
       }
       if (p["correction_ramp"]) r.correction_ramp = boolean(p["correction_ramp"], "plant.correction_ramp");
+      if (p["landing_from_stance"]) r.landing_from_stance = boolean(p["landing_from_stance"], "plant.landing_from_stance");
       if (p["start_stand"]) {
         r.start_stand = number(p["start_stand"], "plant.start_stand");
         if (!(r.start_stand >= 0 && r.start_stand <= 10)) fail("plant.start_stand", "expected s in [0, 10], got " + format_double(r.start_stand));
@@ -345,7 +346,7 @@ GaitScenario parse_gait_scenario(const std::string& text, const std::filesystem:
       }
       s.robot = r;
     } else if (kind == "lip") {
-      for (const char* k : {"robot", "command_correction", "correction_ramp", "push", "stabiliser", "start_stand"})
+      for (const char* k : {"robot", "command_correction", "correction_ramp", "landing_from_stance", "push", "stabiliser", "start_stand"})
         if (p[k]) fail(std::string("plant.") + k, "only for plant.kind: mujoco");
       if (p["omega_scale"] && p["com_height"]) fail("plant", "give omega_scale or com_height, not both");
       if (p["omega_scale"]) s.plant_omega_scale = positive(p["omega_scale"], "plant.omega_scale");

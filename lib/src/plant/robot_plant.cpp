@@ -142,6 +142,7 @@ PlantSetup make_robot_plant(const GaitScenario& s) {
   }
   walk.command_correction = spec.command_correction;
   walk.ramp_correction = spec.correction_ramp;
+  walk.landing_from_stance = spec.landing_from_stance;
   walk.zmp_admittance_gain = spec.zmp_admittance_gain;
   walk.zmp_admittance_bandwidth = spec.zmp_admittance_bandwidth;
   if (spec.push) {
@@ -170,6 +171,7 @@ std::string robot_identity(const GaitScenario& s) {
   if (r.zmp_admittance_gain > 0) os << "robot stabiliser " << r.zmp_admittance_gain << " " << r.zmp_admittance_bandwidth << "\n";
   if (r.start_stand > 0) os << "robot start_stand " << r.start_stand << "\n";
   if (r.correction_ramp) os << "robot correction_ramp\n";
+  if (r.landing_from_stance) os << "robot landing_from_stance\n";
   if (r.push)
     os << "robot push " << r.push->direction << " " << r.push->phase << " " << r.push->step << " " << r.push->duration << " "
        << r.push->impulse << "\n";

@@ -91,6 +91,30 @@ void anchor_foot_yaw(const double measured_yaw[2], const double lift_off_weight[
   }
 }
 
+// The swing's goal corrected by where the stance foot is (HumanoidWalkOptions::landing_from_stance).
+// The joint servo reproduces the reference configuration's joint angles, so the real swing foot
+// lands where the reference's does relative to the real stance foot: p_swing = p_stance +
+// (r_goal - r_stance). Each foot's reference is the plan's plus an offset o_f held while the foot
+// is on the floor; a swing of foot f over stance foot s moves o_f from its lift-off value towards
+// o_s - e_s (e_s = measured - planned stance position) with the swing's blend h(s), so that the
+// reference's goal is goal + o_s - e_s and the real foot lands at goal: a stance foot's error no
+// longer carries into the next landing.
+void anchor_swing_goal(const Eigen::Vector3d measured[2], const double lift_off_weight[2], HumanoidTargets* tg,
+                       Eigen::Vector2d offset[2], Eigen::Vector2d lift_off_offset[2]) {
+  FootPose* target[2] = {&tg->left, &tg->right};
+  for (int f = 0; f < 2; ++f) {
+    const int s = 1 - f;
+    if (lift_off_weight[f] < 0) {
+      lift_off_offset[f] = offset[f];
+    } else if (lift_off_weight[s] < 0) {
+      const Eigen::Vector2d stance_error = measured[s].head<2>() - target[s]->position.head<2>();
+      const double lw = lift_off_weight[f];
+      offset[f] = lw * lift_off_offset[f] + (1.0 - lw) * (offset[s] - stance_error);
+    }
+  }
+  for (int f = 0; f < 2; ++f) target[f]->position.head<2>() += offset[f];
+}
+
 }  // namespace
 
 void plan_feet_at(const PlanePlan& plan, double t, double swing_height, FootPose* left, FootPose* right) {
@@ -193,6 +217,7 @@ class HumanoidWalkingPlant final : public WalkingPlant {
     const Eigen::Vector3d start(ax.reference_states()(0, 0), ay.reference_states()(0, 0), o_.com_height);
     robot_.reset(left, right, start, o_.settle);
     for (int a = 0; a < 2; ++a) admittance_c_[a] = admittance_v_[a] = 0.0;
+    for (int f = 0; f < 2; ++f) foot_offset_[f] = lift_off_foot_offset_[f] = Eigen::Vector2d::Zero();
     phases_ = plan_.phases();  // once: the physics ticks read them
     for (const PlanePhase& ph : phases_)
       if (ph.kind == PlanePhase::Kind::kSingleSupport && ph.swing_to >= 0) landing_times_.push_back({ph.t_start + ph.duration, ph.swing_to});
@@ -359,6 +384,7 @@ class HumanoidWalkingPlant final : public WalkingPlant {
       double lift_off_weight[2];
       plan_feet_at(plan_, phases_, t_now, o_.swing_height, &tg.left, &tg.right, lift_off_weight);
       if (o_.stance_yaw_from_measurement) anchor_foot_yaw(meas_.foot_yaw, lift_off_weight, &tg, lift_off_yaw_offset_);
+      if (o_.landing_from_stance) anchor_swing_goal(meas_.foot_position, lift_off_weight, &tg, foot_offset_, lift_off_foot_offset_);
       robot_.step(tg);
     }
   }
@@ -406,6 +432,8 @@ class HumanoidWalkingPlant final : public WalkingPlant {
   std::vector<std::pair<double, int>> landing_times_;  // (end of the swing, contact index)
   size_t next_landing_ = 0;
   double lift_off_yaw_offset_[2] = {0.0, 0.0};  // per foot: measured - planned yaw, last seen on the floor
+  Eigen::Vector2d foot_offset_[2] = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};  // landing_from_stance: reference - plan
+  Eigen::Vector2d lift_off_foot_offset_[2] = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
   double next_frame_ = 0.0;
   double last_com_speed_ = -1.0, last_com_margin_ = std::numeric_limits<double>::quiet_NaN();  // at the last measurement
   HumanoidWalkStats st_;

@@ -4,7 +4,7 @@ set output 'compare_outcome.svg'
 set datafile separator ','
 set grid
 set key outside right top
-set title 'Outcome of each run: 148 of 275 balanced, 4 fell, 123 diverged'
+set title 'Outcome of each run: 162 of 275 balanced, 4 fell, 109 diverged'
 set termoption noenhanced
 set key outside right top
 unset grid
@@ -22,7 +22,7 @@ set output 'compare_outcome.pdf'
 set datafile separator ','
 set grid
 set key outside right top
-set title 'Outcome of each run: 148 of 275 balanced, 4 fell, 123 diverged'
+set title 'Outcome of each run: 162 of 275 balanced, 4 fell, 109 diverged'
 set termoption noenhanced
 set key outside right top
 unset grid

@@ -10,9 +10,9 @@ unset grid
 set tics scale 0
 set xrange [-0.5:10.5]
 set yrange [-0.5:24.5]
-set cbrange [0.02408441263:0.08400070528]
+set cbrange [0.02401284313:0.08400070528]
 set cblabel 'width [m]'
-set palette defined (0.02408441263 '#f7fbff', 0.08400070528 '#08306b')
+set palette defined (0.02401284313 '#f7fbff', 0.08400070528 '#08306b')
 set xtics rotate by -40 font ',8' ('nominal MPC' 0, 'LQR tube' 1, 'nominal IS-MPC' 2, 'restricted IS-MPC' 3, 'shrinking-box IS-MPC' 4, 'tracking IS-MPC' 5, 'restricted tracking IS-MPC' 6, 'compensated MPC' 7, 'compensated LQR tube' 8, 'compensated IS-MPC' 9, 'compensated restricted IS-MPC' 10)
 set ytics font ',8' ('airbus_staircase_climb' 24, 'ashibumi' 23, 'ashibumi_fast' 22, 'backnforth_15cm_steps' 21, 'backnforth_20cm_steps' 20, 'backnforth_25cm_steps' 19, 'backward_20cm_steps' 18, 'comanoid_airbus_staircase' 17, 'comanoid_walk_45cm' 16, 'curved_15cm_steps' 15, 'curved_20cm_steps' 14, 'forward_15cm_steps' 13, 'forward_25cm_steps' 12, 'forward_30cm_steps' 11, 'forward_35cm_steps' 10, 'forward_40cm_steps' 9, 'kajita_2010' 8, 'koopa_30cm_steps' 7, 'koopa_40cm_steps' 6, 'koopa_50cm_steps' 5, 'lateral_left_10cm_steps' 4, 'lateral_right_10cm_steps' 3, 'walk_backward_75cm' 2, 'walk_forward_100cm' 1, 'warmup' 0)
 set key outside right top
@@ -31,9 +31,9 @@ unset grid
 set tics scale 0
 set xrange [-0.5:10.5]
 set yrange [-0.5:24.5]
-set cbrange [0.02408441263:0.08400070528]
+set cbrange [0.02401284313:0.08400070528]
 set cblabel 'width [m]'
-set palette defined (0.02408441263 '#f7fbff', 0.08400070528 '#08306b')
+set palette defined (0.02401284313 '#f7fbff', 0.08400070528 '#08306b')
 set xtics rotate by -40 font ',8' ('nominal MPC' 0, 'LQR tube' 1, 'nominal IS-MPC' 2, 'restricted IS-MPC' 3, 'shrinking-box IS-MPC' 4, 'tracking IS-MPC' 5, 'restricted tracking IS-MPC' 6, 'compensated MPC' 7, 'compensated LQR tube' 8, 'compensated IS-MPC' 9, 'compensated restricted IS-MPC' 10)
 set ytics font ',8' ('airbus_staircase_climb' 24, 'ashibumi' 23, 'ashibumi_fast' 22, 'backnforth_15cm_steps' 21, 'backnforth_20cm_steps' 20, 'backnforth_25cm_steps' 19, 'backward_20cm_steps' 18, 'comanoid_airbus_staircase' 17, 'comanoid_walk_45cm' 16, 'curved_15cm_steps' 15, 'curved_20cm_steps' 14, 'forward_15cm_steps' 13, 'forward_25cm_steps' 12, 'forward_30cm_steps' 11, 'forward_35cm_steps' 10, 'forward_40cm_steps' 9, 'kajita_2010' 8, 'koopa_30cm_steps' 7, 'koopa_40cm_steps' 6, 'koopa_50cm_steps' 5, 'lateral_left_10cm_steps' 4, 'lateral_right_10cm_steps' 3, 'walk_backward_75cm' 2, 'walk_forward_100cm' 1, 'warmup' 0)
 set key outside right top

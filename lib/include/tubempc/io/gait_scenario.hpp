@@ -35,6 +35,8 @@ struct GaitAxisDisturbance {
 // the plan's initial double support lengthened to at least S s on the robot.
 // `plant.correction_ramp: true`: the CoM target takes the estimate's correction over the sample
 // instead of at it (HumanoidWalkOptions::ramp_correction; off unless stated).
+// `plant.landing_from_stance: true`: each swing's goal corrected by the stance foot's measured
+// position error (HumanoidWalkOptions::landing_from_stance; off unless stated).
 struct RobotPushSpec {
   std::string direction = "forward", phase = "mid-single-support";
   int step = 3;
@@ -54,6 +56,7 @@ struct RobotPlantSpec {
   // from rest (docs/ROBOT.md, the stabiliser).
   double start_stand = 0.0;
   bool correction_ramp = false;  // HumanoidWalkOptions::ramp_correction (plant.correction_ramp)
+  bool landing_from_stance = false;  // HumanoidWalkOptions::landing_from_stance (plant.landing_from_stance)
 };
 
 struct GaitScenario {

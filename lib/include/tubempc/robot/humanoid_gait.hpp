@@ -95,6 +95,13 @@ struct HumanoidWalkOptions {
   // matches the real one, and the error accumulates in the landings (4.5 cm after 10 steps on straight_10).
   // Anchoring the position as well makes the robot fall (near sample 200 on every plan tried).
   bool stance_yaw_from_measurement = true;
+  // The swing's goal corrected by the stance foot's measured position error (the reference's
+  // goal is the plan's + o_s - e_s, blended in over the swing; humanoid_gait.cpp, anchor_swing_goal),
+  // so that the swing foot lands at the plan's position relative to where the stance foot really
+  // is. Off, a stance foot's slip or creep carries into every later landing (on turning_12 the
+  // feet drift to 1.2 cm off by the last step). The stance foot's target is never moved to its
+  // measurement (the position anchor above, which falls).
+  bool landing_from_stance = false;
   bool IsValid(std::string* why) const;
 };
 
