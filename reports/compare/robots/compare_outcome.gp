@@ -4,7 +4,7 @@ set output 'compare_outcome.svg'
 set datafile separator ','
 set grid
 set key outside right top
-set title 'Outcome of each run: 187 of 638 balanced, 297 fell, 145 diverged, 9 not built'
+set title 'Outcome of each run: 203 of 638 balanced, 297 fell, 129 diverged, 9 not built'
 set termoption noenhanced
 set key outside right top
 unset grid
@@ -22,7 +22,7 @@ set output 'compare_outcome.pdf'
 set datafile separator ','
 set grid
 set key outside right top
-set title 'Outcome of each run: 187 of 638 balanced, 297 fell, 145 diverged, 9 not built'
+set title 'Outcome of each run: 203 of 638 balanced, 297 fell, 129 diverged, 9 not built'
 set termoption noenhanced
 set key outside right top
 unset grid
