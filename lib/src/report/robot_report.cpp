@@ -245,6 +245,9 @@ RobotReportTimes write_robot_report(const GaitScenario& scenario, const std::fil
   md << infeasible_rule_sentence(scenario);
   if (plant.start_stand > 0)
     md << " Every plan's initial double support is lengthened to at least " << num(plant.start_stand) << " s (plant.start_stand), so the walk starts from rest.";
+  if (plant.landing_from_stance)
+    md << " Each swing's goal is corrected by the stance foot's measured position error (plant.landing_from_stance), so that a"
+          " stance foot's creep does not carry into the next landing.";
   md << " **Balance** on the robot is what the robot did (gait/balance.hpp): no fall (the pelvis above "
      << num(robot.fall_pelvis_height) << " m and no body but the feet on the floor) through the plan and a stand of "
      << num(kStandAfterLastStep) << " s after its last step, ending with the CoM at rest (below " << num(kRestSpeed)
