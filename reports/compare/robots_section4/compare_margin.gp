@@ -10,9 +10,9 @@ unset grid
 set tics scale 0
 set xrange [-0.5:10.5]
 set yrange [-0.5:28.5]
-set cbrange [-0.02698566993:0.02698566993]
+set cbrange [-0.00491709824:0.00491709824]
 set cblabel 'min polygon margin [m]'
-set palette defined (-0.02698566993 '#b2182b', 0 '#f7f7f7', 0.02698566993 '#2166ac')
+set palette defined (-0.00491709824 '#b2182b', 0 '#f7f7f7', 0.00491709824 '#2166ac')
 set xtics rotate by -40 font ',8' ('nominal MPC' 0, 'LQR tube' 1, 'nominal IS-MPC' 2, 'restricted IS-MPC' 3, 'shrinking-box IS-MPC' 4, 'tracking IS-MPC' 5, 'restricted tracking IS-MPC' 6, 'compensated MPC' 7, 'compensated LQR tube' 8, 'compensated IS-MPC' 9, 'compensated restricted IS-MPC' 10)
 set ytics font ',8' ('jvrc1-section4/airbus_staircase_climb' 28, 'jvrc1-section4/ashibumi' 27, 'jvrc1-section4/ashibumi_fast' 26, 'jvrc1-section4/backnforth_15cm_steps' 25, 'jvrc1-section4/backnforth_20cm_steps' 24, 'jvrc1-section4/backnforth_25cm_steps' 23, 'jvrc1-section4/backward_20cm_steps' 22, 'jvrc1-section4/comanoid_airbus_staircase' 21, 'jvrc1-section4/comanoid_walk_45cm' 20, 'jvrc1-section4/curved_15cm_steps' 19, 'jvrc1-section4/curved_20cm_steps' 18, 'jvrc1-section4/forward_15cm_steps' 17, 'jvrc1-section4/forward_25cm_steps' 16, 'jvrc1-section4/forward_30cm_steps' 15, 'jvrc1-section4/forward_35cm_steps' 14, 'jvrc1-section4/forward_40cm_steps' 13, 'jvrc1-section4/kajita_2010' 12, 'jvrc1-section4/koopa_30cm_steps' 11, 'jvrc1-section4/koopa_40cm_steps' 10, 'jvrc1-section4/koopa_50cm_steps' 9, 'jvrc1-section4/lateral_left_10cm_steps' 8, 'jvrc1-section4/lateral_right_10cm_steps' 7, 'jvrc1-section4/walk_backward_75cm' 6, 'jvrc1-section4/walk_forward_100cm' 5, 'jvrc1-section4/warmup' 4, 'g1-section4/g1_side_step_8' 3, 'g1-section4/g1_stop_and_go_10' 2, 'g1-section4/g1_straight_10' 1, 'g1-section4/g1_turning_12' 0)
 set key outside right top
@@ -31,9 +31,9 @@ unset grid
 set tics scale 0
 set xrange [-0.5:10.5]
 set yrange [-0.5:28.5]
-set cbrange [-0.02698566993:0.02698566993]
+set cbrange [-0.00491709824:0.00491709824]
 set cblabel 'min polygon margin [m]'
-set palette defined (-0.02698566993 '#b2182b', 0 '#f7f7f7', 0.02698566993 '#2166ac')
+set palette defined (-0.00491709824 '#b2182b', 0 '#f7f7f7', 0.00491709824 '#2166ac')
 set xtics rotate by -40 font ',8' ('nominal MPC' 0, 'LQR tube' 1, 'nominal IS-MPC' 2, 'restricted IS-MPC' 3, 'shrinking-box IS-MPC' 4, 'tracking IS-MPC' 5, 'restricted tracking IS-MPC' 6, 'compensated MPC' 7, 'compensated LQR tube' 8, 'compensated IS-MPC' 9, 'compensated restricted IS-MPC' 10)
 set ytics font ',8' ('jvrc1-section4/airbus_staircase_climb' 28, 'jvrc1-section4/ashibumi' 27, 'jvrc1-section4/ashibumi_fast' 26, 'jvrc1-section4/backnforth_15cm_steps' 25, 'jvrc1-section4/backnforth_20cm_steps' 24, 'jvrc1-section4/backnforth_25cm_steps' 23, 'jvrc1-section4/backward_20cm_steps' 22, 'jvrc1-section4/comanoid_airbus_staircase' 21, 'jvrc1-section4/comanoid_walk_45cm' 20, 'jvrc1-section4/curved_15cm_steps' 19, 'jvrc1-section4/curved_20cm_steps' 18, 'jvrc1-section4/forward_15cm_steps' 17, 'jvrc1-section4/forward_25cm_steps' 16, 'jvrc1-section4/forward_30cm_steps' 15, 'jvrc1-section4/forward_35cm_steps' 14, 'jvrc1-section4/forward_40cm_steps' 13, 'jvrc1-section4/kajita_2010' 12, 'jvrc1-section4/koopa_30cm_steps' 11, 'jvrc1-section4/koopa_40cm_steps' 10, 'jvrc1-section4/koopa_50cm_steps' 9, 'jvrc1-section4/lateral_left_10cm_steps' 8, 'jvrc1-section4/lateral_right_10cm_steps' 7, 'jvrc1-section4/walk_backward_75cm' 6, 'jvrc1-section4/walk_forward_100cm' 5, 'jvrc1-section4/warmup' 4, 'g1-section4/g1_side_step_8' 3, 'g1-section4/g1_stop_and_go_10' 2, 'g1-section4/g1_straight_10' 1, 'g1-section4/g1_turning_12' 0)
 set key outside right top

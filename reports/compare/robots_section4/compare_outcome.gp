@@ -4,7 +4,7 @@ set output 'compare_outcome.svg'
 set datafile separator ','
 set grid
 set key outside right top
-set title 'Outcome of each run: 193 of 319 balanced, 37 fell, 88 diverged, 1 not built'
+set title 'Outcome of each run: 214 of 319 balanced, 38 fell, 66 diverged, 1 not built'
 set termoption noenhanced
 set key outside right top
 unset grid
@@ -22,7 +22,7 @@ set output 'compare_outcome.pdf'
 set datafile separator ','
 set grid
 set key outside right top
-set title 'Outcome of each run: 193 of 319 balanced, 37 fell, 88 diverged, 1 not built'
+set title 'Outcome of each run: 214 of 319 balanced, 38 fell, 66 diverged, 1 not built'
 set termoption noenhanced
 set key outside right top
 unset grid
