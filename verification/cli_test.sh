@@ -97,7 +97,7 @@ if "$bin" run "$src/datasets/scenarios/jvrc1_stabilised.yaml" -o "$work/robot" >
     "[ \"\$(grep -v '^#' $work/robot/robot_log.csv | head -1)\" = \"\$(grep -v '^#' $work/robot_sl.csv | head -1)\" ] && [ \$(grep -vc '^#' $work/robot/robot_log.csv) -eq 1302 ]"
   "$bin" fit "$work/robot/robot_log.csv" -o "$work/robot_fit.yaml" > /dev/null 2>&1
   check "fit reads the robot's log and gives reports/robot/fit.md's omega" \
-    "grep -q '^# omega = 3.0044' $work/robot_fit.yaml && grep -q '| omega \[1/s\] | 3.0044 ' $src/reports/robot/fit.md"
+    "grep -q '^# omega = 3.00437' $work/robot_fit.yaml && grep -q '| omega \[1/s\] | 3.0044 ' $src/reports/robot/fit.md"
 else
   check "without MuJoCo the robot scenario is refused naming plant.kind" "grep -q 'plant.kind: mujoco' $work/robot.txt"
 fi

@@ -535,7 +535,9 @@ TEST(Balance, OnAPlantThatCanFallEachClauseDecidesAtItsEdgeAndTheLipsClausesDoNo
   cases.push_back({"a LIP's failures, no fall", m, nullptr});
   for (const Case& c : cases) {
     EXPECT_EQ(is_balanced(c.m), c.failure == nullptr) << c.what << ": " << balance_failure(c.m);
-    if (c.failure) EXPECT_NE(balance_failure(c.m).find(c.failure), std::string::npos) << c.what << ": " << balance_failure(c.m);
+    if (c.failure) {
+      EXPECT_NE(balance_failure(c.m).find(c.failure), std::string::npos) << c.what << ": " << balance_failure(c.m);
+    }
     std::string why;
     EXPECT_EQ(margin_run_passes(c.m, &why), c.failure == nullptr) << c.what << ": " << why;
     EXPECT_EQ(comparison_balanced_cell(c.m) == "yes", c.failure == nullptr) << c.what;
