@@ -4,12 +4,12 @@ set output 'push_failed_side.svg'
 set datafile separator ','
 set grid
 set key outside right top
-set title 'nominal MPC, straight_10: 19.5 N s forward at 5.25 s (fell at 9.97 s: pelvis at 0.488 m, below 0.5 m): side view (colour: time)' noenhanced
-set arrow 1 from 0.34911,1.0997 to 0.59911,1.0997 lw 3 lc rgb 'red' front
-set label 1 'push at 5.25 s' at 0.34911,1.1597 tc rgb 'red' front noenhanced
+set title 'nominal MPC, straight_10: 22 N s forward at 5.25 s (the simulation diverged at t = 7.25 s): side view (colour: time)' noenhanced
+set arrow 1 from 0.35509,1.1003 to 0.60509,1.1003 lw 3 lc rgb 'red' front
+set label 1 'push at 5.25 s' at 0.35509,1.1603 tc rgb 'red' front noenhanced
 set palette defined (0 '#1f77b4', 1 '#ff7f0e', 2 '#2ca02c')
 set cblabel 't [s]'
-set xrange [-0.2461:2.329]
+set xrange [-0.246:1.728]
 set yrange [0:1.9]
 set size ratio -1
 set xlabel 'x [m]'
@@ -24,12 +24,12 @@ set output 'push_failed_side.pdf'
 set datafile separator ','
 set grid
 set key outside right top
-set title 'nominal MPC, straight_10: 19.5 N s forward at 5.25 s (fell at 9.97 s: pelvis at 0.488 m, below 0.5 m): side view (colour: time)' noenhanced
-set arrow 1 from 0.34911,1.0997 to 0.59911,1.0997 lw 3 lc rgb 'red' front
-set label 1 'push at 5.25 s' at 0.34911,1.1597 tc rgb 'red' front noenhanced
+set title 'nominal MPC, straight_10: 22 N s forward at 5.25 s (the simulation diverged at t = 7.25 s): side view (colour: time)' noenhanced
+set arrow 1 from 0.35509,1.1003 to 0.60509,1.1003 lw 3 lc rgb 'red' front
+set label 1 'push at 5.25 s' at 0.35509,1.1603 tc rgb 'red' front noenhanced
 set palette defined (0 '#1f77b4', 1 '#ff7f0e', 2 '#2ca02c')
 set cblabel 't [s]'
-set xrange [-0.2461:2.329]
+set xrange [-0.246:1.728]
 set yrange [0:1.9]
 set size ratio -1
 set xlabel 'x [m]'

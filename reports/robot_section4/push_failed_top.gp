@@ -4,11 +4,11 @@ set output 'push_failed_top.svg'
 set datafile separator ','
 set grid
 set key outside right top
-set title 'nominal MPC, straight_10: 19.5 N s forward at 5.25 s (fell at 9.97 s: pelvis at 0.488 m, below 0.5 m): top view' noenhanced
-set arrow 1 from 0.34911,-0.041174 to 0.59911,-0.041174 lw 3 lc rgb 'red' front
-set label 1 'push at 5.25 s' at 0.34911,-0.10117 tc rgb 'red' front noenhanced
-set xrange [-0.2461:2.329]
-set yrange [-0.6883:0.9308]
+set title 'nominal MPC, straight_10: 22 N s forward at 5.25 s (the simulation diverged at t = 7.25 s): top view' noenhanced
+set arrow 1 from 0.35509,-0.046152 to 0.60509,-0.046152 lw 3 lc rgb 'red' front
+set label 1 'push at 5.25 s' at 0.35509,-0.10615 tc rgb 'red' front noenhanced
+set xrange [-0.246:1.728]
+set yrange [-0.6593:0.6454]
 set size ratio -1
 set xlabel 'x [m]'
 set ylabel 'y [m]'
@@ -26,11 +26,11 @@ set output 'push_failed_top.pdf'
 set datafile separator ','
 set grid
 set key outside right top
-set title 'nominal MPC, straight_10: 19.5 N s forward at 5.25 s (fell at 9.97 s: pelvis at 0.488 m, below 0.5 m): top view' noenhanced
-set arrow 1 from 0.34911,-0.041174 to 0.59911,-0.041174 lw 3 lc rgb 'red' front
-set label 1 'push at 5.25 s' at 0.34911,-0.10117 tc rgb 'red' front noenhanced
-set xrange [-0.2461:2.329]
-set yrange [-0.6883:0.9308]
+set title 'nominal MPC, straight_10: 22 N s forward at 5.25 s (the simulation diverged at t = 7.25 s): top view' noenhanced
+set arrow 1 from 0.35509,-0.046152 to 0.60509,-0.046152 lw 3 lc rgb 'red' front
+set label 1 'push at 5.25 s' at 0.35509,-0.10615 tc rgb 'red' front noenhanced
+set xrange [-0.246:1.728]
+set yrange [-0.6593:0.6454]
 set size ratio -1
 set xlabel 'x [m]'
 set ylabel 'y [m]'

@@ -4,11 +4,11 @@ set output 'push_recovered_top.svg'
 set datafile separator ','
 set grid
 set key outside right top
-set title 'nominal MPC, straight_10: 19 N s forward at 5.25 s (survived, forward DCM error 0.09 m): top view' noenhanced
-set arrow 1 from 0.34911,-0.041174 to 0.59911,-0.041174 lw 3 lc rgb 'red' front
-set label 1 'push at 5.25 s' at 0.34911,-0.10117 tc rgb 'red' front noenhanced
-set xrange [-0.2461:2.166]
-set yrange [-0.6593:0.6709]
+set title 'nominal MPC, straight_10: 21 N s forward at 5.25 s (survived, forward DCM error 0.099 m): top view' noenhanced
+set arrow 1 from 0.35509,-0.046152 to 0.60509,-0.046152 lw 3 lc rgb 'red' front
+set label 1 'push at 5.25 s' at 0.35509,-0.10615 tc rgb 'red' front noenhanced
+set xrange [-0.246:2.162]
+set yrange [-0.6593:0.6724]
 set size ratio -1
 set xlabel 'x [m]'
 set ylabel 'y [m]'
@@ -26,11 +26,11 @@ set output 'push_recovered_top.pdf'
 set datafile separator ','
 set grid
 set key outside right top
-set title 'nominal MPC, straight_10: 19 N s forward at 5.25 s (survived, forward DCM error 0.09 m): top view' noenhanced
-set arrow 1 from 0.34911,-0.041174 to 0.59911,-0.041174 lw 3 lc rgb 'red' front
-set label 1 'push at 5.25 s' at 0.34911,-0.10117 tc rgb 'red' front noenhanced
-set xrange [-0.2461:2.166]
-set yrange [-0.6593:0.6709]
+set title 'nominal MPC, straight_10: 21 N s forward at 5.25 s (survived, forward DCM error 0.099 m): top view' noenhanced
+set arrow 1 from 0.35509,-0.046152 to 0.60509,-0.046152 lw 3 lc rgb 'red' front
+set label 1 'push at 5.25 s' at 0.35509,-0.10615 tc rgb 'red' front noenhanced
+set xrange [-0.246:2.162]
+set yrange [-0.6593:0.6724]
 set size ratio -1
 set xlabel 'x [m]'
 set ylabel 'y [m]'
