@@ -10,7 +10,6 @@
 // offsets): turning_12, whose turned steps make the stance error grow fastest.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cstdio>
 #include <string>
 
@@ -19,6 +18,7 @@
 #include "tubempc/gait/balance.hpp"
 #include "tubempc/io/gait_scenario.hpp"
 #include "tubempc/io/plan.hpp"
+#include "tubempc/plant/plant_kind.hpp"
 
 using namespace tubempc;
 using verify::walk_of;
@@ -32,11 +32,8 @@ GaitScenario on_turning_12(bool landing_from_stance) {
   return scenario_on_plan(s, load_plan(std::string(TUBEMPC_SOURCE_DIR) + "/datasets/plans/turning_12.yaml"), "turning_12");
 }
 
-double worst_landing(const GaitExperiment& g) {
-  double worst = 0.0;
-  for (const FootLanding& l : walk_of(g).landed) worst = std::max(worst, l.position_error);
-  return worst;
-}
+// The walk's own worst landing (what compare's worst_landing column reports).
+double worst_landing(const GaitExperiment& g) { return g.last_run->landings().worst_position; }
 
 }  // namespace
 

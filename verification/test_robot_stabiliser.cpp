@@ -68,7 +68,7 @@ TEST(RobotStabiliser, TheMpcOnTheRawMeasurementWalksWithTheZmpAdmittanceAndFalls
 TEST(RobotStabiliser, AnEstimatorWithATenthOfASecondTimeConstantWalksWithItAndFallsWithout) {
   // The committed scenario (datasets/scenarios/jvrc1_stabilised.yaml) has this stabiliser and
   // start; its estimate is faster, 0.3 (the last test of this file).
-  const GaitScenario file = load_gait_scenario(std::string(TUBEMPC_SOURCE_DIR) + "/datasets/scenarios/jvrc1_stabilised.yaml");
+  const GaitScenario file = verify::committed_scenario("jvrc1_stabilised.yaml", "lqr-tube");
   ASSERT_TRUE(file.robot.has_value());
   EXPECT_EQ(file.robot->zmp_admittance_gain, 50.0);
   EXPECT_EQ(file.robot->zmp_admittance_bandwidth, 2.0);
